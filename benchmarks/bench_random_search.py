@@ -37,17 +37,28 @@ from foonlogic.similarity import get_source  # noqa: E402
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--corpus", default=str(ROOT.parent / "shared" / "foon-sample"))
-    ap.add_argument("--trials", type=int, default=10)
-    ap.add_argument("--goals", type=int, default=50)
-    ap.add_argument("--kitchen-fraction", type=float, default=0.5)
-    ap.add_argument("--timeout", type=float, default=5.0)
-    ap.add_argument("--thresholds", type=float, nargs="+", default=[0.95, 0.9, 0.85])
-    ap.add_argument("--exp-threshold", type=float, default=0.9)
-    ap.add_argument("--source", default="wordnet")
-    ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--retrieval", default="greedy")
-    ap.add_argument("--out", default=str(ROOT / "benchmarks" / "data"))
+    ap.add_argument("--corpus", default=str(ROOT.parent / "shared" / "foon-sample"),
+                    help="directory of FOON files merged into FOON-REG (default: %(default)s)")
+    ap.add_argument("--trials", type=int, default=10, help="trials (default: %(default)s)")
+    ap.add_argument("--goals", type=int, default=50,
+                    help="random goals per trial (default: %(default)s)")
+    ap.add_argument("--kitchen-fraction", type=float, default=0.5,
+                    help="share of the starting objects in each trial's kitchen "
+                         "(default: %(default)s)")
+    ap.add_argument("--timeout", type=float, default=5.0,
+                    help="seconds per search; a search past it counts as unsolved "
+                         "(default: %(default)s)")
+    ap.add_argument("--thresholds", type=float, nargs="+", default=[0.95, 0.9, 0.85],
+                    help="similarity thresholds for the expansion table (default: 0.95 0.9 0.85)")
+    ap.add_argument("--exp-threshold", type=float, default=0.9,
+                    help="threshold of FOON-EXP and SUB in the random search (default: %(default)s)")
+    ap.add_argument("--source", default="wordnet",
+                    help="similarity source (default: %(default)s)")
+    ap.add_argument("--seed", type=int, default=0, help="random seed (default: %(default)s)")
+    ap.add_argument("--retrieval", default="greedy", choices=["greedy", "optimal"],
+                    help="retrieval method of the searches (default: %(default)s)")
+    ap.add_argument("--out", default=str(ROOT / "benchmarks" / "data"),
+                    help="directory for the per-search rows (default: %(default)s)")
     args = ap.parse_args()
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)

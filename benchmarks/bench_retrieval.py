@@ -199,16 +199,27 @@ def section_synthetic(sizes, sample: int, ms) -> None:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--corpus", default=str(ROOT.parent / "shared" / "foon-sample"))
+    ap.add_argument("--corpus", default=str(ROOT.parent / "shared" / "foon-sample"),
+                    help="directory of FOON files merged into the corpus (default: %(default)s)")
     ap.add_argument("--sections", nargs="+", default=["corpus", "random", "synthetic"],
-                    choices=["corpus", "random", "synthetic"])
-    ap.add_argument("--human-steps", type=int, nargs="+", default=[0, 1, 2, 3])
-    ap.add_argument("--trials", type=int, default=10)
-    ap.add_argument("--goals", type=int, default=50)
-    ap.add_argument("--kitchen-fraction", type=float, default=0.5)
-    ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--synthetic", type=int, nargs="+", default=[10000, 100000])
-    ap.add_argument("--synthetic-goals", type=int, default=200)
+                    choices=["corpus", "random", "synthetic"],
+                    help="which benchmarks to run (default: all three)")
+    ap.add_argument("--human-steps", type=int, nargs="+", default=[0, 1, 2, 3], metavar="M",
+                    help="human-step counts M timed for the optimal method (default: 0 1 2 3)")
+    ap.add_argument("--trials", type=int, default=10,
+                    help="random-search trials (default: %(default)s)")
+    ap.add_argument("--goals", type=int, default=50,
+                    help="random goals per trial (default: %(default)s)")
+    ap.add_argument("--kitchen-fraction", type=float, default=0.5,
+                    help="share of the starting objects in each trial's kitchen "
+                         "(default: %(default)s)")
+    ap.add_argument("--seed", type=int, default=0,
+                    help="random seed of the random-search trials (default: %(default)s)")
+    ap.add_argument("--synthetic", type=int, nargs="+", default=[10000, 100000], metavar="N",
+                    help="sizes in units of the synthetic FOONs (made in benchmarks/data/ if "
+                         "missing; default: 10000 100000)")
+    ap.add_argument("--synthetic-goals", type=int, default=200,
+                    help="random goals timed per synthetic FOON (default: %(default)s)")
     args = ap.parse_args()
     corpus = Path(args.corpus)
     if "corpus" in args.sections:
