@@ -18,7 +18,7 @@
                                partition/4]).
 :- use_module(library(lists), [member/2, append/3, reverse/2, nth0/3, nth0/4, last/2,
                                sum_list/2, max_list/2, min_list/2, list_to_set/2,
-                               subtract/3]).
+                               subtract/3, intersection/3]).
 :- use_module(library(assoc), [empty_assoc/1, put_assoc/4, get_assoc/3, del_assoc/4,
                                del_min_assoc/4,
                                list_to_assoc/2, assoc_to_keys/2, assoc_to_values/2,
@@ -704,7 +704,8 @@ goal_keys_(Level, Goal, Keys, Nodes) :-
 %
 %   Texts describe up to Max FOON objects that are near Goal: if its
 %   label is known, the objects with that label (at Level); otherwise the
-%   labels nearest in edit distance.
+%   labels sharing the most words with it (`juice` finds `orange juice`),
+%   nearest in edit distance among those.
 
 nearest_objects(Goal, Level, Max, Texts) :-
     item_(Goal, Item),
@@ -716,12 +717,22 @@ nearest_objects(Goal, Level, Max, Texts) :-
     (   Ns0 \== []
     ->  sort(Ns0, Ns),
         maplist(node_text, Ns, Texts0)
-    ;   findall(D-L, ( foon_label_(L), downcase_atom(L, LL),
-                       edit_distance_(Lower, LL, D) ), Pairs),
+    ;   label_words_(Lower, Ws),
+        findall(k(NegShared, D)-L,
+                ( foon_label_(L), downcase_atom(L, LL),
+                  label_words_(LL, LWs),
+                  intersection(Ws, LWs, Shared), length(Shared, NShared),
+                  NegShared is -NShared,
+                  edit_distance_(Lower, LL, D) ), Pairs),
         keysort(Pairs, Sorted),
         pairs_values(Sorted, Texts0)
     ),
     take_(Max, Texts0, Texts).
+
+label_words_(Label, Words) :-
+    split_string(Label, " _-", " _-", Parts),
+    exclude(==(""), Parts, Words0),
+    sort(Words0, Words).
 
 node_cut_(1, node(L, _, _), node(L, [], [])).
 node_cut_(2, node(L, Ss, _), node(L, Ss, [])).

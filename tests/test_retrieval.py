@@ -288,6 +288,14 @@ def test_unknown_goal_names_nearest(examples_kb):
         goal_nodes(examples_kb, Node("cake"))
 
 
+def test_unknown_goal_prefers_labels_sharing_a_word(examples_kb):
+    # By edit distance alone "juice" is nearer to short labels ("knife");
+    # a user who types "juice" means a kind of juice.
+    with pytest.raises(UnknownLabelError) as info:
+        retrieve(examples_kb, Node("juice"), OJ_KITCHEN)
+    assert info.value.nearest[0] == "orange juice"
+
+
 def test_unknown_profile(examples_kb):
     with pytest.raises(UnknownLabelError, match="robot profile 'r2d2'.*nao"):
         retrieve(examples_kb, HALVED, OJ_KITCHEN, robot="r2d2")
