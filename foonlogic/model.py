@@ -216,7 +216,15 @@ class Stats:
 
 @dataclass(frozen=True)
 class Step:
-    """One unit of a task tree, as a step to execute."""
+    """One unit of a task tree, as a step to execute.
+
+    ``success_rate`` is the planned performer's rate; ``robot_rate`` and
+    ``human_rate`` are the robot's and the human's for the step (None when
+    not known).  ``active`` lists the objects in motion (FOON's motion
+    identifier, the ``1`` of ``O<id> label 1``): inputs first, then
+    outputs that are not among the inputs; empty when the annotation does
+    not say (the label-only dialect).
+    """
 
     unit: int
     motion: str
@@ -226,6 +234,15 @@ class Step:
     performer: str = "robot"
     robot_rate: float | None = None
     """The robot's rate for the step (equal to ``success_rate`` for a robot step)."""
+    active: tuple[Node, ...] = ()
+    """The objects in motion, inputs first (see the class docstring)."""
+    human_rate: float | None = None
+    """The human's rate for the step (equal to ``success_rate`` for a human step)."""
+
+    @property
+    def moving_inputs(self) -> tuple[Node, ...]:
+        """The inputs in motion, in input order."""
+        return tuple(n for n in self.inputs if n in self.active)
 
     def to_json(self) -> dict:
         return {
@@ -235,6 +252,7 @@ class Step:
             "outputs": [n.to_json() for n in self.outputs],
             "success_rate": self.success_rate,
             "performer": self.performer,
+            "active": [n.to_json() for n in self.active],
         }
 
 

@@ -438,7 +438,9 @@ def _node(d: dict) -> Node:
 def _tree(d: dict) -> TaskTree:
     steps = tuple(Step(s["unit"], s["motion"], tuple(_node(n) for n in s["inputs"]),
                        tuple(_node(n) for n in s["outputs"]), float(s["success_rate"]),
-                       s["performer"], float(s["robot_rate"]))
+                       s["performer"], float(s["robot_rate"]),
+                       tuple(_node(n) for n in s.get("active") or ()),
+                       None if s.get("human_rate") is None else float(s["human_rate"]))
                   for s in d["units"])
     subs = tuple((_node(u["needed"]),
                   _node(u["have"]) if isinstance(u["have"], dict) else Node(str(u["have"])),

@@ -3,7 +3,7 @@
 :- use_module(library(lists), [member/2, append/3, select/3, max_list/2]).
 :- use_module(library(option), [option/3]).
 :- use_module(store).
-:- use_module(schema, [unit_inputs/2, unit_outputs/2]).
+:- use_module(schema, [unit_inputs/2, unit_outputs/2, unit_node/4, object_flag/4]).
 :- use_module(writer, [node_dict/2]).
 :- use_module(weights).
 :- use_module(retrieval).
@@ -24,12 +24,16 @@ none) and `max_depth` (null: none).  A tree comes back as
      "human_steps": M, "missing": [], "missing_alternatives": [],
      "level": L, "method": Method, "reason": "", "substitutions": [Use]}
     Step = {"unit": U, "motion": str, "inputs": [Object], "outputs": [Object],
-            "success_rate": R, "robot_rate": R0, "performer": "robot" | "human"}
+            "success_rate": R, "robot_rate": R0, "human_rate": RH,
+            "performer": "robot" | "human", "active": [Object]}
 
-and a failure with `found` false, the missing objects (flattened, and
-as alternative sets) and a `reason`: `missing` (the kitchen lacks
-objects) or `human_steps` (every tree has at most `max_units` units,
-too few for M human steps).
+where `human_rate` is the human's rate for the unit (the `human`
+profile's, 1.0 without one) and `active` lists the unit's objects in
+motion (flag 1 on their `O` line), inputs first, then outputs that are
+not also inputs; empty without flags.  A failure comes with `found` false,
+the missing objects (flattened, and as alternative sets) and a
+`reason`: `missing` (the kitchen lacks objects) or `human_steps` (every
+tree has at most `max_units` units, too few for M human steps).
 */
 
 :- multifile py_api:endpoint/3.
@@ -182,7 +186,8 @@ tree_json_(Goal, Kitchen, Tree, Options, Method, Reply) :-
     task_tree_goal(Goal, Kitchen, Tree, Options, GoalNode),
     node_dict(GoalNode, GD),
     task_tree_steps(Tree, Options, Steps),
-    maplist(step_json_, Steps, Units),
+    option(human(HumanProfile), Options, none),
+    maplist(step_json_(HumanProfile), Steps, Units),
     tree_substitutions(Goal, Kitchen, Tree, Options, Uses),
     maplist(use_json_, Uses, Subs),
     length(Human, M),
@@ -190,11 +195,24 @@ tree_json_(Goal, Kitchen, Tree, Options, Method, Reply) :-
               human_steps: M, missing: [], missing_alternatives: [],
               level: Level, method: Method, reason: "", substitutions: Subs}.
 
-step_json_(step(U, Motion, Pf, Rate, R), _{unit: U, motion: Motion, inputs: Ins,
-                                            outputs: Outs, success_rate: Rate,
-                                            robot_rate: R, performer: Pf}) :-
+step_json_(HP, step(U, Motion, Pf, Rate, R), _{unit: U, motion: Motion, inputs: Ins,
+                                                outputs: Outs, success_rate: Rate,
+                                                robot_rate: R, human_rate: H,
+                                                performer: Pf, active: Act}) :-
     unit_inputs(U, In), maplist(node_dict, In, Ins),
-    unit_outputs(U, Out), maplist(node_dict, Out, Outs).
+    unit_outputs(U, Out), maplist(node_dict, Out, Outs),
+    unit_human_rate(HP, U, H),
+    active_nodes_(U, Active),
+    maplist(node_dict, Active, Act).
+
+% the objects of unit U in motion: inputs, then outputs that are no input
+active_nodes_(U, Nodes) :-
+    findall(N, ( object_flag(U, input, Pos, 1), unit_node(U, input, Pos, N) ), Ins),
+    unit_inputs(U, All),
+    findall(N, ( object_flag(U, output, Pos, 1), unit_node(U, output, Pos, N),
+                 \+ ( member(I, All), I == N ) ), Outs),
+    append(Ins, Outs, Ns),
+    list_to_set_(Ns, Nodes).
 
 use_json_(use(Needed, Have, Note), _{needed: N, have: H, note: NoteText}) :-
     node_dict(Needed, N),
