@@ -269,6 +269,8 @@ def _step(d: dict) -> Step:
     known = {f.name for f in fields(Step)}
     extra = {k: v for k, v in d.items() if k in known and k not in (
         "unit", "motion", "inputs", "outputs", "success_rate", "performer")}
+    if "active" in extra:
+        extra["active"] = tuple(Node.from_json(n) for n in extra["active"])
     return Step(int(d["unit"]), d["motion"], tuple(Node.from_json(n) for n in d["inputs"]),
                 tuple(Node.from_json(n) for n in d["outputs"]), float(d["success_rate"]),
                 d.get("performer", "robot"), **extra)

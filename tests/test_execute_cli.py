@@ -253,6 +253,43 @@ def test_execute_hands_over_to_the_human(workdir, clumsy, capsys):
     assert [d["action"] for d in printed["decisions"]] == ["handover"] * 3
 
 
+@pytest.fixture
+def clumsy_human(workdir) -> Path:
+    """A human profile under which every motion succeeds one time in five."""
+    path = workdir / "clumsy_human.tsv"
+    path.write_text("# a human who mostly fails\n*\t0.2\n")
+    return path
+
+
+def test_execute_human_profile_sets_the_scripted_humans_rates(workdir, clumsy_human, capsys):
+    argv = [*POTATO, "--robot", "nao", "--human", str(clumsy_human), "--human-steps", "1",
+            "--seed", "1", "--on-failure", "retry", "--retries", "30", "--json"]
+    runs = []
+    for _ in range(2):
+        assert main(["execute", *argv]) == 0
+        runs.append(json.loads(capsys.readouterr().out))
+    assert {**runs[0], "recording": None} == {**runs[1], "recording": None}   # seeded
+    back = read_recording(runs[0]["recording"])
+    [planned] = [s for s in back.tree.steps if s.performer == "human"]
+    assert planned.success_rate == planned.human_rate == 0.2     # the profile's rate, planned
+    assert back.properties["human"] == str(clumsy_human)
+    human = [a for a in back.attempts if a.performer == "human"]
+    assert len(human) > 1                                          # failed, then retried
+    assert [a.outcome for a in human] == ["failed"] * (len(human) - 1) + ["done"]
+    step = next(s for s in back.report.steps if s.performer == "human")
+    assert step.attempts == len(human) and back.report == read_recording(
+        runs[1]["recording"]).report
+    assert [(d.step, d.performer, d.action) for d in back.report.decisions
+            if d.performer == "human"] == [(step.step, "human", "retry")] * (len(human) - 1)
+    assert main(["log", "summary", runs[0]["recording"]]) == 0
+    out = capsys.readouterr().out
+    assert f"step {step.step}: human attempt 1 failed -> retry" in out
+    # the same run without the profile: the human always succeeds
+    assert main(["execute", *[a for a in argv if a != str(clumsy_human) and a != "--human"]]) == 0
+    plain = json.loads(capsys.readouterr().out)
+    assert [s["attempts"] for s in plain["steps"] if s["performer"] == "human"] == [1]
+
+
 def test_execute_never_overwrites_a_log(workdir, capsys):
     log = workdir / "taken.rrd"
     log.write_text("keep me")
@@ -322,6 +359,12 @@ def test_ctrl_c_mid_plan_leaves_a_valid_recording(workdir, capsys, monkeypatch):
     (["--goal", str(WEIGHTED / "mashed_potato_goal.json"),
       "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json"), "--stdout"],
      "--stdout is not supported"),
+    (["--goal", str(WEIGHTED / "mashed_potato_goal.json"),
+      "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json"), "--human", "nao",
+      "--human-rate", "0.5"], "give --human PROFILE or --human-rate R, not both"),
+    (["--goal", str(WEIGHTED / "mashed_potato_goal.json"),
+      "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json"), "--human", "butler"],
+     "no such profile file or bundled profile: butler"),
 ])
 def test_execute_user_errors_are_one_line(workdir, capsys, argv, message):
     assert main(["execute", "--foon", str(WEIGHTED / "mashed_potato_fig7_3.txt"), *argv]) == 1

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import io
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -15,8 +16,8 @@ import pytest
 
 from foonlogic.execution import (AbortPolicy, ExecutionError, HandOverPolicy, InteractionClosed,
                                  InteractiveHuman, Instruction, Kitchen, RetryPolicy,
-                                 ScriptedHuman, SimulatedRobot, active_objects, execute,
-                                 leaf_inputs, make_policy, plan_kitchen)
+                                 ScriptedHuman, SimulatedRobot, execute, human_rate, leaf_inputs,
+                                 make_policy, plan_kitchen)
 from foonlogic.model import Node, State, Step, TaskTree
 from foonlogic.objects_io import CourseObject
 
@@ -60,8 +61,10 @@ def test_scripted_human_script_then_rate():
 
 
 def test_instruction_names_motion_and_objects_before_and_after():
-    step = Step(12, "squeeze", (HALVED, SQUEEZER), (JUICE_IN,), 0.5, "human")
-    text = Instruction(step, 2, 4, "human", 2, ("orange",)).text()
+    step = Step(12, "squeeze", (HALVED, SQUEEZER), (JUICE_IN,), 0.5, "human", active=(HALVED,))
+    ins = Instruction(step, 2, 4, "human", 2)
+    assert ins.active == ("orange",)
+    text = ins.text()
     assert "step 2 of 4: squeeze (attempt 2)" in text
     before, after = text.split("after:")
     assert "orange [halved]  (moves)" in before and "squeezer [empty]" in before
@@ -291,18 +294,80 @@ def test_plan_kitchen_takes_matched_items_in_the_foons_words():
         plan_kitchen(juice_tree(), [42])
 
 
-def test_active_objects_come_from_the_motion_identifiers(kb):
+def test_retrieved_steps_carry_their_active_objects(kb):
     from foonlogic.retrieval import retrieve
     goal = Node("orange", (State("halved"), State("on", "cutting board")))
-    kitchen = [Node("cutting board", (State("contains"), State("on", "surface")), ("orange",)),
-               Node("orange", (State("whole"), State("on", "cutting board"))),
-               Node("knife", (State("clean"),))]
-    tree = retrieve(kb, goal, kitchen)
-    assert [s.motion for s in tree.steps] == ["cut"]
-    # O302 orange 1 and O240 knife 1 move; O143 cutting board 0 does not
-    assert active_objects(kb, tree) == {tree.steps[0].unit: ["knife", "orange"]}
+    board = Node("cutting board", (State("contains"), State("on", "surface")), ("orange",))
+    whole = Node("orange", (State("whole"), State("on", "cutting board")))
+    knife = Node("knife", (State("clean"),))
+    tree = retrieve(kb, goal, [board, whole, knife])
+    [cut] = tree.steps
+    assert cut.motion == "cut"
+    # O302 orange 1 and O240 knife 1 move; O143 cutting board 0 does not; the halved orange
+    # (an output, flag 1) comes after the inputs
+    assert cut.moving_inputs == (whole, knife)
+    assert cut.active == (whole, knife, goal)
+    assert Instruction(cut, 1, 1, "robot", 1).active == ("knife", "orange")
+    assert cut.to_json()["active"] == [n.to_json() for n in cut.active]
+    assert set(cut.to_json()) >= set(tree.to_json()["units"][0])   # a superset of retrieve --json
     tea = retrieve(kb, Node("tea", (State("sweetened"), State("in", "tea cup"))),
                    [Node("spoon", (State("clean"),)),
                     Node("tea cup", (State("contains"),), ("sugar", "tea")),
                     Node("tea", (State("unsweetened"), State("in", "tea cup")))])
-    assert tea.found and active_objects(kb, tea) == {}       # the label-only dialect has no flags
+    assert tea.found and all(s.active == () for s in tea.steps)   # the label-only dialect
+
+
+def test_the_performer_is_told_what_moves():
+    tree = juice_tree(rates=(1.0, 1.0, 1.0, 1.0), performers=("robot",) * 4)
+    cut, *rest = tree.steps
+    tree = replace(tree, steps=(replace(cut, active=(KNIFE, HALVED)), *rest))
+    robot = Scripted(["done"] * 4)
+    execute(tree, KITCHEN, robot=robot)
+    assert [ins.active for ins in robot.seen] == [("knife",), (), (), ()]
+    assert "knife [clean]  (moves)" in robot.seen[0].text()
+    assert "orange [whole]  (moves)" not in robot.seen[0].text()
+
+
+# -- the human's rates from the plan --------------------------------------------
+
+def test_human_rate_comes_from_the_plan():
+    assert human_rate(Step(1, "cut", (), (), 0.2, "human")) == 0.2
+    assert human_rate(Step(1, "cut", (), (), 0.9, "robot")) == 1.0     # no human rate known
+    assert human_rate(Step(1, "cut", (), (), 0.9, "robot", human_rate=0.3)) == 0.3
+    assert human_rate(Step(1, "cut", (), (), 0.2, "human", human_rate=0.2)) == 0.2
+
+
+def test_scripted_human_following_the_plan_is_seeded_and_uses_each_steps_rate():
+    low = Step(1, "squeeze", (HALVED,), (JUICE_IN,), 0.3, "human", robot_rate=0.9)
+    sure = Step(2, "stir", (), (), 1.0, "human", robot_rate=0.1)
+    handed = Step(3, "cut", (), (), 0.9, "robot", human_rate=0.0)
+
+    def outcomes(seed, step, n=400):
+        human = ScriptedHuman(None, seed)
+        return [human.perform(Instruction(step, 1, 1, "human", 1)) for _ in range(n)]
+
+    assert outcomes(5, low) == outcomes(5, low)
+    assert outcomes(5, low) != outcomes(6, low)
+    assert outcomes(5, low).count("done") / 400 == pytest.approx(0.3, abs=0.07)
+    assert set(outcomes(5, sure)) == {"done"}
+    assert set(outcomes(5, handed)) == {"failed"}        # a hand-over uses the human's rate
+    human = ScriptedHuman(None)
+    assert (human.probability(low), human.probability(sure), human.probability(handed)) == \
+        (0.3, 1.0, 0.0)
+    assert ScriptedHuman().probability(low) == 1.0        # the default still always succeeds
+
+
+def test_a_clumsy_human_step_is_retried_in_a_seeded_run():
+    tree = juice_tree(rates=(1.0, 0.25, 1.0, 1.0))        # squeeze is the human's, at 0.25
+    runs = [execute(tree, KITCHEN, robot=SimulatedRobot(0), human=ScriptedHuman(None, 4),
+                    policy=RetryPolicy(30)) for _ in range(2)]
+    assert runs[0] == runs[1]
+    squeeze = runs[0].steps[1]
+    assert (squeeze.motion, squeeze.performer, squeeze.outcome) == ("squeeze", "human", "done")
+    assert squeeze.attempts > 1
+    assert [t.outcome for t in squeeze.tries] == ["failed"] * (squeeze.attempts - 1) + ["done"]
+    assert [(d.step, d.performer, d.action) for d in runs[0].decisions] == \
+        [(2, "human", "retry")] * (squeeze.attempts - 1)
+    always = execute(tree, KITCHEN, robot=SimulatedRobot(0), human=ScriptedHuman(),
+                     policy=RetryPolicy(30))
+    assert always.steps[1].attempts == 1

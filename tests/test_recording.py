@@ -10,6 +10,7 @@ import itertools
 import shutil
 import subprocess
 import sys
+from dataclasses import replace
 from datetime import datetime, timezone
 from pathlib import Path
 
@@ -24,7 +25,7 @@ from foonlogic.recordings import RecordingError, new_log_path, read_recording, r
 from foonlogic.viz.rerun import (APPLICATION_ID, file_recording, motion_node_id, object_node_id)
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from toy_plans import KITCHEN, SWEET, Scripted, juice_tree  # noqa: E402
+from toy_plans import KITCHEN, KNIFE, SWEET, Scripted, juice_tree  # noqa: E402
 
 RERUN = shutil.which("rerun", path=str(Path(sys.executable).parent)) or shutil.which("rerun")
 
@@ -206,7 +207,7 @@ def test_recording_cut_short_reads_as_incomplete(tmp_path):
     path = tmp_path / "cut.rrd"
     with file_recording(path) as rec:
         RunRecorder(rec, tree, clock=fixed_clock()).begin(Kitchen(KITCHEN), {"goal": "x"},
-                                                          [0.5] * 4, {})
+                                                          [0.5] * 4)
     back = read_report(path)
     assert back.status == "incomplete" and back.steps == ()
     assert [s.step for s in back.left] == [1, 2, 3, 4]
@@ -274,9 +275,30 @@ def test_spatial_view_highlights_active_and_passive_objects(tmp_path):
     from foonlogic.viz.rerun import COLORS
     path = tmp_path / "run.rrd"
     tree = juice_tree(rates=(1.0, 1.0, 1.0, 1.0))
-    run_recorded(path, tree, active={11: ["knife"]})           # the knife moves in the cut
+    cut, *rest = tree.steps
+    tree = replace(tree, steps=(replace(cut, active=(KNIFE,)), *rest))   # the knife moves
+    run_recorded(path, tree)
+    assert read_recording(path).tree.steps == tree.steps      # the plan keeps what moves
     entity = lambda label: str(rr.new_entity_path(["kitchen", "space", "objects", label]))  # noqa: E731
     assert COLORS["active"] in _colors_at(path, entity("knife"), 1)
     assert COLORS["passive"] in _colors_at(path, entity("orange"), 1)
     assert COLORS["active"] not in _colors_at(path, entity("glass"), 1)
     assert COLORS["made"] in _colors_at(path, entity("glass"), 4)   # the mix makes the goal
+
+
+def test_failed_human_attempts_at_the_plans_rate_are_recorded(tmp_path):
+    from foonlogic.execution import ScriptedHuman
+    tree = juice_tree(rates=(1.0, 0.25, 1.0, 1.0))          # the human squeezes at 0.25
+    squeeze = tree.steps[1]
+    tree = replace(tree, steps=(tree.steps[0], replace(squeeze, human_rate=0.25,
+                                                       robot_rate=0.9), *tree.steps[2:]))
+    path = tmp_path / "run.rrd"
+    report = run_recorded(path, tree, human=ScriptedHuman(None, 4), policy=RetryPolicy(30))
+    back = read_recording(path)
+    assert back.report == report and back.tree.steps == tree.steps
+    human = [(a.step, a.outcome) for a in back.attempts if a.performer == "human"]
+    assert len(human) > 1 and human[-1] == (2, "done")
+    assert set(human[:-1]) == {(2, "failed")}
+    assert [d.action for d in back.report.decisions] == ["retry"] * (len(human) - 1)
+    assert sum("human attempt" in line and "squeeze failed" in line for line in back.log) == \
+        len(human) - 1

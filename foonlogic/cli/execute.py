@@ -20,7 +20,7 @@ from typing import Any
 
 from ..kb import EXAMPLES, KnowledgeBase
 from ..execution import (POLICIES, ExecutionReport, InteractiveHuman, ScriptedHuman,
-                         SimulatedRobot, active_objects, execute, make_policy)
+                         SimulatedRobot, execute, make_policy)
 from ..model import TaskTree
 from .argtypes import human_steps, unit_interval, whole_number
 from .common import CommandError, add_foon_option, foon_paths, open_kb, print_json
@@ -59,9 +59,11 @@ def _add_run_options(p: argparse.ArgumentParser, *, main_job: bool) -> None:
                    help="after the retries: 'retry' aborts, 'human' hands the step to the "
                         "human, 'abort' aborts at the first failure without retrying "
                         "(default: human)")
-    p.add_argument("--human-rate", type=unit_interval, default=1.0, metavar="R",
-                   help="success rate of the scripted human, from 0 to 1 (default: 1, as in "
-                        "the dissertation)")
+    p.add_argument("--human-rate", type=unit_interval, default=None, metavar="R",
+                   help="success rate of the scripted human at every step, from 0 to 1 "
+                        "(default: 1, as in the dissertation" +
+                        ("" if main_job else "; with --human, the profile's rate of each step") +
+                        ")")
     p.add_argument("--interactive", action="store_true",
                    help="ask a person at this terminal to do the human's steps "
                         "(answers: done / failed / skip)")
@@ -97,6 +99,11 @@ def register(sub) -> None:
     p.add_argument("--robot", default=None, metavar="PROFILE",
                    help="robot profile: a file of motion success rates, or a bundled profile's "
                         "name such as 'nao' (default: the rates in the FOON, else 1)")
+    p.add_argument("--human", default=None, metavar="PROFILE",
+                   help="the human assistant's profile (same format as --robot): retrieval "
+                        "plans with its rates, and the scripted human succeeds at each step with "
+                        "the rate it gives, drawn from the seeded generator (default: the human "
+                        "always succeeds; not with --human-rate)")
     p.add_argument("--human-steps", type=human_steps, default=0, metavar="M|auto",
                    help="how many steps the human does (the M least likely for the robot), or "
                         "'auto' to choose M where more help stops paying (default: 0)")
@@ -220,7 +227,7 @@ def _open_recording(args, path: Path, name: str):
     return rec
 
 
-def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict, active) -> int:
+def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict) -> int:
     import numpy as np
     import rerun as rr
 
@@ -230,13 +237,15 @@ def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict, active) -
     seed = args.seed if args.seed is not None else secrets.randbits(32)
     robot_rng, human_rng = np.random.default_rng(seed).spawn(2)
     robot = SimulatedRobot(robot_rng)
-    human = (InteractiveHuman(sys.stdin, sys.stderr if args.json else sys.stdout,
-                              rate=args.human_rate) if args.interactive
-             else ScriptedHuman(args.human_rate, human_rng))
+    # With a human profile the plan's steps carry the human's rates (rate None: follow them).
+    profile = getattr(args, "human", None)
+    rate = None if profile else (1.0 if args.human_rate is None else args.human_rate)
+    human = (InteractiveHuman(sys.stdin, sys.stderr if args.json else sys.stdout, rate=rate)
+             if args.interactive else ScriptedHuman(rate, human_rng))
     policy = make_policy(args.on_failure, args.retries)
     path = _recording_path(args, tree.goal)
     properties = {**properties, "seed": seed, "interactive": bool(args.interactive),
-                  "human_rate": args.human_rate}
+                  "human": str(profile) if profile else "none", "human_rate": rate}
     out = sys.stderr if args.json else sys.stdout
     if not args.json:
         from ..retrieval import plan_text
@@ -253,7 +262,7 @@ def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict, active) -
         raise
     try:
         report = execute(tree, kitchen, robot=robot, human=human, policy=policy, recording=rec,
-                         active=active, properties=properties,
+                         properties=properties,
                          progress=(lambda _r: bar.update(1)) if bar is not None else None)
     except BaseException:
         _close(rec, args)
@@ -295,12 +304,14 @@ def _with_path(report: ExecutionReport, path: Path) -> ExecutionReport:
 # -- commands -------------------------------------------------------------------------
 
 def cmd_execute(args) -> int:
+    if args.human and args.human_rate is not None:
+        raise CommandError("give --human PROFILE or --human-rate R, not both")
     kb = open_kb(args.foon)
     goal = _read_goal(args.goal)
     kitchen = _read_kitchen(args.kitchen)
     return _plan_and_execute(args, kb, goal, kitchen, robot=args.robot, human_steps=args.human_steps,
                              method=args.method, level=args.level,
-                             sources=[str(p) for p in foon_paths(args.foon)])
+                             sources=[str(p) for p in foon_paths(args.foon)], human=args.human)
 
 
 def cmd_run(args) -> int:
@@ -319,19 +330,20 @@ def cmd_run(args) -> int:
                              method="optimal", level=3, sources=[str(p) for p in paths])
 
 
-def _plan_and_execute(args, kb, goal, kitchen, *, robot, human_steps, method, level, sources) -> int:
+def _plan_and_execute(args, kb, goal, kitchen, *, robot, human_steps, method, level, sources,
+                      human=None) -> int:
     from ..execution.kitchen import plan_kitchen
     from ..retrieval import describe_missing, retrieve
 
     profile = _profile(kb, robot)
+    human_profile = _profile(kb, human, name="human")
     tree = retrieve(kb, goal, kitchen, method=method, level=level, robot=profile,
-                    human_steps=human_steps)
+                    human_steps=human_steps, human=human_profile)
     if not tree.found:
         raise CommandError(f"no task tree for {tree.goal}: {describe_missing(tree)}")
     properties = {"sources": sources, "robot": str(robot) if robot else "none",
                   "human_steps_asked": str(human_steps)}
-    return _execute_recorded(args, tree, plan_kitchen(tree, kitchen), properties,
-                             active_objects(kb, tree))
+    return _execute_recorded(args, tree, plan_kitchen(tree, kitchen), properties)
 
 
 def viewer_command(path: os.PathLike | str, web: bool = False) -> list[str]:
@@ -420,8 +432,8 @@ def _read_kitchen(text: str) -> list:
         raise CommandError(f"--kitchen: {exc}") from None
 
 
-def _profile(kb, name_or_path):
+def _profile(kb, name_or_path, name=None):
     if name_or_path is None:
         return None
     from ..weights import load_profile
-    return load_profile(kb, name_or_path)
+    return load_profile(kb, name_or_path, name=name)

@@ -8,8 +8,8 @@ present while the plan runs.  Recordings are written by
 """
 
 from .executors import (OUTCOMES, Executor, InteractionClosed, InteractiveHuman, Instruction,
-                        ScriptedHuman, SimulatedRobot, robot_rate)
-from .kitchen import Kitchen, active_objects, as_node, leaf_inputs, plan_kitchen
+                        ScriptedHuman, SimulatedRobot, human_rate, robot_rate)
+from .kitchen import Kitchen, as_node, leaf_inputs, plan_kitchen
 from .policy import (POLICIES, AbortPolicy, Decision, FailurePolicy, HandOverPolicy, RetryPolicy,
                      make_policy)
 from .runner import (STATUSES, AttemptRecord, ExecutionError, ExecutionReport, LeftStep,
@@ -17,8 +17,8 @@ from .runner import (STATUSES, AttemptRecord, ExecutionError, ExecutionReport, L
 
 __all__ = [
     "OUTCOMES", "Executor", "Instruction", "SimulatedRobot", "ScriptedHuman", "InteractiveHuman",
-    "InteractionClosed", "robot_rate", "Kitchen", "plan_kitchen", "leaf_inputs", "as_node",
-    "active_objects",
+    "InteractionClosed", "robot_rate", "human_rate", "Kitchen", "plan_kitchen", "leaf_inputs",
+    "as_node",
     "POLICIES", "Decision", "FailurePolicy", "RetryPolicy", "HandOverPolicy", "AbortPolicy",
     "make_policy",
     "STATUSES", "AttemptRecord", "StepRecord", "LeftStep", "ExecutionReport", "ExecutionError",

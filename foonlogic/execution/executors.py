@@ -7,8 +7,9 @@ A real robot plugs in as another class with the same two methods.
 
 Provided: :class:`SimulatedRobot` (each step succeeds with the step's
 success rate, drawn from a seeded generator, so runs repeat),
-:class:`ScriptedHuman` (succeeds always, with a given rate, or as
-scripted) and :class:`InteractiveHuman` (asks a person at a terminal).
+:class:`ScriptedHuman` (succeeds always, with a given rate, with the
+plan's rate for the human of each step, or as scripted) and
+:class:`InteractiveHuman` (asks a person at a terminal).
 
 Examples
 --------
@@ -21,6 +22,9 @@ Examples
 (True, True)
 >>> ScriptedHuman().perform(Instruction(step, 1, 1, "human", 1))
 'done'
+>>> planned = Step(2, "cut", (), (), 0.0, "human", robot_rate=0.9)
+>>> ScriptedHuman(None, 0).perform(Instruction(planned, 1, 1, "human", 1))
+'failed'
 """
 
 from __future__ import annotations
@@ -44,6 +48,7 @@ __all__ = [
     "InteractiveHuman",
     "InteractionClosed",
     "robot_rate",
+    "human_rate",
 ]
 
 log = logging.getLogger(__name__)
@@ -73,9 +78,6 @@ class Instruction:
         Who is asked (``"robot"`` or ``"human"``).
     attempt : int
         This performer's attempt at the step, from 1.
-    active : tuple of str
-        Labels of the input objects that move in this step (the FOON
-        motion identifier); empty when the annotation does not say.
     """
 
     step: Step
@@ -83,7 +85,12 @@ class Instruction:
     total: int
     performer: str
     attempt: int
-    active: tuple[str, ...] = ()
+
+    @property
+    def active(self) -> tuple[str, ...]:
+        """Labels of the inputs that move in this step (``step.active``), sorted;
+        empty when the annotation does not say."""
+        return tuple(sorted({n.label for n in self.step.moving_inputs}))
 
     @property
     def before(self) -> tuple[Node, ...]:
@@ -104,7 +111,7 @@ class Instruction:
         for title, nodes in (("before", self.before), ("after", self.after)):
             lines.append(f"  {title}:")
             for node in nodes:
-                mark = "  (moves)" if title == "before" and node.label in self.active else ""
+                mark = "  (moves)" if title == "before" and node in self.step.active else ""
                 lines.append(f"    - {node}{mark}")
         return "\n".join(lines)
 
@@ -140,6 +147,13 @@ def _rng(seed: int | np.random.Generator | None) -> np.random.Generator:
     return np.random.default_rng(seed)
 
 
+def _draw(rng: np.random.Generator, rate: float) -> str:
+    """One attempt that succeeds with probability ``rate`` (a rate of 1 draws nothing)."""
+    if rate >= 1.0:
+        return "done"
+    return "done" if float(rng.random()) < rate else "failed"
+
+
 def robot_rate(step: Step) -> float:
     """The robot's success rate for ``step``.
 
@@ -149,6 +163,20 @@ def robot_rate(step: Step) -> float:
     """
     rate = getattr(step, "robot_rate", None)
     return float(step.success_rate if rate is None else rate)
+
+
+def human_rate(step: Step) -> float:
+    """The human's success rate for ``step``, as the plan gives it.
+
+    ``step.human_rate`` when the plan says (retrieval fills it from the
+    human profile, 1.0 without one); else the step's ``success_rate``
+    for a step planned for the human; else 1.0 (the dissertation's
+    human, who always succeeds).
+    """
+    rate = getattr(step, "human_rate", None)
+    if rate is not None:
+        return float(rate)
+    return float(step.success_rate) if step.performer == "human" else 1.0
 
 
 class SimulatedRobot:
@@ -187,14 +215,17 @@ class ScriptedHuman:
 
     Scripted outcomes are given first, in order; after them each attempt
     succeeds with probability ``rate`` (always, by default, as in the
-    dissertation's section 7.3).
+    dissertation's section 7.3), or, with ``rate=None``, with the rate
+    the plan gives the human for the step (:func:`human_rate`: the human
+    profile's rate that retrieval put in the step).
 
     Parameters
     ----------
-    rate : float
-        The chance of success once the script is used up, in [0, 1].
+    rate : float or None
+        The chance of success once the script is used up, in [0, 1]; None
+        for the plan's rate of each step.
     rng : int or numpy.random.Generator, optional
-        The generator (or seed) for the draws when ``rate`` < 1.
+        The generator (or seed) for the draws when a rate is below 1.
     outcomes : iterable of str
         Outcomes to answer first, each one of :data:`OUTCOMES`.
     performer : str
@@ -206,11 +237,11 @@ class ScriptedHuman:
         If ``rate`` is outside [0, 1] or an outcome is unknown.
     """
 
-    def __init__(self, rate: float = 1.0, rng: int | np.random.Generator | None = None, *,
+    def __init__(self, rate: float | None = 1.0, rng: int | np.random.Generator | None = None, *,
                  outcomes: Iterable[str] = (), performer: str = "human"):
-        if not 0.0 <= rate <= 1.0:
+        if rate is not None and not 0.0 <= rate <= 1.0:
             raise ValueError(f"a success rate is between 0 and 1, not {rate!r}")
-        self.rate = float(rate)
+        self.rate = None if rate is None else float(rate)
         self.rng = _rng(rng)
         self.script = list(outcomes)
         for outcome in self.script:
@@ -219,14 +250,12 @@ class ScriptedHuman:
         self.performer = performer
 
     def probability(self, step: Step) -> float:
-        return self.rate
+        return human_rate(step) if self.rate is None else self.rate
 
     def perform(self, instruction: Instruction) -> str:
         if self.script:
             return self.script.pop(0)
-        if self.rate >= 1.0:
-            return "done"
-        return "done" if float(self.rng.random()) < self.rate else "failed"
+        return _draw(self.rng, self.probability(instruction.step))
 
 
 _ANSWERS = {"done": "done", "d": "done", "yes": "done", "y": "done",
@@ -246,8 +275,9 @@ class InteractiveHuman:
         Where answers are read from (standard input by default).
     output : text stream, optional
         Where instructions and questions go (standard output by default).
-    rate : float
-        The chance of success used for planning figures.
+    rate : float or None
+        The chance of success used for planning figures; None for the
+        plan's rate of each step (:func:`human_rate`).
     performer : str
         The name it performs under (``"human"``).
 
@@ -260,14 +290,14 @@ class InteractiveHuman:
     prompt = "done / failed / skip? "
 
     def __init__(self, input: IO[str] | None = None, output: IO[str] | None = None, *,
-                 rate: float = 1.0, performer: str = "human"):
+                 rate: float | None = 1.0, performer: str = "human"):
         self.input = input
         self.output = output
-        self.rate = float(rate)
+        self.rate = None if rate is None else float(rate)
         self.performer = performer
 
     def probability(self, step: Step) -> float:
-        return self.rate
+        return human_rate(step) if self.rate is None else self.rate
 
     def perform(self, instruction: Instruction) -> str:
         out = self.output or sys.stdout

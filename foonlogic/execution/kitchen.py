@@ -29,7 +29,7 @@ from typing import Any, Iterable
 
 from ..model import Node, Step, TaskTree
 
-__all__ = ["Kitchen", "plan_kitchen", "leaf_inputs", "as_node", "active_objects"]
+__all__ = ["Kitchen", "plan_kitchen", "leaf_inputs", "as_node"]
 
 
 class Kitchen:
@@ -129,28 +129,3 @@ def plan_kitchen(tree: TaskTree, items: Iterable[Any]) -> tuple[Node, ...]:
     others = [n for n in map(as_node, items) if n.label not in labels]
     return tuple(dict.fromkeys([*leaves, *others]))
 
-
-def active_objects(kb, tree: TaskTree) -> dict[int, list[str]]:
-    """Per unit of ``tree``, the labels of its moving inputs, from the knowledge base.
-
-    FOON's motion identifier (the ``1`` of ``O<id> label 1``) marks the
-    objects in motion; a unit without flags (the label-only dialect) or
-    unknown to ``kb`` is left out.
-
-    Parameters
-    ----------
-    kb : KnowledgeBase
-        The knowledge base the tree was retrieved from.
-    tree : TaskTree
-        The plan.
-    """
-    active: dict[int, list[str]] = {}
-    for step in tree.steps:
-        try:
-            unit = kb.unit(step.unit)
-        except KeyError:
-            continue
-        labels = sorted({u.node.label for u in unit.objects if u.role == "input" and u.active == 1})
-        if labels:
-            active[step.unit] = labels
-    return active

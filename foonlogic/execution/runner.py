@@ -191,7 +191,7 @@ class _Run:
     """The mutable state of one execution (private to :func:`execute`)."""
 
     def __init__(self, tree: TaskTree, kitchen: Kitchen, executors: Mapping[str, Executor],
-                 policy: FailurePolicy, recorder, active: Mapping[int, frozenset[str]]):
+                 policy: FailurePolicy, recorder):
         self.tree = tree
         self.steps = tree.steps
         self.kitchen = kitchen
@@ -199,7 +199,6 @@ class _Run:
         self.executors = executors
         self.policy = policy
         self.recorder = recorder
-        self.active = active
         self.performer = [s.performer for s in self.steps]
         self.prob = [executors[s.performer].probability(s) for s in self.steps]
         self.records: dict[int, StepRecord] = {}
@@ -248,8 +247,7 @@ class _Run:
         while True:
             per_performer += 1
             self.current = (index, performer, per_performer, tries)
-            instruction = Instruction(step, index, len(self.steps), performer, per_performer,
-                                      tuple(sorted(self.active.get(step.unit, ()))))
+            instruction = Instruction(step, index, len(self.steps), performer, per_performer)
             if self.recorder is not None:
                 self.recorder.step_started(instruction, self.kitchen, self.remaining())
             log.info("step %d/%d: %s does %s (attempt %d)", index, len(self.steps), performer,
@@ -337,7 +335,6 @@ class _Run:
 def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None = None,
             human: Executor | None = None, policy: FailurePolicy | None = None,
             recording: "rr.RecordingStream | None" = None,
-            active: Mapping[int, Iterable[str]] | None = None,
             properties: Mapping[str, Any] | None = None,
             progress: Callable[[StepRecord], None] | None = None,
             clock: Callable[[], float] = time.time) -> ExecutionReport:
@@ -346,7 +343,9 @@ def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None =
     Parameters
     ----------
     tree : TaskTree
-        The plan; each step's ``performer`` says who is to do it.
+        The plan; each step's ``performer`` says who is to do it, its
+        ``active`` which objects move (told to the performer, highlighted
+        in the recording).
     kitchen : iterable of Node
         The objects present at the start.
     robot, human : Executor, optional
@@ -359,9 +358,6 @@ def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None =
     recording : rerun.RecordingStream, optional
         Where to log the run (nothing is logged without one).  It is
         flushed, not closed: the caller owns it.
-    active : mapping of int to labels, optional
-        Per unit id, the labels of the input objects that move (FOON's
-        motion identifier), to tell the performer and highlight them.
     properties : mapping, optional
         More recording properties, e.g. ``sources``, ``robot``, ``seed``.
     progress : callable, optional
@@ -395,20 +391,19 @@ def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None =
             raise ExecutionError(f"step {s.motion} (unit {s.unit}) is for {s.performer!r}, "
                                  "who has no executor")
     policy = policy if policy is not None else HandOverPolicy(1)
-    actives = {int(u): frozenset(labels) for u, labels in (active or {}).items()}
     recorder = None
     if recording is not None:
         from ..viz.rerun import RunRecorder
         recorder = RunRecorder(recording, tree, clock=clock)
     state = Kitchen(kitchen, tree.level)
-    run = _Run(tree, state, executors, policy, recorder, actives)
+    run = _Run(tree, state, executors, policy, recorder)
     props = {"goal": str(tree.goal), "human_steps": tree.human_steps, "level": tree.level,
              "method": tree.method, "policy": policy.name, "retries": policy.retries,
              "planned_success": run.remaining()}
     props.update(properties or {})
     try:
         if recorder is not None:
-            recorder.begin(state, props, run.prob, actives)
+            recorder.begin(state, props, run.prob)
         try:
             status, reason = run.run(progress)
         except BaseException as exc:

@@ -229,7 +229,6 @@ class RunRecorder:
         self.index = 0
         self.status: dict[int, str] = {}
         self.performer = {i: s.performer for i, s in enumerate(tree.steps, start=1)}
-        self.active: Mapping[int, frozenset[str]] = {}
         labels = {n.label for s in tree.steps for n in (*s.inputs, *s.outputs)}
         self._labels = labels
         self.layout: dict[str, tuple[float, float]] = {}
@@ -274,7 +273,7 @@ class RunRecorder:
 
     def _space(self, kitchen: "Kitchen", step: Step | None = None, made=()) -> None:
         present = kitchen.labels()
-        active = self.active.get(step.unit, frozenset()) if step is not None else frozenset()
+        active = {n.label for n in step.moving_inputs} if step is not None else set()
         inputs = {n.label for n in step.inputs} if step is not None else set()
         made_labels = {n.label for n in made}
         texts: dict[str, str] = {}
@@ -307,11 +306,9 @@ class RunRecorder:
 
     # -- the run -------------------------------------------------------------
 
-    def begin(self, kitchen: "Kitchen", properties: Mapping[str, Any], probabilities,
-              active: Mapping[int, frozenset[str]]) -> None:
+    def begin(self, kitchen: "Kitchen", properties: Mapping[str, Any], probabilities) -> None:
         """Log the plan (static), the properties and the state before step 1."""
         rec, tree = self.rec, self.tree
-        self.active = active
         props = {k: v for k, v in properties.items() if v is not None}
         rec.send_property(PROPERTY, rr.AnyValues(**props))
         rec.log("plan", rr.AnyValues(
