@@ -108,45 +108,55 @@ def _tries(attempt: int) -> str:
     return "1 attempt" if attempt == 1 else f"{attempt} attempts"
 
 
+def _abort(step: Step, performer: str, attempt: int) -> Decision:
+    return Decision("abort", f"{performer} failed {step.motion} after {_tries(attempt)}",
+                    performer=performer, attempt=attempt)
+
+
+class _Retrying:
+    """What the policies that first retry share: a checked ``retries`` and the retry decision."""
+
+    retries: int
+
+    def __post_init__(self) -> None:
+        _check_retries(self.retries)
+
+    def _retry(self, performer: str, attempt: int) -> Decision | None:
+        """A retry while retries are left, else None."""
+        if attempt <= self.retries:
+            return Decision("retry", f"retry {attempt} of {self.retries}",
+                            performer=performer, attempt=attempt)
+        return None
+
+
 @dataclass(frozen=True)
-class RetryPolicy:
+class RetryPolicy(_Retrying):
     """Retry with the same performer up to ``retries`` times, then abort."""
 
     retries: int = 2
     name: str = "retry"
 
-    def __post_init__(self) -> None:
-        _check_retries(self.retries)
-
     def decide(self, step: Step, performer: str, attempt: int) -> Decision:
-        if attempt <= self.retries:
-            return Decision("retry", f"retry {attempt} of {self.retries}",
-                            performer=performer, attempt=attempt)
-        return Decision("abort", f"{performer} failed {step.motion} after {_tries(attempt)}",
-                        performer=performer, attempt=attempt)
+        return self._retry(performer, attempt) or _abort(step, performer, attempt)
 
 
 @dataclass(frozen=True)
-class HandOverPolicy:
+class HandOverPolicy(_Retrying):
     """Retry up to ``retries`` times, then hand the step to ``to``; abort if ``to`` fails too."""
 
     retries: int = 0
     to: str = "human"
     name: str = "human"
 
-    def __post_init__(self) -> None:
-        _check_retries(self.retries)
-
     def decide(self, step: Step, performer: str, attempt: int) -> Decision:
-        if attempt <= self.retries:
-            return Decision("retry", f"retry {attempt} of {self.retries}",
-                            performer=performer, attempt=attempt)
+        retry = self._retry(performer, attempt)
+        if retry is not None:
+            return retry
         if performer != self.to:
             return Decision("handover", f"{performer} failed {step.motion} after {_tries(attempt)}; "
                             f"handing it to the {self.to}", to=self.to,
                             performer=performer, attempt=attempt)
-        return Decision("abort", f"{performer} failed {step.motion} after {_tries(attempt)}",
-                        performer=performer, attempt=attempt)
+        return _abort(step, performer, attempt)
 
 
 @dataclass(frozen=True)
