@@ -2,6 +2,9 @@
           [ load_foon/1,                % +FileOrDir
             load_foon_file/1,           % +File
             load_foon_file/2,           % +File, -NewUnits
+            load_foon_file/3,           % +File, -NewUnits, -Status
+            unit_source_line/3,         % ?Unit, ?File, ?Line
+            foon_file_sha/2,            % +File, -Sha
             foon_files/2,               % +FileOrDir, -Files
             commit_parsed/3,            % +File, +Parsed, -NewUnits
             unit_level_key/3            % +Level, +Unit, -Key
@@ -9,6 +12,7 @@
 :- use_module(library(apply), [maplist/3, maplist/2, foldl/4]).
 :- use_module(library(lists), [member/2, max_list/2, nth1/3]).
 :- use_module(library(error), [must_be/2, existence_error/2]).
+:- use_module(library(crypto), [crypto_file_hash/3]).
 :- use_module(store).
 :- use_module(schema, [node_key/3]).
 :- use_module(reader, [foon_fold/4]).
@@ -32,6 +36,24 @@ Loading is atomic per file: the file is read unit by unit (foon_fold/4 of
 committed as soon as it is read, all inside one transaction: a file that
 fails anywhere leaves the store exactly as it was.
 
+Loading is make-like.  Every loaded file's content hash (SHA-1) is kept
+in source_hash/2.  Loading a file again whose content is unchanged does
+nothing (load_foon_file/3 says `unchanged`); loading a file whose
+content changed replaces what it contributed (`reloaded(Removed)`), in
+the same one transaction: its provenance facts go, the new content is
+merged as usual (a unit in both versions keeps its id), and the units
+that no other file holds any more are retracted (Removed counts them;
+a class representative at level 1 or 2 passes to the next member).
+
+Provenance is kept per loaded file: unit_origin(Unit, File, Line, Via)
+says that Unit is at Line of File as read from the loaded file Via.  For
+a plain FOON file File == Via; a universal FOON written by write_foon/1
+names the files its units came from in `# foonlogic-from:` comments, so
+reading it back gives its units those files (and lines) as sources, not
+itself; its `# foonlogic-file:` and `# foonlogic-url:` comments give
+origin_file/3 and the files' source_url/2.  unit_source(Unit, File) holds
+while some unit_origin/4 fact names File for Unit.
+
 Ids are only hints.  label_id(Kind, Label, Id) gives every object, state
 and motion label one id for the writer: the first id the files gave the
 label if no other label holds it already, otherwise the next free id.
@@ -41,7 +63,9 @@ label if no other label holds it already, otherwise the next free id.
 %
 %   Loads a FOON file, or every `*.txt` file of a folder in sorted order,
 %   into the current store.  Each file is atomic: if one fails, the
-%   files before it stay loaded and the failing one adds nothing.
+%   files before it stay loaded and the failing one adds nothing.  A file
+%   loaded before is skipped if unchanged and replaced if changed (see
+%   load_foon_file/3); both print an informational message.
 %
 %   @error syntax_error(foon(Reason)) with context foon_source(File,
 %          Line, Text) for malformed input.
@@ -49,7 +73,22 @@ label if no other label holds it already, otherwise the next free id.
 
 load_foon(Path) :-
     foon_files(Path, Files),
-    maplist(load_foon_file, Files).
+    maplist(load_noting_, Files).
+
+load_noting_(File) :-
+    load_foon_file(File, New, Status),
+    (   Status == loaded
+    ->  true
+    ;   print_message(informational, foon_load(File, New, Status))
+    ).
+
+:- multifile prolog:message//1.
+
+prolog:message(foon_load(File, _, unchanged)) -->
+    [ '~w: unchanged since it was loaded, 0 new units'-[File] ].
+prolog:message(foon_load(File, New, reloaded(Removed))) -->
+    [ '~w: changed since it was loaded, reloaded: ~D new units, ~D removed'-
+      [File, New, Removed] ].
 
 %!  foon_files(+FileOrDir, -Files:list(atom)) is det.
 %
@@ -80,25 +119,124 @@ foon_files(Path0, [Path]) :-
 
 %!  load_foon_file(+File) is det.
 %!  load_foon_file(+File, -NewUnits:integer) is det.
+%!  load_foon_file(+File, -NewUnits:integer, -Status) is det.
 %
 %   Parses File and merges its units into the current store; NewUnits is
-%   how many were not there before.
+%   how many were not there before.  Status is
+%
+%     - `loaded`: File was not loaded into this store before;
+%     - `unchanged`: File was loaded before and its content (SHA-1) is
+%       the same: nothing is done, NewUnits is 0;
+%     - `reloaded(Removed)`: File was loaded before and has changed: its
+%       earlier contribution is replaced by its content now, atomically.
+%       Units that only File held and that it no longer holds are
+%       retracted (Removed of them); units shared with other files keep
+%       the other files' provenance.
+%
+%   @error syntax_error(foon(Reason)) for malformed input; the store is
+%          left as it was (also when File was loaded before).
+%   @error existence_error(source_sink, File) if File does not exist.
 
 load_foon_file(File) :-
-    load_foon_file(File, _).
+    load_foon_file(File, _, _).
 
-load_foon_file(File0, New) :-
+load_foon_file(File, New) :-
+    load_foon_file(File, New, _).
+
+load_foon_file(File0, New, Status) :-
     foon_files(File0, [File]),
     current_store(S),
-    transaction(load_(S, File, New)).
+    foon_file_sha(File, Sha),
+    (   S:source_hash(File, Sha)
+    ->  New = 0,
+        Status = unchanged
+    ;   S:source_file(File, _)
+    ->  transaction(reload_(S, File, Sha, New, Removed)),
+        Status = reloaded(Removed)
+    ;   transaction(load_(S, File, Sha, New)),
+        Status = loaded
+    ).
 
-load_(S, File, New) :-
+%!  foon_file_sha(+File, -Sha:atom) is det.
+%
+%   Sha is the SHA-1 of File's bytes, as hex digits (about 0.3 s for a
+%   21 MB file of 100,000 units).
+
+foon_file_sha(File, Sha) :-
+    crypto_file_hash(File, Sha, [algorithm(sha1), encoding(octet)]).
+
+load_(S, File, Sha, New) :-
     retractall(S:level_cache(_, _)),
     foon_fold(File, commit_item_(S, File), n(0, 0), n(Count, New)),
-    source_count_(S, File, Count).
+    source_count_(S, File, Count),
+    assertz(S:source_hash(File, Sha)).
+
+% reload_(+S, +File, +Sha, -New, -Removed): forget what File gave, read
+% it again, then drop the units and origin files nobody holds any more
+
+reload_(S, File, Sha, New, Removed) :-
+    findall(U-F, S:unit_origin(U, F, _, File), Pairs0),
+    sort(Pairs0, Pairs),
+    findall(O, S:origin_file(O, _, File), Origins),
+    retractall(S:unit_origin(_, _, _, File)),
+    retractall(S:origin_file(_, _, File)),
+    retractall(S:source_file(File, _)),
+    retractall(S:source_url(File, _)),
+    retractall(S:source_hash(File, _)),
+    load_(S, File, Sha, New),
+    forall(member(U-F, Pairs), drop_source_(S, U, F)),
+    findall(U, ( member(U-_, Pairs), \+ S:unit_source(U, _) ), Orphans0),
+    sort(Orphans0, Orphans),
+    maplist(remove_unit_(S), Orphans),
+    length(Orphans, Removed),
+    forall(( member(O, Origins),
+             O \== File,
+             \+ S:source_file(O, _),
+             \+ S:origin_file(O, _, _) ),
+           retractall(S:source_url(O, _))).
+
+drop_source_(S, U, F) :-
+    (   S:unit_origin(U, F, _, _)
+    ->  true
+    ;   retractall(S:unit_source(U, F))
+    ).
+
+remove_unit_(S, U) :-
+    retract(S:unit(U, _)),
+    retractall(S:unit_object(U, _, _, _, _, _)),
+    retractall(S:object_flag(U, _, _, _)),
+    retractall(S:object_goal(U, _, _)),
+    retractall(S:object_recipe(U, _, _, _)),
+    retractall(S:unit_time(U, _, _)),
+    retractall(S:unit_weight(U, _, _)),
+    retractall(S:unit_starred(U)),
+    forall(member(L, [1, 2, 3]), unclass_(S, L, U)).
+
+% unclass_(+S, +Level, +U): U leaves its class at Level; if it was the
+% representative, the next member loaded (the smallest id) takes over
+
+unclass_(S, L, U) :-
+    retract(S:unit_class(L, U, Rep)),
+    (   Rep \== U
+    ->  true
+    ;   retract(S:unit_key(L, Sha, U)),
+        (   aggregate_all(min(V), S:unit_class(L, V, U), Next)
+        ->  assertz(S:unit_key(L, Sha, Next)),
+            forall(retract(S:unit_class(L, V, U)),
+                   assertz(S:unit_class(L, V, Next)))
+        ;   true
+        )
+    ).
 
 commit_item_(S, File, source(Url), N, N) :-
     add_url_(S, File, Url).
+commit_item_(S, File, origin_file(F, Count), N, N) :-
+    (   S:origin_file(F, _, File)
+    ->  true
+    ;   assertz(S:origin_file(F, Count, File))
+    ).
+commit_item_(S, _File, origin_url(F, Url), N, N) :-
+    add_url_(S, F, Url).
 commit_item_(S, File, unit(M, I, O, X), n(C0, New0), n(C, New)) :-
     C is C0 + 1,
     commit_unit_(S, File, unit(M, I, O, X), New0, New).
@@ -133,13 +271,15 @@ commit_unit_(S, File, unit(Motion, Inputs0, Outputs0, X), New0, New) :-
     maplist(canonical_object_, Inputs0, Inputs),
     maplist(canonical_object_, Outputs0, Outputs),
     unit_sha_(3, Motion, Inputs, Outputs, Sha3),
+    origins_(X, File, Origins),
     (   S:unit_key(3, Sha3, U)
-    ->  add_source_(S, U, File),
+    ->  add_origins_(Origins, S, U, File),
         New = New0
     ;   retract(S:next_unit_id(U)),
         U1 is U + 1,
         assertz(S:next_unit_id(U1)),
-        assert_unit_(S, U, File, Motion, Inputs, Outputs, X),
+        assert_unit_(S, U, Motion, Inputs, Outputs, X),
+        add_origins_(Origins, S, U, File),
         assertz(S:unit_key(3, Sha3, U)),
         assertz(S:unit_class(3, U, U)),
         forall(member(L, [1, 2]),
@@ -147,8 +287,37 @@ commit_unit_(S, File, unit(Motion, Inputs0, Outputs0, X), New0, New) :-
         New is New0 + 1
     ).
 
-add_source_(S, U, File) :-
-    (   S:unit_source(U, File) -> true ; assertz(S:unit_source(U, File)) ).
+% origins_(+Extras, +File, -Pairs): where the unit comes from, File-Line
+% for a unit of File itself
+
+origins_(X, File, Origins) :-
+    (   memberchk(origins(Origins0), X)
+    ->  Origins = Origins0
+    ;   memberchk(line(Line), X)
+    ->  Origins = [File-Line]
+    ;   Origins = [File-0]
+    ).
+
+add_origins_([], _, _, _).
+add_origins_([F-Line|Os], S, U, Via) :-
+    (   S:unit_origin(U, F, _, Via)
+    ->  true
+    ;   assertz(S:unit_origin(U, F, Line, Via))
+    ),
+    (   S:unit_source(U, F) -> true ; assertz(S:unit_source(U, F)) ),
+    add_origins_(Os, S, U, Via).
+
+%!  unit_source_line(?Unit, ?File, ?Line:integer) is nondet.
+%
+%   Unit is at Line of File, one of its sources (unit_sources/2): the
+%   line of its first object line, where it was first seen in File.
+%   For a unit read from a universal FOON written by write_foon/1, File
+%   and Line are those of the file the unit was merged from.
+
+unit_source_line(U, F, Line) :-
+    current_store(S),
+    S:unit_source(U, F),
+    once(S:unit_origin(U, F, Line, _)).
 
 class_(S, L, U, Motion, Inputs, Outputs) :-
     unit_sha_(L, Motion, Inputs, Outputs, Sha),
@@ -172,9 +341,8 @@ unit_sha_(Level, Motion, Inputs, Outputs, Sha) :-
 
 object_key_(Level, obj(Node, _), Key) :- node_key(Level, Node, Key).
 
-assert_unit_(S, U, File, Motion, Inputs, Outputs, X) :-
+assert_unit_(S, U, Motion, Inputs, Outputs, X) :-
     assertz(S:unit(U, Motion)),
-    assertz(S:unit_source(U, File)),
     (   memberchk(time(A, B), X) -> assertz(S:unit_time(U, A, B)) ; true ),
     (   memberchk(weight(P, R), X) -> assertz(S:unit_weight(U, P, R)) ; true ),
     (   memberchk(starred, X) -> assertz(S:unit_starred(U)) ; true ),

@@ -33,10 +33,15 @@ The facts are flat, one relation per predicate, unit id first:
     unit_weight(U, Performer, Rate)              % weighted motion line
     unit_starred(U)                              % 'pour*' in the file
     unit_source(U, File)                         % one per file it is in
+    unit_origin(U, File, Line, Via)              % U is at Line of File, as
+                                                 % read from the loaded file Via
     unit_key(Level, Sha, Rep)                    % identity of a unit
     unit_class(Level, U, Rep)                    % U is Rep at Level
     source_url(File, Url)                        % '# Source:' lines
     source_file(File, Units)                     % files loaded, in order
+    source_hash(File, Sha)                       % their content (SHA-1)
+    origin_file(File, Units, Via)                % a file named by the
+                                                 % provenance comments of Via
     label_id(Kind, Label, Id)                    % ids for the writer
     label_next(Kind, Id)                         % next free id
     next_unit_id(N)
@@ -61,10 +66,13 @@ store_predicate(unit_time/3).
 store_predicate(unit_weight/3).
 store_predicate(unit_starred/1).
 store_predicate(unit_source/2).
+store_predicate(unit_origin/4).
 store_predicate(unit_key/3).
 store_predicate(unit_class/3).
 store_predicate(source_url/2).
 store_predicate(source_file/2).
+store_predicate(source_hash/2).
+store_predicate(origin_file/3).
 store_predicate(label_id/3).
 store_predicate(label_next/2).
 store_predicate(next_unit_id/1).

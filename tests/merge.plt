@@ -121,10 +121,12 @@ test(source_file_counts, Counts == [A-5, B-3]) :-
     fixture('levels_b.txt', B),
     in_store(['levels_a.txt', 'levels_b.txt'], findall(F-N, source_file(F, N), Counts)).
 
+% commit_parsed/3 sees terms, not the file's bytes, so it records no hash
 test(commit_parsed_is_load, Snap1 == Snap2) :-
     fixture('orange_juice.txt', F),
-    in_store([F], store_snapshot(Snap1)),
-    in_store([], ( read_foon(F, Parsed), commit_parsed(F, Parsed, _), store_snapshot(Snap2) )).
+    in_store([F], ( store_snapshot(Snap0), selectchk(source_hash/2-_, Snap0, Snap1) )),
+    in_store([], ( read_foon(F, Parsed), commit_parsed(F, Parsed, _), store_snapshot(Snap3),
+                   selectchk(source_hash/2-[], Snap3, Snap2) )).
 
 test(unit_level_key_follows_class, true((K1a == K1b, K3a \== K3b))) :-
     in_store(['levels_a.txt'],
@@ -204,3 +206,119 @@ test(store_usable_after_failure, N == 4) :-
                unit_count_(N) )).
 
 :- end_tests(atomic_load).
+
+% units_text_(+Motions, -Text): one unit x -> y per motion
+units_text_(Ms, Text) :-
+    findall(T, ( member(M, Ms), one_unit_(M, T) ), Ts),
+    atomic_list_concat(Ts, Text).
+
+overwrite_(File, Text) :-
+    setup_call_cleanup(open(File, write, Out, [encoding(utf8)]), write(Out, Text), close(Out)).
+
+motions_(Ms) :- findall(M, unit(_, M), Ms).
+
+:- begin_tests(reload).
+
+test(unchanged_is_a_no_op, [Status, New, Counts, Before] == [unchanged, 0, [F-3], After]) :-
+    fixture('orange_juice.txt', F),
+    in_store(['orange_juice.txt'],
+             ( store_snapshot(Before),
+               load_foon_file(F, New, Status),
+               store_snapshot(After),
+               findall(P-N, source_file(P, N), Counts) )).
+
+test(unchanged_folder_adds_nothing, [N, Counts] == [3, [F-3]]) :-
+    fixture('orange_juice.txt', F),
+    file_directory_name(F, Dir),
+    in_store(['orange_juice.txt'],
+             ( load_foon(Dir), load_foon(F),
+               aggregate_all(count, unit(_, orange_juice_unused), 0),
+               findall(P-C, ( source_file(P, C), P == F ), Counts),
+               aggregate_all(count, ( unit(U, _), unit_source(U, F) ), N) )).
+
+test(first_load_is_loaded, [Status, New] == [loaded, 3]) :-
+    fixture('orange_juice.txt', F),
+    in_store([], load_foon_file(F, New, Status)).
+
+test(changed_file_replaces_its_units, [Status, New, Ms, Counts] ==
+                                      [reloaded(1), 1, [b, c], [T-2]]) :-
+    units_text_([a, b], T0), text_file(T0, T),
+    units_text_([b, c], T1),
+    in_store([T], ( overwrite_(T, T1),
+                    load_foon_file(T, New, Status),
+                    motions_(Ms),
+                    findall(P-N, source_file(P, N), Counts) )).
+
+test(kept_unit_keeps_its_id, Id1 == Id2) :-
+    units_text_([a, b], T0), text_file(T0, T),
+    units_text_([c, b], T1),
+    in_store([T], ( unit(Id1, b), overwrite_(T, T1), load_foon_file(T), unit(Id2, b) )).
+
+test(shared_unit_keeps_other_provenance, [Status, Ms, SA, SC] == [reloaded(1), [a, c], [G], [T]]) :-
+    units_text_([a], G0), text_file(G0, G),
+    units_text_([a, b], T0), text_file(T0, T),
+    units_text_([c], T1),
+    in_store([G, T], ( overwrite_(T, T1),
+                       load_foon_file(T, _, Status),
+                       motions_(Ms),
+                       unit(UA, a), unit_sources(UA, SA),
+                       unit(UC, c), unit_sources(UC, SC) )).
+
+test(removed_representative_passes_on, [Reps, Class] == [[UG], UG]) :-
+    % both units are one unit at level 1; T's came first and represented it
+    text_file("O\tx\nS\twhole\nM\tcut\nO\ty\n//\n", T),
+    text_file("O\tx\nS\tpeeled\nM\tcut\nO\ty\n//\n", G),
+    in_store([T, G], ( overwrite_(T, "O\tz\nM\tcut\nO\ty\n//\n"),
+                       load_foon_file(T),
+                       unit(UG, cut), unit_object(UG, input, 1, x, _, _),
+                       findall(R, ( level_unit(1, R), unit_object(R, input, 1, x, _, _) ), Reps),
+                       unit_class(1, UG, Class) )).
+
+test(reload_equals_fresh_load, [L1, L2, L3, S] == [F1, F2, F3, FS]) :-
+    % T first held levels_a.txt and now holds levels_b.txt, as B does
+    fixture('levels_a.txt', A), fixture('levels_b.txt', B),
+    read_file_to_string(A, TextA, []), read_file_to_string(B, TextB, []),
+    text_file(TextA, T),
+    in_store([T, 'levels_b.txt'],
+             ( overwrite_(T, TextB), load_foon_file(T),
+               level_terms(1, L1), level_terms(2, L2), level_terms(3, L3),
+               foon_stats(2, D), dict_pairs(D, _, S) )),
+    in_store([B], ( level_terms(1, F1), level_terms(2, F2), level_terms(3, F3),
+                    foon_stats(2, FD), dict_pairs(FD, _, FS) )).
+
+test(urls_replaced, Urls == ['http://new.example']) :-
+    text_file("# Source:\thttp://old.example\nO\tx\nM\ta\nO\ty\n//\n", T),
+    in_store([T], ( overwrite_(T, "# Source:\thttp://new.example\nO\tx\nM\ta\nO\ty\n//\n"),
+                    load_foon_file(T),
+                    findall(U, source_url(T, U), Urls) )).
+
+test(bad_new_content_leaves_store_as_it_was, [Reason, Before] == [no_outputs, After]) :-
+    units_text_([a, b], T0), text_file(T0, T),
+    in_store([T], ( store_snapshot(Before),
+                    overwrite_(T, "O\tx\nM\ta\n//\n"),
+                    catch(load_foon(T), error(syntax_error(foon(Reason)), _), true),
+                    store_snapshot(After) )).
+
+test(file_sha_is_content, [Same, Differs] == [true, true]) :-
+    text_file("O\tx\nM\ta\nO\ty\n//\n", F1),
+    text_file("O\tx\nM\ta\nO\ty\n//\n", F2),
+    text_file("O\tx\nM\tb\nO\ty\n//\n", F3),
+    foon_file_sha(F1, H1), foon_file_sha(F2, H2), foon_file_sha(F3, H3),
+    ( H1 == H2 -> Same = true ; Same = false ),
+    ( H1 \== H3 -> Differs = true ; Differs = false ).
+
+:- end_tests(reload).
+
+:- begin_tests(unit_source_line).
+
+test(lines_of_first_object, Lines == [4, 13, 25]) :-
+    fixture('orange_juice.txt', F),
+    in_store(['orange_juice.txt'], findall(L, ( unit(U, _), unit_source_line(U, F, L) ), Lines)).
+
+test(line_per_file, Pairs == [A-20, B-3]) :-
+    fixture('levels_a.txt', A), fixture('levels_b.txt', B),
+    in_store(['levels_a.txt', 'levels_b.txt'],
+             ( unit(U, _), unit_sources(U, [_, _]),
+               findall(F-L, unit_source_line(U, F, L), Pairs) )).
+
+:- end_tests(unit_source_line).
