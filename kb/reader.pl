@@ -27,7 +27,16 @@ Two dialects are read, line by line:
     `S\tin\t[cup]`, `S\tcontains\t{wheat flour,baking powder}`, `M\tchop`.
 
 `//` ends a unit; `#` starts a comment and `# Source:\t<url>` names the
-video the units came from.  Blank lines, CRLF line ends and trailing
+video the units came from.  The comments that write_foon/1 of `writer.pl`
+adds to keep provenance are read too (other FOON tools skip them as
+comments):
+
+    # foonlogic-file:\t<units>\t<path>     a file the written FOON came from
+    # foonlogic-url:\t<url>\t<path>        a `# Source:` URL of that file
+    # foonlogic-from:\t<line>\t<path>      before a unit: it was read from
+                                         line <line> of <path>
+
+A malformed one is an ordinary comment.  Blank lines, CRLF line ends and trailing
 spaces or tabs are tolerated.  A trailing `*` on a motion label
 (`pour*`) is an annotator's marker: the unit gets the `starred` extra and
 the label loses the star.
@@ -38,7 +47,9 @@ order; each unit is
     unit(Motion, Inputs, Outputs, Extras)
 
 with Extras a list of `line(N)`, `id(Id)`, `time(Start, End)`,
-`weight(Performer, Rate)` and `starred`.  Each object is
+`weight(Performer, Rate)`, `starred` and `origins(Pairs)` (the
+`Path-Line` pairs of the `# foonlogic-from:` comments just before the
+unit, in file order).  Each object is
 
     obj(Label, States, Ingredients, Extras)
 
@@ -91,6 +102,8 @@ read_foon_stream(In, Name, foon(Units, Urls)) :-
 
 collect_(unit(M, I, O, X), c([unit(M, I, O, X)|Us], Rs), c(Us, Rs)).
 collect_(source(Url), c(Us, [Url|Rs]), c(Us, Rs)).
+collect_(origin_file(_, _), C, C).
+collect_(origin_url(_, _), C, C).
 
 %!  foon_fold(+File, :Goal, +Acc0, -Acc) is det.
 %!  foon_fold_stream(+In, +Name, :Goal, +Acc0, -Acc) is det.
@@ -99,8 +112,10 @@ collect_(source(Url), c(Us, [Url|Rs]), c(Us, Rs)).
 %   `octet`, naming the source Name in errors) and calls
 %   call(Goal, Item, A0, A1) for every item in file order, threading the
 %   accumulator from Acc0 to Acc.  Item is a unit term as in read_foon/2,
-%   `unit(Motion, Inputs, Outputs, Extras)`, or `source(Url)` for a
-%   `# Source:` line.  Goal sees each unit as soon as its `//` is read;
+%   `unit(Motion, Inputs, Outputs, Extras)`, `source(Url)` for a
+%   `# Source:` line, `origin_file(Path, Units)` for a
+%   `# foonlogic-file:` line or `origin_url(Path, Url)` for a
+%   `# foonlogic-url:` line.  Goal sees each unit as soon as its `//` is read;
 %   a syntax error is raised at the bad line, after Goal has seen the
 %   items before it, so a caller that must be atomic runs the fold inside
 %   transaction/1.
@@ -121,10 +136,11 @@ foon_fold_stream(In, Name, Goal, Acc0, Acc) :-
 
 % lines_(+In, +Name, +LineNo, +State, :Goal, +Acc0, -Acc)
 %
-% State is st(none) between units, or
-% st(u(Phase, Inputs, Object, Motion, Outputs, FirstLine)) inside one,
-% Phase being `inputs` or `outputs`, Object the object being read
-% (o0(obj(Label, StatesRev, IngrRev, Extras)) or none), the lists
+% State is st(none) between units, st(origins(PairsRev)) between units
+% after `# foonlogic-from:` lines, or
+% st(u(Phase, Inputs, Object, Motion, Outputs, at(FirstLine, Origins)))
+% inside one, Phase being `inputs` or `outputs`, Object the object being
+% read (o0(obj(Label, StatesRev, IngrRev, Extras)) or none), the lists
 % reversed.
 
 lines_(In, Name, N, State, Goal, Acc0, Acc) :-
@@ -148,6 +164,7 @@ drop_bom_([0xEF, 0xBB, 0xBF|Codes], Codes) :- !.
 drop_bom_(Codes, Codes).
 
 finish_(st(none), _, _, _, Acc, Acc) :- !.
+finish_(st(origins(_)), _, _, _, Acc, Acc) :- !.
 finish_(st(U), Name, N, Goal, Acc0, Acc) :-
     Last is N - 1,
     close_unit_(U, Name, Last, "(end of file)", Unit),
@@ -159,17 +176,32 @@ step_(blank, _, _, _, S, S, _, A, A).
 step_(comment, _, _, _, S, S, _, A, A).
 step_(source(Url), _, _, _, S, S, Goal, A0, A) :-
     call(Goal, source(Url), A0, A).
-step_(end, Name, N, Text, S0, st(none), Goal, A0, A) :-
+step_(origin_file(F, U), _, _, _, S, S, Goal, A0, A) :-
+    call(Goal, origin_file(F, U), A0, A).
+step_(origin_url(F, Url), _, _, _, S, S, Goal, A0, A) :-
+    call(Goal, origin_url(F, Url), A0, A).
+step_(origin(F, L), _, _, _, S0, S, _, A, A) :-
     (   S0 = st(none)
-    ->  A = A0
+    ->  S = st(origins([F-L]))
+    ;   S0 = st(origins(Os))
+    ->  S = st(origins([F-L|Os]))
+    ;   S = S0                              % inside a unit: a comment
+    ).
+step_(end, Name, N, Text, S0, S, Goal, A0, A) :-
+    (   between_units_(S0)
+    ->  S = S0,
+        A = A0
     ;   S0 = st(Unit0),
+        S = st(none),
         close_unit_(Unit0, Name, N, Text, Unit),
         call(Goal, Unit, A0, A)
     ).
 step_(object(O), _, N, _, S0, st(u(Phase, In, o0(O), Mo, Out, First)),
       _, A, A) :-
-    (   S0 = st(none)
-    ->  Phase = inputs, In = [], Mo = none, Out = [], First = N
+    (   between_units_(S0, OsRev)
+    ->  Phase = inputs, In = [], Mo = none, Out = [],
+        reverse(OsRev, Os),
+        First = at(N, Os)
     ;   S0 = st(u(Phase, In0, Obj0, Mo, Out0, First)),
         push_object_(Phase, Obj0, In0, Out0, In, Out)
     ).
@@ -189,6 +221,11 @@ step_(motion(M), Name, N, Text, S0, S, _, A, A) :-
         )
     ;   syntax_(motion_before_inputs, Name, N, Text)
     ).
+
+between_units_(S) :- between_units_(S, _).
+
+between_units_(st(none), []).
+between_units_(st(origins(OsRev)), OsRev).
 
 push_object_(_, none, In, Out, In, Out) :- !.
 push_object_(inputs, Obj, In, Out, [Obj|In], Out).
@@ -212,8 +249,8 @@ add_state_(o0(obj(L, Ss, Is, X)), st(Label, Rel, Ingr, Id),
 append_rev_([], L, L).
 append_rev_([H|T], L0, L) :- append_rev_(T, [H|L0], L).
 
-close_unit_(u(Phase, In0, Obj, Mo, Out0, First), Name, N, Text,
-            unit(Motion, Inputs, Outputs, [line(First)|MX])) :-
+close_unit_(u(Phase, In0, Obj, Mo, Out0, at(First, Os)), Name, N, Text,
+            unit(Motion, Inputs, Outputs, [line(First)|X])) :-
     push_object_(Phase, Obj, In0, Out0, In1, Out1),
     (   Mo == none
     ->  syntax_(no_motion, Name, N, Text)
@@ -224,6 +261,7 @@ close_unit_(u(Phase, In0, Obj, Mo, Out0, First), Name, N, Text,
     ;   true
     ),
     Mo = m(Motion, MX),
+    (   Os == [] -> X = MX ; X = [origins(Os)|MX] ),
     reverse(In1, In2), maplist(finish_object_, In2, Inputs),
     reverse(Out1, Out2), maplist(finish_object_, Out2, Outputs).
 
@@ -353,7 +391,8 @@ cont_(B) :- B >= 0x80, B =< 0xBF.
 
 %   classify_(+Text, +Name, +N, -Line)
 %
-%   Line is blank, comment, source(Url), end, object(Obj),
+%   Line is blank, comment, source(Url), origin(Path, Line),
+%   origin_file(Path, Units), origin_url(Path, Url), end, object(Obj),
 %   state(st(Label, Related, Ingredients, IdHint)) or
 %   motion(m(Label, Extras)).
 
@@ -382,7 +421,9 @@ kind_letter_(0'S, "S").
 kind_letter_(0'M, "M").
 
 comment_(Text, Line) :-
-    (   sub_string(Text, 1, _, 0, Rest0),
+    (   provenance_comment_(Text, Line0)
+    ->  Line = Line0
+    ;   sub_string(Text, 1, _, 0, Rest0),
         split_string(Rest0, "", " \t", [Rest]),
         string_lower(Rest, Lower),
         sub_string(Lower, 0, 7, _, "source:")
@@ -395,6 +436,30 @@ comment_(Text, Line) :-
         )
     ;   Line = comment
     ).
+
+% '# foonlogic-from:<TAB>Line<TAB>Path' and its kin (module comment);
+% the path is the rest of the line, so it may hold tabs
+
+provenance_comment_(Text, Line) :-
+    sub_string(Text, 0, _, _, "# foonlogic-"),
+    split_string(Text, "\t", "", [Tag, Field|Rest]),
+    Rest \== [],
+    atomic_list_concat(Rest, '\t', Path),
+    Path \== '',
+    provenance_line_(Tag, Field, Path, Line).
+
+provenance_line_("# foonlogic-from:", Field, Path, origin(Path, N)) :-
+    count_field_(Field, N).
+provenance_line_("# foonlogic-file:", Field, Path, origin_file(Path, N)) :-
+    count_field_(Field, N).
+provenance_line_("# foonlogic-url:", Field, Path, origin_url(Path, Url)) :-
+    Field \== "",
+    atom_string(Url, Field).
+
+count_field_(Field, N) :-
+    string_codes(Field, Cs),
+    digits_(Cs),
+    number_codes(N, Cs).
 
 % the first field is the kind letter, alone or followed by a numeric id
 

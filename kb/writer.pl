@@ -8,10 +8,11 @@
             state_json/2                % ?State, ?Json
           ]).
 :- use_module(library(apply), [maplist/3]).
-:- use_module(library(lists), [member/2, list_to_set/2]).
+:- use_module(library(lists), [member/2, list_to_set/2, append/3]).
 :- use_module(library(http/json), [json_write_dict/3]).
 :- use_module(store).
 :- use_module(schema).
+:- use_module(merge, [unit_source_line/3]).
 
 /** <module> Writing a universal FOON: id-dialect text and JSON
 
@@ -20,6 +21,25 @@ distinct (level-3) unit, with the stable ids of label_id/3.  Read back,
 the file gives the same units at all three levels.  The file appears
 whole or not at all: it is written to a temporary file beside it and
 renamed.
+
+Provenance survives the round trip in comment lines, which other FOON
+tools skip (`reader.pl` reads them back):
+
+    # foonlogic-file:<TAB>12<TAB>/data/0001-whipped_cream.txt
+    # foonlogic-url:<TAB>https://www.youtube.com/watch?v=...<TAB>/data/0001-whipped_cream.txt
+    # Source:<TAB>https://www.youtube.com/watch?v=...
+    //
+    # foonlogic-from:<TAB>4<TAB>/data/0001-whipped_cream.txt
+    # foonlogic-from:<TAB>31<TAB>/data/0009-potato_salad.txt
+    O278<TAB>mixing bowl<TAB>1
+    ...
+
+The header names every file a unit came from (with the number of units
+it held and its `# Source:` URLs), then lists every URL once as a plain
+`# Source:` line as before; each unit is preceded by one
+`# foonlogic-from:` line per source file, with the line of the unit in
+that file.  Read back, every unit names those files and lines as its
+sources, not the written file.
 
 foon_json/1 gives the store as a dict of this schema (version 1):
 
@@ -30,7 +50,8 @@ foon_json/1 gives the store as a dict of this schema (version 1):
     Unit   = {"id": int, "motion": str, "starred": bool,
               "time": {"start": str, "end": str} | null,
               "performer": str | null, "success_rate": float | null,
-              "sources": [str], "inputs": [Object], "outputs": [Object]}
+              "sources": [str], "source_lines": [int],
+              "inputs": [Object], "outputs": [Object]}
     Object = {"label": str, "states": [State], "ingredients": [str],
               "active": 0 | 1 | null, "goal": bool,
               "recipe_category": int | null}
@@ -85,9 +106,34 @@ atomic_write_(File, Writer) :-
 %   Writes the current store to stream Out in the id dialect.
 
 write_foon_stream(Out) :-
+    provenance_files_(Files),
+    forall(member(F-N, Files),
+           ( format(Out, "# foonlogic-file:\t~w\t~w~n", [N, F]),
+             forall(source_url(F, Url),
+                    format(Out, "# foonlogic-url:\t~w\t~w~n", [Url, F])) )),
     forall(distinct_url_(Url), format(Out, "# Source:\t~w~n", [Url])),
     format(Out, "//~n", []),
     forall(unit(U, _), write_unit_(Out, U)).
+
+% provenance_files_(-Pairs): File-Units for every file some unit names as
+% its source: the files loaded, then the files named by loaded universal
+% FOONs, each once
+
+provenance_files_(Pairs) :-
+    findall(F-N, ( source_file(F, N), once(unit_source(_, F)) ), Loaded),
+    current_store(S),
+    findall(F-N, ( S:origin_file(F, N, _), \+ source_file(F, _),
+                   once(unit_source(_, F)) ), Named0),
+    first_per_file_(Named0, [], Named),
+    append(Loaded, Named, Pairs).
+
+first_per_file_([], _, []).
+first_per_file_([F-N|T], Seen, Out) :-
+    (   memberchk(F, Seen)
+    ->  Out = Out1
+    ;   Out = [F-N|Out1]
+    ),
+    first_per_file_(T, [F|Seen], Out1).
 
 distinct_url_(Url) :-
     findall(U, source_url(_, U), Urls0),
@@ -96,6 +142,9 @@ distinct_url_(Url) :-
 
 write_unit_(Out, U) :-
     unit(U, Motion),
+    forall(unit_source(U, F),
+           ( (   unit_source_line(U, F, Line) -> true ; Line = 0 ),
+             format(Out, "# foonlogic-from:\t~w\t~w~n", [Line, F]) )),
     forall(unit_object(U, input, P, L, Ss, Is),
            write_object_(Out, U, input, P, L, Ss, Is)),
     label_id(motion, Motion, MId),
@@ -160,11 +209,15 @@ unit_dict(U, Dict) :-
     (   unit_time(U, A, B) -> Time = _{start: A, end: B} ; Time = null ),
     (   unit_weight(U, Pf, R) -> true ; Pf = null, R = null ),
     unit_sources(U, Sources),
+    maplist(source_line_(U), Sources, Lines),
     role_dicts_(U, input, Inputs),
     role_dicts_(U, output, Outputs),
     Dict = _{id: U, motion: Motion, starred: Starred, time: Time,
              performer: Pf, success_rate: R, sources: Sources,
-             inputs: Inputs, outputs: Outputs}.
+             source_lines: Lines, inputs: Inputs, outputs: Outputs}.
+
+source_line_(U, F, Line) :-
+    (   unit_source_line(U, F, Line) -> true ; Line = 0 ).
 
 role_dicts_(U, Role, Dicts) :-
     findall(P-D, ( unit_object(U, Role, P, L, Ss, Is),

@@ -312,3 +312,34 @@ test(unknown_reason_printed, M == "something_else") :-
     foon_reason_message(something_else, M).
 
 :- end_tests(foon_reason_message).
+
+:- begin_tests(read_foon_provenance_comments).
+
+test(origins_of_next_unit, [O1, X2] == [['/d/a.txt'-4, '/d/b	c.txt'-9], none]) :-
+    parse_text("# foonlogic-from:\t4\t/d/a.txt\n# foonlogic-from:\t9\t/d/b\tc.txt\n\c
+                O\tx\nM\tm\nO\ty\n//\nO\tx\nM\tn\nO\ty\n//\n",
+               foon([unit(_, _, _, X1), unit(_, _, _, Xs2)], [])),
+    memberchk(origins(O1), X1),
+    ( memberchk(origins(_), Xs2) -> X2 = some ; X2 = none ).
+
+test(file_and_url_items, Items == [origin_file('/d/a.txt', 12), origin_url('/d/a.txt', 'http://v.example'),
+                                   source('http://v.example')]) :-
+    text_file("# foonlogic-file:\t12\t/d/a.txt\n# foonlogic-url:\thttp://v.example\t/d/a.txt\n\c
+               # Source:\thttp://v.example\n//\n", F),
+    foon_fold(F, [I, [I|L], L]>>true, Items, []).
+
+test(malformed_is_a_comment, [Items, Os] == [[unit], none]) :-
+    text_file("# foonlogic-from:\tfour\t/d/a.txt\n# foonlogic-file:\t12\n\c
+               O\tx\nM\tm\nO\ty\n//\n", F),
+    foon_fold(F, [I, [K|L], L]>>functor(I, K, _), Items, []),
+    read_foon(F, foon([unit(_, _, _, X)], _)),
+    ( memberchk(origins(Os0), X) -> Os = Os0 ; Os = none ).
+
+test(inside_a_unit_is_a_comment, Os == none) :-
+    parse_text("O\tx\n# foonlogic-from:\t4\t/d/a.txt\nM\tm\nO\ty\n//\n", foon([unit(_, _, _, X)], _)),
+    ( memberchk(origins(Os0), X) -> Os = Os0 ; Os = none ).
+
+test(state_after_origins_is_an_error, error(syntax_error(foon(state_before_object)), _)) :-
+    parse_text("# foonlogic-from:\t4\t/d/a.txt\nS\twhole\n", _).
+
+:- end_tests(read_foon_provenance_comments).

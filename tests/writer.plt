@@ -25,11 +25,11 @@ round_trip_(Fixtures, Before, After) :-
                          write_foon(Out) )),
     in_store([Out], findall(L-Ts, ( member(L, [1, 2, 3]), level_terms(L, Ts) ), After)).
 
-% a unit's dict without what a new load gives anew (id, sources)
+% a unit's dict without what a new load gives anew (its id); the sources
+% and their lines survive in the written file's provenance comments
 unit_essence_(U, D) :-
     unit_dict(U, D0),
-    del_dict(id, D0, _, D1),
-    del_dict(sources, D1, _, D).
+    del_dict(id, D0, _, D).
 
 :- begin_tests(write_foon).
 
@@ -103,6 +103,79 @@ test(failed_write_leaves_no_temp_file, [Caught, Temps] == [true, []]) :-
 
 :- end_tests(write_foon).
 
+% provenance_(-Facts): every unit's level-3 identity with its sources and
+% lines, and the URLs of every file but Except, sorted
+provenance_(Except, Units-Urls) :-
+    findall(T-Ps, ( unit(U, _), unit_level_term(3, U, T),
+                    findall(F-L, unit_source_line(U, F, L), Ps) ), Units0),
+    msort(Units0, Units),
+    findall(F-Url, ( source_url(F, Url), F \== Except ), Urls0),
+    msort(Urls0, Urls).
+
+:- begin_tests(provenance_round_trip).
+
+test(sources_lines_and_urls_survive, P1 == P2) :-
+    tmp_out_(txt, Out),
+    all_fixtures_(Fs),
+    in_store(Fs, ( provenance_(Out, P1), write_foon(Out) )),
+    in_store([Out], provenance_(Out, P2)).
+
+test(written_file_is_no_units_source, Sources == []) :-
+    tmp_out_(txt, Out),
+    in_store(['orange_juice.txt', 'levels_a.txt'], write_foon(Out)),
+    in_store([Out], findall(U, unit_source(U, Out), Sources)).
+
+test(rewriting_gives_the_same_text, T1 == T2) :-
+    tmp_out_(txt, Out1), tmp_out_(txt, Out2),
+    all_fixtures_(Fs),
+    in_store(Fs, write_foon(Out1)),
+    in_store([Out1], write_foon(Out2)),
+    read_file_to_string(Out1, T1, []),
+    read_file_to_string(Out2, T2, []).
+
+test(comments_in_the_file, [From, File] == [true, true]) :-
+    tmp_out_(txt, Out),
+    fixture('orange_juice.txt', F),
+    in_store([F], write_foon(Out)),
+    read_file_to_string(Out, Text, []),
+    format(string(L1), "# foonlogic-from:\t13\t~w\n", [F]),
+    format(string(L2), "# foonlogic-file:\t3\t~w\n", [F]),
+    ( sub_string(Text, _, _, _, L1) -> From = true ; From = false ),
+    ( sub_string(Text, _, _, _, L2) -> File = true ; File = false ).
+
+test(plain_reader_sees_comments_only, N == 3) :-
+    % the comments change nothing for a reader that skips '#' lines
+    tmp_out_(txt, Out),
+    in_store(['orange_juice.txt'], write_foon(Out)),
+    read_file_to_string(Out, Text, []),
+    split_string(Text, "\n", "", Lines),
+    exclude([L]>>sub_string(L, 0, 1, _, "#"), Lines, Kept),
+    atomic_list_concat(Kept, '\n', Stripped),
+    text_file(Stripped, Plain),
+    in_store([Plain], aggregate_all(count, unit(_, _), N)).
+
+test(origins_after_a_direct_load, Sources == [A, B]) :-
+    % a unit of levels_a.txt and levels_b.txt, read back, then levels_b.txt loaded itself
+    tmp_out_(txt, Out),
+    fixture('levels_a.txt', A), fixture('levels_b.txt', B),
+    in_store([A, B], write_foon(Out)),
+    in_store([Out, B], ( unit(U, _), unit_sources(U, [_, _|_]), unit_sources(U, Sources) )).
+
+test(changed_universal_file_replaces_origins, [Status, Files, Urls] == [reloaded(3), [A], [A-U1]]) :-
+    tmp_out_(txt, Out),
+    fixture('levels_a.txt', A), fixture('orange_juice.txt', O),
+    in_store([A, O], write_foon(Out)),
+    in_store([A], source_url(A, U1)),
+    tmp_out_(txt, Smaller),
+    in_store([A], write_foon(Smaller)),
+    read_file_to_string(Smaller, Text, []),
+    in_store([Out], ( setup_call_cleanup(open(Out, write, S), write(S, Text), close(S)),
+                      load_foon_file(Out, _, Status),
+                      findall(F, ( unit(U, _), unit_source(U, F) ), Fs0), sort(Fs0, Files),
+                      findall(F-Url, ( source_url(F, Url), F \== Out ), Urls) )).
+
+:- end_tests(provenance_round_trip).
+
 :- begin_tests(foon_json).
 
 test(shape, [Format, Version, NFiles, NUnits] == ["foonlogic-units", 1, 2, 6]) :-
@@ -113,6 +186,7 @@ test(shape, [Format, Version, NFiles, NUnits] == ["foonlogic-units", 1, 2, 6]) :
 test(unit_dict, D =@= _{id: U, motion: stir, starred: true,
                         time: _{start: '0:05', end: '0:20'},
                         performer: null, success_rate: null, sources: [F],
+                        source_lines: [6],
                         inputs: [ _{label: 'tea cup', states: [contains, unsweetened],
                                     ingredients: [sugar, tea], active: 0, goal: false,
                                     recipe_category: null},
