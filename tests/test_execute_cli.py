@@ -147,6 +147,132 @@ def test_replay_with_display_starts_the_viewer(recorded, monkeypatch):
     assert len(called) == 1 and called[0][-1] == str(path) and Path(called[0][0]).name == "rerun"
 
 
+def _descendants(pid: int) -> dict[int, list[str]]:
+    """The command lines of the descendants of process ``pid`` (Linux /proc), by pid."""
+    out: dict[int, list[str]] = {}
+    todo = [pid]
+    while todo:
+        parent = todo.pop()
+        try:
+            tasks = list(Path(f"/proc/{parent}/task").iterdir())
+        except OSError:
+            continue
+        for task in tasks:
+            try:
+                children = [int(c) for c in (task / "children").read_text().split()]
+            except OSError:
+                continue
+            for child in children:
+                try:
+                    line = Path(f"/proc/{child}/cmdline").read_bytes().decode()
+                except OSError:
+                    continue
+                out[child] = line.split("\0")[:-1]
+                todo.append(child)
+    return out
+
+
+def _running(pid: int) -> bool:
+    """Whether process ``pid`` runs (exists and is no zombie waiting to be reaped)."""
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return False
+    return stat[stat.rindex(")") + 2:][:1] != "Z"
+
+
+def _refused(port: int) -> bool:
+    import socket
+    with socket.socket() as sock:
+        return sock.connect_ex(("127.0.0.1", port)) != 0
+
+
+def _until(check, seconds: float, what: str):
+    import time
+    end = time.monotonic() + seconds
+    while True:
+        value = check()
+        if value:
+            return value
+        if time.monotonic() > end:
+            pytest.fail(f"not within {seconds} s: {what}")
+        time.sleep(0.2)
+
+
+@pytest.mark.skipif(not Path("/proc/self/task").is_dir(), reason="needs Linux /proc")
+def test_replay_serve_headless(recorded, tmp_path):
+    """replay --serve on free ports: reachable, serves the recording itself, stops on Ctrl-C."""
+    import os
+    import re
+    import signal
+    import subprocess
+    import urllib.request
+    import warnings
+
+    from foonlogic.errors import FoonPathError
+    from foonlogic.recordings import RecordingError
+    from test_recording import RERUN  # noqa: E402
+
+    report, path = recorded
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    env["BROWSER"] = "false"                      # were a browser asked for, it would fail
+    server = subprocess.Popen(
+        [sys.executable, "-c", "import sys; from foonlogic.cli import main; sys.exit(main())",
+         "replay", str(path), "--serve", "--port", "0", "--web-port", "0"],
+        stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        env=env)
+    client = None
+    try:
+        head = "".join(server.stdout.readline() for _ in range(3))
+        web = re.search(r"web viewer: (http://127\.0\.0\.1:(\d+)/\S*)", head)
+        grpc = re.search(r"gRPC: +(rerun\+http://127\.0\.0\.1:(\d+)/proxy)", head)
+        assert web and grpc, head
+        web_port, grpc_port = int(web.group(2)), int(grpc.group(2))
+
+        def page():
+            try:
+                with urllib.request.urlopen(web.group(1), timeout=2) as reply:
+                    return reply.status == 200
+            except OSError:
+                return False
+
+        _until(page, 60, "the web viewer answers")
+        # only the server runs (perhaps behind the rerun wrapper script), no viewer
+        spawned = _descendants(server.pid)
+        assert spawned and all("--serve-web" in cmd for cmd in spawned.values()), spawned
+        assert not any("--web-viewer" in cmd for cmd in spawned.values())
+        # a client saves what the server streams: the same run comes back
+        saved = tmp_path / "served.rrd"
+        client = subprocess.Popen([RERUN, "--bind", "127.0.0.1", "--port", "0", "--save",
+                                   str(saved), grpc.group(1)], stdin=subprocess.DEVNULL,
+                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
+
+        def same_run():
+            with warnings.catch_warnings():       # a streamed file has no footer: rerun warns
+                warnings.simplefilter("ignore")
+                try:
+                    back = read_recording(saved).report
+                except (FoonPathError, RecordingError):     # not (all) there yet
+                    return False
+            return (back.status, back.steps, back.decisions) == (
+                report.status, report.steps, report.decisions)
+
+        _until(same_run, 60, "the served recording reaches a client")
+        client.send_signal(signal.SIGINT)
+        client.wait(timeout=30)
+        server.send_signal(signal.SIGINT)            # Ctrl-C
+        assert server.wait(timeout=30) == 0
+        assert "stopped serving" in server.stderr.read()
+        assert _refused(grpc_port) and _refused(web_port)
+        _until(lambda: not any(_running(pid) for pid in spawned), 30,
+               "every process of the server has ended")
+    finally:
+        for proc in (client, server):
+            if proc is not None and proc.poll() is None:
+                proc.kill()
+                proc.wait()
+
+
 # -- execute and run (retrieval on the embedded examples) ------------------------------
 
 WEIGHTED = EXAMPLES / "weighted"

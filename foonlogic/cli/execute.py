@@ -26,7 +26,8 @@ from .argtypes import human_steps, unit_interval, whole_number
 from .common import CommandError, add_foon_option, foon_paths, open_kb, print_json
 from .progress import progress_bar
 
-__all__ = ["register", "EXIT_ABORTED", "MAIN_JOB", "print_steps", "viewer_command"]
+__all__ = ["register", "EXIT_ABORTED", "MAIN_JOB", "print_steps", "viewer_command",
+           "serve_command"]
 
 EXIT_ABORTED = 3
 """Exit status of ``execute`` and ``run`` when the run was aborted (0 when done)."""
@@ -129,12 +130,27 @@ def register(sub) -> None:
     p = sub.add_parser(
         "replay", help="open a run recording in the rerun viewer",
         description="Open FILE.rrd in the rerun viewer. Where there is no display (no DISPLAY "
-                    "or WAYLAND_DISPLAY on Linux), print how to look at it instead.")
+                    "or WAYLAND_DISPLAY on Linux), print how to look at it instead. With "
+                    "--serve, open no viewer: serve the recording from this machine (a gRPC "
+                    "server and the web viewer over HTTP) until Ctrl-C.")
     p.add_argument("file", metavar="FILE.rrd", help="the recording to open")
-    p.add_argument("--web", action="store_true",
-                   help="serve the web viewer and open it in a browser instead of the native viewer")
+    how = p.add_mutually_exclusive_group()
+    how.add_argument("--web", action="store_true",
+                     help="serve the web viewer and open it in a browser instead of the native "
+                          "viewer")
+    how.add_argument("--serve", action="store_true",
+                     help="open no viewer and no browser: serve the recording over gRPC (for "
+                          "`rerun --connect URL` elsewhere) and the web viewer over HTTP, print "
+                          "both addresses, and run until Ctrl-C (works without a display)")
+    p.add_argument("--port", type=_port, default=9876, metavar="N",
+                   help="--serve: the gRPC port (default: 9876; 0: a free one)")
+    p.add_argument("--web-port", type=_port, default=9090, metavar="N",
+                   help="--serve: the web viewer's HTTP port (default: 9090; 0: a free one)")
+    p.add_argument("--bind", default="127.0.0.1", metavar="ADDRESS",
+                   help="--serve: the address to listen on (default: 127.0.0.1, this machine "
+                        "only; 0.0.0.0 for every interface)")
     p.add_argument("--print-command", action="store_true",
-                   help="only print the command that opens the viewer")
+                   help="only print the command that opens the viewer (or, with --serve, serves)")
     p.set_defaults(func=cmd_replay)
 
     p = sub.add_parser("log", help="read run recordings back",
@@ -353,6 +369,95 @@ def viewer_command(path: os.PathLike | str, web: bool = False) -> list[str]:
     return [*base, *(["--web-viewer"] if web else []), str(path)]
 
 
+def serve_command(path: os.PathLike | str, port: int, web_port: int,
+                  bind: str = "127.0.0.1") -> list[str]:
+    """The command that serves ``path`` over gRPC on ``port`` and the web viewer on ``web_port``.
+
+    It opens no viewer and no browser (``rerun --serve-web``).
+    """
+    return [*viewer_command(path)[:-1], "--serve-web", "--bind", bind, "--port", str(port),
+            "--web-viewer-port", str(web_port), str(path)]
+
+
+def _port(text: str) -> int:
+    port = whole_number(text)
+    if port > 65535:
+        raise argparse.ArgumentTypeError(f"a port is a number from 0 to 65535, not {text!r}")
+    return port
+
+
+def _listen_port(bind: str, port: int, option: str) -> int:
+    """``port`` if it is free on ``bind`` (a free one for 0); else a CommandError."""
+    import socket
+
+    family = socket.AF_INET6 if ":" in bind else socket.AF_INET
+    try:
+        with socket.socket(family, socket.SOCK_STREAM) as sock:
+            sock.bind((bind, port))
+            return sock.getsockname()[1]
+    except OSError as exc:
+        if port == 0:
+            raise CommandError(f"cannot listen on {bind} ({exc.strerror or exc})") from None
+        raise CommandError(f"cannot listen on {bind} port {port} ({exc.strerror or exc}); "
+                           f"give another {option}, or 0 for a free one") from None
+
+
+def _serve(args, path: Path) -> int:
+    """Serve ``path`` with the rerun executable until it stops or Ctrl-C; no viewer opens."""
+    import signal
+    from urllib.parse import quote
+
+    port = _listen_port(args.bind, args.port, "--port")
+    web_port = _listen_port(args.bind, args.web_port, "--web-port")
+    if port == web_port:
+        web_port = _listen_port(args.bind, 0, "--web-port")
+    command = serve_command(path, port, web_port, args.bind)
+    if args.print_command:
+        print(" ".join(_quote(c) for c in command))
+        return 0
+    host = "127.0.0.1" if args.bind in ("0.0.0.0", "::", "") else args.bind
+    host = f"[{host}]" if ":" in host else host
+    grpc = f"rerun+http://{host}:{port}/proxy"
+    print(f"serving {path} (Ctrl-C stops)\n"
+          f"  web viewer: http://{host}:{web_port}/?url={quote(grpc, safe='')}\n"
+          f"  gRPC:       {grpc}   (rerun --connect {grpc})", flush=True)
+    env = {**os.environ, "RUST_LOG": os.environ.get("RUST_LOG", "warn")}
+    # Its own process group: `rerun` may be a wrapper that runs the binary as a child, and
+    # a signal must reach both (a Ctrl-C at the terminal is forwarded below).
+    group = hasattr(os, "killpg")
+    try:
+        proc = subprocess.Popen(command, stdin=subprocess.DEVNULL, env=env,
+                                start_new_session=group)
+    except OSError as exc:
+        raise CommandError(f"cannot start rerun ({exc}); try: "
+                           f"{' '.join(_quote(c) for c in command)}") from exc
+
+    def signal_all(sig) -> None:
+        try:
+            os.killpg(proc.pid, sig) if group else proc.send_signal(sig)
+        except ProcessLookupError:
+            pass
+
+    try:
+        status = proc.wait()
+    except KeyboardInterrupt:
+        signal_all(signal.SIGINT)
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            signal_all(signal.SIGKILL if group else signal.SIGTERM)
+            proc.wait()
+        print("stopped serving", file=sys.stderr)
+        return 0
+    finally:
+        if proc.poll() is None:         # any other exception: never leave the server behind
+            signal_all(signal.SIGKILL if group else signal.SIGTERM)
+            proc.wait()
+    if status != 0:
+        raise CommandError(f"the rerun server stopped with exit status {status}")
+    return 0
+
+
 def _has_display() -> bool:
     if sys.platform.startswith(("win", "darwin")):
         return True
@@ -363,6 +468,8 @@ def cmd_replay(args) -> int:
     path = Path(args.file)
     if not path.is_file():
         raise CommandError(f"no such recording: {path}")
+    if args.serve:
+        return _serve(args, path)
     command = viewer_command(path, args.web)
     shown = " ".join(_quote(c) for c in command)
     if args.print_command:
