@@ -10,7 +10,7 @@
 :- use_module(library(lists), [member/2]).
 :- use_module(library(error), [must_be/2]).
 :- use_module(store).
-:- use_module(merge, [load_foon/1, foon_files/2]).
+:- use_module(merge, [load_foon_file/1, foon_files/2, foon_file_sha/2]).
 :- use_module(levels, [foon_stats/2]).
 :- use_module(schema, [foon_level/1]).
 
@@ -24,7 +24,10 @@ format), together with a *key* that says what it was made from:
 
   - for every FOON file the paths stand for (a folder stands for its
     `*.txt` files, so adding a file to a folder changes the key): its
-    absolute path, its size in bytes and its modification time;
+    absolute path, its size in bytes, its modification time and the
+    SHA-1 of its content (so a file rewritten within the clock's
+    resolution, or with its old time restored, is not taken for the
+    old one; hashing costs about 0.3 s per 100,000 units of text);
   - the same for the source files of the modules whose code decides
     which facts a file gives (reader, merge, store, schema), so a cache
     made by older code is never used;
@@ -48,7 +51,7 @@ half-written cache that looks valid.
     How = cache.            % in a fresh process or an empty store
 */
 
-cache_format(1).
+cache_format(2).
 
 %!  load_foon_cached(+Paths, +CacheFile) is det.
 %!  load_foon_cached(+Paths, +CacheFile, -How) is det.
@@ -75,13 +78,18 @@ load_foon_cached(Paths0, CacheFile, How) :-
     (   store_empty_(S)
     ->  (   load_cache_(S, CacheFile, Key)
         ->  How = cache
-        ;   maplist(load_foon, Paths),
+        ;   load_paths_(Paths),
             save_(S, Key, CacheFile),
             How = sources
         )
-    ;   maplist(load_foon, Paths),
+    ;   load_paths_(Paths),
         How = sources
     ).
+
+% as load_foon/1 on each path, without its messages (Python calls this)
+load_paths_(Paths) :-
+    forall(( member(P, Paths), foon_files(P, Fs), member(F, Fs) ),
+           load_foon_file(F)).
 
 %!  save_foon_cache(+Paths, +CacheFile) is det.
 %
@@ -113,9 +121,9 @@ foon_cache_valid(Paths0, CacheFile) :-
 
 %!  foon_cache_key(+Paths:list, -Key) is det.
 %
-%   Key identifies what loading Paths gives: the files they stand for
-%   with their sizes and modification times, the code that reads them,
-%   the SWI-Prolog version and the cache format.
+%   Key identifies what loading Paths gives: the files they stand for,
+%   each as file(Path, Size, stamp(ModTime, Sha1)), the code that reads
+%   them (stamped alike), the SWI-Prolog version and the cache format.
 %
 %   @error existence_error(source_sink, Path) if a path does not exist.
 
@@ -129,9 +137,10 @@ foon_cache_key(Paths0, key(Format, Version, Code, Files)) :-
                      module_property(M, file(MF)),
                      file_stamp_(MF, Stamp) ), Code).
 
-file_stamp_(File, file(File, Size, Time)) :-
+file_stamp_(File, file(File, Size, stamp(Time, Sha))) :-
     size_file(File, Size),
-    time_file(File, Time).
+    time_file(File, Time),
+    foon_file_sha(File, Sha).
 
 paths_(Paths0, Paths) :-
     (   is_list(Paths0)

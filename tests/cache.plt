@@ -147,3 +147,32 @@ test(key_names_files_and_code, [Files, true] == [[F], CodeHasReader]) :-
     ).
 
 :- end_tests(foon_cache_key).
+
+:- begin_tests(foon_cache_content).
+
+% same size, same modification time, other content: only the hash tells
+test(stale_when_content_changes_behind_the_clock, [H1, H2, Ms] == [sources, sources, [wash, slice, zqueeze]]) :-
+    work_(['orange_juice.txt'], Dir, Cache),
+    directory_file_path(Dir, 'orange_juice.txt', F),
+    % set_time_file/3 keeps whole seconds only: start from a whole second
+    time_file(F, T0), T is float(truncate(T0)) - 60,
+    set_time_file(F, [], [modified(T)]),
+    load_how_([F], Cache, H1),
+    size_file(F, Size),
+    read_file_to_string(F, Text, [encoding(octet)]),
+    once(sub_string(Text, B, _, A, "M3\tsqueeze")),
+    sub_string(Text, 0, B, _, Before),
+    sub_string(Text, _, A, 0, After),
+    atomic_list_concat([Before, "M3\tzqueeze", After], New),
+    setup_call_cleanup(open(F, write, Out, [encoding(octet)]), write(Out, New), close(Out)),
+    set_time_file(F, [], [modified(T)]),
+    time_file(F, T), size_file(F, Size),
+    in_store([], ( load_foon_cached([F], Cache, H2), findall(M, unit(_, M), Ms) )).
+
+test(key_holds_content_hash, Sha == Expected) :-
+    work_(['orange_juice.txt'], Dir, _),
+    directory_file_path(Dir, 'orange_juice.txt', F),
+    foon_cache_key([F], key(_, _, _, [file(F, _, stamp(_, Sha))])),
+    foon_file_sha(F, Expected).
+
+:- end_tests(foon_cache_content).
