@@ -33,7 +33,8 @@ from .engine.base import Engine, NoSolution
 from .errors import FoonError, FoonPathError
 from .model import Node, Stats, State, Unit
 
-__all__ = ["KnowledgeBase", "LoadReport", "LoadFailure", "EXAMPLES", "default_kb_paths"]
+__all__ = ["KnowledgeBase", "LoadReport", "LoadFailure", "FileLoad", "EXAMPLES",
+           "default_kb_paths"]
 
 log = logging.getLogger(__name__)
 
@@ -60,13 +61,48 @@ class LoadFailure:
         return getattr(self.error, "line", None)
 
 
+@dataclass(frozen=True)
+class FileLoad:
+    """What loading one file did (:meth:`KnowledgeBase.load_file_report`).
+
+    ``status`` is ``"loaded"`` (first time in this KB), ``"unchanged"``
+    (loaded before with the same content: nothing was done) or
+    ``"reloaded"`` (its content changed: its earlier units were replaced,
+    ``removed_units`` of them retracted because no other file holds them).
+    """
+
+    path: str
+    status: str
+    new_units: int = 0
+    removed_units: int = 0
+
+
 @dataclass
 class LoadReport:
-    """What a :meth:`KnowledgeBase.load_many` call did."""
+    """What a :meth:`KnowledgeBase.load_many` call did.
+
+    ``files`` lists every file read without error (unchanged ones too);
+    ``unchanged`` and ``reloaded`` name the files that had been loaded
+    before, ``removed_units`` counts the units the reloaded ones no longer
+    hold.
+    """
 
     files: list[str] = field(default_factory=list)
     new_units: int = 0
     failures: list[LoadFailure] = field(default_factory=list)
+    unchanged: list[str] = field(default_factory=list)
+    reloaded: list[str] = field(default_factory=list)
+    removed_units: int = 0
+
+    def add(self, load: FileLoad) -> None:
+        """Count one file's :class:`FileLoad` in."""
+        self.files.append(load.path)
+        self.new_units += load.new_units
+        self.removed_units += load.removed_units
+        if load.status == "unchanged":
+            self.unchanged.append(load.path)
+        elif load.status == "reloaded":
+            self.reloaded.append(load.path)
 
 
 class KnowledgeBase:
@@ -118,6 +154,11 @@ class KnowledgeBase:
         Each file is atomic: a file that fails adds nothing, and the files
         loaded before it stay.  Returns the number of new units.
 
+        Loading is make-like: a file loaded before whose content is
+        unchanged is skipped (0 new units, logged at INFO); one whose
+        content changed replaces what it gave before (see
+        :meth:`load_file_report`).
+
         Parameters
         ----------
         path : path-like
@@ -145,9 +186,9 @@ class KnowledgeBase:
         """Load ``paths`` through the compiled cache file ``cache``.
 
         The cache (``kb/cache.pl``) holds the facts that loading ``paths``
-        into an empty KB gives, keyed by the files' paths, sizes and
-        modification times, the code of the reader and the SWI-Prolog
-        version.  It is used only when the KB is empty and the key still
+        into an empty KB gives, keyed by the files' paths, sizes,
+        modification times and content hashes (SHA-1), the code of the
+        reader and the SWI-Prolog version.  It is used only when the KB is empty and the key still
         matches; otherwise the files are read (and the cache rewritten if
         the KB was empty).  A cache file that cannot be read counts as stale.
 
@@ -170,7 +211,44 @@ class KnowledgeBase:
 
     def load_file(self, path: os.PathLike | str) -> int:
         """Load one FOON file atomically; return the number of new units."""
-        return int(self.call("load_file", path=str(path))["new_units"])
+        return self.load_file_report(path).new_units
+
+    def load_file_report(self, path: os.PathLike | str) -> FileLoad:
+        """Load one FOON file atomically and say what it did.
+
+        A file not loaded into this KB before is ``"loaded"``.  A file
+        loaded before is ``"unchanged"`` when its content (SHA-1) is the
+        same, and nothing happens; otherwise it is ``"reloaded"``: in one
+        transaction its earlier contribution is replaced by what it holds
+        now, units that only it held and no longer holds are retracted
+        (``removed_units``), and units shared with other files keep the
+        other files as sources.
+
+        Raises
+        ------
+        FoonSyntaxError
+            For a malformed file; the KB is as before (also on a reload).
+        FoonPathError
+            If ``path`` does not exist.
+
+        Examples
+        --------
+        >>> kb = KnowledgeBase()
+        >>> kb.load_file_report(EXAMPLES / "orange_juice_washing.txt").status
+        'loaded'
+        >>> kb.load_file_report(EXAMPLES / "orange_juice_washing.txt")  # doctest: +ELLIPSIS
+        FileLoad(path='.../orange_juice_washing.txt', status='unchanged', new_units=0, removed_units=0)
+        >>> kb.close()
+        """
+        reply = self.call("load_file", path=str(path))
+        load = FileLoad(str(reply["path"]), str(reply["status"]), int(reply["new_units"]),
+                        int(reply["removed_units"]))
+        if load.status == "unchanged":
+            log.info("%s: unchanged since it was loaded, 0 new units", load.path)
+        elif load.status == "reloaded":
+            log.info("%s: changed since it was loaded, reloaded: %d new units, %d removed",
+                     load.path, load.new_units, load.removed_units)
+        return load
 
     def load_many(self, paths: Iterable[os.PathLike | str], keep_going: bool = False,
                   progress=None) -> LoadReport:
@@ -192,8 +270,7 @@ class KnowledgeBase:
                 continue
             for f in files:
                 try:
-                    report.new_units += self.load_file(f)
-                    report.files.append(f)
+                    report.add(self.load_file_report(f))
                 except FoonError as exc:
                     if not keep_going:
                         raise

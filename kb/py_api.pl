@@ -150,10 +150,11 @@ message_to_codes_(E, Codes) :-
 endpoint(files, Args, Files) :-
     atom_string(Path, Args.path),
     foon_files(Path, Files).
-endpoint(load_file, Args, _{path: File, new_units: New}) :-
+endpoint(load_file, Args, _{path: File, new_units: New, status: St, removed_units: R}) :-
     atom_string(Path, Args.path),
     foon_files(Path, [File]),
-    load_foon_file(File, New).
+    load_foon_file(File, New, Status),
+    (   Status = reloaded(R) -> St = reloaded ; St = Status, R = 0 ).
 endpoint(clear, _, true) :-
     current_store(S),
     store_clear(S).

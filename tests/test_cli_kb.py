@@ -47,8 +47,8 @@ def test_stats_json_shape(capsys, fixtures_dir):
     code, out, err = _run(capsys, "stats", *files, "--json")
     assert code == 0 and err == ""
     data = json.loads(out)
-    assert set(data) == {"files", "levels", "errors"}
-    assert data["files"] == 2 and data["errors"] == []
+    assert set(data) == {"files", "unchanged", "levels", "errors"}
+    assert data["files"] == 2 and data["errors"] == [] and data["unchanged"] == []
     assert set(data["levels"]) == {"1", "2", "3"}
     for figures in data["levels"].values():
         assert {"object_nodes", "motion_nodes", "units"} <= set(figures)
@@ -93,6 +93,11 @@ def test_stats_keep_going(capsys, corpus):
                                                                            ("missing.txt", None)]
     assert "second motion line" in data["errors"][0]["message"]
     assert "Traceback" not in err
+    # every error is on stderr too, one line each, file:line: reason
+    lines = err.splitlines()
+    assert len(lines) == 2
+    assert lines[0].startswith(f"foonlogic: error: {corpus / 'b_bad.txt'}:5: a second motion line")
+    assert lines[1].startswith(f"foonlogic: error: {corpus / 'missing.txt'}: ")
 
 
 def test_stats_keep_going_all_good(capsys, fixtures_dir):
@@ -105,6 +110,17 @@ def test_stats_keep_going_text_output(capsys, corpus):
     assert code == 1
     assert out.splitlines()[0] == "2 file(s) loaded"
     assert f"foonlogic: error: {corpus / 'b_bad.txt'}:5: a second motion line" in err
+
+
+def test_stats_same_file_twice(capsys, fixtures_dir):
+    f = fixtures_dir / "orange_juice.txt"
+    code, out, err = _run(capsys, "stats", f, f, "--json")
+    assert code == 0 and err == ""
+    data = json.loads(out)
+    assert data["unchanged"] == [str(f)]
+    assert data["levels"] == _figures([f])
+    code, out, _ = _run(capsys, "stats", f, f)
+    assert out.splitlines()[0] == "2 file(s) loaded (1 given twice: unchanged, loaded once)"
 
 
 def test_stats_missing_path(capsys, tmp_path):
@@ -174,12 +190,11 @@ def test_no_traceback_in_a_real_process(tmp_path, argv):
     run = subprocess.run([str(FOONLOGIC), *args], capture_output=True, text=True, timeout=120)
     assert run.returncode == 1
     assert "Traceback" not in run.stderr
-    if "--json" in argv:      # with --keep-going the errors are part of the JSON
+    if "--json" in argv:      # with --keep-going the errors are part of the JSON too
         [error] = json.loads(run.stdout)["errors"]
         assert (error["path"], error["line"]) == (str(bad), 1)
         assert "not UTF-8 text" in error["message"]
-    else:
-        assert f"{bad}:1: the line holds bytes that are not UTF-8 text" in run.stderr
+    assert f"{bad}:1: the line holds bytes that are not UTF-8 text" in run.stderr
     assert not (tmp_path / "out.txt").exists()
 
 

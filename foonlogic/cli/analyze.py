@@ -13,8 +13,8 @@ from pathlib import Path
 
 from ..errors import FoonError
 from ..kb import KnowledgeBase
-from .common import CommandError, add_foon_option, foon_paths, print_json
-from .progress import file_progress, progress_bar
+from .common import CommandError, add_foon_option, open_kb, print_json
+from .progress import progress_bar
 
 __all__ = ["register"]
 
@@ -75,10 +75,7 @@ def _common(p: argparse.ArgumentParser) -> None:
 
 
 def _load(args) -> KnowledgeBase:
-    kb = KnowledgeBase()
-    paths = foon_paths(args.foon)
-    files = [f for path in paths for f in kb.files(path)]
-    kb.load_many([Path(f) for f in files], progress=file_progress(len(files)))
+    kb = open_kb(args.foon)         # honours --cache/--no-cache
     if len(kb) == 0:
         raise CommandError("no functional units loaded: nothing to analyse")
     return kb

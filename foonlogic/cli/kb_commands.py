@@ -9,8 +9,10 @@ import sys
 from pathlib import Path
 
 from ..engine.base import ensure_swipl_on_path, kb_dir
-from ..kb import KnowledgeBase
-from .common import CommandError, foon_paths, print_json
+from ..errors import FoonError
+from ..kb import KnowledgeBase, LoadReport
+from .common import (CommandError, add_cache_options, cache_file, foon_paths, print_json,
+                     ready_cache_dir)
 from .progress import file_progress
 
 __all__ = ["register"]
@@ -26,7 +28,10 @@ def register(sub) -> None:
                    help="FOON files or folders (default: the embedded examples)")
     p.add_argument("--json", action="store_true", help="print the figures as JSON")
     p.add_argument("--keep-going", action="store_true",
-                   help="load every good file and report every bad one (exit status 1 if any failed)")
+                   help="load every good file and report every bad one, each on stderr as "
+                        "file:line: reason (and in the JSON with --json); exit status 1 if any "
+                        "failed")
+    add_cache_options(p)
     p.set_defaults(func=cmd_stats)
 
     p = sub.add_parser(
@@ -40,6 +45,7 @@ def register(sub) -> None:
                    help="also write the JSON export (schema: docs/formats.md)")
     p.add_argument("--keep-going", action="store_true",
                    help="skip bad files (each is reported) instead of stopping at the first")
+    add_cache_options(p)
     p.set_defaults(func=cmd_merge)
 
     p = sub.add_parser(
@@ -53,14 +59,41 @@ def register(sub) -> None:
     p.set_defaults(func=cmd_prolog)
 
 
-def _load(paths, keep_going: bool) -> tuple[KnowledgeBase, list]:
+def _load(paths, keep_going: bool, cache_dir: Path | None = None) -> tuple[KnowledgeBase, LoadReport]:
     kb = KnowledgeBase()
+    if cache_dir is not None:
+        report = _load_cached(kb, foon_paths(paths), cache_dir, keep_going)
+        if report is not None:
+            return kb, report
     files = []
     for path in foon_paths(paths):
         files.extend(kb.files(path) if keep_going is False else _files_or_report(kb, path))
     report = kb.load_many([Path(f) for f in files], keep_going=keep_going,
                           progress=file_progress(len(files)))
     return kb, report
+
+
+def _load_cached(kb: KnowledgeBase, paths: list[Path], cache_dir: Path,
+                 keep_going: bool) -> LoadReport | None:
+    """Load ``paths`` through the cache; ``None`` (and an empty KB) if a file is bad.
+
+    A bad file leaves no cache to write.  With ``keep_going`` the caller
+    then reads the files one by one, reporting each bad one; without it
+    the error is raised as usual.
+    """
+    cache = cache_file(ready_cache_dir(cache_dir), paths)
+    try:
+        kb.load_cached(paths, cache)
+    except FoonError:
+        kb.clear()
+        if not keep_going:
+            raise
+        return None
+    report = LoadReport()
+    for entry in kb.sources():
+        report.files.append(entry["path"])
+    report.new_units = len(kb)
+    return report
 
 
 def _files_or_report(kb: KnowledgeBase, path) -> list:
@@ -71,30 +104,41 @@ def _files_or_report(kb: KnowledgeBase, path) -> list:
         return [str(path)]  # load_many reports it
 
 
+def _report_failures(report: LoadReport) -> None:
+    """Print every failed file on stderr: ``foonlogic: error: file:line: reason``."""
+    for f in report.failures:
+        where = f"{f.path}:{f.line}" if f.line else f.path
+        print(f"foonlogic: error: {where}: {getattr(f.error, 'reason', f.error)}", file=sys.stderr)
+
+
+def _loaded_line(report: LoadReport) -> str:
+    text = f"{len(report.files)} file(s) loaded"
+    if report.unchanged:
+        text += f" ({len(report.unchanged)} given twice: unchanged, loaded once)"
+    return text
+
+
 def cmd_stats(args) -> int:
-    kb, report = _load(args.paths, args.keep_going)
+    kb, report = _load(args.paths, args.keep_going, args.cache_dir)
     levels = {str(level): kb.stats(level).to_json() for level in (1, 2, 3)}
     errors = [{"path": f.path, "line": f.line, "message": str(getattr(f.error, "reason", f.error))}
               for f in report.failures]
     if args.json:
-        print_json({"files": len(report.files), "levels": levels, "errors": errors})
+        print_json({"files": len(report.files), "unchanged": report.unchanged,
+                    "levels": levels, "errors": errors})
     else:
-        print(f"{len(report.files)} file(s) loaded")
+        print(_loaded_line(report))
         print(f"{'level':<7}{'object nodes':>14}{'motion nodes':>14}{'total nodes':>13}{'units':>8}")
         for level, s in levels.items():
             print(f"{level:<7}{s['object_nodes']:>14}{s['motion_nodes']:>14}"
                   f"{s['total_nodes']:>13}{s['units']:>8}")
-        for e in errors:
-            where = f"{e['path']}:{e['line']}" if e["line"] else e["path"]
-            print(f"foonlogic: error: {where}: {e['message']}", file=sys.stderr)
+    _report_failures(report)
     return 1 if errors else 0
 
 
 def cmd_merge(args) -> int:
-    kb, report = _load(args.paths, args.keep_going)
-    for f in report.failures:
-        where = f"{f.path}:{f.line}" if f.line else f.path
-        print(f"foonlogic: error: {where}: {getattr(f.error, 'reason', f.error)}", file=sys.stderr)
+    kb, report = _load(args.paths, args.keep_going, args.cache_dir)
+    _report_failures(report)
     if report.failures and not args.keep_going:
         return 1
     kb.write(args.output)
