@@ -125,9 +125,15 @@ add_similarity(Src, X, Y, S0) :-
     score_(S0, S),
     (   X == Y
     ->  true
-    ;   retractall(sim_fact_(Src, X, Y, _)),
-        retractall(sim_fact_(Src, Y, X, _)),
-        assertz(sim_fact_(Src, X, Y, S)),
+    ;   sim_fact_(Src, X, Y, Old)
+    ->  (   Old =:= S
+        ->  true
+        ;   retractall(sim_fact_(Src, X, Y, _)),
+            retractall(sim_fact_(Src, Y, X, _)),
+            assertz(sim_fact_(Src, X, Y, S)),
+            assertz(sim_fact_(Src, Y, X, S))
+        )
+    ;   assertz(sim_fact_(Src, X, Y, S)),   % new pair: nothing to retract
         assertz(sim_fact_(Src, Y, X, S))
     ).
 

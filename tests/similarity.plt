@@ -58,6 +58,14 @@ test(overrides_source, [S1-S2 == 0.0-0.7, cleanup(clear_overrides)]) :-
 test(replace_score, [S == 0.5, cleanup(add_similarity(t_src, kale, lettuce, 0.86))]) :-
     add_similarity(t_src, lettuce, kale, 0.5),
     similarity(t_src, kale, lettuce, S).
+test(replace_score_once, [N-S1-S2-C == 5-0.5-0.5-1,
+                          cleanup(add_similarity(t_src, kale, lettuce, 0.86))]) :-
+    add_similarity(t_src, lettuce, kale, 0.5),
+    add_similarity(t_src, kale, lettuce, 0.5),      % the same score again: no second fact
+    similarity_count(t_src, N),
+    similarity(t_src, kale, lettuce, S1),
+    similarity(t_src, lettuce, kale, S2),
+    aggregate_all(count, similar_label(t_src, kale, 0.0, lettuce, _), C).
 test(count, N == 5) :-
     similarity_count(t_src, N).
 test(current_source, [S == 0.94, cleanup(set_similarity_source(Old))]) :-
