@@ -4,6 +4,8 @@
   comes first on ``PATH``, for ``swipl`` subprocesses and for pyswip, which
   finds libswipl through ``swipl`` when it is imported.
 - rerun's usage analytics stay off (see :func:`_rerun_analytics_off`).
+- The similarity disk cache lives in a private folder for the session
+  (see :func:`_similarity_cache_private`).
 - Fixtures :func:`shared_dir` and :func:`foon_sample_dir` (also called
   :func:`sample_dir`) give the real FOON data beside the repository
   (``../shared``): tests using them skip with a reason when it is absent,
@@ -63,8 +65,21 @@ def _rerun_analytics_off() -> None:
                    stderr=subprocess.DEVNULL, timeout=60, check=False)
 
 
+def _similarity_cache_private() -> None:
+    """Keep the similarity disk cache of the session in a private folder.
+
+    foonlogic keeps computed similarity scores in ``~/.cache/foonlogic``
+    (``foonlogic/similarity/cache.py``); tests must neither read a user's
+    scores nor leave files there.
+    """
+    cache_home = tempfile.mkdtemp(prefix="foonlogic-tests-similarity-")
+    atexit.register(shutil.rmtree, cache_home, ignore_errors=True)
+    os.environ["FOONLOGIC_SIMILARITY_CACHE"] = cache_home
+
+
 _swipl_first_on_path()
 _rerun_analytics_off()
+_similarity_cache_private()
 
 
 def _in_ci() -> bool:

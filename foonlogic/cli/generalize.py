@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import os
 import sys
 
 from ..expand import expand, expansion_table, vocabulary_of
@@ -17,6 +18,19 @@ from .progress import progress_bar
 __all__ = ["register"]
 
 
+CACHE_HELP = ("keep computed similarity scores in DIR between runs (default: "
+              "$FOONLOGIC_SIMILARITY_CACHE, else $XDG_CACHE_HOME/foonlogic/similarity, else "
+              "~/.cache/foonlogic/similarity)")
+NO_CACHE_HELP = ("neither read nor write the similarity score cache on disk (score every pair "
+                 "anew; FOONLOGIC_SIMILARITY_CACHE=off does the same)")
+
+
+def _add_cache_options(p, prefix: str = "") -> None:
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--similarity-cache", metavar="DIR", default=None, help=prefix + CACHE_HELP)
+    g.add_argument("--no-similarity-cache", action="store_true", help=prefix + NO_CACHE_HELP)
+
+
 def _add_source_options(p) -> None:
     p.add_argument("--source", choices=SOURCES, default="wordnet",
                    help="where similarity scores come from: WordNet Wu-Palmer (default), "
@@ -24,12 +38,19 @@ def _add_source_options(p) -> None:
     p.add_argument("--overrides", metavar="FILE", default=None,
                    help="a similarity overrides file (label<TAB>label<TAB>score lines) that wins "
                         "over the source; default: kb/data/similarity_overrides.tsv")
+    _add_cache_options(p)
 
 
 def source_from_args(args):
-    """The similarity source an ``args`` namespace asks for (with its overrides)."""
+    """The similarity source an ``args`` namespace asks for (with its overrides and disk cache)."""
     ov = load_overrides(args.overrides) if getattr(args, "overrides", None) else None
-    return get_source(args.source, overrides=ov)
+    if getattr(args, "no_similarity_cache", False):
+        cache = False
+    else:
+        cache = getattr(args, "similarity_cache", None)
+        if cache is not None and os.path.exists(cache) and not os.path.isdir(cache):
+            raise CommandError(f"--similarity-cache {cache}: not a folder")
+    return get_source(args.source, overrides=ov, cache=cache)
 
 
 def register(sub) -> None:
@@ -153,6 +174,7 @@ def _extend_retrieve(sub) -> None:
                    help="--substitute: the similarity source (default wordnet)")
     g.add_argument("--overrides", metavar="FILE", default=None,
                    help="--substitute: a similarity overrides file that wins over the source")
+    _add_cache_options(g, "--substitute: ")
     g.add_argument("--generalize", action="store_true",
                    help="search the generalized FOON (object categories) and fill every category "
                         "with a kitchen object; a tree the kitchen cannot fill is rejected")

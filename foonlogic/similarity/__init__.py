@@ -15,6 +15,10 @@ wins, and a label the source does not know scores 0 (:func:`similarity`).
 Expansion and query-time substitution run in Prolog; :func:`cache_pairs`
 computes the scores they need once and stores them as facts
 (``kb/similarity.pl``), so Prolog never calls Python in its inner loop.
+Computed scores are also kept on disk (:mod:`foonlogic.similarity.cache`,
+``~/.cache/foonlogic/similarity/`` by default), so the next process reads
+them instead of scoring again; ``get_source(name, cache=False)`` turns
+that off, ``cache=DIR`` picks the folder.
 
 Examples
 --------
@@ -32,6 +36,7 @@ from __future__ import annotations
 import copy
 import itertools
 import logging
+import os
 import re
 from typing import Callable, Iterable
 
@@ -63,13 +68,21 @@ class SimilaritySource:
     """A way of scoring two labels from 0 to 1.
 
     Subclasses set :attr:`name` and implement :meth:`score`, which gives
-    ``None`` for a pair the source cannot score (an unknown label).
+    ``None`` for a pair the source cannot score (an unknown label), and
+    count in :attr:`computed` the pairs they actually compute.  A source
+    whose scores may be kept on disk gives a :meth:`fingerprint`.
     ``overrides`` (an :class:`~foonlogic.similarity.overrides.Overrides`)
-    wins over the source in :func:`similarity`.
+    wins over the source in :func:`similarity`; ``disk_cache`` (a
+    :class:`~foonlogic.similarity.cache.ScoreCache` or None) is what
+    :meth:`scores` reads and fills.
     """
 
     name = "abstract"
     overrides = None
+    disk_cache = None
+
+    def __init__(self):
+        self.computed = 0
 
     def score(self, a: str, b: str) -> float | None:  # pragma: no cover - abstract
         raise NotImplementedError
@@ -77,9 +90,48 @@ class SimilaritySource:
     def knows(self, label: str) -> bool:  # pragma: no cover - abstract
         raise NotImplementedError
 
+    def fingerprint(self) -> dict | None:
+        """The identity of the source's data and settings (JSON data), or
+        None if its scores are not worth keeping on disk."""
+        return None
+
+    @property
+    def cache_name(self) -> str:
+        """The name of the source's disk cache file (without ``.json``)."""
+        return self.name
+
+    def scores(self, pairs: Iterable[tuple[str, str]],
+               progress: Callable[[int], None] | None = None,
+               step: int = 2000) -> dict[tuple[str, str], float | None]:
+        """The source's own scores of ``pairs`` (no overrides), by pair.
+
+        Pairs in :attr:`disk_cache` are read from it; the others are
+        computed with :meth:`score` and saved to it.  ``progress``, if
+        given, is called with the number of pairs computed, every ``step``
+        pairs and at the end.
+        """
+        pairs = [p for p in dict.fromkeys(pairs) if p[0] != p[1]]
+        cache = self.disk_cache
+        if cache is not None:
+            found, missing = cache.lookup(pairs)
+        else:
+            found, missing = {}, pairs
+        new: dict[tuple[str, str], float | None] = {}
+        for i, (a, b) in enumerate(missing, start=1):
+            new[(a, b)] = self.score(a, b)
+            if progress is not None and i % step == 0:
+                progress(step)
+        if progress is not None and len(missing) % step:
+            progress(len(missing) % step)
+        if cache is not None and new:
+            cache.add(new)
+            cache.save()
+        found.update(new)
+        return found
+
 
 class _OverridesOnly(SimilaritySource):
-    name = "overrides"
+    name = "overrides"          # nothing to keep on disk: fingerprint() is None
 
     def score(self, a: str, b: str) -> float | None:
         return 1.0 if a == b else None
@@ -89,9 +141,28 @@ class _OverridesOnly(SimilaritySource):
 
 
 _SOURCE_CACHE: dict[str, SimilaritySource] = {}
+_DISK_CACHES: dict[tuple, object] = {}
 
 
-def get_source(name: str, overrides=None) -> SimilaritySource:
+def _disk_cache_for(source: SimilaritySource, cache):
+    """The ScoreCache ``cache`` asks for ``source`` (one object per file), or None."""
+    from .cache import ScoreCache, default_cache_dir
+    if cache is False:
+        return None
+    folder = default_cache_dir() if cache is None or cache is True else \
+        os.path.expanduser(os.fspath(cache))
+    if folder is None:
+        return None
+    fp = source.fingerprint()
+    if fp is None:
+        return None
+    key = (os.path.abspath(folder), source.cache_name, repr(sorted(fp.items())))
+    if key not in _DISK_CACHES:
+        _DISK_CACHES[key] = ScoreCache(folder, source.cache_name, fp)
+    return _DISK_CACHES[key]
+
+
+def get_source(name: str, overrides=None, cache=None) -> SimilaritySource:
     """The similarity source called ``name``, made once per process.
 
     Parameters
@@ -100,6 +171,11 @@ def get_source(name: str, overrides=None) -> SimilaritySource:
     overrides : Overrides, optional
         The user's scores; the shipped ``kb/data/similarity_overrides.tsv``
         by default (see :func:`~foonlogic.similarity.overrides.load_overrides`).
+    cache : None, False or path
+        Where computed scores are kept between processes: None for the
+        default folder (:func:`~foonlogic.similarity.cache.default_cache_dir`,
+        which ``$FOONLOGIC_SIMILARITY_CACHE`` sets or turns off), False for
+        no disk cache, or a folder.
 
     Raises
     ------
@@ -123,10 +199,13 @@ def get_source(name: str, overrides=None) -> SimilaritySource:
     base = _SOURCE_CACHE[name]
     if base.overrides is None:
         base.overrides = default_overrides()
-    if overrides is None or overrides is base.overrides:
+    disk = _disk_cache_for(base, cache)
+    if (overrides is None or overrides is base.overrides) and disk is base.disk_cache:
         return base
     src = copy.copy(base)
-    src.overrides = overrides
+    if overrides is not None:
+        src.overrides = overrides
+    src.disk_cache = disk
     return src
 
 
@@ -153,9 +232,19 @@ def most_similar(label: str, candidates: Iterable[str], source: SimilaritySource
     """The ``top`` candidates most similar to ``label``, best first.
 
     Ties are broken by label so the answer is stable; ``label`` itself is
-    left out.
+    left out.  The source's scores come through :meth:`SimilaritySource.scores`
+    (the disk cache).
     """
-    scored = [(c, similarity(label, c, source)) for c in set(candidates) if c != label]
+    others = sorted(set(candidates) - {label})
+    ov = source.overrides
+    todo = [(label, c) for c in others if ov is None or ov.get(label, c) is None]
+    raw = source.scores(todo)
+    scored = []
+    for c in others:
+        s = ov.get(label, c) if ov is not None else None
+        if s is None:
+            s = raw.get((label, c))
+        scored.append((c, 0.0 if s is None else float(s)))
     scored.sort(key=lambda p: (-p[1], p[0]))
     return scored[:max(0, int(top))]
 
@@ -212,10 +301,13 @@ def cache_pairs(kb, source: SimilaritySource, labels: Iterable[str],
 
     Scores every pair of ``labels`` (or every ``labels`` × ``others``
     pair) not cached before in this Prolog process, and sends the scores
-    above 0 to ``kb/similarity.pl`` under ``source.name``; also installs
-    the source's overrides.  Returns the number of pairs scored.
-    ``progress``, if given, is called with the number of pairs done after
-    each batch.
+    above 0 to ``kb/similarity.pl`` under ``source.name`` (``batch``
+    scores per call: calls of about 2000 measured faster on both bridges
+    than one call of all 33 000 scores of the sample corpus); also installs the source's overrides.  The scores
+    come from the source's disk cache where it has them
+    (:meth:`SimilaritySource.scores`).  Returns the number of pairs
+    scored or read.  ``progress``, if given, is called with the number of
+    pairs computed as scoring goes on.
     """
     if source.overrides is not None:
         push_overrides(kb, source.overrides)
@@ -226,24 +318,12 @@ def cache_pairs(kb, source: SimilaritySource, labels: Iterable[str],
         others = sorted(set(others))
         pairs = ((a, b) for a in labels for b in others if a != b)
     done = _PUSHED.setdefault((id(kb.engine), source.name), set())
-    todo = []
-    for a, b in pairs:
-        key = (a, b) if a <= b else (b, a)
-        if key not in done:
-            done.add(key)
-            todo.append(key)
-    triples: list[list] = []
-    for i, (a, b) in enumerate(todo, start=1):
-        s = source.score(a, b)
-        if s is not None and s > 0:
-            triples.append([a, b, round(float(s), 6)])
-        if len(triples) >= batch:
-            kb.call("similarity_add", source=source.name, triples=triples)
-            triples = []
-        if progress is not None and i % batch == 0:
-            progress(batch)
-    if triples:
-        kb.call("similarity_add", source=source.name, triples=triples)
-    if progress is not None and len(todo) % batch:
-        progress(len(todo) % batch)
+    todo = list(dict.fromkeys(key for a, b in pairs
+                              if (key := (a, b) if a <= b else (b, a)) not in done))
+    scores = source.scores(todo, progress=progress)
+    triples = [[a, b, round(float(s), 6)] for (a, b), s in scores.items()
+               if s is not None and s > 0]
+    for lo in range(0, len(triples), max(1, batch)):
+        kb.call("similarity_add", source=source.name, triples=triples[lo:lo + max(1, batch)])
+    done.update(todo)
     return len(todo)
