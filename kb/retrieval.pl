@@ -14,13 +14,13 @@
             nearest_objects/4,          % +Goal, +Level, +Max, -Texts
             node_text/2                 % +Node, -Text
           ]).
-:- use_module(library(apply), [maplist/2, maplist/3, foldl/4, include/3, exclude/3,
+:- use_module(library(apply), [maplist/2, maplist/3, foldl/4, foldl/5, include/3, exclude/3,
                                partition/4]).
-:- use_module(library(lists), [member/2, append/3, reverse/2, nth0/3, nth0/4, last/2,
+:- use_module(library(lists), [member/2, append/2, append/3, reverse/2, nth0/3, nth0/4, last/2,
                                sum_list/2, max_list/2, min_list/2, list_to_set/2,
                                subtract/3, intersection/3]).
 :- use_module(library(assoc), [empty_assoc/1, put_assoc/4, get_assoc/3, del_assoc/4,
-                               del_min_assoc/4,
+                               del_min_assoc/4, gen_assoc/3, max_assoc/3,
                                list_to_assoc/2, assoc_to_keys/2, assoc_to_values/2,
                                assoc_to_list/2]).
 :- use_module(library(pairs), [pairs_keys_values/3, pairs_values/2, pairs_keys/2,
@@ -30,7 +30,7 @@
                                type_error/2]).
 :- use_module(library(solution_sequences), [distinct/2]).
 :- use_module(library(ugraphs), [vertices_edges_to_ugraph/3, neighbours/3, reachable/3]).
-:- use_module(library(ordsets), [ord_disjoint/2, ord_union/3]).
+:- use_module(library(ordsets), [ord_disjoint/2, ord_union/3, ord_memberchk/2]).
 :- use_module(library(time), [call_with_time_limit/2]).
 :- use_module(store).
 :- use_module(schema, [unit/2, unit_object/6, node_key/3, state_label/2,
@@ -535,7 +535,8 @@ task_tree_steps(tree(Units, _, Human), Options, Steps) :-
 task_tree_goal(Goal, Kitchen, tree(Units, _, _), Options, Node) :-
     option(level(Level), Options, 3),
     level_index_(Level, _, Index),
-    goal_keys_fast_(Level, Index, Goal, Keys),
+    goal_keys_fast_(Level, Index, Goal, Ids),
+    maplist(ix_key_(Index), Ids, Keys),
     reverse(Units, Rev),
     (   member(U, Rev),
         unit_outputs(U, Outs),
@@ -566,7 +567,7 @@ tree_substitutions(Goal, Kitchen, tree(Units, _, _), Options, Uses) :-
     ;   option(level(Level), Options, 3),
         maplist(item_, Kitchen, Items),
         goal_keys_(Level, Goal, GKs, _),
-        kitchen_keys_(Level, Items, A),
+        kitchen_term_keys_(Level, Items, A),
         foldl(unit_uses_(Level, Matcher, Items, A, GKs), Units, []-[], _-Rev),
         reverse(Rev, Uses)
     ).
@@ -857,36 +858,73 @@ prepare_(Goal, Kitchen, Options, Mode,
     limits_(T, D, Lim),
     level_index_(Level, Gen, Index),
     goal_keys_fast_(Level, Index, Goal, GoalKeys),
-    kitchen_cached_(Level, Gen, Kitchen, Items, Avail0, Uses),
+    kitchen_cached_(Level, Gen, Index, Kitchen, Items, Avail0, Uses),
     (   Mode == light
     ->  Avail = Avail0,
         Graph = none
     ;   Mode == full,
         Matcher == exact,
-        Uses >= 2                       % a kitchen asked again: the whole FOON once
+        ground(Kitchen)
     ->  Avail = Avail0,
-        whole_graph_(Gen, Index, Items, Robot, Human, Avail0, Lim, Graph)
+        (   Uses >= 2                   % a kitchen asked again: the whole FOON once
+        ->  whole_graph_(Gen, Index, Items, Robot, Human, Avail0, Lim, Graph)
+        ;   relevant_budget_(Index, Budget),
+            build_graph_(gctx(Level, Robot, Human, Matcher, Items, GoalKeys, Lim, Index),
+                         Budget, Avail0, _, Graph0)
+        ->  Graph = Graph0
+        ;   % the goal's graph spans much of the FOON: the whole one costs
+            % little more, and the kitchen's later queries reuse it
+            whole_graph_(Gen, Index, Items, Robot, Human, Avail0, Lim, Graph)
+        )
     ;   build_graph_(gctx(Level, Robot, Human, Matcher, Items, GoalKeys, Lim, Index),
-                     Avail0, Avail, Graph)
+                     inf, Avail0, Avail, Graph)
     ).
 
-% goal_keys_fast_(+Level, +Index, +Goal, -Keys): as goal_keys_/4; a node
-% goal is looked up in the level index
+% relevant_budget_(+Index, -Budget): the most units a goal's own graph
+% is built with before the whole FOON's graph is taken instead: an
+% eighth of the FOON, at least 500
+relevant_budget_(ix(Units, _, _, _, _), Budget) :-
+    assoc_size_(Units, N),
+    Budget is max(500, N // 8).
+
+assoc_size_(t, 0) :- !.
+assoc_size_(t(_, _, _, L, R), N) :-
+    assoc_size_(L, NL),
+    assoc_size_(R, NR),
+    N is NL + NR + 1.
+
+% goal_keys_fast_(+Level, +Index, +Goal, -Keys): as goal_keys_/4, as
+% numbers of the index (ix_id_/3); a node goal is looked up at once
 goal_keys_fast_(Level, Index, Goal, Keys) :-
     item_(Goal, Item),
     (   Item = node(L, Ss, Is),
         node_key(Level, node(L, Ss, Is), K),
         ix_has_key_(Index, K)
-    ->  Keys = [K]
-    ;   goal_keys_(Level, Goal, Keys, _)
+    ->  ix_id_(Index, K, Id),
+        Keys = [Id]
+    ;   goal_keys_(Level, Goal, Keys0, _),
+        maplist(ix_id_(Index), Keys0, Keys1),
+        sort(Keys1, Keys)
     ).
 
 % -------------------------------------------------------------------
 % The level index: per store and level, every unit's input and output
-% keys, the producers of every key and the set of keys.  Built once and
-% kept in a global variable; a marker in the store's level_cache/2
+% keys, the producers and the consumers of every key.  Keys are interned:
+% key number I is the I-th key in the standard order of terms, so that
+% comparing numbers compares keys (assoc orders, msort ties and the
+% missing-items candidates come out as they would with the keys
+% themselves); a key no unit mentions stays the term itself.  Built once
+% and kept in a global variable; a marker in the store's level_cache/2
 % relation, which merge.pl empties whenever a file is loaded (and
 % store_clear/1 too), says whether it is still valid.
+%
+% ix(Units, Prod, KeyIds, Keys, Cons)
+%   Units:  assoc Unit -> u(InKeys, OutKeys)   (inputs in position order,
+%           each once; outputs sorted)
+%   Prod:   assoc Key -> producers, by unit id
+%   KeyIds: assoc Key term -> number
+%   Keys:   keys(K1, ..., Kn), number -> key term
+%   Cons:   assoc Key -> consumers (units with the key as input), by id
 
 :- dynamic index_gen_/3.                % Store, Level, GlobalVariable
 
@@ -907,10 +945,70 @@ level_index_(Level, Gen, Index) :-
         nb_setval(Gen, Index)
     ).
 
-% kitchen_cached_(+Level, +Gen, +Kitchen, -Items, -Avail): the kitchen's
-% items and the keys it makes available; the last kitchen of each index
-% is kept, so that many goals asked of one kitchen convert it once
-kitchen_cached_(Level, Gen, Kitchen, Items, Avail, Uses) :-
+% build_index_(+Level, -Index): one pass over the objects of the level's
+% units; the keys are numbered by sorting, never looked up one by one
+build_index_(Level, ix(Units, Prod, KeyIds, Keys, Cons)) :-
+    findall(K-o(U, Role, P),
+            ( level_unit(Level, U),
+              unit_object(U, Role, P, L, Ss, Is),
+              node_key(Level, node(L, Ss, Is), K) ),
+            Occ0),
+    keysort(Occ0, Occ),
+    number_keys_(Occ, none, 0, KeyList, Numbered),
+    compound_name_arguments(Keys, keys, KeyList),
+    number_pairs_(KeyList, 1, KIs),
+    list_to_assoc(KIs, KeyIds),
+    msort(Numbered, ByUnit),            % o(U, Role, P, Key), grouped by unit
+    index_units_(ByUnit, UPairs),
+    list_to_assoc(UPairs, Units),
+    findall(K-U, ( member(U-u(_, Out), UPairs), member(K, Out) ), KUs0),
+    key_groups_(KUs0, Prod),
+    findall(K-U, ( member(U-u(In, _), UPairs), member(K, In) ), KCs0),
+    key_groups_(KCs0, Cons).
+
+% number_keys_(+SortedOcc, +Prev, +N, -Keys, -Numbered)
+number_keys_([], _, _, [], []).
+number_keys_([K-o(U, R, P)|T], Prev, N0, Keys, [o(U, R, P, N)|Ns]) :-
+    (   K == Prev
+    ->  N = N0, Keys = Keys1
+    ;   N is N0 + 1, Keys = [K|Keys1]
+    ),
+    number_keys_(T, K, N, Keys1, Ns).
+
+% number_pairs_(+Keys, +I, -Pairs): Keys numbered from I, as Key-I pairs
+number_pairs_([], _, []).
+number_pairs_([K|Ks], I, [K-I|Ps]) :-
+    I1 is I + 1,
+    number_pairs_(Ks, I1, Ps).
+
+index_units_([], []).
+index_units_([O|Os], [U-u(In, Out)|Ps]) :-
+    O = o(U, _, _, _),
+    unit_objects_([O|Os], U, In0, Out0, Rest),
+    list_to_set(In0, In),
+    sort(Out0, Out),
+    index_units_(Rest, Ps).
+
+unit_objects_([o(U0, Role, _, K)|Os], U, In, Out, Rest) :-
+    U0 == U,
+    !,
+    (   Role == input
+    ->  In = [K|In1], Out = Out1
+    ;   In = In1, Out = [K|Out1]
+    ),
+    unit_objects_(Os, U, In1, Out1, Rest).
+unit_objects_(Rest, _, [], [], Rest).
+
+key_groups_(KUs0, Assoc) :-
+    msort(KUs0, KUs),
+    group_pairs_by_key(KUs, Groups),
+    list_to_assoc(Groups, Assoc).
+
+% kitchen_cached_(+Level, +Gen, +Index, +Kitchen, -Items, -Avail, -Uses):
+% the kitchen's items and the keys it makes available; the last kitchen
+% of each index is kept, so that many goals asked of one kitchen convert
+% it once
+kitchen_cached_(Level, Gen, Index, Kitchen, Items, Avail, Uses) :-
     atom_concat(Gen, '_kitchen', Var),
     atom_concat(Gen, '_uses', UVar),
     (   nb_current(Var, k(Kitchen0, Items0, Avail0)),
@@ -919,7 +1017,7 @@ kitchen_cached_(Level, Gen, Kitchen, Items, Avail, Uses) :-
         (   nb_current(UVar, U0) -> Uses is U0 + 1 ; Uses = 1 ),
         nb_setval(UVar, Uses)
     ;   maplist(item_, Kitchen, Items),
-        kitchen_keys_(Level, Items, Avail),
+        kitchen_keys_(Level, Index, Items, Avail),
         Uses = 1,
         (   ground(Kitchen)
         ->  nb_setval(Var, k(Kitchen, Items, Avail)),
@@ -928,14 +1026,84 @@ kitchen_cached_(Level, Gen, Kitchen, Items, Avail, Uses) :-
         )
     ).
 
+% derivable_(+Gen, +Index, +Items, +Avail, -Usable, -Made): one forward
+% pass over the whole FOON from the kitchen, in time linear in its size
+% (Dowling and Gallier's counters for Horn clauses): a unit fires when
+% the count of its inputs neither available nor made drops to 0, and then
+% makes its outputs.  Usable: the units that fire (ordered); Made: the
+% keys they make that the kitchen lacks (ordered), exactly the derivable
+% keys.  Kept for the last kitchen of the index.
+derivable_(Gen, Index, Items, Avail, Usable, Made) :-
+    atom_concat(Gen, '_derivable', Var),
+    (   nb_current(Var, d(Items0, Usable0, Made0)),
+        Items0 == Items
+    ->  Usable = Usable0, Made = Made0
+    ;   forward_pass_(Index, Avail, Usable, Made),
+        nb_setval(Var, d(Items, Usable, Made))
+    ).
+
+forward_pass_(ix(Units, _, _, Keys, Cons), Avail, Usable, Made) :-
+    functor(Keys, _, NK),
+    functor(Have, have, NK),            % argument K bound: key K available or made
+    forall(( gen_assoc(K, Avail, _), integer(K) ), nb_setarg(K, Have, a)),
+    (   max_assoc(Units, MaxU, _) -> true ; MaxU = 0 ),
+    functor(Wait, wait, MaxU),          % argument U: U's inputs not yet had
+    assoc_to_list(Units, UPairs),
+    foldl(fp_init_(Have, Wait), UPairs, Ready, []),
+    fp_loop_(Ready, Units, Cons, Have, Wait, Fired, [], Made0, []),
+    sort(Fired, Usable),
+    sort(Made0, Made).
+
+fp_init_(Have, Wait, U-u(In, _), R0, R) :-
+    fp_missing_(In, Have, 0, N),
+    nb_setarg(U, Wait, N),
+    (   N =:= 0 -> R0 = [U|R] ; R0 = R ).
+
+fp_missing_([], _, N, N).
+fp_missing_([K|Ks], Have, N0, N) :-
+    arg(K, Have, H),
+    (   var(H) -> N1 is N0 + 1 ; N1 = N0 ),
+    fp_missing_(Ks, Have, N1, N).
+
+% fp_loop_(+Ready, ...): fire the ready units; Fired and Made are
+% difference lists
+fp_loop_([], _, _, _, _, F, F, M, M).
+fp_loop_([U|Us], Units, Cons, Have, Wait, [U|F0], F, M0, M) :-
+    get_assoc(U, Units, u(_, Out)),
+    fp_outputs_(Out, Cons, Have, Wait, Us, Us1, M0, M1),
+    fp_loop_(Us1, Units, Cons, Have, Wait, F0, F, M1, M).
+
+fp_outputs_([], _, _, _, R, R, M, M).
+fp_outputs_([K|Ks], Cons, Have, Wait, R0, R, M0, M) :-
+    arg(K, Have, H),
+    (   var(H)
+    ->  nb_setarg(K, Have, m),
+        M0 = [K|M1],
+        (   get_assoc(K, Cons, Cs) -> true ; Cs = [] ),
+        fp_consumers_(Cs, Wait, R0, R1)
+    ;   M1 = M0, R1 = R0
+    ),
+    fp_outputs_(Ks, Cons, Have, Wait, R1, R, M1, M).
+
+fp_consumers_([], _, R, R).
+fp_consumers_([C|Cs], Wait, R0, R) :-
+    arg(C, Wait, N0),
+    N is N0 - 1,
+    nb_setarg(C, Wait, N),
+    (   N =:= 0 -> R1 = [C|R0] ; R1 = R0 ),
+    fp_consumers_(Cs, Wait, R1, R).
+
 % whole_graph_(+Gen, +Index, +Items, +Robot, +Human, +Avail, +Lim, -Graph)
 %
-% The graph of the whole FOON for a kitchen and profiles: every unit with
-% its rates, the derivable keys and the usable producers, built once and
+% The graph of the whole FOON for a kitchen and profiles, built once and
 % kept for the last kitchen of the index (profile changes show in
 % robot_profile_version/2), so that queries after the first pay for the
-% search only.  Equal to the relevant graph of any goal where that graph
-% reaches (the search never leaves it).
+% search only.  The forward pass (derivable_/6) first cuts the FOON to
+% its usable units; Knuth's pass and the producers' order then work on
+% those alone, which changes no value (a unit with an input that cannot
+% be made never fires in Knuth's pass).  Equal to the relevant graph of
+% any goal where that graph reaches (the search never leaves it), except
+% that it holds no unusable unit, which no tree has.
 whole_graph_(Gen, Index, Items, Robot, Human, Avail, Lim, Graph) :-
     atom_concat(Gen, '_graph', Var),
     robot_profile_version(Robot, RV),
@@ -945,57 +1113,47 @@ whole_graph_(Gen, Index, Items, Robot, Human, Avail, Lim, Graph) :-
         Key0 == Key,
         Items0 == Items
     ->  Graph = Graph0
-    ;   Index = ix(Units, IxProd, _),
-        assoc_to_list(Units, UPairs),
+    ;   derivable_(Gen, Index, Items, Avail, Usable, _),
+        Index = ix(Units, _, _, _, _),
         findall(U-u(In, Out, R, H),
-                ( member(U-u(In, Out), UPairs),
+                ( member(U, Usable),
+                  get_assoc(U, Units, u(In, Out)),
                   tick_(Lim),
                   unit_rate(Robot, U, R),
                   unit_human_rate(Human, U, H) ), IPairs),
         list_to_assoc(IPairs, Info),
-        assoc_to_list(IxProd, KPs),
-        exclude(pair_key_in_(Avail), KPs, KPs1),
-        list_to_assoc(KPs1, AllProd),
-        knuth_(prob, Avail, AllProd, Info, Derivable, _),
+        empty_assoc(None),
+        knuth_(prob, Avail, None, Info, Derivable, _),
+        findall(K-U, ( member(U-u(_, Out, _, _), IPairs),
+                       member(K, Out),
+                       \+ get_assoc(K, Avail, _) ), KUs0),
+        key_groups_(KUs0, AllProd),
         usable_producers_(AllProd, Info, Avail, Derivable, Prod),
         Graph = g(Prod, Info, Derivable, AllProd,
                   lazy(none, Prod, Info, Avail, Derivable), true),
         nb_setval(Var, wg(Items, Key, Graph))
     ).
 
-build_index_(Level, ix(Units, Prod, Keys)) :-
-    findall(U-u(In, Out),
-            ( level_unit(Level, U),
-              unit_keys_(Level, U, input, In),
-              unit_keys_(Level, U, output, Out0),
-              sort(Out0, Out) ),
-            Pairs),
-    list_to_assoc(Pairs, Units),
-    findall(K-U, ( member(U-u(_, Out), Pairs), member(K, Out) ), KUs0),
-    keysort(KUs0, KUs),
-    group_pairs_by_key(KUs, Groups0),
-    maplist([K-Us0, K-Us]>>sort(Us0, Us), Groups0, Groups),
-    list_to_assoc(Groups, Prod),
-    findall(K-t, ( member(_-u(In, Out), Pairs), ( member(K, In) ; member(K, Out) ) ), Ks0),
-    sort(Ks0, Ks),
-    list_to_assoc(Ks, Keys).
-
-pair_key_in_(Assoc, K-_) :-
-    get_assoc(K, Assoc, _).
-
 forget_index_(Gen) :-
-    forall(member(Suffix, ['', '_kitchen', '_uses', '_graph']),
+    forall(member(Suffix, ['', '_kitchen', '_uses', '_graph', '_derivable']),
            ( atom_concat(Gen, Suffix, V),
              ( nb_current(V, _) -> nb_delete(V) ; true ) )).
 
-ix_has_key_(ix(_, _, Keys), K) :- get_assoc(K, Keys, _).
+ix_has_key_(ix(_, _, KeyIds, _, _), K) :- get_assoc(K, KeyIds, _).
 
-ix_producers_(ix(_, Prod, _), K, Us) :-
+% ix_id_(+Index, +Key, -Id): the number of a key (the key itself if no
+% unit mentions it); ix_key_(+Index, +Id, -Key) the other way
+ix_id_(ix(_, _, KeyIds, _, _), K, Id) :-
+    (   get_assoc(K, KeyIds, Id0) -> Id = Id0 ; Id = K ).
+
+ix_key_(ix(_, _, _, Keys, _), Id, K) :-
+    (   integer(Id) -> arg(Id, Keys, K) ; K = Id ).
+
+ix_producers_(ix(_, Prod, _, _, _), K, Us) :-
     (   get_assoc(K, Prod, Us0) -> Us = Us0 ; Us = [] ).
 
-ix_unit_(ix(Units, _, _), U, In, Out) :-
+ix_unit_(ix(Units, _, _, _, _), U, In, Out) :-
     get_assoc(U, Units, u(In, Out)).
-
 % time_limited_(+Options, :Goal): Goal (det) within the timeout of
 % Options, whatever it does (the search also watches the clock, but
 % building the index or a large graph does not)
@@ -1049,38 +1207,68 @@ depth_ok_(Lim, N) :-
     ;   throw(error(query_limit(depth, D), context(task_tree/4, _)))
     ).
 
-% kitchen_keys_(+Level, +Items, -Avail)
+% kitchen_keys_(+Level, +Index, +Items, -Avail): the kitchen's keys, as
+% numbers of the index (a key no unit mentions stays a term), found by
+% merging the sorted keys with the index's
+kitchen_keys_(Level, Index, Items, Avail) :-
+    foldl(item_keys_(Level), Items, Ks0, []),
+    sort(Ks0, Ks),
+    Index = ix(_, _, _, Keys, _),
+    compound_name_arguments(Keys, _, KeyList),
+    join_ids_(Ks, KeyList, 1, Ids0),
+    sort(Ids0, Ids),
+    findall(I-kitchen, member(I, Ids), Pairs),
+    list_to_assoc(Pairs, Avail).
 
-kitchen_keys_(Level, Items, Avail) :-
-    empty_assoc(A0),
-    foldl(item_keys_(Level), Items, A0, Avail).
+% kitchen_term_keys_(+Level, +Items, -Avail): the same with key terms
+kitchen_term_keys_(Level, Items, Avail) :-
+    foldl(item_keys_(Level), Items, Ks0, []),
+    sort(Ks0, Ks),
+    findall(K-kitchen, member(K, Ks), Pairs),
+    list_to_assoc(Pairs, Avail).
 
-item_keys_(Level, node(L, Ss, Is), A0, A) :- !,
-    node_key(Level, node(L, Ss, Is), K),
-    put_assoc(K, A0, kitchen, A).
-item_keys_(Level, Item, A0, A) :-
+% item_keys_(+Level, +Item, -Keys, ?Tail): difference list
+item_keys_(Level, node(L, Ss, Is), [K|T], T) :- !,
+    node_key(Level, node(L, Ss, Is), K).
+item_keys_(Level, Item, Ks, T) :-
     findall(K, ( candidate_node_(Item, N),
                  item_key_match_(Level, Item, N),
                  node_key(Level, N, K) ), Ks0),
-    sort(Ks0, Ks),
-    foldl([K, B0, B]>>put_assoc(K, B0, kitchen, B), Ks, A0, A).
+    sort(Ks0, Ks1),
+    append(Ks1, T, Ks).
 
-% build_graph_(+Ctx, +Avail0, -Avail, -Graph)
+% join_ids_(+Keys, +IndexKeys, +I, -Ids): both sorted; IndexKeys numbered
+% from I
+join_ids_([], _, _, []) :- !.
+join_ids_(Ks, [], _, Ks) :- !.
+join_ids_([K|Ks], [X|Xs], I, Ids) :-
+    compare(O, K, X),
+    (   O == (=)
+    ->  Ids = [I|Ids1], I1 is I + 1, join_ids_(Ks, Xs, I1, Ids1)
+    ;   O == (<)
+    ->  Ids = [K|Ids1], join_ids_(Ks, [X|Xs], I, Ids1)
+    ;   I1 is I + 1, join_ids_([K|Ks], Xs, I1, Ids)
+    ).
 
-build_graph_(Ctx, Avail0, Avail, g(Prod, Info, Derivable, AllProd, Bounds, false)) :-
+% build_graph_(+Ctx, +Budget, +Avail0, -Avail, -Graph): the goal's
+% relevant graph; fails if it would hold more than Budget units (`inf`:
+% no limit)
+
+build_graph_(Ctx, Budget, Avail0, Avail, g(Prod, Info, Derivable, AllProd, Bounds, false)) :-
     Ctx = gctx(_, _, _, _, _, GoalKeys, _, _),
     empty_assoc(P0),
     empty_assoc(I0),
-    bfs_(GoalKeys, Ctx, Avail0, Avail, P0, AllProd, I0, Info),
+    bfs_(GoalKeys, Ctx, budget(Budget), Avail0, Avail, P0, AllProd, I0, Info),
     knuth_(prob, Avail, AllProd, Info, Derivable, _),
     usable_producers_(AllProd, Info, Avail, Derivable, Prod),
     Bounds = lazy(none, Prod, Info, Avail, Derivable).   % made when needed
 
 % object_bounds_(+Prod, +Info, +Avail, +Derivable, -Bounds)
 %
-% Bounds is b(Bits, Closure, H, Cap): Cap is the best robot rate of any
-% unit, which no tree beats (it has a robot step, and no factor exceeds
-% 1); Bits gives every unit a bit; Closure
+% Bounds is b(Bits, Closure, H, Cap), made for the usable units only (the
+% producers of Prod; every unit of a tree is one): Cap is the best robot
+% rate of any, which no tree beats (it has a robot step, and no factor
+% exceeds 1); Bits gives every usable unit a bit; Closure
 % every derivable key the set (an integer bitset) of the usable units
 % that could take part in making it (its backward closure); H every
 % derivable key an upper bound on the probability of any set of units
@@ -1096,12 +1284,13 @@ build_graph_(Ctx, Avail0, Avail, g(Prod, Info, Derivable, AllProd, Bounds, false
 % iteration may stop at any round.
 %
 % Closures and H cost time and space quadratic in the graph; above the
-% flag foonlogic_bounds_max_units (2000) units they are left out (Bits =
+% flag foonlogic_bounds_max_units (2000) usable units they are left out (Bits =
 % Closure = H = none) and the bound uses the producers' best rates only.
 object_bounds_(Prod, Info, Avail, Derivable, b(Bits, Closure, H, Cap)) :-
-    assoc_to_keys(Info, Us),
-    assoc_to_values(Info, UIs),
-    foldl([u(_, _, R, _), C0a, Ca]>>(Ca is max(C0a, R)), UIs, 0.0, Cap),
+    assoc_to_values(Prod, Uss),         % the usable units: no tree has another
+    append(Uss, Us0),
+    sort(Us0, Us),
+    max_rate_(Us, Info, Cap),
     length(Us, NU),
     current_prolog_flag(foonlogic_bounds_max_units, MaxU),
     (   NU > MaxU
@@ -1201,35 +1390,38 @@ independent_product_([F-Set|T], Used, P0, P) :-
     ),
     independent_product_(T, Used1, P1, P).
 
-bfs_([], _, A, A, P, P, I, I).
-bfs_([K|Ks], Ctx, A0, A, P0, P, I0, I) :-
+bfs_([], _, _, A, A, P, P, I, I).
+bfs_([K|Ks], Ctx, B, A0, A, P0, P, I0, I) :-
     (   ( get_assoc(K, A0, _) ; get_assoc(K, P0, _) )
-    ->  bfs_(Ks, Ctx, A0, A, P0, P, I0, I)
+    ->  bfs_(Ks, Ctx, B, A0, A, P0, P, I0, I)
     ;   substitute_(Ctx, K, A0, A1)
-    ->  bfs_(Ks, Ctx, A1, A, P0, P, I0, I)
+    ->  bfs_(Ks, Ctx, B, A1, A, P0, P, I0, I)
     ;   Ctx = gctx(_, _, _, _, _, _, Lim, Index),
         tick_(Lim),
         ix_producers_(Index, K, Us),
         put_assoc(K, P0, Us, P1),
-        foldl(unit_info_(Ctx), Us, I0-Ks, I1-Ks1),
-        bfs_(Ks1, Ctx, A0, A, P1, P, I1, I)
+        foldl(unit_info_(Ctx, B), Us, I0-Ks, I1-Ks1),
+        bfs_(Ks1, Ctx, B, A0, A, P1, P, I1, I)
     ).
 
-substitute_(gctx(Level, _, _, Matcher, Items, GoalKeys, _, _), K, A0, A) :-
+substitute_(gctx(Level, _, _, Matcher, Items, GoalKeys, _, Index), Id, A0, A) :-
     Matcher \== exact,
-    \+ memberchk(K, GoalKeys),
+    \+ memberchk(Id, GoalKeys),
+    ix_key_(Index, Id, K),
     key_node_(Level, K, Needed),
     once(kitchen_has(Matcher, Level, Needed, Items, Have, Note)),
-    put_assoc(K, A0, subst(Have, Note), A).
+    put_assoc(Id, A0, subst(Have, Note), A).
 
 key_node_(3, N, N).
 key_node_(2, L-Ss, node(L, Ss, [])).
 key_node_(1, L, node(L, [], [])) :- atom(L).
 
-unit_info_(Ctx, U, I0-Ks0, I-Ks) :-
+unit_info_(Ctx, B, U, I0-Ks0, I-Ks) :-
     (   get_assoc(U, I0, _)
     ->  I = I0, Ks = Ks0
-    ;   Ctx = gctx(_, Robot, Human, _, _, _, _, Index),
+    ;   arg(1, B, N0),
+        (   N0 == inf -> true ; N0 > 0, N is N0 - 1, nb_setarg(1, B, N) ),
+        Ctx = gctx(_, Robot, Human, _, _, _, _, Index),
         ix_unit_(Index, U, In, Out),
         unit_rate(Robot, U, R),
         unit_human_rate(Human, U, H),
@@ -1289,37 +1481,53 @@ input_value_(Avail, Derivable, K, pv(P0, Z0), V) :-
 
 knuth_(Mode, Avail, Prod, Info, Final, Unsettled) :-
     assoc_to_list(Info, UIs),
-    empty_assoc(Cons0),
-    empty_assoc(Wait0),
+    findall(K-U, ( member(U-u(In, _, _, _), UIs),
+                   member(K, In),
+                   \+ get_assoc(K, Avail, _) ), KUs),
+    key_groups_(KUs, Cons),
+    % a slot s(Value, Offered) per key some unit outputs: Value once
+    % settled, Offered the best priority offered so far (both set in place)
+    findall(K-s(_, _), ( member(_-u(_, Out, _, _), UIs),
+                         member(K, Out),
+                         \+ get_assoc(K, Avail, _) ), KSs0),
+    sort(1, @<, KSs0, KSs),
+    list_to_assoc(KSs, Slots),
     empty_assoc(H0),                    % the priority queue: an AVL tree
-    foldl(knuth_init_(Mode, Avail), UIs, s(Cons0, Wait0, H0), s(Cons, Wait, H)),
-    empty_assoc(F0),
-    knuth_loop_(Mode, H, Cons, Wait, Avail, Info, F0, Final),
+    foldl(knuth_init_(Mode, Avail, Slots), UIs, WPs, H0, H),
+    list_to_assoc(WPs, Wait),           % unit -> w(Inputs not yet settled)
+    knuth_loop_(Mode, H, Cons, Wait, Avail, Info, Slots),
+    findall(K-V, ( member(K-s(V, _), KSs), nonvar(V) ), FPs),
+    list_to_assoc(FPs, Final),
     assoc_to_keys(Prod, Ks),
     exclude(in_assoc_(Final), Ks, Unsettled).
 
-knuth_init_(Mode, Avail, U-u(In, Out, R, _), s(C0, W0, H0), s(C, W, H)) :-
+knuth_init_(Mode, Avail, Slots, U-u(In, Out, R, _), U-w(N), H0, H) :-
     exclude(in_assoc_(Avail), In, Need),
     length(Need, N),
-    put_assoc(U, W0, N, W),
-    foldl(add_consumer_(U), Need, C0, C),
     (   N =:= 0
-    ->  empty_assoc(F),
-        unit_value_(Mode, R, In, Avail, F, V),
-        offer_(Mode, Out, Avail, V, H0, H)
+    ->  unit_value_(Mode, R, In, Avail, Slots, V),
+        offer_(Mode, Out, Avail, Slots, V, H0, H)
     ;   H = H0
     ).
 
-offer_(Mode, Out, Avail, V, H0, H) :-
+offer_(Mode, Out, Avail, Slots, V, H0, H) :-
     priority_(Mode, V, Pr),
-    foldl(offer_key_(Avail, Pr, V), Out, H0, H).
+    foldl(offer_key_(Avail, Slots, Pr, V), Out, H0, H).
 
-offer_key_(Avail, Pr, V, K, H0, H) :-
-    (   get_assoc(K, Avail, _) -> H = H0 ; put_assoc(q(Pr, K), H0, V, H) ).
-
-add_consumer_(U, K, C0, C) :-
-    (   get_assoc(K, C0, L) -> true ; L = [] ),
-    put_assoc(K, C0, [U|L], C).
+% a key is queued only when offered better than before (the first settled
+% value of a key is the best offered, so no answer changes)
+offer_key_(Avail, Slots, Pr, V, K, H0, H) :-
+    (   get_assoc(K, Avail, _)
+    ->  H = H0
+    ;   get_assoc(K, Slots, S),
+        arg(1, S, Settled),
+        arg(2, S, Offered),
+        var(Settled),
+        ( var(Offered) ; Pr @< Offered )
+    ->  nb_setarg(2, S, Pr),
+        put_assoc(q(Pr, K), H0, V, H)
+    ;   H = H0
+    ).
 
 in_assoc_(Assoc, K) :-
     get_assoc(K, Assoc, _).
@@ -1327,7 +1535,7 @@ in_assoc_(Assoc, K) :-
 priority_(prob, pv(P, Z), p(NP, Z)) :- NP is -P.
 priority_(miss, V, V).
 
-% unit_value_(+Mode, +R, +In, +Avail, +Final, -V): settled inputs give
+% unit_value_(+Mode, +R, +In, +Avail, +Slots, -V): settled inputs give
 % their value; available ones 1 (prob) or, in Mode miss, the number in
 % Avail (a missing leaf costs 1) or 0 (the kitchen).
 unit_value_(prob, R, In, Avail, F, V) :-
@@ -1337,37 +1545,44 @@ unit_value_(miss, _, In, Avail, F, V) :-
 
 prob_input_(Avail, F, K, pv(P0, Z0), V) :-
     (   get_assoc(K, Avail, _) -> V = pv(P0, Z0)
-    ;   get_assoc(K, F, pv(X, Z)) -> P is P0 * X, Z1 is Z0 + Z, V = pv(P, Z1)
+    ;   settled_(F, K, pv(X, Z)) -> P is P0 * X, Z1 is Z0 + Z, V = pv(P, Z1)
     ;   V = pv(0.0, Z0)
     ).
 
 miss_input_(Avail, F, K, V0, V) :-
     (   get_assoc(K, Avail, X)
     ->  (   number(X) -> V is V0 + X ; V = V0 )
-    ;   get_assoc(K, F, X) -> V is V0 + X
+    ;   settled_(F, K, X) -> V is V0 + X
     ;   V is V0 + 1000
     ).
 
-knuth_loop_(Mode, H0, Cons, Wait0, Avail, Info, F0, F) :-
+settled_(Slots, K, V) :-
+    get_assoc(K, Slots, s(V0, _)),
+    nonvar(V0),
+    V = V0.
+
+knuth_loop_(Mode, H0, Cons, Wait, Avail, Info, Slots) :-
     (   del_min_assoc(H0, q(_, K), V, H1)
-    ->  (   get_assoc(K, F0, _)
-        ->  knuth_loop_(Mode, H1, Cons, Wait0, Avail, Info, F0, F)
-        ;   put_assoc(K, F0, V, F1),
+    ->  get_assoc(K, Slots, S),
+        (   arg(1, S, Settled), nonvar(Settled)
+        ->  knuth_loop_(Mode, H1, Cons, Wait, Avail, Info, Slots)
+        ;   nb_setarg(1, S, V),
             (   get_assoc(K, Cons, Us) -> true ; Us = [] ),
-            foldl(knuth_fire_(Mode, Avail, Info, F1), Us, Wait0-H1, Wait1-H2),
-            knuth_loop_(Mode, H2, Cons, Wait1, Avail, Info, F1, F)
+            foldl(knuth_fire_(Mode, Avail, Info, Wait, Slots), Us, H1, H2),
+            knuth_loop_(Mode, H2, Cons, Wait, Avail, Info, Slots)
         )
-    ;   F = F0
+    ;   true
     ).
 
-knuth_fire_(Mode, Avail, Info, F, U, W0-H0, W-H) :-
-    get_assoc(U, W0, N0),
+knuth_fire_(Mode, Avail, Info, Wait, Slots, U, H0, H) :-
+    get_assoc(U, Wait, W),
+    arg(1, W, N0),
     N is N0 - 1,
-    put_assoc(U, W0, N, W),
+    nb_setarg(1, W, N),
     (   N =:= 0
     ->  get_assoc(U, Info, u(In, Out, R, _)),
-        unit_value_(Mode, R, In, Avail, F, V),
-        offer_(Mode, Out, Avail, V, H0, H)
+        unit_value_(Mode, R, In, Avail, Slots, V),
+        offer_(Mode, Out, Avail, Slots, V, H0, H)
     ;   H = H0
     ).
 
@@ -1920,13 +2135,15 @@ greedy_solvable_(P) :-
     p_graph(P, none),
     !,
     P = p(Level, GKs, Avail0, _, _, Lim, Items, Matcher, Index, Robot-Human, Gen),
-    (   atom_concat(Gen, '_uses', UVar), nb_current(UVar, Uses), Uses >= 2
-    ->  Avail = Avail0,
-        whole_graph_(Gen, Index, Items, Robot, Human, Avail0, Lim, Graph)
+    (   Matcher == exact
+    ->  derivable_(Gen, Index, Items, Avail0, _, Made),
+        member(K, GKs),
+        ( get_assoc(K, Avail0, _) ; ord_memberchk(K, Made) ),
+        !
     ;   build_graph_(gctx(Level, Robot, Human, Matcher, Items, GKs, Lim, Index),
-                     Avail0, Avail, Graph)
-    ),
-    p_solvable(p(Level, GKs, Avail, Graph, 0, Lim, Items, Matcher, Index, Robot-Human, Gen)).
+                     inf, Avail0, Avail, Graph),
+        p_solvable(p(Level, GKs, Avail, Graph, 0, Lim, Items, Matcher, Index, Robot-Human, Gen))
+    ).
 greedy_solvable_(P) :-
     p_solvable(P).
 
@@ -2175,8 +2392,10 @@ mgen_(P, MProd, Missable, Needs0, C0, S0, O0, Miss0, Top, C, S, Miss) :-
     ).
 
 % the object the consumer needs (its level-3 node), or the goal's
-miss_node_(P, Cons, K, Node) :-
+miss_node_(P, Cons, Id, Node) :-
     p_level(P, Level),
+    p_index(P, Index),
+    ix_key_(Index, Id, K),
     (   Cons == goal
     ->  (   Level =:= 3 -> Node = K
         ;   key_node_(Level, K, node(L, _, _)),
