@@ -3,7 +3,8 @@
 ``execute`` retrieves a task tree and runs it with a simulated robot and a
 scripted (or interactive) human, writing a rerun recording; ``run`` is the
 main job on the embedded examples with no arguments; ``replay`` opens a
-recording in the rerun viewer; ``log summary`` reads one back.
+recording in the rerun viewer (or, with ``--serve``, serves it over gRPC
+and the web viewer, opening nothing); ``log summary`` reads one back.
 """
 
 from __future__ import annotations
