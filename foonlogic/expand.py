@@ -111,7 +111,10 @@ def expand(kb: KnowledgeBase, threshold: float, source: str | SimilaritySource =
         The least similarity, 0 to 1, for a label to substitute another.
     source : str or SimilaritySource
         Where the similarity scores come from (``"wordnet"``, ``"glove"``,
-        ``"overrides"``); the overrides always win.
+        ``"overrides"``); the overrides always win.  Scores computed before,
+        in any process, are read from the source's disk cache
+        (``get_source(name, cache=False)`` for none; see
+        :mod:`foonlogic.similarity.cache`).
     vocabulary : iterable of str
         More labels that may substitute (a kitchen's objects, say); the
         labels of ``kb`` and of the category file always may.

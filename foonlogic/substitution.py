@@ -127,7 +127,9 @@ def retrieve_substituted(kb: KnowledgeBase, goal, kitchen: Iterable, *, threshol
         The least similarity of a stand-in.
     source : str or SimilaritySource
         The similarity source; the pairs needed (every label of ``kb``
-        against every kitchen label) are scored and cached first.
+        against every kitchen label) are scored and cached first (read
+        from the source's disk cache when scored before, see
+        :mod:`foonlogic.similarity.cache`).
     category : bool
         Let an object of the same category stand in too.
     similarity : bool
