@@ -3,6 +3,8 @@
           ]).
 :- use_module(library(plunit)).
 :- use_module(library(error), [must_be/2, existence_error/2]).
+:- use_module(library(gensym), [gensym/2]).
+:- use_module(store, [store_create/1, store_drop/1, with_store/2]).
 
 /** <module> Running the plunit tests of a .plt file
 
@@ -16,7 +18,9 @@ run_test_file/2 loads the file (again if it changed) into a module of
 its own, `plt_<name>`, so that the helper predicates of different test
 files cannot clash in one process; runs exactly the test units the file
 defines; and reports the counts instead of failing, so that the caller
-can tell "a test failed" from "no test ran".
+can tell "a test failed" from "no test ran".  The tests run in a fresh
+store of their own (see store.pl), dropped afterwards, so that a test that
+clears or loads the current store cannot touch the caller's FOON.
 */
 
 %!  run_test_file(+File, -Summary:dict) is det.
@@ -24,7 +28,7 @@ can tell "a test failed" from "no test ran".
 %   Loads File, runs the plunit units it defines and gives Summary, a
 %   dict with the keys `total`, `passed`, `failed`, `timeout` and
 %   `blocked` (numbers of tests).  Test output goes to the user_error
-%   stream.
+%   stream.  The tests see a new, empty store as the current store.
 %
 %   @error existence_error(source_sink, File) if File does not exist.
 %   @error existence_error(plunit_unit, File) if File defines no test
@@ -46,6 +50,9 @@ run_test_file(File0, Summary) :-
     ->  existence_error(plunit_unit, File)
     ;   true
     ),
-    run_tests(Units, [summary(S)]),
+    gensym(plt_store_, Store),
+    setup_call_cleanup(store_create(Store),
+                       once(with_store(Store, run_tests(Units, [summary(S)]))),
+                       store_drop(Store)),
     Summary = _{total: S.total, passed: S.passed, failed: S.failed,
                 timeout: S.timeout, blocked: S.blocked}.

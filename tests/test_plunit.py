@@ -48,3 +48,12 @@ def test_file_without_tests(kb, tmp_path):
     empty.write_text("% no tests here\n")
     with pytest.raises(PrologError, match="plunit_unit"):
         kb.call("run_tests", file=str(empty))
+
+
+def test_plunit_runs_in_a_store_of_its_own(kb):
+    # retrieval.plt clears the current store in its fixtures; the FOON of
+    # the knowledge base that runs it must stay as it was.
+    before = kb.stats(3)
+    summary = kb.call("run_tests", file=str(TESTS / "retrieval.plt"))
+    assert summary["failed"] == 0
+    assert kb.stats(3) == before and before.units > 0
