@@ -306,10 +306,14 @@ def test_changed_wordnet_data_is_another_fingerprint(fresh_wordnet, tmp_path):
 
 # -- the fast scorer is NLTK's Wu-Palmer -------------------------------------------
 
-def test_fast_wup_equals_nltk(fresh_wordnet, kb):
+KITCHEN = ["apple", "banana", "bread", "butter", "carrot", "cheese", "chicken", "egg", "flour",
+           "garlic", "lemon", "milk", "oil", "pepper", "potato", "rice", "salt", "tomato",
+           "cup", "fork", "glass", "ladle", "oven", "pan", "plate", "spoon", "whisk", "blender"]
+
+
+def test_fast_wup_equals_nltk(fresh_wordnet):
     src = fresh_wordnet()
-    labels = sorted(set(kb.call("store_labels")) | set(LABELS))
-    senses = {s for label in labels for s in src.synsets(label)}
+    senses = {s for label in KITCHEN + LABELS for s in src.synsets(label)}
     assert len(senses) > 50
     for x, y in itertools.product(sorted(senses), repeat=2):
         assert src._wup(x, y) == x.wup_similarity(y), (x, y)
