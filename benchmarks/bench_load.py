@@ -34,8 +34,6 @@ import json
 import os
 import platform
 import resource
-import shutil
-import statistics
 import subprocess
 import sys
 import tempfile
@@ -44,9 +42,12 @@ from datetime import date
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+from _common import cpu_model, load_average, mem_total, swipl, swipl_version  # noqa: E402
+
 DATA = ROOT / "benchmarks" / "data"
 SAMPLE = Path(os.environ.get("FOONLOGIC_SHARED_DIR", ROOT.parent / "shared")) / "foon-sample"
-SWIPL = ROOT / ".swipl" / "bin" / "swipl"
 
 SCENARIOS = ["sample", "syn2400", "syn10k", "syn100k", "syn100k-cache"]
 SIZES = {"syn2400": 2_400, "syn10k": 10_000, "syn100k": 100_000, "syn100k-cache": 100_000}
@@ -125,8 +126,7 @@ _SWIPL_GOAL = (
 def run_swipl(paths: list[Path]) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "result.json"
-        swipl = str(SWIPL) if SWIPL.exists() else shutil.which("swipl")
-        subprocess.run([swipl, "-q", "-g", "use_module(library(http/json))", "-g", _SWIPL_GOAL,
+        subprocess.run([swipl(), "-q", "-g", "use_module(library(http/json))", "-g", _SWIPL_GOAL,
                         "-t", "halt", str(ROOT / "kb" / "foon.pl"), "--", str(out),
                         *map(str, paths)], check=True, stdin=subprocess.DEVNULL)
         return json.loads(out.read_text())
@@ -143,26 +143,9 @@ def run_python(paths: list[Path], cache: Path | None = None) -> dict:
 # -- the benchmark -------------------------------------------------------------
 
 def machine() -> str:
-    cpu = "unknown CPU"
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    mem = "?"
-    try:
-        for line in Path("/proc/meminfo").read_text().splitlines():
-            if line.startswith("MemTotal"):
-                mem = f"{int(line.split()[1]) / 1024 / 1024:.1f} GiB"
-    except OSError:
-        pass
-    swipl = str(SWIPL) if SWIPL.exists() else shutil.which("swipl") or "swipl"
-    version = subprocess.run([swipl, "--version"], capture_output=True, text=True).stdout.strip()
-    load = "/".join(f"{x:.1f}" for x in os.getloadavg())
-    return (f"{os.cpu_count()} cores (`nproc`), {cpu}, {mem} RAM, {platform.system()} "
-            f"{platform.release()}, Python {platform.python_version()}, {version}; "
+    load = "/".join(f"{x:.1f}" for x in load_average())
+    return (f"{os.cpu_count()} cores (`nproc`), {cpu_model()}, {mem_total()} RAM, {platform.system()} "
+            f"{platform.release()}, Python {platform.python_version()}, {swipl_version()}; "
             f"load average at the start {load}")
 
 

@@ -27,6 +27,9 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+from _common import add_random_search_args  # noqa: E402
 
 from foonlogic.expand import expand  # noqa: E402
 from foonlogic.experiment import PUBLISHED_MS, PUBLISHED_SUCCESSES, random_search  # noqa: E402
@@ -37,14 +40,7 @@ from foonlogic.similarity import get_source  # noqa: E402
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--corpus", default=str(ROOT.parent / "shared" / "foon-sample"),
-                    help="directory of FOON files merged into FOON-REG (default: %(default)s)")
-    ap.add_argument("--trials", type=int, default=10, help="trials (default: %(default)s)")
-    ap.add_argument("--goals", type=int, default=50,
-                    help="random goals per trial (default: %(default)s)")
-    ap.add_argument("--kitchen-fraction", type=float, default=0.5,
-                    help="share of the starting objects in each trial's kitchen "
-                         "(default: %(default)s)")
+    add_random_search_args(ap, "directory of FOON files merged into FOON-REG")
     ap.add_argument("--timeout", type=float, default=5.0,
                     help="seconds per search; a search past it counts as unsolved "
                          "(default: %(default)s)")
@@ -54,7 +50,6 @@ def main() -> int:
                     help="threshold of FOON-EXP and SUB in the random search (default: %(default)s)")
     ap.add_argument("--source", default="wordnet",
                     help="similarity source (default: %(default)s)")
-    ap.add_argument("--seed", type=int, default=0, help="random seed (default: %(default)s)")
     ap.add_argument("--retrieval", default="greedy", choices=["greedy", "optimal"],
                     help="retrieval method of the searches (default: %(default)s)")
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "data"),

@@ -26,7 +26,6 @@ import argparse
 import json
 import os
 import platform
-import shutil
 import statistics
 import subprocess
 import sys
@@ -40,6 +39,9 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+from _common import add_random_search_args, cpu_model, load_average, swipl, swipl_version  # noqa: E402
 from foonlogic.engine import get_engine  # noqa: E402
 from foonlogic.kb import EXAMPLES, KnowledgeBase  # noqa: E402
 from foonlogic.retrieval import retrieve  # noqa: E402
@@ -47,11 +49,6 @@ from foonlogic.weights import load_profile  # noqa: E402
 
 NAO = EXAMPLES / "robots" / "nao.tsv"
 TABLE_6_4_REG_MS = 2240.2
-
-
-def swipl() -> str:
-    local = ROOT / ".swipl" / "bin" / "swipl"
-    return str(local) if local.exists() else (shutil.which("swipl") or "swipl")
 
 
 def stats(ms: list[float]) -> tuple[float, float, float]:
@@ -66,19 +63,9 @@ def fmt(ms: list[float]) -> str:
 
 
 def machine() -> str:
-    cpu = "unknown CPU"
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
-    ver = subprocess.run([swipl(), "--version"], capture_output=True, text=True).stdout.strip()
-    return (f"{date.today().isoformat()}, {platform.machine()}, {os.cpu_count()} cores ({cpu}), "
-            f"Python {platform.python_version()}, {ver}, engine {get_engine().name}, "
-            f"load average {load:.1f} at the start")
+    return (f"{date.today().isoformat()}, {platform.machine()}, {os.cpu_count()} cores "
+            f"({cpu_model()}), Python {platform.python_version()}, {swipl_version()}, "
+            f"engine {get_engine().name}, load average {load_average()[0]:.1f} at the start")
 
 
 def prolog_bench(paths, profile, ms, sample="all", timeout=7200, query_timeout=None) -> dict:
@@ -199,22 +186,13 @@ def section_synthetic(sizes, sample: int, ms) -> None:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--corpus", default=str(ROOT.parent / "shared" / "foon-sample"),
-                    help="directory of FOON files merged into the corpus (default: %(default)s)")
     ap.add_argument("--sections", nargs="+", default=["corpus", "random", "synthetic"],
                     choices=["corpus", "random", "synthetic"],
                     help="which benchmarks to run (default: all three)")
     ap.add_argument("--human-steps", type=int, nargs="+", default=[0, 1, 2, 3], metavar="M",
                     help="human-step counts M timed for the optimal method (default: 0 1 2 3)")
-    ap.add_argument("--trials", type=int, default=10,
-                    help="random-search trials (default: %(default)s)")
-    ap.add_argument("--goals", type=int, default=50,
-                    help="random goals per trial (default: %(default)s)")
-    ap.add_argument("--kitchen-fraction", type=float, default=0.5,
-                    help="share of the starting objects in each trial's kitchen "
-                         "(default: %(default)s)")
-    ap.add_argument("--seed", type=int, default=0,
-                    help="random seed of the random-search trials (default: %(default)s)")
+    add_random_search_args(ap, "directory of FOON files merged into the corpus",
+                           "random seed of the random-search trials (default: %(default)s)")
     ap.add_argument("--synthetic", type=int, nargs="+", default=[10000, 100000], metavar="N",
                     help="sizes in units of the synthetic FOONs (made in benchmarks/data/ if "
                          "missing; default: 10000 100000)")

@@ -265,6 +265,7 @@ the object available through a kitchen item, e.g. a similar one.
 :- multifile kitchen_has/6.
 
 :- create_prolog_flag(foonlogic_bounds_max_units, 2000, [type(integer), keep(true)]).
+:- create_prolog_flag(foonlogic_relevant_min_units, 500, [type(integer), keep(true)]).
 
 %!  kitchen_has(+Matcher, +Level, +Needed, +Kitchen:list, -Have, -Note) is nondet.
 %
@@ -882,10 +883,12 @@ prepare_(Goal, Kitchen, Options, Mode,
 
 % relevant_budget_(+Index, -Budget): the most units a goal's own graph
 % is built with before the whole FOON's graph is taken instead: an
-% eighth of the FOON, at least 500
+% eighth of the FOON, at least the flag foonlogic_relevant_min_units
+% (500)
 relevant_budget_(ix(Units, _, _, _, _), Budget) :-
     assoc_size_(Units, N),
-    Budget is max(500, N // 8).
+    current_prolog_flag(foonlogic_relevant_min_units, Min),
+    Budget is max(Min, N // 8).
 
 assoc_size_(t, 0) :- !.
 assoc_size_(t(_, _, _, L, R), N) :-
@@ -1625,43 +1628,63 @@ gen_(Mode, P, Needs0, C0, S0, O0, N0, C, S) :-
     (   get_assoc(K, A, _)
     ->  gen_(Mode, P, Needs, C0, S0, O0, N0, C, S)
     ;   get_assoc(K, Assign, W)                 % the key's supplier serves all
-    ->  W \== Cons,
-        \+ depends_(S0, W, Cons),
-        add_edge_(Cons, W, S0, S1),
+    ->  supplied_by_(S0, Cons, W, S1),
         gen_(Mode, P, Needs, C0, S1, O0, N0, C, S)
     ;   p_lim(P, Lim),
         tick_(Lim),
         bound_ok_(Mode, P, C0, Needs0, Outs),
-        (   get_assoc(K, Outs, Ws),
-            member(W, Ws),
-            W \== Cons,
-            \+ depends_(S0, W, Cons),
-            put_assoc(K, Assign, W, Assign1),
-            add_edge_(Cons, W, S0, S1),
-            p_graph(P, G0),
-            g_info(G0, Info0),
-            canonical_(Info0, Assign1, S1, Cons, W),
-            gen_(Mode, P, Needs, C0, S1, o(Outs, Assign1), N0, C, S)
+        (   reuse_output_(P, Need, S0, O0, S1, O1),
+            gen_(Mode, P, Needs, C0, S1, O1, N0, C, S)
         ;   p_graph(P, G),
             g_prod(G, Prod),
-            get_assoc(K, Prod, Us),
-            member(U, Us),
-            \+ get_assoc(U, C0, _),
             N1 is N0 + 1,
-            depth_ok_(Lim, N1),
-            g_info(G, Info),
-            get_assoc(U, Info, u(In, Out, R, H)),
-            put_assoc(U, C0, R-H, C1),
-            add_edge_(Cons, U, S0, S1),
-            foldl(add_output_(U), Out, Outs, Outs1),
-            put_assoc(K, Assign, U, Assign1),
-            canonical_(Info, Assign1, S1, Cons, U),
-            exclude(in_assoc_(A), In, NeedKeys),
-            findall(need(U, X), member(X, NeedKeys), New),
-            append(New, Needs, Needs1),
-            gen_(Mode, P, Needs1, C1, S1, o(Outs1, Assign1), N1, C, S)
+            new_producer_(P, Prod, depth(Lim, N1), Need, Needs, C0, S0, O0, C1, S1, O1, Needs1),
+            gen_(Mode, P, Needs1, C1, S1, O1, N1, C, S)
         )
     ).
+
+% The three ways to meet need(Cons, K) that gen_/9 and mgen_/12 share:
+%
+% supplied_by_(+S0, +Cons, +W, -S): W, the key's supplier, serves Cons too
+% (if that closes no cycle)
+supplied_by_(S0, Cons, W, S) :-
+    W \== Cons,
+    \+ depends_(S0, W, Cons),
+    add_edge_(Cons, W, S0, S).
+
+% reuse_output_(+P, +Need, +S0, +O0, -S, -O) is nondet: a unit W already
+% chosen that outputs K becomes its supplier
+reuse_output_(P, need(Cons, K), S0, o(Outs, Assign), S, o(Outs, Assign1)) :-
+    get_assoc(K, Outs, Ws),
+    member(W, Ws),
+    supplied_by_(S0, Cons, W, S),
+    put_assoc(K, Assign, W, Assign1),
+    p_graph(P, G),
+    g_info(G, Info),
+    canonical_(Info, Assign1, S, Cons, W).
+
+% new_producer_(+P, +Prod, +Check, +Need, +Needs, +C0, +S0, +O0, -C, -S,
+% -O, -Needs1) is nondet: a producer U of K from Prod, not chosen yet,
+% becomes K's supplier and its inputs new needs; Check is depth(Lim, N)
+% (the limit applies to the N units then chosen) or none
+new_producer_(P, Prod, Check, need(Cons, K), Needs, C0, S0, o(Outs, Assign), C, S,
+              o(Outs1, Assign1), Needs1) :-
+    get_assoc(K, Prod, Us),
+    member(U, Us),
+    \+ get_assoc(U, C0, _),
+    (   Check = depth(Lim, N) -> depth_ok_(Lim, N) ; true ),
+    p_graph(P, G),
+    g_info(G, Info),
+    get_assoc(U, Info, u(In, Out, R, H)),
+    put_assoc(U, C0, R-H, C),
+    add_edge_(Cons, U, S0, S),
+    foldl(add_output_(U), Out, Outs, Outs1),
+    put_assoc(K, Assign, U, Assign1),
+    canonical_(Info, Assign1, S, Cons, U),
+    p_avail(P, A),
+    exclude(in_assoc_(A), In, NeedKeys),
+    findall(need(U, X), member(X, NeedKeys), New),
+    append(New, Needs, Needs1).
 
 % canonical_(+Info, +Assign, +S, +Cons, +T): after the edge Cons -> T, no
 % key that T outputs has as supplier a unit that depends on Cons (or is
@@ -2349,46 +2372,23 @@ mgen_(P, MProd, Missable, Needs0, C0, S0, O0, Miss0, Top, C, S, Miss) :-
     arg(4, Lim, Count),
     arg(2, Top, Start),
     Count - Start < 2000,
-    O0 = o(Outs, Assign),
+    O0 = o(_, Assign),
     (   get_assoc(K, A, _)
     ->  mgen_(P, MProd, Missable, Needs, C0, S0, O0, Miss0, Top, C, S, Miss)
     ;   get_assoc(K, Miss0, _)
     ->  mgen_(P, MProd, Missable, Needs, C0, S0, O0, Miss0, Top, C, S, Miss)
     ;   get_assoc(K, Assign, W)
-    ->  W \== Cons,
-        \+ depends_(S0, W, Cons),
-        add_edge_(Cons, W, S0, S1),
+    ->  supplied_by_(S0, Cons, W, S1),
         mgen_(P, MProd, Missable, Needs, C0, S1, O0, Miss0, Top, C, S, Miss)
-    ;   get_assoc(K, Outs, Ws),
-        member(W, Ws),
-        W \== Cons,
-        \+ depends_(S0, W, Cons),
-        put_assoc(K, Assign, W, Assign1),
-        add_edge_(Cons, W, S0, S1),
-        p_graph(P, G0),
-        g_info(G0, Info0),
-        canonical_(Info0, Assign1, S1, Cons, W),
-        mgen_(P, MProd, Missable, Needs, C0, S1, o(Outs, Assign1), Miss0, Top, C, S, Miss)
+    ;   reuse_output_(P, Need, S0, O0, S1, O1),
+        mgen_(P, MProd, Missable, Needs, C0, S1, O1, Miss0, Top, C, S, Miss)
     ;   get_assoc(K, Missable, _),
         miss_node_(P, Cons, K, Node),
         put_assoc(K, Miss0, Node, Miss1),
         miss_bound_ok_(Miss1, Top),
         mgen_(P, MProd, Missable, Needs, C0, S0, O0, Miss1, Top, C, S, Miss)
-    ;   get_assoc(K, MProd, Us),
-        member(U, Us),
-        \+ get_assoc(U, C0, _),
-        p_graph(P, G),
-        g_info(G, Info),
-        get_assoc(U, Info, u(In, Out, R, H)),
-        put_assoc(U, C0, R-H, C1),
-        add_edge_(Cons, U, S0, S1),
-        foldl(add_output_(U), Out, Outs, Outs1),
-        put_assoc(K, Assign, U, Assign1),
-        canonical_(Info, Assign1, S1, Cons, U),
-        exclude(in_assoc_(A), In, NeedKeys),
-        findall(need(U, X), member(X, NeedKeys), New),
-        append(New, Needs, Needs1),
-        mgen_(P, MProd, Missable, Needs1, C1, S1, o(Outs1, Assign1), Miss0, Top, C, S, Miss)
+    ;   new_producer_(P, MProd, none, Need, Needs, C0, S0, O0, C1, S1, O1, Needs1),
+        mgen_(P, MProd, Missable, Needs1, C1, S1, O1, Miss0, Top, C, S, Miss)
     ).
 
 % the object the consumer needs (its level-3 node), or the goal's

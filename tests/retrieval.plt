@@ -415,3 +415,122 @@ test(new_load_seen, Ms == [toast, spread]) :-
     maplist([X, Y]>>unit(X, Y), Us, Ms).
 
 :- end_tests(caches).
+
+:- begin_tests(index, [cleanup(set_prolog_flag(foonlogic_relevant_min_units, 500))]).
+
+% the level index numbers the keys in the standard order of terms, so
+% that numbers compare as the keys do
+test(keys_numbered_in_order, Keys == Sorted) :-
+    examples,
+    foon_retrieval:level_index_(3, _, Index),
+    arg(4, Index, KeysTerm),
+    compound_name_arguments(KeysTerm, _, Keys),
+    findall(N, unit_node(_, _, _, N), Ns),
+    sort(Ns, Sorted).
+test(level_two_keys, Keys == Sorted) :-
+    examples,
+    foon_retrieval:level_index_(2, _, Index),
+    arg(4, Index, KeysTerm),
+    compound_name_arguments(KeysTerm, _, Keys),
+    findall(L-Ss, unit_node(_, _, _, node(L, Ss, _)), Ks),
+    sort(Ks, Sorted).
+test(ids_round_trip, Back == [node(pan, [hot], []) | Keys]) :-
+    examples,
+    foon_retrieval:level_index_(3, _, Index),
+    findall(N, unit_node(_, _, _, N), Ns),
+    sort(Ns, Keys),
+    maplist(foon_retrieval:ix_id_(Index), [node(pan, [hot], [])|Keys], Ids),
+    Ids = [Unknown|Numbers],
+    assertion(Unknown == node(pan, [hot], [])),    % no unit mentions it
+    assertion(forall(member(I, Numbers), integer(I))),
+    maplist(foon_retrieval:ix_key_(Index), Ids, Back).
+% the forward pass makes exactly the keys that Knuth's pass settles
+test(forward_pass_agrees_with_knuth) :-
+    examples,
+    forall(member(Kitchen0, [oj, mash, tea, none]),
+           ( kitchen_named(Kitchen0, K),
+             foon_retrieval:level_index_(3, Gen, Ix),
+             foon_retrieval:kitchen_cached_(3, Gen, Ix, K, Items, Avail, _),
+             foon_retrieval:derivable_(Gen, Ix, Items, Avail, Usable, Made),
+             arg(1, Ix, Units),
+             findall(U-u(In, Out, 1.0, 1.0), gen_assoc(U, Units, u(In, Out)), Ps),
+             list_to_assoc(Ps, Info),
+             empty_assoc(E),
+             foon_retrieval:knuth_(prob, Avail, E, Info, Final, _),
+             assoc_to_keys(Final, Settled),
+             assertion(Made == Settled),
+             findall(U, ( member(U-u(In, _, _, _), Ps),
+                          forall(member(X, In), ( get_assoc(X, Avail, _) ; memberchk(X, Made) )) ),
+                     Fire),
+             assertion(Usable == Fire) )).
+% a goal's first query builds the whole FOON's graph when the goal's own
+% graph grows past the budget; the answers are the same
+test(budget_switch_same_answers, With == Without) :-
+    examples,
+    set_prolog_flag(foonlogic_relevant_min_units, 1000000),
+    index_answers(Without),
+    set_prolog_flag(foonlogic_relevant_min_units, 0),
+    index_answers(With).
+
+:- end_tests(index).
+
+kitchen_named(oj, K) :- oj_kitchen(K).
+kitchen_named(mash, K) :- mash_kitchen(K).
+kitchen_named(tea, K) :- tea_kitchen(K).
+kitchen_named(none, []).
+
+% every output object of the examples as goal, each query with a kitchen
+% other than the last one (a first query)
+index_answers(Answers) :-
+    findall(G, unit_node(_, output, _, G), Gs0),
+    sort(Gs0, Gs),
+    oj_kitchen(K1), mash_kitchen(K2), tea_kitchen(K3),
+    append([K1, K2, K3], K),
+    reverse(K, KR),
+    findall(G-M-R, ( member(G, Gs), member(M, [0, 1]),
+                     member(Kit, [K, KR]),
+                     retrieve_tree(G, Kit, [human_steps(M)], R) ), Answers).
+
+:- begin_tests(caches_kitchen).
+
+% the derivability pass and the whole graph are kept per kitchen: a
+% changed kitchen is seen, by greedy (which asks the forward pass) and
+% optimal alike, however often each was asked
+test(kitchen_change_seen, Found == [no, yes, no]) :-
+    fixture('fixtures/retrieval/greedy.txt'),
+    Toast = node(bread, [toasted], []),
+    Lacking = [node(grill, [on], []), node(toaster, [on], [])],
+    Having = [node(bread, [sliced], [])|Lacking],
+    findall(F, ( member(K, [Lacking, Having, Lacking]),
+                 findall(M, ( between(1, 3, _), member(M, [greedy, optimal]),
+                              task_tree(Toast, K, _, [method(M)]) ), Ms),
+                 (   Ms == [] -> F = no
+                 ;   length(Ms, 6) -> F = yes
+                 ;   F = mixed(Ms)
+                 ) ),
+            Found).
+% loading more FOON makes a new index, so the kept derivability pass and
+% graphs of the same kitchen are made anew
+test(new_load_seen, [Before, After, Ms] == [[], [node(bread, [buttered], []), node(bread, [toasted], [])],
+                                            [toast, spread]]) :-
+    fixture('fixtures/retrieval/butter.txt'),
+    K = [node(bread, [sliced], []), node(toaster, [on], []), node(butter, [soft], [])],
+    Goal = node(bread, [buttered], []),
+    forall(( between(1, 3, _), member(M, [greedy, optimal]) ),
+           \+ task_tree(Goal, K, _, [method(M)])),
+    made_keys(K, Before),
+    retrieval_test_dir(Dir),
+    atomic_list_concat([Dir, '/fixtures/retrieval/greedy.txt'], F),
+    load_foon(F),
+    made_keys(K, After),
+    task_tree(Goal, K, tree(Us, _, _), [method(greedy)]),
+    maplist([X, Y]>>unit(X, Y), Us, Ms).
+
+:- end_tests(caches_kitchen).
+
+% the keys the forward pass finds derivable from kitchen K (as terms)
+made_keys(K, Keys) :-
+    foon_retrieval:level_index_(3, Gen, Ix),
+    foon_retrieval:kitchen_cached_(3, Gen, Ix, K, Items, Avail, _),
+    foon_retrieval:derivable_(Gen, Ix, Items, Avail, _, Made),
+    maplist(foon_retrieval:ix_key_(Ix), Made, Keys).
