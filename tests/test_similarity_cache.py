@@ -380,3 +380,19 @@ def test_cache_options_exclusive_and_checked(tmp_path, capsys):
     afile.write_text("")
     assert main(["similar", "kale", "--source", "overrides", "--similarity-cache", str(afile)]) == 1
     assert "not a folder" in capsys.readouterr().err
+
+
+def test_damaged_cache_is_one_warning_line_on_stderr(fresh_wordnet, tmp_path, capsys):
+    # A new process, as a user runs it: the in-process source remembers its scores.
+    folder = tmp_path / "simcache"
+    assert main(["similar", "kale", "--top", "3", "--json", "--similarity-cache", str(folder)]) == 0
+    first = json.loads(capsys.readouterr().out)
+    (folder / "wordnet.json").write_text("{ not json")
+    run = subprocess.run([sys.executable, "-m", "foonlogic", "similar", "kale", "--top", "3",
+                          "--json", "--similarity-cache", str(folder)],
+                         capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stderr
+    assert json.loads(run.stdout) == first
+    warnings = [line for line in run.stderr.splitlines() if "corrupt" in line]
+    assert len(warnings) == 1 and warnings[0].startswith("foonlogic: warning: similarity cache")
+    assert "Traceback" not in run.stderr

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import logging
 import sys
 
 from ..errors import FoonError
@@ -42,9 +43,28 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class _StderrHandler(logging.Handler):
+    """Writes each record as ``foonlogic: warning: message`` to the current stderr."""
+
+    def emit(self, record: logging.LogRecord) -> None:
+        try:
+            print(f"foonlogic: {record.levelname.lower()}: {record.getMessage()}",
+                  file=sys.stderr)
+        except Exception:  # noqa: BLE001 - logging must never raise
+            self.handleError(record)
+
+
+def _log_to_stderr() -> None:
+    """Warnings of the library go to stderr as one prefixed line each, like errors."""
+    logger = logging.getLogger("foonlogic")
+    if not any(isinstance(h, _StderrHandler) for h in logger.handlers):
+        logger.addHandler(_StderrHandler(logging.WARNING))
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; returns the exit status."""
     argv = list(sys.argv[1:] if argv is None else argv)
+    _log_to_stderr()
     passthrough: list[str] = []
     if argv[:1] == ["prolog"] and "--" in argv:
         cut = argv.index("--")
