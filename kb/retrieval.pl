@@ -103,7 +103,8 @@ go to the human (ties: higher human rate first, then lower unit id), and
 
 Every method works on the *relevant graph*: the goal keys, the producers
 of every needed key that is not in the kitchen, their inputs, and so on
-(build_graph_/4).  A first pass (Knuth's generalisation of Dijkstra's
+(build_graph_/5), or the graph of the whole FOON, which gives the same
+answers (see Speed).  A first pass (Knuth's generalisation of Dijkstra's
 algorithm to AND/OR graphs, knuth_/6) marks the *derivable* keys: those
 some valid set of units makes.  It stops at once, whatever the cycles:
 each key is settled once.  Producers with an input that is not
@@ -214,7 +215,7 @@ terminates: Algorithm 2's "queue stops changing" cannot hang.  The
 executed units are then cut to those the goal needs and made minimal.
 Greedy finds a tree exactly when one exists (it eventually executes
 every unit the relevant graph can fire); as it may take long to find out
-that there is none, after 1024 heads it asks the derivability pass and
+that there is none, after 1024 heads it asks the forward pass (Speed) and
 fails at once if no goal key can be made.  It explores lazily, without
 the relevant graph.  With M human steps greedy's one tree gives
 min(M, N-1) steps to the human.
@@ -245,14 +246,31 @@ each next tree.
 ## Speed
 
 Per store and level, an index of every unit's input and output keys and
-of the producers of every key is built on the first query and kept
-(level_index_/3); merge.pl's emptying of the store's level_cache/2 on
-every load, and store_clear/1, invalidate it.  The last kitchen of each
-index is kept converted (kitchen_cached_/6), and from its second query
-on, the graph of the whole FOON for that kitchen and those profiles
-(rates, derivable keys, usable producers: whole_graph_/8) is built once
-and reused, so that later queries pay for their search only; a changed
-profile (robot_profile_version/2) or a new load makes it anew.
+of the producers and consumers of every key is built on the first query
+and kept (level_index_/3); merge.pl's emptying of the store's
+level_cache/2 on every load, and store_clear/1, invalidate it.  The index
+*interns* the keys: key number I is the I-th key in the standard order of
+terms, so that the search compares small integers, never nested terms,
+and every order the search sees (assoc traversals, sort ties, the order
+of the missing-items candidates) is the order of the keys themselves.
+It is built by sorting, never by one look-up per object, and a kitchen
+is turned into numbers by merging its sorted keys with the index's.
+
+The last kitchen of each index is kept converted (kitchen_cached_/7),
+with the set of keys derivable from it (derivable_/6): one forward pass
+over the whole FOON that counts, for each unit, its inputs not yet had
+(Dowling and Gallier's linear-time algorithm for Horn clauses), so that
+greedy's safety net costs time linear in the FOON.  The graph of the
+whole FOON for a kitchen and profiles (whole_graph_/8) is cut to the
+units that pass fires before Knuth's pass runs, built once and reused,
+so that later queries pay for their search only; a changed profile
+(robot_profile_version/2) or a new load makes it anew.  It is built on a
+kitchen's second query, or on its first as soon as the goal's own graph
+grows past an eighth of the FOON (at least the flag
+foonlogic_relevant_min_units, 500 units): on FOONs whose recipes share
+many objects a goal's graph spans most of the FOON anyway.  On the
+100,000-unit synthetic FOON (benchmarks/RESULTS.md) a first query thus
+costs the index, the kitchen and one whole graph.
 
 ## Matching hook
 
@@ -800,7 +818,7 @@ item_text_(course(L, Ss, Is, C), T) :-
 %     Info:      assoc Unit -> u(InKeys, OutKeys, R, H)
 %     Derivable: assoc Key -> Value (dynamic-programming estimate)
 %   Lim: lim(Deadline, TimeLimit, MaxDepth, Count)
-%   Index: the level index of the store (level_index_/2)
+%   Index: the level index of the store (level_index_/3)
 %   Robot-Human: the profiles
 
 p_level(p(L, _, _, _, _, _, _, _, _, _, _), L).
@@ -885,16 +903,9 @@ prepare_(Goal, Kitchen, Options, Mode,
 % is built with before the whole FOON's graph is taken instead: an
 % eighth of the FOON, at least the flag foonlogic_relevant_min_units
 % (500)
-relevant_budget_(ix(Units, _, _, _, _), Budget) :-
-    assoc_size_(Units, N),
+relevant_budget_(ix(_, _, N, _, _), Budget) :-
     current_prolog_flag(foonlogic_relevant_min_units, Min),
     Budget is max(Min, N // 8).
-
-assoc_size_(t, 0) :- !.
-assoc_size_(t(_, _, _, L, R), N) :-
-    assoc_size_(L, NL),
-    assoc_size_(R, NR),
-    N is NL + NR + 1.
 
 % goal_keys_fast_(+Level, +Index, +Goal, -Keys): as goal_keys_/4, as
 % numbers of the index (ix_id_/3); a node goal is looked up at once
@@ -921,13 +932,14 @@ goal_keys_fast_(Level, Index, Goal, Keys) :-
 % relation, which merge.pl empties whenever a file is loaded (and
 % store_clear/1 too), says whether it is still valid.
 %
-% ix(Units, Prod, KeyIds, Keys, Cons)
+% ix(Units, Prod, NU, Keys, Cons)
 %   Units:  assoc Unit -> u(InKeys, OutKeys)   (inputs in position order,
 %           each once; outputs sorted)
-%   Prod:   assoc Key -> producers, by unit id
-%   KeyIds: assoc Key term -> number
-%   Keys:   keys(K1, ..., Kn), number -> key term
-%   Cons:   assoc Key -> consumers (units with the key as input), by id
+%   Prod:   prod(Us1, ..., Usn): key number -> its producers, by unit id
+%   NU:     the number of units
+%   Keys:   keys(K1, ..., Kn), key number -> key term, in standard order
+%           (looked up by binary search: ix_id_/3)
+%   Cons:   cons(Us1, ..., Usn): key number -> the units with it as input
 
 :- dynamic index_gen_/3.                % Store, Level, GlobalVariable
 
@@ -950,7 +962,7 @@ level_index_(Level, Gen, Index) :-
 
 % build_index_(+Level, -Index): one pass over the objects of the level's
 % units; the keys are numbered by sorting, never looked up one by one
-build_index_(Level, ix(Units, Prod, KeyIds, Keys, Cons)) :-
+build_index_(Level, ix(Units, Prod, NU, Keys, Cons)) :-
     findall(K-o(U, Role, P),
             ( level_unit(Level, U),
               unit_object(U, Role, P, L, Ss, Is),
@@ -959,15 +971,33 @@ build_index_(Level, ix(Units, Prod, KeyIds, Keys, Cons)) :-
     keysort(Occ0, Occ),
     number_keys_(Occ, none, 0, KeyList, Numbered),
     compound_name_arguments(Keys, keys, KeyList),
-    number_pairs_(KeyList, 1, KIs),
-    list_to_assoc(KIs, KeyIds),
+    key_lists_(Numbered, Prods, Conss),         % Numbered is in key order
+    compound_name_arguments(Prod, prod, Prods),
+    compound_name_arguments(Cons, cons, Conss),
     msort(Numbered, ByUnit),            % o(U, Role, P, Key), grouped by unit
     index_units_(ByUnit, UPairs),
-    list_to_assoc(UPairs, Units),
-    findall(K-U, ( member(U-u(_, Out), UPairs), member(K, Out) ), KUs0),
-    key_groups_(KUs0, Prod),
-    findall(K-U, ( member(U-u(In, _), UPairs), member(K, In) ), KCs0),
-    key_groups_(KCs0, Cons).
+    length(UPairs, NU),
+    list_to_assoc(UPairs, Units).
+
+% key_lists_(+Numbered, -Prods, -Conss): for every key number in order
+% (each has an object), its producers and its consumers, sorted
+key_lists_([], [], []).
+key_lists_([O|Os], [Ps|PT], [Cs|CT]) :-
+    arg(4, O, N),
+    key_occurrences_([O|Os], N, Ps0, Cs0, Rest),
+    sort(Ps0, Ps),
+    sort(Cs0, Cs),
+    key_lists_(Rest, PT, CT).
+
+key_occurrences_([o(U, Role, _, N0)|Os], N, Ps, Cs, Rest) :-
+    N0 == N,
+    !,
+    (   Role == output
+    ->  Ps = [U|Ps1], Cs = Cs1
+    ;   Ps = Ps1, Cs = [U|Cs1]
+    ),
+    key_occurrences_(Os, N, Ps1, Cs1, Rest).
+key_occurrences_(Rest, _, [], [], Rest).
 
 % number_keys_(+SortedOcc, +Prev, +N, -Keys, -Numbered)
 number_keys_([], _, _, [], []).
@@ -977,12 +1007,6 @@ number_keys_([K-o(U, R, P)|T], Prev, N0, Keys, [o(U, R, P, N)|Ns]) :-
     ;   N is N0 + 1, Keys = [K|Keys1]
     ),
     number_keys_(T, K, N, Keys1, Ns).
-
-% number_pairs_(+Keys, +I, -Pairs): Keys numbered from I, as Key-I pairs
-number_pairs_([], _, []).
-number_pairs_([K|Ks], I, [K-I|Ps]) :-
-    I1 is I + 1,
-    number_pairs_(Ks, I1, Ps).
 
 index_units_([], []).
 index_units_([O|Os], [U-u(In, Out)|Ps]) :-
@@ -1001,11 +1025,6 @@ unit_objects_([o(U0, Role, _, K)|Os], U, In, Out, Rest) :-
     ),
     unit_objects_(Os, U, In1, Out1, Rest).
 unit_objects_(Rest, _, [], [], Rest).
-
-key_groups_(KUs0, Assoc) :-
-    msort(KUs0, KUs),
-    group_pairs_by_key(KUs, Groups),
-    list_to_assoc(Groups, Assoc).
 
 % kitchen_cached_(+Level, +Gen, +Index, +Kitchen, -Items, -Avail, -Uses):
 % the kitchen's items and the keys it makes available; the last kitchen
@@ -1082,7 +1101,7 @@ fp_outputs_([K|Ks], Cons, Have, Wait, R0, R, M0, M) :-
     (   var(H)
     ->  nb_setarg(K, Have, m),
         M0 = [K|M1],
-        (   get_assoc(K, Cons, Cs) -> true ; Cs = [] ),
+        arg(K, Cons, Cs),
         fp_consumers_(Cs, Wait, R0, R1)
     ;   M1 = M0, R1 = R0
     ),
@@ -1106,7 +1125,9 @@ fp_consumers_([C|Cs], Wait, R0, R) :-
 % those alone, which changes no value (a unit with an input that cannot
 % be made never fires in Knuth's pass).  Equal to the relevant graph of
 % any goal where that graph reaches (the search never leaves it), except
-% that it holds no unusable unit, which no tree has.
+% that it holds no unusable unit, which no tree has, and that its AllProd
+% is Prod (only the missing-items search, which builds the goal's own
+% graph, needs the unusable producers).
 whole_graph_(Gen, Index, Items, Robot, Human, Avail, Lim, Graph) :-
     atom_concat(Gen, '_graph', Var),
     robot_profile_version(Robot, RV),
@@ -1127,12 +1148,19 @@ whole_graph_(Gen, Index, Items, Robot, Human, Avail, Lim, Graph) :-
         list_to_assoc(IPairs, Info),
         empty_assoc(None),
         knuth_(prob, Avail, None, Info, Derivable, _),
-        findall(K-U, ( member(U-u(_, Out, _, _), IPairs),
-                       member(K, Out),
-                       \+ get_assoc(K, Avail, _) ), KUs0),
-        key_groups_(KUs0, AllProd),
-        usable_producers_(AllProd, Info, Avail, Derivable, Prod),
-        Graph = g(Prod, Info, Derivable, AllProd,
+        % every unit is usable: its estimate once, then one sort orders
+        % the producers of every key as usable_producers_/5 does
+        findall(K-k(NE, Z, U),
+                ( member(U-u(In, Out, R, _), IPairs),
+                  unit_estimate_(In, R, Avail, Derivable, pv(E, Z)),
+                  NE is -E,
+                  member(K, Out),
+                  \+ get_assoc(K, Avail, _) ), KEs0),
+        msort(KEs0, KEs),
+        group_pairs_by_key(KEs, Groups),
+        maplist([K-Es, K-Us]>>maplist(arg(3), Es, Us), Groups, ProdPairs),
+        list_to_assoc(ProdPairs, Prod),
+        Graph = g(Prod, Info, Derivable, Prod,
                   lazy(none, Prod, Info, Avail, Derivable), true),
         nb_setval(Var, wg(Items, Key, Graph))
     ).
@@ -1142,18 +1170,36 @@ forget_index_(Gen) :-
            ( atom_concat(Gen, Suffix, V),
              ( nb_current(V, _) -> nb_delete(V) ; true ) )).
 
-ix_has_key_(ix(_, _, KeyIds, _, _), K) :- get_assoc(K, KeyIds, _).
+ix_has_key_(Index, K) :-
+    ix_id_(Index, K, Id),
+    integer(Id).
 
 % ix_id_(+Index, +Key, -Id): the number of a key (the key itself if no
-% unit mentions it); ix_key_(+Index, +Id, -Key) the other way
-ix_id_(ix(_, _, KeyIds, _, _), K, Id) :-
-    (   get_assoc(K, KeyIds, Id0) -> Id = Id0 ; Id = K ).
+% unit mentions it), by binary search; ix_key_(+Index, +Id, -Key) the
+% other way
+ix_id_(ix(_, _, _, Keys, _), K, Id) :-
+    functor(Keys, _, N),
+    (   key_search_(Keys, K, 1, N, I) -> Id = I ; Id = K ).
+
+key_search_(Keys, K, Lo, Hi, I) :-
+    Lo =< Hi,
+    Mid is (Lo + Hi) >> 1,
+    arg(Mid, Keys, X),
+    compare(O, K, X),
+    (   O == (=)
+    ->  I = Mid
+    ;   O == (<)
+    ->  Hi1 is Mid - 1,
+        key_search_(Keys, K, Lo, Hi1, I)
+    ;   Lo1 is Mid + 1,
+        key_search_(Keys, K, Lo1, Hi, I)
+    ).
 
 ix_key_(ix(_, _, _, Keys, _), Id, K) :-
     (   integer(Id) -> arg(Id, Keys, K) ; K = Id ).
 
 ix_producers_(ix(_, Prod, _, _, _), K, Us) :-
-    (   get_assoc(K, Prod, Us0) -> Us = Us0 ; Us = [] ).
+    (   integer(K) -> arg(K, Prod, Us) ; Us = [] ).
 
 ix_unit_(ix(Units, _, _, _, _), U, In, Out) :-
     get_assoc(U, Units, u(In, Out)).
@@ -1482,53 +1528,123 @@ input_value_(Avail, Derivable, K, pv(P0, Z0), V) :-
 % settled keys (exactly those some valid set of units makes) to their
 % values.
 
-knuth_(Mode, Avail, Prod, Info, Final, Unsettled) :-
-    assoc_to_list(Info, UIs),
-    findall(K-U, ( member(U-u(In, _, _, _), UIs),
-                   member(K, In),
-                   \+ get_assoc(K, Avail, _) ), KUs),
-    key_groups_(KUs, Cons),
-    % a slot s(Value, Offered) per key some unit outputs: Value once
-    % settled, Offered the best priority offered so far (both set in place)
-    findall(K-s(_, _), ( member(_-u(_, Out, _, _), UIs),
-                         member(K, Out),
-                         \+ get_assoc(K, Avail, _) ), KSs0),
-    sort(1, @<, KSs0, KSs),
-    list_to_assoc(KSs, Slots),
-    empty_assoc(H0),                    % the priority queue: an AVL tree
-    foldl(knuth_init_(Mode, Avail, Slots), UIs, WPs, H0, H),
-    list_to_assoc(WPs, Wait),           % unit -> w(Inputs not yet settled)
-    knuth_loop_(Mode, H, Cons, Wait, Avail, Info, Slots),
-    findall(K-V, ( member(K-s(V, _), KSs), nonvar(V) ), FPs),
-    list_to_assoc(FPs, Final),
-    assoc_to_keys(Prod, Ks),
-    exclude(in_assoc_(Final), Ks, Unsettled).
+%
+% The graph is made once into mutable records, so that the pass itself
+% looks nothing up: a slot s(Value, Offered, Consumers) per key that some
+% unit needs or makes and the kitchen lacks (Value once settled, Offered
+% the best priority offered so far, Consumers the records of the units
+% that need it), kept in an array indexed by the key's number, and a
+% record w(Count, InSlots, OutSlots, Base) per unit (Count: its needed
+% inputs not yet settled; Base: r in Mode prob, the sum of its available
+% inputs' numbers in Mode miss).  Keys are the index's numbers here (every
+% key of Info is one).
 
-knuth_init_(Mode, Avail, Slots, U-u(In, Out, R, _), U-w(N), H0, H) :-
-    exclude(in_assoc_(Avail), In, Need),
-    length(Need, N),
-    (   N =:= 0
-    ->  unit_value_(Mode, R, In, Avail, Slots, V),
-        offer_(Mode, Out, Avail, Slots, V, H0, H)
-    ;   H = H0
+knuth_(Mode, Avail, Prod, Info, Final, Unsettled) :-
+    assoc_to_values(Info, UIs),
+    foldl(max_key_, UIs, 0, MaxK),
+    functor(Slots, slots, MaxK),
+    foldl(knuth_record_(Mode, Avail, Slots), UIs, Ws, Ks0, []),
+    sort(Ks0, Ks),
+    % the priority queue, an AVL tree, starts with the offers of the units
+    % that fire at once, sorted and made into a tree in one go
+    foldl(knuth_init_(Mode), Ws, Offers0, []),
+    keysort(Offers0, Offers1),
+    first_offers_(Offers1, Offers),
+    list_to_assoc(Offers, H),
+    knuth_loop_(Mode, H),
+    findall(K-V, ( member(K, Ks), arg(K, Slots, S), arg(1, S, V), nonvar(V) ), FPs),
+    list_to_assoc(FPs, Final),
+    assoc_to_keys(Prod, PKs),
+    exclude(in_assoc_(Final), PKs, Unsettled).
+
+max_key_(u(In, Out, _, _), M0, M) :-
+    foldl(max_, In, M0, M1),
+    foldl(max_, Out, M1, M).
+
+max_(X, M0, M) :- M is max(M0, X).
+
+% knuth_record_(+Mode, +Avail, +Slots, +UnitInfo, -W, -Keys, ?Tail): the
+% unit's record; its consumer links go into the slots of its needed
+% inputs (setarg/3, so that all share one record); Keys lists the keys
+% whose slots it made
+knuth_record_(Mode, Avail, Slots, u(In, Out, R, _), W, Ks0, Ks) :-
+    knuth_inputs_(In, Mode, Avail, Slots, InSlots, 0, Sum, Ks0, Ks1),
+    length(InSlots, N),
+    (   Mode == prob -> Base = R ; Base = Sum ),
+    W = w(N, InSlots, OutSlots, Base),
+    knuth_outputs_(Out, Avail, Slots, OutSlots, Ks1, Ks),
+    maplist(add_consumer_(W), InSlots).
+
+add_consumer_(W, S) :-
+    arg(3, S, C0),
+    setarg(3, S, [W|C0]).
+
+knuth_inputs_([], _, _, _, [], Sum, Sum, Ks, Ks).
+knuth_inputs_([K|T], Mode, Avail, Slots, Ss, Sum0, Sum, Ks0, Ks) :-
+    (   get_assoc(K, Avail, X)
+    ->  (   Mode == miss, number(X) -> Sum1 is Sum0 + X ; Sum1 = Sum0 ),
+        Ss = Ss1, Ks1 = Ks0
+    ;   key_slot_(Slots, K, S, Ks0, Ks1),
+        Ss = [S|Ss1], Sum1 = Sum0
+    ),
+    knuth_inputs_(T, Mode, Avail, Slots, Ss1, Sum1, Sum, Ks1, Ks).
+
+knuth_outputs_([], _, _, [], Ks, Ks).
+knuth_outputs_([K|T], Avail, Slots, Ss, Ks0, Ks) :-
+    (   get_assoc(K, Avail, _)
+    ->  Ss = Ss1, Ks1 = Ks0
+    ;   key_slot_(Slots, K, S, Ks0, Ks1),
+        Ss = [K-S|Ss1]
+    ),
+    knuth_outputs_(T, Avail, Slots, Ss1, Ks1, Ks).
+
+key_slot_(Slots, K, S, Ks0, Ks) :-
+    arg(K, Slots, S),
+    (   var(S)
+    ->  S = s(_, _, []), Ks0 = [K|Ks]
+    ;   Ks0 = Ks
     ).
 
-offer_(Mode, Out, Avail, Slots, V, H0, H) :-
-    priority_(Mode, V, Pr),
-    foldl(offer_key_(Avail, Slots, Pr, V), Out, H0, H).
+% knuth_init_(+Mode, +W, -Offers, ?Tail): the offers q(Pr, K)-(V-S) of a
+% unit that fires at once (a difference list)
+knuth_init_(Mode, W, Os0, Os) :-
+    (   W = w(0, InSlots, OutSlots, Base)
+    ->  unit_value_(Mode, Base, InSlots, V),
+        priority_(Mode, V, Pr),
+        foldl(first_offer_(Pr, V), OutSlots, Os0, Os)
+    ;   Os0 = Os
+    ).
 
-% a key is queued only when offered better than before (the first settled
-% value of a key is the best offered, so no answer changes)
-offer_key_(Avail, Slots, Pr, V, K, H0, H) :-
-    (   get_assoc(K, Avail, _)
-    ->  H = H0
-    ;   get_assoc(K, Slots, S),
-        arg(1, S, Settled),
-        arg(2, S, Offered),
-        var(Settled),
+first_offer_(Pr, V, K-S, [q(Pr, K)-(V-S)|Os], Os).
+
+% first_offers_(+Sorted, -Offers): the best offer of each key (the first,
+% as the offers are sorted by priority), noted in its slot
+first_offers_([], []).
+first_offers_([Q-(V-S)|T], Os) :-
+    arg(2, S, Offered),
+    (   var(Offered)
+    ->  Q = q(Pr, _),
+        nb_setarg(2, S, Pr),
+        Os = [Q-(V-S)|Os1]
+    ;   Os = Os1
+    ),
+    first_offers_(T, Os1).
+
+% knuth_offer_(+Mode, +W, +H0, -H): the unit fires: its value, offered to
+% its outputs; a key is queued only when offered better than before (the
+% first settled value of a key is the best offered, so no answer changes)
+knuth_offer_(Mode, w(_, InSlots, OutSlots, Base), H0, H) :-
+    unit_value_(Mode, Base, InSlots, V),
+    priority_(Mode, V, Pr),
+    foldl(offer_key_(Pr, V), OutSlots, H0, H).
+
+offer_key_(Pr, V, K-S, H0, H) :-
+    arg(1, S, Settled),
+    arg(2, S, Offered),
+    (   var(Settled),
         ( var(Offered) ; Pr @< Offered )
     ->  nb_setarg(2, S, Pr),
-        put_assoc(q(Pr, K), H0, V, H)
+        put_assoc(q(Pr, K), H0, V-S, H)
     ;   H = H0
     ).
 
@@ -1538,54 +1654,42 @@ in_assoc_(Assoc, K) :-
 priority_(prob, pv(P, Z), p(NP, Z)) :- NP is -P.
 priority_(miss, V, V).
 
-% unit_value_(+Mode, +R, +In, +Avail, +Slots, -V): settled inputs give
-% their value; available ones 1 (prob) or, in Mode miss, the number in
-% Avail (a missing leaf costs 1) or 0 (the kitchen).
-unit_value_(prob, R, In, Avail, F, V) :-
-    foldl(prob_input_(Avail, F), In, pv(R, 1), V).
-unit_value_(miss, _, In, Avail, F, V) :-
-    foldl(miss_input_(Avail, F), In, 0, V).
+% unit_value_(+Mode, +Base, +InSlots, -V): from the settled values of the
+% needed inputs; available ones count 1 (prob) or, in Mode miss, their
+% number in Avail (a missing leaf costs 1; the kitchen 0), summed in Base
+unit_value_(prob, R, InSlots, V) :-
+    foldl(prob_input_, InSlots, pv(R, 1), V).
+unit_value_(miss, Sum, InSlots, V) :-
+    foldl(miss_input_, InSlots, Sum, V).
 
-prob_input_(Avail, F, K, pv(P0, Z0), V) :-
-    (   get_assoc(K, Avail, _) -> V = pv(P0, Z0)
-    ;   settled_(F, K, pv(X, Z)) -> P is P0 * X, Z1 is Z0 + Z, V = pv(P, Z1)
-    ;   V = pv(0.0, Z0)
-    ).
+prob_input_(S, pv(P0, Z0), pv(P, Z)) :-
+    arg(1, S, pv(X, Z1)),
+    P is P0 * X,
+    Z is Z0 + Z1.
 
-miss_input_(Avail, F, K, V0, V) :-
-    (   get_assoc(K, Avail, X)
-    ->  (   number(X) -> V is V0 + X ; V = V0 )
-    ;   settled_(F, K, X) -> V is V0 + X
-    ;   V is V0 + 1000
-    ).
+miss_input_(S, V0, V) :-
+    arg(1, S, X),
+    V is V0 + X.
 
-settled_(Slots, K, V) :-
-    get_assoc(K, Slots, s(V0, _)),
-    nonvar(V0),
-    V = V0.
-
-knuth_loop_(Mode, H0, Cons, Wait, Avail, Info, Slots) :-
-    (   del_min_assoc(H0, q(_, K), V, H1)
-    ->  get_assoc(K, Slots, S),
-        (   arg(1, S, Settled), nonvar(Settled)
-        ->  knuth_loop_(Mode, H1, Cons, Wait, Avail, Info, Slots)
+knuth_loop_(Mode, H0) :-
+    (   del_min_assoc(H0, _, V-S, H1)
+    ->  arg(1, S, Settled),
+        (   nonvar(Settled)
+        ->  knuth_loop_(Mode, H1)
         ;   nb_setarg(1, S, V),
-            (   get_assoc(K, Cons, Us) -> true ; Us = [] ),
-            foldl(knuth_fire_(Mode, Avail, Info, Wait, Slots), Us, H1, H2),
-            knuth_loop_(Mode, H2, Cons, Wait, Avail, Info, Slots)
+            arg(3, S, Ws),
+            foldl(knuth_fire_(Mode), Ws, H1, H2),
+            knuth_loop_(Mode, H2)
         )
     ;   true
     ).
 
-knuth_fire_(Mode, Avail, Info, Wait, Slots, U, H0, H) :-
-    get_assoc(U, Wait, W),
+knuth_fire_(Mode, W, H0, H) :-
     arg(1, W, N0),
     N is N0 - 1,
     nb_setarg(1, W, N),
     (   N =:= 0
-    ->  get_assoc(U, Info, u(In, Out, R, _)),
-        unit_value_(Mode, R, In, Avail, Slots, V),
-        offer_(Mode, Out, Avail, Slots, V, H0, H)
+    ->  knuth_offer_(Mode, W, H0, H)
     ;   H = H0
     ).
 
@@ -2108,7 +2212,7 @@ greedy_(P, Tree) :-
 %
 % Greedy fails exactly when no task tree exists, but may take long to
 % find out (it executes every unit it can); after 1024 heads it asks the
-% derivability pass (build_graph_/4) and fails at once if no goal key can
+% forward pass (derivable_/6; with a matcher, the goal's graph) and fails at once if no goal key can
 % be made.  This changes no answer.
 greedy_loop_(P, GKs, Made, Fired0, Fired) :-
     list_to_queue_(GKs, Q),
