@@ -11,7 +11,7 @@
             unit_weight/3,              % ?Unit, ?Performer, ?Rate
             unit_starred/1,             % ?Unit
             unit_source/2,              % ?Unit, ?File
-            unit_sources/2,             % +Unit, -Files
+            unit_sources/2,             % ?Unit, -Files
             source_url/2,               % ?File, ?Url
             source_file/2,              % ?File, ?Units
             label_id/3,                 % ?Kind, ?Label, ?Id
@@ -135,10 +135,17 @@ unit_starred(U) :- current_store(S), S:unit_starred(U).
 unit_source(U, F) :- current_store(S), S:unit_source(U, F).
 
 %!  unit_sources(+Unit, -Files:list(atom)) is det.
+%!  unit_sources(-Unit, -Files:list(atom)) is nondet.
 %
-%   Files lists every file Unit was read from, in load order.
+%   Files lists every file Unit was read from, in load order.  With Unit
+%   unbound, enumerates the units, each with its files.
 
-unit_sources(U, Files) :- findall(F, unit_source(U, F), Files).
+unit_sources(U, Files) :-
+    (   var(U)
+    ->  unit(U, _)
+    ;   true
+    ),
+    findall(F, unit_source(U, F), Files).
 
 %!  source_url(?File, ?Url) is nondet.
 %

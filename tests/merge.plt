@@ -101,6 +101,16 @@ test(provenance_lists_every_file, Sources == [A, B]) :-
                \+ unit_object(U, output, 2, _, _, _),
                unit_sources(U, Sources) )).
 
+test(sources_enumerate_units, [Pairs, N] == [Pairs0, 6]) :-
+    % unbound Unit: one answer per unit with its own files, not one list of all
+    fixture('levels_a.txt', A),
+    fixture('levels_b.txt', B),
+    in_store(['levels_a.txt', 'levels_b.txt'],
+             ( findall(U-Fs, unit_sources(U, Fs), Pairs),
+               findall(U-Fs, ( unit(U, _), unit_sources(U, Fs) ), Pairs0),
+               unit_count_(N) )),
+    memberchk(_-[A, B], Pairs).
+
 test(first_annotation_kept, [Flag, Time] == [0, '0:10'-'0:20']) :-
     in_store(['levels_a.txt'],
              ( unit(U, slice),
