@@ -154,6 +154,8 @@ def test_encode_refuses_and_partial():
     with pytest.raises(ValueError, match="version"):
         encode(attrs, 1)
     assert encode({"interaction": "non_contact"}, 2, partial=True) == "000" + "?" * 15
+    with pytest.raises(ValueError, match="unknown attribute 'foo'"):     # not silently ignored
+        encode({"foo": "bar"}, 2, partial=True)
     assert decode("???????11000??????")["active_prismatic"] == 2
     assert decode("???????11000??????")["interaction"] is None
     assert is_code("???????11000??????") and not is_code("stir")

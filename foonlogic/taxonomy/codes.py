@@ -382,8 +382,8 @@ def encode(attributes: Mapping[str, Any], version: int | str | None = None, *,
     Raises
     ------
     ValueError
-        If a value is not one its field can take, or (unless ``partial``)
-        a field is missing.
+        If a name is not a field of the code, a value is not one its field
+        can take, or (unless ``partial``) a field is missing.
     """
     if version is None:
         version = attributes.get("version", 2)
@@ -392,6 +392,11 @@ def encode(attributes: Mapping[str, Any], version: int | str | None = None, *,
             and _version_number(attributes["version"]) != version:
         raise ValueError(f"attributes are for version {attributes['version']}, not {version}")
     layout = load_layout(version, engine)
+    known = {f.name for f in layout.fields} | {"version"}
+    unknown = sorted(set(attributes) - known)
+    if unknown:
+        raise ValueError(f"unknown attribute {unknown[0]!r}; a version {version} code has: "
+                         f"{', '.join(f.name for f in layout.fields)}")
     interaction = attributes.get("interaction")
     parts = []
     for f in layout.fields:
