@@ -30,7 +30,7 @@ from typing import Iterable, Iterator
 
 from .engine import get_engine
 from .engine.base import Engine, NoSolution
-from .errors import FoonError, FoonPathError
+from .errors import FoonError, FoonPathError, PrologError
 from .model import Node, Stats, State, Unit
 
 __all__ = ["KnowledgeBase", "LoadReport", "LoadFailure", "FileLoad", "EXAMPLES",
@@ -110,8 +110,9 @@ class KnowledgeBase:
 
     Parameters
     ----------
-    paths : iterable of path-like, optional
-        FOON files or folders to load right away (see :meth:`load`).
+    paths : path-like or iterable of path-like, optional
+        FOON files or folders to load right away (see :meth:`load`); one
+        path alone may be given as it is.
     store : str, optional
         The Prolog store's name; a fresh unique one by default.
     engine : Engine, optional
@@ -123,6 +124,8 @@ class KnowledgeBase:
         self.engine = engine or get_engine()
         self.store = store or f"foonlogic_kb_{os.getpid()}_{next(_counter)}"
         self.engine.call(self.store, "clear")
+        if isinstance(paths, (str, os.PathLike)):
+            paths = (paths,)
         for path in paths:
             self.load(path)
 
@@ -299,12 +302,39 @@ class KnowledgeBase:
     # -- writing -----------------------------------------------------------
 
     def write(self, path: os.PathLike | str) -> None:
-        """Write the universal FOON in the id dialect, atomically."""
-        self.call("write_foon", path=str(Path(path).absolute()))
+        """Write the universal FOON in the id dialect, atomically.
+
+        Raises
+        ------
+        FoonPathError
+            If ``path`` cannot be written (nothing is left behind).
+        """
+        self._write("write_foon", path)
 
     def write_json(self, path: os.PathLike | str) -> None:
-        """Write the JSON export (schema in ``docs/formats.md``), atomically."""
-        self.call("write_json", path=str(Path(path).absolute()))
+        """Write the JSON export (schema in ``docs/formats.md``), atomically.
+
+        Raises
+        ------
+        FoonPathError
+            If ``path`` cannot be written (nothing is left behind).
+        """
+        self._write("write_json", path)
+
+    def _write(self, endpoint: str, path: os.PathLike | str) -> None:
+        target = Path(path).absolute()
+        try:
+            self.call(endpoint, path=str(target))
+        except (FoonPathError, PrologError) as exc:
+            if isinstance(exc, PrologError) and exc.type not in ("existence", "permission"):
+                raise
+            if target.is_dir():
+                reason = "it is a folder"
+            elif not target.parent.is_dir():
+                reason = f"no such folder {target.parent}"
+            else:
+                reason = f"its folder {target.parent} cannot be written to"
+            raise FoonPathError(str(path), f"cannot write {path}: {reason}") from None
 
     # -- reading -----------------------------------------------------------
 

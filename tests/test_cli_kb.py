@@ -174,11 +174,32 @@ def test_merge_keep_going_writes_good_files(capsys, tmp_path, corpus):
     assert _figures([out_file]) == _figures([corpus / "a.txt", corpus / "c.txt"])
 
 
-def test_merge_into_missing_folder(capsys, tmp_path, fixtures_dir):
-    code, _, err = _run(capsys, "merge", fixtures_dir / "orange_juice.txt",
-                        "-o", tmp_path / "no" / "such" / "dir" / "out.txt")
+@pytest.mark.parametrize("option", ["-o", "--json"])
+def test_merge_into_missing_folder_fails_before_loading(capsys, tmp_path, fixtures_dir, option):
+    out = tmp_path / "out.txt"
+    bad = str(tmp_path / "no" / "such" / "out.txt")
+    outputs = {"-o": str(out), "--json": str(tmp_path / "out.json"), option: bad}
+    with pytest.raises(SystemExit) as info:       # a usage error: nothing is loaded or written
+        main(["merge", str(fixtures_dir / "orange_juice.txt"),
+              "-o", outputs["-o"], "--json", outputs["--json"]])
+    assert info.value.code == 2
+    err = capsys.readouterr().err
+    assert f"no such folder for {bad}" in err and "Traceback" not in err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_merge_onto_a_folder(capsys, tmp_path, fixtures_dir):
+    with pytest.raises(SystemExit):
+        main(["merge", str(fixtures_dir / "orange_juice.txt"), "-o", str(tmp_path)])
+    assert "is a folder, not a file to write" in capsys.readouterr().err
+
+
+def test_cache_option_on_a_file(capsys, tmp_path, fixtures_dir):
+    afile = tmp_path / "afile"
+    afile.write_text("")
+    code, _, err = _run(capsys, "stats", fixtures_dir / "orange_juice.txt", "--cache", afile)
     assert code == 1
-    assert err.startswith("foonlogic: error: ") and "Traceback" not in err
+    assert err.strip() == f"foonlogic: error: cannot use the cache folder {afile}: not a folder"
 
 
 @pytest.mark.parametrize("argv", [["stats", "{bad}"], ["merge", "{bad}", "-o", "{out}"],

@@ -86,3 +86,21 @@ def test_clear(fresh_kb, fixtures_dir):
     fresh_kb.clear()
     assert len(fresh_kb) == 0 and fresh_kb.sources() == []
     assert fresh_kb.load(fixtures_dir / "orange_juice.txt") == 3
+
+
+def test_one_path_as_it_is(fixtures_dir):
+    # a str is a path, not an iterable of one-letter paths
+    with KnowledgeBase(str(fixtures_dir / "orange_juice.txt")) as one, \
+            KnowledgeBase([fixtures_dir / "orange_juice.txt"]) as listed:
+        assert one.stats(3) == listed.stats(3) and one.stats(3).units > 0
+
+
+@pytest.mark.parametrize("method", ["write", "write_json"])
+def test_write_errors_name_the_path(tmp_path, fixtures_dir, method):
+    from foonlogic.errors import FoonPathError
+    with KnowledgeBase(fixtures_dir / "orange_juice.txt") as kb:
+        for target, reason in [(tmp_path / "no" / "x.txt", "no such folder"),
+                               (tmp_path, "it is a folder")]:
+            with pytest.raises(FoonPathError, match=f"cannot write {target}: {reason}"):
+                getattr(kb, method)(target)
+    assert list(tmp_path.iterdir()) == []          # no temporary file left behind

@@ -16,8 +16,10 @@ argparse.ArgumentTypeError: must be a number from 0 to 1, not 1.5
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 
-__all__ = ["whole_number", "unit_interval", "positive_number", "fraction", "human_steps"]
+__all__ = ["whole_number", "unit_interval", "positive_number", "fraction", "human_steps",
+           "output_file"]
 
 
 def _number(text: str, kind=float):
@@ -69,3 +71,18 @@ def human_steps(text: str) -> int | str:
     except argparse.ArgumentTypeError:
         raise argparse.ArgumentTypeError(
             f"M is a number of steps (0 or more) or 'auto', not {text!r}") from None
+
+
+def output_file(text: str) -> Path:
+    """A file to write: its folder exists and it is not itself a folder.
+
+    Checked when the command line is read, so that a typo in the output
+    path fails before any long work, not after it.
+    """
+    path = Path(text)
+    if path.is_dir():
+        raise argparse.ArgumentTypeError(f"{text} is a folder, not a file to write")
+    folder = path.parent
+    if not folder.is_dir():
+        raise argparse.ArgumentTypeError(f"no such folder for {text}: {folder}")
+    return path

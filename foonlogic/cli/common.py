@@ -48,7 +48,8 @@ def report_error(exc: BaseException) -> None:
     """Print ``exc`` for a user: ``foonlogic: error: ...`` on stderr."""
     if isinstance(exc, FoonSyntaxError):
         print(f"foonlogic: error: {exc.path}:{exc.line}: {exc.reason}", file=sys.stderr)
-        print(f"    {exc.text}", file=sys.stderr)
+        if exc.text.strip():                # an empty file has no line to show
+            print(f"    {exc.text}", file=sys.stderr)
     else:
         print(f"foonlogic: error: {exc}", file=sys.stderr)
 
@@ -125,6 +126,8 @@ def ready_cache_dir(cache_dir: Path) -> Path:
     CommandError
         If it cannot be made or written to.
     """
+    if Path(cache_dir).exists() and not Path(cache_dir).is_dir():
+        raise CommandError(f"cannot use the cache folder {cache_dir}: not a folder")
     try:
         Path(cache_dir).mkdir(parents=True, exist_ok=True)
     except OSError as exc:

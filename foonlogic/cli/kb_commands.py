@@ -13,6 +13,7 @@ from ..errors import FoonError
 from ..kb import KnowledgeBase, LoadReport
 from .common import (CommandError, add_cache_options, cache_file, foon_paths, print_json,
                      ready_cache_dir)
+from .argtypes import output_file
 from .progress import file_progress
 
 __all__ = ["register"]
@@ -40,8 +41,9 @@ def register(sub) -> None:
                     "provenance kept) and write it in the id dialect. The output is written "
                     "atomically: a failed run leaves no partial file.")
     p.add_argument("paths", nargs="+", metavar="PATH", help="FOON files or folders")
-    p.add_argument("-o", "--output", required=True, metavar="OUT.txt", help="the file to write")
-    p.add_argument("--json", metavar="OUT.json", default=None,
+    p.add_argument("-o", "--output", required=True, metavar="OUT.txt", type=output_file,
+                   help="the file to write")
+    p.add_argument("--json", metavar="OUT.json", default=None, type=output_file,
                    help="also write the JSON export (schema: docs/formats.md)")
     p.add_argument("--keep-going", action="store_true",
                    help="skip bad files (each is reported) instead of stopping at the first")
