@@ -1,7 +1,9 @@
 /*  Example queries: loading FOON files, the levels of hierarchy, units.
 
-    Run them in `foonlogic prolog kb/examples` (or `swipl kb/foon.pl` and
-    the load_foon/1 line below).  The answers under each query are what
+    Run them in `foonlogic prolog kb/examples` (or, from the repository's
+    root, `swipl kb/foon.pl` and `?- load_foon('kb/examples').`: the
+    load_foon/1 lines below name paths from this folder, queries/, as the
+    checker reads them).  The answers under each query are what
     swipl prints; tests/test_queries.py checks every one of them.
 */
 
