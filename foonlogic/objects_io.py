@@ -137,13 +137,16 @@ def parse_objects(text: str, name: str = "<objects>") -> list[KitchenItem]:
     ObjectsError
         For JSON that holds something other than objects.
     """
+    text = text.removeprefix("\ufeff")         # a byte order mark is no part of the text
     stripped = text.lstrip()
+    if not stripped:
+        raise FoonSyntaxError(name, 1, "", "the file is empty: expected JSON objects or "
+                                           "FOON-text object blocks (O and S lines)")
     if stripped.startswith(("{", "[")):
         try:
             value = json.loads(text)
         except json.JSONDecodeError as exc:
-            line = text.splitlines()[exc.lineno - 1] if text.splitlines() else ""
-            raise FoonSyntaxError(name, exc.lineno, line, f"not valid JSON: {exc.msg}") from None
+            raise _json_error(name, text, exc) from None
         values = value if isinstance(value, list) else [value]
         out = []
         for i, v in enumerate(values):
@@ -153,6 +156,23 @@ def parse_objects(text: str, name: str = "<objects>") -> list[KitchenItem]:
                 raise ObjectsError(f"{name}: object {i + 1}: {exc}") from None
         return out
     return _parse_blocks(text, name)
+
+
+def _json_error(name: str, text: str, exc: json.JSONDecodeError) -> FoonSyntaxError:
+    """The syntax error for ``exc``: its line, or the last line if the text ends too soon.
+
+    ``json`` counts a line after the last line end, so an error at the end of
+    ``'{\\n'`` is on a line 2 that holds nothing; the error then names the
+    last line that holds something and says the text ended.
+    """
+    lines = text.splitlines()
+    if exc.pos < len(text.rstrip()):
+        n = exc.lineno
+        return FoonSyntaxError(name, n, lines[n - 1] if n <= len(lines) else "",
+                               f"not valid JSON: {exc.msg}")
+    n = max(i for i, line in enumerate(lines, start=1) if line.strip())
+    return FoonSyntaxError(name, n, lines[n - 1],
+                           f"not valid JSON: {exc.msg} (the file ends before the JSON does)")
 
 
 def read_objects(source: os.PathLike | str) -> list[KitchenItem]:
@@ -193,7 +213,15 @@ def _text_of(source: os.PathLike | str) -> tuple[str, str]:
     except OSError:  # an inline text too long for a file name
         is_file = False
     if is_file:
-        return path.read_text(encoding="utf-8"), str(path)
+        raw = path.read_bytes()
+        try:
+            return raw.decode("utf-8-sig"), str(path)
+        except UnicodeDecodeError as exc:
+            n = raw.count(b"\n", 0, exc.start) + 1
+            line = raw.splitlines()[n - 1].decode("utf-8", errors="replace")
+            raise FoonSyntaxError(str(path), n, line,
+                                  f"not UTF-8 text (byte 0x{raw[exc.start]:02x} at offset "
+                                  f"{exc.start}); save the file as UTF-8") from None
     if isinstance(source, str) and (source.lstrip().startswith(("{", "[", "O"))
                                     or "\n" in source):
         return source, "<inline>"

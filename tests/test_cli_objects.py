@@ -1,0 +1,90 @@
+"""Goal and kitchen files a user gets wrong, through the commands that read them.
+
+``retrieve``, ``plan`` and ``execute`` read ``--goal`` and ``--kitchen``
+with :mod:`foonlogic.objects_io`; a damaged file must give one
+``foonlogic: error: FILE:LINE: ...`` message (and the line, where there is
+one) and exit status 1, never a traceback.
+"""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from foonlogic.cli import main
+from foonlogic.errors import FoonSyntaxError
+from foonlogic.kb import EXAMPLES
+from foonlogic.objects_io import parse_objects, read_goals, read_objects
+
+WEIGHTED = EXAMPLES / "weighted"
+FOON = WEIGHTED / "tea_fig7_1.txt"
+GOAL = WEIGHTED / "tea_goal.json"
+KITCHEN = WEIGHTED / "tea_kitchen.json"
+
+# name: (file content, the reason the error gives, the line it names)
+DAMAGED = {
+    "cut-off object": (b"{\n", "not valid JSON", 1),
+    "cut-off list": (b'[{"label": "tea",\n  "states": ["hot"],\n\n', "not valid JSON", 2),
+    "empty": (b"", "the file is empty", 1),
+    "whitespace": (b" \n\t\n  \n", "the file is empty", 1),
+    "invalid UTF-8": (b'[\n{"label": "t\xffa"}]\n', "not UTF-8 text", 2),
+}
+
+
+def _run(capsys, argv):
+    code = main([str(a) for a in argv])
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+@pytest.mark.parametrize("damage", sorted(DAMAGED))
+@pytest.mark.parametrize("command", ("retrieve", "plan", "execute"))
+@pytest.mark.parametrize("option", ("--goal", "--kitchen"))
+def test_damaged_file_is_one_error(tmp_path, capsys, command, option, damage):
+    content, reason, line = DAMAGED[damage]
+    bad = tmp_path / "bad.json"
+    bad.write_bytes(content)
+    files = {"--goal": GOAL, "--kitchen": KITCHEN, option: bad}
+    extra = ["--seed", "1", "--log", tmp_path / "run.rrd"] if command == "execute" else []
+    code, out, err = _run(capsys, [command, "--foon", FOON, "--goal", files["--goal"],
+                                   "--kitchen", files["--kitchen"], *extra])
+    assert code == 1
+    lines = err.splitlines()
+    assert lines[0].startswith(f"foonlogic: error: {bad}:{line}: {reason}"), err
+    assert len(lines) <= 2 and "Traceback" not in err
+    if damage in ("empty", "whitespace"):
+        assert len(lines) == 1                   # no empty line shown
+    assert out == ""
+
+
+def test_cut_off_json_names_its_last_line():
+    with pytest.raises(FoonSyntaxError, match="ends before the JSON does") as info:
+        parse_objects('[{"label": "tea",\n "states": ["hot"]}\n\n', "g.json")
+    assert (info.value.line, info.value.text) == (2, ' "states": ["hot"]}')
+    with pytest.raises(FoonSyntaxError) as info:     # an error inside the text keeps its line
+        parse_objects('[{"label": "tea",\n ]\n', "g.json")
+    assert info.value.line == 2 and "ends before" not in info.value.reason
+
+
+def test_byte_order_mark_is_read_like_plain_utf8(tmp_path, capsys):
+    plain = GOAL.read_bytes()
+    marked = tmp_path / "goal.json"
+    marked.write_bytes(b"\xef\xbb\xbf" + plain)
+    assert read_goals(marked) == read_goals(GOAL)
+    kitchen = tmp_path / "kitchen.json"
+    kitchen.write_bytes(b"\xef\xbb\xbf" + KITCHEN.read_bytes())
+    assert read_objects(kitchen) == read_objects(KITCHEN)
+    answers = []
+    for goal, kit in ((GOAL, KITCHEN), (marked, kitchen)):
+        code, out, err = _run(capsys, ["retrieve", "--foon", FOON, "--goal", goal,
+                                       "--kitchen", kit, "--json"])
+        assert code == 0, err
+        answers.append(json.loads(out))
+    assert answers[0] == answers[1] and answers[0]["found"]
+
+
+def test_foon_text_blocks_with_byte_order_mark(tmp_path):
+    marked = tmp_path / "kitchen.txt"
+    marked.write_bytes("\ufeffO\tkettle\nS\tempty\n".encode("utf-8"))
+    assert [str(o) for o in read_objects(marked)] == ["kettle [empty]"]
