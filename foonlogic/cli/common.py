@@ -49,7 +49,6 @@ def report_error(exc: BaseException) -> None:
     if isinstance(exc, FoonSyntaxError):
         print(f"foonlogic: error: {exc.path}:{exc.line}: {exc.reason}", file=sys.stderr)
         if exc.text.strip():                # an empty file has no line to show
-            if exc.text.strip():                # an empty file has no line to show
             print(f"    {exc.text}", file=sys.stderr)
     else:
         print(f"foonlogic: error: {exc}", file=sys.stderr)
