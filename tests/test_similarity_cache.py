@@ -396,3 +396,37 @@ def test_damaged_cache_is_one_warning_line_on_stderr(fresh_wordnet, tmp_path, ca
     warnings = [line for line in run.stderr.splitlines() if "corrupt" in line]
     assert len(warnings) == 1 and warnings[0].startswith("foonlogic: warning: similarity cache")
     assert "Traceback" not in run.stderr
+
+
+def test_knows_from_the_cache_without_opening_wordnet(fresh_wordnet, tmp_path):
+    _with_cache(fresh_wordnet(), tmp_path).scores(PAIRS)
+    src = _with_cache(fresh_wordnet(), tmp_path)
+    assert src.knows("kale") and src.knows("cutting board")
+    assert not src.knows("zorblax")                    # only None scores, with known labels
+    assert src._wn_reader is None                      # answered from the cache alone
+    assert src.disk_cache.knows("saffron") is None     # in no cached pair: the cache cannot tell
+    assert src.knows("saffron") and src._wn_reader is not None
+    uncached = fresh_wordnet()
+    assert [uncached.knows(x) for x in LABELS] == [src.knows(x) for x in LABELS]
+
+
+def test_cached_similar_text_output_does_not_open_wordnet(fresh_wordnet, tmp_path, monkeypatch,
+                                                          capsys):
+    import foonlogic.similarity.wordnet as wordnet
+    folder = tmp_path / "simcache"
+    runs = {}
+    for opened in (True, False):
+        # A new process each time: no source, no disk cache object in memory.
+        monkeypatch.setattr(sim, "_SOURCE_CACHE", {})
+        monkeypatch.setattr(sim, "_DISK_CACHES", {})
+        if not opened:
+            def refuse():
+                raise AssertionError("a cached 'similar' opened WordNet")
+            monkeypatch.setattr(wordnet, "_wordnet", refuse)
+        for label in ("kale", "zorblax"):
+            assert main(["similar", label, "--top", "3", "--similarity-cache", str(folder)]) == 0
+            runs[opened, label] = capsys.readouterr()
+    for label in ("kale", "zorblax"):
+        assert runs[True, label] == runs[False, label]
+    assert "cabbage" in runs[False, "kale"].out and runs[False, "kale"].err == ""
+    assert "'zorblax' is unknown to wordnet" in runs[False, "zorblax"].err

@@ -274,7 +274,7 @@ def cmd_similar(args) -> int:
     if args.json:
         print_json([[label, score] for label, score in best])
         return 0
-    if not src.knows(args.label) and not any(s > 0 for _, s in best):
+    if not any(s > 0 for _, s in best) and not src.knows(args.label):
         print(f"{args.label!r} is unknown to {src.name} and has no overrides: every score is 0",
               file=sys.stderr)
     width = max([len(label) for label, _ in best] + [5])

@@ -69,6 +69,7 @@ class SimilaritySource:
 
     Subclasses set :attr:`name` and implement :meth:`score`, which gives
     ``None`` for a pair the source cannot score (an unknown label), and
+    :meth:`_knows` (whether a label is known, from the source's data), and
     count in :attr:`computed` the pairs they actually compute.  A source
     whose scores may be kept on disk gives a :meth:`fingerprint`.
     ``overrides`` (an :class:`~foonlogic.similarity.overrides.Overrides`)
@@ -87,7 +88,19 @@ class SimilaritySource:
     def score(self, a: str, b: str) -> float | None:  # pragma: no cover - abstract
         raise NotImplementedError
 
-    def knows(self, label: str) -> bool:  # pragma: no cover - abstract
+    def knows(self, label: str) -> bool:
+        """Whether the source can score ``label`` at all.
+
+        Answered from :attr:`disk_cache` when its scores tell (so a cached
+        run need not open the source's data), else by :meth:`_knows`.
+        """
+        if self.disk_cache is not None:
+            cached = self.disk_cache.knows(label)
+            if cached is not None:
+                return cached
+        return self._knows(label)
+
+    def _knows(self, label: str) -> bool:  # pragma: no cover - abstract
         raise NotImplementedError
 
     def fingerprint(self) -> dict | None:
@@ -136,7 +149,7 @@ class _OverridesOnly(SimilaritySource):
     def score(self, a: str, b: str) -> float | None:
         return 1.0 if a == b else None
 
-    def knows(self, label: str) -> bool:
+    def _knows(self, label: str) -> bool:
         return False
 
 

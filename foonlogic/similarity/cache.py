@@ -116,6 +116,7 @@ class ScoreCache:
         self.misses = 0
         self._scores: dict[tuple[str, str], float | None] | None = None
         self._new: dict[tuple[str, str], float | None] = {}
+        self._known: set[str] | None = None      # labels in a pair with a score
         self._stamp = None
 
     # -- reading ------------------------------------------------------------
@@ -189,11 +190,33 @@ class ScoreCache:
     def __len__(self) -> int:
         return len(self._ensure())
 
+    def knows(self, label: str) -> bool | None:
+        """Whether the source knows ``label``, as far as the cached scores tell.
+
+        True if some cached pair of ``label`` has a score (a source scores a
+        pair only when it knows both labels); False if a pair of ``label``
+        with a label the source knows has none; None if the cache cannot
+        tell (the label is in no cached pair, or only with unknown ones).
+        """
+        if self._known is None:
+            known: set[str] = set()
+            for (a, b), s in self._ensure().items():
+                if s is not None:
+                    known.update((a, b))
+            self._known = known
+        if label in self._known:
+            return True
+        for (a, b), s in self._ensure().items():
+            if s is None and label in (a, b) and (b if a == label else a) in self._known:
+                return False
+        return None
+
     # -- writing ------------------------------------------------------------
 
     def add(self, scores: Mapping[tuple[str, str], float | None]) -> None:
         """Remember ``scores`` (pairs to a score or None); :meth:`save` writes them."""
         known = self._ensure()
+        self._known = None
         for (a, b), s in scores.items():
             if a == b:
                 continue
@@ -220,6 +243,7 @@ class ScoreCache:
                     # another process saved meanwhile: keep its pairs too
                     for k, v in self._read().items():
                         known.setdefault(k, v)
+                    self._known = None
                 tmp = self._write(known)
                 os.replace(tmp, self.path)
                 tmp = None

@@ -106,7 +106,7 @@ class GloveSource(SimilaritySource):
         n = np.linalg.norm(v)
         return None if n == 0 else v / n
 
-    def knows(self, label: str) -> bool:
+    def _knows(self, label: str) -> bool:
         return self._vec(label) is not None
 
     def fingerprint(self) -> dict:

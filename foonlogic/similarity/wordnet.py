@@ -231,7 +231,7 @@ class WordNetSource(SimilaritySource):
                 return found
         return ()
 
-    def knows(self, label: str) -> bool:
+    def _knows(self, label: str) -> bool:
         return bool(self.synsets(label))
 
     def score(self, a: str, b: str) -> float | None:
