@@ -1147,13 +1147,13 @@ whole_graph_(Gen, Index, Items, Robot, Human, Avail, Lim, Graph) :-
                   unit_human_rate(Human, U, H) ), IPairs),
         list_to_assoc(IPairs, Info),
         empty_assoc(None),
-        knuth_(prob, Avail, None, Info, Derivable, _),
-        % every unit is usable: its estimate once, then one sort orders
-        % the producers of every key as usable_producers_/5 does
+        knuth_(prob, Avail, None, Info, Derivable, _, UVs),
+        % every unit is usable, and Knuth's pass gave its estimate; one
+        % sort orders the producers of every key as usable_producers_/5
         findall(K-k(NE, Z, U),
-                ( member(U-u(In, Out, R, _), IPairs),
-                  unit_estimate_(In, R, Avail, Derivable, pv(E, Z)),
+                ( member(U-pv(E, Z), UVs),
                   NE is -E,
+                  get_assoc(U, Info, u(_, Out, _, _)),
                   member(K, Out),
                   \+ get_assoc(K, Avail, _) ), KEs0),
         msort(KEs0, KEs),
@@ -1534,26 +1534,32 @@ input_value_(Avail, Derivable, K, pv(P0, Z0), V) :-
 % unit needs or makes and the kitchen lacks (Value once settled, Offered
 % the best priority offered so far, Consumers the records of the units
 % that need it), kept in an array indexed by the key's number, and a
-% record w(Count, InSlots, OutSlots, Base) per unit (Count: its needed
-% inputs not yet settled; Base: r in Mode prob, the sum of its available
-% inputs' numbers in Mode miss).  Keys are the index's numbers here (every
+% record w(Count, InSlots, OutSlots, Base, Unit, Value) per unit (Count:
+% its needed inputs not yet settled; Base: r in Mode prob, the sum of its
+% available inputs' numbers in Mode miss; Value once it fires).  Avail is
+% first copied into an array too.  Keys are the index's numbers here (every
 % key of Info is one).
 
 knuth_(Mode, Avail, Prod, Info, Final, Unsettled) :-
-    assoc_to_values(Info, UIs),
+    knuth_(Mode, Avail, Prod, Info, Final, Unsettled, _).
+
+% knuth_(..., -UnitValues): also the value of every unit that fires, as
+% U-V pairs by unit id (in Mode prob, the estimate of unit_estimate_/5)
+knuth_(Mode, Avail, Prod, Info, Final, Unsettled, UnitValues) :-
+    assoc_to_list(Info, UPs),
+    pairs_values(UPs, UIs),
     foldl(max_key_, UIs, 0, MaxK),
     functor(Slots, slots, MaxK),
-    foldl(knuth_record_(Mode, Avail, Slots), UIs, Ws, Ks0, []),
+    functor(Had, had, MaxK),            % argument K: Avail's value for key K
+    forall(( gen_assoc(K, Avail, X), integer(K), K =< MaxK ), nb_setarg(K, Had, X)),
+    foldl(knuth_record_(Mode, Had, Slots), UPs, Ws, Ks0, []),
     sort(Ks0, Ks),
-    % the priority queue, an AVL tree, starts with the offers of the units
-    % that fire at once, sorted and made into a tree in one go
-    foldl(knuth_init_(Mode), Ws, Offers0, []),
-    keysort(Offers0, Offers1),
-    first_offers_(Offers1, Offers),
-    list_to_assoc(Offers, H),
-    knuth_loop_(Mode, H),
+    heap_new_(MaxK, Slots, Heap),
+    forall(( member(W, Ws), arg(1, W, 0) ), knuth_offer_(Mode, Heap, W)),
+    knuth_loop_(Mode, Heap),
     findall(K-V, ( member(K, Ks), arg(K, Slots, S), arg(1, S, V), nonvar(V) ), FPs),
     list_to_assoc(FPs, Final),
+    findall(U-V, ( member(W, Ws), arg(5, W, U), arg(6, W, V), nonvar(V) ), UnitValues),
     assoc_to_keys(Prod, PKs),
     exclude(in_assoc_(Final), PKs, Unsettled).
 
@@ -1567,12 +1573,12 @@ max_(X, M0, M) :- M is max(M0, X).
 % unit's record; its consumer links go into the slots of its needed
 % inputs (setarg/3, so that all share one record); Keys lists the keys
 % whose slots it made
-knuth_record_(Mode, Avail, Slots, u(In, Out, R, _), W, Ks0, Ks) :-
-    knuth_inputs_(In, Mode, Avail, Slots, InSlots, 0, Sum, Ks0, Ks1),
+knuth_record_(Mode, Had, Slots, U-u(In, Out, R, _), W, Ks0, Ks) :-
+    knuth_inputs_(In, Mode, Had, Slots, InSlots, 0, Sum, Ks0, Ks1),
     length(InSlots, N),
     (   Mode == prob -> Base = R ; Base = Sum ),
-    W = w(N, InSlots, OutSlots, Base),
-    knuth_outputs_(Out, Avail, Slots, OutSlots, Ks1, Ks),
+    W = w(N, InSlots, OutSlots, Base, U, _Value),
+    knuth_outputs_(Out, Had, Slots, OutSlots, Ks1, Ks),
     maplist(add_consumer_(W), InSlots).
 
 add_consumer_(W, S) :-
@@ -1580,23 +1586,25 @@ add_consumer_(W, S) :-
     setarg(3, S, [W|C0]).
 
 knuth_inputs_([], _, _, _, [], Sum, Sum, Ks, Ks).
-knuth_inputs_([K|T], Mode, Avail, Slots, Ss, Sum0, Sum, Ks0, Ks) :-
-    (   get_assoc(K, Avail, X)
+knuth_inputs_([K|T], Mode, Had, Slots, Ss, Sum0, Sum, Ks0, Ks) :-
+    arg(K, Had, X),
+    (   nonvar(X)
     ->  (   Mode == miss, number(X) -> Sum1 is Sum0 + X ; Sum1 = Sum0 ),
         Ss = Ss1, Ks1 = Ks0
     ;   key_slot_(Slots, K, S, Ks0, Ks1),
         Ss = [S|Ss1], Sum1 = Sum0
     ),
-    knuth_inputs_(T, Mode, Avail, Slots, Ss1, Sum1, Sum, Ks1, Ks).
+    knuth_inputs_(T, Mode, Had, Slots, Ss1, Sum1, Sum, Ks1, Ks).
 
 knuth_outputs_([], _, _, [], Ks, Ks).
-knuth_outputs_([K|T], Avail, Slots, Ss, Ks0, Ks) :-
-    (   get_assoc(K, Avail, _)
+knuth_outputs_([K|T], Had, Slots, Ss, Ks0, Ks) :-
+    arg(K, Had, X),
+    (   nonvar(X)
     ->  Ss = Ss1, Ks1 = Ks0
     ;   key_slot_(Slots, K, S, Ks0, Ks1),
         Ss = [K-S|Ss1]
     ),
-    knuth_outputs_(T, Avail, Slots, Ss1, Ks1, Ks).
+    knuth_outputs_(T, Had, Slots, Ss1, Ks1, Ks).
 
 key_slot_(Slots, K, S, Ks0, Ks) :-
     arg(K, Slots, S),
@@ -1605,47 +1613,102 @@ key_slot_(Slots, K, S, Ks0, Ks) :-
     ;   Ks0 = Ks
     ).
 
-% knuth_init_(+Mode, +W, -Offers, ?Tail): the offers q(Pr, K)-(V-S) of a
-% unit that fires at once (a difference list)
-knuth_init_(Mode, W, Os0, Os) :-
-    (   W = w(0, InSlots, OutSlots, Base)
-    ->  unit_value_(Mode, Base, InSlots, V),
-        priority_(Mode, V, Pr),
-        foldl(first_offer_(Pr, V), OutSlots, Os0, Os)
-    ;   Os0 = Os
-    ).
-
-first_offer_(Pr, V, K-S, [q(Pr, K)-(V-S)|Os], Os).
-
-% first_offers_(+Sorted, -Offers): the best offer of each key (the first,
-% as the offers are sorted by priority), noted in its slot
-first_offers_([], []).
-first_offers_([Q-(V-S)|T], Os) :-
-    arg(2, S, Offered),
-    (   var(Offered)
-    ->  Q = q(Pr, _),
-        nb_setarg(2, S, Pr),
-        Os = [Q-(V-S)|Os1]
-    ;   Os = Os1
-    ),
-    first_offers_(T, Os1).
-
-% knuth_offer_(+Mode, +W, +H0, -H): the unit fires: its value, offered to
-% its outputs; a key is queued only when offered better than before (the
-% first settled value of a key is the best offered, so no answer changes)
-knuth_offer_(Mode, w(_, InSlots, OutSlots, Base), H0, H) :-
+% knuth_offer_(+Mode, +Heap, +W): the unit fires: its value, offered to
+% its outputs; a key is queued, or moved up in the queue, only when
+% offered better than before (the first settled value of a key is the
+% best offered, so no answer changes)
+knuth_offer_(Mode, Heap, W) :-
+    W = w(_, InSlots, OutSlots, Base, _, _),
     unit_value_(Mode, Base, InSlots, V),
+    nb_setarg(6, W, V),
     priority_(Mode, V, Pr),
-    foldl(offer_key_(Pr, V), OutSlots, H0, H).
+    forall(member(K-S, OutSlots), offer_key_(Heap, Pr, K, S)).
 
-offer_key_(Pr, V, K-S, H0, H) :-
+offer_key_(Heap, Pr, K, S) :-
     arg(1, S, Settled),
     arg(2, S, Offered),
     (   var(Settled),
         ( var(Offered) ; Pr @< Offered )
     ->  nb_setarg(2, S, Pr),
-        put_assoc(q(Pr, K), H0, V-S, H)
-    ;   H = H0
+        heap_push_(Heap, K)
+    ;   true
+    ).
+
+% The priority queue: a binary heap of key numbers in an array, with each
+% key's place in it (to move it up when it is offered better) and its
+% priority in its slot (argument 2): heap(Size, Keys, Places, Slots).
+% Nothing is allocated per operation, unlike a tree.
+
+heap_new_(Cap, Slots, heap(0, Keys, Places, Slots)) :-
+    functor(Keys, keys, Cap),
+    functor(Places, places, Cap).
+
+heap_push_(Heap, K) :-
+    Heap = heap(N0, Keys, Places, Slots),
+    arg(K, Places, I0),
+    (   integer(I0), I0 > 0
+    ->  I = I0
+    ;   I is N0 + 1,
+        nb_setarg(1, Heap, I)
+    ),
+    heap_priority_(Slots, K, Pr),
+    sift_up_(I, K, Pr, Keys, Places, Slots).
+
+heap_priority_(Slots, K, Pr) :-
+    arg(K, Slots, S),
+    arg(2, S, Pr).
+
+sift_up_(I, K, Pr, Keys, Places, Slots) :-
+    (   I > 1,
+        Up is I >> 1,
+        arg(Up, Keys, UK),
+        heap_priority_(Slots, UK, UPr),
+        Pr @< UPr
+    ->  nb_setarg(I, Keys, UK),
+        nb_setarg(UK, Places, I),
+        sift_up_(Up, K, Pr, Keys, Places, Slots)
+    ;   nb_setarg(I, Keys, K),
+        nb_setarg(K, Places, I)
+    ).
+
+% heap_pop_(+Heap, -K): the key of least priority, taken out; fails if
+% there is none
+heap_pop_(Heap, K) :-
+    Heap = heap(N, Keys, Places, Slots),
+    N > 0,
+    arg(1, Keys, K),
+    nb_setarg(K, Places, 0),
+    N1 is N - 1,
+    nb_setarg(1, Heap, N1),
+    (   N1 > 0
+    ->  arg(N, Keys, Last),
+        heap_priority_(Slots, Last, LPr),
+        sift_down_(1, Last, LPr, N1, Keys, Places, Slots)
+    ;   true
+    ).
+
+sift_down_(I, K, Pr, N, Keys, Places, Slots) :-
+    L is I << 1,
+    (   L =< N
+    ->  R is L + 1,
+        arg(L, Keys, LK),
+        heap_priority_(Slots, LK, LPr),
+        (   R =< N,
+            arg(R, Keys, RK),
+            heap_priority_(Slots, RK, RPr),
+            RPr @< LPr
+        ->  C = R, CK = RK, CPr = RPr
+        ;   C = L, CK = LK, CPr = LPr
+        ),
+        (   CPr @< Pr
+        ->  nb_setarg(I, Keys, CK),
+            nb_setarg(CK, Places, I),
+            sift_down_(C, K, Pr, N, Keys, Places, Slots)
+        ;   nb_setarg(I, Keys, K),
+            nb_setarg(K, Places, I)
+        )
+    ;   nb_setarg(I, Keys, K),
+        nb_setarg(K, Places, I)
     ).
 
 in_assoc_(Assoc, K) :-
@@ -1671,26 +1734,30 @@ miss_input_(S, V0, V) :-
     arg(1, S, X),
     V is V0 + X.
 
-knuth_loop_(Mode, H0) :-
-    (   del_min_assoc(H0, _, V-S, H1)
-    ->  arg(1, S, Settled),
-        (   nonvar(Settled)
-        ->  knuth_loop_(Mode, H1)
-        ;   nb_setarg(1, S, V),
-            arg(3, S, Ws),
-            foldl(knuth_fire_(Mode), Ws, H1, H2),
-            knuth_loop_(Mode, H2)
-        )
+% value_of_(+Mode, +Priority, -Value): the value a priority stands for
+value_of_(prob, p(NP, Z), pv(P, Z)) :- P is -NP.
+value_of_(miss, V, V).
+
+knuth_loop_(Mode, Heap) :-
+    (   heap_pop_(Heap, K)
+    ->  arg(4, Heap, Slots),
+        arg(K, Slots, S),
+        arg(2, S, Pr),
+        value_of_(Mode, Pr, V),
+        nb_setarg(1, S, V),
+        arg(3, S, Ws),
+        forall(member(W, Ws), knuth_fire_(Mode, Heap, W)),
+        knuth_loop_(Mode, Heap)
     ;   true
     ).
 
-knuth_fire_(Mode, W, H0, H) :-
+knuth_fire_(Mode, Heap, W) :-
     arg(1, W, N0),
     N is N0 - 1,
     nb_setarg(1, W, N),
     (   N =:= 0
-    ->  knuth_offer_(Mode, W, H0, H)
-    ;   H = H0
+    ->  knuth_offer_(Mode, Heap, W)
+    ;   true
     ).
 
 p_solvable(P) :-
