@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 
 from foonlogic.cli import build_parser, main
-from foonlogic.cli.execute import EXIT_ABORTED
+from foonlogic.cli.execute import EXIT_ABORTED, EXIT_NO_TREE, viewer_listens
 from foonlogic.execution import (AbortPolicy, HandOverPolicy, InteractiveHuman, SimulatedRobot,
                                  execute)
 from foonlogic.kb import EXAMPLES
@@ -99,6 +99,7 @@ def test_log_summary_of_an_aborted_run(tmp_path, capsys):
 @pytest.mark.parametrize("argv, message", [
     (["log", "summary", "missing.rrd"], "no such recording: missing.rrd"),
     (["replay", "missing.rrd"], "no such recording: missing.rrd"),
+    (["replay", "missing.rrd", "--serve"], "no such recording: missing.rrd"),
 ])
 def test_missing_file_is_one_line_error(tmp_path, monkeypatch, capsys, argv, message):
     monkeypatch.chdir(tmp_path)
@@ -113,6 +114,30 @@ def test_log_summary_of_a_file_that_is_not_a_recording(tmp_path, capsys):
     assert main(["log", "summary", str(junk)]) == 1
     err = capsys.readouterr().err
     assert err.startswith("foonlogic: error: ") and "junk.rrd" in err and err.count("\n") == 1
+
+
+@pytest.mark.parametrize("options", [[], ["--print-command"], ["--serve"], ["--web"],
+                                     ["--serve", "--print-command"]])
+@pytest.mark.parametrize("content, message", [
+    (b"hello, I am text\n", "not a rerun recording (.rrd)"),
+    (b"", "an empty file"),
+    (b"RRF1\x00\x00\x00\x00", "older rerun format"),
+])
+def test_replay_refuses_a_file_that_is_not_a_recording(tmp_path, monkeypatch, capsys, options,
+                                                       content, message):
+    import subprocess
+
+    started = []
+    monkeypatch.setattr(subprocess, "call", lambda *a, **k: started.append(a) or 0)
+    monkeypatch.setattr(subprocess, "Popen", lambda *a, **k: started.append(a))
+    junk = tmp_path / "notes.rrd"
+    junk.write_bytes(content)
+    assert main(["replay", str(junk), *options]) == 1
+    captured = capsys.readouterr()
+    assert captured.out == "" and started == []
+    assert captured.err == f"foonlogic: error: {junk}: {message}\n" or (
+        captured.err.startswith(f"foonlogic: error: {junk}: ") and message in captured.err
+        and captured.err.count("\n") == 1), captured.err
 
 
 def test_replay_without_display_prints_how(recorded, monkeypatch, capsys):
@@ -199,37 +224,45 @@ def _until(check, seconds: float, what: str):
         time.sleep(0.2)
 
 
-@pytest.mark.skipif(not Path("/proc/self/task").is_dir(), reason="needs Linux /proc")
-def test_replay_serve_headless(recorded, tmp_path):
-    """replay --serve on free ports: reachable, serves the recording itself, stops on Ctrl-C."""
+def _headless_env() -> dict:
+    import os
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    env["BROWSER"] = "false"                      # were a browser asked for, it would fail
+    return env
+
+
+@pytest.fixture
+def serving():
+    """Start ``foonlogic replay FILE --serve`` on free ports: a function of the recording path.
+
+    It returns ``(process, web_url, web_port, grpc_url, grpc_port, spawned)`` once the web
+    viewer answers; ``spawned`` maps the server's child processes to their command lines.
+    Whatever a test does, the finaliser kills foonlogic's process group and the process
+    group of every child it spawned, so no server outlives the test.
+    """
     import os
     import re
     import signal
     import subprocess
     import urllib.request
-    import warnings
 
-    from foonlogic.errors import FoonPathError
-    from foonlogic.recordings import RecordingError
-    from test_recording import RERUN  # noqa: E402
+    started: list[tuple[subprocess.Popen, dict]] = []
 
-    report, path = recorded
-    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
-    env["BROWSER"] = "false"                      # were a browser asked for, it would fail
-    server = subprocess.Popen(
-        [sys.executable, "-c", "import sys; from foonlogic.cli import main; sys.exit(main())",
-         "replay", str(path), "--serve", "--port", "0", "--web-port", "0"],
-        stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-        env=env)
-    client = None
-    try:
+    def start(path):
+        server = subprocess.Popen(
+            [sys.executable, "-c", "import sys; from foonlogic.cli import main; sys.exit(main())",
+             "replay", str(path), "--serve", "--port", "0", "--web-port", "0"],
+            stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+            env=_headless_env(), start_new_session=True)
+        spawned: dict[int, list[str]] = {}
+        started.append((server, spawned))
         head = "".join(server.stdout.readline() for _ in range(3))
         web = re.search(r"web viewer: (http://127\.0\.0\.1:(\d+)/\S*)", head)
         grpc = re.search(r"gRPC: +(rerun\+http://127\.0\.0\.1:(\d+)/proxy)", head)
-        assert web and grpc, head
-        web_port, grpc_port = int(web.group(2)), int(grpc.group(2))
+        assert web and grpc, head + server.stderr.read() if server.poll() is not None else head
 
         def page():
+            spawned.update(_descendants(server.pid))
             try:
                 with urllib.request.urlopen(web.group(1), timeout=2) as reply:
                     return reply.status == 200
@@ -237,14 +270,51 @@ def test_replay_serve_headless(recorded, tmp_path):
                 return False
 
         _until(page, 60, "the web viewer answers")
-        # only the server runs (perhaps behind the rerun wrapper script), no viewer
-        spawned = _descendants(server.pid)
+        spawned.update(_descendants(server.pid))
+        return server, web.group(1), int(web.group(2)), grpc.group(1), int(grpc.group(2)), spawned
+
+    yield start
+    for server, spawned in started:
+        spawned.update(_descendants(server.pid))
+        for pid in [server.pid, *spawned]:
+            if pid == server.pid or _running(pid):
+                for kill in (os.killpg, os.kill):
+                    try:
+                        kill(pid, signal.SIGKILL)
+                    except OSError:
+                        pass
+        if server.poll() is None:
+            server.wait()
+        for stream in (server.stdout, server.stderr):
+            stream.close()
+
+
+needs_proc = pytest.mark.skipif(not Path("/proc/self/task").is_dir(), reason="needs Linux /proc")
+
+
+@needs_proc
+def test_replay_serve_headless(recorded, tmp_path, serving):
+    """replay --serve on free ports: reachable, serves the recording itself, stops on Ctrl-C."""
+    import signal
+    import subprocess
+    import warnings
+
+    from foonlogic.errors import FoonPathError
+    from foonlogic.recordings import RecordingError
+    from test_recording import RERUN  # noqa: E402
+
+    report, path = recorded
+    env = _headless_env()
+    server, _web, web_port, grpc_url, grpc_port, spawned = serving(path)
+    client = None
+    try:
+        # only the server runs (the rerun binary, or the wrapper script and it), no viewer
         assert spawned and all("--serve-web" in cmd for cmd in spawned.values()), spawned
         assert not any("--web-viewer" in cmd for cmd in spawned.values())
         # a client saves what the server streams: the same run comes back
         saved = tmp_path / "served.rrd"
         client = subprocess.Popen([RERUN, "--bind", "127.0.0.1", "--port", "0", "--save",
-                                   str(saved), grpc.group(1)], stdin=subprocess.DEVNULL,
+                                   str(saved), grpc_url], stdin=subprocess.DEVNULL,
                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
 
         def same_run():
@@ -267,10 +337,42 @@ def test_replay_serve_headless(recorded, tmp_path):
         _until(lambda: not any(_running(pid) for pid in spawned), 30,
                "every process of the server has ended")
     finally:
-        for proc in (client, server):
-            if proc is not None and proc.poll() is None:
-                proc.kill()
-                proc.wait()
+        if client is not None and client.poll() is None:
+            client.kill()
+            client.wait()
+
+
+@needs_proc
+@pytest.mark.parametrize("signame", ["SIGTERM", "SIGHUP"])
+def test_replay_serve_stops_its_server_on_sigterm_and_sighup(recorded, serving, signame):
+    """`kill`, `timeout` (SIGTERM) or a closed terminal (SIGHUP) stop the server as Ctrl-C does."""
+    import signal
+
+    _, path = recorded
+    server, _web, web_port, _grpc, grpc_port, spawned = serving(path)
+    assert spawned
+    server.send_signal(getattr(signal, signame))
+    assert server.wait(timeout=30) == 0
+    assert "stopped serving" in server.stderr.read()
+    _until(lambda: not any(_running(pid) for pid in spawned), 30,
+           "every process of the server has ended")
+    assert _refused(grpc_port) and _refused(web_port)
+
+
+@needs_proc
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="PR_SET_PDEATHSIG is Linux's")
+def test_replay_serve_server_dies_with_a_killed_foonlogic(recorded, serving):
+    """Even SIGKILL (no handler runs) leaves no server behind: the kernel ends the child."""
+    import signal
+
+    _, path = recorded
+    server, _web, web_port, _grpc, grpc_port, spawned = serving(path)
+    assert spawned
+    server.send_signal(signal.SIGKILL)
+    assert server.wait(timeout=30) == -signal.SIGKILL
+    _until(lambda: not any(_running(pid) for pid in spawned), 30,
+           "every process of the server has ended")
+    _until(lambda: _refused(grpc_port) and _refused(web_port), 30, "the ports are closed")
 
 
 # -- execute and run (retrieval on the embedded examples) ------------------------------
@@ -475,16 +577,17 @@ def test_ctrl_c_mid_plan_leaves_a_valid_recording(workdir, capsys, monkeypatch):
 
 @pytest.mark.parametrize("argv, message", [
     (["--goal", "cake", "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json")], "unknown goal"),
-    (["--goal", str(WEIGHTED / "mashed_potato_goal.json"), "--kitchen", '[{"label": "fork"}]'],
-     "no task tree for potato [mashed]: the robot would need"),
     (["--goal", str(WEIGHTED / "mashed_potato_goal.json"), "--kitchen", "nowhere.json"],
      "--kitchen: no such file: nowhere.json"),
     (["--goal", str(WEIGHTED / "mashed_potato_goal.json"),
       "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json"), "--robot", "r2d2"],
      "no such profile file or bundled profile: r2d2"),
     (["--goal", str(WEIGHTED / "mashed_potato_goal.json"),
-      "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json"), "--stdout"],
-     "--stdout is not supported"),
+      "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json"), "--stdout", "--json"],
+     "--stdout and --json both write to standard output"),
+    (["--goal", str(WEIGHTED / "mashed_potato_goal.json"),
+      "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json"), "--connect", "--url",
+      "http://127.0.0.1:9876"], "--url: not a rerun address: http://127.0.0.1:9876"),
     (["--goal", str(WEIGHTED / "mashed_potato_goal.json"),
       "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json"), "--human", "nao",
       "--human-rate", "0.5"], "give --human PROFILE or --human-rate R, not both"),
@@ -494,7 +597,142 @@ def test_ctrl_c_mid_plan_leaves_a_valid_recording(workdir, capsys, monkeypatch):
 ])
 def test_execute_user_errors_are_one_line(workdir, capsys, argv, message):
     assert main(["execute", "--foon", str(WEIGHTED / "mashed_potato_fig7_3.txt"), *argv]) == 1
-    err = capsys.readouterr().err
+    captured = capsys.readouterr()
+    err = captured.err
     assert err.startswith("foonlogic: error: ") and message in err
     assert err.count("\n") == 1, err
+    assert captured.out == ""
+    assert _recordings(workdir) == []
+
+
+def test_execute_no_task_tree_is_exit_status_2(workdir, capsys):
+    argv = ["execute", *POTATO[:4], "--kitchen", '[{"label": "fork", "states": ["clean"]}]']
+    assert main(argv) == EXIT_NO_TREE == 2
+    captured = capsys.readouterr()
+    assert captured.out == "" and captured.err.count("\n") == 1
+    assert captured.err.startswith("foonlogic: error: no task tree for potato [mashed]: "
+                                   "the robot would need: ")
+    assert _recordings(workdir) == [] and not (workdir / "logs").exists()
+
+
+@pytest.mark.parametrize("command", ["execute", "run"])
+def test_help_lists_every_exit_status(command, capsys):
+    with pytest.raises(SystemExit):
+        main([command, "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    epilog = text[text.index("Exit status:"):]
+    for status, meaning in [(0, "every step was done"), (EXIT_ABORTED, "aborted"),
+                            (EXIT_NO_TREE, "no task tree"), (1, "other error"), (130, "Ctrl-C")]:
+        assert f"{status} when" in epilog or f"{status} on" in epilog, (status, epilog)
+        assert meaning in epilog
+
+
+def test_run_stdout_streams_the_recording_and_prints_on_stderr(workdir, capsysbinary):
+    status = main(["run", "--stdout"])
+    captured = capsysbinary.readouterr()
+    [path] = _recordings(workdir)
+    assert captured.out == path.read_bytes() and captured.out[:4] == b"RRF2"
+    piped = workdir / "piped.rrd"
+    piped.write_bytes(captured.out)
+    assert read_recording(piped).report == read_recording(path).report
+    err = captured.err.decode()
+    assert err.startswith("main job: ") and "step  motion" in err
+    assert f"recording: logs/{path.name}" in err
+    assert (status == 0) == (read_recording(path).report.status == "done")
+
+
+@pytest.mark.parametrize("extra, message", [
+    (["--json"], "--stdout and --json both write to standard output; give one"),
+    ([], "--stdout writes the binary recording to standard output: pipe it"),
+])
+def test_run_stdout_refused_before_any_output(workdir, capsys, monkeypatch, extra, message):
+    monkeypatch.setattr(sys.stdout, "isatty", lambda: True)
+    assert main(["run", "--stdout", *extra]) == 1
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    assert captured.err.startswith(f"foonlogic: error: {message}")
+    assert captured.err.count("\n") == 1
+    assert not (workdir / "logs").exists()
+
+
+def _free_port() -> int:
+    import socket
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        return sock.getsockname()[1]
+
+
+def test_viewer_listens_probes_the_address():
+    import socket
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        sock.listen()
+        port = sock.getsockname()[1]
+        assert viewer_listens(f"rerun+http://127.0.0.1:{port}/proxy")
+    assert not viewer_listens(f"rerun+http://127.0.0.1:{_free_port()}/proxy")
+
+
+def test_run_connect_with_no_viewer_warns_and_records_the_file(workdir, capsys, monkeypatch):
+    import rerun as rr
+
+    def no_sink(*args, **kwargs):
+        raise AssertionError("no gRPC sink where nothing listens")
+
+    monkeypatch.setattr(rr, "GrpcSink", no_sink)
+    url = f"rerun+http://127.0.0.1:{_free_port()}/proxy"
+    status = main(["run", "--connect", "--url", url])
+    captured = capsys.readouterr()
+    warnings = [line for line in captured.err.splitlines() if "warning" in line]
+    assert warnings == [f"foonlogic: warning: no viewer is listening at {url} (start one with "
+                        "`rerun`); the run is recorded to the file only"]
+    assert status in (0, EXIT_ABORTED)
+    [path] = _recordings(workdir)
+    assert rrd_verify(path).returncode == 0
+    assert f"recording: logs/{path.name}" in captured.out
+
+
+# -- a goal given by its label alone ------------------------------------------------------
+
+JUICE_FOON = """# one unit: squeeze an orange
+O\torange
+S\twhole
+O\tsqueezer
+S\tclean
+M\tsqueeze\tAssumed\tAssumed
+O\tjuice
+S\tfresh
+//
+"""
+JUICE_KITCHEN = ('[{"label": "orange", "states": ["whole"]}, '
+                 '{"label": "squeezer", "states": ["clean"]}]')
+
+
+def test_execute_bare_label_goal_is_the_one_object_of_that_label(workdir, capsys):
+    foon = workdir / "juice.txt"
+    foon.write_text(JUICE_FOON)
+    for goal in ("juice", '{"label": "juice"}'):
+        assert main(["execute", "--foon", str(foon), "--goal", goal, "--kitchen", JUICE_KITCHEN,
+                     "--seed", "1", "--json"]) == 0
+        printed = json.loads(capsys.readouterr().out)
+        assert [s["motion"] for s in printed["steps"]] == ["squeeze"]
+        back = read_recording(printed["recording"])
+        assert str(back.tree.goal) == "juice [fresh]" and back.report.goal_made
+
+
+def test_execute_ambiguous_bare_label_lists_the_objects(workdir, capsys):
+    from foonlogic.retrieval import goal_nodes
+
+    foon = WEIGHTED / "mashed_potato_fig7_3.txt"
+    assert main(["execute", "--foon", str(foon), "--goal", "potato",
+                 "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json")]) == 1
+    captured = capsys.readouterr()
+    assert captured.out == "" and captured.err.count("\n") == 1
+    err = captured.err
+    assert err.startswith("foonlogic: error: goal 'potato' names ")
+    from foonlogic.kb import KnowledgeBase
+    fresh = KnowledgeBase()
+    fresh.load_many([foon])
+    nodes = goal_nodes(fresh, "potato", level=1)
+    assert len(nodes) > 1 and all(str(n) in err for n in nodes)
+    assert "give its states, e.g. --goal '{" in err
     assert _recordings(workdir) == []

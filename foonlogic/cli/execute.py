@@ -10,6 +10,7 @@ and the web viewer, opening nothing); ``log summary`` reads one back.
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import secrets
 import shutil
@@ -27,11 +28,23 @@ from .argtypes import human_steps, unit_interval, whole_number
 from .common import CommandError, add_foon_option, foon_paths, open_kb, print_json
 from .progress import progress_bar
 
-__all__ = ["register", "EXIT_ABORTED", "MAIN_JOB", "print_steps", "viewer_command",
+__all__ = ["register", "EXIT_ABORTED", "EXIT_NO_TREE", "RRD_MAGIC", "MAIN_JOB", "print_steps", "viewer_command",
            "serve_command"]
 
 EXIT_ABORTED = 3
 """Exit status of ``execute`` and ``run`` when the run was aborted (0 when done)."""
+
+EXIT_NO_TREE = 2
+"""Exit status of ``execute`` and ``run`` when the goal has no task tree (nothing is run)."""
+
+RRD_MAGIC = b"RRF2"
+"""The first bytes of a recording file of the rerun format this SDK reads."""
+
+_EXIT_STATUS = (f"Exit status: 0 when every step was done; {EXIT_ABORTED} when the run was "
+                f"aborted (the output says what was made and what is left); {EXIT_NO_TREE} when "
+                "the goal has no task tree from this kitchen (the error says what the kitchen "
+                "lacks; nothing is run or recorded); 1 on any other error (a one-line message "
+                "on stderr); 130 on Ctrl-C. The recording is complete whenever a run started.")
 
 LOG_FOLDER = Path("logs")
 """Where recordings go by default (relative to the current directory)."""
@@ -77,6 +90,19 @@ def _add_run_options(p: argparse.ArgumentParser, *, main_job: bool) -> None:
                         '"attempts", "outcome", ...}], "recording", "left", ...}')
     group = p.add_argument_group("rerun options (the recording file is always written too)")
     rr.script_add_args(group)       # --headless, --connect, --serve, --url, --save, --stdout
+    helps = {
+        "--stdout": "also write the recording to standard output when the run ends, to pipe "
+                    "into a viewer (`| rerun -`) or a file; the plan, the step table and "
+                    "prompts then go to stderr (not with --json, and stdout must not be a "
+                    "terminal)",
+        "--connect": "also stream the run live to a rerun viewer at --url (started with "
+                     "`rerun`); warns and records to the file only when nothing listens there",
+        "--url": "--connect: the viewer's address (default: rerun+http://127.0.0.1:9876/proxy)",
+        "--headless": "open no viewer (the default here: only the file is written)",
+    }
+    for action in group._group_actions:
+        if action.option_strings and action.option_strings[0] in helps:
+            action.help = helps[action.option_strings[0]]
 
 
 def register(sub) -> None:
@@ -89,12 +115,15 @@ def register(sub) -> None:
                     "handed to the human or ends the run, as --on-failure says. Every run is "
                     "written to a rerun recording (see `foonlogic replay` and "
                     "`foonlogic log summary`).",
-        epilog=f"Exit status: 0 when every step was done, {EXIT_ABORTED} when the run was "
-               "aborted, 1 on an error, 130 on Ctrl-C (the recording is complete in every case).")
+        epilog=_EXIT_STATUS)
     add_foon_option(p)
     p.add_argument("--goal", required=True, metavar="GOAL",
                    help="the object to make: a JSON or FOON-text file holding one object, the "
-                        "object inline (JSON or FOON text), or a bare label")
+                        "object inline (JSON or FOON text), or a bare label such as 'fork'; a "
+                        "label without states stands for the one FOON object of that label (at "
+                        "--level 1, for any of them); when the FOON has several, the error lists "
+                        "them: give the states, e.g. '{\"label\": \"potato\", \"states\": "
+                        "[\"mashed\"]}'")
     p.add_argument("--kitchen", required=True, metavar="KITCHEN",
                    help="what the kitchen holds: a JSON file (a list of objects, canonical or "
                         "course form) or FOON-text object blocks, or the same inline")
@@ -124,7 +153,7 @@ def register(sub) -> None:
                     "robot profile, execute it with the simulated robot and a scripted human, "
                     "write a recording under logs/, and print the plan, the step table and the "
                     "path of the recording.",
-        epilog=f"Exit status: 0 when every step was done, {EXIT_ABORTED} when the run was aborted.")
+        epilog=_EXIT_STATUS)
     _add_run_options(p, main_job=True)
     p.set_defaults(func=cmd_run)
 
@@ -225,14 +254,14 @@ def _open_recording(args, path: Path, name: str):
 
     blueprint = default_blueprint()
     if not (args.connect or args.serve):
-        setup = argparse.Namespace(**{**vars(args), "save": str(path)})
+        setup = argparse.Namespace(**{**vars(args), "save": str(path), "stdout": False})
         rec = rr.script_setup(setup, APPLICATION_ID, recording_id=uuid.uuid4(),
                               default_blueprint=blueprint)
     else:
         rec = rr.RecordingStream(APPLICATION_ID, recording_id=uuid.uuid4())
         sinks: list[Any] = [rr.FileSink(path)]
         server = None
-        if args.connect:
+        if args.connect and args.viewer_listens:
             sinks.append(rr.GrpcSink(args.url) if args.url else rr.GrpcSink())
         if args.serve:
             server = rr.GrpcServerSink()
@@ -248,26 +277,23 @@ def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict) -> int:
     import numpy as np
     import rerun as rr
 
-    if args.stdout:
-        raise CommandError("--stdout is not supported: the command prints its report on "
-                           "standard output (use --log PATH, --connect or --serve)")
     seed = args.seed if args.seed is not None else secrets.randbits(32)
     robot_rng, human_rng = np.random.default_rng(seed).spawn(2)
     robot = SimulatedRobot(robot_rng)
     # With a human profile the plan's steps carry the human's rates (rate None: follow them).
     profile = getattr(args, "human", None)
     rate = None if profile else (1.0 if args.human_rate is None else args.human_rate)
-    human = (InteractiveHuman(sys.stdin, sys.stderr if args.json else sys.stdout, rate=rate)
+    out = sys.stderr if args.json or args.stdout else sys.stdout
+    human = (InteractiveHuman(sys.stdin, out, rate=rate)
              if args.interactive else ScriptedHuman(rate, human_rng))
     policy = make_policy(args.on_failure, args.retries)
     path = _recording_path(args, tree.goal)
     properties = {**properties, "seed": seed, "interactive": bool(args.interactive),
                   "human": str(profile) if profile else "none", "human_rate": rate}
-    out = sys.stderr if args.json else sys.stdout
     if not args.json:
         from ..retrieval import plan_text
-        print(plan_text(tree))
-        print(f"seed {seed}; on failure: {policy.name} (retries {policy.retries})\n")
+        print(plan_text(tree), file=out)
+        print(f"seed {seed}; on failure: {policy.name} (retries {policy.retries})\n", file=out)
     bar = None
     if not args.interactive:
         bar = progress_bar(len(tree.steps), "executing", "step")
@@ -290,6 +316,10 @@ def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict) -> int:
             bar.close()
     _close(rec, args)
     rr.script_teardown(args)
+    if args.stdout:
+        with open(path, "rb") as recording:
+            shutil.copyfileobj(recording, sys.stdout.buffer)
+        sys.stdout.buffer.flush()
     report = _with_path(report, path)
     if args.interactive and not args.json:
         print(file=out)
@@ -320,11 +350,64 @@ def _with_path(report: ExecutionReport, path: Path) -> ExecutionReport:
 
 # -- commands -------------------------------------------------------------------------
 
-def cmd_execute(args) -> int:
-    if args.human and args.human_rate is not None:
+def _check_run_options(args) -> None:
+    """Refuse options that do not go together, before any output; probe a --connect viewer."""
+    if getattr(args, "human", None) and args.human_rate is not None:
         raise CommandError("give --human PROFILE or --human-rate R, not both")
+    if args.stdout:
+        if args.json:
+            raise CommandError("--stdout and --json both write to standard output; give one")
+        if sys.stdout.isatty():
+            raise CommandError("--stdout writes the binary recording to standard output: pipe "
+                               "it (| rerun -) or redirect it to a file")
+    if args.save and Path(args.save).exists():
+        raise CommandError(f"{args.save} exists; a recording never overwrites a file "
+                           "(give another --log path)")
+    args.viewer_listens = False
+    if args.connect:
+        url = args.url or DEFAULT_VIEWER_URL
+        args.viewer_listens = viewer_listens(url)
+        if not args.viewer_listens:
+            print(f"foonlogic: warning: no viewer is listening at {url} (start one with "
+                  "`rerun`); the run is recorded to the file only", file=sys.stderr)
+
+
+DEFAULT_VIEWER_URL = "rerun+http://127.0.0.1:9876/proxy"
+"""Where ``--connect`` streams without ``--url`` (rerun's default)."""
+
+
+def viewer_listens(url: str, timeout: float = 1.0) -> bool:
+    """Whether something accepts TCP connections at the host and port of the rerun ``url``.
+
+    Raises
+    ------
+    CommandError
+        If ``url`` is not a rerun gRPC address (``rerun[+http|+https]://HOST[:PORT]/proxy``).
+    """
+    import socket
+    from urllib.parse import urlsplit
+
+    try:
+        parts = urlsplit(url)
+        port = parts.port
+    except ValueError as exc:
+        raise CommandError(f"--url: not a rerun address: {url} ({exc})") from None
+    if parts.scheme not in ("rerun", "rerun+http", "rerun+https") or not parts.hostname:
+        raise CommandError(f"--url: not a rerun address: {url} (expected e.g. "
+                           f"{DEFAULT_VIEWER_URL})")
+    if port is None:
+        port = 80 if parts.scheme == "rerun+http" else 443
+    try:
+        with socket.create_connection((parts.hostname, port), timeout=timeout):
+            return True
+    except OSError:
+        return False
+
+
+def cmd_execute(args) -> int:
+    _check_run_options(args)
     kb = open_kb(args.foon)
-    goal = _read_goal(args.goal)
+    goal = _resolve_goal(kb, _read_goal(args.goal), args.level)
     kitchen = _read_kitchen(args.kitchen)
     return _plan_and_execute(args, kb, goal, kitchen, robot=args.robot, human_steps=args.human_steps,
                              method=args.method, level=args.level,
@@ -332,6 +415,7 @@ def cmd_execute(args) -> int:
 
 
 def cmd_run(args) -> int:
+    _check_run_options(args)
     paths = [EXAMPLES, *MAIN_JOB["foon"]]
     kb = KnowledgeBase()
     kb.load_many(paths)
@@ -342,7 +426,7 @@ def cmd_run(args) -> int:
     if not args.json:
         print(f"main job: {len(kb.files(EXAMPLES)) + sum(len(kb.files(p)) for p in MAIN_JOB['foon'])} "
               f"example FOON files, goal {goal}, robot profile {MAIN_JOB['robot']}, "
-              "human steps chosen automatically\n")
+              "human steps chosen automatically\n", file=sys.stderr if args.stdout else sys.stdout)
     return _plan_and_execute(args, kb, goal, kitchen, robot=MAIN_JOB["robot"], human_steps="auto",
                              method="optimal", level=3, sources=[str(p) for p in paths])
 
@@ -357,7 +441,9 @@ def _plan_and_execute(args, kb, goal, kitchen, *, robot, human_steps, method, le
     tree = retrieve(kb, goal, kitchen, method=method, level=level, robot=profile,
                     human_steps=human_steps, human=human_profile)
     if not tree.found:
-        raise CommandError(f"no task tree for {tree.goal}: {describe_missing(tree)}")
+        print(f"foonlogic: error: no task tree for {tree.goal}: {describe_missing(tree)}",
+              file=sys.stderr)
+        return EXIT_NO_TREE
     properties = {"sources": sources, "robot": str(robot) if robot else "none",
                   "human_steps_asked": str(human_steps)}
     return _execute_recorded(args, tree, plan_kitchen(tree, kitchen), properties)
@@ -371,13 +457,58 @@ def viewer_command(path: os.PathLike | str, web: bool = False) -> list[str]:
 
 
 def serve_command(path: os.PathLike | str, port: int, web_port: int,
-                  bind: str = "127.0.0.1") -> list[str]:
+                  bind: str = "127.0.0.1", *, direct: bool = False) -> list[str]:
     """The command that serves ``path`` over gRPC on ``port`` and the web viewer on ``web_port``.
 
-    It opens no viewer and no browser (``rerun --serve-web``).
+    It opens no viewer and no browser (``rerun --serve-web``).  With
+    ``direct``, the command runs the rerun binary itself rather than the
+    ``rerun`` wrapper script (which runs it as a child of its own), when the
+    binary is found: then a signal sent to the command reaches the server.
     """
-    return [*viewer_command(path)[:-1], "--serve-web", "--bind", bind, "--port", str(port),
+    binary = _rerun_binary() if direct else None
+    base = [binary] if binary else viewer_command(path)[:-1]
+    return [*base, "--serve-web", "--bind", bind, "--port", str(port),
             "--web-viewer-port", str(web_port), str(path)]
+
+
+def _rerun_binary() -> str | None:
+    """The rerun executable the ``rerun`` wrapper of the SDK runs, if it is there."""
+    if os.environ.get("RERUN_CLI_PATH"):
+        return os.environ["RERUN_CLI_PATH"]
+    try:
+        import rerun_cli
+    except ImportError:
+        return None
+    binary = Path(rerun_cli.__file__).parent / ("rerun.exe" if os.name == "nt" else "rerun")
+    return str(binary) if binary.is_file() and os.access(binary, os.X_OK) else None
+
+
+def _die_with_parent():
+    """A ``preexec_fn`` that has Linux kill the child when this process dies, else None.
+
+    ``prctl(PR_SET_PDEATHSIG, SIGKILL)``: even a SIGKILLed foonlogic leaves no
+    server behind.  The C library is looked up here, before the fork.
+    """
+    if not sys.platform.startswith("linux"):
+        return None
+    import ctypes
+    import signal
+
+    try:
+        prctl = ctypes.CDLL(None, use_errno=True).prctl
+    except (OSError, AttributeError):
+        return None
+    parent = os.getpid()
+
+    def preexec() -> None:
+        prctl(1, int(signal.SIGKILL), 0, 0, 0)          # PR_SET_PDEATHSIG
+        if os.getppid() != parent:                      # the parent died before the call
+            os._exit(1)
+    return preexec
+
+
+class _Stopped(Exception):
+    """SIGTERM or SIGHUP arrived while serving."""
 
 
 def _port(text: str) -> int:
@@ -406,6 +537,7 @@ def _listen_port(bind: str, port: int, option: str) -> int:
 def _serve(args, path: Path) -> int:
     """Serve ``path`` with the rerun executable until it stops or Ctrl-C; no viewer opens."""
     import signal
+    import threading
     from urllib.parse import quote
 
     port = _listen_port(args.bind, args.port, "--port")
@@ -419,17 +551,19 @@ def _serve(args, path: Path) -> int:
     host = "127.0.0.1" if args.bind in ("0.0.0.0", "::", "") else args.bind
     host = f"[{host}]" if ":" in host else host
     grpc = f"rerun+http://{host}:{port}/proxy"
-    print(f"serving {path} (Ctrl-C stops)\n"
+    print(f"serving {path} (Ctrl-C or SIGTERM stops)\n"
           f"  web viewer: http://{host}:{web_port}/?url={quote(grpc, safe='')}\n"
           f"  gRPC:       {grpc}   (rerun --connect {grpc})", flush=True)
     env = {**os.environ, "RUST_LOG": os.environ.get("RUST_LOG", "warn")}
-    # Its own process group: `rerun` may be a wrapper that runs the binary as a child, and
-    # a signal must reach both (a Ctrl-C at the terminal is forwarded below).
+    # The rerun binary itself where it is found (the `rerun` script runs it as a child), in
+    # a process group of its own that every signal below goes to. On Linux the kernel also
+    # kills it when this process dies, even by SIGKILL.
+    run = serve_command(path, port, web_port, args.bind, direct=True)
     group = hasattr(os, "killpg")
     try:
-        proc = subprocess.Popen(command, stdin=subprocess.DEVNULL, env=env,
-                                start_new_session=group)
-    except OSError as exc:
+        proc = subprocess.Popen(run, stdin=subprocess.DEVNULL, env=env, start_new_session=group,
+                                preexec_fn=_die_with_parent())
+    except (OSError, subprocess.SubprocessError) as exc:
         raise CommandError(f"cannot start rerun ({exc}); try: "
                            f"{' '.join(_quote(c) for c in command)}") from exc
 
@@ -439,9 +573,23 @@ def _serve(args, path: Path) -> int:
         except ProcessLookupError:
             pass
 
+    stopping = []
+
+    def stop(signum, _frame) -> None:
+        if not stopping:                # a second signal waits for the first to finish
+            stopping.append(signum)
+            raise _Stopped(signum)
+
+    # SIGTERM (kill, timeout, systemd) and SIGHUP (the terminal closed) stop the server as
+    # Ctrl-C does; by default they would end this process alone.
+    previous = {}
+    if threading.current_thread() is threading.main_thread():
+        for name in ("SIGTERM", "SIGHUP"):
+            if hasattr(signal, name):
+                previous[name] = signal.signal(getattr(signal, name), stop)
     try:
         status = proc.wait()
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, _Stopped):
         signal_all(signal.SIGINT)
         try:
             proc.wait(timeout=10)
@@ -454,6 +602,8 @@ def _serve(args, path: Path) -> int:
         if proc.poll() is None:         # any other exception: never leave the server behind
             signal_all(signal.SIGKILL if group else signal.SIGTERM)
             proc.wait()
+        for name, handler in previous.items():
+            signal.signal(getattr(signal, name), handler)
     if status != 0:
         raise CommandError(f"the rerun server stopped with exit status {status}")
     return 0
@@ -465,10 +615,36 @@ def _has_display() -> bool:
     return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
 
 
-def cmd_replay(args) -> int:
-    path = Path(args.file)
+def check_recording_file(path: Path) -> None:
+    """Refuse, in one line, a file that is not a recording this rerun can read.
+
+    Only the first bytes are read (a recording of the current format starts
+    with :data:`RRD_MAGIC`); :func:`foonlogic.recordings.read_recording` reads it all.
+
+    Raises
+    ------
+    CommandError
+        If there is no such file or it is not such a recording.
+    """
     if not path.is_file():
         raise CommandError(f"no such recording: {path}")
+    try:
+        with open(path, "rb") as f:
+            head = f.read(len(RRD_MAGIC))
+    except OSError as exc:
+        raise CommandError(f"cannot read {path} ({exc.strerror or exc})") from None
+    if head == RRD_MAGIC:
+        return
+    if head in (b"RRF0", b"RRF1"):
+        raise CommandError(f"{path}: a recording of an older rerun format, which this rerun "
+                           "cannot open")
+    what = "an empty file" if not head else "not a rerun recording (.rrd)"
+    raise CommandError(f"{path}: {what}")
+
+
+def cmd_replay(args) -> int:
+    path = Path(args.file)
+    check_recording_file(path)
     if args.serve:
         return _serve(args, path)
     command = viewer_command(path, args.web)
@@ -528,6 +704,41 @@ def _read_goal(text: str):
     if len(items) != 1:
         raise CommandError(f"--goal names {len(items)} objects; give one")
     return items[0]
+
+
+def _resolve_goal(kb, goal, level: int):
+    """A goal given by its label alone, as the one FOON object of that label.
+
+    At level 1 (labels only) the goal is left as it is.  A goal with states
+    or ingredients is left too (retrieval says when it is not in the FOON).
+
+    Raises
+    ------
+    CommandError
+        If several FOON objects have the label (they are listed).
+    UnknownLabelError
+        If none has it.
+    """
+    from ..model import Node
+    from ..retrieval import goal_nodes
+
+    if level == 1:
+        return goal
+    if isinstance(goal, Node):
+        if goal.states or goal.ingredients:
+            return goal
+        label = goal.label
+    elif isinstance(goal, str):
+        label = goal
+    else:
+        return goal
+    nodes = list(dict.fromkeys(goal_nodes(kb, label, level=1)))
+    if len(nodes) == 1:
+        return nodes[0]
+    listed = ", ".join(str(n) for n in nodes)
+    example = json.dumps({k: v for k, v in nodes[0].to_json().items() if v}, ensure_ascii=False)
+    raise CommandError(f"goal {label!r} names {len(nodes)} FOON objects ({listed}); give its "
+                       f"states, e.g. --goal '{example}'")
 
 
 def _read_kitchen(text: str) -> list:
