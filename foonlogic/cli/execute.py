@@ -162,7 +162,8 @@ def register(sub) -> None:
         description="Open FILE.rrd in the rerun viewer. Where there is no display (no DISPLAY "
                     "or WAYLAND_DISPLAY on Linux), print how to look at it instead. With "
                     "--serve, open no viewer: serve the recording from this machine (a gRPC "
-                    "server and the web viewer over HTTP) until Ctrl-C.")
+                    "server and the web viewer over HTTP) until Ctrl-C, SIGTERM or SIGHUP. A "
+                    "file that is not a rerun recording is refused.")
     p.add_argument("file", metavar="FILE.rrd", help="the recording to open")
     how = p.add_mutually_exclusive_group()
     how.add_argument("--web", action="store_true",
@@ -171,7 +172,8 @@ def register(sub) -> None:
     how.add_argument("--serve", action="store_true",
                      help="open no viewer and no browser: serve the recording over gRPC (for "
                           "`rerun --connect URL` elsewhere) and the web viewer over HTTP, print "
-                          "both addresses, and run until Ctrl-C (works without a display)")
+                          "both addresses, and run until Ctrl-C, SIGTERM or SIGHUP, which stop "
+                          "the server too (works without a display)")
     p.add_argument("--port", type=_port, default=9876, metavar="N",
                    help="--serve: the gRPC port (default: 9876; 0: a free one)")
     p.add_argument("--web-port", type=_port, default=9090, metavar="N",
