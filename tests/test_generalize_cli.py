@@ -108,3 +108,121 @@ def test_retrieve_generalize(salad_files, capsys):
     assert {"slot", "label", "how"} <= set(out["fills"][0])
     assert any(f["label"] == "lettuce" and f["slot"]["label"] == "leafy vegetables"
                for f in out["fills"])
+
+
+# -- the review of the commands as a new user runs them ---------------------------------
+
+def _parsers():
+    import argparse
+    from foonlogic.cli import build_parser
+    todo = [("", build_parser())]
+    while todo:
+        name, parser = todo.pop()
+        yield name, parser
+        for action in parser._actions:
+            if isinstance(action, argparse._SubParsersAction):
+                todo.extend((f"{name} {k}".strip(), v) for k, v in action.choices.items())
+
+
+@pytest.mark.parametrize("command", ["similar", "expand", "generalize",
+                                     "experiment", "experiment random-search"])
+def test_every_option_states_its_default(command):
+    import argparse
+    parser = dict(_parsers())[command]
+    for action in parser._actions:
+        if isinstance(action, (argparse._HelpAction, argparse._SubParsersAction)) \
+                or action.nargs == 0 or action.required:
+            continue                        # flags, --help, required options, subcommands
+        assert "default" in (action.help or ""), \
+            f"{command} {action.option_strings or action.dest}: help states no default"
+
+
+@pytest.fixture
+def odd_salad(tmp_path):
+    """A salad FOON with two labels no shipped category file knows, and a category file for each."""
+    foon = tmp_path / "odd_salad.txt"
+    foon.write_text((EXAMPLES / "kale_salad.txt").read_text()
+                    .replace("kale", "glimmerleaf").replace("tomato", "sparkroot"))
+    leaf, root = tmp_path / "leaf.pl", tmp_path / "root.pl"
+    leaf.write_text("object_category('glimmerleaf', 'leafy vegetables').\n")
+    root.write_text("object_category('sparkroot', 'root vegetables').\n")
+    return foon, leaf, root
+
+
+def test_generalize_categories_once_per_file(odd_salad, tmp_path, capsys):
+    foon, leaf, root = odd_salad
+    out = tmp_path / "gen.txt"
+    # The FOON path after --categories FILE is a FOON path, not one more category file.
+    assert main(["generalize", "--categories", str(leaf), str(foon), "-o", str(out),
+                 "--json"]) == 0
+    stats = json.loads(capsys.readouterr().out)
+    assert stats["uncategorised"] == ["sparkroot"]
+    with KnowledgeBase([foon]) as kb:
+        assert stats["levels"]["1"]["regular"] == kb.stats(1).to_json()   # not the examples
+    assert main(["generalize", "--categories", str(leaf), "--categories", str(root), str(foon),
+                 "-o", str(out), "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["uncategorised"] == []
+    with KnowledgeBase([out]) as kb:
+        labels = {n.label for u in kb.units() for n in u.inputs} | \
+                 {i for u in kb.units() for n in u.inputs for i in n.ingredients}
+    assert {"leafy vegetables", "root vegetables"} <= labels
+    assert not {"glimmerleaf", "sparkroot"} & labels
+
+
+def _cache_runs(tmp_path, overrides):
+    salad = str(EXAMPLES / "kale_salad.txt")
+    return {
+        "expand": ["expand", salad, "-o", str(tmp_path / "exp.txt"), "--source", "overrides",
+                   "--overrides", overrides, "--json"],
+        "generalize": ["generalize", salad, "-o", str(tmp_path / "gen.txt"), "--json"],
+        "experiment": ["experiment", "random-search", salad, "--trials", "1", "--goals", "1",
+                       "--methods", "REG", "--source", "overrides", "--json"],
+    }
+
+
+@pytest.mark.parametrize("command", ["expand", "generalize", "experiment"])
+def test_cache_options_on_positional_path_commands(command, tmp_path, overrides, monkeypatch,
+                                                   capsys):
+    from foonlogic.cli.common import CACHE_ENV, cache_file
+    argv = _cache_runs(tmp_path, overrides)[command]
+    paths = [EXAMPLES / "kale_salad.txt"]
+    chosen, env = tmp_path / "chosen", tmp_path / "env"
+    monkeypatch.setenv(CACHE_ENV, str(env))
+    assert main(argv + ["--cache", str(chosen)]) == 0
+    first = json.loads(capsys.readouterr().out)
+    assert cache_file(chosen, paths).is_file() and not env.exists()
+    assert main(argv + ["--no-cache"]) == 0
+    assert not env.exists()
+    second = json.loads(capsys.readouterr().out)
+    if command != "experiment":                       # its JSON is mostly timings
+        first.pop("seconds", None), second.pop("seconds", None)
+        assert second == first                        # the same FOON either way
+    assert main(argv) == 0                            # the environment's folder by default
+    assert cache_file(env, paths).is_file()
+
+
+def test_improvised_steps_print_like_plain_retrieval(salad_files, overrides, tmp_path, capsys):
+    import re
+    goal, _ = salad_files
+    kale_kitchen = tmp_path / "kale_kitchen.json"
+    kale_kitchen.write_text(json.dumps(SALAD_KITCHEN).replace("lettuce", "kale"))
+    foon = ["--foon", str(EXAMPLES / "kale_salad.txt")]
+    plain = ["retrieve", *foon, "--goal", goal, "--kitchen", str(kale_kitchen)]
+    assert main(plain) == 0
+    expected = capsys.readouterr().out
+    # Nothing to substitute: --substitute prints exactly what plain retrieval does.
+    assert main(plain + ["--substitute", "--source", "overrides", "--overrides", overrides]) == 0
+    assert capsys.readouterr().out == expected
+    step = re.compile(r"^ +\d+\. \[(robot|human) +\d[\d.e+-]*%\] [^:]+: .+ -> .+$")
+    steps = [line for line in expected.splitlines()[1:]]
+    assert len(steps) == 3 and all(step.match(line) for line in steps)
+    _, lettuce_kitchen = salad_files
+    for option in (["--substitute", "--threshold", "0.85", "--source", "overrides",
+                    "--overrides", overrides], ["--generalize"]):
+        assert main(["retrieve", *foon, "--goal", goal, "--kitchen", lettuce_kitchen,
+                     *option]) == 0
+        lines = capsys.readouterr().out.splitlines()
+        assert lines[0].startswith("task tree for salad")
+        numbered = [line for line in lines if re.match(r"^ +\d+\. ", line)]
+        assert len(numbered) == 3 and all(step.match(line) for line in numbered), lines
+        assert not any("(robot, " in line for line in lines)

@@ -12,7 +12,7 @@ from ..generalize import compression_stats, generalize, load_categories
 from ..similarity import SOURCES, get_source, most_similar
 from ..similarity.overrides import load_overrides
 from .argtypes import fraction, unit_interval
-from .common import CommandError, add_foon_option, open_kb, print_json
+from .common import CommandError, add_cache_options, add_foon_option, open_kb, print_json
 from .progress import progress_bar
 
 __all__ = ["register"]
@@ -33,11 +33,11 @@ def _add_cache_options(p, prefix: str = "") -> None:
 
 def _add_source_options(p) -> None:
     p.add_argument("--source", choices=SOURCES, default="wordnet",
-                   help="where similarity scores come from: WordNet Wu-Palmer (default), "
-                        "GloVe word vectors, or only the overrides file")
+                   help="where similarity scores come from: WordNet Wu-Palmer, GloVe word "
+                        "vectors, or only the overrides file (default: wordnet)")
     p.add_argument("--overrides", metavar="FILE", default=None,
                    help="a similarity overrides file (label<TAB>label<TAB>score lines) that wins "
-                        "over the source; default: kb/data/similarity_overrides.tsv")
+                        "over the source (default: kb/data/similarity_overrides.tsv)")
     _add_cache_options(p)
 
 
@@ -63,7 +63,8 @@ def register(sub) -> None:
     _add_source_options(p)
     p.add_argument("--top", type=int, default=10, metavar="N",
                    help="how many labels to print (default 10)")
-    p.add_argument("--json", action="store_true", help="print [label, score] pairs as JSON")
+    p.add_argument("--json", action="store_true",
+                   help="print [label, score] pairs as JSON (default: a table)")
     add_foon_option(p)
     p.set_defaults(func=cmd_similar)
 
@@ -78,13 +79,14 @@ def register(sub) -> None:
     p.add_argument("paths", nargs="*", metavar="PATH",
                    help="FOON files or folders (default: the embedded examples)")
     p.add_argument("-o", "--output", metavar="OUT.txt", default=None,
-                   help="write the expanded FOON here (id dialect); required without --table")
+                   help="write the expanded FOON here (id dialect); required without --table "
+                        "(default: none)")
     p.add_argument("--threshold", type=unit_interval, default=0.9, metavar="T",
                    help="least similarity of a substitute, 0..1 (default 0.9)")
     _add_source_options(p)
     p.add_argument("--vocabulary", nargs="+", metavar="LABEL", default=(),
                    help="more labels that may substitute (e.g. a kitchen's objects); the FOON's "
-                        "labels and the category file's always may")
+                        "labels and the category file's always may (default: none more)")
     p.add_argument("--unseen", choices=("allow", "reject"), default="allow",
                    help="may a substitute never seen in the FOON (no observed states) be used? "
                         "(default allow)")
@@ -92,9 +94,12 @@ def register(sub) -> None:
                    help="substitute every combination of a unit's labels at once (the "
                         "dissertation's full expansion; grows very fast)")
     p.add_argument("--table", nargs="+", type=unit_interval, metavar="T", default=None,
-                   help="print node counts per level for each of these thresholds")
-    p.add_argument("--csv", metavar="OUT.csv", default=None, help="also save the --table rows as CSV")
-    p.add_argument("--json", action="store_true", help="print the figures as JSON")
+                   help="print node counts per level for each of these thresholds (default: "
+                        "none; expand at --threshold and write -o)")
+    p.add_argument("--csv", metavar="OUT.csv", default=None,
+                   help="also save the --table rows as CSV (default: no CSV)")
+    p.add_argument("--json", action="store_true", help="print the figures as JSON (default: text)")
+    add_cache_options(p)
     p.set_defaults(func=cmd_expand)
 
     p = sub.add_parser(
@@ -108,15 +113,19 @@ def register(sub) -> None:
                    help="FOON files or folders (default: the embedded examples)")
     p.add_argument("-o", "--output", metavar="OUT.txt", required=True,
                    help="write the generalized FOON here (id dialect)")
-    p.add_argument("--categories", nargs="+", metavar="FILE", default=(),
-                   help="more category files (object_category/2, category_parent/2 facts)")
-    p.add_argument("--json", action="store_true", help="print the figures as JSON")
+    p.add_argument("--categories", action="append", metavar="FILE", default=None,
+                   help="one more category file (object_category/2, category_parent/2 facts), "
+                        "read after kb/data/categories.pl; repeat the option for several files "
+                        "(default: kb/data/categories.pl only)")
+    p.add_argument("--json", action="store_true", help="print the figures as JSON (default: text)")
+    add_cache_options(p)
     p.set_defaults(func=cmd_generalize)
 
     p = sub.add_parser(
         "experiment", help="run the experiments of the dissertation (random-search)",
         description="Experiments of chapter 6 of the dissertation.")
-    esub = p.add_subparsers(dest="experiment", metavar="EXPERIMENT")
+    esub = p.add_subparsers(dest="experiment", metavar="EXPERIMENT",
+                            help="the experiment to run (random-search)")
     esub.required = True
     e = esub.add_parser(
         "random-search", help="REG vs EXP vs GEN (and query-time substitution) on random goals",
@@ -140,13 +149,16 @@ def register(sub) -> None:
                    help="similarity threshold of EXP and SUB (default 0.9)")
     _add_source_options(e)
     e.add_argument("--retrieval", choices=("greedy", "optimal"), default="greedy",
-                   help="retrieval method: greedy (Algorithm 2, as in the dissertation) or optimal")
+                   help="retrieval method: greedy (Algorithm 2, as in the dissertation) or "
+                        "optimal (default: greedy)")
     e.add_argument("--timeout", type=float, default=10.0, metavar="SECONDS",
                    help="time per retrieval; a search past it counts as no tree (default 10)")
-    e.add_argument("--csv", metavar="OUT.csv", default=None, help="save every retrieval as a CSV row")
+    e.add_argument("--csv", metavar="OUT.csv", default=None,
+                   help="save every retrieval as a CSV row (default: no CSV)")
     e.add_argument("--plot", metavar="OUT.png", default=None,
-                   help="save a bar chart of the successes per trial (PNG)")
-    e.add_argument("--json", action="store_true", help="print the results as JSON")
+                   help="save a bar chart of the successes per trial (PNG; default: no plot)")
+    e.add_argument("--json", action="store_true", help="print the results as JSON (default: text)")
+    add_cache_options(e)
     e.set_defaults(func=cmd_random_search)
 
     _extend_retrieve(sub)
@@ -173,7 +185,8 @@ def _extend_retrieve(sub) -> None:
     g.add_argument("--source", choices=SOURCES, default="wordnet",
                    help="--substitute: the similarity source (default wordnet)")
     g.add_argument("--overrides", metavar="FILE", default=None,
-                   help="--substitute: a similarity overrides file that wins over the source")
+                   help="--substitute: a similarity overrides file that wins over the source "
+                        "(default: kb/data/similarity_overrides.tsv)")
     _add_cache_options(g, "--substitute: ")
     g.add_argument("--generalize", action="store_true",
                    help="search the generalized FOON (object categories) and fill every category "
@@ -237,18 +250,14 @@ def cmd_retrieve_improvised(args, plain) -> int:
 
 
 def _print_improvised(answer) -> None:
+    from ..retrieval import plan_text
     t = answer.tree
     if not t.found:
         how = "even with substitution" if hasattr(answer, "substitutions") else \
             "in the generalized FOON that the kitchen can fill"
         print(f"no task tree for {t.goal} {how}")
         return
-    print(f"task tree for {t.goal} ({t.method}, level {t.level}): {len(t.steps)} step(s), "
-          f"success probability {100 * t.success_probability:.4g}%")
-    for i, s in enumerate(t.steps, start=1):
-        ins = ", ".join(str(n) for n in s.inputs)
-        outs = ", ".join(str(n) for n in s.outputs)
-        print(f"  {i}. {s.motion}: {ins} -> {outs}  ({s.performer}, {s.success_rate:g})")
+    print(plan_text(t))                     # the steps as plain retrieval prints them
     for sub in getattr(answer, "substitutions", ()):
         print(f"  {sub}")
     if getattr(answer, "fills", ()):
@@ -292,7 +301,7 @@ def cmd_expand(args) -> int:
     if args.table is None and not args.output:
         raise CommandError("expand needs -o OUT.txt (or --table T ... for a table)")
     src = source_from_args(args)
-    kb = open_kb(args.paths or None)
+    kb = open_kb(args.paths or None, args.cache_dir)
     try:
         options = dict(vocabulary=args.vocabulary, unseen=args.unseen, combine=args.combine)
         if args.table is not None:
@@ -353,9 +362,9 @@ def _print_compare(name: str, reg, other) -> None:
 
 
 def cmd_generalize(args) -> int:
-    kb = open_kb(args.paths or None)
+    kb = open_kb(args.paths or None, args.cache_dir)
     try:
-        for f in args.categories:
+        for f in args.categories or ():
             load_categories(kb, f)
         gen = generalize(kb)
         try:
@@ -386,7 +395,7 @@ def cmd_random_search(args) -> int:
     if args.timeout <= 0:
         raise CommandError("--timeout must be more than 0")
     src = source_from_args(args)
-    kb = open_kb(args.paths or None)
+    kb = open_kb(args.paths or None, args.cache_dir)
     try:
         total = args.trials * args.goals * len(args.methods)
         bar = progress_bar(total, "searching", "goal")
