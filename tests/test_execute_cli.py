@@ -736,3 +736,16 @@ def test_execute_ambiguous_bare_label_lists_the_objects(workdir, capsys):
     assert len(nodes) > 1 and all(str(n) in err for n in nodes)
     assert "give its states, e.g. --goal '{" in err
     assert _recordings(workdir) == []
+
+
+@pytest.mark.parametrize("name", ["goal.txt", "goal.json", "goal"])
+def test_execute_goal_file_without_objects_says_so(workdir, capsys, name):
+    # an existing file with no object in it is not "no such goal file", nor a label
+    goal = workdir / name
+    goal.write_text("// nothing but a comment\n" if name != "goal.json" else "[]")
+    code = main(["execute", "--foon", str(WEIGHTED / "mashed_potato_fig7_3.txt"),
+                 "--goal", str(goal), "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json")])
+    err = capsys.readouterr().err
+    assert code == 1 and err.count("\n") == 1
+    assert str(goal) in err and "no such goal file" not in err and "unknown goal" not in err
+    assert _recordings(workdir) == []

@@ -699,12 +699,15 @@ def _read_goal(text: str):
 
     try:
         items = read_objects(text)
-    except ObjectsError:
+    except ObjectsError as exc:
+        if os.path.exists(text):         # a file that holds no usable object: say what is wrong
+            raise CommandError(str(exc)) from None
         if os.sep in text or text.endswith((".json", ".txt")):
             raise CommandError(f"no such goal file: {text}") from None
         return text                      # a bare label
     if len(items) != 1:
-        raise CommandError(f"--goal names {len(items)} objects; give one")
+        where = f"{text} holds" if os.path.exists(text) else "--goal names"
+        raise CommandError(f"{where} {len(items)} objects; give one goal")
     return items[0]
 
 
