@@ -1033,7 +1033,7 @@ unit_objects_(Rest, _, [], [], Rest).
 kitchen_cached_(Level, Gen, Index, Kitchen, Items, Avail, Uses) :-
     atom_concat(Gen, '_kitchen', Var),
     atom_concat(Gen, '_uses', UVar),
-    (   nb_current(Var, k(Kitchen0, Items0, Avail0)),
+    (   nb_current(Var, k(Kitchen0, Items0, Avail0, _)),
         Kitchen0 == Kitchen
     ->  Items = Items0, Avail = Avail0,
         (   nb_current(UVar, U0) -> Uses is U0 + 1 ; Uses = 1 ),
@@ -1042,10 +1042,23 @@ kitchen_cached_(Level, Gen, Index, Kitchen, Items, Avail, Uses) :-
         kitchen_keys_(Level, Index, Items, Avail),
         Uses = 1,
         (   ground(Kitchen)
-        ->  nb_setval(Var, k(Kitchen, Items, Avail)),
+        ->  flag(foon_retrieval_kitchen, Serial, Serial + 1),
+            nb_setval(Var, k(Kitchen, Items, Avail, Serial)),
             nb_setval(UVar, 1)
         ;   true
         )
+    ).
+
+% kitchen_serial_(+Gen, +Items, -Serial): the number of the kitchen kept
+% for the index if Items are its items, else `none`; the caches of the
+% kitchen's derivable keys and whole graph are keyed by it, so that they
+% neither copy nor compare the kitchen again
+kitchen_serial_(Gen, Items, Serial) :-
+    atom_concat(Gen, '_kitchen', Var),
+    (   nb_current(Var, k(_, Items0, _, S)),
+        Items0 == Items
+    ->  Serial = S
+    ;   Serial = none
     ).
 
 % derivable_(+Gen, +Index, +Items, +Avail, -Usable, -Made): one forward
@@ -1057,11 +1070,12 @@ kitchen_cached_(Level, Gen, Index, Kitchen, Items, Avail, Uses) :-
 % keys.  Kept for the last kitchen of the index.
 derivable_(Gen, Index, Items, Avail, Usable, Made) :-
     atom_concat(Gen, '_derivable', Var),
-    (   nb_current(Var, d(Items0, Usable0, Made0)),
-        Items0 == Items
+    kitchen_serial_(Gen, Items, Serial),
+    (   Serial \== none,
+        nb_current(Var, d(Serial, Usable0, Made0))
     ->  Usable = Usable0, Made = Made0
     ;   forward_pass_(Index, Avail, Usable, Made),
-        nb_setval(Var, d(Items, Usable, Made))
+        (   Serial == none -> true ; nb_setval(Var, d(Serial, Usable, Made)) )
     ).
 
 forward_pass_(ix(Units, _, _, Keys, Cons), Avail, Usable, Made) :-
@@ -1133,9 +1147,10 @@ whole_graph_(Gen, Index, Items, Robot, Human, Avail, Lim, Graph) :-
     robot_profile_version(Robot, RV),
     robot_profile_version(Human, HV),
     Key = wk(Robot, RV, Human, HV),
-    (   nb_current(Var, wg(Items0, Key0, Graph0)),
-        Key0 == Key,
-        Items0 == Items
+    kitchen_serial_(Gen, Items, Serial),
+    (   Serial \== none,
+        nb_current(Var, wg(Serial, Key0, Graph0)),
+        Key0 == Key
     ->  Graph = Graph0
     ;   derivable_(Gen, Index, Items, Avail, Usable, _),
         Index = ix(Units, _, _, _, _),
@@ -1158,12 +1173,15 @@ whole_graph_(Gen, Index, Items, Robot, Human, Avail, Lim, Graph) :-
                   \+ get_assoc(K, Avail, _) ), KEs0),
         msort(KEs0, KEs),
         group_pairs_by_key(KEs, Groups),
-        maplist([K-Es, K-Us]>>maplist(arg(3), Es, Us), Groups, ProdPairs),
+        maplist(producer_units_, Groups, ProdPairs),
         list_to_assoc(ProdPairs, Prod),
         Graph = g(Prod, Info, Derivable, Prod,
                   lazy(none, Prod, Info, Avail, Derivable), true),
-        nb_setval(Var, wg(Items, Key, Graph))
+        (   Serial == none -> true ; nb_setval(Var, wg(Serial, Key, Graph)) )
     ).
+
+producer_units_(K-Es, K-Us) :-
+    maplist(arg(3), Es, Us).
 
 forget_index_(Gen) :-
     forall(member(Suffix, ['', '_kitchen', '_uses', '_graph', '_derivable']),
@@ -1307,7 +1325,11 @@ build_graph_(Ctx, Budget, Avail0, Avail, g(Prod, Info, Derivable, AllProd, Bound
     Ctx = gctx(_, _, _, _, _, GoalKeys, _, _),
     empty_assoc(P0),
     empty_assoc(I0),
-    bfs_(GoalKeys, Ctx, budget(Budget), Avail0, Avail, P0, AllProd, I0, Info),
+    bfs_(GoalKeys, Ctx, budget(Budget), Avail0, Avail, P0, AllProd, I0, Info0),
+    Ctx = gctx(_, Robot, Human, _, _, _, _, _),
+    assoc_to_list(Info0, IPs0),         % the rates once the graph is known
+    maplist(unit_rates_(Robot, Human), IPs0, IPs),
+    list_to_assoc(IPs, Info),
     knuth_(prob, Avail, AllProd, Info, Derivable, _),
     usable_producers_(AllProd, Info, Avail, Derivable, Prod),
     Bounds = lazy(none, Prod, Info, Avail, Derivable).   % made when needed
@@ -1470,13 +1492,16 @@ unit_info_(Ctx, B, U, I0-Ks0, I-Ks) :-
     ->  I = I0, Ks = Ks0
     ;   arg(1, B, N0),
         (   N0 == inf -> true ; N0 > 0, N is N0 - 1, nb_setarg(1, B, N) ),
-        Ctx = gctx(_, Robot, Human, _, _, _, _, Index),
+        Ctx = gctx(_, _, _, _, _, _, _, Index),
         ix_unit_(Index, U, In, Out),
-        unit_rate(Robot, U, R),
-        unit_human_rate(Human, U, H),
-        put_assoc(U, I0, u(In, Out, R, H), I),
+        put_assoc(U, I0, u(In, Out), I),
         append(In, Ks0, Ks)
     ).
+
+% unit_rates_(+Robot, +Human, +U-u(In, Out), -U-u(In, Out, R, H))
+unit_rates_(Robot, Human, U-u(In, Out), U-u(In, Out, R, H)) :-
+    unit_rate(Robot, U, R),
+    unit_human_rate(Human, U, H).
 
 unit_keys_(Level, U, Role, Keys) :-
     findall(P-K, ( unit_object(U, Role, P, L, Ss, Is),
