@@ -11,7 +11,9 @@ with each number of human steps M.  OUT.json holds, per method, the
 wall-clock milliseconds of each goal and how many goals have a tree, and
 the time to load and to build the level index (the first query).  The
 environment variable FOONLOGIC_BENCH_TIMEOUT sets the time limit of each
-query in seconds (default 10).
+query in seconds (default 10); FOONLOGIC_BENCH_FIRST the method of the
+first query (greedy or optimal; default greedy), which has the default
+limit of 10 s and builds the level index.
 */
 
 :- use_module('../kb/foon').
@@ -63,7 +65,8 @@ bench_corpus(Paths, Profile, Ms, SampleN, Json) :-
     length(Kitchen, NK), length(Goals, NG),
     aggregate_all(count, unit(_, _), NU),
     Goals = [G1|_],
-    time_ms(task_tree(G1, Kitchen, _, [method(greedy)]), FirstMs, _),
+    (   getenv('FOONLOGIC_BENCH_FIRST', First0) -> atom_string(First, First0) ; First = greedy ),
+    time_ms(task_tree(G1, Kitchen, _, [method(First)]), FirstMs, _),
     bench_method(Goals, Kitchen, [method(greedy), robot(Robot)], Greedy),
     findall(M-R, ( member(M, Ms),
                    bench_method(Goals, Kitchen, [method(optimal), robot(Robot), human_steps(M)], R) ),

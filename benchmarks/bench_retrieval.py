@@ -68,8 +68,10 @@ def machine() -> str:
             f"engine {get_engine().name}, load average {load_average()[0]:.1f} at the start")
 
 
-def prolog_bench(paths, profile, ms, sample="all", timeout=7200, query_timeout=None) -> dict:
+def prolog_bench(paths, profile, ms, sample="all", timeout=7200, query_timeout=None,
+                 first="greedy") -> dict:
     env = dict(os.environ)
+    env["FOONLOGIC_BENCH_FIRST"] = first
     if query_timeout is not None:
         env["FOONLOGIC_BENCH_TIMEOUT"] = str(query_timeout)
     with tempfile.TemporaryDirectory() as tmp:
@@ -164,8 +166,8 @@ def section_random(corpus: Path, trials: int, per_trial: int, fraction: float, s
 def section_synthetic(sizes, sample: int, ms) -> None:
     print(f"### Scaling: synthetic FOONs (`benchmarks/gen_synthetic.py --seed 1`), {sample} random "
           "goals, kitchen of all starting objects, Prolog, no profile, 120 s limit per query\n")
-    print("| units | load (s) | starting objects | first query (ms) | method | trees found | "
-          "median | p95 | max |")
+    print("| units | load (s) | starting objects | first query (ms), greedy / optimal | method | "
+          "trees found | median | p95 | max |")
     print("|---|---|---|---|---|---|---|---|---|")
     for n in sizes:
         name = f"synthetic_{n // 1000}k.txt"
@@ -175,11 +177,15 @@ def section_synthetic(sizes, sample: int, ms) -> None:
             subprocess.run([sys.executable, str(ROOT / "benchmarks" / "gen_synthetic.py"),
                             "--units", str(n), "--seed", "1", "-o", str(path)], check=True)
         pl = prolog_bench([path], "none", ms, sample=sample, query_timeout=120)
+        # a fresh process whose first query is optimal (index, kitchen and
+        # the whole FOON's graph), with the default 10 s limit
+        first_opt = prolog_bench([path], "none", [0], sample=1, query_timeout=120,
+                                 first="optimal")["first_query_ms"]
         rows = [("greedy", pl["greedy"])] + \
             [(f"optimal, M = {m}", pl["optimal"][f"optimal_m{m}"]) for m in ms]
         for i, (label, r) in enumerate(rows):
             head = (f"| {pl['units']} | {pl['load_s']:.1f} | {pl['kitchen']} | "
-                    f"{pl['first_query_ms']:.0f} |" if i == 0 else "| | | | |")
+                    f"{pl['first_query_ms']:.0f} / {first_opt:.0f} |" if i == 0 else "| | | | |")
             print(f"{head} {label} | {r['found']} of {pl['goals']} | {fmt(r['ms'])} |")
     print()
 

@@ -984,20 +984,26 @@ build_index_(Level, ix(Units, Prod, NU, Keys, Cons)) :-
 key_lists_([], [], []).
 key_lists_([O|Os], [Ps|PT], [Cs|CT]) :-
     arg(4, O, N),
-    key_occurrences_([O|Os], N, Ps0, Cs0, Rest),
+    role_run_([O|Os], 4, N, 1, Cs0, Ps0, Rest),
     sort(Ps0, Ps),
     sort(Cs0, Cs),
     key_lists_(Rest, PT, CT).
 
-key_occurrences_([o(U, Role, _, N0)|Os], N, Ps, Cs, Rest) :-
-    N0 == N,
+% role_run_(+Os, +G, +Value, +I, -Ins, -Outs, -Rest): the leading
+% o(Unit, Role, Pos, Key) terms whose argument G is Value, their argument
+% I split by role (inputs, outputs); Rest the terms after them
+role_run_([O|Os], G, V, I, Ins, Outs, Rest) :-
+    arg(G, O, V0),
+    V0 == V,
     !,
-    (   Role == output
-    ->  Ps = [U|Ps1], Cs = Cs1
-    ;   Ps = Ps1, Cs = [U|Cs1]
+    arg(I, O, X),
+    arg(2, O, Role),
+    (   Role == input
+    ->  Ins = [X|Ins1], Outs = Outs1
+    ;   Ins = Ins1, Outs = [X|Outs1]
     ),
-    key_occurrences_(Os, N, Ps1, Cs1, Rest).
-key_occurrences_(Rest, _, [], [], Rest).
+    role_run_(Os, G, V, I, Ins1, Outs1, Rest).
+role_run_(Rest, _, _, _, [], [], Rest).
 
 % number_keys_(+SortedOcc, +Prev, +N, -Keys, -Numbered)
 number_keys_([], _, _, [], []).
@@ -1011,20 +1017,11 @@ number_keys_([K-o(U, R, P)|T], Prev, N0, Keys, [o(U, R, P, N)|Ns]) :-
 index_units_([], []).
 index_units_([O|Os], [U-u(In, Out)|Ps]) :-
     O = o(U, _, _, _),
-    unit_objects_([O|Os], U, In0, Out0, Rest),
+    role_run_([O|Os], 1, U, 4, In0, Out0, Rest),
     list_to_set(In0, In),
     sort(Out0, Out),
     index_units_(Rest, Ps).
 
-unit_objects_([o(U0, Role, _, K)|Os], U, In, Out, Rest) :-
-    U0 == U,
-    !,
-    (   Role == input
-    ->  In = [K|In1], Out = Out1
-    ;   In = In1, Out = [K|Out1]
-    ),
-    unit_objects_(Os, U, In1, Out1, Rest).
-unit_objects_(Rest, _, [], [], Rest).
 
 % kitchen_cached_(+Level, +Gen, +Index, +Kitchen, -Items, -Avail, -Uses):
 % the kitchen's items and the keys it makes available; the last kitchen
