@@ -22,7 +22,8 @@
 :- use_module(store).
 :- use_module(schema).
 :- use_module(levels, [foon_stats/2]).
-:- use_module(derived, [unit_term/2, map_unit_term/3, commit_terms/2, store_labels/1]).
+:- use_module(derived, [unit_term/2, map_unit_term/3, commit_terms/2, store_labels/1,
+                        unit_term_key/2]).
 
 /** <module> Object categories and the generalized FOON (FOON-GEN)
 
@@ -241,19 +242,8 @@ generalize_store(Target) :-
     commit_terms(Target, FileTerms),
     assertz(gen_source_(Target, Source)),
     forall(member(U-(_-Term), Pairs),
-           ( term_key_(Term, Key),
+           ( unit_term_key(Term, Key),
              assertz(gen_origin_(Target, Key, U)) )).
-
-term_key_(unit(M, Ins, Outs, _), Key) :-
-    maplist(obj_node_, Ins, InNodes0),
-    maplist(obj_node_, Outs, OutNodes0),
-    msort(InNodes0, InNodes),
-    msort(OutNodes0, OutNodes),
-    variant_sha1(k(M, InNodes, OutNodes), Key).
-
-obj_node_(obj(L, Ss0, Is0, _), node(L, Ss, Is)) :-
-    sort(Ss0, Ss),
-    sort(Is0, Is).
 
 %!  gen_source_store(?GenStore, ?RegStore) is nondet.
 %
@@ -270,12 +260,12 @@ gen_unit_origin(GU, RU) :-
     current_store(G),
     (   integer(GU)
     ->  unit_term(GU, T),
-        term_key_(T, Key),
+        unit_term_key(T, Key),
         gen_origin_(G, Key, RU)
     ;   gen_origin_(G, Key, RU),
         unit(GU, _),
         unit_term(GU, T),
-        term_key_(T, Key)
+        unit_term_key(T, Key)
     ).
 
 %!  uncategorised_label(-Label) is nondet.

@@ -3,7 +3,8 @@
             map_unit_term/3,            % :Map, +Term0, -Term
             commit_terms/2,             % +Target, +FileTerms
             store_labels/1,             % -Labels
-            label_states/2              % ?Label, -StateLabels
+            label_states/2,             % ?Label, -StateLabels
+            unit_term_key/2             % +Term, -Key
           ]).
 :- use_module(library(apply), [maplist/3, foldl/4]).
 :- use_module(library(lists), [member/2]).
@@ -27,6 +28,24 @@ term `obj(Label, States, Ingredients, Extras)`, as read_foon/2 makes them.
 */
 
 :- meta_predicate map_unit_term(2, +, -).
+
+%!  unit_term_key(+Term, -Key:atom) is det.
+%
+%   Key identifies the unit term Term at level 3: its motion and its
+%   input and output objects (label, states, ingredients), in any order
+%   and whatever their flags, as a SHA-1 hash.  Two terms of one unit
+%   written differently have the same key.
+
+unit_term_key(unit(M, Ins, Outs, _), Key) :-
+    maplist(obj_node_, Ins, InNodes0),
+    maplist(obj_node_, Outs, OutNodes0),
+    msort(InNodes0, InNodes),
+    msort(OutNodes0, OutNodes),
+    variant_sha1(k(M, InNodes, OutNodes), Key).
+
+obj_node_(obj(L, Ss0, Is0, _), node(L, Ss, Is)) :-
+    sort(Ss0, Ss),
+    sort(Is0, Is).
 
 %!  unit_term(+Unit:integer, -Term) is det.
 %

@@ -17,7 +17,7 @@
 :- use_module(store).
 :- use_module(schema).
 :- use_module(derived, [unit_term/2, map_unit_term/3, commit_terms/2, store_labels/1,
-                        label_states/2]).
+                        label_states/2, unit_term_key/2]).
 :- use_module(similarity, [similar_label/5, similarity_source/1]).
 :- use_module(category, [object_category/2]).
 
@@ -97,7 +97,7 @@ expansion_begin(Target, Options0, N) :-
                          once(unit_source(U, File)),
                          unit_term(U, Term) ), Regular),
     commit_terms(Target, Regular),
-    forall(( member(_-T0, Regular), term_key_(T0, K0),
+    forall(( member(_-T0, Regular), unit_term_key(T0, K0),
              \+ exp_origin_(Target, K0, _, _) ),
            assertz(exp_origin_(Target, K0, regular, []))),
     assertz(exp_session_(Target, Source, Options-Units)).
@@ -154,7 +154,7 @@ expansion_step(Target, From, To, New) :-
     with_store(Target, aggregate_all(count, unit(_, _), After)),
     New is After - Before,
     forall(member(T-(U-Subs), Made),
-           ( term_key_(T, Key),
+           ( unit_term_key(T, Key),
              (   exp_origin_(Target, Key, _, _)
              ->  true
              ;   assertz(exp_origin_(Target, Key, U, Subs))
@@ -268,17 +268,6 @@ plausible_states_(L, SLs, Options) :-
     ;   option(unseen(allow), Options)
     ).
 
-term_key_(unit(M, Ins, Outs, _), Key) :-
-    maplist(obj_node_, Ins, InNodes0),
-    maplist(obj_node_, Outs, OutNodes0),
-    msort(InNodes0, InNodes),
-    msort(OutNodes0, OutNodes),
-    variant_sha1(k(M, InNodes, OutNodes), Key).
-
-obj_node_(obj(L, Ss0, Is0, _), node(L, Ss, Is)) :-
-    sort(Ss0, Ss),
-    sort(Is0, Is).
-
 %!  expansion_origin(?Unit, ?Origin, ?Substitutions) is nondet.
 %
 %   In the current store, made by expand_store/2, Unit is a new unit made
@@ -289,12 +278,12 @@ expansion_origin(U, Origin, Subs) :-
     current_store(Target),
     (   integer(U)
     ->  unit_term(U, T),
-        term_key_(T, Key),
+        unit_term_key(T, Key),
         exp_origin_(Target, Key, Origin, Subs),
         Subs \== []
     ;   exp_origin_(Target, Key, Origin, Subs),
         Subs \== [],
         unit(U, _),
         unit_term(U, T),
-        term_key_(T, Key)
+        unit_term_key(T, Key)
     ).
