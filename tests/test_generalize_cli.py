@@ -226,3 +226,15 @@ def test_improvised_steps_print_like_plain_retrieval(salad_files, overrides, tmp
         numbered = [line for line in lines if re.match(r"^ +\d+\. ", line)]
         assert len(numbered) == 3 and all(step.match(line) for line in numbered), lines
         assert not any("(robot, " in line for line in lines)
+
+
+def test_expand_vocabulary_once_per_label(tmp_path, overrides, capsys):
+    # the FOON path after --vocabulary is a path, not one more label
+    out = tmp_path / "exp.txt"
+    assert main(["expand", "--threshold", "0.79", "--source", "overrides", "--overrides", overrides,
+                 "--vocabulary", "spinach", str(EXAMPLES / "kale_salad.txt"), "-o", str(out)]) == 0
+    capsys.readouterr()
+    with KnowledgeBase([out]) as kb:
+        labels = {n.label for u in kb.units() for n in u.inputs}
+    assert {"kale", "spinach"} <= labels            # kale_salad.txt was read and expanded
+    assert "orange" not in labels and "tea bag" not in labels     # not the other examples

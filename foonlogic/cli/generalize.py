@@ -84,9 +84,10 @@ def register(sub) -> None:
     p.add_argument("--threshold", type=unit_interval, default=0.9, metavar="T",
                    help="least similarity of a substitute, 0..1 (default 0.9)")
     _add_source_options(p)
-    p.add_argument("--vocabulary", nargs="+", metavar="LABEL", default=(),
-                   help="more labels that may substitute (e.g. a kitchen's objects); the FOON's "
-                        "labels and the category file's always may (default: none more)")
+    p.add_argument("--vocabulary", action="append", metavar="LABEL", default=[],
+                   help="one more label that may substitute (e.g. a kitchen's object; give the "
+                        "option once per label); the FOON's labels and the category file's "
+                        "always may (default: none more)")
     p.add_argument("--unseen", choices=("allow", "reject"), default="allow",
                    help="may a substitute never seen in the FOON (no observed states) be used? "
                         "(default allow)")
@@ -303,7 +304,7 @@ def cmd_expand(args) -> int:
     src = source_from_args(args)
     kb = open_kb(args.paths or None, args.cache_dir)
     try:
-        options = dict(vocabulary=args.vocabulary, unseen=args.unseen, combine=args.combine)
+        options = dict(vocabulary=tuple(args.vocabulary), unseen=args.unseen, combine=args.combine)
         if args.table is not None:
             bar = progress_bar(len(kb) * len(args.table), "expanding", "unit")
             try:
