@@ -303,24 +303,21 @@ class WordNetSource(SimilaritySource):
 
     def _min_depth(self, name: str) -> int:
         """``Synset.min_depth()``: the shortest path to the root."""
-        v = self._min_memo.get(name)
-        if v is None:
-            parents = self._parents(self._synset_of[name])
-            for h in parents:
-                self._synset_of.setdefault(h._name, h)
-            v = 1 + min(self._min_depth(h._name) for h in parents) if parents else 0
-            self._min_memo[name] = v
-        return v
+        return self._depth(name, min, self._min_memo)
 
     def _max_depth(self, name: str) -> int:
         """``Synset.max_depth()``: the longest path to the root."""
-        v = self._max_memo.get(name)
+        return self._depth(name, max, self._max_memo)
+
+    def _depth(self, name: str, pick, memo: dict[str, int]) -> int:
+        """The depth of ``name`` over its hypernym paths, ``pick`` (min or max) choosing one."""
+        v = memo.get(name)
         if v is None:
             parents = self._parents(self._synset_of[name])
             for h in parents:
                 self._synset_of.setdefault(h._name, h)
-            v = 1 + max(self._max_depth(h._name) for h in parents) if parents else 0
-            self._max_memo[name] = v
+            v = 1 + pick(self._depth(h._name, pick, memo) for h in parents) if parents else 0
+            memo[name] = v
         return v
 
     def _distance(self, x: str, dx: dict[str, int], y: str) -> int:
