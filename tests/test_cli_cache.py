@@ -13,7 +13,7 @@ import pytest
 
 from foonlogic import KnowledgeBase
 from foonlogic.cli import build_parser, main
-from foonlogic.cli.common import CACHE_ENV, FoonPaths, cache_file, open_kb
+from foonlogic.cli.common import CACHE_ENV, cache_file, open_kb
 
 
 @pytest.fixture
@@ -123,8 +123,7 @@ def test_foon_option_carries_the_cache(tmp_path, corpus, order):
     for opt in (opts if order == "cache_first" else opts[::-1]):
         argv += opt
     args = build_parser().parse_args(argv)
-    assert isinstance(args.foon, FoonPaths)
-    assert list(args.foon) == [str(corpus)] and args.foon.cache_dir == tmp_path / "c"
+    assert list(args.foon) == [str(corpus)]
     assert args.cache_dir == tmp_path / "c"
 
 
@@ -138,7 +137,7 @@ def test_foon_command_uses_the_cache(capsys, tmp_path, corpus):
 
 
 def test_open_kb_through_the_cache(tmp_path, corpus):
-    kb = open_kb(FoonPaths([str(corpus)], tmp_path / "c"))
+    kb = open_kb([str(corpus)], tmp_path / "c")
     try:
         assert cache_file(tmp_path / "c", [corpus]).exists()
         assert [kb.stats(level).to_json() for level in (1, 2, 3)] == \

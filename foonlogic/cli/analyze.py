@@ -75,7 +75,7 @@ def _common(p: argparse.ArgumentParser) -> None:
 
 
 def _load(args) -> KnowledgeBase:
-    kb = open_kb(args.foon)         # honours --cache/--no-cache
+    kb = open_kb(args.foon, args.cache_dir)
     if len(kb) == 0:
         raise CommandError("no functional units loaded: nothing to analyse")
     return kb

@@ -10,12 +10,8 @@ cache is off unless ``--cache DIR`` is given or the environment variable
 again.  With a cache folder, loading goes through ``kb/cache.pl``: one
 cache file per list of FOON paths, named by a hash of their absolute
 paths, used when it is still valid (same files, sizes, times and
-content) and rewritten otherwise.
-
-The three options keep the choice on the parsed ``--foon`` value (a
-:class:`FoonPaths`, a list of paths with a ``cache_dir``) and in
-``args.cache_dir``, so :func:`open_kb` honours it for every command that
-calls it with ``args.foon``, whatever the order of the options.
+content) and rewritten otherwise.  The choice is ``args.cache_dir``,
+which commands pass to :func:`open_kb` with their paths.
 """
 
 from __future__ import annotations
@@ -33,8 +29,8 @@ from ..kb import KnowledgeBase, default_kb_paths
 from .progress import file_progress
 
 __all__ = ["CommandError", "report_error", "add_foon_option", "add_cache_options", "open_kb",
-           "print_json", "foon_paths", "FoonPaths", "default_cache_dir", "cache_file",
-           "ready_cache_dir", "CACHE_ENV"]
+           "print_json", "foon_paths", "default_cache_dir", "cache_file", "ready_cache_dir",
+           "load_cached", "CACHE_ENV"]
 
 CACHE_ENV = "FOONLOGIC_CACHE_DIR"
 """The environment variable naming the default cache folder."""
@@ -54,54 +50,27 @@ def report_error(exc: BaseException) -> None:
         print(f"foonlogic: error: {exc}", file=sys.stderr)
 
 
-class FoonPaths(list):
-    """The ``--foon`` paths as parsed, with the cache folder chosen for them.
-
-    A list of strings (empty: the embedded examples) whose ``cache_dir`` is
-    the cache folder (``None``: no cache).
-    """
-
-    def __init__(self, paths: Iterable[str] = (), cache_dir: Path | None = None):
-        super().__init__(paths)
-        self.cache_dir = cache_dir
-
-
 def default_cache_dir() -> Path | None:
     """The cache folder used without ``--cache``/``--no-cache``: ``$FOONLOGIC_CACHE_DIR`` or none."""
     value = os.environ.get(CACHE_ENV, "").strip()
     return Path(value) if value else None
 
 
-class _FoonAction(argparse.Action):
-    def __call__(self, parser, namespace, values, option_string=None):
-        setattr(namespace, self.dest, FoonPaths(values, getattr(namespace, "cache_dir", None)))
-
-
-class _CacheAction(argparse.Action):
-    def __call__(self, parser, namespace, values, option_string=None):
-        cache_dir = Path(values) if isinstance(values, str) else None     # --no-cache: []
-        namespace.cache_dir = cache_dir
-        foon = getattr(namespace, "foon", None)
-        if isinstance(foon, FoonPaths):
-            namespace.foon = FoonPaths(foon, cache_dir)
-
-
 def add_cache_options(parser: argparse.ArgumentParser) -> None:
     """Add ``--cache DIR`` and ``--no-cache`` (result in ``args.cache_dir``)."""
     group = parser.add_mutually_exclusive_group()
-    group.add_argument("--cache", metavar="DIR", action=_CacheAction, dest="cache_dir",
+    group.add_argument("--cache", metavar="DIR", type=Path, dest="cache_dir",
                        default=default_cache_dir(),
                        help="load through a compiled cache kept in DIR (made if missing): a "
                             "valid cache reloads a large FOON about ten times faster; stale "
                             "caches are rewritten (default: $" + CACHE_ENV + ", else no cache)")
-    group.add_argument("--no-cache", nargs=0, action=_CacheAction, dest="cache_dir",
+    group.add_argument("--no-cache", action="store_const", const=None, dest="cache_dir",
                        help="read the FOON text even if $" + CACHE_ENV + " names a cache folder")
 
 
 def add_foon_option(parser: argparse.ArgumentParser) -> None:
     """Add ``--foon PATH...`` (default: the embedded example FOONs) and the cache options."""
-    parser.add_argument("--foon", nargs="+", metavar="PATH", action=_FoonAction,
-                        default=FoonPaths((), default_cache_dir()),
+    parser.add_argument("--foon", nargs="+", metavar="PATH", default=None,
                         help="FOON files or folders (a folder means its *.txt files); "
                              "default: the embedded examples in kb/examples/")
     add_cache_options(parser)
@@ -137,19 +106,21 @@ def ready_cache_dir(cache_dir: Path) -> Path:
     return Path(cache_dir)
 
 
-def open_kb(paths: Iterable[str] | None, cache_dir: Path | None | str = "args") -> KnowledgeBase:
+def load_cached(kb: KnowledgeBase, paths: list[Path], cache_dir: Path) -> None:
+    """Load ``paths`` into the empty ``kb`` through the cache file for them in ``cache_dir``."""
+    kb.load_cached(paths, cache_file(ready_cache_dir(Path(cache_dir)), paths))
+
+
+def open_kb(paths: Iterable[str] | None, cache_dir: Path | None = None) -> KnowledgeBase:
     """A knowledge base loaded from ``paths`` (or the embedded examples).
 
-    ``cache_dir`` is the compiled cache folder; by default the one chosen on
-    the command line for ``paths`` (a :class:`FoonPaths`), else
-    ``$FOONLOGIC_CACHE_DIR``; ``None`` reads the text.
+    ``cache_dir`` is the compiled cache folder (``args.cache_dir``);
+    ``None`` reads the text.
     """
-    if cache_dir == "args":
-        cache_dir = paths.cache_dir if isinstance(paths, FoonPaths) else default_cache_dir()
     paths = foon_paths(paths)
     kb = KnowledgeBase()
     if cache_dir is not None:
-        kb.load_cached(paths, cache_file(ready_cache_dir(Path(cache_dir)), paths))
+        load_cached(kb, paths, cache_dir)
     else:
         files = [Path(f) for p in paths for f in kb.files(p)]
         kb.load_many(files, progress=file_progress(len(files)))

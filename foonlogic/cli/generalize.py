@@ -217,7 +217,7 @@ def cmd_retrieve_improvised(args, plain) -> int:
         raise CommandError("--substitute and --generalize need goals and kitchens in the canonical "
                            "form (label, states, ingredients), not the course form")
     src = source_from_args(args) if args.substitute else None
-    kb = open_kb(args.foon)
+    kb = open_kb(args.foon, args.cache_dir)
     gen = None
     try:
         robot = load_profile(kb, args.robot) if args.robot else None
@@ -275,7 +275,7 @@ def cmd_similar(args) -> int:
     if args.top < 1:
         raise CommandError("--top must be at least 1")
     src = source_from_args(args)
-    kb = open_kb(args.foon)
+    kb = open_kb(args.foon, args.cache_dir)
     try:
         candidates = vocabulary_of(kb, src.overrides.labels() if src.overrides else ())
     finally:

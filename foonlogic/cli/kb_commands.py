@@ -11,8 +11,7 @@ from pathlib import Path
 from ..engine.base import ensure_swipl_on_path, kb_dir
 from ..errors import FoonError
 from ..kb import KnowledgeBase, LoadReport
-from .common import (CommandError, add_cache_options, cache_file, foon_paths, print_json,
-                     ready_cache_dir)
+from .common import CommandError, add_cache_options, foon_paths, load_cached, print_json
 from .argtypes import output_file
 from .progress import file_progress
 
@@ -83,9 +82,8 @@ def _load_cached(kb: KnowledgeBase, paths: list[Path], cache_dir: Path,
     then reads the files one by one, reporting each bad one; without it
     the error is raised as usual.
     """
-    cache = cache_file(ready_cache_dir(cache_dir), paths)
     try:
-        kb.load_cached(paths, cache)
+        load_cached(kb, paths, cache_dir)
     except FoonError:
         kb.clear()
         if not keep_going:
