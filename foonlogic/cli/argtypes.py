@@ -19,7 +19,7 @@ import argparse
 from pathlib import Path
 
 __all__ = ["whole_number", "unit_interval", "positive_number", "fraction", "human_steps",
-           "output_file"]
+           "output_file", "bind_address"]
 
 
 def _number(text: str, kind=float):
@@ -86,3 +86,13 @@ def output_file(text: str) -> Path:
     if not folder.is_dir():
         raise argparse.ArgumentTypeError(f"no such folder for {text}: {folder}")
     return path
+
+
+def bind_address(text: str) -> str:
+    """An IP address to listen on (``localhost`` is ``127.0.0.1``); see :mod:`foonlogic.serving`."""
+    from ..serving import ServeError, bind_address as check
+
+    try:
+        return check(text)
+    except ServeError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None

@@ -24,7 +24,8 @@ from ..kb import EXAMPLES, KnowledgeBase
 from ..execution import (POLICIES, ExecutionReport, InteractiveHuman, ScriptedHuman,
                          SimulatedRobot, execute, make_policy)
 from ..model import TaskTree
-from .argtypes import human_steps, unit_interval, whole_number
+from ..serving import DEFAULT_BIND, serve_command, serve_recording, viewer_command
+from .argtypes import bind_address, human_steps, unit_interval, whole_number
 from .common import CommandError, add_foon_option, foon_paths, open_kb, print_json
 from .progress import progress_bar
 
@@ -178,7 +179,7 @@ def register(sub) -> None:
                    help="--serve: the gRPC port (default: 9876; 0: a free one)")
     p.add_argument("--web-port", type=_port, default=9090, metavar="N",
                    help="--serve: the web viewer's HTTP port (default: 9090; 0: a free one)")
-    p.add_argument("--bind", default="127.0.0.1", metavar="ADDRESS",
+    p.add_argument("--bind", type=bind_address, default=DEFAULT_BIND, metavar="ADDRESS",
                    help="--serve: the address to listen on (default: 127.0.0.1, this machine "
                         "only; 0.0.0.0 for every interface)")
     p.add_argument("--print-command", action="store_true",
@@ -451,164 +452,12 @@ def _plan_and_execute(args, kb, goal, kitchen, *, robot, human_steps, method, le
     return _execute_recorded(args, tree, plan_kitchen(tree, kitchen), properties)
 
 
-def viewer_command(path: os.PathLike | str, web: bool = False) -> list[str]:
-    """The command that opens ``path`` in the rerun viewer (the ``rerun`` of this Python)."""
-    rerun = shutil.which("rerun", path=str(Path(sys.executable).parent)) or shutil.which("rerun")
-    base = [rerun] if rerun else [sys.executable, "-m", "rerun"]
-    return [*base, *(["--web-viewer"] if web else []), str(path)]
-
-
-def serve_command(path: os.PathLike | str, port: int, web_port: int,
-                  bind: str = "127.0.0.1", *, direct: bool = False) -> list[str]:
-    """The command that serves ``path`` over gRPC on ``port`` and the web viewer on ``web_port``.
-
-    It opens no viewer and no browser (``rerun --serve-web``).  With
-    ``direct``, the command runs the rerun binary itself rather than the
-    ``rerun`` wrapper script (which runs it as a child of its own), when the
-    binary is found: then a signal sent to the command reaches the server.
-    """
-    binary = _rerun_binary() if direct else None
-    base = [binary] if binary else viewer_command(path)[:-1]
-    return [*base, "--serve-web", "--bind", bind, "--port", str(port),
-            "--web-viewer-port", str(web_port), str(path)]
-
-
-def _rerun_binary() -> str | None:
-    """The rerun executable the ``rerun`` wrapper of the SDK runs, if it is there."""
-    if os.environ.get("RERUN_CLI_PATH"):
-        return os.environ["RERUN_CLI_PATH"]
-    try:
-        import rerun_cli
-    except ImportError:
-        return None
-    binary = Path(rerun_cli.__file__).parent / ("rerun.exe" if os.name == "nt" else "rerun")
-    return str(binary) if binary.is_file() and os.access(binary, os.X_OK) else None
-
-
-def _die_with_parent():
-    """A ``preexec_fn`` that has Linux kill the child when this process dies, else None.
-
-    ``prctl(PR_SET_PDEATHSIG, SIGKILL)``: even a SIGKILLed foonlogic leaves no
-    server behind.  The C library is looked up here, before the fork.
-    """
-    if not sys.platform.startswith("linux"):
-        return None
-    import ctypes
-    import signal
-
-    try:
-        prctl = ctypes.CDLL(None, use_errno=True).prctl
-    except (OSError, AttributeError):
-        return None
-    parent = os.getpid()
-
-    def preexec() -> None:
-        prctl(1, int(signal.SIGKILL), 0, 0, 0)          # PR_SET_PDEATHSIG
-        if os.getppid() != parent:                      # the parent died before the call
-            os._exit(1)
-    return preexec
-
-
-class _Stopped(Exception):
-    """SIGTERM or SIGHUP arrived while serving."""
-
-
 def _port(text: str) -> int:
     port = whole_number(text)
     if port > 65535:
         raise argparse.ArgumentTypeError(f"a port is a number from 0 to 65535, not {text!r}")
     return port
 
-
-def _listen_port(bind: str, port: int, option: str) -> int:
-    """``port`` if it is free on ``bind`` (a free one for 0); else a CommandError."""
-    import socket
-
-    family = socket.AF_INET6 if ":" in bind else socket.AF_INET
-    try:
-        with socket.socket(family, socket.SOCK_STREAM) as sock:
-            sock.bind((bind, port))
-            return sock.getsockname()[1]
-    except OSError as exc:
-        if port == 0:
-            raise CommandError(f"cannot listen on {bind} ({exc.strerror or exc})") from None
-        raise CommandError(f"cannot listen on {bind} port {port} ({exc.strerror or exc}); "
-                           f"give another {option}, or 0 for a free one") from None
-
-
-def _serve(args, path: Path) -> int:
-    """Serve ``path`` with the rerun executable until it stops or Ctrl-C; no viewer opens."""
-    import signal
-    import threading
-    from urllib.parse import quote
-
-    port = _listen_port(args.bind, args.port, "--port")
-    web_port = _listen_port(args.bind, args.web_port, "--web-port")
-    if port == web_port:
-        web_port = _listen_port(args.bind, 0, "--web-port")
-    command = serve_command(path, port, web_port, args.bind)
-    if args.print_command:
-        print(" ".join(_quote(c) for c in command))
-        return 0
-    host = "127.0.0.1" if args.bind in ("0.0.0.0", "::", "") else args.bind
-    host = f"[{host}]" if ":" in host else host
-    grpc = f"rerun+http://{host}:{port}/proxy"
-    print(f"serving {path} (Ctrl-C or SIGTERM stops)\n"
-          f"  web viewer: http://{host}:{web_port}/?url={quote(grpc, safe='')}\n"
-          f"  gRPC:       {grpc}   (rerun --connect {grpc})", flush=True)
-    env = {**os.environ, "RUST_LOG": os.environ.get("RUST_LOG", "warn")}
-    # The rerun binary itself where it is found (the `rerun` script runs it as a child), in
-    # a process group of its own that every signal below goes to. On Linux the kernel also
-    # kills it when this process dies, even by SIGKILL.
-    run = serve_command(path, port, web_port, args.bind, direct=True)
-    group = hasattr(os, "killpg")
-    try:
-        proc = subprocess.Popen(run, stdin=subprocess.DEVNULL, env=env, start_new_session=group,
-                                preexec_fn=_die_with_parent())
-    except (OSError, subprocess.SubprocessError) as exc:
-        raise CommandError(f"cannot start rerun ({exc}); try: "
-                           f"{' '.join(_quote(c) for c in command)}") from exc
-
-    def signal_all(sig) -> None:
-        try:
-            os.killpg(proc.pid, sig) if group else proc.send_signal(sig)
-        except ProcessLookupError:
-            pass
-
-    stopping = []
-
-    def stop(signum, _frame) -> None:
-        if not stopping:                # a second signal waits for the first to finish
-            stopping.append(signum)
-            raise _Stopped(signum)
-
-    # SIGTERM (kill, timeout, systemd) and SIGHUP (the terminal closed) stop the server as
-    # Ctrl-C does; by default they would end this process alone.
-    previous = {}
-    if threading.current_thread() is threading.main_thread():
-        for name in ("SIGTERM", "SIGHUP"):
-            if hasattr(signal, name):
-                previous[name] = signal.signal(getattr(signal, name), stop)
-    try:
-        status = proc.wait()
-    except (KeyboardInterrupt, _Stopped):
-        signal_all(signal.SIGINT)
-        try:
-            proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            signal_all(signal.SIGKILL if group else signal.SIGTERM)
-            proc.wait()
-        print("stopped serving", file=sys.stderr)
-        return 0
-    finally:
-        if proc.poll() is None:         # any other exception: never leave the server behind
-            signal_all(signal.SIGKILL if group else signal.SIGTERM)
-            proc.wait()
-        for name, handler in previous.items():
-            signal.signal(getattr(signal, name), handler)
-    if status != 0:
-        raise CommandError(f"the rerun server stopped with exit status {status}")
-    return 0
 
 
 def _has_display() -> bool:
@@ -648,7 +497,11 @@ def cmd_replay(args) -> int:
     path = Path(args.file)
     check_recording_file(path)
     if args.serve:
-        return _serve(args, path)
+        if args.print_command:
+            print(" ".join(_quote(c) for c in serve_command(path, args.port, args.web_port,
+                                                            args.bind)))
+            return 0
+        return serve_recording(path, bind=args.bind, port=args.port, web_port=args.web_port)
     command = viewer_command(path, args.web)
     shown = " ".join(_quote(c) for c in command)
     if args.print_command:
