@@ -10,6 +10,7 @@
 :- use_module(library(lists), [member/2]).
 :- use_module(library(error), [must_be/2]).
 :- use_module(store).
+:- use_module(output, [with_output_file/3]).
 :- use_module(merge, [load_foon_file/1, foon_files/2, foon_file_sha/2]).
 :- use_module(levels, [foon_stats/2]).
 :- use_module(schema, [foon_level/1]).
@@ -197,23 +198,9 @@ assert_all_([C|Cs], S) :-
 
 save_(S, Key, CacheFile) :-
     forall(foon_level(L), foon_stats(L, _)),    % cache the object counts too
-    file_directory_name(CacheFile, Dir),
-    file_base_name(CacheFile, Base),
-    current_prolog_flag(pid, Pid),
-    format(atom(TmpBase), '.~w.~w.tmp', [Base, Pid]),
-    directory_file_path(Dir, TmpBase, Tmp),
-    catch(( setup_call_cleanup(
-                open(Tmp, write, Out, [type(binary)]),
-                write_relations_(Out, S, Key),
-                close(Out)),
-            rename_file(Tmp, CacheFile)
-          ),
-          E,
-          ( catch(delete_file(Tmp), _, true),
-            throw(E)
-          )).
+    with_output_file(CacheFile, [type(binary)], write_relations_(S, Key)).
 
-write_relations_(Out, S, Key) :-
+write_relations_(S, Key, Out) :-
     fast_write(Out, header(Key)),
     forall(store_predicate(Name/Arity),
            ( functor(Head, Name, Arity),

@@ -11,6 +11,7 @@
 :- use_module(library(lists), [member/2, list_to_set/2, append/3]).
 :- use_module(library(http/json), [json_write_dict/3]).
 :- use_module(store).
+:- use_module(output, [with_output_file/3]).
 :- use_module(schema).
 :- use_module(merge, [unit_source_line/3]).
 
@@ -20,7 +21,9 @@ write_foon/1 writes the current store in the id dialect, one block per
 distinct (level-3) unit, with the stable ids of label_id/3.  Read back,
 the file gives the same units at all three levels.  The file appears
 whole or not at all: it is written to a temporary file beside it and
-renamed.
+renamed (with_output_file/3 of `output.pl`: `-` is standard output, a
+symbolic link's target is replaced, a device or FIFO is written
+directly).
 
 Provenance survives the round trip in comment lines, which other FOON
 tools skip (`reader.pl` reads them back):
@@ -60,46 +63,23 @@ foon_json/1 gives the store as a dict of this schema (version 1):
 
 %!  write_foon(+File) is det.
 %
-%   Writes the current store to File in the id dialect, atomically.
+%   Writes the current store to File in the id dialect, atomically
+%   (File `-` is standard output; see with_output_file/3).
 
 write_foon(File) :-
-    atomic_write_(File, write_foon_stream).
+    with_output_file(File, [encoding(utf8)], write_foon_stream).
 
 %!  write_foon_json(+File) is det.
 %
 %   Writes foon_json/1 of the current store to File, atomically.
 
 write_foon_json(File) :-
-    atomic_write_(File, write_json_).
+    with_output_file(File, [encoding(utf8)], write_json_).
 
 write_json_(Out) :-
     foon_json(Dict),
     json_write_dict(Out, Dict, [width(0)]),
     nl(Out).
-
-:- meta_predicate atomic_write_(+, 1).
-
-atomic_write_(File, Writer) :-
-    must_be(atom, File),
-    file_directory_name(File, Dir),
-    (   exists_directory(Dir)
-    ->  true
-    ;   existence_error(directory, Dir)
-    ),
-    file_base_name(File, Base),
-    current_prolog_flag(pid, Pid),
-    format(atom(TmpBase), '.~w.~w.tmp', [Base, Pid]),
-    directory_file_path(Dir, TmpBase, Tmp),
-    catch(( setup_call_cleanup(
-                open(Tmp, write, Out, [encoding(utf8)]),
-                call(Writer, Out),
-                close(Out)),
-            rename_file(Tmp, File)
-          ),
-          E,
-          ( catch(delete_file(Tmp), _, true),
-            throw(E)
-          )).
 
 %!  write_foon_stream(+Out) is det.
 %
