@@ -46,6 +46,7 @@ from .expand import expand
 from .generalize import generalize
 from .kb import KnowledgeBase
 from .model import Node
+from .output import open_output
 from .similarity import SimilaritySource, cache_pairs, get_source
 
 __all__ = ["METHODS", "GoalRow", "TrialResult", "RandomSearchResult", "starting_pool",
@@ -136,7 +137,7 @@ class RandomSearchResult:
 
     def write_csv(self, path: os.PathLike | str) -> None:
         """Save every retrieval as a CSV row (trial, method, goal, found, ms, units, limit)."""
-        with open(path, "w", newline="", encoding="utf-8") as f:
+        with open_output(path, "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=list(GoalRow(0, "", "", False, 0.0, 0).to_json()))
             w.writeheader()
             for r in self.rows:
@@ -292,5 +293,6 @@ def plot_successes(result: RandomSearchResult, path: os.PathLike | str) -> None:
     ax.set_title("Random-search experiment (section 6.4)")
     ax.legend()
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    with open_output(path, "wb") as f:
+        fig.savefig(f, format="png", dpi=120)
     plt.close(fig)

@@ -24,6 +24,7 @@ from __future__ import annotations
 import itertools
 import logging
 import os
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable, Iterator
@@ -304,15 +305,24 @@ class KnowledgeBase:
     def write(self, path: os.PathLike | str) -> None:
         """Write the universal FOON in the id dialect, atomically.
 
+        ``path`` follows the rules of :mod:`foonlogic.output`: ``-`` is
+        standard output, a regular file is replaced whole (keeping its mode
+        and owner), a symbolic link's target is replaced, a device or FIFO
+        is written directly.
+
         Raises
         ------
         FoonPathError
-            If ``path`` cannot be written (nothing is left behind).
+            If ``path`` cannot be written (nothing is left behind); an
+            :class:`~foonlogic.output.OutputError` for a folder or a
+            dangling symbolic link.
         """
         self._write("write_foon", path)
 
     def write_json(self, path: os.PathLike | str) -> None:
         """Write the JSON export (schema in ``docs/formats.md``), atomically.
+
+        ``path`` follows the same rules as in :meth:`write`.
 
         Raises
         ------
@@ -322,18 +332,29 @@ class KnowledgeBase:
         self._write("write_json", path)
 
     def _write(self, endpoint: str, path: os.PathLike | str) -> None:
-        target = Path(path).absolute()
+        from .output import output_target, stdout_stream
+
+        target = output_target(path)
+        if target.kind == "stdout":
+            out = stdout_stream()
+            out.write(self.call("foon_text" if endpoint == "write_foon" else "json_text"))
+            out.flush()
+            return
+        absolute = Path(target.given).absolute()
         try:
-            self.call(endpoint, path=str(target))
+            self.call(endpoint, path=str(absolute))
         except (FoonPathError, PrologError) as exc:
+            if isinstance(exc, PrologError) and exc.type == "io_error":
+                found = re.search(r"\(([^()]*)\)\s*$", str(exc))     # the system's reason
+                reason = found.group(1) if found else "input/output error"
+                raise FoonPathError(str(path), f"cannot write {path}: {reason}") from None
             if isinstance(exc, PrologError) and exc.type not in ("existence", "permission"):
                 raise
-            if target.is_dir():
-                reason = "it is a folder"
-            elif not target.parent.is_dir():
-                reason = f"no such folder {target.parent}"
+            folder = (target.path or absolute).parent
+            if not folder.is_dir():
+                reason = f"no such folder {folder}"
             else:
-                reason = f"its folder {target.parent} cannot be written to"
+                reason = f"its folder {folder} cannot be written to"
             raise FoonPathError(str(path), f"cannot write {path}: {reason}") from None
 
     # -- reading -----------------------------------------------------------

@@ -6,7 +6,11 @@ data alone (no side file), the plan, the recording properties, the task
 tree graph, every attempt and decision, and the
 :class:`~foonlogic.execution.ExecutionReport`, whose ``to_json()`` has
 the shape ``foonlogic execute --json`` prints.  A recording cut short
-(the process was killed) reads back with status ``incomplete``.
+(the process was killed by SIGKILL, the machine stopped) reads back with
+status ``incomplete``, every step up to the last one recorded (the
+recorder flushes after each step), and a note in
+:attr:`Recording.notes`; rerun's own warnings about the missing end of
+the file become that note.
 
 Examples
 --------
@@ -31,6 +35,7 @@ from __future__ import annotations
 import json
 import os
 import re
+import warnings
 from dataclasses import dataclass, field, fields
 from datetime import datetime, timezone
 from pathlib import Path
@@ -41,8 +46,8 @@ from .execution.policy import Decision
 from .execution.runner import AttemptRecord, ExecutionReport, LeftStep, StepRecord, made_by
 from .model import Node, Step, TaskTree
 
-__all__ = ["Recording", "RecordingError", "read_recording", "read_report", "new_log_path",
-           "LIST_PROPERTIES"]
+__all__ = ["Recording", "RecordingError", "RecordingExistsError", "read_recording", "read_report",
+           "new_log_path", "claim_log_path", "LIST_PROPERTIES", "NO_END"]
 
 LIST_PROPERTIES = frozenset({"sources"})
 """Recording properties that are lists even when they hold one value."""
@@ -50,6 +55,10 @@ LIST_PROPERTIES = frozenset({"sources"})
 
 class RecordingError(FoonError):
     """A file is not a readable foonlogic run recording."""
+
+
+class RecordingExistsError(RecordingError):
+    """A recording would overwrite a file (recordings never do)."""
 
 
 @dataclass(frozen=True)
@@ -86,6 +95,9 @@ class Recording:
         The blueprint's views as ``(kind, name, origin)``, sorted.
     timeline : str or None
         The timeline the blueprint's time panel shows.
+    notes : tuple of str
+        What a reader should know about the file: that it has no end (the
+        process writing it was killed), and rerun's own warnings.
     """
 
     path: str
@@ -103,6 +115,7 @@ class Recording:
     log: tuple[str, ...] = ()
     views: tuple[tuple[str, str, str], ...] = ()
     timeline: str | None = None
+    notes: tuple[str, ...] = field(default=(), compare=False)
 
     def to_json(self) -> dict:
         """The report as ``foonlogic execute --json`` prints it."""
@@ -183,7 +196,10 @@ def read_recording(path: os.PathLike | str) -> Recording:
     if not path.is_file():
         raise FoonPathError(str(path), f"no such recording: {path}")
     try:
-        reader = RrdReader(path)
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            reader = RrdReader(path)
+        notes = _notes(caught)
         stores = reader.recordings()
         if not stores:
             raise RecordingError(f"{path}: the file holds no recording")
@@ -237,7 +253,10 @@ def read_recording(path: os.PathLike | str) -> Recording:
         goal_made = bool(_one(result, "goal_made", False))
         left = tuple(LeftStep(**json.loads(s)) for s in _many(result, "left"))
     else:
-        status, reason, goal_made = "incomplete", "the recording ends before the run did", False
+        status, goal_made = "incomplete", False
+        reason = "the recording ends before the run did"
+        if notes and notes[0] == NO_END:
+            reason += " (the process was killed)"
         done = {r.step for r in records if r.outcome == "done"}
         left = tuple(LeftStep(i, s.unit, s.motion, s.performer, "not reached")
                      for i, s in enumerate(steps, start=1) if i not in done)
@@ -257,7 +276,25 @@ def read_recording(path: os.PathLike | str) -> Recording:
     store = stores[0]
     return Recording(str(path), store.application_id, store.recording_id, properties, tree, kitchen,
                      graph_nodes, graph_edges, attempts, report, bool(blueprint), inventories, log,
-                     views, timeline)
+                     views, timeline, notes)
+
+
+NO_END = ("the file has no end: the process writing it was killed (SIGKILL, a crash, a power "
+          "cut); it holds every step recorded up to then")
+"""The note of a recording without rerun's footer."""
+
+
+def _notes(caught) -> tuple[str, ...]:
+    """Rerun's warnings on opening a file as notes for a user (no source paths)."""
+    notes = []
+    for w in caught:
+        text = str(w.message)
+        if "no footer" in text or "legacy format" in text:
+            if NO_END not in notes:
+                notes.insert(0, NO_END)
+        else:
+            notes.append(text.split(". ")[0])
+    return tuple(notes)
 
 
 def read_report(path: os.PathLike | str) -> ExecutionReport:
@@ -294,6 +331,45 @@ def _step_records(steps: tuple[Step, ...], attempts: tuple[AttemptRecord, ...]) 
 
 
 _UNSAFE = re.compile(r"[^A-Za-z0-9._-]+")
+
+
+def claim_log_path(path: os.PathLike | str) -> tuple[Path, bool]:
+    """Claim ``path`` for a new recording; return it and whether it was created.
+
+    A new file is created empty and exclusively (``O_EXCL``): of two runs
+    given the same path, one gets it and the other a
+    :class:`RecordingExistsError`, never both.  An existing file (or a
+    link to one) is refused, as recordings never overwrite.  A device or
+    FIFO (``/dev/null``, a pipe to ``rerun -``) is written directly and
+    not created (the second value is False).
+
+    Raises
+    ------
+    RecordingExistsError
+        If a file is there already.
+    FoonPathError
+        If ``path`` is a folder, a dangling symbolic link, a socket, or
+        its folder does not exist (an :class:`~foonlogic.output.OutputError`).
+    """
+    from .output import output_target
+
+    target = output_target(path)
+    if target.kind == "stdout":
+        raise FoonPathError(str(path), "a recording to standard output is written by the run "
+                                       "itself (foonlogic execute --stdout)")
+    if target.kind == "direct":
+        return Path(path), False
+    exists = RecordingExistsError(f"{path} exists; a recording never overwrites a file "
+                                  "(give another --log path)")
+    if target.kind == "replace":
+        raise exists
+    try:
+        os.close(os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666))
+    except FileExistsError:
+        raise exists from None
+    except OSError as exc:
+        raise FoonPathError(str(path), f"cannot write {path}: {exc.strerror or exc}") from None
+    return Path(path), True
 
 
 def new_log_path(goal: Node | str, folder: os.PathLike | str = "logs", *,

@@ -76,6 +76,9 @@ class Stopped(KeyboardInterrupt):
         """The signal's name, e.g. ``SIGTERM``."""
         return signal.Signals(self.signum).name
 
+    def __str__(self) -> str:
+        return f"stopped by {self.name}"
+
 
 def bind_address(text: str) -> str:
     """The IP address ``text`` names, to listen on (``localhost`` is ``127.0.0.1``).

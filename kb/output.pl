@@ -4,7 +4,7 @@
             clean_stale_temps/1         % +File
           ]).
 :- use_module(library(error), [must_be/2, permission_error/3, existence_error/2]).
-:- use_module(library(lists), [member/2]).
+:- use_module(library(lists), [member/2, memberchk/2]).
 :- use_module(library(process), [process_create/3, process_wait/2]).
 
 /** <module> Writing output files safely
@@ -21,8 +21,10 @@ described in `docs/outputs.md`):
     its permission bits and, where allowed, its owner;
   - a symbolic link is followed: the file it points to is replaced, the
     link stays;
-  - a device, a FIFO or `/dev/stdout` is opened and written directly
-    (renaming over it would replace the device node or the pipe);
+  - a device, a FIFO or `/dev/stdout` (any `/dev/fd/N`,
+    `/proc/self/fd/N`, whatever it is open on) is opened and written
+    directly (renaming over it would replace the device node, the pipe
+    or the file the shell opened);
   - a folder, a dangling symbolic link or a socket is refused;
   - stale temporary files of the same name (left by a process that was
     killed: same folder, a PID that no longer runs) are removed first,
@@ -92,6 +94,8 @@ output_target(File0, Target) :-
     text_atom_(File0, File),
     (   File == '-'
     ->  Target = stdout
+    ;   descriptor_(File)
+    ->  Target = direct(File)
     ;   link_target_(File, Path),
         kind_(Path, Kind),
         target_(Kind, File, Path, Target)
@@ -104,12 +108,42 @@ text_atom_(Text, Atom) :-
         Atom = Text
     ).
 
-% link_target_(+File, -Path): File with symbolic links followed; a link
-% to nothing is refused
+% descriptor_(+File): File is /dev/stdout, /dev/fd/N, /proc/self/fd/N or
+% a link to one: whatever the descriptor is open on (even a file the
+% shell opened with >) is written in place
+descriptor_(File) :-
+    absolute_file_name(File, Abs),
+    (   descriptor_name_(Abs)
+    ->  true
+    ;   read_link(Abs, Link, _),
+        file_directory_name(Abs, Dir),
+        absolute_file_name(Link, LinkAbs, [relative_to(Dir)]),
+        descriptor_name_(LinkAbs)
+    ).
+
+descriptor_name_(Path) :-
+    (   memberchk(Path, ['/dev/stdout', '/dev/stderr'])
+    ->  true
+    ;   atomic_list_concat(['', Top, Sub, fd, N], /, Path),
+        atom_number(N, I), integer(I),
+        (   Top-Sub == dev-fd
+        ->  fail
+        ;   Top == proc, ( Sub == self ; atom_number(Sub, _) )
+        )
+    ;   atomic_list_concat(['', dev, fd, N], /, Path),
+        atom_number(N, I), integer(I)
+    ).
+
+% link_target_(+File, -Path): File with symbolic links followed when it
+% is a link to a regular file (that file is replaced); a link to a device
+% or a pipe (/dev/stdout) is written through as it is; a link to nothing
+% is refused
 link_target_(File, Path) :-
     (   read_link(File, _, Target)
-    ->  (   access_file(Target, exist)
+    ->  (   exists_file(File)
         ->  Path = Target
+        ;   access_file(File, exist)
+        ->  Path = File
         ;   permission_error(write, dangling_link, File)
         )
     ;   Path = File

@@ -187,6 +187,10 @@ endpoint(write_foon, Args, true) :-
 endpoint(write_json, Args, true) :-
     atom_string(Path, Args.path),
     write_foon_json(Path).
+endpoint(foon_text, _, Text) :-            % what write_foon('-') prints, for Python's stdout
+    with_output_to(string(Text), write_foon('-')).
+endpoint(json_text, _, Text) :-
+    with_output_to(string(Text), write_foon_json('-')).
 endpoint(run_tests, Args, Summary) :-       % {file: F}: the units of F
     atom_string(File, Args.file),
     run_test_file(File, Summary).

@@ -20,6 +20,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Callable, Mapping, Sequence, Union
 
+from ..output import open_output
+
 from .centrality import CentralityReport, ObjectCentrality
 from .frequency import Frequency, MotionCount, ObjectCount, StateCount
 
@@ -148,7 +150,8 @@ def plot_centrality(report: CentralityReport, path: str | Path, *, top: int = 20
     else:
         fig.tight_layout(rect=(0, 0, 1, 0.97))
     path = Path(path)
-    fig.savefig(path, format="png")
+    with open_output(path, "wb") as f:
+        fig.savefig(f, format="png")
     return path
 
 
@@ -191,5 +194,6 @@ def plot_frequency(freq: Frequency, path: str | Path, *, top: int = 20,
                  fontsize=11)
     fig.tight_layout()
     path = Path(path)
-    fig.savefig(path, format="png")
+    with open_output(path, "wb") as f:
+        fig.savefig(f, format="png")
     return path

@@ -10,11 +10,15 @@ exit with status 1, never a traceback.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
 import logging
+import os
 import sys
 
 from ..errors import FoonError
+from ..output import is_stdout, reserve_stdout
+from ..serving import Stopped, signals_as_interrupt
 from .common import CommandError, report_error
 
 __all__ = ["main", "build_parser", "COMMAND_MODULES"]
@@ -61,6 +65,22 @@ def _log_to_stderr() -> None:
         logger.addHandler(_StderrHandler(logging.WARNING))
 
 
+OUTPUT_OPTIONS = {"output": "-o", "json": "--json", "csv": "--csv", "plot": "--plot"}
+"""The options (by dest) that name a file to write; ``-`` writes it to standard output."""
+
+
+def _stdout_outputs(args) -> list[str]:
+    """The output options of ``args`` given as ``-``; a CommandError if two compete for stdout."""
+    taken = [flag for dest, flag in OUTPUT_OPTIONS.items()
+             if isinstance(getattr(args, dest, None), (str, os.PathLike))
+             and is_stdout(getattr(args, dest))]
+    if len(taken) > 1:
+        raise CommandError(f"{' and '.join(taken)} all name standard output; give one")
+    if taken and getattr(args, "json", None) is True:
+        raise CommandError(f"{taken[0]} - and --json both write to standard output; give one")
+    return taken
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; returns the exit status."""
     argv = list(sys.argv[1:] if argv is None else argv)
@@ -73,10 +93,18 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     args.passthrough = passthrough
     try:
-        return int(args.func(args) or 0)
+        # SIGTERM and SIGHUP end a command as Ctrl-C does: files are finished or
+        # removed, recordings closed, servers stopped (see foonlogic.serving)
+        with signals_as_interrupt(), contextlib.ExitStack() as stack:
+            if _stdout_outputs(args):
+                stack.enter_context(reserve_stdout())   # the file owns stdout; messages: stderr
+            return int(args.func(args) or 0)
     except (FoonError, CommandError) as exc:
         report_error(exc)
         return 1
+    except Stopped as exc:
+        print(f"stopped by {exc.name}", file=sys.stderr)
+        return 128 + exc.signum
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130

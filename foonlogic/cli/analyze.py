@@ -13,6 +13,8 @@ from pathlib import Path
 
 from ..errors import FoonError
 from ..kb import KnowledgeBase
+from ..output import is_stdout
+from .argtypes import output_file
 from .common import CommandError, add_foon_option, open_kb, print_json
 from .progress import progress_bar
 
@@ -70,7 +72,7 @@ def _common(p: argparse.ArgumentParser) -> None:
                    help="show the first N (default 20; 0 for all)")
     p.add_argument("--json", action="store_true",
                    help="print a JSON list, highest first")
-    p.add_argument("--plot", metavar="OUT.png", default=None,
+    p.add_argument("--plot", metavar="OUT.png", default=None, type=output_file,
                    help="also draw the top N as a PNG bar chart")
 
 
@@ -91,7 +93,7 @@ def _plot_path(args) -> Path | None:
     if not args.plot:
         return None
     path = Path(args.plot)
-    if path.suffix.lower() != ".png":
+    if path.suffix.lower() != ".png" and not is_stdout(path):
         raise CommandError(f"--plot writes a PNG: give a name ending in .png, not {path.name}")
     if not path.parent.exists():
         raise CommandError(f"no such folder for --plot: {path.parent}")

@@ -74,18 +74,26 @@ def human_steps(text: str) -> int | str:
 
 
 def output_file(text: str) -> Path:
-    """A file to write: its folder exists and it is not itself a folder.
+    """A file to write: ``-`` (standard output), a file in an existing folder, a device or FIFO.
 
     Checked when the command line is read, so that a typo in the output
-    path fails before any long work, not after it.
+    path fails before any long work, not after it: a folder, a dangling
+    symbolic link or a missing folder is refused (the rules are those of
+    :mod:`foonlogic.output`).
     """
-    path = Path(text)
-    if path.is_dir():
-        raise argparse.ArgumentTypeError(f"{text} is a folder, not a file to write")
-    folder = path.parent
-    if not folder.is_dir():
-        raise argparse.ArgumentTypeError(f"no such folder for {text}: {folder}")
-    return path
+    from ..output import OutputError, output_target
+
+    try:
+        output_target(text)
+    except OutputError as exc:
+        if exc.reason == "it is a folder":
+            message = f"{text} is a folder, not a file to write"
+        elif exc.reason.startswith("no such folder "):
+            message = f"no such folder for {text}: {exc.reason[len('no such folder '):]}"
+        else:
+            message = str(exc)
+        raise argparse.ArgumentTypeError(message) from None
+    return Path(text)
 
 
 def bind_address(text: str) -> str:

@@ -24,7 +24,9 @@ from ..kb import EXAMPLES, KnowledgeBase
 from ..execution import (POLICIES, ExecutionReport, InteractiveHuman, ScriptedHuman,
                          SimulatedRobot, execute, make_policy)
 from ..model import TaskTree
-from ..serving import DEFAULT_BIND, serve_command, serve_recording, viewer_command
+from ..serving import (DEFAULT_BIND, ServeError, grpc_url, listen_port, serve_command,
+                       serve_recording, start_web_viewer, stop_process, viewer_command,
+                       web_viewer_url)
 from .argtypes import bind_address, human_steps, unit_interval, whole_number
 from .common import CommandError, add_foon_option, foon_paths, open_kb, print_json
 from .progress import progress_bar
@@ -84,8 +86,10 @@ def _add_run_options(p: argparse.ArgumentParser, *, main_job: bool) -> None:
                    help="ask a person at this terminal to do the human's steps "
                         "(answers: done / failed / skip)")
     p.add_argument("--log", dest="save", default=None, metavar="PATH",
-                   help="where to write the recording (same as --save); an existing file is "
-                        "never overwritten (default: logs/<goal>-<UTC timestamp>.rrd)")
+                   help="where to write the recording (same as --save); created exclusively: "
+                        "an existing file is never overwritten, and of two runs given the same "
+                        "path the second is refused; a device or FIFO is written directly; "
+                        "'-' is --stdout (default: logs/<goal>-<UTC timestamp>.rrd)")
     p.add_argument("--json", action="store_true",
                    help='print the outcome as JSON: {"status", "steps": [{"motion", "performer", '
                         '"attempts", "outcome", ...}], "recording", "left", ...}')
@@ -101,9 +105,20 @@ def _add_run_options(p: argparse.ArgumentParser, *, main_job: bool) -> None:
         "--url": "--connect: the viewer's address (default: rerun+http://127.0.0.1:9876/proxy)",
         "--headless": "open no viewer (the default here: only the file is written)",
     }
+    helps["--serve"] = ("serve the run live while it goes on: a gRPC server (--port) and the "
+                        "web viewer (--web-port) on --bind, their addresses printed before the "
+                        "first step; when the run ends, the finished recording is served on the "
+                        "same addresses until Ctrl-C, SIGTERM or SIGHUP (no browser is opened)")
     for action in group._group_actions:
         if action.option_strings and action.option_strings[0] in helps:
             action.help = helps[action.option_strings[0]]
+    group.add_argument("--bind", type=bind_address, default=DEFAULT_BIND, metavar="ADDRESS",
+                       help="--serve: the address to listen on (default: 127.0.0.1, this "
+                            "machine only; 0.0.0.0 for every interface)")
+    group.add_argument("--port", type=_port, default=9876, metavar="N",
+                       help="--serve: the gRPC port (default: 9876; 0: a free one)")
+    group.add_argument("--web-port", type=_port, default=9090, metavar="N",
+                       help="--serve: the web viewer's HTTP port (default: 9090; 0: a free one)")
 
 
 def register(sub) -> None:
@@ -235,22 +250,22 @@ def print_steps(report: ExecutionReport, out=None) -> None:
 
 # -- the recording -------------------------------------------------------------------
 
-def _recording_path(args, goal) -> Path:
-    from ..recordings import new_log_path
+def _recording_path(args, goal) -> tuple[Path, bool]:
+    """Where the recording goes, claimed (created exclusively); and whether it was created."""
+    from ..recordings import claim_log_path, new_log_path
 
     if args.save:
-        path = Path(args.save)
-        if path.exists():
-            raise CommandError(f"{path} exists; a recording never overwrites a file "
-                               "(give another --log path)")
-        if not path.parent.is_dir():
-            raise CommandError(f"no such folder for the recording: {path.parent}")
-        return path
-    return new_log_path(goal, LOG_FOLDER)
+        return claim_log_path(args.save)
+    return new_log_path(goal, LOG_FOLDER), True
 
 
-def _open_recording(args, path: Path, name: str):
-    """The run's recording stream: the file at ``path``, plus a live viewer if asked."""
+def _open_recording(args, path: Path, name: str, out=None):
+    """The run's recording stream: the file at ``path``, plus a live viewer if asked.
+
+    With ``--serve`` the gRPC server listens on ``--bind``/``--port`` and the
+    web viewer is started (``args.web_viewer``); both addresses are printed
+    on ``out`` at once.
+    """
     import rerun as rr
 
     from ..viz.rerun import APPLICATION_ID, default_blueprint
@@ -267,11 +282,21 @@ def _open_recording(args, path: Path, name: str):
         if args.connect and args.viewer_listens:
             sinks.append(rr.GrpcSink(args.url) if args.url else rr.GrpcSink())
         if args.serve:
-            server = rr.GrpcServerSink()
-            sinks.append(server)
-        rec.set_sinks(*sinks, default_blueprint=blueprint)
-        if server is not None:
-            rr.serve_web_viewer(open_browser=True, connect_to=server.uri)
+            try:
+                server = rr.GrpcServerSink(bind_ip=args.bind, port=args.port)
+                sinks.append(server)
+                rec.set_sinks(*sinks, default_blueprint=blueprint)
+            except (RuntimeError, OSError) as exc:
+                raise ServeError(f"cannot listen on {args.bind} port {args.port} ({exc}); give "
+                                 "another --port, or 0 for a free one") from None
+            grpc = grpc_url(args.bind, args.port)
+            args.web_viewer = start_web_viewer(grpc, args.bind, args.web_port)
+            print(f"serving the run live (Ctrl-C or SIGTERM stops)\n"
+                  f"  web viewer: {web_viewer_url(args.bind, args.web_port, grpc)}\n"
+                  f"  gRPC:       {grpc}   (rerun --connect {grpc})", file=out or sys.stdout,
+                  flush=True)
+        else:
+            rec.set_sinks(*sinks, default_blueprint=blueprint)
     rec.send_recording_name(name)
     return rec
 
@@ -290,7 +315,7 @@ def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict) -> int:
     human = (InteractiveHuman(sys.stdin, out, rate=rate)
              if args.interactive else ScriptedHuman(rate, human_rng))
     policy = make_policy(args.on_failure, args.retries)
-    path = _recording_path(args, tree.goal)
+    path, claimed = _recording_path(args, tree.goal)
     properties = {**properties, "seed": seed, "interactive": bool(args.interactive),
                   "human": str(profile) if profile else "none", "human_rate": rate}
     if not args.json:
@@ -301,10 +326,11 @@ def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict) -> int:
     if not args.interactive:
         bar = progress_bar(len(tree.steps), "executing", "step")
     try:
-        rec = _open_recording(args, path, f"{tree.goal} ({path.stem})")
+        rec = _open_recording(args, path, f"{tree.goal} ({path.stem})", out)
     except BaseException:
-        if path.exists() and path.stat().st_size == 0:
-            path.unlink()               # the name reserved by new_log_path
+        _stop_web_viewer(args)
+        if claimed and path.is_file() and path.stat().st_size == 0:
+            path.unlink()               # the name claimed for this run, never a device
         raise
     try:
         report = execute(tree, kitchen, robot=robot, human=human, policy=policy, recording=rec,
@@ -312,13 +338,14 @@ def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict) -> int:
                          progress=(lambda _r: bar.update(1)) if bar is not None else None)
     except BaseException:
         _close(rec, args)
+        _stop_web_viewer(args)
         print(f"foonlogic: the recording of this run is at {path}", file=sys.stderr)
         raise
     finally:
         if bar is not None:
             bar.close()
     _close(rec, args)
-    rr.script_teardown(args)
+    _stop_web_viewer(args)
     if args.stdout:
         with open(path, "rb") as recording:
             shutil.copyfileobj(recording, sys.stdout.buffer)
@@ -331,7 +358,18 @@ def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict) -> int:
     else:
         print_steps(report, out)
         print(f"recording: {path}", file=out)
-    return 0 if report.status == "done" else EXIT_ABORTED
+    status = 0 if report.status == "done" else EXIT_ABORTED
+    if args.serve:                      # the finished recording, on the same addresses
+        serve_recording(path, bind=args.bind, port=args.port, web_port=args.web_port, out=out,
+                        wait_for_ports=10)
+    return status
+
+
+def _stop_web_viewer(args) -> None:
+    proc = getattr(args, "web_viewer", None)
+    if proc is not None:
+        args.web_viewer = None
+        stop_process(proc, timeout=5)
 
 
 def _close(rec, args) -> None:
@@ -355,6 +393,10 @@ def _with_path(report: ExecutionReport, path: Path) -> ExecutionReport:
 
 def _check_run_options(args) -> None:
     """Refuse options that do not go together, before any output; probe a --connect viewer."""
+    if args.save == "-":                # --log -: the recording goes to standard output
+        args.save, args.stdout = None, True
+        if args.json:
+            raise CommandError("--log - and --json both write to standard output; give one")
     if getattr(args, "human", None) and args.human_rate is not None:
         raise CommandError("give --human PROFILE or --human-rate R, not both")
     if args.stdout:
@@ -363,9 +405,20 @@ def _check_run_options(args) -> None:
         if sys.stdout.isatty():
             raise CommandError("--stdout writes the binary recording to standard output: pipe "
                                "it (| rerun -) or redirect it to a file")
-    if args.save and Path(args.save).exists():
-        raise CommandError(f"{args.save} exists; a recording never overwrites a file "
-                           "(give another --log path)")
+    if args.save:
+        from ..output import OutputError, output_target
+        try:
+            kind = output_target(args.save).kind
+        except OutputError as exc:
+            raise CommandError(f"--log: {exc}") from None
+        if kind == "replace":
+            raise CommandError(f"{args.save} exists; a recording never overwrites a file "
+                               "(give another --log path)")
+    if args.serve:                      # busy ports: one line now, before any recording
+        args.port = listen_port(args.bind, args.port, "--port")
+        args.web_port = listen_port(args.bind, args.web_port, "--web-port")
+        if args.port == args.web_port:
+            args.web_port = listen_port(args.bind, 0, "--web-port")
     args.viewer_listens = False
     if args.connect:
         url = args.url or DEFAULT_VIEWER_URL
@@ -536,6 +589,8 @@ def cmd_log_summary(args) -> int:
             if isinstance(value, list):
                 value = ", ".join(str(v) for v in value)
             print(f"{key}: {value}")
+    for note in rec.notes:
+        print(f"note: {note}")
     print()
     print_steps(rec.report)
     return 0

@@ -9,9 +9,10 @@ import sys
 from ..expand import expand, expansion_table, vocabulary_of
 from ..experiment import METHODS, plot_successes, random_search
 from ..generalize import compression_stats, generalize, load_categories
+from ..output import open_output
 from ..similarity import SOURCES, get_source, most_similar
 from ..similarity.overrides import load_overrides
-from .argtypes import fraction, unit_interval
+from .argtypes import fraction, output_file, unit_interval
 from .common import CommandError, add_cache_options, add_foon_option, open_kb, print_json
 from .progress import progress_bar
 
@@ -78,7 +79,7 @@ def register(sub) -> None:
                     "(like Tables 6.1 and 6.2).")
     p.add_argument("paths", nargs="*", metavar="PATH",
                    help="FOON files or folders (default: the embedded examples)")
-    p.add_argument("-o", "--output", metavar="OUT.txt", default=None,
+    p.add_argument("-o", "--output", metavar="OUT.txt", default=None, type=output_file,
                    help="write the expanded FOON here (id dialect); required without --table "
                         "(default: none)")
     p.add_argument("--threshold", type=unit_interval, default=0.9, metavar="T",
@@ -97,7 +98,7 @@ def register(sub) -> None:
     p.add_argument("--table", nargs="+", type=unit_interval, metavar="T", default=None,
                    help="print node counts per level for each of these thresholds (default: "
                         "none; expand at --threshold and write -o)")
-    p.add_argument("--csv", metavar="OUT.csv", default=None,
+    p.add_argument("--csv", metavar="OUT.csv", default=None, type=output_file,
                    help="also save the --table rows as CSV (default: no CSV)")
     p.add_argument("--json", action="store_true", help="print the figures as JSON (default: text)")
     add_cache_options(p)
@@ -112,7 +113,7 @@ def register(sub) -> None:
                     "the labels left uncategorised.")
     p.add_argument("paths", nargs="*", metavar="PATH",
                    help="FOON files or folders (default: the embedded examples)")
-    p.add_argument("-o", "--output", metavar="OUT.txt", required=True,
+    p.add_argument("-o", "--output", metavar="OUT.txt", required=True, type=output_file,
                    help="write the generalized FOON here (id dialect)")
     p.add_argument("--categories", action="append", metavar="FILE", default=None,
                    help="one more category file (object_category/2, category_parent/2 facts), "
@@ -154,9 +155,9 @@ def register(sub) -> None:
                         "optimal (default: greedy)")
     e.add_argument("--timeout", type=float, default=10.0, metavar="SECONDS",
                    help="time per retrieval; a search past it counts as no tree (default 10)")
-    e.add_argument("--csv", metavar="OUT.csv", default=None,
+    e.add_argument("--csv", metavar="OUT.csv", default=None, type=output_file,
                    help="save every retrieval as a CSV row (default: no CSV)")
-    e.add_argument("--plot", metavar="OUT.png", default=None,
+    e.add_argument("--plot", metavar="OUT.png", default=None, type=output_file,
                    help="save a bar chart of the successes per trial (PNG; default: no plot)")
     e.add_argument("--json", action="store_true", help="print the results as JSON (default: text)")
     add_cache_options(e)
@@ -312,7 +313,7 @@ def cmd_expand(args) -> int:
             finally:
                 bar.close()
             if args.csv:
-                with open(args.csv, "w", newline="", encoding="utf-8") as f:
+                with open_output(args.csv, "w", newline="") as f:
                     w = csv.DictWriter(f, fieldnames=list(rows[0].to_json()))
                     w.writeheader()
                     for r in rows:

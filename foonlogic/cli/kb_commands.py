@@ -11,6 +11,7 @@ from pathlib import Path
 from ..engine.base import ensure_swipl_on_path, kb_dir
 from ..errors import FoonError
 from ..kb import KnowledgeBase, LoadReport
+from ..output import is_stdout
 from .common import CommandError, add_cache_options, foon_paths, load_cached, print_json
 from .argtypes import output_file
 from .progress import file_progress
@@ -37,13 +38,16 @@ def register(sub) -> None:
     p = sub.add_parser(
         "merge", help="merge FOON files into one universal FOON file",
         description="Merge FOON files and folders into a universal FOON (duplicate units removed, "
-                    "provenance kept) and write it in the id dialect. The output is written "
-                    "atomically: a failed run leaves no partial file.")
+                    "provenance kept) and write it in the id dialect. A regular output file is "
+                    "replaced atomically, keeping its mode and owner: a failed or interrupted "
+                    "run leaves no partial file and no temporary file.")
     p.add_argument("paths", nargs="+", metavar="PATH", help="FOON files or folders")
     p.add_argument("-o", "--output", required=True, metavar="OUT.txt", type=output_file,
-                   help="the file to write")
+                   help="the file to write ('-': standard output; a symbolic link's target is "
+                        "replaced, a device or FIFO written directly; see docs/outputs.md)")
     p.add_argument("--json", metavar="OUT.json", default=None, type=output_file,
-                   help="also write the JSON export (schema: docs/formats.md)")
+                   help="also write the JSON export (schema: docs/formats.md; '-': standard "
+                        "output)")
     p.add_argument("--keep-going", action="store_true",
                    help="skip bad files (each is reported) instead of stopping at the first")
     add_cache_options(p)
@@ -145,7 +149,8 @@ def cmd_merge(args) -> int:
     if args.json:
         kb.write_json(args.json)
     s = kb.stats(3)
-    print(f"wrote {args.output}: {s.units} units from {len(report.files)} file(s)")
+    where = "standard output" if is_stdout(args.output) else args.output
+    print(f"wrote {where}: {s.units} units from {len(report.files)} file(s)")
     return 1 if report.failures else 0
 
 

@@ -11,6 +11,8 @@ import sys
 from pathlib import Path
 
 from .common import CommandError, print_json
+from ..output import is_stdout
+from .argtypes import output_file
 
 __all__ = ["register"]
 
@@ -82,7 +84,8 @@ def register(sub) -> None:
                    help="t-SNE perplexity (default 15, as in the dissertation)")
     m.add_argument("--seed", type=int, default=0, help="t-SNE random seed (default 0)")
     _version(m)
-    m.add_argument("--plot", metavar="OUT.png", default=None, help="draw the map as a PNG")
+    m.add_argument("--plot", metavar="OUT.png", default=None, type=output_file,
+                   help="draw the map as a PNG ('-': standard output)")
     m.add_argument("--json", action="store_true",
                    help='print [{"code", "labels", "x", "y"}]')
     m.set_defaults(func=cmd_embed)
@@ -248,7 +251,7 @@ def cmd_nearest(args) -> int:
 def cmd_embed(args) -> int:
     from ..taxonomy.embedding import embed_motions, plot_embedding
 
-    if args.plot and Path(args.plot).suffix.lower() != ".png":
+    if args.plot and Path(args.plot).suffix.lower() != ".png" and not is_stdout(args.plot):
         raise CommandError(f"--plot writes a PNG: give a name ending in .png, not {args.plot}")
     if args.plot and not Path(args.plot).parent.exists():
         raise CommandError(f"no such folder for --plot: {Path(args.plot).parent}")

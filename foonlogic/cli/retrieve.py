@@ -16,10 +16,11 @@ from typing import Any
 
 from ..errors import FoonError
 from ..objects_io import read_goals, read_objects
+from ..output import open_output
 from ..retrieval import (choose_human_steps, describe_missing, goal_nodes, plan_text, retrieve,
                          success_table, task_trees)
 from ..weights import load_profile
-from .argtypes import human_steps, positive_number, unit_interval
+from .argtypes import human_steps, output_file, positive_number, unit_interval
 from .common import CommandError, add_foon_option, open_kb, print_json
 from .progress import progress_bar
 
@@ -100,7 +101,7 @@ def register(sub) -> None:
                    help="a row for every M for which some tree has more than M steps (by "
                         "default the rows stop at the length of the best tree without help, "
                         "minus one; the last rows of a full table can take long)")
-    p.add_argument("--plot", metavar="OUT.png", default=None,
+    p.add_argument("--plot", metavar="OUT.png", default=None, type=output_file,
                    help="also draw the table as a bar chart (PNG), the chosen M in red")
     p.set_defaults(func=cmd_plan)
 
@@ -279,7 +280,8 @@ def plot_success_table(table, chosen: int | None, path: str | Path, title: str =
     fig.tight_layout()
     out = Path(path)
     try:
-        fig.savefig(out, format="png")
+        with open_output(out, "wb") as f:
+            fig.savefig(f, format="png")
     except OSError as exc:
         raise CommandError(f"cannot write {out}: {exc.strerror or exc}") from None
     finally:

@@ -407,7 +407,10 @@ def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None =
         try:
             status, reason = run.run(progress)
         except BaseException as exc:
-            text = f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
+            if getattr(exc, "signum", None) is not None:     # SIGTERM/SIGHUP (serving.Stopped)
+                text = str(exc)
+            else:
+                text = f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
             log.error("run interrupted: %s", text)
             # Never hide the original error behind one of logging it.
             try:

@@ -31,6 +31,7 @@ import numpy as np
 
 from ..engine.base import Engine
 from ..errors import FoonError
+from ..output import open_output
 from .codes import load_taxonomy
 from .distance import distance_matrix
 
@@ -228,5 +229,6 @@ def plot_embedding(embedding: Embedding, path: str | Path, *, title: str | None 
     fig.tight_layout()
     _place_labels(fig, ax, notes, xy)
     path = Path(path)
-    fig.savefig(path, format="png")
+    with open_output(path, "wb") as f:
+        fig.savefig(f, format="png")
     return path

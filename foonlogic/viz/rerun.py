@@ -247,6 +247,13 @@ class RunRecorder:
         self.seq += 1
         return self.seq
 
+    def _flush(self) -> None:
+        """Hand what was logged to the file now: a killed run keeps every step before it."""
+        try:
+            self.rec.flush()
+        except RuntimeError:          # a live viewer that went away; close_recording reports it
+            pass
+
     def _log_text(self, text: str, level: str = "INFO") -> None:
         self.rec.log("log", rr.TextLog(text, level=level))
 
@@ -363,6 +370,7 @@ class RunRecorder:
                         for w in sorted(set(self.performer.values())))
         self._log_text(f"plan for {tree.goal}: {len(tree.steps)} steps ({who}); "
                        f"planned success {planned:.4g}")
+        self._flush()
 
     def step_started(self, instruction: "Instruction", kitchen: "Kitchen", remaining: float) -> None:
         """Log that ``instruction``'s performer starts an attempt."""
@@ -388,6 +396,7 @@ class RunRecorder:
         level = {"done": "INFO", "skipped": "WARN"}.get(outcome, "ERROR")
         self._log_text(f"step {i}/{instruction.total}: {instruction.performer} attempt "
                        f"{instruction.attempt}: {step.motion} {outcome}", level)
+        self._flush()
 
     def decision(self, decision: "Decision", step: Step) -> None:
         """Log a failure policy's decision (one row of ``execution/decisions``)."""
@@ -410,6 +419,7 @@ class RunRecorder:
         self.rec.log("kitchen/inventory", rr.TextDocument(
             _inventory_markdown(f"Kitchen after step {index} ({step.motion})", kitchen, added, removed),
             media_type="text/markdown"))
+        self._flush()
 
     def finish(self, report: "ExecutionReport") -> None:
         """Log the end of the run: its result row, a summary table and a last log line."""
