@@ -42,6 +42,7 @@ foonlogic.output.OutputError: cannot write .../...: it is a folder
 from __future__ import annotations
 
 import contextlib
+import errno
 import os
 import re
 import stat
@@ -105,6 +106,9 @@ def is_stdout(path: os.PathLike | str | None) -> bool:
     """
     return path is not None and os.fspath(path) in STDOUT_NAMES
 
+
+_WRITE_ERRORS = {errno.ENOSPC, errno.EIO, errno.EDQUOT, errno.EFBIG, errno.EROFS}
+"""Errors of writing itself (a full disk or device), reported as :class:`OutputError`."""
 
 _reserved: list[IO] = []
 
@@ -295,8 +299,13 @@ def open_output(path: os.PathLike | str, mode: str = "w", *, encoding: str | Non
             f = open(target.path, mode, **kwargs)
         except OSError as exc:
             raise OutputError(target.given, exc.strerror or str(exc)) from None
-        with f:
-            yield f
+        try:
+            with f:
+                yield f
+        except OSError as exc:
+            if exc.errno not in _WRITE_ERRORS:
+                raise
+            raise OutputError(target.given, exc.strerror or str(exc)) from None
         return
     original = target.path.stat() if target.kind == "replace" else None
     clean_stale_temps(target.path)
@@ -315,7 +324,9 @@ def open_output(path: os.PathLike | str, mode: str = "w", *, encoding: str | Non
         if original is not None:
             _keep_mode_and_owner(original, tmp)
         os.replace(tmp, target.path)
-    except BaseException:
+    except BaseException as exc:
         with contextlib.suppress(OSError):
             tmp.unlink()
+        if isinstance(exc, OSError) and exc.errno in _WRITE_ERRORS:
+            raise OutputError(target.given, exc.strerror or str(exc)) from None
         raise

@@ -25,7 +25,8 @@ applied on top of the source's scores when a score is looked up (in
 ``kb/similarity.pl`` and :func:`~foonlogic.similarity.similarity`), so
 editing the overrides file takes effect at once and costs no re-scoring.
 
-Files are written atomically (a temporary file in the same folder, then
+Files are written atomically through :func:`foonlogic.output.open_output`
+(a temporary file ``.NAME.PID.tmp`` in the same folder, then
 ``os.replace``), so a reader never sees half a file.  A writer holds a
 lock file (``.wordnet.lock``, POSIX ``flock``) while it merges what other
 processes saved meanwhile and replaces the file, so concurrent runs do not
@@ -50,10 +51,12 @@ from __future__ import annotations
 import json
 import logging
 import os
-import tempfile
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Iterable, Mapping
+
+from ..errors import FoonPathError
+from ..output import open_output
 
 __all__ = ["ScoreCache", "default_cache_dir", "CACHE_ENV", "FORMAT"]
 
@@ -235,7 +238,6 @@ class ScoreCache:
         if not self._new:
             return False
         known = self._ensure()
-        tmp = None
         try:
             self.directory.mkdir(parents=True, exist_ok=True)
             with _locked(self.directory / f".{self.name}.lock"):
@@ -244,43 +246,26 @@ class ScoreCache:
                     for k, v in self._read().items():
                         known.setdefault(k, v)
                     self._known = None
-                tmp = self._write(known)
-                os.replace(tmp, self.path)
-                tmp = None
+                with open_output(self.path) as f:      # whole or not at all (foonlogic.output)
+                    self._write(known, f)
                 self._stamp = self._file_stamp()
-        except OSError as exc:
+        except (OSError, FoonPathError) as exc:
             log.warning("cannot write the similarity cache %s (%s); going on without it",
                         self.path, exc)
             return False
-        finally:
-            if tmp is not None:
-                try:
-                    os.unlink(tmp)
-                except OSError:
-                    pass
         log.info("similarity cache %s: saved %d new pairs (%d in all)",
                  self.path, len(self._new), len(known))
         self._new = {}
         return True
 
-    def _write(self, known) -> str:
-        """Write ``known`` to a new temporary file beside the cache file; its path."""
-        fd, tmp = tempfile.mkstemp(prefix=f".{self.name}.", suffix=".tmp", dir=self.directory)
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8") as f:
-                labels = sorted({x for k in known for x in k})
-                index = {x: i for i, x in enumerate(labels)}
-                data = {"format": FORMAT, "source": self.name, "fingerprint": self.fingerprint,
-                        "labels": labels,
-                        "pairs": [[index[a], index[b], s] for (a, b), s in sorted(known.items())]}
-                json.dump(data, f, separators=(",", ":"))
-                f.flush()
-                os.fsync(f.fileno())
-            os.chmod(tmp, 0o644)            # mkstemp makes it private
-        except BaseException:
-            os.unlink(tmp)
-            raise
-        return tmp
+    def _write(self, known, f) -> None:
+        """Write ``known`` as JSON to the text stream ``f``."""
+        labels = sorted({x for k in known for x in k})
+        index = {x: i for i, x in enumerate(labels)}
+        data = {"format": FORMAT, "source": self.name, "fingerprint": self.fingerprint,
+                "labels": labels,
+                "pairs": [[index[a], index[b], s] for (a, b), s in sorted(known.items())]}
+        json.dump(data, f, separators=(",", ":"))
 
 
 @contextmanager
