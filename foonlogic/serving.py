@@ -13,6 +13,7 @@ here are what commands use to keep that rule:
   executable until Ctrl-C, SIGTERM or SIGHUP (``replay --serve`` and the
   end of ``run --serve``); :func:`start_web_viewer` starts only the web
   viewer for a live gRPC server (``run --serve`` while the run goes on);
+- :func:`viewer_listens` probes a rerun viewer's address (``--connect``);
 - :func:`die_with_parent` makes a child process die with this one.
 
 Examples
@@ -50,7 +51,7 @@ from .errors import FoonError
 __all__ = ["DEFAULT_BIND", "ServeError", "bind_address", "listen_port", "url_host", "http_url",
            "grpc_url", "web_viewer_url", "viewer_command", "serve_command", "rerun_binary",
            "die_with_parent", "start_web_viewer", "stop_process", "serve_recording",
-           "signals_as_interrupt", "Stopped"]
+           "signals_as_interrupt", "Stopped", "DEFAULT_VIEWER_URL", "viewer_listens"]
 
 DEFAULT_BIND = "127.0.0.1"
 """The address every foonlogic server listens on unless told otherwise (this machine only)."""
@@ -142,6 +143,36 @@ def grpc_url(bind: str, port: int) -> str:
 def web_viewer_url(bind: str, web_port: int, grpc: str) -> str:
     """The web viewer's address that shows what the gRPC server at ``grpc`` streams."""
     return http_url(bind, web_port, f"/?url={quote(grpc, safe='')}")
+
+
+DEFAULT_VIEWER_URL = "rerun+http://127.0.0.1:9876/proxy"
+"""Where ``--connect`` streams without ``--url`` (rerun's default)."""
+
+
+def viewer_listens(url: str, timeout: float = 1.0) -> bool:
+    """Whether something accepts TCP connections at the host and port of the rerun ``url``.
+
+    Raises
+    ------
+    ServeError
+        If ``url`` is not a rerun gRPC address (``rerun[+http|+https]://HOST[:PORT]/proxy``).
+    """
+    from urllib.parse import urlsplit
+
+    try:
+        parts = urlsplit(url)
+        port = parts.port
+    except ValueError as exc:
+        raise ServeError(f"not a rerun address: {url} ({exc})") from None
+    if parts.scheme not in ("rerun", "rerun+http", "rerun+https") or not parts.hostname:
+        raise ServeError(f"not a rerun address: {url} (expected e.g. {DEFAULT_VIEWER_URL})")
+    if port is None:
+        port = 80 if parts.scheme == "rerun+http" else 443
+    try:
+        with socket.create_connection((parts.hostname, port), timeout=timeout):
+            return True
+    except OSError:
+        return False
 
 
 def viewer_command(path: os.PathLike | str, web: bool = False) -> list[str]:

@@ -24,9 +24,9 @@ from ..kb import EXAMPLES, KnowledgeBase
 from ..execution import (POLICIES, ExecutionReport, InteractiveHuman, ScriptedHuman,
                          SimulatedRobot, execute, make_policy)
 from ..model import TaskTree
-from ..serving import (DEFAULT_BIND, ServeError, grpc_url, listen_port, serve_command,
-                       serve_recording, start_web_viewer, stop_process, viewer_command,
-                       web_viewer_url)
+from ..serving import (DEFAULT_BIND, DEFAULT_VIEWER_URL, ServeError, grpc_url, listen_port,
+                       serve_command, serve_recording, start_web_viewer, stop_process,
+                       viewer_command, viewer_listens, web_viewer_url)
 from .argtypes import bind_address, human_steps, unit_interval, whole_number
 from .common import CommandError, add_foon_option, foon_paths, open_kb, print_json
 from .progress import progress_bar
@@ -303,7 +303,6 @@ def _open_recording(args, path: Path, name: str, out=None):
 
 def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict) -> int:
     import numpy as np
-    import rerun as rr
 
     seed = args.seed if args.seed is not None else secrets.randbits(32)
     robot_rng, human_rng = np.random.default_rng(seed).spawn(2)
@@ -422,42 +421,13 @@ def _check_run_options(args) -> None:
     args.viewer_listens = False
     if args.connect:
         url = args.url or DEFAULT_VIEWER_URL
-        args.viewer_listens = viewer_listens(url)
+        try:
+            args.viewer_listens = viewer_listens(url)
+        except ServeError as exc:
+            raise CommandError(f"--url: {exc}") from None
         if not args.viewer_listens:
             print(f"foonlogic: warning: no viewer is listening at {url} (start one with "
                   "`rerun`); the run is recorded to the file only", file=sys.stderr)
-
-
-DEFAULT_VIEWER_URL = "rerun+http://127.0.0.1:9876/proxy"
-"""Where ``--connect`` streams without ``--url`` (rerun's default)."""
-
-
-def viewer_listens(url: str, timeout: float = 1.0) -> bool:
-    """Whether something accepts TCP connections at the host and port of the rerun ``url``.
-
-    Raises
-    ------
-    CommandError
-        If ``url`` is not a rerun gRPC address (``rerun[+http|+https]://HOST[:PORT]/proxy``).
-    """
-    import socket
-    from urllib.parse import urlsplit
-
-    try:
-        parts = urlsplit(url)
-        port = parts.port
-    except ValueError as exc:
-        raise CommandError(f"--url: not a rerun address: {url} ({exc})") from None
-    if parts.scheme not in ("rerun", "rerun+http", "rerun+https") or not parts.hostname:
-        raise CommandError(f"--url: not a rerun address: {url} (expected e.g. "
-                           f"{DEFAULT_VIEWER_URL})")
-    if port is None:
-        port = 80 if parts.scheme == "rerun+http" else 443
-    try:
-        with socket.create_connection((parts.hostname, port), timeout=timeout):
-            return True
-    except OSError:
-        return False
 
 
 def cmd_execute(args) -> int:
