@@ -232,3 +232,38 @@ def test_plan_plot_dash_is_a_png_on_stdout(tmp_path):
 def test_two_outputs_on_stdout_refused(tmp_path):
     run = _foonlogic("merge", str(EXAMPLES), "-o", "-", "--json", "-")
     assert run.returncode == 1 and "standard output" in run.stderr and not run.stdout
+
+
+@pytest.mark.skipif(os.geteuid() != 0, reason="giving a file to another owner needs root")
+def test_owner_kept_as_root(tmp_path, writer):
+    write, text = writer
+    target = tmp_path / "theirs.txt"
+    target.write_text("old\n")
+    os.chown(target, 65534, 65534)                      # nobody
+    write(target, text)
+    st = target.stat()
+    assert (st.st_uid, st.st_gid) == (65534, 65534) and target.read_text(encoding="utf-8") == text
+
+
+WEIGHTED = EXAMPLES / "weighted"
+POTATO = ["--foon", str(WEIGHTED), "--goal", str(WEIGHTED / "mashed_potato_goal.json"),
+          "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json"), "--seed", "1"]
+
+
+def test_execute_log_targets(tmp_path):
+    """--log: a device is written directly, a dangling link refused, '-' is --stdout."""
+    run = _foonlogic("execute", *POTATO, "--log", "/dev/null", cwd=tmp_path)
+    assert run.returncode == 0, run.stderr
+    assert "recording: /dev/null" in run.stdout and stat.S_ISCHR(os.lstat("/dev/null").st_mode)
+    link = tmp_path / "run.rrd"
+    link.symlink_to("gone.rrd")
+    run = _foonlogic("execute", *POTATO, "--log", str(link), cwd=tmp_path)
+    assert run.returncode == 1 and "symbolic link to nothing" in run.stderr
+    assert not (tmp_path / "gone.rrd").exists()
+    with open(tmp_path / "piped.rrd", "wb") as f:
+        run = subprocess.run([sys.executable, "-m", "foonlogic", "execute", *POTATO, "--log", "-"],
+                             stdout=f, stderr=subprocess.PIPE, text=True, cwd=tmp_path,
+                             env={**os.environ, "PYTHONPATH": str(ROOT)}, timeout=300)
+    assert run.returncode == 0, run.stderr
+    assert (tmp_path / "piped.rrd").read_bytes()[:4] == b"RRF2" and "recording: logs/" in run.stderr
+    assert not (tmp_path / "-").exists()
