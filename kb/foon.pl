@@ -18,6 +18,7 @@ It re-exports the modules that each hold one part of the knowledge base:
   - levels.pl:  the three levels of hierarchy and foon_stats/2;
   - writer.pl:  writing the id dialect and JSON.
   - cache.pl:   a compiled cache for fast reloading (load_foon_cached/2).
+  - output.pl:  writing a file safely (with_output_file/3; docs/outputs.md);
   - weights.pl: robot profiles, the success rates of motions (section 7.1);
   - retrieval.pl: task trees, greedy, optimal and all (chapters 5 and 7).
 */
@@ -29,6 +30,7 @@ It re-exports the modules that each hold one part of the knowledge base:
 :- reexport(levels).
 :- reexport(writer).
 :- reexport(cache).
+:- reexport(output).
 :- reexport(category).
 :- reexport(similarity).
 :- reexport(expansion).
