@@ -6,6 +6,7 @@
 :- use_module(network).
 :- use_module(taxonomy).
 :- use_module(aliases).
+:- use_module(api_args, [arg_atom/2, arg_atoms/2, arg_version/2, arg_option/3]).
 
 /** <module> py_api endpoints for network analysis, the taxonomy and aliases
 
@@ -16,11 +17,6 @@ aliases.pl.  Versions travel as 1 or 2 (numbers) and become v1/v2.
 */
 
 :- multifile py_api:endpoint/3.
-
-atom_(S, A) :- atom_string(A, S).
-
-version_(V0, V) :-
-    (   integer(V0) -> format(atom(V), "v~d", [V0]) ; atom_(V0, V) ).
 
 % --- network analysis (network.pl) -------------------------------------
 
@@ -49,10 +45,10 @@ edge_index_(Index, F-T, [I, J]) :-
 % --- motion taxonomy (taxonomy.pl) ---------------------------------------
 
 py_api:endpoint(motion_codes, Args, Rows) :-
-    version_(Args.version, V),
+    arg_version(Args.version, V),
     findall(_{code: C, labels: Ls}, code_labels(V, C, Ls), Rows).
 py_api:endpoint(motion_layout, Args, _{version: V, length: Len, fields: Fs, weights: Ws}) :-
-    version_(Args.version, V),
+    arg_version(Args.version, V),
     findall(_{name: F, start: S, width: W, contact_only: CO, values: Vs},
             ( code_field(V, F, S, W),
               ( contact_only_field(V, F) -> CO = true ; CO = false ),
@@ -67,26 +63,49 @@ py_api:endpoint(motion_layout, Args, _{version: V, length: Len, fields: Fs, weig
 py_api:endpoint(motion_code_corrections, _, Rows) :-
     findall(_{version: V, labels: Ls, printed: P, corrected: C, reason: R},
             code_correction(V, Ls, P, C, R), Rows).
-py_api:endpoint(motion_decode, Args, Attrs) :-
-    atom_(Args.code, Code),
-    decode_motion_code(Code, Attrs).
+py_api:endpoint(motion_code_version, Args, N) :-
+    arg_atom(Args.code, Code),
+    partial_code_version(Code, V),
+    version_number_(V, N).
+py_api:endpoint(motion_decode, Args, Fields) :-
+    arg_atom(Args.code, Code),
+    decode_motion_code(Code, Attrs),
+    code_version(Code, V),
+    findall([F, X], ( member(F, [version]), version_number_(V, X)
+                    ; code_field(V, F, _, _), json_value_(Attrs.F, X) ),
+            Fields).                    % in code order, version first
 py_api:endpoint(motion_encode, Args, Code) :-
-    version_(Args.version, V),
-    encode_motion_code(V, Args.attributes, Code).
+    arg_version(Args.version, V),
+    (   arg_option(Args, partial, P) -> true ; P = false ),
+    encode_motion_code(V, Args.attributes, [partial(P)], Code).
 py_api:endpoint(motion_distance, Args, D) :-
-    atom_(Args.metric, M),
-    atom_(Args.code1, C1),
-    atom_(Args.code2, C2),
+    arg_atom(Args.metric, M),
+    arg_atom(Args.code1, C1),
+    arg_atom(Args.code2, C2),
     motion_distance(M, C1, C2, D).
+py_api:endpoint(motion_distance_matrix, Args, Rows) :-
+    arg_atom(Args.metric, M),
+    arg_atoms(Args.codes, Codes),
+    motion_distance_matrix(M, Codes, Rows).
+py_api:endpoint(motion_metrics, _, Ms) :-
+    findall(M, motion_metric(M), Ms).
 py_api:endpoint(motion_nearest, Args, Ds) :-
-    version_(Args.version, V),
-    atom_(Args.query, Q),
-    atom_(Args.metric, M),
-    nearest_motions(V, Q, M, Ranked),
-    findall(_{label: L, distance: D}, member(D-L, Ranked), Ds).
+    arg_version(Args.version, V),
+    arg_atom(Args.query, Q),
+    arg_atom(Args.metric, M),
+    (   arg_option(Args, include_self, S) -> true ; S = false ),
+    nearest_motions(V, Q, M, [include_self(S)], Ranked),
+    findall(_{label: L, code: C, distance: D},
+            ( member(D-L, Ranked), taxon_code(V, C, L) ), Ds).
+
+version_number_(v1, 1).
+version_number_(v2, 2).
+
+json_value_(unknown, null) :- !.
+json_value_(X, X).
 py_api:endpoint(motion_taxa, Args, Ds) :-
-    version_(Args.version, V),
-    atom_(Args.motion, Motion),
+    arg_version(Args.version, V),
+    arg_atom(Args.motion, Motion),
     findall(_{taxon: T, code: C},
             ( motion_taxon(Motion, V, T), taxon_code(V, C, T) ), Ds).
 
@@ -95,8 +114,8 @@ py_api:endpoint(motion_taxa, Args, Ds) :-
 py_api:endpoint(alias_classes, _, Ds) :-
     findall(_{alias: A, motions: Ms}, ( alias_class(A), alias_motions(A, Ms) ), Ds).
 py_api:endpoint(motion_alias_classes, Args, As) :-
-    atom_(Args.label, L),
+    arg_atom(Args.label, L),
     motion_alias_classes(L, As).
 py_api:endpoint(alias_motions, Args, Ms) :-
-    atom_(Args.alias, A),
+    arg_atom(Args.alias, A),
     alias_motions(A, Ms).

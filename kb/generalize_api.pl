@@ -12,6 +12,7 @@
 :- use_module(gen_retrieval).
 :- use_module(retrieval, [task_tree_steps/3, task_tree/4]).
 :- use_module(writer, [node_dict/2]).
+:- use_module(api_args, [arg_atom/2, arg_atoms/2, arg_option/3]).
 
 /** <module> py_api endpoints for categories, similarity and expansion
 
@@ -23,22 +24,18 @@ the logic.  Similarity scores travel as `[Label1, Label2, Score]` lists.
 
 :- multifile py_api:endpoint/3.
 
-atom_(S, A) :- atom_string(A, S).
-
-atoms_(Ss, As) :- maplist(atom_, Ss, As).
-
 triples_(Ts0, Ts) :-
-    maplist([[A0, B0, S], [A, B, S]]>>( atom_(A0, A), atom_(B0, B) ), Ts0, Ts).
+    maplist([[A0, B0, S], [A, B, S]]>>( arg_atom(A0, A), arg_atom(B0, B) ), Ts0, Ts).
 
 % --- similarity ------------------------------------------------------
 
 py_api:endpoint(similarity_add, Args, N) :-
-    atom_(Args.source, Src),
+    arg_atom(Args.source, Src),
     triples_(Args.triples, Ts),
     add_similarities(Src, Ts),
     length(Ts, N).
 py_api:endpoint(similarity_clear, Args, true) :-
-    atom_(Args.source, Src),
+    arg_atom(Args.source, Src),
     clear_similarities(Src).
 py_api:endpoint(similarity_override_add, Args, N) :-
     triples_(Args.triples, Ts),
@@ -47,23 +44,20 @@ py_api:endpoint(similarity_override_add, Args, N) :-
 py_api:endpoint(similarity_overrides_clear, _, true) :-
     clear_overrides.
 py_api:endpoint(similarity, Args, S) :-
-    atom_(Args.source, Src),
-    atom_(Args.a, A),
-    atom_(Args.b, B),
+    arg_atom(Args.source, Src),
+    arg_atom(Args.a, A),
+    arg_atom(Args.b, B),
     similarity(Src, A, B, S).
 py_api:endpoint(similar_labels, Args, Pairs) :-
-    atom_(Args.source, Src),
-    atom_(Args.label, L),
+    arg_atom(Args.source, Src),
+    arg_atom(Args.label, L),
     findall(S-[O, S], similar_label(Src, L, Args.threshold, O, S), Pairs0),
     keysort(Pairs0, Asc),
     reverse(Asc, Desc),
     pairs_values(Desc, Pairs).
 py_api:endpoint(similarity_count, Args, N) :-
-    atom_(Args.source, Src),
+    arg_atom(Args.source, Src),
     similarity_count(Src, N).
-py_api:endpoint(set_similarity_source, Args, true) :-
-    atom_(Args.source, Src),
-    set_similarity_source(Src).
 
 % --- categories ------------------------------------------------------
 
@@ -74,27 +68,23 @@ py_api:endpoint(categories, _, Pairs) :-
 py_api:endpoint(category_parents, _, Pairs) :-
     findall([C, P], category_parent(C, P), Pairs).
 py_api:endpoint(label_category, Args, C) :-
-    atom_(Args.label, L),
+    arg_atom(Args.label, L),
     object_category(L, C).
 py_api:endpoint(label_in_categories, Args, Cs) :-
-    atom_(Args.label, L),
+    arg_atom(Args.label, L),
     findall(C, in_category(L, C), Cs).
 py_api:endpoint(load_categories, Args, true) :-
-    atom_(Args.path, F),
+    arg_atom(Args.path, F),
     load_categories(F).
-py_api:endpoint(reset_categories, _, true) :-
-    reset_categories.
 py_api:endpoint(uncategorised, _, Labels) :-
     findall(L, uncategorised_label(L), Labels).
 py_api:endpoint(generalize_store, Args, true) :-
-    atom_(Args.target, T),
+    arg_atom(Args.target, T),
     generalize_store(T).
 py_api:endpoint(compression_stats, Args, Stats) :-
-    atom_(Args.regular, R),
-    atom_(Args.general, G),
+    arg_atom(Args.regular, R),
+    arg_atom(Args.general, G),
     compression_stats(R, G, Stats).
-py_api:endpoint(gen_origins, _, Pairs) :-
-    findall([G, R], ( unit(G, _), gen_unit_origin(G, R) ), Pairs).
 
 py_api:endpoint(degeneralize, Args, _{fills: Fills, steps: Steps}) :-
     node_dict(Goal, Args.goal),
@@ -125,7 +115,7 @@ py_api:endpoint(retrieve_generalized, Args, Reply) :-
     node_dict(Goal, Args.goal),
     maplist(node_dict, Kitchen, Args.kitchen),
     retrieval_options_(Args, ROpts0),
-    (   get_dict(max_trees, Args, MT), MT \== null -> ROpts = [max_trees(MT)|ROpts0] ; ROpts = ROpts0 ),
+    (   arg_option(Args, max_trees, MT) -> ROpts = [max_trees(MT)|ROpts0] ; ROpts = ROpts0 ),
     (   once(generalized_tree(Goal, Kitchen, ROpts, Tree, Fills0, Steps0))
     ->  Tree = tree(Units, P, Human),
         task_tree_steps(Tree, ROpts0, Rates),
@@ -146,7 +136,7 @@ py_api:endpoint(experiment_retrieve, Args, _{found: Found, ms: Ms, units: N, lim
     maplist(node_dict, Kitchen, Args.kitchen),
     retrieval_options_(Args, ROpts),
     findall(O, substitution_option_(Args, O), SOpts),
-    atom_(Args.mode, Mode),
+    arg_atom(Args.mode, Mode),
     get_time(T0),
     catch(( experiment_goal_(Mode, Goal, Kitchen, ROpts, SOpts, Units)
           ->  Found = true, length(Units, N)
@@ -173,16 +163,16 @@ retrieval_options_(Args, Options) :-
     findall(O, retrieval_option_(Args, O), Options).
 
 retrieval_option_(Args, method(M)) :-
-    (   get_dict(method, Args, M0), M0 \== null -> atom_(M0, M) ; M = optimal ).
-retrieval_option_(Args, level(L)) :- get_dict(level, Args, L), L \== null.
-retrieval_option_(Args, timeout(T)) :- get_dict(timeout, Args, T), T \== null.
-retrieval_option_(Args, robot(R)) :- get_dict(robot, Args, R0), R0 \== null, atom_(R0, R).
-retrieval_option_(Args, human_steps(M)) :- get_dict(human_steps, Args, M), M \== null.
+    (   arg_option(Args, method, M0) -> arg_atom(M0, M) ; M = optimal ).
+retrieval_option_(Args, level(L)) :- arg_option(Args, level, L).
+retrieval_option_(Args, timeout(T)) :- arg_option(Args, timeout, T).
+retrieval_option_(Args, robot(R)) :- arg_option(Args, robot, R0), arg_atom(R0, R).
+retrieval_option_(Args, human_steps(M)) :- arg_option(Args, human_steps, M).
 
-substitution_option_(Args, threshold(T)) :- get_dict(threshold, Args, T), T \== null.
-substitution_option_(Args, source(S)) :- get_dict(source, Args, S0), S0 \== null, atom_(S0, S).
-substitution_option_(Args, category(C)) :- get_dict(category, Args, C), C \== null.
-substitution_option_(Args, similarity(C)) :- get_dict(similarity, Args, C), C \== null.
+substitution_option_(Args, threshold(T)) :- arg_option(Args, threshold, T).
+substitution_option_(Args, source(S)) :- arg_option(Args, source, S0), arg_atom(S0, S).
+substitution_option_(Args, category(C)) :- arg_option(Args, category, C).
+substitution_option_(Args, similarity(C)) :- arg_option(Args, similarity, C).
 
 tree_reply_(Tree, ROpts, Map, _{found: true, units: Units, probability: P, human: Human,
                                  steps: Steps}) :-
@@ -223,14 +213,14 @@ concrete_step_json_(Rates, step(U, M, Is, Os),
 % --- expansion -------------------------------------------------------
 
 py_api:endpoint(expansion_begin, Args, N) :-
-    atom_(Args.target, T),
+    arg_atom(Args.target, T),
     expansion_options_(Args, Options),
     expansion_begin(T, Options, N).
 py_api:endpoint(expansion_step, Args, New) :-
-    atom_(Args.target, T),
+    arg_atom(Args.target, T),
     expansion_step(T, Args.from, Args.to, New).
 py_api:endpoint(expansion_end, Args, true) :-
-    atom_(Args.target, T),
+    arg_atom(Args.target, T),
     expansion_end(T).
 py_api:endpoint(expansion_origins, _, Rows) :-
     findall(_{unit: U, origin: O, substitutions: Subs},
@@ -238,9 +228,6 @@ py_api:endpoint(expansion_origins, _, Rows) :-
               expansion_origin(U, O, Subs0),
               findall([A, B, S], member(sub(A, B, S), Subs0), Subs) ),
             Rows).
-py_api:endpoint(label_states, Args, States) :-
-    atom_(Args.label, L),
-    (   label_states(L, States) -> true ; States = [] ).
 
 expansion_options_(Args, Options) :-
     T = Args.threshold,
@@ -248,10 +235,10 @@ expansion_options_(Args, Options) :-
     Options = [threshold(T)|Options0].
 
 expansion_option_(Args, source(Src)) :-
-    get_dict(source, Args, S), S \== null, atom_(S, Src).
+    arg_option(Args, source, S), arg_atom(S, Src).
 expansion_option_(Args, vocabulary(V)) :-
-    get_dict(vocabulary, Args, V0), V0 \== null, atoms_(V0, V).
+    arg_option(Args, vocabulary, V0), arg_atoms(V0, V).
 expansion_option_(Args, unseen(U)) :-
-    get_dict(unseen, Args, U0), U0 \== null, atom_(U0, U).
+    arg_option(Args, unseen, U0), arg_atom(U0, U).
 expansion_option_(Args, combine(C)) :-
-    get_dict(combine, Args, C), C \== null.
+    arg_option(Args, combine, C).

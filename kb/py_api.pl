@@ -107,37 +107,42 @@ error_reply_(E, _{ok: false, error: D}) :-
 %!  error_dict(+Error, -Dict) is det.
 %
 %   Dict describes Error for Python: always `type` and `message`, and
-%   for FOON syntax errors `path`, `line`, `text` and `reason`.
+%   for FOON syntax errors `path`, `line`, `text` and `reason`.  When the
+%   error's context carries a message (`context(_, Text)`), `detail` is
+%   that text alone: what the raising predicate says was wrong.
 
 error_dict(error(syntax_error(foon(Reason)), foon_source(File, Line, Text)), D) :- !,
     foon_reason_message(Reason, Msg),
     format(string(Code), "~q", [Reason]),
     D = _{type: foon_syntax, path: File, line: Line, text: Text,
           reason: Msg, code: Code, message: Msg}.
-error_dict(error(existence_error(Kind, What), _), D) :- !,
+error_dict(error(existence_error(Kind, What), Ctx), D) :- !,
     term_string_(What, W),
     message_(error(existence_error(Kind, What), _), Msg),
-    D = _{type: existence, kind: Kind, what: W, message: Msg}.
+    with_detail_(Ctx, _{type: existence, kind: Kind, what: W, message: Msg}, D).
 error_dict(error(Formal, Ctx), D) :- !,
     functor(Formal, Type, _),
     message_(error(Formal, Ctx), Msg),
     term_string_(Formal, F),
-    D = _{type: Type, formal: F, message: Msg}.
+    with_detail_(Ctx, _{type: Type, formal: F, message: Msg}, D).
 error_dict(E, _{type: exception, message: Msg}) :-
     message_(E, Msg).
+
+with_detail_(Ctx, D0, D) :-
+    (   nonvar(Ctx), Ctx = context(_, Text), ( string(Text) ; atom(Text) ), Text \== ''
+    ->  atom_string(Text, Detail),
+        D = D0.put(detail, Detail)
+    ;   D = D0
+    ).
 
 term_string_(T, S) :- ( atom(T) ; string(T) ), !, atom_string(T, S).
 term_string_(T, S) :- format(string(S), "~q", [T]).
 
 message_(E, Msg) :-
-    (   catch(message_to_codes_(E, Codes), _, fail)
-    ->  string_codes(Msg, Codes)
+    (   catch(message_to_string(E, Msg0), _, fail)
+    ->  split_string(Msg0, "", "\n", [Msg])     % as print_message/2 words it
     ;   format(string(Msg), "~q", [E])
     ).
-
-message_to_codes_(E, Codes) :-
-    '$messages':translate_message(E, Lines, []),
-    with_output_to(codes(Codes), print_message_lines(current_output, '', Lines)).
 
 % ---------------------------------------------------------------------
 % Endpoints of the knowledge-base core.  Args is a dict decoded from

@@ -7,18 +7,24 @@
             field_value/4,              % ?Version, ?Field, ?Bits, ?Value
             contact_only_field/2,       % ?Version, ?Field
             code_version/2,             % +Code, -Version
+            partial_code_version/2,     % +Code, -Version
             decode_motion_code/2,       % +Code, -Attributes
             encode_motion_code/3,       % +Version, +Attributes, -Code
+            encode_motion_code/4,       % +Version, +Attributes, +Options, -Code
             motion_weight/4,            % ?Scheme, ?Version, ?Position, ?Weight
             motion_distance/4,          % +Metric, +Code1, +Code2, -Distance
+            motion_distance_matrix/3,   % +Metric, +Codes, -Rows
             nearest_motions/4,          % +Version, +Query, +Metric, -Ranked
+            nearest_motions/5,          % +Version, +Query, +Metric, +Options, -Ranked
+            motion_metric/1,            % ?Metric
             motion_taxon/3,             % ?Motion, ?Version, ?Taxon
             motion_code/3,              % ?Motion, ?Version, ?Code
             unit_motion_code/3,         % +Unit, +Version, -Code
             unit_motion_distance/4      % +Metric, +Unit1, +Unit2, -Distance
           ]).
 :- use_module(library(apply), [maplist/3]).
-:- use_module(library(lists), [member/2]).
+:- use_module(library(lists), [member/2, subtract/3, list_to_set/2]).
+:- use_module(library(option), [option/3]).
 :- use_module(library(error), [must_be/2, domain_error/2, type_error/2,
                                existence_error/2]).
 :- use_module(library(solution_sequences), [distinct/2]).
@@ -218,97 +224,167 @@ code_version(Code, Version) :-
     atom_length(Code, N),
     (   N =:= 8 -> Version = v1
     ;   N =:= 18 -> Version = v2
-    ;   domain_error(motion_code, Code)
+    ;   bad_code_(Code, "a motion code has 8 (version 1) or 18 (version 2) bits, not ~d", [N])
     ).
+
+% bad_code_(+Code, +Format, +Args): the domain error of a malformed code,
+% its context saying what is wrong (Python shows that text).
+bad_code_(Code, Format, Args) :-
+    format(string(Msg), Format, Args),
+    throw(error(domain_error(motion_code, Code), context(_, Msg))).
+
+bad_attribute_(Field, Value, Format, Args) :-
+    format(string(Msg), Format, Args),
+    throw(error(domain_error(motion_attribute(Field), Value), context(_, Msg))).
 
 %!  decode_motion_code(+Code, -Attributes:dict) is det.
 %
 %   Attributes is a dict `_{version, interaction, engagement, ...}` with
 %   one key per field of Code's version (code_field/4) and its value
 %   (field_value/4).  Engagement and duration are `none` for a
-%   non-contact motion.
+%   non-contact motion.  Code may be *partial*: a field with a `?` among
+%   its bits (an attribute not known, as in a code estimated from a
+%   trajectory) has the value `unknown`.
 %
 %   @error type_error(atom, Code) if Code is not an atom.
-%   @error domain_error(motion_code, Code) if Code is not 8 or 18 `0`/`1`
+%   @error domain_error(motion_code, Code) if Code is not 8 or 18 `0`/`1`/`?`
 %          characters, or a field's bits are no branch of the taxonomy
 %          tree (a structure field `01`, a non-contact code with contact
 %          bits set, a contact code without engagement in version 1).
 
 decode_motion_code(Code, Attrs) :-
-    code_version(Code, V),
-    (   atom_codes(Code, Cs), forall(member(C, Cs), memberchk(C, `01`))
-    ->  true
-    ;   domain_error(motion_code, Code)
-    ),
-    findall(F-Bits, ( code_field(V, F, S, W), S0 is S - 1,
-                      sub_atom(Code, S0, W, _, Bits) ), Fields),
+    partial_code_(Code, V),
+    code_fields_(Code, V, Fields),
     memberchk(interaction-IBits, Fields),
-    once(field_value(V, interaction, IBits, Interaction)),
-    (   maplist(field_pair_(V, Interaction), Fields, Pairs)
-    ->  dict_pairs(Attrs, _, [version-V|Pairs])
-    ;   domain_error(motion_code, Code)
-    ).
+    (   unknown_bits_(IBits)
+    ->  Interaction = unknown
+    ;   once(field_value(V, interaction, IBits, Interaction))
+    ),
+    maplist(field_pair_(Code, V, Interaction), Fields, Pairs),
+    dict_pairs(Attrs, _, [version-V|Pairs]).
 
-field_pair_(V, Interaction, F-Bits, F-Value) :-
-    (   contact_only_(V, F), Interaction == non_contact
-    ->  once(field_value(V, F, Bits, none)),
-        Value = none
+% code_fields_(+Code, +V, -Fields): Field-Bits pairs in code order
+code_fields_(Code, V, Fields) :-
+    findall(F-Bits, ( code_field(V, F, S, W), S0 is S - 1,
+                      sub_atom(Code, S0, W, _, Bits) ), Fields).
+
+unknown_bits_(Bits) :- sub_atom(Bits, _, _, _, ?), !.
+
+field_pair_(Code, V, Interaction, F-Bits, F-Value) :-
+    (   unknown_bits_(Bits)
+    ->  Value = unknown
+    ;   contact_only_(V, F), Interaction == non_contact
+    ->  once(field_value(V, F, Zero, none)),
+        (   Bits == Zero
+        ->  Value = none
+        ;   bad_code_(Code, "not a valid ~w motion code ~q: ~w: a non-contact code must have ~w",
+                      [V, Code, F, Zero])
+        )
     ;   field_value(V, F, Bits, Value),
         Value \== none
     ->  true
+    ;   bad_code_(Code, "not a valid ~w motion code ~q: ~w: bits '~w' mean nothing",
+                  [V, Code, F, Bits])
     ).
 
 %!  encode_motion_code(+Version, +Attributes:dict, -Code) is det.
+%!  encode_motion_code(+Version, +Attributes:dict, +Options, -Code) is det.
 %
 %   Code is the Version code of Attributes, a dict with a key per field
 %   of Version (a `version` key is allowed and must agree).  For a
 %   non-contact motion the contact-only fields (engagement, duration)
 %   may be left out or be `none`.  The inverse of decode_motion_code/2.
+%   Values may be strings (as JSON gives them); `null` is as left out.
+%   Options:
+%
+%     - partial(+Bool)
+%       With `true`, a field left out (or `unknown`) is written as `?`
+%       bits: a partial code.  Default `false`.
 %
 %   @error domain_error(motion_version, Version) for a version other
 %          than v1 and v2.
 %   @error existence_error(motion_attribute, Field) if a field is missing.
+%   @error domain_error(motion_attribute, Key) for a key that is no field.
 %   @error domain_error(motion_attribute(Field), Value) for a value the
 %          field cannot take (or `none` for a contact motion).
 
 encode_motion_code(V, Attrs, Code) :-
+    encode_motion_code(V, Attrs, [], Code).
+
+encode_motion_code(V, Attrs, Options, Code) :-
     must_be(atom, V),
     (   version_(V) -> true ; domain_error(motion_version, V) ),
     must_be(dict, Attrs),
+    option(partial(Partial), Options, false),
+    must_be(boolean, Partial),
     (   get_dict(version, Attrs, V0),
+        V0 \== null,
         version_value_(V0, V1),
         V1 \== V
-    ->  domain_error(motion_version, V0)
+    ->  format(string(Msg), "attributes are for version ~w, not ~w", [V1, V]),
+        throw(error(domain_error(motion_version, V0), context(_, Msg)))
     ;   true
     ),
-    (   get_dict(interaction, Attrs, I0)
-    ->  value_atom_(I0, Interaction)
+    findall(F, code_field(V, F, _, _), Fields),
+    dict_keys_(Attrs, Keys),
+    (   subtract(Keys, [version|Fields], [Unknown|_])
+    ->  atomic_list_concat(Fields, ', ', Names),
+        format(string(UMsg), "unknown attribute '~w'; a ~w code has: ~w", [Unknown, V, Names]),
+        throw(error(domain_error(motion_attribute, Unknown), context(_, UMsg)))
+    ;   true
+    ),
+    (   attr_value_(Attrs, interaction, Interaction)
+    ->  true
+    ;   Partial == true
+    ->  Interaction = unknown
     ;   existence_error(motion_attribute, interaction)
     ),
-    findall(F, code_field(V, F, _, _), Fields),
-    maplist(field_bits_(V, Attrs, Interaction), Fields, Parts),
+    maplist(field_bits_(V, Attrs, Interaction, Partial), Fields, Parts),
     atomic_list_concat(Parts, Code).
 
-field_bits_(V, Attrs, Interaction, F, Bits) :-
-    (   get_dict(F, Attrs, Value0)
-    ->  value_atom_(Value0, Value)
+dict_keys_(Dict, Keys) :-
+    dict_pairs(Dict, _, Pairs),
+    findall(K, member(K-_, Pairs), Keys).
+
+% attr_value_(+Attrs, +Field, -Value): the field's value as an atom (or
+% number); fails when it is missing, null or unknown.
+attr_value_(Attrs, F, Value) :-
+    get_dict(F, Attrs, Value0),
+    value_atom_(Value0, Value),
+    Value \== null,
+    Value \== unknown.
+
+field_bits_(V, Attrs, Interaction, Partial, F, Bits) :-
+    (   attr_value_(Attrs, F, Value)
+    ->  true
     ;   contact_only_(V, F), Interaction == non_contact
     ->  Value = none
-    ;   existence_error(motion_attribute, F)
+    ;   Partial == true
+    ->  code_field(V, F, _, Width),
+        length(Qs, Width), maplist(=(?), Qs),
+        atomic_list_concat(Qs, Value)
+    ;   format(string(Msg), "attribute '~w' is missing", [F]),
+        throw(error(existence_error(motion_attribute, F), context(_, Msg)))
     ),
-    (   contact_only_(V, F)
-    ->  (   Interaction == non_contact
-        ->  (   Value == none -> once(field_value(V, F, Bits, none))
-            ;   domain_error(motion_attribute(F), Value)
-            )
-        ;   Value \== none,
-            field_value(V, F, Bits, Value)
-        ->  true
-        ;   domain_error(motion_attribute(F), Value)
+    (   atom(Value), unknown_bits_(Value)
+    ->  Bits = Value
+    ;   contact_only_(V, F), Interaction == non_contact
+    ->  (   Value == none
+        ->  once(field_value(V, F, Bits, none))
+        ;   bad_attribute_(F, Value, "~w must be 'none' for a non-contact motion, not ~q",
+                           [F, Value])
         )
-    ;   field_value(V, F, Bits, Value)
+    ;   contact_only_(V, F), Value == none
+    ->  (   Interaction == contact
+        ->  bad_attribute_(F, Value, "~w cannot be 'none' for a contact motion", [F])
+        ;   once(field_value(V, F, Bits, none))
+        )
+    ;   field_value(V, F, Bits, Value), Value \== none
     ->  true
-    ;   domain_error(motion_attribute(F), Value)
+    ;   findall(X, ( field_value(V, F, _, X), X \== none ), Xs0),
+        list_to_set(Xs0, Xs),
+        atomic_list_concat(Xs, ', ', Allowed),
+        bad_attribute_(F, Value, "~w cannot be ~q (one of ~w)", [F, Value, Allowed])
     ).
 
 % values may come from JSON as strings, versions also as 1 or 2
@@ -378,11 +454,14 @@ class_weight_(combined, _, 2).
 %          versions differ.
 
 motion_distance(Metric, C1, C2, D) :-
-    must_be(atom, Metric),
-    (   scheme_(Metric) -> true ; domain_error(motion_metric, Metric) ),
+    metric_(Metric),
     partial_code_(C1, V1),
     partial_code_(C2, V2),
-    (   V1 == V2 -> true ; domain_error(same_version_codes, C1-C2) ),
+    (   V1 == V2
+    ->  true
+    ;   format(string(Msg), "cannot compare a version ~w code with a version ~w code", [V1, V2]),
+        throw(error(domain_error(same_version_codes, C1-C2), context(_, Msg)))
+    ),
     atom_codes(C1, Cs1),
     atom_codes(C2, Cs2),
     distance_(Cs1, Cs2, 1, Metric, V1, 0, D).
@@ -397,29 +476,81 @@ distance_([A|As], [B|Bs], P, M, V, D0, D) :-
     P1 is P + 1,
     distance_(As, Bs, P1, M, V, D1, D).
 
+%!  partial_code_version(+Code, -Version) is det.
+%
+%   Code is a motion code of Version, possibly partial: its characters
+%   are `0`, `1` and `?` (an attribute not known).
+%
+%   @error domain_error(motion_code, Code) for another length or other
+%          characters.
+
+partial_code_version(Code, V) :-
+    partial_code_(Code, V).
+
 partial_code_(Code, V) :-
     code_version(Code, V),
     (   atom_codes(Code, Cs), forall(member(C, Cs), memberchk(C, `01?`))
     ->  true
-    ;   domain_error(motion_code, Code)
+    ;   bad_code_(Code, "a motion code holds only 0, 1 (and ? when partial): ~q", [Code])
     ).
 
+%!  motion_metric(?Metric) is nondet.
+%
+%   Metric is a distance of motion_distance/4: `hamming`, `contact`,
+%   `trajectory` or `combined`, in that order.
+
+motion_metric(M) :- scheme_(M).
+
+metric_(Metric) :-
+    must_be(atom, Metric),
+    (   scheme_(Metric)
+    ->  true
+    ;   findall(M, scheme_(M), Ms),
+        atomic_list_concat(Ms, ', ', Names),
+        format(string(Msg), "unknown metric '~w'; use one of ~w", [Metric, Names]),
+        throw(error(domain_error(motion_metric, Metric), context(_, Msg)))
+    ).
+
+%!  motion_distance_matrix(+Metric, +Codes:list(atom), -Rows:list(list(integer))) is det.
+%
+%   Rows is the matrix of motion_distance/4 between every two of Codes
+%   (one version, possibly partial): row I, column J is the distance of
+%   the I-th and the J-th code.
+%
+%   @error As motion_distance/4; also when the codes are of two versions.
+
+motion_distance_matrix(Metric, Codes, Rows) :-
+    must_be(list, Codes),
+    metric_(Metric),
+    maplist(partial_code_, Codes, _),
+    maplist(distance_row_(Metric, Codes), Codes, Rows).
+
+distance_row_(Metric, Codes, C1, Row) :-
+    maplist(motion_distance(Metric, C1), Codes, Row).
+
 %!  nearest_motions(+Version, +Query, +Metric, -Ranked:list) is det.
+%!  nearest_motions(+Version, +Query, +Metric, +Options, -Ranked:list) is det.
 %
 %   Ranked lists `Distance-Label` for every motion of Version's table,
 %   nearest first (ties in table order).  Query is a code (possibly
 %   partial, with `?`) or a motion label of the table; for a label, the
-%   label itself is left out.
+%   label itself is left out unless Options hold `include_self(true)`.
 %
 %   @error existence_error(foon_motion, Query) if Query is neither a
 %          code of Version's length nor a label of Version's table.
 
 nearest_motions(V, Query, Metric, Ranked) :-
+    nearest_motions(V, Query, Metric, [], Ranked).
+
+nearest_motions(V, Query, Metric, Options, Ranked) :-
+    option(include_self(InclSelf), Options, false),
+    must_be(boolean, InclSelf),
     must_be(atom, V),
     (   version_(V) -> true ; domain_error(motion_version, V) ),
     must_be(atom, Query),
+    metric_(Metric),
     (   taxon_code(V, Code, Query)
-    ->  Self = Query
+    ->  ( InclSelf == true -> Self = [] ; Self = Query )
     ;   catch(partial_code_(Query, V), error(domain_error(_, _), _), fail)
     ->  Code = Query,
         Self = []

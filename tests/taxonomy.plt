@@ -105,6 +105,21 @@ test(not_binary, error(domain_error(motion_code, '11100110010000000x'))) :-
 test(not_atom, error(type_error(atom, 42))) :-
     decode_motion_code(42, _).
 
+test(partial_code, [X == 2-unknown-unknown]) :-
+    decode_motion_code('???????11000??????', A),
+    get_dict(active_prismatic, A, P), get_dict(interaction, A, I), get_dict(engagement, A, E),
+    X = P-I-E.
+test(partial_non_contact, [X == none-none-unknown]) :-
+    decode_motion_code('000??????????????1', A),
+    get_dict(engagement, A, E), get_dict(duration, A, D), get_dict(active_structure, A, S),
+    X = E-D-S.
+test(says_what_is_wrong, [Msg == "a motion code has 8 (version 1) or 18 (version 2) bits, not 4"]) :-
+    catch(decode_motion_code('0101', _), error(domain_error(motion_code, _), context(_, Msg)), true).
+test(partial_code_version, V == v2) :-
+    partial_code_version('???????11000??????', V).
+test(partial_code_version_bad_character, error(domain_error(motion_code, '0000000x'))) :-
+    partial_code_version('0000000x', _).
+
 :- end_tests(decode_motion_code).
 
 :- begin_tests(encode_motion_code).
@@ -149,6 +164,22 @@ test(version_mismatch, error(domain_error(motion_version, v1))) :-
     worked_example_(A0),
     encode_motion_code(v2, A0.put(version, v1), _).
 
+test(partial, C == '000???????????????') :-
+    encode_motion_code(v2, _{interaction: non_contact}, [partial(true)], C).
+test(partial_unknown_interaction, C == '???????11000??????') :-
+    encode_motion_code(v2, _{active_recurrence: cyclical, active_prismatic: 2,
+                             active_revolute: 0, descriptor: null},
+                       [partial(true)], C).
+test(partial_round_trip) :-
+    forall(member(C, ['???????11000??????', '000??????????????1', '1?1001100100000001']),
+           ( decode_motion_code(C, A), encode_motion_code(v2, A, [partial(true)], C2), C2 == C )).
+test(unknown_attribute, error(domain_error(motion_attribute, foo))) :-   % not silently ignored
+    encode_motion_code(v2, _{foo: bar}, [partial(true)], _).
+test(bad_value_says_allowed, [Msg == "active_prismatic cannot be 4 (one of 0, 1, 2, 3)"]) :-
+    decode_motion_code('111001100100000001', A0),
+    catch(encode_motion_code(v2, A0.put(active_prismatic, 4), _),
+          error(domain_error(_, _), context(_, Msg)), true).
+
 :- end_tests(encode_motion_code).
 
 :- begin_tests(motion_distance).
@@ -189,6 +220,14 @@ test(versions_differ, error(domain_error(same_version_codes, '00000100'-'0000000
 test(bad_metric, error(domain_error(motion_metric, euclid))) :-
     motion_distance(euclid, '00000100', '00000100', _).
 
+test(metrics, Ms == [hamming, contact, trajectory, combined]) :-
+    findall(M, motion_metric(M), Ms).
+test(matrix, Rows == [[0, 3], [3, 0]]) :-
+    once(taxon_code(v2, P, pour)), once(taxon_code(v2, S, sprinkle)),
+    motion_distance_matrix(hamming, [P, S], Rows).
+test(matrix_of_two_versions, error(domain_error(same_version_codes, _))) :-
+    motion_distance_matrix(hamming, ['00000100', '000000000001000001'], _).
+
 :- end_tests(motion_distance).
 
 :- begin_tests(nearest_motions).
@@ -218,6 +257,11 @@ test(partial_code, L == stir) :-
     member(0-L, R), L == stir, !.
 test(unknown_label, error(existence_error(foon_motion, stirr))) :-
     nearest_motions(v2, stirr, hamming, _).
+
+test(include_self, [D-L == 0-pour]) :-
+    nearest_motions(v2, pour, hamming, [include_self(true)], Ranked),
+    memberchk(D-pour, Ranked), L = pour,
+    \+ nearest_motions(v2, pour, hamming, [], [_-pour|_]).
 
 :- end_tests(nearest_motions).
 

@@ -58,19 +58,14 @@ def test_every_code_decodes_and_reencodes_to_itself(table):
         assert encode(attrs, table.version) == code
 
 
-def test_python_decodes_as_prolog_does(table):
+def test_decode_names_the_fields_in_code_order(table):
+    # one implementation (kb/taxonomy.pl): Python shows Prolog's answer in code order
     for code in table.codes():
-        mine = decode(code)
-        theirs = prolog("motion_decode", code=code)
-        assert theirs.pop("version") == f"v{table.version}"
-        mine.pop("version")
-        assert mine == theirs
+        assert list(decode(code)) == ["version"] + [f.name for f in table.layout.fields]
 
 
-def test_encode_agrees_with_prolog():
-    attrs = decode("110001100101001001")                 # scoop
-    attrs.pop("version")
-    assert prolog("motion_encode", version=2, attributes=attrs) == encode(attrs, 2)
+def test_python_metrics_are_prologs():
+    assert list(METRICS) == prolog("motion_metrics")
 
 
 def test_field_layout_of_version_2():
@@ -174,12 +169,15 @@ def test_distances_symmetric_zero_on_identity_and_metric(table, metric):
     assert (d[:, None, :] <= d[:, :, None] + d[None, :, :]).all()
 
 
-def test_python_distances_match_prolog():
+def test_distance_matrix_holds_the_pairwise_distances():
     codes = load_taxonomy(2).codes()
     for metric in METRICS:
-        for a, b in itertools.islice(itertools.combinations(codes, 2), 0, None, 17):
-            assert distance(a, b, metric) == prolog("motion_distance", metric=metric,
-                                                    code1=a, code2=b)
+        d = distance_matrix(codes, metric)
+        for i, j in itertools.islice(itertools.combinations(range(len(codes)), 2), 0, None, 17):
+            assert d[i, j] == distance(codes[i], codes[j], metric)
+    # partial codes: unknown positions take no part
+    assert distance("?" * 17 + "1", "0" * 18) == 1
+    assert distance_matrix(["1" + "?" * 17, "0" * 18], "contact")[0, 1] == 5
 
 
 def test_weights_of_section_4_4_3_1():

@@ -4,9 +4,11 @@ The motion taxonomy (chapter 4 of the dissertation) writes a manipulation
 as a binary *motion code*: version 1 codes (Table 4.1) have 8 bits,
 version 2 codes (Table 4.2) 18.  The tables, the bit layout and the
 meaning of every field's bits live in Prolog (``kb/taxonomy.pl`` and
-``kb/data/motion_codes.pl``); :func:`load_taxonomy` fetches them once per
-process, and the functions here decode and encode with them, so Python
-and Prolog cannot disagree about a code.
+``kb/data/motion_codes.pl``), and so does the logic: decoding, encoding
+and distances are Prolog's (``decode_motion_code/2``,
+``encode_motion_code/4``, ``motion_distance/4``), which the functions
+here call, so Python and Prolog cannot disagree about a code.
+:func:`load_taxonomy` fetches the tables once per process.
 
 A code is a string of ``0``/``1`` characters, most significant bit first.
 A *partial* code may hold ``?`` where an attribute is not known (a code
@@ -43,6 +45,7 @@ from typing import Any, Mapping
 
 from ..engine import get_engine
 from ..engine.base import Engine
+from ..errors import PrologError
 
 __all__ = [
     "Field",
@@ -57,6 +60,7 @@ __all__ = [
     "encode",
     "is_code",
     "UNKNOWN",
+    "call_taxonomy",
 ]
 
 UNKNOWN = "?"
@@ -64,6 +68,21 @@ UNKNOWN = "?"
 
 # Prolog answers taxonomy questions in a store of its own (it needs no FOON).
 _STORE = "foonlogic_taxonomy"
+
+
+def call_taxonomy(name: str, args: dict | None = None, engine: Engine | None = None) -> Any:
+    """Call the taxonomy endpoint ``name``; Prolog's complaints become ``ValueError``.
+
+    The taxonomy's predicates say in their error's context what was wrong
+    with a code or an attribute (``kb/taxonomy.pl``); that text is the
+    ``ValueError``'s message.
+    """
+    try:
+        return (engine or get_engine()).call(_STORE, name, args or {})
+    except PrologError as exc:
+        if exc.type in ("domain_error", "type_error", "existence"):
+            raise ValueError(exc.data.get("detail") or str(exc)) from None
+        raise
 
 
 @dataclass(frozen=True)
@@ -95,30 +114,6 @@ class Field:
     def slice(self) -> slice:
         """The field's characters in a code string."""
         return slice(self.start - 1, self.start - 1 + self.width)
-
-    def bits_of(self, value: Any) -> str | None:
-        """The bits that mean ``value``, or ``None`` if the field has no such value."""
-        for bits, v in self.values:
-            if v == value and type(v) is type(value):
-                return bits
-        return None
-
-    def value_of(self, bits: str, contact: bool | None) -> Any:
-        """The value ``bits`` mean, given whether the motion is a contact motion.
-
-        Raises
-        ------
-        ValueError
-            If the bits are no branch of the taxonomy tree.
-        """
-        if self.contact_only and contact is False:
-            if self.bits_of("none") == bits:
-                return "none"
-            raise ValueError(f"{self.name}: a non-contact code must have {self.bits_of('none')}")
-        for b, v in self.values:
-            if b == bits and v != "none":
-                return v
-        raise ValueError(f"{self.name}: bits {bits!r} mean nothing")
 
 
 @dataclass(frozen=True)
@@ -299,7 +294,7 @@ def load_taxonomy(version: int | str = 2, engine: Engine | None = None) -> Taxon
     return _taxonomy(_version_number(version), engine or get_engine())
 
 
-def code_version(code: str) -> int:
+def code_version(code: str, *, engine: Engine | None = None) -> int:
     """The version of ``code`` by its length: 1 for 8 characters, 2 for 18.
 
     Raises
@@ -309,20 +304,13 @@ def code_version(code: str) -> int:
     """
     if not isinstance(code, str):
         raise TypeError(f"a motion code is a string, not {type(code).__name__}")
-    if set(code) - {"0", "1", UNKNOWN}:
-        raise ValueError(f"a motion code holds only 0, 1 (and ? when partial): {code!r}")
-    if len(code) == 8:
-        return 1
-    if len(code) == 18:
-        return 2
-    raise ValueError(f"a motion code has 8 (version 1) or 18 (version 2) bits, "
-                     f"not {len(code)}: {code!r}")
+    return int(call_taxonomy("motion_code_version", {"code": code}, engine))
 
 
-def is_code(text: str) -> bool:
+def is_code(text: str, *, engine: Engine | None = None) -> bool:
     """Whether ``text`` is a (possibly partial) motion code of either version."""
     try:
-        code_version(text)
+        code_version(text, engine=engine)
     except (TypeError, ValueError):
         return False
     return True
@@ -347,22 +335,9 @@ def decode(code: str, *, engine: Engine | None = None) -> dict[str, Any]:
     >>> decode("000000000001000001")["engagement"]
     'none'
     """
-    version = code_version(code)
-    layout = load_layout(version, engine)
-    first = layout.fields[0]
-    ibits = code[first.slice]
-    contact = None if UNKNOWN in ibits else first.value_of(ibits, None) == "contact"
-    out: dict[str, Any] = {"version": version}
-    for f in layout.fields:
-        bits = code[f.slice]
-        if UNKNOWN in bits:
-            out[f.name] = None
-            continue
-        try:
-            out[f.name] = f.value_of(bits, contact)
-        except ValueError as exc:
-            raise ValueError(f"not a valid version {version} motion code {code!r}: {exc}") from None
-    return out
+    if not isinstance(code, str):
+        raise TypeError(f"a motion code is a string, not {type(code).__name__}")
+    return {name: value for name, value in call_taxonomy("motion_decode", {"code": code}, engine)}
 
 
 def encode(attributes: Mapping[str, Any], version: int | str | None = None, *,
@@ -386,36 +361,10 @@ def encode(attributes: Mapping[str, Any], version: int | str | None = None, *,
         can take, or (unless ``partial``) a field is missing.
     """
     if version is None:
-        version = attributes.get("version", 2)
+        version = attributes.get("version") or 2
     version = _version_number(version)
-    if "version" in attributes and attributes["version"] is not None \
-            and _version_number(attributes["version"]) != version:
-        raise ValueError(f"attributes are for version {attributes['version']}, not {version}")
-    layout = load_layout(version, engine)
-    known = {f.name for f in layout.fields} | {"version"}
-    unknown = sorted(set(attributes) - known)
-    if unknown:
-        raise ValueError(f"unknown attribute {unknown[0]!r}; a version {version} code has: "
-                         f"{', '.join(f.name for f in layout.fields)}")
-    interaction = attributes.get("interaction")
-    parts = []
-    for f in layout.fields:
-        value = attributes.get(f.name)
-        if value is None and f.contact_only and interaction == "non_contact":
-            value = "none"
-        if value is None:
-            if not partial:
-                raise ValueError(f"attribute {f.name!r} is missing")
-            parts.append(UNKNOWN * f.width)
-            continue
-        if f.contact_only:
-            if interaction == "non_contact" and value != "none":
-                raise ValueError(f"{f.name} must be 'none' for a non-contact motion, not {value!r}")
-            if interaction == "contact" and value == "none":
-                raise ValueError(f"{f.name} cannot be 'none' for a contact motion")
-        bits = f.bits_of(value)
-        if bits is None:
-            allowed = ", ".join(repr(v) for _, v in f.values)
-            raise ValueError(f"{f.name} cannot be {value!r} (one of {allowed})")
-        parts.append(bits)
-    return "".join(parts)
+    attrs = dict(attributes)
+    if attrs.get("version") is not None:
+        attrs["version"] = f"v{_version_number(attrs['version'])}"
+    return str(call_taxonomy("motion_encode", {"version": version, "attributes": attrs,
+                                               "partial": bool(partial)}, engine))

@@ -44,7 +44,7 @@ from typing import Iterable, Sequence
 import numpy as np
 
 from ..engine.base import Engine
-from .codes import UNKNOWN, code_version, is_code, load_layout, load_taxonomy
+from .codes import call_taxonomy, code_version, is_code, load_layout, load_taxonomy
 
 __all__ = ["METRICS", "Neighbour", "weights", "distance", "distance_matrix", "nearest"]
 
@@ -82,34 +82,24 @@ def _check_metric(metric: str) -> None:
         raise ValueError(f"unknown metric {metric!r}; use one of {', '.join(METRICS)}")
 
 
-def _bits(codes: Sequence[str], length: int) -> tuple[np.ndarray, np.ndarray]:
-    arr = np.array([list(c) for c in codes], dtype="<U1").reshape(len(codes), length)
-    return (arr == "1"), (arr != UNKNOWN)
-
-
 def distance(code1: str, code2: str, metric: str = "hamming", *,
              engine: Engine | None = None) -> int:
-    """The ``metric`` distance between two codes of one version.
+    """The ``metric`` distance between two codes of one version (``motion_distance/4``).
 
     Raises
     ------
     ValueError
         If a code is malformed, the versions differ, or the metric is unknown.
     """
-    v1, v2 = code_version(code1), code_version(code2)
-    if v1 != v2:
-        raise ValueError(f"cannot compare a version {v1} code with a version {v2} code")
-    w = weights(v1, metric, engine=engine)
-    total = 0
-    for i, (a, b) in enumerate(zip(code1, code2)):
-        if a != b and a != UNKNOWN and b != UNKNOWN:
-            total += int(w[i])
-    return total
+    return int(call_taxonomy("motion_distance", {"metric": metric, "code1": code1,
+                                                 "code2": code2}, engine))
 
 
 def distance_matrix(codes: Sequence[str], metric: str = "hamming", *,
                     engine: Engine | None = None) -> np.ndarray:
     """The matrix of pairwise ``metric`` distances between ``codes`` (one version).
+
+    Computed by ``motion_distance_matrix/3`` in Prolog.
 
     Raises
     ------
@@ -118,20 +108,17 @@ def distance_matrix(codes: Sequence[str], metric: str = "hamming", *,
     """
     if not codes:
         return np.zeros((0, 0), dtype=np.int64)
-    versions = {code_version(c) for c in codes}
-    if len(versions) != 1:
-        raise ValueError("all codes must be of one version")
-    version = versions.pop()
-    w = weights(version, metric, engine=engine)
-    ones, known = _bits(codes, len(w))
-    differ = (ones[:, None, :] != ones[None, :, :]) & known[:, None, :] & known[None, :, :]
-    return (differ * w).sum(axis=2).astype(np.int64)
+    rows = call_taxonomy("motion_distance_matrix", {"metric": metric, "codes": list(codes)},
+                         engine)
+    return np.asarray(rows, dtype=np.int64).reshape(len(codes), len(codes))
 
 
 def nearest(query: str, metric: str = "hamming", *, version: int | None = None,
             top: int | None = None, include_self: bool = False,
             labels: Iterable[str] | None = None, engine: Engine | None = None) -> list[Neighbour]:
     """The motions of a table nearest ``query``, nearest first (ties in table order).
+
+    The ranking is Prolog's ``nearest_motions/5``.
 
     Parameters
     ----------
@@ -154,10 +141,9 @@ def nearest(query: str, metric: str = "hamming", *, version: int | None = None,
         If ``query`` is neither a code nor a label of the table.
     """
     from ..errors import UnknownLabelError
-    if is_code(query):
-        code, self_label = query, None
-        version = version or code_version(query)
-        if code_version(query) != version:
+    if is_code(query, engine=engine):
+        version = version or code_version(query, engine=engine)
+        if code_version(query, engine=engine) != version:
             raise ValueError(f"{query!r} is not a version {version} code")
     else:
         version = version or 2
@@ -165,16 +151,12 @@ def nearest(query: str, metric: str = "hamming", *, version: int | None = None,
         if query not in tax:
             near = _spelled_like(query, tax.labels())
             raise UnknownLabelError(query, near, kind=f"version {version} taxonomy motion")
-        code, self_label = tax.code_of(query), query
-    tax = load_taxonomy(version, engine)
+    ranked = call_taxonomy("motion_nearest", {"version": version, "query": query,
+                                              "metric": metric, "include_self": include_self},
+                           engine)
     wanted = None if labels is None else set(labels)
-    entries = [e for e in tax.entries
-               if (include_self or e.label != self_label) and (wanted is None or e.label in wanted)]
-    if not entries:
-        return []
-    d = distance_matrix([code] + [e.code for e in entries], metric, engine=engine)[0, 1:]
-    order = np.argsort(d, kind="stable")
-    out = [Neighbour(entries[i].label, entries[i].code, int(d[i])) for i in order]
+    out = [Neighbour(r["label"], r["code"], int(r["distance"])) for r in ranked
+           if wanted is None or r["label"] in wanted]
     return out[:top] if top is not None else out
 
 
