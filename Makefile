@@ -27,7 +27,7 @@ ARGS ?=
 # choicepoint, a singleton variable); `PLUNIT_STRICT=` keeps only errors.
 PLUNIT_STRICT ?= --on-warning=status
 
-.PHONY: help setup run test test-prolog test-python bench clean distclean \
+.PHONY: help setup run test test-prolog test-python bench clean distclean install \
         _plunit _pytest-janus _pytest-pyswip
 
 help: ## list the targets
@@ -58,6 +58,9 @@ test-python: setup ## only pytest (tests/ and doctests in foonlogic/), on both b
 bench: setup ## run every benchmarks/bench_*.py (results go in benchmarks/RESULTS.md by hand)
 	@if [ -z "$(BENCH)" ]; then echo "make bench: no benchmarks/bench_*.py yet"; exit 0; fi; \
 	for f in $(BENCH); do echo "==> $(notdir $(PY)) $$f"; $(PY) "$$f"; done
+
+install: ## nothing to build: SWI-Prolog's pack_install runs this (pack.pl, prolog/foonlogic.pl)
+	@echo "foonlogic: the Prolog pack needs no build (kb/ is loaded as it is)"
 
 clean: ## remove caches and generated files (keeps .venv/, .swipl/, .cache/ and logs/)
 	rm -rf .pytest_cache .hypothesis build benchmarks/data
