@@ -22,7 +22,28 @@ __all__ = [
     "QueryLimitError",
     "EngineError",
     "PrologError",
+    "shorten",
+    "QUOTE_LIMIT",
 ]
+
+QUOTE_LIMIT = 200
+"""The most characters of a user's text that an error message quotes."""
+
+
+def shorten(text: str, limit: int = QUOTE_LIMIT) -> str:
+    """``text`` as an error message quotes it: at most ``limit`` characters and a note.
+
+    Examples
+    --------
+    >>> shorten("knife")
+    'knife'
+    >>> shorten("x" * 1000, 10)
+    'xxxxxxxxxx… (1000 characters)'
+    """
+    text = str(text)
+    if len(text) <= limit:
+        return text
+    return f"{text[:limit]}… ({len(text)} characters)"
 
 
 class FoonError(Exception):
@@ -76,7 +97,7 @@ class UnknownLabelError(FoonError):
         self.nearest = tuple(nearest)
         self.kind = kind
         hint = f"; did you mean: {', '.join(self.nearest)}?" if self.nearest else ""
-        super().__init__(f"unknown {kind} {label!r}{hint}")
+        super().__init__(f"unknown {kind} {shorten(label)!r}{hint}")
 
 
 class QueryLimitError(FoonError):

@@ -472,7 +472,7 @@ def test_object_block_errors():
     with pytest.raises(FoonSyntaxError, match="not valid JSON") as info:
         parse_objects('[{"label": "egg",\n ]')
     assert info.value.line == 2
-    with pytest.raises(ObjectsError, match="object 1"):
+    with pytest.raises(ObjectsError, match="item 1: label: missing"):
         parse_objects('[{"states": []}]')
 
 
