@@ -12,6 +12,13 @@ cache file per list of FOON paths, named by a hash of their absolute
 paths, used when it is still valid (same files, sizes, times and
 content) and rewritten otherwise.  The choice is ``args.cache_dir``,
 which commands pass to :func:`open_kb` with their paths.
+
+Warnings and ``--strict``
+-------------------------
+:func:`add_foon_option` also gives ``--strict`` (``args.strict``), which
+turns the warnings about a command's input into errors: kitchen items
+that match no FOON object (:func:`check_kitchen`), and what the FOON
+reader warns about.
 """
 
 from __future__ import annotations
@@ -26,11 +33,22 @@ from typing import Any, Iterable
 
 from ..errors import FoonSyntaxError
 from ..kb import KnowledgeBase, default_kb_paths
+from ..objects_io import ObjectsFile
 from .progress import file_progress
 
 __all__ = ["CommandError", "report_error", "add_foon_option", "add_cache_options", "open_kb",
            "print_json", "foon_paths", "default_cache_dir", "cache_file", "ready_cache_dir",
-           "load_cached", "CACHE_ENV"]
+           "load_cached", "check_kitchen", "GOAL_HELP", "CACHE_ENV", "MAX_WARNINGS"]
+
+GOAL_HELP = ("the object to make: a JSON or FOON-text file, the same inline, or a bare label "
+             "such as 'fork'; a goal given by its label alone stands for the one FOON object "
+             "of that label (at --level 1, for any of them); when the FOON has several, the "
+             "error lists them: give the states, e.g. '{\"label\": \"potato\", "
+             "\"states\": [\"mashed\"]}'")
+"""The help of ``--goal``, the same for every command that takes one (:mod:`foonlogic.inputs`)."""
+
+MAX_WARNINGS = 20
+"""The most unmatched kitchen items warned about one by one (then one line for the rest)."""
 
 CACHE_ENV = "FOONLOGIC_CACHE_DIR"
 """The environment variable naming the default cache folder."""
@@ -73,6 +91,10 @@ def add_foon_option(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--foon", nargs="+", metavar="PATH", default=None,
                         help="FOON files or folders (a folder means its *.txt files); "
                              "default: the embedded examples in kb/examples/")
+    parser.add_argument("--strict", action="store_true", dest="strict",
+                        help="treat warnings about the input as errors (exit status 1): "
+                             "lines the FOON reader skips, kitchen items that match no FOON "
+                             "object")
     add_cache_options(parser)
 
 
@@ -131,3 +153,39 @@ def print_json(value: Any) -> None:
     """Print ``value`` as indented JSON on stdout."""
     json.dump(value, sys.stdout, indent=2, ensure_ascii=False)
     sys.stdout.write("\n")
+
+
+def check_kitchen(args: argparse.Namespace, kb: KnowledgeBase, kitchen: ObjectsFile) -> list[dict]:
+    """Warn about the kitchen items that match no FOON object; with ``--strict``, refuse them.
+
+    Each is one line on stderr, ``foonlogic: warning: KITCHEN: item N:
+    'mashr' matches no FOON object (nearest: masher, ...)`` (at most
+    :data:`MAX_WARNINGS`, then one line for the rest).
+
+    Returns
+    -------
+    list of dict
+        The unmatched items as ``--json`` outputs list them
+        (``"unmatched_kitchen"``): ``{"item", "label", "nearest"}``.
+
+    Raises
+    ------
+    CommandError
+        With ``--strict``, if any item matches no FOON object.
+    """
+    from ..inputs import unmatched_kitchen
+
+    unmatched = unmatched_kitchen(kb, kitchen.items)
+    strict = bool(getattr(args, "strict", False))
+    kind = "error" if strict else "warning"
+    for u in unmatched[:MAX_WARNINGS]:
+        print(f"foonlogic: {kind}: {u.message(kitchen.name)}", file=sys.stderr)
+    if len(unmatched) > MAX_WARNINGS:
+        more = len(unmatched) - MAX_WARNINGS
+        print(f"foonlogic: {kind}: {kitchen.name}: {more} more item(s) match no FOON object"
+              + ("" if strict else " (all listed in --json output as unmatched_kitchen)"),
+              file=sys.stderr)
+    if strict and unmatched:
+        raise CommandError(f"{kitchen.name}: {len(unmatched)} item(s) match no FOON object "
+                           "(--strict; without it they are warnings)")
+    return [u.to_json() for u in unmatched]

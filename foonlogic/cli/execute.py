@@ -10,7 +10,6 @@ and the web viewer, opening nothing); ``log summary`` reads one back.
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import secrets
 import shutil
@@ -21,11 +20,12 @@ from pathlib import Path
 from typing import Any
 
 from ..kb import EXAMPLES, KnowledgeBase
-from ..execution import (POLICIES, ExecutionReport, InteractiveHuman, ScriptedHuman,
-                         SimulatedRobot, execute, make_policy)
+from ..execution import (POLICIES, ExecutionReport, InteractionClosed, InteractiveHuman,
+                         ScriptedHuman, SimulatedRobot, execute, make_policy)
 from ..model import TaskTree
 from .argtypes import human_steps, unit_interval, whole_number
-from .common import CommandError, add_foon_option, foon_paths, open_kb, print_json
+from .common import (GOAL_HELP, CommandError, add_foon_option, check_kitchen, foon_paths,
+                     open_kb, print_json)
 from .progress import progress_bar
 
 __all__ = ["register", "EXIT_ABORTED", "EXIT_NO_TREE", "RRD_MAGIC", "MAIN_JOB", "print_steps", "viewer_command",
@@ -117,13 +117,7 @@ def register(sub) -> None:
                     "`foonlogic log summary`).",
         epilog=_EXIT_STATUS)
     add_foon_option(p)
-    p.add_argument("--goal", required=True, metavar="GOAL",
-                   help="the object to make: a JSON or FOON-text file holding one object, the "
-                        "object inline (JSON or FOON text), or a bare label such as 'fork'; a "
-                        "label without states stands for the one FOON object of that label (at "
-                        "--level 1, for any of them); when the FOON has several, the error lists "
-                        "them: give the states, e.g. '{\"label\": \"potato\", \"states\": "
-                        "[\"mashed\"]}'")
+    p.add_argument("--goal", required=True, metavar="GOAL", help=GOAL_HELP + " (one goal)")
     p.add_argument("--kitchen", required=True, metavar="KITCHEN",
                    help="what the kitchen holds: a JSON file (a list of objects, canonical or "
                         "course form) or FOON-text object blocks, or the same inline")
@@ -309,6 +303,9 @@ def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict) -> int:
         report = execute(tree, kitchen, robot=robot, human=human, policy=policy, recording=rec,
                          properties=properties,
                          progress=(lambda _r: bar.update(1)) if bar is not None else None)
+    except InteractionClosed as exc:
+        _close(rec, args)           # the person stopped answering: one line says it all
+        raise CommandError(f"{exc}; the run so far is recorded in {path}") from None
     except BaseException:
         _close(rec, args)
         print(f"foonlogic: the recording of this run is at {path}", file=sys.stderr)
@@ -407,10 +404,15 @@ def viewer_listens(url: str, timeout: float = 1.0) -> bool:
 
 
 def cmd_execute(args) -> int:
+    from ..inputs import read_goal_arg, read_kitchen_arg
+
     _check_run_options(args)
+    goal_file = read_goal_arg(args.goal)        # bad input fails before the FOON loads
+    kitchen_file = read_kitchen_arg(args.kitchen)
     kb = open_kb(args.foon, args.cache_dir)
-    goal = _resolve_goal(kb, _read_goal(args.goal), args.level)
-    kitchen = _read_kitchen(args.kitchen)
+    goal = _one_goal(kb, goal_file, args.level)
+    check_kitchen(args, kb, kitchen_file)
+    kitchen = list(kitchen_file.items)
     return _plan_and_execute(args, kb, goal, kitchen, robot=args.robot, human_steps=args.human_steps,
                              method=args.method, level=args.level,
                              sources=[str(p) for p in foon_paths(args.foon)], human=args.human)
@@ -421,8 +423,12 @@ def cmd_run(args) -> int:
     paths = [EXAMPLES, *MAIN_JOB["foon"]]
     kb = KnowledgeBase()
     kb.load_many(paths)
-    goal = _read_goal(str(MAIN_JOB["goal"]))
-    kitchen = _read_kitchen(str(MAIN_JOB["kitchen"]))
+    from ..inputs import read_goal_arg, read_kitchen_arg
+
+    goal = _one_goal(kb, read_goal_arg(str(MAIN_JOB["goal"])), 3)
+    kitchen_file = read_kitchen_arg(str(MAIN_JOB["kitchen"]))
+    check_kitchen(args, kb, kitchen_file)
+    kitchen = list(kitchen_file.items)
     if args.seed is None:
         args.seed = 0
     if not args.json:
@@ -693,67 +699,13 @@ def _quote(text: str) -> str:
     return shlex.quote(text)
 
 
-def _read_goal(text: str):
-    """The goal a ``--goal`` value names: a file or inline object (JSON, FOON text), or a label."""
-    from ..objects_io import ObjectsError, read_objects
+def _one_goal(kb, goals, level: int):
+    """The one goal of ``goals`` (an ObjectsFile), resolved (:mod:`foonlogic.inputs`)."""
+    from ..inputs import resolve_goals
 
-    try:
-        items = read_objects(text)
-    except ObjectsError as exc:
-        if os.path.exists(text):         # a file that holds no usable object: say what is wrong
-            raise CommandError(str(exc)) from None
-        if os.sep in text or text.endswith((".json", ".txt")):
-            raise CommandError(f"no such goal file: {text}") from None
-        return text                      # a bare label
-    if len(items) != 1:
-        where = f"{text} holds" if os.path.exists(text) else "--goal names"
-        raise CommandError(f"{where} {len(items)} objects; give one goal")
-    return items[0]
-
-
-def _resolve_goal(kb, goal, level: int):
-    """A goal given by its label alone, as the one FOON object of that label.
-
-    At level 1 (labels only) the goal is left as it is.  A goal with states
-    or ingredients is left too (retrieval says when it is not in the FOON).
-
-    Raises
-    ------
-    CommandError
-        If several FOON objects have the label (they are listed).
-    UnknownLabelError
-        If none has it.
-    """
-    from ..model import Node
-    from ..retrieval import goal_nodes
-
-    if level == 1:
-        return goal
-    if isinstance(goal, Node):
-        if goal.states or goal.ingredients:
-            return goal
-        label = goal.label
-    elif isinstance(goal, str):
-        label = goal
-    else:
-        return goal
-    nodes = list(dict.fromkeys(goal_nodes(kb, label, level=1)))
-    if len(nodes) == 1:
-        return nodes[0]
-    listed = ", ".join(str(n) for n in nodes)
-    example = json.dumps({k: v for k, v in nodes[0].to_json().items() if v}, ensure_ascii=False)
-    raise CommandError(f"goal {label!r} names {len(nodes)} FOON objects ({listed}); give its "
-                       f"states, e.g. --goal '{example}'")
-
-
-def _read_kitchen(text: str) -> list:
-    """The kitchen items a ``--kitchen`` value names (a file, or inline JSON or FOON text)."""
-    from ..objects_io import ObjectsError, read_objects
-
-    try:
-        return read_objects(text)
-    except ObjectsError as exc:
-        raise CommandError(f"--kitchen: {exc}") from None
+    if len(goals.items) != 1:
+        raise CommandError(f"{goals.name} holds {len(goals.items)} objects; give one goal")
+    return resolve_goals(kb, goals, level=level)[0]
 
 
 def _profile(kb, name_or_path, name=None):

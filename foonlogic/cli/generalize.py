@@ -206,20 +206,24 @@ def cmd_retrieve_improvised(args, plain) -> int:
         raise CommandError("--substitute and --generalize give one tree: use --method optimal or greedy")
     if args.human_steps not in (0, "0"):
         raise CommandError("--substitute and --generalize do not take --human-steps")
+    from ..inputs import read_goal_arg, read_kitchen_arg, resolve_goals
     from ..model import Node
-    from ..objects_io import read_goals, read_objects
     from ..substitution import retrieve_generalized, retrieve_substituted
     from ..weights import load_profile
+    from .common import check_kitchen
     from .retrieve import EXIT_NO_TREE
-    goals, is_list = read_goals(args.goal)
-    kitchen = read_objects(args.kitchen)
-    if not all(isinstance(x, Node) for x in list(goals) + list(kitchen)):
+    goal_file = read_goal_arg(args.goal)
+    kitchen_file = read_kitchen_arg(args.kitchen)
+    kitchen = list(kitchen_file.items)
+    if not all(isinstance(x, Node) for x in list(goal_file.items) + kitchen):
         raise CommandError("--substitute and --generalize need goals and kitchens in the canonical "
                            "form (label, states, ingredients), not the course form")
     src = source_from_args(args) if args.substitute else None
     kb = open_kb(args.foon, args.cache_dir)
     gen = None
     try:
+        goals = resolve_goals(kb, goal_file, level=args.level)
+        unmatched = check_kitchen(args, kb, kitchen_file)
         robot = load_profile(kb, args.robot) if args.robot else None
         if args.generalize:
             from ..generalize import generalize as make_gen
@@ -240,8 +244,8 @@ def cmd_retrieve_improvised(args, plain) -> int:
             gen.close()
         kb.close()
     if args.json:
-        out = [a.to_json() for a in answers]
-        print_json(out if is_list else out[0])
+        out = [{**a.to_json(), "unmatched_kitchen": unmatched} for a in answers]
+        print_json(out if goal_file.is_list else out[0])
     else:
         for i, a in enumerate(answers):
             if i:

@@ -14,13 +14,13 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from ..errors import FoonError
-from ..objects_io import read_goals, read_objects
-from ..retrieval import (choose_human_steps, describe_missing, goal_nodes, plan_text, retrieve,
+from ..inputs import read_goal_arg, read_kitchen_arg, resolve_goals
+from ..retrieval import (choose_human_steps, describe_missing, plan_text, retrieve,
                          success_table, task_trees)
 from ..weights import load_profile
 from .argtypes import human_steps, positive_number, unit_interval
-from .common import CommandError, add_foon_option, open_kb, print_json
+from .common import (GOAL_HELP, CommandError, add_foon_option, check_kitchen, open_kb,
+                     print_json)
 from .progress import progress_bar
 
 __all__ = ["register", "EXIT_NO_TREE", "plot_success_table"]
@@ -33,14 +33,15 @@ _FORMS = ("Goals and kitchens are files (or inline text) in the canonical JSON f
           '{"label": "in", "relative": "bowl"}), in the course form of FOON course tools '
           '(a "container" key: kitchen.json and goal_nodes.json are read as they are), or as '
           "FOON-text object blocks (O and S lines). A goal file holding a list answers "
-          "each goal in turn, loading the FOON once.")
+          "each goal in turn, loading the FOON once. A goal may also be a bare label. Kitchen "
+          "items that match no FOON object are warned about (with the nearest labels; "
+          "listed as unmatched_kitchen in --json output); --strict makes them errors.")
 
 
 def _common_options(p: argparse.ArgumentParser) -> None:
     add_foon_option(p)
     p.add_argument("--goal", required=True, metavar="GOAL",
-                   help="the object to make: a JSON file, FOON-text object blocks, or inline "
-                        "text; a list of goals is answered goal by goal")
+                   help=GOAL_HELP + "; a list of goals is answered goal by goal")
     p.add_argument("--kitchen", required=True, metavar="KITCHEN",
                    help="the objects the kitchen holds (same forms as --goal)")
     p.add_argument("--robot", metavar="PROFILE", default=None,
@@ -106,14 +107,14 @@ def register(sub) -> None:
 
 
 def _load(args):
-    goals, is_list = read_goals(args.goal)
-    kitchen = read_objects(args.kitchen)
+    goal_file = read_goal_arg(args.goal)        # bad input fails before the FOON loads
+    kitchen_file = read_kitchen_arg(args.kitchen)
     kb = open_kb(args.foon, args.cache_dir)
     robot = load_profile(kb, args.robot) if args.robot else None
     human = load_profile(kb, args.human, name="human") if args.human else None
-    for goal in goals:                          # unknown goals fail before any output
-        goal_nodes(kb, goal, level=args.level)
-    return kb, goals, is_list, kitchen, robot, human
+    goals = resolve_goals(kb, goal_file, level=args.level)  # unknown goals fail before output
+    args.unmatched_kitchen = check_kitchen(args, kb, kitchen_file)
+    return kb, goals, goal_file.is_list, list(kitchen_file.items), robot, human
 
 
 def _progress(n: int, desc: str):
@@ -153,7 +154,9 @@ def cmd_retrieve(args) -> int:
             bar.close()
     found = all(_found(r) for r in results)
     if args.json:
-        out = [[t.to_json() for t in r] if isinstance(r, list) else r.to_json() for r in results]
+        extra = {"unmatched_kitchen": args.unmatched_kitchen}
+        out = [[{**t.to_json(), **extra} for t in r] if isinstance(r, list)
+               else {**r.to_json(), **extra} for r in results]
         print_json(out if is_list else out[0])
     else:
         for i, r in enumerate(results):
@@ -213,7 +216,8 @@ def cmd_plan(args) -> int:
                 "table": [{"human_steps": t.human_steps, "success_probability":
                            t.success_probability, "steps": len(t.steps),
                            "units": list(t.units)} for t in table],
-                "chosen": m, "plan": tree.to_json()}
+                "chosen": m, "plan": tree.to_json(),
+                "unmatched_kitchen": args.unmatched_kitchen}
                for goal, table, m, tree in outputs]
         print_json(out if is_list else out[0])
     else:
