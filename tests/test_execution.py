@@ -91,12 +91,41 @@ def test_interactive_human_answers(answers, outcome):
 
 
 def test_interactive_human_asks_again_after_invalid_answers():
-    human, ins, out = _ask("maybe\n\nfinished\ndone\n")
+    human, ins, out = _ask("maybe\nfinished\ndone\n")
     assert human.perform(ins) == "done"
     text = out.getvalue()
-    assert text.count(InteractiveHuman.prompt) == 4
+    assert text.count(InteractiveHuman.prompt) == 3
     assert "please answer done, failed or skip (not 'maybe')" in text
     assert "(not 'finished')" in text
+
+
+def test_interactive_human_not_at_a_terminal_gets_three_tries():
+    human, ins, out = _ask("maybe\n\nfinished\ndone\n")      # done comes too late
+    with pytest.raises(InteractionClosed, match=r"step 2 \(squeeze\) after 3 tries \(the input "
+                                                r"is not a terminal\)"):
+        human.perform(ins)
+    assert out.getvalue().count(InteractiveHuman.prompt) == 3
+
+
+class _Terminal(io.StringIO):
+    def isatty(self) -> bool:
+        return True
+
+
+def test_interactive_human_at_a_terminal_gets_more_tries():
+    _, ins, _ = _ask("")
+    human = InteractiveHuman(_Terminal("maybe\n\nfinished\ndone\n"), io.StringIO())
+    assert human.perform(ins) == "done"
+    endless = InteractiveHuman(_Terminal("what\n" * 50), io.StringIO())
+    with pytest.raises(InteractionClosed, match=f"after {InteractiveHuman.TERMINAL_TRIES} tries:"):
+        endless.perform(ins)
+
+
+def test_interactive_human_reads_a_long_line_in_bounded_pieces():
+    human, ins, out = _ask("x" * 10_000_000)                 # no line end at all
+    with pytest.raises(InteractionClosed, match="after 3 tries"):
+        human.perform(ins)
+    assert len(out.getvalue()) < 5_000                      # each refusal quotes a little
 
 
 def test_interactive_human_end_of_input():

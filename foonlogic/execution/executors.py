@@ -36,7 +36,7 @@ from typing import IO, Iterable, Protocol, runtime_checkable
 
 import numpy as np
 
-from ..errors import FoonError
+from ..errors import FoonError, shorten
 from ..model import Node, Step
 
 __all__ = [
@@ -267,7 +267,12 @@ class InteractiveHuman:
     """A person at a terminal: prints the instruction, asks how it went.
 
     The person answers ``done``, ``failed`` or ``skip`` (or ``d``/``f``/``s``);
-    any other answer is refused and the question asked again.
+    any other answer is refused and the question asked again, up to
+    ``tries`` answers in all: an input that is not a terminal (a pipe, a
+    file) gets :data:`PIPE_TRIES`, since what did not answer three times
+    will not answer, and a terminal :data:`TERMINAL_TRIES`.  An answer is
+    one line of at most :data:`MAX_ANSWER` characters (a longer one is read
+    as several).
 
     Parameters
     ----------
@@ -280,37 +285,62 @@ class InteractiveHuman:
         plan's rate of each step (:func:`human_rate`).
     performer : str
         The name it performs under (``"human"``).
+    tries : int, optional
+        How many answers to read for one question (default: by the input,
+        as above).
 
     Raises
     ------
     InteractionClosed
-        From :meth:`perform`, when the input ends before an answer.
+        From :meth:`perform`, when the input ends before an answer, or
+        after ``tries`` answers none of which was one of the above.
     """
 
     prompt = "done / failed / skip? "
+    PIPE_TRIES = 3
+    TERMINAL_TRIES = 10
+    MAX_ANSWER = 1000
 
     def __init__(self, input: IO[str] | None = None, output: IO[str] | None = None, *,
-                 rate: float | None = 1.0, performer: str = "human"):
+                 rate: float | None = 1.0, performer: str = "human", tries: int | None = None):
         self.input = input
         self.output = output
         self.rate = None if rate is None else float(rate)
         self.performer = performer
+        if tries is not None and tries < 1:
+            raise ValueError(f"tries must be 1 or more, not {tries!r}")
+        self.tries = tries
 
     def probability(self, step: Step) -> float:
         return human_rate(step) if self.rate is None else self.rate
 
+    def _tries(self, inp: IO[str]) -> tuple[int, bool]:
+        """How many answers to read, and whether ``inp`` is a terminal."""
+        try:
+            terminal = bool(inp.isatty())
+        except (AttributeError, OSError, ValueError):
+            terminal = False
+        if self.tries is not None:
+            return self.tries, terminal
+        return (self.TERMINAL_TRIES if terminal else self.PIPE_TRIES), terminal
+
     def perform(self, instruction: Instruction) -> str:
         out = self.output or sys.stdout
         inp = self.input or sys.stdin
+        tries, terminal = self._tries(inp)
+        step = f"step {instruction.index} ({instruction.step.motion})"
         print(f"\nPlease do {instruction.text()}", file=out)
-        while True:
+        for _ in range(tries):
             print(self.prompt, end="", file=out, flush=True)
-            answer = inp.readline()
+            answer = inp.readline(self.MAX_ANSWER)
             if answer == "":
                 print("", file=out)
-                raise InteractionClosed(
-                    f"no answer for step {instruction.index} ({instruction.step.motion}): input closed")
+                raise InteractionClosed(f"no answer for {step}: input closed")
             outcome = _ANSWERS.get(answer.strip().lower())
             if outcome is not None:
                 return outcome
-            print(f"please answer done, failed or skip (not {answer.strip()!r})", file=out)
+            shown = shorten(answer.strip(), 60)
+            print(f"please answer done, failed or skip (not {shown!r})", file=out)
+        where = "" if terminal else " (the input is not a terminal)"
+        raise InteractionClosed(f"no answer for {step} after {tries} tries{where}: the "
+                                "answers are done, failed or skip")

@@ -407,8 +407,14 @@ def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None =
         try:
             status, reason = run.run(progress)
         except BaseException as exc:
-            text = f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
-            log.error("run interrupted: %s", text)
+            if isinstance(exc, FoonError):
+                # A user-facing error (input closed, ...): its message says it all, and
+                # the caller reports it; the log has it for library users.
+                text = str(exc)
+                log.info("run interrupted: %s", text)
+            else:
+                text = f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
+                log.error("run interrupted: %s", text)
             # Never hide the original error behind one of logging it.
             try:
                 run.interrupted()
