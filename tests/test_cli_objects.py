@@ -88,3 +88,30 @@ def test_foon_text_blocks_with_byte_order_mark(tmp_path):
     marked = tmp_path / "kitchen.txt"
     marked.write_bytes("\ufeffO\tkettle\nS\tempty\n".encode("utf-8"))
     assert [str(o) for o in read_objects(marked)] == ["kettle [empty]"]
+
+
+# name: (file content, what the error says after the file's name)
+BREAKS_A_RULE = {
+    "numeric states": ('[{"label": "tea", "states": 5}]', ": item 1: states: expected a list"),
+    "deep": ("[" * 5000, ":1: JSON nested more than 100 deep"),
+    "huge number": ('{"label": ' + "1" * 5000 + "}", ": item 1: label: expected a string, not "
+                                                    "a number of 5,000 characters"),
+    "unknown key": ('[{"label": "tea", "ingredient": []}]', ': item 1: unknown key "ingredient"'),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BREAKS_A_RULE))
+@pytest.mark.parametrize("command", ("retrieve", "plan", "execute"))
+@pytest.mark.parametrize("option", ("--goal", "--kitchen"))
+def test_file_breaking_a_rule_is_one_error(tmp_path, capsys, command, option, case):
+    content, says = BREAKS_A_RULE[case]
+    bad = tmp_path / "bad.json"
+    bad.write_text(content)
+    files = {"--goal": GOAL, "--kitchen": KITCHEN, option: bad}
+    extra = ["--seed", "1", "--log", tmp_path / "run.rrd"] if command == "execute" else []
+    code, out, err = _run(capsys, [command, "--foon", FOON, "--goal", files["--goal"],
+                                   "--kitchen", files["--kitchen"], *extra])
+    assert code == 1 and out == ""
+    assert err.startswith(f"foonlogic: error: {bad}{says}"), err
+    assert len(err.splitlines()) <= 2 and len(err) < 600
+    assert not (tmp_path / "run.rrd").exists()

@@ -177,6 +177,8 @@ def check_kitchen(args: argparse.Namespace, kb: KnowledgeBase, kitchen: ObjectsF
 
     unmatched = unmatched_kitchen(kb, kitchen.items)
     strict = bool(getattr(args, "strict", False))
+    if strict and len(unmatched) == 1:
+        raise CommandError(f"{unmatched[0].message(kitchen.name)} (an error with --strict)")
     kind = "error" if strict else "warning"
     for u in unmatched[:MAX_WARNINGS]:
         print(f"foonlogic: {kind}: {u.message(kitchen.name)}", file=sys.stderr)
