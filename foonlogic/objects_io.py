@@ -359,11 +359,27 @@ def _key_error(key: str, known: tuple[str, ...], where: str, what: str) -> Objec
                         f"{', '.join(known)}")
 
 
+def _is_label(text: Any) -> bool:
+    """Whether ``text`` passes :func:`check_label` (the fast path: no message is made)."""
+    return (isinstance(text, str) and 0 < len(text) <= MAX_LABEL_LENGTH and not text.isspace()
+            and _BAD_CHARACTER.search(text) is None)
+
+
+def _labels(values: list, where: str, what: str) -> list[str]:
+    """``values`` if each is a label; else the error of the first that is not."""
+    for i, x in enumerate(values):
+        if not _is_label(x):
+            check_label(x, f"{where}: {what} {i + 1}")
+    return values
+
+
 def _checked_item(value: Any, where: str, course: bool | None = None
                   ) -> tuple[KitchenItem, bool]:
     """The object ``value`` stands for, and whether it gave its label alone.
 
     ``course`` None: the course form when ``value`` has a ``container`` key.
+    Messages are made only when something is wrong (a kitchen may hold
+    100,000 objects).
     """
     if not isinstance(value, dict):
         raise ObjectsError(f"{where}: expected an object such as "
@@ -380,41 +396,45 @@ def _checked_item(value: Any, where: str, course: bool | None = None
         raise ObjectsError(f"{where}: {value.repeated}: the key is given twice")
     if "label" not in value:
         raise ObjectsError(f"{where}: label: missing (every object has a label)")
-    label = check_label(value["label"], f"{where}: label")
-    states = _entries(value.get("states"), f"{where}: states", "state")
-    ingredients = _entries(value.get("ingredients"), f"{where}: ingredients", "ingredient")
-    ingredients = [check_label(x, f"{where}: ingredients: ingredient {i + 1}")
-                   for i, x in enumerate(ingredients)]
-    bare = not any(k in value for k in ("states", "ingredients", "container"))
+    label = value["label"]
+    if not _is_label(label):
+        check_label(label, f"{where}: label")
+    states = _entries(value.get("states"), where, "states", "state")
+    ingredients = _labels(_entries(value.get("ingredients"), where, "ingredients", "ingredient"),
+                          f"{where}: ingredients", "ingredient")
+    bare = "states" not in value and "ingredients" not in value and "container" not in value
     if course:
-        plain = [check_label(x, f"{where}: states: state {i + 1}")
-                 for i, x in enumerate(states)]
+        plain = _labels(states, f"{where}: states", "state")
         container = value.get("container")
-        if container is not None:
-            container = check_label(container, f"{where}: container")
+        if container is not None and not _is_label(container):
+            check_label(container, f"{where}: container")
         return CourseObject(label, tuple(plain), tuple(ingredients), container), bare
-    return Node(label, tuple(_state(x, f"{where}: states: state {i + 1}")
-                             for i, x in enumerate(states)), tuple(ingredients)), bare
+    return Node(label, tuple(_state(x, where, i) for i, x in enumerate(states)),
+                tuple(ingredients)), bare
 
 
-def _entries(value: Any, where: str, what: str) -> list:
+def _entries(value: Any, where: str, key: str, what: str) -> list:
     """The entries of a ``states`` or ``ingredients`` value: null/absent none, a string one."""
     if value is None:
         return []
     if isinstance(value, str):
         return [value]
     if not isinstance(value, list):
-        raise ObjectsError(f"{where}: expected a list of {what}s (or one {what} as a string), "
-                           f"not {_what(value)}")
+        raise ObjectsError(f"{where}: {key}: expected a list of {what}s (or one {what} as a "
+                           f"string), not {_what(value)}")
     if len(value) > MAX_STATES:
-        raise ObjectsError(f"{where}: {len(value):,} {what}s are more than the {MAX_STATES:,} "
-                           "an object may have")
+        raise ObjectsError(f"{where}: {key}: {len(value):,} {what}s are more than the "
+                           f"{MAX_STATES:,} an object may have")
     return value
 
 
-def _state(value: Any, where: str) -> State:
+def _state(value: Any, item: str, index: int) -> State:
+    """The state ``value``, the ``index``-th (from 0) of the object at ``item``."""
     if isinstance(value, str):
-        return State(check_label(value, where))
+        if not _is_label(value):
+            check_label(value, f"{item}: states: state {index + 1}")
+        return State(value)
+    where = f"{item}: states: state {index + 1}"
     if isinstance(value, dict):
         for key in value:
             if key not in _STATE_KEYS:
@@ -425,9 +445,12 @@ def _state(value: Any, where: str) -> State:
         if "label" not in value:
             raise ObjectsError(f"{where}: label: missing (a state object is "
                                '{"label": "in", "relative": "bowl"})')
-        label = check_label(value["label"], f"{where}: label")
+        label = check_label(value["label"], f"{where}: label") \
+            if not _is_label(value["label"]) else value["label"]
         rel = value.get("relative")
-        return State(label, None if rel is None else check_label(rel, f"{where}: relative"))
+        if rel is not None and not _is_label(rel):
+            check_label(rel, f"{where}: relative")
+        return State(label, rel)
     raise ObjectsError(f"{where}: expected a string or an object "
                        f'{{"label": "in", "relative": "bowl"}}, not {_what(value)}')
 
