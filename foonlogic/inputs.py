@@ -19,6 +19,7 @@ level 1, where only labels count, such a goal is taken as it is.
 Kitchen items whose label no FOON object has are found by
 :func:`unmatched_kitchen`, each with the nearest labels the FOON knows
 (a kitchen's typo ``mashr`` would otherwise silently change the plan).
+They are checked on the parsed items, before and apart from retrieval.
 
 Examples
 --------
@@ -33,12 +34,13 @@ foonlogic.inputs.AmbiguousGoalError: goal 'potato' names 5 FOON objects (potato 
 potato [mashed], potato [peeled], potato [washed, whole], potato [whole]); give its states, \
 e.g. --goal '{"label": "potato", "states": ["boiled"]}'
 >>> [u.to_json() for u in unmatched_kitchen(kb, [Node("fork"), Node("mashr")])]
-[{'item': 2, 'label': 'mashr', 'nearest': ['masher', 'faucet', 'peeler', 'pot', 'fork']}]
+[{'item': 2, 'label': 'mashr', 'nearest': ['masher']}]
 >>> kb.close()
 """
 
 from __future__ import annotations
 
+import difflib
 import json
 import os
 from dataclasses import dataclass
@@ -48,7 +50,7 @@ from .errors import FoonError, shorten
 from .kb import EXAMPLES, KnowledgeBase  # noqa: F401 - EXAMPLES for the doctest
 from .model import Node
 from .objects_io import (CourseObject, KitchenItem, NoSuchObjectsFile, ObjectsError,
-                         ObjectsFile, check_label, load_objects, object_to_json)
+                         ObjectsFile, check_label, load_objects)
 from .retrieval import goal_nodes
 
 __all__ = ["AmbiguousGoalError", "UnmatchedItem", "read_goal_arg", "read_kitchen_arg",
@@ -56,7 +58,8 @@ __all__ = ["AmbiguousGoalError", "UnmatchedItem", "read_goal_arg", "read_kitchen
 
 NEAREST_FOR = 20
 """For how many unmatched kitchen items :func:`unmatched_kitchen` looks up the nearest
-labels (each look-up compares the label with every label of the FOON)."""
+labels (each look-up compares the label with every label of the FOON; a kitchen from another
+domain could hold thousands)."""
 
 
 class AmbiguousGoalError(FoonError):
@@ -98,8 +101,8 @@ class UnmatchedItem:
     label : str
         Its label.
     nearest : tuple of str
-        The FOON's objects nearest to it, best first (empty past the first
-        :data:`NEAREST_FOR` unmatched items).
+        The FOON labels nearest to it, best first (empty when none is near,
+        and past the first :data:`NEAREST_FOR` unmatched items).
     """
 
     item: int
@@ -198,21 +201,27 @@ def unmatched_kitchen(kb: KnowledgeBase, kitchen: Iterable[KitchenItem | str], *
 
     A node's label must be a FOON label exactly; a course-form object's
     in lower case, as retrieval matches them (``kitchen_item_matches/3``).
-    The nearest objects are those of an unknown goal's message (the labels
-    sharing the most words, then the fewest edits; a label known in other
-    letter case gives that object), for the first ``nearest_for`` items.
+    The nearest labels, for the first ``nearest_for`` such items, are the
+    FOON labels equal to it but for letter case, else up to five whose
+    spelling is most like it (:func:`difflib.get_close_matches`, ratio at
+    least 0.5): one pass over the FOON's labels for the whole kitchen, where
+    an unknown goal's "did you mean" (``nearest_objects/4``) walks the FOON
+    per label, which takes seconds on a large one.
     """
-    labels = {n.label for n in kb.objects(1)}
-    lower = {label.lower() for label in labels}
+    labels = sorted({n.label for n in kb.objects(1)})
+    exact = set(labels)
+    by_lower: dict[str, list[str]] = {}
+    for label in labels:
+        by_lower.setdefault(label.lower(), []).append(label)
     out: list[UnmatchedItem] = []
     for i, item in enumerate(kitchen, start=1):
         label = item if isinstance(item, str) else item.label
-        known = label.lower() in lower if isinstance(item, CourseObject) else label in labels
+        known = label.lower() in by_lower if isinstance(item, CourseObject) else label in exact
         if known:
             continue
         near: tuple[str, ...] = ()
         if len(out) < nearest_for:
-            reply = kb.call("goal_nearest", goal=object_to_json(Node(label)), level=1)
-            near = tuple(reply["nearest"])
+            near = tuple(by_lower.get(label.lower())
+                         or difflib.get_close_matches(label, labels, n=5, cutoff=0.5))
         out.append(UnmatchedItem(i, label, near))
     return out

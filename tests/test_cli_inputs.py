@@ -146,7 +146,7 @@ def test_kitchen_items_matching_no_foon_object_are_warnings_in_json_and_errors_w
     kitchen = _potato_kitchen_with(tmp_path, "masher", "mashr")
     index = 1 + [i["label"] for i in json.loads(kitchen.read_text())].index("mashr")
     warning = f"foonlogic: warning: {kitchen}: item {index}: 'mashr' matches no FOON object " \
-              "(nearest: masher, "
+              "(nearest: masher"
     common = ["--foon", POTATO, "--goal", POTATO_GOAL, "--kitchen", kitchen]
     for command in ("retrieve", "plan"):
         run = foonlogic(command, *common, "--json", cwd=tmp_path)
@@ -158,7 +158,7 @@ def test_kitchen_items_matching_no_foon_object_are_warnings_in_json_and_errors_w
         # with --strict the same is an error, and nothing is planned
         line = one_error(foonlogic(command, *common, "--strict", cwd=tmp_path))
         assert line.startswith(f"foonlogic: error: {kitchen}: item {index}: 'mashr' matches no "
-                               "FOON object (nearest: masher, ")
+                               "FOON object (nearest: masher")
     clean = foonlogic("retrieve", "--foon", POTATO, "--goal", POTATO_GOAL, "--kitchen",
                       POTATO_KITCHEN, "--json", cwd=tmp_path)
     assert clean.returncode == 0 and clean.stderr == ""
