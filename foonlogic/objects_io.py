@@ -54,12 +54,13 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Union
 
-from .errors import FoonError, FoonSyntaxError, shorten
+from .errors import QUOTE_LIMIT, FoonError, FoonSyntaxError, shorten
 from .model import Node, State
 
 __all__ = ["CourseObject", "KitchenItem", "ObjectsFile", "object_from_json", "object_to_json",
-           "parse_objects", "parse_objects_file", "load_objects", "read_objects", "read_goals", "check_label",
-           "ObjectsError", "NoSuchObjectsFile", "MAX_FILE_BYTES", "MAX_LABEL_LENGTH", "MAX_STATES", "MAX_JSON_DEPTH"]
+           "parse_objects", "parse_objects_file", "load_objects", "read_objects", "read_goals",
+           "check_label", "ObjectsError", "NoSuchObjectsFile", "MAX_FILE_BYTES",
+           "MAX_LABEL_LENGTH", "MAX_STATES", "MAX_JSON_DEPTH"]
 
 MAX_FILE_BYTES = 64 * 1024 * 1024
 """The largest goal or kitchen file read (64 MiB: a kitchen of 100,000 objects is about 10)."""
@@ -128,6 +129,7 @@ class CourseObject:
             If ``value`` breaks a rule of the form (see the module's notes).
         """
         item, _ = _checked_item(value, "object", course=True)
+        assert isinstance(item, CourseObject)
         return item
 
     def as_node(self) -> Node:
@@ -460,16 +462,30 @@ def _json_error(name: str, text: str, exc: json.JSONDecodeError) -> FoonSyntaxEr
 
     ``json`` counts a line after the last line end, so an error at the end of
     ``'{\\n'`` is on a line 2 that holds nothing; the error then names the
-    last line that holds something and says the text ended.
+    last line that holds something and says the text ended.  A long line is
+    shown as the :data:`~foonlogic.errors.QUOTE_LIMIT` characters around the
+    error, with its column.
     """
-    lines = text.splitlines()
+    lines = text.split("\n")
     if exc.pos < len(text.rstrip()):
         n = exc.lineno
-        return FoonSyntaxError(name, n, lines[n - 1] if n <= len(lines) else "",
-                               f"not valid JSON: {exc.msg}")
+        line = lines[n - 1].rstrip("\r") if n <= len(lines) else ""
+        where = f" (column {exc.colno})" if len(line) > QUOTE_LIMIT else ""
+        return FoonSyntaxError(name, n, _around(line, exc.colno),
+                               f"not valid JSON: {exc.msg}{where}")
     n = max(i for i, line in enumerate(lines, start=1) if line.strip())
-    return FoonSyntaxError(name, n, lines[n - 1],
+    line = lines[n - 1].rstrip("\r")
+    return FoonSyntaxError(name, n, _around(line, len(line)),
                            f"not valid JSON: {exc.msg} (the file ends before the JSON does)")
+
+
+def _around(line: str, column: int) -> str:
+    """At most :data:`~foonlogic.errors.QUOTE_LIMIT` characters of ``line`` around ``column``."""
+    if len(line) <= QUOTE_LIMIT:
+        return line
+    start = max(0, min(column - 1 - QUOTE_LIMIT // 2, len(line) - QUOTE_LIMIT))
+    end = start + QUOTE_LIMIT
+    return ("…" if start else "") + line[start:end] + ("…" if end < len(line) else "")
 
 
 def load_objects(source: os.PathLike | str) -> ObjectsFile:

@@ -188,7 +188,8 @@ def test_goal_by_label_in_every_command(tmp_path, command):
                          *extra, cwd=tmp_path)
     line = one_error(by_label)
     assert line.startswith("foonlogic: error: goal 'potato' names 5 FOON objects (potato "
-                           "[boiled], potato [mashed], ") and "give its states, e.g. --goal '{" in line
+                           "[boiled], potato [mashed], ")
+    assert "give its states, e.g. --goal '{" in line
     assert not (tmp_path / "run.rrd").exists()
     # the goal's states pick one; a label of one FOON object ("fork"-like) needs none
     mashed = '{"label": "potato", "states": ["mashed"]}'
