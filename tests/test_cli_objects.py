@@ -115,3 +115,16 @@ def test_file_breaking_a_rule_is_one_error(tmp_path, capsys, command, option, ca
     assert err.startswith(f"foonlogic: error: {bad}{says}"), err
     assert len(err.splitlines()) <= 2 and len(err) < 600
     assert not (tmp_path / "run.rrd").exists()
+
+
+def test_syntax_error_on_a_long_line_quotes_around_it(tmp_path, capsys):
+    bad = tmp_path / "goal.json"
+    bad.write_text('[{"label": "' + "tea" * 400_000 + '" "states": []}]')
+    code, out, err = _run(capsys, ["retrieve", "--foon", FOON, "--goal", bad,
+                                   "--kitchen", KITCHEN])
+    assert code == 1 and out == ""
+    first, shown = err.splitlines()
+    assert first == (f"foonlogic: error: {bad}:1: not valid JSON: Expecting ',' delimiter "
+                     "(column 1200015)")
+    assert shown.startswith("    …") and shown.endswith('" "states": []}]')
+    assert len(shown) < 220
