@@ -142,7 +142,7 @@ def read_goal_arg(text: str) -> ObjectsFile:
         if os.sep in text or (os.altsep and os.altsep in text) \
                 or text.endswith((".json", ".txt")):
             raise ObjectsError(f"no such goal file: {shorten(text)}") from None
-        label = check_label(text, "--goal")
+        label = check_label(text.strip(), "--goal")
         return ObjectsFile("--goal", (Node(label),), is_list=False, label_only=frozenset({0}))
     if not goals.items:
         raise ObjectsError(f"{goals.name}: holds no goal (an empty list); give at least one")

@@ -538,32 +538,56 @@ def read_goals(source: os.PathLike | str) -> tuple[list[KitchenItem], bool]:
 
 
 def _text_of(source: os.PathLike | str) -> tuple[str, str]:
+    """The text of the file ``source`` names (or ``source`` itself, inline), and its name.
+
+    A FIFO or a character device is read too, to :data:`MAX_FILE_BYTES`
+    (``--kitchen <(jq ... kitchen.json)`` passes ``/dev/fd/63``); a folder
+    is an error.
+    """
     path = Path(source)
     try:
-        is_file = path.is_file()
+        is_dir = path.is_dir()
+        readable = not is_dir and path.exists()
     except (OSError, ValueError):  # an inline text too long for a file name, or with a NUL
-        is_file = False
-    if is_file:
-        size = path.stat().st_size
-        if size > MAX_FILE_BYTES:
-            raise ObjectsError(f"{path}: {size / 2**20:.1f} MiB is more than a goal or kitchen "
-                               f"file may hold ({MAX_FILE_BYTES // 2**20} MiB)")
-        try:
-            raw = path.read_bytes()
-        except OSError as exc:
-            raise ObjectsError(f"cannot read {path}: {exc.strerror or exc}") from None
-        try:
-            return raw.decode("utf-8-sig"), str(path)
-        except UnicodeDecodeError as exc:
-            n = raw.count(b"\n", 0, exc.start) + 1
-            line = raw.split(b"\n")[n - 1].rstrip(b"\r").decode("utf-8", errors="replace")
-            raise FoonSyntaxError(str(path), n, shorten(line),
-                                  f"not UTF-8 text (byte 0x{raw[exc.start]:02x} at offset "
-                                  f"{exc.start}); save the file as UTF-8") from None
-    if isinstance(source, str) and (source.lstrip().startswith(("{", "["))
-                                    or _INLINE_FOON.match(source) or "\n" in source):
+        is_dir = readable = False
+    if is_dir and not (isinstance(source, str) and _looks_inline(source)):
+        raise ObjectsError(f"{path} is a folder, not a goal or kitchen file")
+    if readable:
+        return _decoded(_read_bounded(path), str(path)), str(path)
+    if isinstance(source, str) and _looks_inline(source):
         return source, "<inline>"
     raise NoSuchObjectsFile(f"no such file: {shorten(str(source))}")
+
+
+def _looks_inline(text: str) -> bool:
+    return text.lstrip().startswith(("{", "[")) or bool(_INLINE_FOON.match(text)) or "\n" in text
+
+
+def _read_bounded(path: Path) -> bytes:
+    """The bytes of ``path``, refused past :data:`MAX_FILE_BYTES` (read no further)."""
+    too_big = ObjectsError(f"{path}: more than a goal or kitchen file may hold "
+                           f"({MAX_FILE_BYTES // 2**20} MiB)")
+    try:
+        if path.is_file() and path.stat().st_size > MAX_FILE_BYTES:
+            raise too_big
+        with open(path, "rb") as f:
+            raw = f.read(MAX_FILE_BYTES + 1)
+    except OSError as exc:
+        raise ObjectsError(f"cannot read {path}: {exc.strerror or exc}") from None
+    if len(raw) > MAX_FILE_BYTES:
+        raise too_big
+    return raw
+
+
+def _decoded(raw: bytes, name: str) -> str:
+    try:
+        return raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        n = raw.count(b"\n", 0, exc.start) + 1
+        line = raw.split(b"\n")[n - 1].rstrip(b"\r").decode("utf-8", errors="replace")
+        raise FoonSyntaxError(name, n, shorten(line),
+                              f"not UTF-8 text (byte 0x{raw[exc.start]:02x} at offset "
+                              f"{exc.start}); save the file as UTF-8") from None
 
 
 def _parse_blocks(text: str, name: str) -> tuple[list[Node], set[int]]:

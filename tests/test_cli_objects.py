@@ -128,3 +128,26 @@ def test_syntax_error_on_a_long_line_quotes_around_it(tmp_path, capsys):
                      "(column 1200015)")
     assert shown.startswith("    …") and shown.endswith('" "states": []}]')
     assert len(shown) < 220
+
+
+def test_kitchen_from_a_pipe_and_a_folder_refused(tmp_path, capsys):
+    import os
+    import threading
+
+    fifo = tmp_path / "kitchen.fifo"          # what --kitchen <(...) passes: /dev/fd/N
+    os.mkfifo(fifo)
+
+    def feed() -> None:
+        with open(fifo, "wb") as f:
+            f.write(KITCHEN.read_bytes())
+    writer = threading.Thread(target=feed, daemon=True)
+    writer.start()
+    code, out, err = _run(capsys, ["retrieve", "--foon", FOON, "--goal", GOAL,
+                                   "--kitchen", fifo, "--json"])
+    writer.join(timeout=10)
+    assert code == 0, err
+    assert json.loads(out)["found"] is True
+    code, out, err = _run(capsys, ["retrieve", "--foon", FOON, "--goal", GOAL,
+                                   "--kitchen", tmp_path])
+    assert code == 1 and out == ""
+    assert err == f"foonlogic: error: {tmp_path} is a folder, not a goal or kitchen file\n"
