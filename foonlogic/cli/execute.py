@@ -82,7 +82,8 @@ def _add_run_options(p: argparse.ArgumentParser, *, main_job: bool) -> None:
     p.add_argument("--interactive", action="store_true",
                    help="ask a person at this terminal to do the human's steps "
                         "(answers: done / failed / skip; another answer is asked again, up to "
-                        "10 times at a terminal and 3 when the input is not one, then the run "
+                        f"{InteractiveHuman.TERMINAL_TRIES} times at a terminal and "
+                        f"{InteractiveHuman.PIPE_TRIES} when the input is not one, then the run "
                         "stops with an error, as when the input ends)")
     p.add_argument("--log", dest="save", default=None, metavar="PATH",
                    help="where to write the recording (same as --save); an existing file is "
