@@ -156,7 +156,12 @@ command -v "$PYTHON" >/dev/null 2>&1 || die "no $PYTHON on PATH (set PYTHON=/pat
 "$PYTHON" -c 'import sys; sys.exit(sys.version_info < (3, 10))' \
     || die "$PYTHON is $("$PYTHON" -V 2>&1 || echo 'not a working Python'); foonlogic needs Python 3.10 or newer"
 
-wanted=("${BUILD_DEPS[@]}")
+# Run-time tools: graphviz draws task trees (retrieve/plan --svg/--png), Chromium
+# runs the explorer's browser tests (driven by playwright, which never
+# downloads a browser of its own), DejaVu fonts for both.
+RUNTIME_DEPS=(graphviz chromium fonts-dejavu-core)
+
+wanted=("${BUILD_DEPS[@]}" "${RUNTIME_DEPS[@]}")
 # Debian's own python3 needs python3-venv for `-m venv` and python3-dev for
 # the headers janus-swi compiles against; other interpreters bring both.
 "$PYTHON" -c 'import venv, ensurepip' >/dev/null 2>&1 || wanted+=(python3-venv)
@@ -305,7 +310,8 @@ venv_ok() {
         && "$VENV/bin/python" -c '
 import importlib.util, sys
 sys.exit(any(importlib.util.find_spec(m) is None
-             for m in ("foonlogic", "janus_swi", "pyswip", "numpy", "rerun", "pytest")))' 2>/dev/null
+             for m in ("foonlogic", "janus_swi", "pyswip", "numpy", "rerun", "pytest",
+                       "starlette", "uvicorn", "graphviz", "playwright")))' 2>/dev/null
 }
 
 if venv_ok; then

@@ -10,6 +10,7 @@ prints that plan (and draws the table as a bar chart with ``--plot``).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import sys
 from pathlib import Path
 from typing import Any
@@ -19,7 +20,7 @@ from ..objects_io import read_goals, read_objects
 from ..retrieval import (choose_human_steps, describe_missing, goal_nodes, plan_text, retrieve,
                          success_table, task_trees)
 from ..weights import load_profile
-from .argtypes import human_steps, positive_number, unit_interval
+from .argtypes import human_steps, output_file, positive_number, unit_interval
 from .common import CommandError, add_foon_option, open_kb, print_json
 from .progress import progress_bar
 
@@ -64,6 +65,14 @@ def _common_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--max-human-steps", type=int, default=None, metavar="K",
                    help="--human-steps auto: the most steps the human will take")
     p.add_argument("--json", action="store_true", help="print the results as JSON")
+    draw = p.add_argument_group(
+        "drawing the task tree (one goal; object nodes green, motion nodes coloured by "
+        "performer: robot blue, human orange)")
+    for fmt, what in (("dot", "graphviz DOT text (needs nothing installed)"),
+                      ("svg", "SVG, drawn by graphviz"), ("png", "PNG, drawn by graphviz")):
+        draw.add_argument(f"--{fmt}", metavar=f"OUT.{fmt}", default=None, type=_drawing_file,
+                          help=f"also write the task tree as {what}; '-' for stdout "
+                               "(default: not drawn)")
 
 
 def register(sub) -> None:
@@ -105,6 +114,50 @@ def register(sub) -> None:
     p.set_defaults(func=cmd_plan)
 
 
+def _drawing_file(text: str):
+    return text if text == "-" else output_file(text)
+
+
+def _drawings(args) -> list[tuple[str, Any]]:
+    """The (format, path) pairs asked for with --dot/--svg/--png, checked before any work."""
+    out = [(fmt, getattr(args, fmt)) for fmt in ("dot", "svg", "png")
+           if getattr(args, fmt, None) is not None]
+    if sum(1 for _, p in out if p == "-") > 1:
+        raise CommandError("only one of --dot/--svg/--png can write to stdout ('-')")
+    if any(p == "-" for _, p in out) and args.json:
+        raise CommandError("--json prints on stdout: write the drawing to a file, not '-'")
+    if out and getattr(args, "method", None) == "all":
+        raise CommandError("--dot/--svg/--png draw one task tree: not with --method all")
+    if any(fmt != "dot" for fmt, _ in out):
+        from ..viz.tree_graph import graphviz_available
+        if not graphviz_available():
+            raise CommandError("--svg and --png need graphviz's dot program (Debian package "
+                               "graphviz, installed by scripts/setup.sh); --dot needs nothing")
+    return out
+
+
+def _draw(drawings, trees: list) -> None:
+    """Write the drawings of the one tree in ``trees`` (nothing for a tree not found)."""
+    from ..viz.tree_graph import render_tree
+
+    if not drawings:
+        return
+    if len(trees) != 1:
+        raise CommandError("--dot/--svg/--png draw one task tree: give one goal")
+    tree = trees[0]
+    if not tree.found:
+        print(f"no task tree for {tree.goal}: nothing drawn", file=sys.stderr)
+        return
+    for fmt, path in drawings:
+        try:
+            written = render_tree(tree, path, fmt)
+        except (OSError, ValueError) as exc:
+            raise CommandError(f"cannot write {path}: {getattr(exc, 'strerror', None) or exc}") \
+                from None
+        if written is not None:
+            print(f"wrote {written}", file=sys.stderr)
+
+
 def _load(args):
     goals, is_list = read_goals(args.goal)
     kitchen = read_objects(args.kitchen)
@@ -123,6 +176,7 @@ def _progress(n: int, desc: str):
 def cmd_retrieve(args) -> int:
     if args.limit < 1:
         raise CommandError("--limit must be at least 1")
+    drawings = _drawings(args)
     kb, goals, is_list, kitchen, robot, human = _load(args)
     results: list[Any] = []
     bar = _progress(len(goals), "retrieving")
@@ -152,22 +206,38 @@ def cmd_retrieve(args) -> int:
         if bar is not None:
             bar.close()
     found = all(_found(r) for r in results)
+    if drawings and len(goals) != 1:
+        raise CommandError("--dot/--svg/--png draw one task tree: give one goal")
     if args.json:
         out = [[t.to_json() for t in r] if isinstance(r, list) else r.to_json() for r in results]
         print_json(out if is_list else out[0])
     else:
-        for i, r in enumerate(results):
-            if i:
-                print()
-            if isinstance(r, list):
-                if r and r[0].found:
-                    print(f"{len(r)} task tree(s) for {r[0].goal}"
-                          + (" (the first {})".format(args.limit) if len(r) >= args.limit else ""))
-                for j, t in enumerate(r, start=1):
-                    print((f"#{j} " if t.found else "") + plan_text(t))
-            else:
-                print(plan_text(r))
+        _text_out(drawings, _print_results, results, args)
+    _draw(drawings, results)
     return 0 if found else EXIT_NO_TREE
+
+
+def _text_out(drawings, fn, *a) -> None:
+    """Run ``fn`` printing on stdout, or on stderr when a drawing goes to stdout."""
+    if any(p == "-" for _, p in drawings):
+        with contextlib.redirect_stdout(sys.stderr):
+            fn(*a)
+    else:
+        fn(*a)
+
+
+def _print_results(results, args) -> None:
+    for i, r in enumerate(results):
+        if i:
+            print()
+        if isinstance(r, list):
+            if r and r[0].found:
+                print(f"{len(r)} task tree(s) for {r[0].goal}"
+                      + (" (the first {})".format(args.limit) if len(r) >= args.limit else ""))
+            for j, t in enumerate(r, start=1):
+                print((f"#{j} " if t.found else "") + plan_text(t))
+        else:
+            print(plan_text(r))
 
 
 def _found(r) -> bool:
@@ -175,9 +245,12 @@ def _found(r) -> bool:
 
 
 def cmd_plan(args) -> int:
+    drawings = _drawings(args)
     kb, goals, is_list, kitchen, robot, human = _load(args)
     if args.plot and is_list and len(goals) > 1:
         raise CommandError("--plot draws one table: give one goal")
+    if drawings and len(goals) != 1:
+        raise CommandError("--dot/--svg/--png draw one task tree: give one goal")
     outputs = []
     found = True
     for goal in goals:
@@ -217,28 +290,33 @@ def cmd_plan(args) -> int:
                for goal, table, m, tree in outputs]
         print_json(out if is_list else out[0])
     else:
-        for i, (goal, table, m, tree) in enumerate(outputs):
-            if i:
-                print()
-            if not table:
-                print(plan_text(tree))
-                continue
-            print(f"success table for {tree.goal} (M = human steps):")
-            print(f"  {'M':>3}  {'success':>10}  {'steps':>5}  units")
-            for t in table:
-                mark = "  <- chosen" if t.human_steps == m else ""
-                print(f"  {t.human_steps:>3}  {_pct(t.success_probability):>10}  "
-                      f"{len(t.steps):>5}  {' '.join(map(str, t.units))}{mark}")
-            if args.human_steps == "auto":
-                print(f"chosen M = {m} (epsilon {args.epsilon}, target {args.target}"
-                      + (f", at most {args.max_human_steps} human steps"
-                         if args.max_human_steps is not None else "") + ")")
-            else:
-                print(f"M = {m} (as asked)")
-            print(plan_text(tree))
-        if args.plot:
-            print(f"wrote {args.plot}", file=sys.stderr)
+        _text_out(drawings, _print_plans, outputs, args)
+    _draw(drawings, [tree for _, _, _, tree in outputs])
     return 0 if found else EXIT_NO_TREE
+
+
+def _print_plans(outputs, args) -> None:
+    for i, (goal, table, m, tree) in enumerate(outputs):
+        if i:
+            print()
+        if not table:
+            print(plan_text(tree))
+            continue
+        print(f"success table for {tree.goal} (M = human steps):")
+        print(f"  {'M':>3}  {'success':>10}  {'steps':>5}  units")
+        for t in table:
+            mark = "  <- chosen" if t.human_steps == m else ""
+            print(f"  {t.human_steps:>3}  {_pct(t.success_probability):>10}  "
+                  f"{len(t.steps):>5}  {' '.join(map(str, t.units))}{mark}")
+        if args.human_steps == "auto":
+            print(f"chosen M = {m} (epsilon {args.epsilon}, target {args.target}"
+                  + (f", at most {args.max_human_steps} human steps"
+                     if args.max_human_steps is not None else "") + ")")
+        else:
+            print(f"M = {m} (as asked)")
+        print(plan_text(tree))
+    if args.plot:
+        print(f"wrote {args.plot}", file=sys.stderr)
 
 
 def _pct(p: float) -> str:
