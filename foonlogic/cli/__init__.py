@@ -26,6 +26,7 @@ COMMAND_MODULES = [
     "generalize",
     "analyze",
     "motion",
+    "explore",
 ]
 
 
