@@ -8,6 +8,7 @@ neighbourhoods are then answered from memory, without a Prolog query.
 
 Examples
 --------
+>>> from foonlogic.kb import EXAMPLES
 >>> kb = KnowledgeBase([EXAMPLES / "weighted" / "tea_fig7_1.txt"])
 >>> index = FoonIndex(kb)
 >>> [o["text"] for o in index.search("tea cup", level=1)]
