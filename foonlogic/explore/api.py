@@ -343,12 +343,8 @@ async def retrieve_tree(request: Request) -> Response:
             or not 0 < timeout <= 60:
         raise ApiError(400, f"'timeout' must be a number of seconds from 0 to 60, not {timeout!r}")
     try:
-        tree = retrieve(ex.kb, goal, kitchen, method=method, level=level, robot=robot,
-                        human_steps=m, timeout=float(timeout))
-        table = []
-        if tree.found and body.get("table", True) and method == "optimal":
-            table = success_table(ex.kb, goal, kitchen, level=level, robot=robot,
-                                  timeout=float(timeout), max_human_steps="best")
+        tree, table = _tree_and_table(ex, goal, kitchen, method, level, robot, m,
+                                      float(timeout), bool(body.get("table", True)))
     except UnknownLabelError as exc:
         raise ApiError(404, str(exc), nearest=list(getattr(exc, "nearest", ()) or ())) from None
     except QueryLimitError as exc:
@@ -358,6 +354,32 @@ async def retrieve_tree(request: Request) -> Response:
     if fmt != "json":
         return _drawing(tree, fmt)
     return JSONResponse(tree_json(tree, table))
+
+
+def _tree_and_table(ex: Explorer, goal, kitchen, method, level, robot, m, timeout, want_table):
+    """The tree asked for and the success table (Fig. 7.5), the table computed once.
+
+    With the optimal method the table's row M is the best tree with M
+    human steps, so the tree is taken from it (for ``auto``, the row
+    :func:`~foonlogic.retrieval.choose_human_steps` picks, as
+    :func:`~foonlogic.retrieval.retrieve` does); otherwise, and when the
+    table is empty (no tree: retrieval says what is missing) or shorter
+    than M, the tree comes from :func:`~foonlogic.retrieval.retrieve`.
+    """
+    from ..retrieval import choose_human_steps
+
+    if method == "optimal" and (want_table or m == "auto"):
+        table = success_table(ex.kb, goal, kitchen, level=level, robot=robot, timeout=timeout,
+                              max_human_steps="best")
+        if table and m == "auto":
+            return table[choose_human_steps(table)], (table if want_table else [])
+        if table and m < len(table):
+            return table[m], table
+    else:
+        table = []
+    tree = retrieve(ex.kb, goal, kitchen, method=method, level=level, robot=robot,
+                    human_steps=m, timeout=timeout)
+    return tree, (table if want_table and tree.found else [])
 
 
 def tree_json(tree, table) -> dict:

@@ -101,6 +101,7 @@ const STYLE = [
       "color": "#fff", "width": 120, "height": 30 } },
   { selector: "node.robot", style: { "background-color": COLOURS.robot } },
   { selector: "node.human", style: { "background-color": COLOURS.human } },
+  { selector: "node.undone", style: { "background-color": "#999", "border-width": 3, "border-color": COLOURS.motion } },
   { selector: "node.focus", style: { "border-width": 4, "border-color": COLOURS.focus } },
   { selector: "node.goal", style: { "border-width": 4, "border-color": COLOURS.goal } },
   { selector: "node:selected", style: { "overlay-opacity": 0.15 } },
@@ -404,11 +405,26 @@ async function showRun(name) {
   const table = el("table", { class: "table" }, el("tr", {}, ...["step", "motion", "performer", "planned", "attempts", "outcome"].map((h) => el("th", { text: h }))));
   for (const s of r.steps) table.append(el("tr", {}, el("td", { text: s.step }), el("td", { text: s.motion }),
     el("td", { text: s.performer }), el("td", { text: s.planned_performer }), el("td", { text: s.attempts }), el("td", { text: s.outcome })));
+  const props = r.properties || {};
+  const settings = ["robot", "human_steps", "seed", "policy", "retries", "method", "level"]
+    .filter((k) => props[k] !== undefined && props[k] !== null).map((k) => `${k} ${props[k]}`).join(" · ");
+  const graph = el("div", { id: "run-graph", class: "graph" });
   box.replaceChildren(
     el("h3", { text: name }),
-    el("div", {}, el("b", { text: `status: ${r.status}` }), el("span", { class: "muted", text: `  goal: ${objectText(r.plan.goal)}` })),
+    el("div", {}, el("b", { id: "run-status", text: `status: ${r.status}` }),
+       el("span", { class: "muted", text: `  goal: ${objectText(r.plan.goal)}; planned success ${pct(r.plan.success_probability)}` })),
+    el("div", { class: "muted", text: settings }),
     table,
-    el("p", { class: "muted", text: `Replay it in rerun's viewer: foonlogic replay ${r.recording || name} --serve` }));
+    ...(r.left && r.left.length ? [el("p", { text: `left undone: ${r.left.map((x) => `${x.step}. ${x.motion} (${x.why})`).join(", ")}` })] : []),
+    el("p", { class: "muted", text: `Replay it in rerun's viewer: foonlogic replay ${r.recording || name} --serve` }),
+    graph);
+  const outcome = Object.fromEntries(r.steps.map((s) => [s.step, s]));
+  if (state.runCy) state.runCy.destroy();
+  state.runCy = makeGraph(graph, r.plan.graph, (n) => {
+    if (n.kind !== "motion") return n.goal ? ["goal"] : [];
+    const s = outcome[n.step];
+    return [s ? s.performer : n.performer, s && s.outcome !== "done" ? "undone" : "done"];
+  });
 }
 
 // -- start -----------------------------------------------------------------------------------
