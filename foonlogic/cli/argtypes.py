@@ -19,7 +19,7 @@ import argparse
 from pathlib import Path
 
 __all__ = ["whole_number", "unit_interval", "positive_number", "fraction", "human_steps",
-           "output_file"]
+           "output_file", "plot_file"]
 
 
 def _number(text: str, kind=float):
@@ -85,4 +85,12 @@ def output_file(text: str) -> Path:
     folder = path.parent
     if not folder.is_dir():
         raise argparse.ArgumentTypeError(f"no such folder for {text}: {folder}")
+    return path
+
+
+def plot_file(text: str) -> Path:
+    """A plot to write: an :func:`output_file` named ``.png`` or ``.svg`` (the format it gets)."""
+    path = output_file(text)
+    if path.suffix.lower() not in (".png", ".svg"):
+        raise argparse.ArgumentTypeError(f"a plot is written as .png or .svg, not {path.name!r}")
     return path

@@ -11,7 +11,7 @@ from ..experiment import METHODS, plot_successes, random_search
 from ..generalize import compression_stats, generalize, load_categories
 from ..similarity import SOURCES, get_source, most_similar
 from ..similarity.overrides import load_overrides
-from .argtypes import fraction, unit_interval
+from .argtypes import fraction, plot_file, unit_interval
 from .common import CommandError, add_cache_options, add_foon_option, open_kb, print_json
 from .progress import progress_bar
 
@@ -99,6 +99,9 @@ def register(sub) -> None:
                         "none; expand at --threshold and write -o)")
     p.add_argument("--csv", metavar="OUT.csv", default=None,
                    help="also save the --table rows as CSV (default: no CSV)")
+    p.add_argument("--plot", metavar="OUT.png", default=None, type=plot_file,
+                   help="with --table: also draw total nodes per level against the threshold, "
+                        "the unexpanded FOON dotted (.png or .svg; default: no plot)")
     p.add_argument("--json", action="store_true", help="print the figures as JSON (default: text)")
     add_cache_options(p)
     p.set_defaults(func=cmd_expand)
@@ -301,6 +304,8 @@ def _stats_rows(kb):
 def cmd_expand(args) -> int:
     if args.table is None and not args.output:
         raise CommandError("expand needs -o OUT.txt (or --table T ... for a table)")
+    if args.plot and args.table is None:
+        raise CommandError("--plot draws the --table: give --table T ...")
     src = source_from_args(args)
     kb = open_kb(args.paths or None, args.cache_dir)
     try:
@@ -317,6 +322,17 @@ def cmd_expand(args) -> int:
                     w.writeheader()
                     for r in rows:
                         w.writerow(r.to_json())
+            if args.plot:
+                from ..viz.level_plots import plot_expansion_table
+                try:
+                    plot_expansion_table(rows, args.plot,
+                                         regular={s.level: s for s in _stats_rows(kb)},
+                                         title=f"FOON-EXP ({src.name}) of {len(kb)} units: "
+                                               "total nodes per level")
+                except (OSError, ValueError) as exc:
+                    raise CommandError(f"cannot write {args.plot}: "
+                                       f"{getattr(exc, 'strerror', None) or exc}") from None
+                print(f"wrote {args.plot}", file=sys.stderr)
             if args.json:
                 print_json([r.to_json() for r in rows])
                 return 0

@@ -12,7 +12,7 @@ from ..engine.base import ensure_swipl_on_path, kb_dir
 from ..errors import FoonError
 from ..kb import KnowledgeBase, LoadReport
 from .common import CommandError, add_cache_options, foon_paths, load_cached, print_json
-from .argtypes import output_file
+from .argtypes import output_file, plot_file
 from .progress import file_progress
 
 __all__ = ["register"]
@@ -31,6 +31,9 @@ def register(sub) -> None:
                    help="load every good file and report every bad one, each on stderr as "
                         "file:line: reason (and in the JSON with --json); exit status 1 if any "
                         "failed")
+    p.add_argument("--plot", metavar="OUT.png", default=None, type=plot_file,
+                   help="also draw object, motion and total nodes per level as a bar chart "
+                        "(.png or .svg; default: no plot)")
     add_cache_options(p)
     p.set_defaults(func=cmd_stats)
 
@@ -132,6 +135,16 @@ def cmd_stats(args) -> int:
         for level, s in levels.items():
             print(f"{level:<7}{s['object_nodes']:>14}{s['motion_nodes']:>14}"
                   f"{s['total_nodes']:>13}{s['units']:>8}")
+    if args.plot:
+        from ..viz.level_plots import plot_level_stats
+        names = (Path(report.files[0]).name if len(report.files) == 1
+                 else f"{len(report.files)} files")
+        try:
+            plot_level_stats(levels, args.plot, title=f"FOON size per level ({names})")
+        except (OSError, ValueError) as exc:
+            raise CommandError(f"cannot write {args.plot}: {getattr(exc, 'strerror', None) or exc}") \
+                from None
+        print(f"wrote {args.plot}", file=sys.stderr)
     _report_failures(report)
     return 1 if errors else 0
 
