@@ -118,6 +118,17 @@ def test_neighbourhood_matches_the_knowledge_base(server, foons, level):
     assert d2 == d
 
 
+def test_neighbourhood_limit_keeps_the_totals(server):
+    bowl = quote(json.dumps({"label": "bowl"}))
+    _, full = _json(server.get(f"/api/neighbourhood?object={bowl}&level=1"))
+    status, cut = _json(server.get(f"/api/neighbourhood?object={bowl}&level=1&limit=2"))
+    assert status == 200 and full["used_by_total"] > 2
+    assert (len(cut["made_by"]), len(cut["used_by"])) == (min(2, full["made_by_total"]), 2)
+    assert cut["used_by"] == full["used_by"][:2]
+    assert (cut["made_by_total"], cut["used_by_total"]) == (full["made_by_total"],
+                                                            full["used_by_total"])
+
+
 def test_unit_has_provenance_with_urls(server):
     _, d = _json(server.get(f"/api/neighbourhood?object={quote(json.dumps(WHIPPED))}"))
     uid = d["made_by"][0]["id"]

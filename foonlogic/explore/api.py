@@ -229,14 +229,16 @@ async def neighbourhood(request: Request) -> Response:
     ex = _explorer(request)
     if request.method == "POST":
         body = await _body(request)
-        obj, level = body.get("object"), body.get("level")
+        obj, level, limit = body.get("object"), body.get("level"), body.get("limit")
     else:
-        obj, level = request.query_params.get("object"), request.query_params.get("level")
+        q = request.query_params
+        obj, level, limit = q.get("object"), q.get("level"), q.get("limit")
     if obj is None:
         raise ApiError(400, "give the 'object': {\"label\", \"states\", \"ingredients\"}")
     level = _level(level)
+    limit = None if limit is None else _int(limit, "limit", 0, 1, 100_000)
     node = _known(ex, _node(obj), level)
-    return JSONResponse(ex.index.neighbourhood(node, level))
+    return JSONResponse(ex.index.neighbourhood(node, level, limit))
 
 
 async def unit(request: Request) -> Response:
@@ -465,7 +467,7 @@ def _plain(value):
 ENDPOINTS = [
     ("GET", "/api/summary", "sizes per level, sources with their URLs, kitchens, robot profiles"),
     ("GET", "/api/objects?q=TEXT&level=1|2|3&limit=N", "objects whose text contains TEXT"),
-    ("GET", "/api/neighbourhood?object=JSON&level=1|2|3",
+    ("GET", "/api/neighbourhood?object=JSON&level=1|2|3[&limit=N]",
      "the units that make the object and those that use it, with their graph (POST: the "
      "same as a JSON body)"),
     ("GET", "/api/units/ID", "one unit in the JSON export's schema, with source URLs"),

@@ -166,21 +166,25 @@ class FoonIndex:
     def _with_urls(self, d: dict) -> dict:
         return {**d, "source_urls": {f: self.urls.get(f, []) for f in d.get("sources") or ()}}
 
-    def neighbourhood(self, node: Node, level: int) -> dict:
+    def neighbourhood(self, node: Node, level: int, limit: int | None = None) -> dict:
         """The units that make ``node`` and the units that use it, at ``level``.
 
         Returns ``{"object", "level", "made_by": [Unit], "used_by": [Unit],
-        "graph": {"nodes", "edges"}}``; the graph is bipartite, object
-        nodes ``o…`` (``focus`` marks ``node``) and motion nodes ``u<id>``,
-        edges input -> motion -> output.
+        "made_by_total", "used_by_total", "graph": {"nodes", "edges"}}``;
+        with ``limit`` only the first ``limit`` units of each side are given
+        (the totals say how many there are).  The graph is bipartite,
+        object nodes ``o…`` (``focus`` marks ``node``) and motion nodes
+        ``u<id>``, edges input -> motion -> output.
         """
         lv = self.levels[level]
         key = node.at_level(level)
-        made = [self._with_urls(lv.units[u]) for u in lv.made_by.get(key, ())]
-        used = [self._with_urls(lv.units[u]) for u in lv.used_by.get(key, ())]
+        made_ids, used_ids = lv.made_by.get(key, []), lv.used_by.get(key, [])
+        made = [self._with_urls(lv.units[u]) for u in made_ids[:limit]]
+        used = [self._with_urls(lv.units[u]) for u in used_ids[:limit]]
         units = {u["id"]: u for u in [*made, *used]}
         return {"object": self.describe(key, level), "level": level,
                 "made_by": made, "used_by": used,
+                "made_by_total": len(made_ids), "used_by_total": len(used_ids),
                 "graph": self._graph(list(units.values()), key, level)}
 
     def _graph(self, units: list[dict], focus: Node, level: int) -> dict:

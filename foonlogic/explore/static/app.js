@@ -183,6 +183,18 @@ function layered(cy) {
   if (cy.zoom() > 1.2) { cy.zoom(1.2); cy.center(); }
 }
 
+/* A tall graph gets a tall box (the page scrolls), so that its labels stay readable. */
+function fitHeight(cy, box) {
+  const bb = cy.elements().boundingBox();
+  const want = Math.min(1800, Math.max(360, Math.ceil(bb.h * 0.9 + 40)));
+  if (want > box.clientHeight) {
+    box.style.height = `${want}px`;
+    cy.resize();
+    cy.fit(undefined, 20);
+    if (cy.zoom() > 1.2) { cy.zoom(1.2); cy.center(); }
+  }
+}
+
 /* The shown graph as a standalone SVG document (positions as on screen). */
 function graphSvg(cy) {
   const bb = cy.elements().boundingBox({ includeLabels: true });
@@ -232,6 +244,7 @@ function exportPng(cy, name) { download(name, cy.png({ output: "blob", bg: "#fff
 
 // -- browse -----------------------------------------------------------------------------------
 
+const HOOD_LIMIT = 40;           // units per side drawn; the totals are always said
 let searchSeq = 0;
 async function search(text, list, info, pick) {
   const seq = ++searchSeq;
@@ -251,14 +264,16 @@ async function search(text, list, info, pick) {
 async function showNeighbourhood(obj) {
   state.focus = obj;
   const data = await api(`/api/neighbourhood?object=${encodeURIComponent(JSON.stringify(
-    { label: obj.label, states: obj.states, ingredients: obj.ingredients }))}&level=${state.level}`);
+    { label: obj.label, states: obj.states, ingredients: obj.ingredients }))}&level=${state.level}&limit=${HOOD_LIMIT}`);
   const focus = data.object;
   $("#graph-title").replaceChildren(el("span", { text: `Level ${data.level}: ` }), objectView(focus));
   if (state.cy) state.cy.destroy();
   state.cy = makeGraph($("#graph"), data.graph, (n) => (n.focus ? ["focus"] : []));
   const objects = data.graph.nodes.filter((n) => n.kind === "object").length;
   $("#graph-info").textContent = `${data.graph.nodes.length} nodes: ${objects} objects, ` +
-    `${data.graph.nodes.length - objects} motions; made by ${data.made_by.length} unit(s), used by ${data.used_by.length}. ` +
+    `${data.graph.nodes.length - objects} motions; made by ${data.made_by_total} unit(s), used by ${data.used_by_total}` +
+    (data.made_by_total > data.made_by.length || data.used_by_total > data.used_by.length
+      ? ` (the first ${HOOD_LIMIT} of each shown)` : "") + ". " +
     "Click a motion for the unit, an object to move there.";
   state.units = Object.fromEntries([...data.made_by, ...data.used_by].map((u) => [u.id, u]));
   state.cy.on("tap", "node", (ev) => {
@@ -325,6 +340,7 @@ async function retrieveTree(ev) {
 
 function clearTree() {
   state.tree = null;
+  $("#tree-graph").style.height = "";
   if (state.treeCy) { state.treeCy.destroy(); state.treeCy = null; }
   $("#steps").replaceChildren(); $("#table tbody").replaceChildren();
   $("#missing").classList.remove("shown");
@@ -359,6 +375,7 @@ function showTree(t) {
     el("span", { text: ` (${t.method}, level ${t.level}${human})` }));
   state.treeCy = makeGraph($("#tree-graph"), t.graph, (n) =>
     n.kind === "motion" ? [n.performer] : (n.goal ? ["goal"] : []));
+  fitHeight(state.treeCy, $("#tree-graph"));
   t.units.forEach((s) => {
     $("#steps").append(el("li", {},
       el("span", { class: `performer-${s.performer}`, text: `${s.performer} ${pct(s.success_rate)}` }), " ",
