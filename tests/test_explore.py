@@ -443,3 +443,26 @@ def test_recordings_tab_shows_steps_and_outcomes(page):
     assert "status: done" in page.inner_text("#run")
     assert page.locator("#run table tr").count() == 1 + 8
     assert "foonlogic replay" in page.inner_text("#run")
+
+
+@pytest.mark.parametrize("content, message", [
+    (None, "no such kitchen file"),
+    ('{"label": ', "not valid JSON"),
+])
+def test_bad_kitchen_option_fails_before_serving(tmp_path, capsys, content, message):
+    from foonlogic.cli import main
+
+    path = tmp_path / "k.json"
+    if content is not None:
+        path.write_text(content)
+    assert main(["explore", "--kitchen", str(path), "--port", "0"]) == 1
+    out, err = capsys.readouterr()
+    assert message in err and out == ""                 # no URL: nothing was served
+
+
+def test_bad_port_is_a_usage_error(capsys):
+    from foonlogic.cli import main
+
+    with pytest.raises(SystemExit) as exc:
+        main(["explore", "--port", "70000"])
+    assert exc.value.code == 2 and "a port is from 0 to 65535" in capsys.readouterr().err

@@ -61,6 +61,7 @@ def register(sub) -> None:
 def cmd_explore(args) -> int:
     from ..explore.api import Explorer, bundled_kitchens, bundled_robots, create_app
     from ..explore.server import ServeError, announce, bind, is_loopback, serve
+    from ..objects_io import read_objects
     from ..weights import profile_path
 
     kitchens = bundled_kitchens()
@@ -68,6 +69,7 @@ def cmd_explore(args) -> int:
         path = Path(k)
         if not path.is_file():
             raise CommandError(f"no such kitchen file: {k}")
+        read_objects(path)                       # a damaged file fails now, naming its line
         kitchens[path.stem] = path
     robots = bundled_robots()
     for r in args.robot:
