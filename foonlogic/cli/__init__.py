@@ -30,6 +30,7 @@ COMMAND_MODULES = [
     "generalize",
     "analyze",
     "motion",
+    "explore",
 ]
 
 

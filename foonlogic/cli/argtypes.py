@@ -19,7 +19,7 @@ import argparse
 from pathlib import Path
 
 __all__ = ["whole_number", "unit_interval", "positive_number", "fraction", "human_steps",
-           "output_file", "bind_address"]
+           "output_file", "bind_address", "plot_file"]
 
 
 def _number(text: str, kind=float):
@@ -104,3 +104,11 @@ def bind_address(text: str) -> str:
         return check(text)
     except ServeError as exc:
         raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def plot_file(text: str) -> Path:
+    """A plot to write: an :func:`output_file` named ``.png`` or ``.svg`` (the format it gets)."""
+    path = output_file(text)
+    if path.suffix.lower() not in (".png", ".svg"):
+        raise argparse.ArgumentTypeError(f"a plot is written as .png or .svg, not {path.name!r}")
+    return path
