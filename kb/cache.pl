@@ -1,6 +1,7 @@
 :- module(foon_cache,
           [ load_foon_cached/2,         % +Paths, +CacheFile
             load_foon_cached/3,         % +Paths, +CacheFile, -How
+            load_foon_cached/4,         % +Paths, +CacheFile, -How, +Options
             save_foon_cache/2,          % +Paths, +CacheFile
             foon_cache_valid/2,         % +Paths, +CacheFile
             foon_cache_key/2            % +Paths, -Key
@@ -10,7 +11,8 @@
 :- use_module(library(lists), [member/2]).
 :- use_module(library(error), [must_be/2]).
 :- use_module(store).
-:- use_module(merge, [load_foon_file/1, foon_files/2, foon_file_sha/2]).
+:- use_module(merge, [load_foon_file/4, foon_files/2, foon_file_sha/2]).
+:- use_module(library(option), [option/3]).
 :- use_module(levels, [foon_stats/2]).
 :- use_module(schema, [foon_level/1]).
 
@@ -55,12 +57,18 @@ cache_format(2).
 
 %!  load_foon_cached(+Paths, +CacheFile) is det.
 %!  load_foon_cached(+Paths, +CacheFile, -How) is det.
+%!  load_foon_cached(+Paths, +CacheFile, -How, +Options) is det.
 %
 %   Loads Paths (a FOON file or folder, or a list of them) into the
 %   current store, from CacheFile when it is a valid cache of Paths and
 %   the store is empty.  How is `cache` when the cache was used and
 %   `sources` when the files were read; in the latter case a store that
 %   was empty is saved to CacheFile for next time.
+%
+%   Options: `strict(true)` as for load_foon/2 (a cache of files that
+%   gave warnings is then not used: the files are read and the first
+%   warning is raised).  The warnings of loading (load_warning/3) are
+%   kept in the cache.
 %
 %   @error syntax_error(foon(Reason)) for a malformed file (nothing is
 %          cached then); see load_foon/1.
@@ -70,26 +78,36 @@ cache_format(2).
 load_foon_cached(Paths, CacheFile) :-
     load_foon_cached(Paths, CacheFile, _).
 
-load_foon_cached(Paths0, CacheFile, How) :-
+load_foon_cached(Paths, CacheFile, How) :-
+    load_foon_cached(Paths, CacheFile, How, []).
+
+load_foon_cached(Paths0, CacheFile, How, Options) :-
     must_be(atom, CacheFile),
+    must_be(list, Options),
+    option(strict(Strict), Options, false),
     paths_(Paths0, Paths),
     current_store(S),
     foon_cache_key(Paths, Key),
     (   store_empty_(S)
-    ->  (   load_cache_(S, CacheFile, Key)
+    ->  (   load_cache_(S, CacheFile, Key),
+            \+ ( Strict == true, S:load_warning(_, _, _) )
         ->  How = cache
-        ;   load_paths_(Paths),
+        ;   store_clear(S),
+            load_paths_(Paths, Options),
             save_(S, Key, CacheFile),
             How = sources
         )
-    ;   load_paths_(Paths),
+    ;   load_paths_(Paths, Options),
         How = sources
     ).
 
-% as load_foon/1 on each path, without its messages (Python calls this)
-load_paths_(Paths) :-
+% as load_foon/2 on each path, without its messages (Python calls this);
+% with strict(true) a cache holding warnings is not used: the files are
+% read, and the first warning is the error
+
+load_paths_(Paths, Options) :-
     forall(( member(P, Paths), foon_files(P, Fs), member(F, Fs) ),
-           load_foon_file(F)).
+           load_foon_file(F, _, _, Options)).
 
 %!  save_foon_cache(+Paths, +CacheFile) is det.
 %
@@ -133,7 +151,8 @@ foon_cache_key(Paths0, key(Format, Version, Code, Files)) :-
     current_prolog_flag(version, Version),
     findall(F, ( member(P, Paths), foon_files(P, Fs), member(F, Fs) ), Files0),
     maplist(file_stamp_, Files0, Files),
-    findall(Stamp, ( member(M, [foon_reader, foon_merge, foon_store, foon_schema]),
+    findall(Stamp, ( member(M, [foon_reader, foon_json_reader, foon_merge, foon_store,
+                                foon_schema]),
                      module_property(M, file(MF)),
                      file_stamp_(MF, Stamp) ), Code).
 

@@ -1,21 +1,27 @@
 :- module(foon_merge,
           [ load_foon/1,                % +FileOrDir
+            load_foon/2,                % +FileOrDir, +Options
             load_foon_file/1,           % +File
             load_foon_file/2,           % +File, -NewUnits
             load_foon_file/3,           % +File, -NewUnits, -Status
+            load_foon_file/4,           % +File, -NewUnits, -Status, +Options
             unit_source_line/3,         % ?Unit, ?File, ?Line
             foon_file_sha/2,            % +File, -Sha
             foon_files/2,               % +FileOrDir, -Files
+            foon_files/3,               % +FileOrDir, -Files, -Skipped
+            foon_path_problem/2,        % +Path, -Problem
             commit_parsed/3,            % +File, +Parsed, -NewUnits
             unit_level_key/3            % +Level, +Unit, -Key
           ]).
 :- use_module(library(apply), [maplist/3, maplist/2, foldl/4]).
 :- use_module(library(lists), [member/2, max_list/2, nth1/3]).
 :- use_module(library(error), [must_be/2, existence_error/2]).
+:- use_module(library(option), [option/3]).
+:- use_module(library(assoc), [empty_assoc/1, get_assoc/3, put_assoc/4]).
 :- use_module(library(crypto), [crypto_file_hash/3]).
 :- use_module(store).
 :- use_module(schema, [node_key/3]).
-:- use_module(reader, [foon_fold/4]).
+:- use_module(reader, [foon_fold/5, foon_file_format/2]).
 
 /** <module> Merging FOON files into a universal FOON
 
@@ -60,29 +66,56 @@ label if no other label holds it already, otherwise the next free id.
 */
 
 %!  load_foon(+FileOrDir) is det.
+%!  load_foon(+FileOrDir, +Options) is det.
 %
-%   Loads a FOON file, or every `*.txt` file of a folder in sorted order,
-%   into the current store.  Each file is atomic: if one fails, the
-%   files before it stay loaded and the failing one adds nothing.  A file
-%   loaded before is skipped if unchanged and replaced if changed (see
-%   load_foon_file/3); both print an informational message.
+%   Loads a FOON file, or every FOON file of a folder (its `*.txt`
+%   files and its `*.json` files that hold a unit list, in sorted
+%   order), into the current store.  Each file is atomic: if one fails,
+%   the files before it stay loaded and the failing one adds nothing.  A
+%   file loaded before is skipped if unchanged and replaced if changed
+%   (see load_foon_file/3); both print an informational message.
+%
+%   Degenerate units (no motion, no outputs) are skipped and a file that
+%   looks cut off is noted, each with a warning (print_message/2, and
+%   load_warning/3); so is a `*.txt` or `*.json` entry of a folder that
+%   is not a regular file (a FIFO, a device, a broken or looping link).
+%   Options: `strict(true)` makes every such warning an error.
 %
 %   @error syntax_error(foon(Reason)) with context foon_source(File,
 %          Line, Text) for malformed input.
-%   @error existence_error(source_sink, Path) if Path does not exist.
+%   @error existence_error(source_sink, Path) if Path does not exist;
+%          with context foon_path(Problem) if it is not a file one can
+%          read (foon_path_problem/2).
 
 load_foon(Path) :-
-    foon_files(Path, Files),
-    maplist(load_noting_, Files).
+    load_foon(Path, []).
 
-load_noting_(File) :-
-    load_foon_file(File, New, Status),
+load_foon(Path, Options) :-
+    must_be(list, Options),
+    option(strict(Strict), Options, false),
+    must_be(boolean, Strict),
+    foon_files(Path, Files, Skipped),
+    forall(member(F-Problem, Skipped),
+           (   Strict == true
+           ->  path_error_(F, Problem)
+           ;   print_message(warning, foon_warning(F, 0, skipped_entry(Problem)))
+           )),
+    maplist(load_noting_(Options), Files).
+
+load_noting_(Options, File) :-
+    load_foon_file(File, New, Status, Options),
     (   Status == loaded
     ->  true
     ;   print_message(informational, foon_load(File, New, Status))
+    ),
+    (   Status == unchanged
+    ->  true
+    ;   current_store(S),
+        forall(S:load_warning(File, Line, Reason),
+               print_message(warning, foon_warning(File, Line, Reason)))
     ).
 
-:- multifile prolog:message//1.
+:- multifile prolog:message//1, prolog:message_context//1.
 
 prolog:message(foon_load(File, _, unchanged)) -->
     [ '~w: unchanged since it was loaded, 0 new units'-[File] ].
@@ -90,32 +123,134 @@ prolog:message(foon_load(File, New, reloaded(Removed))) -->
     [ '~w: changed since it was loaded, reloaded: ~D new units, ~D removed'-
       [File, New, Removed] ].
 
-%!  foon_files(+FileOrDir, -Files:list(atom)) is det.
-%
-%   Files is [FileOrDir] for a file and the sorted `*.txt` files of a
-%   folder (not recursing).
-%
-%   @error existence_error(source_sink, Path) if Path does not exist.
+prolog:message_context(foon_path(Problem)) -->
+    { problem_text_(Problem, Text) },
+    [ nl, '  ~w'-[Text] ].
 
-foon_files(Path0, Files) :-
+%!  foon_files(+FileOrDir, -Files:list(atom)) is det.
+%!  foon_files(+FileOrDir, -Files:list(atom), -Skipped:list) is det.
+%
+%   Files is [FileOrDir] for a file and, for a folder (not recursing),
+%   its sorted `*.txt` files and its `*.json` files that hold a FOON
+%   unit list (a `*.json` that holds something else, such as a kitchen,
+%   is no FOON file of the folder).  Skipped lists, as `Path-Problem`
+%   pairs, the `*.txt` and `*.json` entries that are not regular files
+%   (foon_path_problem/2).
+%
+%   @error existence_error(source_sink, Path) if Path does not exist;
+%          with context foon_path(Problem) if it is there but is no
+%          file one can read.
+
+foon_files(Path, Files) :-
+    foon_files(Path, Files, _).
+
+foon_files(Path0, Files, Skipped) :-
     must_be(atom, Path0),
     absolute_file_name(Path0, Path, [file_errors(fail), access(exist),
                                      file_type(directory)]),
     exists_directory(Path),
     !,
-    directory_files(Path, Entries),
-    findall(F, ( member(E, Entries),
-                 file_name_extension(_, txt, E),
-                 directory_file_path(Path, E, F),
-                 exists_file(F)
-               ), Files0),
-    msort(Files0, Files).
-foon_files(Path0, [Path]) :-
+    directory_files(Path, Entries0),
+    msort(Entries0, Entries),
+    foldl(folder_entry_(Path), Entries, []-[], Files0-Skipped0),
+    msort(Files0, Files),
+    msort(Skipped0, Skipped).
+foon_files(Path0, [Path], []) :-
     (   absolute_file_name(Path0, Path, [file_errors(fail), access(read)]),
         exists_file(Path)
     ->  true
-    ;   existence_error(source_sink, Path0)
+    ;   foon_path_problem(Path0, Problem),
+        (   Problem == missing
+        ->  existence_error(source_sink, Path0)
+        ;   path_error_(Path0, Problem)
+        )
     ).
+
+folder_entry_(Dir, E, Fs0-Ss0, Fs-Ss) :-
+    (   file_name_extension(_, Ext0, E),
+        downcase_atom(Ext0, Ext),
+        memberchk(Ext, [txt, json]),
+        directory_file_path(Dir, E, F)
+    ->  (   exists_file(F)
+        ->  (   Ext == txt
+            ->  Fs = [F|Fs0]
+            ;   json_foon_file_(F)
+            ->  Fs = [F|Fs0]
+            ;   Fs = Fs0
+            ),
+            Ss = Ss0
+        ;   exists_directory(F)
+        ->  Fs = Fs0, Ss = Ss0
+        ;   foon_path_problem(F, Problem),
+            Fs = Fs0, Ss = [F-Problem|Ss0]
+        )
+    ;   Fs = Fs0, Ss = Ss0
+    ).
+
+% a *.json of a folder is a FOON when it holds a list whose first item
+% has a key of a unit ("input_nodes", "motion_node", "output_nodes")
+
+json_foon_file_(F) :-
+    catch(setup_call_cleanup(
+              open(F, read, In, [encoding(octet)]),
+              peek_string(In, 4096, Head),
+              close(In)),
+          _, fail),
+    split_string(Head, "", " \t\r\n\xEF\\xBB\\xBF\", [Trimmed]),
+    sub_string(Trimmed, 0, 1, _, "["),
+    sub_string(Trimmed, 1, _, 0, Rest0),
+    split_string(Rest0, "", " \t\r\n", [Rest]),
+    sub_string(Rest, 0, 1, _, "{"),
+    once(( member(Key, ["\"input_nodes\"", "\"motion_node\"", "\"output_nodes\""]),
+           sub_string(Head, _, _, _, Key) )).
+
+%!  foon_path_problem(+Path, -Problem) is det.
+%
+%   Problem says why Path is not a file the reader can read: `missing`
+%   (nothing of that name), `not_regular` (a FIFO, a device or a socket,
+%   which reading could block on or never finish), `link_loop` (a
+%   symbolic link that leads back to itself), `dangling_link(Target)` (a
+%   symbolic link to nothing), `folder` or `unreadable` (no permission);
+%   `none` if it is a readable regular file.
+
+foon_path_problem(Path, Problem) :-
+    must_be(atom, Path),
+    (   exists_file(Path)
+    ->  (   access_file(Path, read) -> Problem = none ; Problem = unreadable )
+    ;   exists_directory(Path)
+    ->  Problem = folder
+    ;   access_file(Path, exist)
+    ->  Problem = not_regular
+    ;   catch(read_link(Path, Target, _), _, fail)
+    ->  Problem = dangling_link(Target)
+    ;   file_directory_name(Path, Dir),
+        file_base_name(Path, Base),
+        catch(directory_files(Dir, Entries), _, fail),
+        memberchk(Base, Entries)
+    ->  Problem = link_loop
+    ;   Problem = missing
+    ).
+
+path_error_(Path, Problem) :-
+    (   Problem == not_regular
+    ->  Formal = domain_error(regular_file, Path)
+    ;   Problem == unreadable
+    ->  Formal = permission_error(open, source_sink, Path)
+    ;   Formal = existence_error(source_sink, Path)
+    ),
+    throw(error(Formal, foon_path(Problem))).
+
+problem_text_(not_regular, "it is not a regular file (a FIFO, a device or a socket); FOON files are read from regular files").
+problem_text_(link_loop, "it is a symbolic link that leads back to itself (a loop of links)").
+problem_text_(dangling_link(T), Text) :-
+    format(string(Text), "it is a symbolic link to ~w, which does not exist", [T]).
+problem_text_(folder, "it is a folder").
+problem_text_(unreadable, "it cannot be read (no permission)").
+problem_text_(missing, "no such file or folder").
+
+:- multifile foon_reader:reason_/3.
+foon_reader:reason_(skipped_entry(Problem), "not read: ~w", [Text]) :-
+    problem_text_(Problem, Text).
 
 %!  load_foon_file(+File) is det.
 %!  load_foon_file(+File, -NewUnits:integer) is det.
@@ -143,17 +278,24 @@ load_foon_file(File) :-
 load_foon_file(File, New) :-
     load_foon_file(File, New, _).
 
-load_foon_file(File0, New, Status) :-
+load_foon_file(File, New, Status) :-
+    load_foon_file(File, New, Status, []).
+
+load_foon_file(File0, New, Status, Options) :-
+    must_be(list, Options),
+    option(strict(Strict), Options, false),
+    must_be(boolean, Strict),
     foon_files(File0, [File]),
     current_store(S),
     foon_file_sha(File, Sha),
-    (   S:source_hash(File, Sha)
+    (   S:source_hash(File, Sha),
+        \+ ( Strict == true, S:load_warning(File, _, _) )
     ->  New = 0,
         Status = unchanged
     ;   S:source_file(File, _)
-    ->  transaction(reload_(S, File, Sha, New, Removed)),
+    ->  transaction(reload_(S, File, Sha, Strict, New, Removed)),
         Status = reloaded(Removed)
-    ;   transaction(load_(S, File, Sha, New)),
+    ;   transaction(load_(S, File, Sha, Strict, New)),
         Status = loaded
     ).
 
@@ -165,16 +307,17 @@ load_foon_file(File0, New, Status) :-
 foon_file_sha(File, Sha) :-
     crypto_file_hash(File, Sha, [algorithm(sha1), encoding(octet)]).
 
-load_(S, File, Sha, New) :-
+load_(S, File, Sha, Strict, New) :-
     retractall(S:level_cache(_, _)),
-    foon_fold(File, commit_item_(S, File), n(0, 0), n(Count, New)),
+    retractall(S:load_warning(File, _, _)),
+    foon_fold(File, commit_item_(S, File), n(0, 0), n(Count, New), [strict(Strict)]),
     source_count_(S, File, Count),
     assertz(S:source_hash(File, Sha)).
 
 % reload_(+S, +File, +Sha, -New, -Removed): forget what File gave, read
 % it again, then drop the units and origin files nobody holds any more
 
-reload_(S, File, Sha, New, Removed) :-
+reload_(S, File, Sha, Strict, New, Removed) :-
     findall(U-F, S:unit_origin(U, F, _, File), Pairs0),
     sort(Pairs0, Pairs),
     findall(O, S:origin_file(O, _, File), Origins),
@@ -183,7 +326,7 @@ reload_(S, File, Sha, New, Removed) :-
     retractall(S:source_file(File, _)),
     retractall(S:source_url(File, _)),
     retractall(S:source_hash(File, _)),
-    load_(S, File, Sha, New),
+    load_(S, File, Sha, Strict, New),
     forall(member(U-F, Pairs), drop_source_(S, U, F)),
     findall(U, ( member(U-_, Pairs), \+ S:unit_source(U, _) ), Orphans0),
     sort(Orphans0, Orphans),
@@ -208,6 +351,7 @@ remove_unit_(S, U) :-
     retractall(S:object_goal(U, _, _)),
     retractall(S:object_recipe(U, _, _, _)),
     retractall(S:unit_time(U, _, _)),
+    retractall(S:unit_intervals(U, _)),
     retractall(S:unit_weight(U, _, _)),
     retractall(S:unit_starred(U)),
     forall(member(L, [1, 2, 3]), unclass_(S, L, U)).
@@ -237,6 +381,8 @@ commit_item_(S, File, origin_file(F, Count), N, N) :-
     ).
 commit_item_(S, _File, origin_url(F, Url), N, N) :-
     add_url_(S, F, Url).
+commit_item_(S, File, warning(Line, Reason), N, N) :-
+    assertz(S:load_warning(File, Line, Reason)).
 commit_item_(S, File, unit(M, I, O, X), n(C0, New0), n(C, New)) :-
     C is C0 + 1,
     commit_unit_(S, File, unit(M, I, O, X), New0, New).
@@ -344,6 +490,7 @@ object_key_(Level, obj(Node, _), Key) :- node_key(Level, Node, Key).
 assert_unit_(S, U, Motion, Inputs, Outputs, X) :-
     assertz(S:unit(U, Motion)),
     (   memberchk(time(A, B), X) -> assertz(S:unit_time(U, A, B)) ; true ),
+    (   memberchk(intervals(Ps), X) -> assertz(S:unit_intervals(U, Ps)) ; true ),
     (   memberchk(weight(P, R), X) -> assertz(S:unit_weight(U, P, R)) ; true ),
     (   memberchk(starred, X) -> assertz(S:unit_starred(U)) ; true ),
     (   memberchk(id(MId), X) -> true ; MId = none ),
@@ -363,12 +510,23 @@ assert_object_(S, U, Role, P, L, Ss, Is, X) :-
     (   memberchk(id(OId), X) -> true ; OId = none ),
     label_id_(S, object, L, OId),
     (   memberchk(state_ids(Pairs), X) -> true ; Pairs = [] ),
+    first_ids_(Pairs, Ids),
     forall(member(St, Ss),
            ( state_name_(St, SL),
-             (   memberchk(SL-SId, Pairs) -> true ; SId = none ),
+             (   get_assoc(SL, Ids, SId) -> true ; SId = none ),
              label_id_(S, state, SL, SId)
            )),
     forall(member(I, Is), label_id_(S, object, I, none)).
+
+% first_ids_(+Pairs, -Assoc): the first id hint of every state label
+% (an assoc, so that an object of many states costs n log n, not n^2)
+
+first_ids_(Pairs, Ids) :-
+    empty_assoc(Ids0),
+    foldl(first_id_, Pairs, Ids0, Ids).
+
+first_id_(L-Id, A0, A) :-
+    (   get_assoc(L, A0, _) -> A = A0 ; put_assoc(L, A0, Id, A) ).
 
 state_name_(St, L) :-
     (   atom(St) -> L = St ; compound_name_arity(St, L, 1) ).

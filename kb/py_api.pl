@@ -114,6 +114,12 @@ error_dict(error(syntax_error(foon(Reason)), foon_source(File, Line, Text)), D) 
     format(string(Code), "~q", [Reason]),
     D = _{type: foon_syntax, path: File, line: Line, text: Text,
           reason: Msg, code: Code, message: Msg}.
+error_dict(error(Formal, foon_path(Problem)), D) :-
+    formal_path_(Formal, Path),
+    !,
+    message_(error(Formal, foon_path(Problem)), Msg),
+    term_string_(Problem, P),
+    D = _{type: foon_path, path: Path, problem: P, message: Msg}.
 error_dict(error(existence_error(Kind, What), _), D) :- !,
     term_string_(What, W),
     message_(error(existence_error(Kind, What), _), Msg),
@@ -125,6 +131,10 @@ error_dict(error(Formal, Ctx), D) :- !,
     D = _{type: Type, formal: F, message: Msg}.
 error_dict(E, _{type: exception, message: Msg}) :-
     message_(E, Msg).
+
+formal_path_(domain_error(_, P), P).
+formal_path_(existence_error(_, P), P).
+formal_path_(permission_error(_, _, P), P).
 
 term_string_(T, S) :- ( atom(T) ; string(T) ), !, atom_string(T, S).
 term_string_(T, S) :- format(string(S), "~q", [T]).
@@ -147,14 +157,24 @@ message_to_codes_(E, Codes) :-
 %
 %   The table of what Python may call.  Other modules add entries.
 
-endpoint(files, Args, Files) :-
+endpoint(files, Args, _{files: Files, skipped: Skipped}) :-
     atom_string(Path, Args.path),
-    foon_files(Path, Files).
-endpoint(load_file, Args, _{path: File, new_units: New, status: St, removed_units: R}) :-
+    foon_files(Path, Files, Skipped0),
+    findall(_{path: F, problem: P, message: M},
+            ( member(F-Problem, Skipped0),
+              term_string_(Problem, P),
+              foon_reason_message(skipped_entry(Problem), M) ),
+            Skipped).
+endpoint(load_file, Args, _{path: File, new_units: New, status: St, removed_units: R,
+                            warnings: Ws}) :-
     atom_string(Path, Args.path),
+    strict_option_(Args, Options),
     foon_files(Path, [File]),
-    load_foon_file(File, New, Status),
-    (   Status = reloaded(R) -> St = reloaded ; St = Status, R = 0 ).
+    load_foon_file(File, New, Status, Options),
+    (   Status = reloaded(R) -> St = reloaded ; St = Status, R = 0 ),
+    file_warnings_(File, Ws).
+endpoint(warnings, _, Ws) :-
+    findall(W, ( source_file(F, _), file_warnings_(F, Ws0), member(W, Ws0) ), Ws).
 endpoint(clear, _, true) :-
     current_store(S),
     store_clear(S).
@@ -193,9 +213,21 @@ endpoint(run_tests, Args, Summary) :-       % {file: F}: the units of F
 endpoint(load_cached, Args, _{how: How, files: Files, units: Units}) :-
     maplist([P, A]>>atom_string(A, P), Args.paths, Paths),
     atom_string(Cache, Args.cache),
-    load_foon_cached(Paths, Cache, How),
+    strict_option_(Args, Options),
+    load_foon_cached(Paths, Cache, How, Options),
     findall(F, source_file(F, _), Files),
     aggregate_all(count, unit(_, _), Units).
+
+strict_option_(Args, [strict(Strict)]) :-
+    (   get_dict(strict, Args, true) -> Strict = true ; Strict = false ).
+
+% file_warnings_(+File, -Dicts): the warnings of loading File, in order
+file_warnings_(File, Ws) :-
+    findall(_{path: File, line: L, message: M, code: C},
+            ( load_warning(File, L, R),
+              foon_reason_message(R, M),
+              format(string(C), "~q", [R]) ),
+            Ws).
 
 object_json_(obj(L), _{label: L}).
 object_json_(obj(L, Ss), _{label: L, states: Js}) :-

@@ -8,6 +8,8 @@
             object_goal/3,              % ?Unit, ?Role, ?Pos
             object_recipe/4,            % ?Unit, ?Role, ?Pos, ?Category
             unit_time/3,                % ?Unit, ?Start, ?End
+            unit_intervals/2,           % ?Unit, ?Pairs
+            load_warning/3,             % ?File, ?Line, ?Reason
             unit_weight/3,              % ?Unit, ?Performer, ?Rate
             unit_starred/1,             % ?Unit
             unit_source/2,              % ?Unit, ?File
@@ -115,6 +117,23 @@ object_recipe(U, R, P, C) :- current_store(S), S:object_recipe(U, R, P, C).
 %   'Assumed').
 
 unit_time(U, A, B) :- current_store(S), S:unit_time(U, A, B).
+
+%!  unit_intervals(?Unit, ?Pairs:list) is nondet.
+%
+%   The unit's time was annotated as several intervals
+%   (`<0:26-0:31,0:33-0:35>`): Pairs lists them as Start-End atoms;
+%   unit_time/3 gives the start of the first and the end of the last.
+
+unit_intervals(U, Ps) :- current_store(S), S:unit_intervals(U, Ps).
+
+%!  load_warning(?File, ?Line, ?Reason) is nondet.
+%
+%   Loading File warned about Reason at Line (0: the file as a whole):
+%   a degenerate unit skipped, a file that looks cut off, a folder entry
+%   that is not a regular file.  foon_reason_message/2 says it in words.
+%   A file's warnings go when it is reloaded.
+
+load_warning(F, L, R) :- current_store(S), S:load_warning(F, L, R).
 
 %!  unit_weight(?Unit, ?Performer, ?Rate:float) is nondet.
 %

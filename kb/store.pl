@@ -30,6 +30,8 @@ The facts are flat, one relation per predicate, unit id first:
     object_goal(U, Role, Pos)                    % a '!' on the object line
     object_recipe(U, Role, Pos, Category)        % recipe-category number
     unit_time(U, Start, End)                     % atoms as annotated
+    unit_intervals(U, Pairs)                     % Start-End pairs, when the
+                                                 % time was several intervals
     unit_weight(U, Performer, Rate)              % weighted motion line
     unit_starred(U)                              % 'pour*' in the file
     unit_source(U, File)                         % one per file it is in
@@ -44,6 +46,8 @@ The facts are flat, one relation per predicate, unit id first:
                                                  % provenance comments of Via
     label_id(Kind, Label, Id)                    % ids for the writer
     label_next(Kind, Id)                         % next free id
+    load_warning(File, Line, Reason)             % what loading File warned
+                                                 % about (a skipped unit, ...)
     next_unit_id(N)
 
 Role is `input` or `output`; Pos counts from 1 within the role.  States is
@@ -63,6 +67,7 @@ store_predicate(object_flag/4).
 store_predicate(object_goal/3).
 store_predicate(object_recipe/4).
 store_predicate(unit_time/3).
+store_predicate(unit_intervals/2).
 store_predicate(unit_weight/3).
 store_predicate(unit_starred/1).
 store_predicate(unit_source/2).
@@ -77,6 +82,7 @@ store_predicate(label_id/3).
 store_predicate(label_next/2).
 store_predicate(next_unit_id/1).
 store_predicate(level_cache/2).
+store_predicate(load_warning/3).
 
 :- dynamic store_registered/1.
 

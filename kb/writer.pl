@@ -2,7 +2,11 @@
           [ write_foon/1,               % +File
             write_foon_stream/1,        % +Stream
             write_foon_json/1,          % +File
+            write_foon_unit_list/1,     % +File
+            write_foon_unit_list_stream/1, % +Stream
             foon_json/1,                % -Dict
+            foon_unit_list/1,           % -List
+            unit_list_dict/2,           % +Unit, -Dict
             unit_dict/2,                % +Unit, -Dict
             node_dict/2,                % ?Node, ?Dict
             state_json/2                % ?State, ?Json
@@ -13,14 +17,21 @@
 :- use_module(store).
 :- use_module(schema).
 :- use_module(merge, [unit_source_line/3]).
+:- use_module(reader, [foon_field_text/2, plain_decimal/2]).
 
 /** <module> Writing a universal FOON: id-dialect text and JSON
 
 write_foon/1 writes the current store in the id dialect, one block per
-distinct (level-3) unit, with the stable ids of label_id/3.  Read back,
-the file gives the same units at all three levels.  The file appears
-whole or not at all: it is written to a temporary file beside it and
-renamed.
+distinct (level-3) unit, with the stable ids of label_id/3 (or, for a
+file named `*.json`, as the JSON unit list of FOON course tools, see
+write_foon_unit_list/1).  Read back, the file gives the same units at all
+three levels, and the text gives the same units, times, weights, flags
+and provenance: reading, writing and reading again is the identity.
+Success rates are written as plain decimals (`0.00001`, never `1.0e-5`),
+a unit without a time gets no time fields, and a path or URL that a
+comment field could not hold as it is is written as a JSON string
+(foon_field_text/2 of `reader.pl`).  The file appears whole or not at
+all: it is written to a temporary file beside it and renamed.
 
 Provenance survives the round trip in comment lines, which other FOON
 tools skip (`reader.pl` reads them back):
@@ -60,10 +71,101 @@ foon_json/1 gives the store as a dict of this schema (version 1):
 
 %!  write_foon(+File) is det.
 %
-%   Writes the current store to File in the id dialect, atomically.
+%   Writes the current store to File in the id dialect, atomically; a
+%   File named `*.json` gets the JSON unit list (write_foon_unit_list/1).
 
 write_foon(File) :-
-    atomic_write_(File, write_foon_stream).
+    must_be(atom, File),
+    (   file_name_extension(_, Ext, File),
+        downcase_atom(Ext, json)
+    ->  atomic_write_(File, write_foon_unit_list_stream)
+    ;   atomic_write_(File, write_foon_stream)
+    ).
+
+%!  write_foon_unit_list(+File) is det.
+%!  write_foon_unit_list_stream(+Out) is det.
+%
+%   Writes foon_unit_list/1 of the current store to File (atomically) or
+%   to stream Out: the JSON unit list of FOON course tools, one unit per
+%   line, which `json_reader.pl` reads back to the same units at all
+%   three levels (times, weights, flags and provenance are not part of
+%   the format).
+
+write_foon_unit_list(File) :-
+    atomic_write_(File, write_foon_unit_list_stream).
+
+write_foon_unit_list_stream(Out) :-
+    format(Out, "[", []),
+    forall(nth_unit_(K, U),
+           ( ( K =:= 1 -> true ; format(Out, ",", []) ),
+             format(Out, "~n", []),
+             unit_list_dict(U, D),
+             json_write_dict(Out, D, [width(0)]) )),
+    format(Out, "~n]~n", []).
+
+nth_unit_(K, U) :-
+    findall(U0, unit(U0, _), Us),
+    nth1_(Us, 1, K, U).
+
+nth1_([U|_], K, K, U).
+nth1_([_|Us], K0, K, U) :- K1 is K0 + 1, nth1_(Us, K1, K, U).
+
+%!  foon_unit_list(-List:list(dict)) is det.
+%
+%   List holds unit_list_dict/2 of every unit of the current store.
+
+foon_unit_list(List) :-
+    findall(D, ( unit(U, _), unit_list_dict(U, D) ), List).
+
+%!  unit_list_dict(+Unit, -Dict) is det.
+%
+%   Dict is Unit in the unit-list form of FOON course tools,
+%   `{"input_nodes", "motion_node", "output_nodes"}`, each object in the
+%   course form `{"label", "states", "ingredients", "container"}`: the
+%   related object of the first `in` state is the container, the
+%   ingredients of an object with a `contains` state are `ingredients`,
+%   every other state is a string as the text dialect writes it
+%   (`"on [cutting board]"`, and `"buttered {butter}"` for ingredients
+%   without a `contains` state).  A starred motion is `"pour*"`.
+
+unit_list_dict(U, _{input_nodes: Ins, motion_node: M, output_nodes: Outs}) :-
+    unit(U, Motion),
+    (   unit_starred(U) -> atom_concat(Motion, '*', M) ; M = Motion ),
+    findall(D, ( unit_object(U, input, _, L, Ss, Is), course_object_(L, Ss, Is, D) ), Ins),
+    findall(D, ( unit_object(U, output, _, L, Ss, Is), course_object_(L, Ss, Is, D) ), Outs).
+
+course_object_(L, Ss, Is, _{label: L, states: States, ingredients: Ingr, container: C}) :-
+    (   Is \== [], \+ memberchk(contains, Ss), Ss = [Carrier|_]
+    ->  Ingr = []                           % written on the state: 'buttered {butter}'
+    ;   Carrier = none, Ingr = Is
+    ),
+    (   member(St, Ss), St = in(C0), St \== Carrier
+    ->  C = C0,
+        container_state_(Ss, St, Rest)
+    ;   C = null,
+        Rest = Ss
+    ),
+    maplist(course_state_(Carrier, Is), Rest, States).
+
+container_state_([], _, []).
+container_state_([S|Ss], C, Rest) :-
+    (   S == C
+    ->  Rest = Ss
+    ;   Rest = [S|Rest1],
+        container_state_(Ss, C, Rest1)
+    ).
+
+course_state_(Carrier, Is, St, Text) :-
+    state_label(St, SL),
+    (   state_relative(St, R)
+    ->  format(string(T0), "~w [~w]", [SL, R])
+    ;   atom_string(SL, T0)
+    ),
+    (   St == Carrier
+    ->  atomic_list_concat(Is, ',', IsText),
+        format(string(Text), "~s {~w}", [T0, IsText])
+    ;   Text = T0
+    ).
 
 %!  write_foon_json(+File) is det.
 %
@@ -108,9 +210,11 @@ atomic_write_(File, Writer) :-
 write_foon_stream(Out) :-
     provenance_files_(Files),
     forall(member(F-N, Files),
-           ( format(Out, "# foonlogic-file:\t~w\t~w~n", [N, F]),
+           ( foon_field_text(F, FT),
+             format(Out, "# foonlogic-file:\t~w\t~s~n", [N, FT]),
              forall(source_url(F, Url),
-                    format(Out, "# foonlogic-url:\t~w\t~w~n", [Url, F])) )),
+                    ( foon_field_text(Url, UT),
+                      format(Out, "# foonlogic-url:\t~s\t~s~n", [UT, FT]) )) )),
     forall(distinct_url_(Url), format(Out, "# Source:\t~w~n", [Url])),
     format(Out, "//~n", []),
     forall(unit(U, _), write_unit_(Out, U)).
@@ -144,15 +248,26 @@ write_unit_(Out, U) :-
     unit(U, Motion),
     forall(unit_source(U, F),
            ( (   unit_source_line(U, F, Line) -> true ; Line = 0 ),
-             format(Out, "# foonlogic-from:\t~w\t~w~n", [Line, F]) )),
+             foon_field_text(F, FT),
+             format(Out, "# foonlogic-from:\t~w\t~s~n", [Line, FT]) )),
     forall(unit_object(U, input, P, L, Ss, Is),
            write_object_(Out, U, input, P, L, Ss, Is)),
     label_id(motion, Motion, MId),
     (   unit_starred(U) -> Star = '*' ; Star = '' ),
-    (   unit_time(U, A, B) -> true ; A = 'Assumed', B = 'Assumed' ),
-    format(Out, "M~w\t~w~w\t~w\t~w", [MId, Motion, Star, A, B]),
+    format(Out, "M~w\t~w~w", [MId, Motion, Star]),
+    (   unit_intervals(U, Pairs)
+    ->  findall(T, ( member(P-Q, Pairs), format(atom(T), "~w-~w", [P, Q]) ), Ts),
+        atomic_list_concat(Ts, ',', TsText),
+        format(Out, "\t<~w>", [TsText])
+    ;   unit_time(U, A, B)
+    ->  format(Out, "\t~w\t~w", [A, B])
+    ;   unit_weight(U, _, _)                % a weight needs times before it
+    ->  format(Out, "\tAssumed\tAssumed", [])
+    ;   true
+    ),
     (   unit_weight(U, Performer, Rate)
-    ->  format(Out, "\t~w\t~w", [Performer, Rate])
+    ->  plain_decimal(Rate, RateText),
+        format(Out, "\t~w\t~s", [Performer, RateText])
     ;   true
     ),
     nl(Out),
@@ -206,7 +321,14 @@ foon_json(_{format: "foonlogic-units", version: 1, files: Files, units: Units}) 
 unit_dict(U, Dict) :-
     unit(U, Motion),
     (   unit_starred(U) -> Starred = true ; Starred = false ),
-    (   unit_time(U, A, B) -> Time = _{start: A, end: B} ; Time = null ),
+    (   unit_time(U, A, B)
+    ->  (   unit_intervals(U, Pairs)
+        ->  findall([P, Q], member(P-Q, Pairs), Is),
+            Time = _{start: A, end: B, intervals: Is}
+        ;   Time = _{start: A, end: B}
+        )
+    ;   Time = null
+    ),
     (   unit_weight(U, Pf, R) -> true ; Pf = null, R = null ),
     unit_sources(U, Sources),
     maplist(source_line_(U), Sources, Lines),

@@ -110,9 +110,9 @@ test(store_not_empty, [How, Exists] == [sources, false]) :-
 test(no_cache_for_a_bad_file, [Caught, Exists] == [true, false]) :-
     work_([], Dir, Cache),
     directory_file_path(Dir, 'bad.txt', Bad),
-    setup_call_cleanup(open(Bad, write, Out), write(Out, "O\tx\nM\tm\n//\n"), close(Out)),
+    setup_call_cleanup(open(Bad, write, Out), write(Out, "O\tx\nS\tin\t[y\n"), close(Out)),
     catch(( load_how_([Dir], Cache, _), Caught = false ),
-          error(syntax_error(foon(no_outputs)), _), Caught = true),
+          error(syntax_error(foon(unbalanced("["))), _), Caught = true),
     ( exists_file(Cache) -> Exists = true ; Exists = false ).
 
 test(missing_path, error(existence_error(source_sink, '/nonexistent/foonlogic.txt'))) :-

@@ -4,6 +4,7 @@
 */
 :- use_module('../kb/foon').
 :- use_module(library(plunit)).
+:- use_module(library(process)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(plunit_support).
@@ -196,19 +197,74 @@ test(bad_file_leaves_store_as_it_was, [Reason, Before] == [two_motions(m(a, []))
 
 test(bad_file_adds_no_source, Files == [F]) :-
     fixture('orange_juice.txt', F),
-    text_file("O\tx\nM\ta\n//\n", Bad),
+    text_file("O\tx\nS\tin\t[y\nM\ta\nO\ty\n//\n", Bad),
     in_store(['orange_juice.txt'],
              ( catch(load_foon(Bad), error(syntax_error(_), _), true),
                findall(S, source_file(S, _), Files) )).
 
-test(folder_stops_at_bad_file, [Ms, Reason] == [[a], no_outputs]) :-
+test(folder_stops_at_bad_file, [Ms, Reason] == [[a], unbalanced("[")]) :-
     one_unit_(a, A), one_unit_(c, C),
-    folder_(['a.txt'-A, 'b.txt'-"O\tx\nM\tb\n//\n", 'c.txt'-C], Dir),
+    folder_(['a.txt'-A, 'b.txt'-"O\tx\nS\tin\t[y\nM\tb\nO\ty\n//\n", 'c.txt'-C], Dir),
     in_store([], ( catch(load_foon(Dir), error(syntax_error(foon(Reason)), _), true),
                    findall(M, unit(_, M), Ms) )).
 
+test(degenerate_unit_skipped, [Ms, Ws] == [[a, c], [w(1, skipped(no_outputs, 1, 3))]]) :-
+    one_unit_(a, A), one_unit_(c, C),
+    folder_(['a.txt'-A, 'b.txt'-"O\tx\nM\tb\n//\n", 'c.txt'-C], Dir),
+    in_store([], ( load_foon(Dir),
+                   findall(M, unit(_, M), Ms),
+                   findall(w(L, R), load_warning(_, L, R), Ws) )).
+
+test(strict_stops_at_degenerate_unit, [Ms, Reason] == [[a], no_outputs]) :-
+    one_unit_(a, A), one_unit_(c, C),
+    folder_(['a.txt'-A, 'b.txt'-"O\tx\nM\tb\n//\n", 'c.txt'-C], Dir),
+    in_store([], ( catch(load_foon(Dir, [strict(true)]), error(syntax_error(foon(Reason)), _),
+                         true),
+                   findall(M, unit(_, M), Ms) )).
+
+test(strict_reloads_a_file_with_warnings, Reason == no_outputs) :-
+    text_file("O\tx\nM\ta\nO\ty\n//\nO\tx\nM\tb\n//\n", T),
+    in_store([T], catch(load_foon(T, [strict(true)]), error(syntax_error(foon(Reason)), _),
+                        true)).
+
+test(reload_drops_old_warnings, Ws == []) :-
+    text_file("O\tx\nM\ta\nO\ty\n//\nO\tx\nM\tb\n//\n", T),
+    in_store([T], ( overwrite_(T, "O\tx\nM\ta\nO\ty\n//\n"),
+                    load_foon(T),
+                    findall(L-R, load_warning(T, L, R), Ws) )).
+
+test(json_file_in_folder, [Ms, Fs] == [[a, j], ['a.txt', 'u.json']]) :-
+    one_unit_(a, A),
+    folder_(['a.txt'-A,
+             'u.json'-"[{\"input_nodes\": [{\"label\": \"x\"}], \"motion_node\": \"j\", \"output_nodes\": [{\"label\": \"y\"}]}]",
+             'kitchen.json'-"[{\"label\": \"x\", \"states\": []}]"], Dir),
+    foon_files(Dir, Files),
+    maplist([F, B]>>file_base_name(F, B), Files, Fs),
+    in_store([], ( load_foon(Dir), findall(M, unit(_, M), Ms) )).
+
+test(fifo_in_folder_skipped, [Fs, Problems] == [['a.txt'], [not_regular]]) :-
+    one_unit_(a, A),
+    folder_(['a.txt'-A], Dir),
+    directory_file_path(Dir, 'p.txt', Fifo),
+    process_create(path(mkfifo), [Fifo], []),
+    sleep(0.05),
+    foon_files(Dir, Files, Skipped),
+    maplist([F, B]>>file_base_name(F, B), Files, Fs),
+    findall(P, member(_-P, Skipped), Problems).
+
+test(path_problems, Ps == [not_regular, dangling_link(nowhere), link_loop, missing]) :-
+    tmp_file(links, D), make_directory(D),
+    directory_file_path(D, dangling, L1), directory_file_path(D, loop1, L2),
+    directory_file_path(D, loop2, L3), directory_file_path(D, none, L4),
+    link_file(nowhere, L1, symbolic), link_file(loop2, L2, symbolic),
+    link_file(loop1, L3, symbolic),
+    maplist(foon_path_problem, ['/dev/zero', L1, L2, L4], Ps).
+
+test(special_file_error, Problem == not_regular) :-
+    catch(load_foon('/dev/zero'), error(domain_error(regular_file, _), foon_path(Problem)), true).
+
 test(store_usable_after_failure, N == 4) :-
-    text_file("O\tx\nM\ta\n//\n", Bad),
+    text_file("O\tx\nS\tin\t[y\nM\ta\nO\ty\n//\n", Bad),
     one_unit_(fine, Good), text_file(Good, GoodF),
     in_store(['orange_juice.txt'],
              ( catch(load_foon(Bad), error(syntax_error(_), _), true),
@@ -302,10 +358,10 @@ test(urls_replaced, Urls == ['http://new.example']) :-
                     load_foon_file(T),
                     findall(U, source_url(T, U), Urls) )).
 
-test(bad_new_content_leaves_store_as_it_was, [Reason, Before] == [no_outputs, After]) :-
+test(bad_new_content_leaves_store_as_it_was, [Reason, Before] == [unbalanced("["), After]) :-
     units_text_([a, b], T0), text_file(T0, T),
     in_store([T], ( store_snapshot(Before),
-                    overwrite_(T, "O\tx\nM\ta\n//\n"),
+                    overwrite_(T, "O\tx\nS\tin\t[y\nM\ta\nO\ty\n//\n"),
                     catch(load_foon(T), error(syntax_error(foon(Reason)), _), true),
                     store_snapshot(After) )).
 

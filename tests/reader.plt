@@ -19,6 +19,18 @@ text_error_(Text, Reason-Line-Shown) :-
           error(syntax_error(foon(Reason)), foon_source(_, Line, Shown)),
           true).
 
+% the error a text raises when read with strict(true)
+strict_error_(Text, Reason-Line-Shown) :-
+    text_file(Text, F),
+    catch(( read_foon(F, _, [strict(true)]), Reason = none, Line = 0, Shown = "" ),
+          error(syntax_error(foon(Reason)), foon_source(_, Line, Shown)),
+          true).
+
+% the units and warnings of a text
+text_warnings_(Text, Units, Ws) :-
+    text_file(Text, F),
+    read_foon(F, foon(Units, _), [warnings(Ws)]).
+
 bytes_error_(Bytes, Reason-Line) :-
     bytes_file(Bytes, F),
     catch(( read_foon(F, _), Reason = none, Line = 0 ),
@@ -101,8 +113,8 @@ test(source_lines_any_case, Urls == ['https://example.org/videos/tea.mp4',
     fixture('extras.txt', P),
     read_foon(P, foon(_, Urls)).
 
-test(rates_as_floats, Rs == [1.0, 0.0, 0.5, 0.1]) :-
-    findall(R, ( member(T, ["1", "0", "0.50", "1e-1"]),
+test(rates_as_floats, Rs == [1.0, 0.0, 0.5, 0.5, 0.1]) :-
+    findall(R, ( member(T, ["1", "0", "0.50", ".5", "0.1"]),
                  format(string(Text), "O\tx\nM\tm\t1\t2\tp\t~w\nO\ty\n//\n", [T]),
                  parse_text(Text, foon([unit(_, _, _, X)], _)),
                  memberchk(weight(p, R), X) ), Rs).
@@ -149,14 +161,14 @@ test(state_before_object, E == state_before_object-1-"S\twhole") :-
 test(state_after_end, E == state_before_object-5-"S\tcut") :-
     text_error_("O\ta\nM\tm\nO\tb\n//\nS\tcut\n", E).
 
-test(unit_without_motion, E == no_motion-3-"//") :-
-    text_error_("O\tonion\nS\twhole\n//\n", E).
+test(unit_without_motion_strict, E == no_motion-3-"//") :-
+    strict_error_("O\tonion\nS\twhole\n//\n", E).
 
-test(unit_without_outputs, E == no_outputs-3-"//") :-
-    text_error_("O\tonion\nM\tchop\n//\n", E).
+test(unit_without_outputs_strict, E == no_outputs-3-"//") :-
+    strict_error_("O\tonion\nM\tchop\n//\n", E).
 
-test(unit_without_outputs_at_end_of_file, E == no_outputs-2-"(end of file)") :-
-    text_error_("O\tonion\nM\tchop\n", E).
+test(unit_without_outputs_at_end_of_file_strict, E == no_outputs-2-"(end of file)") :-
+    strict_error_("O\tonion\nM\tchop\n", E).
 
 test(motion_before_inputs, E == motion_before_inputs-1-"M\tmix") :-
     text_error_("M\tmix\nO\tbowl\n//\n", E).
@@ -191,6 +203,13 @@ test(rate_not_a_number, all(R == [bad_rate("abc"), bad_rate("nan"), bad_rate("in
     format(string(Text), "O1\tbowl\t0\nM1\tmix\t0:01\t0:02\trobot\t~w\nO1\tbowl\t0\n//\n", [T]),
     text_error_(Text, R-2-_).
 
+test(rate_not_plain_decimal, all(R == [bad_rate("1e-1"), bad_rate("0b1"), bad_rate("1r2"),
+                                        bad_rate("0'a"), bad_rate("1."), bad_rate("\u0661"),
+                                        bad_rate("\uFF11"), bad_rate("0x1"), bad_rate("+1")])) :-
+    member(T, ["1e-1", "0b1", "1r2", "0'a", "1.", "\u0661", "\uFF11", "0x1", "+1"]),
+    format(string(Text), "O1\tbowl\t0\nM1\tmix\t0:01\t0:02\trobot\t~w\nO1\tbowl\t0\n//\n", [T]),
+    text_error_(Text, R-2-_).
+
 test(rate_out_of_range, all(R == [rate_out_of_range("1.5"), rate_out_of_range("-0.1"), rate_out_of_range("2")])) :-
     member(T, ["1.5", "-0.1", "2"]),
     format(string(Text), "O1\tbowl\t0\nM1\tmix\t0:01\t0:02\trobot\t~w\nO1\tbowl\t0\n//\n", [T]),
@@ -203,7 +222,8 @@ test(id_not_a_number, all(E == [bad_id("O", "1x")-1, bad_id("S", "q")-2, bad_id(
     text_error_(Text, R-Line-_),
     E = R-Line.
 
-test(non_text_bytes, all(E == [non_text-1, non_text-1, non_text-1, non_text-2, non_text-1])) :-
+test(non_text_bytes, all(E == [control_character(0)-1, non_text-1, non_text-1,
+                               control_character(27)-2, control_character(127)-1])) :-
     member(Bytes, [ [0'O, 9, 0'b, 0, 0'w, 10],               % NUL
                     [0'O, 9, 0'c, 0xE8, 0'm, 0'e, 10],        % Latin-1, not UTF-8
                     [0'O, 9, 0'b, 0xC0, 0xAF, 10],            % overlong UTF-8
@@ -213,6 +233,17 @@ test(non_text_bytes, all(E == [non_text-1, non_text-1, non_text-1, non_text-2, n
 
 test(non_text_names_the_line, Text == "O\tbwl") :-
     bytes_file([0'O, 9, 0'b, 0, 0'w, 0'l, 10], F),
+    catch(read_foon(F, _), error(syntax_error(foon(control_character(0))), foon_source(_, 1, Text)),
+          true).
+
+test(bidi_controls_rejected, all(R == [control_character(0x202E), control_character(0x2066),
+                                       control_character(0x200F)])) :-
+    member(C, [0x202E, 0x2066, 0x200F]),
+    format(string(Text), "O\tab~cc\nM\tm\nO\tb\n//\n", [C]),
+    text_error_(Text, R-1-_).
+
+test(latin1_shown_without_bad_bytes, Text == "O\tcrme") :-
+    bytes_file([0'O, 9, 0'c, 0'r, 0xE8, 0'm, 0'e, 10], F),
     catch(read_foon(F, _), error(syntax_error(foon(non_text)), foon_source(_, 1, Text)), true).
 
 test(unknown_line, all(E == [unknown_line-2-"hello world", unknown_line-1-"\tO\tbowl",
@@ -278,8 +309,8 @@ test(same_units_as_read_foon, Us1 == Us2) :-
     foon_fold(P, [I, L0, L]>>( I = unit(_, _, _, _) -> L0 = [I|L] ; L0 = L ), Us2, []).
 
 test(units_before_the_error_are_seen,
-     [Seen, Reason] == [[a], no_outputs]) :-
-    text_file("O\tx\nM\ta\nO\ty\n//\nO\tx\nM\tb\n//\n", F),
+     [Seen, Reason] == [[a], unbalanced("[")]) :-
+    text_file("O\tx\nM\ta\nO\ty\n//\nO\tx\nS\tin\t[b\nM\tb\n//\n", F),
     nb_setval(fold_seen, []),
     catch(foon_fold(F, [I, A, A]>>( I = unit(M, _, _, _)
                                    -> nb_getval(fold_seen, S0), append(S0, [M], S1),
@@ -343,3 +374,199 @@ test(state_after_origins_is_an_error, error(syntax_error(foon(state_before_objec
     parse_text("# foonlogic-from:\t4\t/d/a.txt\nS\twhole\n", _).
 
 :- end_tests(read_foon_provenance_comments).
+
+:- begin_tests(read_foon_quirks).
+
+% the variants of real FOON data (issue 10): every one is read
+
+test(unit_without_outputs_skipped, [Ms, Ws] == [[a, c], [warning(5, skipped(no_outputs, 5, 7))]]) :-
+    text_warnings_("O\tx\nM\ta\nO\ty\n//\nO\ttongs\nM\tpick-and-place\n//\nO\tx\nM\tc\nO\tz\n//\n",
+                   Us, Ws),
+    findall(M, member(unit(M, _, _, _), Us), Ms).
+
+test(unit_without_motion_skipped, [Ms, Ws] == [[a, c], [warning(5, skipped(no_motion, 5, 8))]]) :-
+    text_warnings_("O\tx\nM\ta\nO\ty\n//\nO\tegg\nO\tegg\nS\tcracked\n//\nO\tx\nM\tc\nO\tz\n//\n",
+                   Us, Ws),
+    findall(M, member(unit(M, _, _, _), Us), Ms).
+
+test(related_object_in_state_field, Ss == [under('cooking pan'), on(plate)]) :-
+    parse_text("O\tegg\nS\tunder [cooking pan]\nS\ton  [plate] \nM\tm\nO\tegg\n//\n",
+               foon([unit(_, [obj(egg, Ss, _, _)], _, _)], _)).
+
+test(ingredients_in_state_field, [Ss, Is] == [[contains], [egg, milk]]) :-
+    parse_text("O\tbowl\nS\tcontains {egg,milk}\nM\tm\nO\tbowl\n//\n",
+               foon([unit(_, [obj(bowl, Ss, Is, _)], _, _)], _)).
+
+test(bad_inline_state, all(R == [bracket_in_label("S", "]"), bad_state_field("x"),
+                                 missing_label("S")])) :-
+    member(F, ["under] x", "under [a] x", "[a]"]),
+    format(string(Text), "O\tegg\nS\t~w\nM\tm\nO\tegg\n//\n", [F]),
+    text_error_(Text, R-2-_).
+
+test(empty_third_state_field, Ss == [off]) :-
+    parse_text("O\tstove\nS\toff\t\nM\tturn on\nO\tstove\nS\ton\n//\n",
+               foon([unit(_, [obj(stove, Ss, _, _)], _, _)], _)).
+
+test(angle_times, Xs == [[time('Assumed', 'Assumed')], [time('0:34', '0:36')],
+                         [time('0:26', '0:39'),
+                          intervals(['0:26'-'0:31', '0:33'-'0:35', '0:37'-'0:39'])],
+                         [time('1:10', '1:11')]]) :-
+    findall(X, ( member(T, ["<Assumed>", "<0:34-0:36>", "<0:26-0:31,0:33-0:35,0:37-0:39>",
+                            "<1:10,1:11>"]),
+                 format(string(Text), "O\tx\nM\tm\t~w\nO\ty\n//\n", [T]),
+                 parse_text(Text, foon([unit(_, _, _, [line(_)|X])], _)) ), Xs).
+
+test(bad_angle_times, all(R == [bad_angle_time("<<a,b>>"), bad_angle_time("<a-b-c>"),
+                                bad_angle_time("<a,b,c>"), bad_angle_time("<0:01>"),
+                                bad_angle_time("<a-,b-c>")])) :-
+    member(T, ["<<a,b>>", "<a-b-c>", "<a,b,c>", "<0:01>", "<a-,b-c>"]),
+    format(string(Text), "O\tx\nM\tm\t~w\nO\ty\n//\n", [T]),
+    text_error_(Text, R-2-_).
+
+test(bare_cr_line_ends, [N, Lines] == [2, [1, 5]]) :-
+    bytes_file(`O\ta\rM\tm\rO\tb\r//\rO\tb\rM\tn\rO\tc\r//\r`, F),
+    read_foon(F, foon(Us, _), [warnings([])]),
+    length(Us, N),
+    findall(L, member(unit(_, _, _, [line(L)|_]), Us), Lines).
+
+test(mixed_crlf_and_cr, N == 2) :-
+    bytes_file(`O\ta\r\nM\tm\rO\tb\n//\r\nO\tb\nM\tn\nO\tc\n//\n`, F),
+    read_foon(F, foon(Us, _), [warnings([])]),
+    length(Us, N).
+
+test(no_final_newline_warned, Ws == [warning(4, no_final_newline)]) :-
+    bytes_file(`O\ta\nM\tm\nO\tb\n//`, F),
+    read_foon(F, _, [warnings(Ws)]).
+
+test(no_final_end_warned, [N, Ws] == [1, [warning(3, no_final_end(1))]]) :-
+    text_warnings_("O\ta\nM\tm\nO\tb\n", Us, Ws),
+    length(Us, N).
+
+test(cut_off_file_strict, E == no_final_newline-4-"O\tbre") :-
+    bytes_file(`O\ta\nM\tm\nO\tb\nO\tbre`, F),
+    catch(( read_foon(F, _, [strict(true)]), E = none ),
+          error(syntax_error(foon(R)), foon_source(_, L, T)), E = R-L-T).
+
+test(warnings_printed_without_option, true(Us \== [])) :-
+    text_file("O\ta\nM\tm\nO\tb\n//\nO\tx\nM\tm\n//\n", F),
+    read_foon(F, foon(Us, _)).
+
+test(nul_is_one_line, E == control_character(0)-1) :-
+    bytes_error_([0'O, 9, 0'a, 0, 0'b, 10, 0'M, 9, 0'm, 10], E).
+
+:- end_tests(read_foon_quirks).
+
+:- begin_tests(read_foon_limits).
+
+test(label_too_long, R == label_too_long(1001, 1000)) :-
+    length(Cs, 1001), maplist(=(0'a), Cs), string_codes(L, Cs),
+    format(string(Text), "O\t~s\nM\tm\nO\tb\n//\n", [L]),
+    text_error_(Text, R-1-_).
+
+test(too_many_states, R == too_many_states(x, 1000)) :-
+    findall(S, ( between(1, 1001, I), format(string(S), "S\ts~w\n", [I]) ), Ss),
+    atomics_to_string(["O\tx\n"|Ss], Head),
+    string_concat(Head, "M\tm\nO\ty\n//\n", Text),
+    text_error_(Text, R-1002-_).
+
+test(number_too_long, all(R == [number_too_long("1234567890123456789"),
+                                 number_too_long("1234567890123456789")])) :-
+    member(Text, ["O1234567890123456789\tx\t0\n", "O1\tx\t0\t1234567890123456789\n"]),
+    text_error_(Text, R-1-_).
+
+test(long_provenance_number_is_a_comment, Os == none) :-
+    parse_text("# foonlogic-from:\t1234567890123456789\t/d/a.txt\nO\tx\nM\tm\nO\ty\n//\n",
+               foon([unit(_, _, _, X)], _)),
+    ( memberchk(origins(Os0), X) -> Os = Os0 ; Os = none ).
+
+test(error_quotes_at_most_200_characters, true(L =< 240)) :-
+    length(Cs, 5000), maplist(=(0'a), Cs), string_codes(Junk, Cs),
+    format(string(Text), "O\tx\t~s\n", [Junk]),
+    text_error_(Text, R-1-Shown),
+    R = bad_flag(F), string_length(F, FL), FL =< 120,
+    string_length(Shown, L).
+
+:- end_tests(read_foon_limits).
+
+:- begin_tests(read_foon_fields).
+
+test(plain_field_as_is, T == "/d/a b.txt") :-
+    foon_field_text('/d/a b.txt', T).
+
+test(quoted_fields_read_back, all(V-ok == ['/d/a\nb.txt'-ok, 'a\tb'-ok, ' lead'-ok, 'trail '-ok,
+                                           '"q'-ok, 'x\u202Ey'-ok])) :-
+    member(V, ['/d/a\nb.txt', 'a\tb', ' lead', 'trail ', '"q', 'x\u202Ey']),
+    foon_field_text(V, T),
+    sub_string(T, 0, 1, _, "\""),
+    \+ sub_string(T, _, _, _, "\n"),
+    \+ sub_string(T, _, _, _, "\t"),
+    foon_reader:field_value_(T, V2),
+    ( V2 == V -> true ; throw(mismatch(V, V2)) ).
+
+test(plain_decimal, Ts == ["0.85", "1.0", "0.00001", "0.000123", "0.0"]) :-
+    maplist(plain_decimal, [0.85, 1.0, 1.0e-5, 1.23e-4, 0.0], Ts).
+
+:- end_tests(read_foon_fields).
+
+:- begin_tests(read_foon_json).
+
+json_units_(Text, Units, Ws) :-
+    tmp_file_stream(F, Out, [encoding(utf8), extension(json)]),
+    write(Out, Text), close(Out),
+    read_foon(F, foon(Units, _), [warnings(Ws)]).
+
+json_error_(Text, R-L) :-
+    tmp_file_stream(F, Out, [encoding(utf8), extension(json)]),
+    write(Out, Text), close(Out),
+    catch(( read_foon(F, _, []), R = none, L = 0 ),
+          error(syntax_error(foon(json(R))), foon_source(_, L, _)), true).
+
+test(course_form, U == unit(crack,
+                            [ obj(bowl, [empty], [], []),
+                              obj(egg, [whole, in(bowl)], [], []) ],
+                            [ obj(bowl, [contains], [egg], []),
+                              obj(egg, [cracked, on(plate), in(bowl)], [], []) ],
+                            [line(1)])) :-
+    json_units_("[{\"input_nodes\": [{\"label\": \"bowl\", \"states\": [\"empty\"], \"ingredients\": [], \"container\": null},
+                  {\"label\": \"egg\", \"states\": [\"whole\", \"in\"], \"container\": \"bowl\"}],
+  \"motion_node\": \"crack\",
+  \"output_nodes\": [{\"label\": \"bowl\", \"ingredients\": [\"egg\"]},
+                   {\"label\": \"egg\", \"states\": [\"cracked\", \"on [plate]\"], \"container\": \"bowl\"}]}]",
+                [U], []).
+
+test(lines_and_skips, [Lines, Ws] == [[2, 5], [warning(3, json(skipped(no_outputs, 2))),
+                                              warning(4, json(skipped(no_motion, 3)))]]) :-
+    json_units_("[\n{\"input_nodes\": [{\"label\": \"a\"}], \"motion_node\": \"m\", \"output_nodes\": [{\"label\": \"b\"}]},
+{\"input_nodes\": [{\"label\": \"a\"}], \"motion_node\": \"m\", \"output_nodes\": []},
+{\"input_nodes\": [{\"label\": \"a\"}], \"output_nodes\": [{\"label\": \"b\"}]},
+{\"input_nodes\": [{\"label\": \"a\"}], \"motion_node\": \"n*\", \"output_nodes\": [{\"label\": \"c\"}]}\n]\n",
+                Us, Ws),
+    findall(L, member(unit(_, _, _, [line(L)|_]), Us), Lines).
+
+test(errors, all(K-L == [schema(item(1, input_nodes, 1))-1,
+                         schema(field(item(1, input_nodes, 1), states))-1,
+                         control(field(item(1, input_nodes, 1), label), 0x202E)-1,
+                         bad_char(field(item(1, input_nodes, 1), ingredients), "a,b", ",")-1,
+                         not_unit_list-1, empty-1, after_list-1, no_inputs(1)-1,
+                         syntax-2])) :-
+    member(T, [ "[{\"input_nodes\": [5]}]",
+                "[{\"input_nodes\": [{\"label\": \"a\", \"states\": \"x\"}]}]",
+                "[{\"input_nodes\": [{\"label\": \"a\\u202eb\"}]}]",
+                "[{\"input_nodes\": [{\"label\": \"a\", \"ingredients\": [\"a,b\"]}]}]",
+                "{\"units\": []}", "", "[] x",
+                "[{\"motion_node\": \"m\", \"output_nodes\": [{\"label\": \"b\"}]}]",
+                "[{\"input_nodes\":\n [{\"label\": }]}]" ]),
+    json_error_(T, R-L),
+    (   R = schema(W, _, _) -> K = schema(W)
+    ;   R = syntax(_) -> K = syntax
+    ;   K = R
+    ).
+
+test(detected_by_content, Ms == [m]) :-
+    text_file(" [{\"input_nodes\": [{\"label\": \"a\"}], \"motion_node\": \"m\", \"output_nodes\": [{\"label\": \"b\"}]}]",
+              F),
+    foon_file_format(F, json),
+    read_foon(F, foon(Us, _)),
+    findall(M, member(unit(M, _, _, _), Us), Ms).
+
+:- end_tests(read_foon_json).

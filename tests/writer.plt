@@ -75,11 +75,11 @@ test(urls_written_once, Urls == ['https://example.org/videos/orange_juice.mp4'])
     in_store([F, F], write_foon(Out)),
     read_foon(Out, foon(_, Urls)).
 
-test(unannotated_time_written_as_assumed, X == time('Assumed', 'Assumed')) :-
+test(unannotated_time_stays_unannotated, X == none) :-
     tmp_out_(txt, Out),
     in_store(['label_dialect.txt'], write_foon(Out)),
     read_foon(Out, foon([unit(_, _, _, Xs)|_], _)),
-    memberchk(time(A, B), Xs), X = time(A, B).
+    ( memberchk(time(A, B), Xs) -> X = time(A, B) ; X = none ).
 
 test(replaces_whole_file, N == 1) :-
     tmp_out_(txt, Out),
