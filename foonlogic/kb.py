@@ -24,6 +24,7 @@ from __future__ import annotations
 import itertools
 import logging
 import os
+import stat
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable, Iterator
@@ -33,7 +34,7 @@ from .engine.base import Engine, NoSolution
 from .errors import FoonError, FoonPathError, PrologError
 from .model import Node, Stats, State, Unit
 
-__all__ = ["KnowledgeBase", "LoadReport", "LoadFailure", "FileLoad", "EXAMPLES",
+__all__ = ["KnowledgeBase", "LoadReport", "LoadFailure", "LoadWarning", "FileLoad", "EXAMPLES",
            "default_kb_paths"]
 
 log = logging.getLogger(__name__)
@@ -62,6 +63,35 @@ class LoadFailure:
 
 
 @dataclass(frozen=True)
+class LoadWarning:
+    """Something loading noted and went on past: a skipped unit, a file cut off.
+
+    ``line`` is the line of the file it is about (``None``: the file as a
+    whole, such as a folder entry that is not a regular file); ``skipped``
+    says whether a unit was skipped.
+    """
+
+    path: str
+    line: int | None
+    message: str
+    skipped: bool = False
+
+    def __str__(self) -> str:
+        where = f"{self.path}:{self.line}" if self.line else self.path
+        return f"{where}: {self.message}"
+
+    def to_json(self) -> dict:
+        """``{"path", "line", "message"}``."""
+        return {"path": self.path, "line": self.line, "message": self.message}
+
+    @classmethod
+    def from_json(cls, d: dict) -> "LoadWarning":
+        line = d.get("line")
+        return cls(str(d["path"]), int(line) if line else None, str(d["message"]),
+                   str(d.get("code", "")).startswith(("skipped(", "json(skipped(")))
+
+
+@dataclass(frozen=True)
 class FileLoad:
     """What loading one file did (:meth:`KnowledgeBase.load_file_report`).
 
@@ -75,6 +105,7 @@ class FileLoad:
     status: str
     new_units: int = 0
     removed_units: int = 0
+    warnings: tuple[LoadWarning, ...] = ()
 
 
 @dataclass
@@ -84,7 +115,8 @@ class LoadReport:
     ``files`` lists every file read without error (unchanged ones too);
     ``unchanged`` and ``reloaded`` name the files that had been loaded
     before, ``removed_units`` counts the units the reloaded ones no longer
-    hold.
+    hold; ``warnings`` lists what loading noted (skipped units, files cut
+    off, folder entries that are not regular files).
     """
 
     files: list[str] = field(default_factory=list)
@@ -93,10 +125,17 @@ class LoadReport:
     unchanged: list[str] = field(default_factory=list)
     reloaded: list[str] = field(default_factory=list)
     removed_units: int = 0
+    warnings: list[LoadWarning] = field(default_factory=list)
+
+    @property
+    def skipped_units(self) -> int:
+        """How many degenerate units were skipped (each has a warning)."""
+        return sum(w.skipped for w in self.warnings)
 
     def add(self, load: FileLoad) -> None:
         """Count one file's :class:`FileLoad` in."""
         self.files.append(load.path)
+        self.warnings.extend(load.warnings)
         self.new_units += load.new_units
         self.removed_units += load.removed_units
         if load.status == "unchanged":
@@ -117,17 +156,20 @@ class KnowledgeBase:
         The Prolog store's name; a fresh unique one by default.
     engine : Engine, optional
         The Prolog bridge; the process's engine by default.
+    strict : bool, optional
+        Load ``paths`` strictly (see :meth:`load`).
     """
 
     def __init__(self, paths: Iterable[os.PathLike | str] = (), *, store: str | None = None,
-                 engine: Engine | None = None):
+                 engine: Engine | None = None, strict: bool = False):
         self.engine = engine or get_engine()
         self.store = store or f"foonlogic_kb_{os.getpid()}_{next(_counter)}"
+        self._entry_warnings: list[LoadWarning] = []
         self.engine.call(self.store, "clear")
         if isinstance(paths, (str, os.PathLike)):
             paths = (paths,)
         for path in paths:
-            self.load(path)
+            self.load(path, strict=strict)
 
     # -- calling Prolog ----------------------------------------------------
 
@@ -141,18 +183,49 @@ class KnowledgeBase:
 
     # -- loading -----------------------------------------------------------
 
-    def files(self, path: os.PathLike | str) -> list[str]:
-        """The FOON files ``path`` stands for: itself, or a folder's ``*.txt`` sorted.
+    def files(self, path: os.PathLike | str, *, strict: bool = False) -> list[str]:
+        """The FOON files ``path`` stands for: itself, or a folder's FOON files sorted.
+
+        A folder's FOON files are its ``*.txt`` files and its ``*.json``
+        files that hold a unit list.  A ``*.txt`` or ``*.json`` entry that
+        is not a regular file (a FIFO, a device, a broken or looping
+        link) is left out with a warning (logged, and kept in
+        :meth:`warnings`), or with ``strict`` raises :class:`FoonPathError`.
 
         Raises
         ------
         FoonPathError
-            If ``path`` does not exist.
+            If ``path`` does not exist or is no file one can read (the
+            message says why: a FIFO, a device, a symbolic-link loop, ...).
         """
-        return list(self.call("files", path=str(path)))
+        try:
+            reply = self.call("files", path=str(path))
+        except FoonPathError as exc:
+            raise _precise_path_error(exc) from None
+        for entry in reply["skipped"]:
+            message = _special_file_text(entry["path"]) or str(entry["message"])
+            if strict:
+                raise FoonPathError(str(entry["path"]), f"cannot read {entry['path']}: "
+                                    f"{message.removeprefix('not read: ')}")
+            warning = LoadWarning(str(entry["path"]), None, message)
+            if warning not in self._entry_warnings:
+                self._entry_warnings.append(warning)
+                log.warning("%s", warning)
+        return list(reply["files"])
 
-    def load(self, path: os.PathLike | str, *, cache: os.PathLike | str | None = None) -> int:
-        """Load a FOON file, or every ``*.txt`` of a folder, and merge it in.
+    def warnings(self) -> list[LoadWarning]:
+        """What loading the files now in the KB warned about, file by file.
+
+        Degenerate units skipped, files that look cut off, and folder
+        entries that are not regular files; a file's warnings go when it
+        is reloaded.
+        """
+        return list(self._entry_warnings) + [LoadWarning.from_json(d)
+                                             for d in self.call("warnings")]
+
+    def load(self, path: os.PathLike | str, *, cache: os.PathLike | str | None = None,
+             strict: bool = False) -> int:
+        """Load a FOON file, or every FOON file of a folder, and merge it in.
 
         Each file is atomic: a file that fails adds nothing, and the files
         loaded before it stay.  Returns the number of new units.
@@ -161,6 +234,13 @@ class KnowledgeBase:
         unchanged is skipped (0 new units, logged at INFO); one whose
         content changed replaces what it gave before (see
         :meth:`load_file_report`).
+
+        A FOON file is FOON text (either dialect) or the JSON unit list
+        of FOON course tools (a ``*.json`` file, or text starting with
+        ``[``).  Degenerate units (no motion line, no output objects) are
+        skipped with a warning naming the file, line and reason, as is a
+        file that looks cut off; warnings are logged (``foonlogic``
+        logger, WARNING) and kept (:meth:`warnings`).
 
         Parameters
         ----------
@@ -171,6 +251,9 @@ class KnowledgeBase:
             empty and the cache is valid for ``path``, the units come from
             it (about ten times faster than reading the text); otherwise
             ``path`` is read and, if the KB was empty, the cache is written.
+        strict : bool, optional
+            Make every warning an error (:class:`FoonSyntaxError`, or
+            :class:`FoonPathError` for a folder entry).
 
         Raises
         ------
@@ -181,11 +264,12 @@ class KnowledgeBase:
         """
         if cache is not None:
             before = len(self)
-            self.load_cached([path], cache)
+            self.load_cached([path], cache, strict=strict)
             return len(self) - before
-        return sum(self.load_file(f) for f in self.files(path))
+        return sum(self.load_file(f, strict=strict) for f in self.files(path, strict=strict))
 
-    def load_cached(self, paths: Iterable[os.PathLike | str], cache: os.PathLike | str) -> str:
+    def load_cached(self, paths: Iterable[os.PathLike | str], cache: os.PathLike | str, *,
+                    strict: bool = False) -> str:
         """Load ``paths`` through the compiled cache file ``cache``.
 
         The cache (``kb/cache.pl``) holds the facts that loading ``paths``
@@ -208,15 +292,23 @@ class KnowledgeBase:
         FoonPathError
             If a path does not exist.
         """
+        paths = list(paths)
+        empty = len(self) == 0
+        for p in paths:
+            self.files(p, strict=strict)            # notes folder entries it cannot read
         reply = self.call("load_cached", paths=[str(Path(p).absolute()) for p in paths],
-                          cache=str(Path(cache).absolute()))
+                          cache=str(Path(cache).absolute()), strict=bool(strict))
+        if empty:
+            for warning in self.warnings():
+                if warning not in self._entry_warnings:
+                    log.warning("%s", warning)
         return str(reply["how"])
 
-    def load_file(self, path: os.PathLike | str) -> int:
+    def load_file(self, path: os.PathLike | str, *, strict: bool = False) -> int:
         """Load one FOON file atomically; return the number of new units."""
-        return self.load_file_report(path).new_units
+        return self.load_file_report(path, strict=strict).new_units
 
-    def load_file_report(self, path: os.PathLike | str) -> FileLoad:
+    def load_file_report(self, path: os.PathLike | str, *, strict: bool = False) -> FileLoad:
         """Load one FOON file atomically and say what it did.
 
         A file not loaded into this KB before is ``"loaded"``.  A file
@@ -243,9 +335,16 @@ class KnowledgeBase:
         FileLoad(path='.../orange_juice_washing.txt', status='unchanged', new_units=0, removed_units=0)
         >>> kb.close()
         """
-        reply = self.call("load_file", path=str(path))
+        try:
+            reply = self.call("load_file", path=str(path), strict=bool(strict))
+        except FoonPathError as exc:
+            raise _precise_path_error(exc) from None
+        warnings = tuple(LoadWarning.from_json(d) for d in reply.get("warnings") or ())
         load = FileLoad(str(reply["path"]), str(reply["status"]), int(reply["new_units"]),
-                        int(reply["removed_units"]))
+                        int(reply["removed_units"]), warnings)
+        if load.status != "unchanged":
+            for warning in warnings:
+                log.warning("%s", warning)
         if load.status == "unchanged":
             log.info("%s: unchanged since it was loaded, 0 new units", load.path)
         elif load.status == "reloaded":
@@ -254,26 +353,28 @@ class KnowledgeBase:
         return load
 
     def load_many(self, paths: Iterable[os.PathLike | str], keep_going: bool = False,
-                  progress=None) -> LoadReport:
+                  progress=None, *, strict: bool = False) -> LoadReport:
         """Load several files and folders, in order.
 
         With ``keep_going`` every bad file is recorded in the report's
         ``failures`` and the others load; without it the first error is
         raised.  ``progress``, if given, is called with each file's path
-        after it is read.
+        after it is read.  ``strict`` as for :meth:`load`.
         """
         report = LoadReport()
         for path in paths:
+            seen = len(self._entry_warnings)
             try:
-                files = self.files(path)
+                files = self.files(path, strict=strict)
             except FoonPathError as exc:
                 if not keep_going:
                     raise
                 report.failures.append(LoadFailure(str(path), exc))
                 continue
+            report.warnings.extend(self._entry_warnings[seen:])
             for f in files:
                 try:
-                    report.add(self.load_file_report(f))
+                    report.add(self.load_file_report(f, strict=strict))
                 except FoonError as exc:
                     if not keep_going:
                         raise
@@ -285,6 +386,7 @@ class KnowledgeBase:
     def clear(self) -> None:
         """Remove every unit: the KB is empty again."""
         self.call("clear")
+        self._entry_warnings.clear()
 
     def close(self) -> None:
         """Drop the Prolog store; the KB cannot be used afterwards."""
@@ -303,6 +405,11 @@ class KnowledgeBase:
 
     def write(self, path: os.PathLike | str) -> None:
         """Write the universal FOON in the id dialect, atomically.
+
+        A path ending in ``.json`` gets the JSON unit list of FOON course
+        tools instead (``[{"input_nodes", "motion_node", "output_nodes"}]``,
+        objects in the course form), which reads back to the same units
+        at all three levels.
 
         Raises
         ------
@@ -382,6 +489,30 @@ class KnowledgeBase:
     def iter_units(self, level: int = 3) -> Iterator[Unit]:
         """Yield the units at ``level`` (see :meth:`units`)."""
         yield from self.units(level)
+
+
+_SPECIAL = ((stat.S_ISFIFO, "a FIFO (named pipe)"), (stat.S_ISCHR, "a character device"),
+            (stat.S_ISBLK, "a block device"), (stat.S_ISSOCK, "a socket"))
+
+
+def _special_file_text(path: str) -> str | None:
+    """What ``path`` is when it is a FIFO, a device or a socket (None otherwise)."""
+    try:
+        mode = os.stat(path).st_mode
+    except OSError:
+        return None
+    for test, what in _SPECIAL:
+        if test(mode):
+            return f"not read: it is {what}, not a regular file"
+    return None
+
+
+def _precise_path_error(exc: FoonPathError) -> FoonPathError:
+    """``exc`` with the kind of special file named, when the file system says it."""
+    text = _special_file_text(exc.path)
+    if text is None:
+        return exc
+    return FoonPathError(exc.path, f"cannot read {exc.path}: {text.removeprefix('not read: ')}")
 
 
 def _level(level: int) -> int:

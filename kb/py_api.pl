@@ -119,7 +119,8 @@ error_dict(error(Formal, foon_path(Problem)), D) :-
     !,
     message_(error(Formal, foon_path(Problem)), Msg),
     term_string_(Problem, P),
-    D = _{type: foon_path, path: Path, problem: P, message: Msg}.
+    (   catch(foon_merge:problem_text_(Problem, Reason), _, fail) -> true ; Reason = Msg ),
+    D = _{type: foon_path, path: Path, problem: P, reason: Reason, message: Msg}.
 error_dict(error(existence_error(Kind, What), _), D) :- !,
     term_string_(What, W),
     message_(error(existence_error(Kind, What), _), Msg),

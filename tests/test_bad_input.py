@@ -1,7 +1,9 @@
 """Every kind of bad input of issue 2 gives a FoonSyntaxError naming the
 file, the line, the line's text and what was expected, and leaves the
 knowledge base exactly as it was (checked through the figures and through
-queries)."""
+queries).  Degenerate units (no motion line, no outputs) are errors only
+when loading strictly; otherwise they are skipped with a warning
+(tests/test_reader_quirks.py)."""
 
 from __future__ import annotations
 
@@ -34,7 +36,7 @@ BAD = [
     ("unbalanced_close_bracket", "O\tbowl\nS\tin\tcup]\nM\tmix\nO\tbowl\n//\n",
      2, "S\tin\tcup]", "unbalanced ']'"),
     ("rate_not_numeric", "O1\tbowl\t0\nM1\tmix\t0:01\t0:02\trobot\thigh\nO1\tbowl\t0\n//\n",
-     2, "M1\tmix\t0:01\t0:02\trobot\thigh", "success rate must be a number"),
+     2, "M1\tmix\t0:01\t0:02\trobot\thigh", "success rate must be a plain decimal number"),
     ("rate_out_of_range", "O1\tbowl\t0\nM1\tmix\t0:01\t0:02\trobot\t1.5\nO1\tbowl\t0\n//\n",
      2, "M1\tmix\t0:01\t0:02\trobot\t1.5", "from 0 to 1, not 1.5"),
     ("rate_negative", "O1\tbowl\t0\nM1\tmix\t0:01\t0:02\trobot\t-0.2\nO1\tbowl\t0\n//\n",
@@ -43,9 +45,18 @@ BAD = [
      1, "O12a\tbowl\t0", "must be a number, not '12a'"),
     ("state_id_not_a_number", "O1\tbowl\t0\nSx\tempty\nM1\tmix\t1\t2\nO1\tbowl\t0\n//\n",
      2, "Sx\tempty", "after S must be a number"),
-    ("nul_byte", b"O\tbowl\nS\tem\x00pty\nM\tmix\nO\tbowl\n//\n", 2, "S\tempty", "not UTF-8 text"),
+    ("nul_byte", b"O\tbowl\nS\tem\x00pty\nM\tmix\nO\tbowl\n//\n", 2, "S\tempty",
+     "control character U+0000"),
     ("latin1_byte", b"O\tcr\xe8me\nM\tmix\nO\tbowl\n//\n", 1, None, "not UTF-8 text"),
-    ("control_character", b"O\tbowl\x1b[0m\nM\tmix\nO\tbowl\n//\n", 1, None, "not UTF-8 text"),
+    ("control_character", b"O\tbowl\x1b[0m\nM\tmix\nO\tbowl\n//\n", 1, None,
+     "control character U+001B"),
+    ("bidi_override", "O\tbowl\u202e\nM\tmix\nO\tbowl\n//\n", 1, None, "bidirectional control"),
+    ("rate_prolog_syntax", "O1\tbowl\t0\nM1\tmix\t0:01\t0:02\trobot\t0b1\nO1\tbowl\t0\n//\n",
+     2, None, "plain decimal"),
+    ("nested_angle_time", "O1\tbowl\t0\nM1\tpour\t<<a,b>>\nO1\tbowl\t0\n//\n", 2, None,
+     "expected a time"),
+    ("huge_recipe_category", "O1\tbowl\t0\t" + "9" * 4400 + "\nM1\tmix\nO1\tbowl\t0\n//\n", 1,
+     None, "too many digits"),
     ("unknown_line", "O\tbowl\nthis is prose\nM\tmix\nO\tbowl\n//\n",
      2, "this is prose", "not a FOON line"),
     ("lower_case_kind", "o\tbowl\nM\tmix\nO\tbowl\n//\n", 1, "o\tbowl", "not a FOON line"),
@@ -77,12 +88,15 @@ def loaded_kb(fresh_kb, fixtures_dir):
     return fresh_kb
 
 
+DEGENERATE = {"unit_without_motion", "unit_without_outputs", "outputs_missing_at_end_of_file"}
+
+
 @pytest.mark.parametrize("name, content, line, text, reason", BAD, ids=[b[0] for b in BAD])
 def test_bad_input_error(loaded_kb, tmp_path, name, content, line, text, reason):
     path = _write(tmp_path, name, content)
     before = _state(loaded_kb)
     with pytest.raises(FoonSyntaxError) as info:
-        loaded_kb.load(path)
+        loaded_kb.load(path, strict=name in DEGENERATE)
     err = info.value
     assert Path(err.path) == path
     assert err.line == line
@@ -101,7 +115,7 @@ def test_bad_unit_after_good_ones_adds_nothing(loaded_kb, tmp_path, name, conten
     path = _write(tmp_path, name, prefix + content)
     before = _state(loaded_kb)
     with pytest.raises(FoonSyntaxError) as info:
-        loaded_kb.load(path)
+        loaded_kb.load(path, strict=True)
     assert info.value.line == line + 5
     assert _state(loaded_kb) == before
     assert "new thing" not in {n.label for n in loaded_kb.objects(1)}
@@ -114,6 +128,14 @@ def test_non_text_shows_the_printable_part(fresh_kb, tmp_path):
     assert info.value.text == "O\tbowl"
 
 
+def test_error_quotes_at_most_200_characters(fresh_kb, tmp_path):
+    path = _write(tmp_path, "long", "O\tbowl\t" + "x" * 100_000 + "\nM\tmix\nO\tbowl\n//\n")
+    with pytest.raises(FoonSyntaxError) as info:
+        fresh_kb.load(path)
+    assert len(info.value.text) < 260 and len(info.value.reason) < 260
+    assert "100,007 characters in all" in info.value.text
+
+
 def test_missing_path(loaded_kb, tmp_path):
     before = _state(loaded_kb)
     with pytest.raises(FoonPathError) as info:
@@ -124,7 +146,7 @@ def test_missing_path(loaded_kb, tmp_path):
 
 def test_folder_stops_at_first_bad_file(fresh_kb, tmp_path):
     (tmp_path / "a.txt").write_text(GOOD)
-    (tmp_path / "b.txt").write_text("O\tx\nM\tm\n//\n")
+    (tmp_path / "b.txt").write_text("O\tx\nS\tin\t[y\nM\tm\n//\n")
     (tmp_path / "c.txt").write_text("O\tz\nM\tm\nO\tzz\n//\n")
     with pytest.raises(FoonSyntaxError) as info:
         fresh_kb.load(tmp_path)
@@ -136,7 +158,7 @@ def test_load_many_keep_going(fresh_kb, tmp_path):
     (tmp_path / "a.txt").write_text(GOOD)
     (tmp_path / "b.txt").write_text("O\tx\nM\tm\n//\n")
     (tmp_path / "c.txt").write_text("O\tz\nM\tm\nO\tzz\n//\n")
-    report = fresh_kb.load_many([tmp_path, tmp_path / "none.txt"], keep_going=True)
+    report = fresh_kb.load_many([tmp_path, tmp_path / "none.txt"], keep_going=True, strict=True)
     assert [Path(f).name for f in report.files] == ["a.txt", "c.txt"]
     assert [(Path(f.path).name, f.line) for f in report.failures] == [("b.txt", 3),
                                                                       ("none.txt", None)]

@@ -75,7 +75,7 @@ def test_cache_into_a_loaded_kb_reads_the_files(corpus, tmp_path, fixtures_dir):
 
 
 def test_bad_file_writes_no_cache(corpus, tmp_path):
-    (corpus / "zz_bad.txt").write_text("O\tx\nM\tm\n//\n")
+    (corpus / "zz_bad.txt").write_text("O\tx\nM\tm\nO\ty\tz\n//\n")
     cache = tmp_path / "foon.cache"
     with KnowledgeBase() as kb, pytest.raises(FoonSyntaxError):
         kb.load_cached([corpus], cache)

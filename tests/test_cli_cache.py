@@ -91,7 +91,7 @@ def test_cache_and_no_cache_exclude_each_other(capsys, tmp_path, corpus):
 
 
 def test_keep_going_with_cache_reports_bad_files(capsys, tmp_path, corpus):
-    (corpus / "b_bad.txt").write_text("O\tx\nM\tm\n//\n")
+    (corpus / "b_bad.txt").write_text("O\tx\nM\tm\nO\ty\tz\n//\n")
     cache_dir = tmp_path / "cache"
     code, out, err = _run(capsys, "stats", corpus, "--json", "--keep-going", "--cache", cache_dir)
     assert code == 1
@@ -102,7 +102,7 @@ def test_keep_going_with_cache_reports_bad_files(capsys, tmp_path, corpus):
 
 
 def test_bad_file_with_cache_without_keep_going(capsys, tmp_path, corpus):
-    (corpus / "b_bad.txt").write_text("O\tx\nM\tm\n//\n")
+    (corpus / "b_bad.txt").write_text("O\tx\nM\tm\nO\ty\tz\n//\n")
     code, out, err = _run(capsys, "stats", corpus, "--cache", tmp_path / "cache")
     assert code == 1 and out == ""
     assert err.startswith(f"foonlogic: error: {corpus / 'b_bad.txt'}:3:")

@@ -47,7 +47,7 @@ def test_stats_json_shape(capsys, fixtures_dir):
     code, out, err = _run(capsys, "stats", *files, "--json")
     assert code == 0 and err == ""
     data = json.loads(out)
-    assert set(data) == {"files", "unchanged", "levels", "errors"}
+    assert set(data) == {"files", "unchanged", "levels", "errors", "warnings", "skipped_units"}
     assert data["files"] == 2 and data["errors"] == [] and data["unchanged"] == []
     assert set(data["levels"]) == {"1", "2", "3"}
     for figures in data["levels"].values():

@@ -61,13 +61,13 @@ def test_knowledge_bases_on_each_bridge_agree(bridges, fixtures_dir):
 
 def test_errors_alike(bridges, tmp_path):
     bad = tmp_path / "bad.txt"
-    bad.write_text("O\tx\nM\tm\n//\n")
+    bad.write_text("O\tx\nM\tm\nO\ty\tz\n//\n")
     errors = []
     for engine in bridges:
         with KnowledgeBase(engine=engine) as kb, pytest.raises(FoonSyntaxError) as info:
             kb.load(bad)
         errors.append((info.value.path, info.value.line, info.value.text, info.value.reason))
-    assert errors[0] == errors[1] == (str(bad), 3, "//", errors[0][3])
+    assert errors[0] == errors[1] == (str(bad), 3, "O\ty\tz", errors[0][3])
 
 
 def test_failure_alike(bridges):

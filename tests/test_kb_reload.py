@@ -48,7 +48,7 @@ def test_failed_reload_keeps_the_kb(fresh_kb, tmp_path):
     f = tmp_path / "f.txt"
     f.write_text(_unit_text("a"))
     fresh_kb.load(f)
-    f.write_text("O\tx\nM\tm\n//\n")
+    f.write_text("O\tx\nM\tm\nO\ty\tz\n//\n")
     with pytest.raises(FoonSyntaxError):
         fresh_kb.load(f)
     assert [u.motion for u in fresh_kb.units()] == ["a"]

@@ -75,7 +75,7 @@ def _common(p: argparse.ArgumentParser) -> None:
 
 
 def _load(args) -> KnowledgeBase:
-    kb = open_kb(args.foon, args.cache_dir)
+    kb = open_kb(args.foon, args.cache_dir, args.strict)
     if len(kb) == 0:
         raise CommandError("no functional units loaded: nothing to analyse")
     return kb

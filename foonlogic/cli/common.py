@@ -12,6 +12,16 @@ cache file per list of FOON paths, named by a hash of their absolute
 paths, used when it is still valid (same files, sizes, times and
 content) and rewritten otherwise.  The choice is ``args.cache_dir``,
 which commands pass to :func:`open_kb` with their paths.
+
+Strict loading
+--------------
+The same functions add ``--strict`` (``args.strict``): loading then stops
+at the first thing it would otherwise warn about and go past -- a
+degenerate unit (no motion line, no output objects), a file that looks
+cut off, a folder entry that is not a regular file -- as an error.
+Without it each is one line ``foonlogic: warning: FILE:LINE: ...`` on
+stderr and the rest loads.  Commands pass ``args.strict`` to
+:func:`open_kb`.
 """
 
 from __future__ import annotations
@@ -28,7 +38,8 @@ from ..errors import FoonSyntaxError
 from ..kb import KnowledgeBase, default_kb_paths
 from .progress import file_progress
 
-__all__ = ["CommandError", "report_error", "add_foon_option", "add_cache_options", "open_kb",
+__all__ = ["CommandError", "report_error", "add_foon_option", "add_cache_options",
+           "add_strict_option", "open_kb",
            "print_json", "foon_paths", "default_cache_dir", "cache_file", "ready_cache_dir",
            "load_cached", "CACHE_ENV"]
 
@@ -56,8 +67,16 @@ def default_cache_dir() -> Path | None:
     return Path(value) if value else None
 
 
+def add_strict_option(parser: argparse.ArgumentParser) -> None:
+    """Add ``--strict`` (result in ``args.strict``): loading warnings become errors."""
+    parser.add_argument("--strict", action="store_true", dest="strict",
+                        help="treat what loading would warn about and go past (a unit without "
+                             "a motion line or without outputs, a file cut off, a folder entry "
+                             "that is not a regular file) as an error")
+
+
 def add_cache_options(parser: argparse.ArgumentParser) -> None:
-    """Add ``--cache DIR`` and ``--no-cache`` (result in ``args.cache_dir``)."""
+    """Add the loading options: ``--cache DIR``, ``--no-cache`` (``args.cache_dir``), ``--strict``."""
     group = parser.add_mutually_exclusive_group()
     group.add_argument("--cache", metavar="DIR", type=Path, dest="cache_dir",
                        default=default_cache_dir(),
@@ -66,13 +85,15 @@ def add_cache_options(parser: argparse.ArgumentParser) -> None:
                             "caches are rewritten (default: $" + CACHE_ENV + ", else no cache)")
     group.add_argument("--no-cache", action="store_const", const=None, dest="cache_dir",
                        help="read the FOON text even if $" + CACHE_ENV + " names a cache folder")
+    add_strict_option(parser)
 
 
 def add_foon_option(parser: argparse.ArgumentParser) -> None:
     """Add ``--foon PATH...`` (default: the embedded example FOONs) and the cache options."""
     parser.add_argument("--foon", nargs="+", metavar="PATH", default=None,
-                        help="FOON files or folders (a folder means its *.txt files); "
-                             "default: the embedded examples in kb/examples/")
+                        help="FOON files or folders (text or the JSON unit list; a folder means "
+                             "its *.txt and *.json FOON files); default: the embedded examples "
+                             "in kb/examples/")
     add_cache_options(parser)
 
 
@@ -106,24 +127,26 @@ def ready_cache_dir(cache_dir: Path) -> Path:
     return Path(cache_dir)
 
 
-def load_cached(kb: KnowledgeBase, paths: list[Path], cache_dir: Path) -> None:
+def load_cached(kb: KnowledgeBase, paths: list[Path], cache_dir: Path,
+                strict: bool = False) -> None:
     """Load ``paths`` into the empty ``kb`` through the cache file for them in ``cache_dir``."""
-    kb.load_cached(paths, cache_file(ready_cache_dir(Path(cache_dir)), paths))
+    kb.load_cached(paths, cache_file(ready_cache_dir(Path(cache_dir)), paths), strict=strict)
 
 
-def open_kb(paths: Iterable[str] | None, cache_dir: Path | None = None) -> KnowledgeBase:
+def open_kb(paths: Iterable[str] | None, cache_dir: Path | None = None,
+            strict: bool = False) -> KnowledgeBase:
     """A knowledge base loaded from ``paths`` (or the embedded examples).
 
     ``cache_dir`` is the compiled cache folder (``args.cache_dir``);
-    ``None`` reads the text.
+    ``None`` reads the text.  ``strict`` is ``args.strict``.
     """
     paths = foon_paths(paths)
     kb = KnowledgeBase()
     if cache_dir is not None:
-        load_cached(kb, paths, cache_dir)
+        load_cached(kb, paths, cache_dir, strict)
     else:
-        files = [Path(f) for p in paths for f in kb.files(p)]
-        kb.load_many(files, progress=file_progress(len(files)))
+        files = [Path(f) for p in paths for f in kb.files(p, strict=strict)]
+        kb.load_many(files, progress=file_progress(len(files)), strict=strict)
     return kb
 
 

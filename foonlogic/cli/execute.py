@@ -408,7 +408,7 @@ def viewer_listens(url: str, timeout: float = 1.0) -> bool:
 
 def cmd_execute(args) -> int:
     _check_run_options(args)
-    kb = open_kb(args.foon, args.cache_dir)
+    kb = open_kb(args.foon, args.cache_dir, args.strict)
     goal = _resolve_goal(kb, _read_goal(args.goal), args.level)
     kitchen = _read_kitchen(args.kitchen)
     return _plan_and_execute(args, kb, goal, kitchen, robot=args.robot, human_steps=args.human_steps,

@@ -217,7 +217,7 @@ def cmd_retrieve_improvised(args, plain) -> int:
         raise CommandError("--substitute and --generalize need goals and kitchens in the canonical "
                            "form (label, states, ingredients), not the course form")
     src = source_from_args(args) if args.substitute else None
-    kb = open_kb(args.foon, args.cache_dir)
+    kb = open_kb(args.foon, args.cache_dir, args.strict)
     gen = None
     try:
         robot = load_profile(kb, args.robot) if args.robot else None
@@ -275,7 +275,7 @@ def cmd_similar(args) -> int:
     if args.top < 1:
         raise CommandError("--top must be at least 1")
     src = source_from_args(args)
-    kb = open_kb(args.foon, args.cache_dir)
+    kb = open_kb(args.foon, args.cache_dir, args.strict)
     try:
         candidates = vocabulary_of(kb, src.overrides.labels() if src.overrides else ())
     finally:
@@ -302,7 +302,7 @@ def cmd_expand(args) -> int:
     if args.table is None and not args.output:
         raise CommandError("expand needs -o OUT.txt (or --table T ... for a table)")
     src = source_from_args(args)
-    kb = open_kb(args.paths or None, args.cache_dir)
+    kb = open_kb(args.paths or None, args.cache_dir, args.strict)
     try:
         options = dict(vocabulary=tuple(args.vocabulary), unseen=args.unseen, combine=args.combine)
         if args.table is not None:
@@ -363,7 +363,7 @@ def _print_compare(name: str, reg, other) -> None:
 
 
 def cmd_generalize(args) -> int:
-    kb = open_kb(args.paths or None, args.cache_dir)
+    kb = open_kb(args.paths or None, args.cache_dir, args.strict)
     try:
         for f in args.categories or ():
             load_categories(kb, f)
@@ -396,7 +396,7 @@ def cmd_random_search(args) -> int:
     if args.timeout <= 0:
         raise CommandError("--timeout must be more than 0")
     src = source_from_args(args)
-    kb = open_kb(args.paths or None, args.cache_dir)
+    kb = open_kb(args.paths or None, args.cache_dir, args.strict)
     try:
         total = args.trials * args.goals * len(args.methods)
         bar = progress_bar(total, "searching", "goal")

@@ -108,7 +108,7 @@ def register(sub) -> None:
 def _load(args):
     goals, is_list = read_goals(args.goal)
     kitchen = read_objects(args.kitchen)
-    kb = open_kb(args.foon, args.cache_dir)
+    kb = open_kb(args.foon, args.cache_dir, args.strict)
     robot = load_profile(kb, args.robot) if args.robot else None
     human = load_profile(kb, args.human, name="human") if args.human else None
     for goal in goals:                          # unknown goals fail before any output

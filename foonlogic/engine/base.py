@@ -66,6 +66,9 @@ def error_from_dict(err: dict) -> Exception:
     if kind == "foon_syntax":
         return FoonSyntaxError(err.get("path", "?"), int(err.get("line", 0)),
                                err.get("text", ""), err.get("reason", message))
+    if kind == "foon_path":
+        path = err.get("path", "?")
+        return FoonPathError(path, f"cannot read {path}: {err.get('reason') or message}")
     if kind == "existence":
         what = err.get("what", "")
         if err.get("kind") == "source_sink":
