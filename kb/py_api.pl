@@ -114,10 +114,12 @@ error_dict(error(syntax_error(foon(Reason)), foon_source(File, Line, Text)), D) 
     format(string(Code), "~q", [Reason]),
     D = _{type: foon_syntax, path: File, line: Line, text: Text,
           reason: Msg, code: Code, message: Msg}.
-error_dict(error(Formal, foon_path(Problem)), D) :-
+error_dict(error(Formal, Ctx), D) :-
+    nonvar(Ctx),
+    Ctx = foon_path(Problem),
     formal_path_(Formal, Path),
     !,
-    message_(error(Formal, foon_path(Problem)), Msg),
+    message_(error(Formal, Ctx), Msg),
     term_string_(Problem, P),
     (   catch(foon_merge:problem_text_(Problem, Reason), _, fail) -> true ; Reason = Msg ),
     D = _{type: foon_path, path: Path, problem: P, reason: Reason, message: Msg}.
