@@ -540,9 +540,22 @@ label_id_(S, Kind, Label, Hint) :-
         \+ S:label_id(Kind, _, Hint)
     ->  assertz(S:label_id(Kind, Label, Hint)),
         bump_next_(S, Kind, Hint)
-    ;   (   S:label_next(Kind, Id) -> true ; Id = 0 ),
+    ;   next_free_id_(S, Kind, Id),
         assertz(S:label_id(Kind, Label, Id)),
         bump_next_(S, Kind, Id)
+    ).
+
+% the next free id: one more than the largest, unless that would have
+% more digits than the reader reads (foon_limit/2); then the smallest free
+
+next_free_id_(S, Kind, Id) :-
+    (   S:label_next(Kind, Id0) -> true ; Id0 = 0 ),
+    foon_reader:foon_limit(number_digits, D),
+    (   Id0 < 10^D
+    ->  Id = Id0
+    ;   between(0, inf, Id),
+        \+ S:label_id(Kind, _, Id)
+    ->  true
     ).
 
 bump_next_(S, Kind, Id) :-
