@@ -60,6 +60,7 @@ unit_term(U, unit(Motion, Inputs, Outputs, X)) :-
     role_terms_(U, output, Outputs).
 
 unit_extra_(U, time(A, B)) :- unit_time(U, A, B).
+unit_extra_(U, intervals(Ps)) :- unit_intervals(U, Ps).
 unit_extra_(U, weight(P, R)) :- unit_weight(U, P, R).
 unit_extra_(U, starred) :- unit_starred(U).
 

@@ -13,7 +13,7 @@ It re-exports the modules that each hold one part of the knowledge base:
 
   - store.pl:   named stores, one FOON each (with_store/2);
   - schema.pl:  the FOON model as facts (unit/2, unit_object/6, ...);
-  - reader.pl:  reading FOON text in both dialects;
+  - reader.pl:  reading FOON text in both dialects (json_reader.pl: JSON unit lists);
   - merge.pl:   load_foon/1, merging files into a universal FOON;
   - levels.pl:  the three levels of hierarchy and foon_stats/2;
   - writer.pl:  writing the id dialect and JSON.
