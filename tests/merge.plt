@@ -211,9 +211,9 @@ test(folder_stops_at_bad_file, [Ms, Reason] == [[a], unbalanced("[")]) :-
 test(degenerate_unit_skipped, [Ms, Ws] == [[a, c], [w(1, skipped(no_outputs, 1, 3))]]) :-
     one_unit_(a, A), one_unit_(c, C),
     folder_(['a.txt'-A, 'b.txt'-"O\tx\nM\tb\n//\n", 'c.txt'-C], Dir),
-    in_store([], ( load_foon(Dir),
-                   findall(M, unit(_, M), Ms),
-                   findall(w(L, R), load_warning(_, L, R), Ws) )).
+    quietly(in_store([], ( load_foon(Dir),
+                           findall(M, unit(_, M), Ms),
+                           findall(w(L, R), load_warning(_, L, R), Ws) )), [_]).
 
 test(strict_stops_at_degenerate_unit, [Ms, Reason] == [[a], no_outputs]) :-
     one_unit_(a, A), one_unit_(c, C),
@@ -224,14 +224,14 @@ test(strict_stops_at_degenerate_unit, [Ms, Reason] == [[a], no_outputs]) :-
 
 test(strict_reloads_a_file_with_warnings, Reason == no_outputs) :-
     text_file("O\tx\nM\ta\nO\ty\n//\nO\tx\nM\tb\n//\n", T),
-    in_store([T], catch(load_foon(T, [strict(true)]), error(syntax_error(foon(Reason)), _),
-                        true)).
+    quietly(in_store([T], catch(load_foon(T, [strict(true)]),
+                                error(syntax_error(foon(Reason)), _), true))).
 
 test(reload_drops_old_warnings, Ws == []) :-
     text_file("O\tx\nM\ta\nO\ty\n//\nO\tx\nM\tb\n//\n", T),
-    in_store([T], ( overwrite_(T, "O\tx\nM\ta\nO\ty\n//\n"),
-                    load_foon(T),
-                    findall(L-R, load_warning(T, L, R), Ws) )).
+    quietly(in_store([T], ( overwrite_(T, "O\tx\nM\ta\nO\ty\n//\n"),
+                            load_foon(T),
+                            findall(L-R, load_warning(T, L, R), Ws) ))).
 
 test(json_file_in_folder, [Ms, Fs] == [[a, j], ['a.txt', 'u.json']]) :-
     one_unit_(a, A),

@@ -6,7 +6,9 @@
             parse_text/2,               % +Text, -Parsed
             store_snapshot/1,           % -Facts
             unit_level_term/3,          % +Level, +Unit, -Term
-            level_terms/2               % +Level, -Terms
+            level_terms/2,              % +Level, -Terms
+            quietly/1,                  % :Goal
+            quietly/2                   % :Goal, -Warnings
           ]).
 :- use_module('../kb/foon').
 :- use_module(library(apply), [maplist/2, maplist/3]).
@@ -19,7 +21,30 @@ of its own (in_store/2), made and dropped around the test, so tests never
 see each other's facts nor the default store.
 */
 
-:- meta_predicate in_store(+, 0).
+:- meta_predicate in_store(+, 0), quietly(0), quietly(0, -).
+
+:- dynamic user:thread_message_hook/3.
+:- multifile user:thread_message_hook/3.
+:- dynamic quiet_warning_/1.
+
+%!  quietly(:Goal) is semidet.
+%!  quietly(:Goal, -Warnings:list) is semidet.
+%
+%   Runs Goal once; the FOON loading warnings it prints (foon_warning/3
+%   messages) are not printed but collected in Warnings, in order, as
+%   `File-Line-Reason` (plunit takes a printed warning for a failure).
+
+quietly(Goal) :-
+    quietly(Goal, _).
+
+quietly(Goal, Warnings) :-
+    retractall(quiet_warning_(_)),
+    setup_call_cleanup(
+        asserta((user:thread_message_hook(foon_warning(F, L, R), warning, _) :-
+                    assertz(plunit_support:quiet_warning_(F-L-R))), Ref),
+        once(Goal),
+        erase(Ref)),
+    findall(W, retract(quiet_warning_(W)), Warnings).
 
 :- dynamic fixture_dir_/1.
 :- prolog_load_context(directory, Dir),

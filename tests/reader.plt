@@ -133,7 +133,7 @@ test(empty_related_object, Ss == [on]) :-
                foon([unit(_, [obj(bowl, Ss, _, _)], _, _)], _)).
 
 test(last_unit_without_end, N == 2) :-
-    parse_text("O\ta\nM\tm\nO\tb\n//\nO\tb\nM\tm\nO\tc\n", foon(Us, _)),
+    text_warnings_("O\ta\nM\tm\nO\tb\n//\nO\tb\nM\tm\nO\tc\n", Us, [_]),
     length(Us, N).
 
 test(byte_order_mark, M == mix) :-
@@ -447,9 +447,9 @@ test(cut_off_file_strict, E == no_final_newline-4-"O\tbre") :-
     catch(( read_foon(F, _, [strict(true)]), E = none ),
           error(syntax_error(foon(R)), foon_source(_, L, T)), E = R-L-T).
 
-test(warnings_printed_without_option, true(Us \== [])) :-
+test(warnings_printed_without_option, Ws == [F-5-skipped(no_outputs, 5, 7)]) :-
     text_file("O\ta\nM\tm\nO\tb\n//\nO\tx\nM\tm\n//\n", F),
-    read_foon(F, foon(Us, _)).
+    quietly(read_foon(F, foon([_], _)), Ws).
 
 test(nul_is_one_line, E == control_character(0)-1) :-
     bytes_error_([0'O, 9, 0'a, 0, 0'b, 10, 0'M, 9, 0'm, 10], E).
