@@ -338,9 +338,11 @@ state_(Where, Line, Ctx, Item, Ss0-Is0, Ss-Is) :-
     (   string(Item)
     ->  text_ok_(Item, Where, Line, Ctx),
         Ctx = ctx(Name, _, _, Text),
-        line_of_(Text, Line, LineText),
-        foon_reader:inline_state_(Item, Label0, Fields, Name, Line, LineText),
-        foon_reader:state_fields_(Fields, none, Rel, none, Ingr0, Name, Line, LineText),
+        catch(( foon_reader:inline_state_(Item, Label0, Fields, Name, Line, ""),
+                foon_reader:state_fields_(Fields, none, Rel, none, Ingr0, Name, Line, "") ),
+              error(syntax_error(foon(R)), foon_source(_, _, _)),
+              ( line_of_(Text, Line, LineText),       % the line only when it is needed
+                foon_reader:syntax_(R, Name, Line, LineText) )),
         label_(Label0, state, Where, Line, Ctx, Label),
         (   Rel == none -> St = Label ; St =.. [Label, Rel] ),
         (   Ingr0 == none -> Ingr = [] ; Ingr = Ingr0 )
