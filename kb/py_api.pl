@@ -147,7 +147,6 @@ with_detail_(Ctx, D0, D) :-
         D = D0.put(detail, Detail)
     ;   D = D0
     ).
->>>>>>> main
 
 term_string_(T, S) :- ( atom(T) ; string(T) ), !, atom_string(T, S).
 term_string_(T, S) :- format(string(S), "~q", [T]).
