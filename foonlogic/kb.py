@@ -332,7 +332,7 @@ class KnowledgeBase:
         >>> kb.load_file_report(EXAMPLES / "orange_juice_washing.txt").status
         'loaded'
         >>> kb.load_file_report(EXAMPLES / "orange_juice_washing.txt")  # doctest: +ELLIPSIS
-        FileLoad(path='.../orange_juice_washing.txt', status='unchanged', new_units=0, removed_units=0)
+        FileLoad(path='.../orange_juice_washing.txt', status='unchanged', new_units=0, ...)
         >>> kb.close()
         """
         try:

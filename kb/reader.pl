@@ -527,7 +527,7 @@ clip_(T0, Max, T) :-
     ).
 
 clip_reason_(R0, R) :-
-    (   compound(R0)
+    (   compound(R0), \+ is_dict(R0)
     ->  R0 =.. [F|Args0],
         maplist(clip_arg_, Args0, Args),
         R =.. [F|Args]
@@ -539,8 +539,8 @@ clip_arg_(A0, A) :-
     ->  clip_(A0, 80, A)
     ;   atom(A0)
     ->  clip_(A0, 80, A1), ( string(A1) -> atom_string(A, A1) ; A = A1 )
-    ;   A0 = m(L0, X)
-    ->  clip_arg_(L0, L), A = m(L, X)
+    ;   compound(A0), \+ is_list(A0), \+ is_dict(A0)
+    ->  clip_reason_(A0, A)                 % json(bad_char(Where, Label, C)), m(Label, X)
     ;   A = A0
     ).
 

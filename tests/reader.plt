@@ -569,4 +569,11 @@ test(detected_by_content, Ms == [m]) :-
     read_foon(F, foon(Us, _)),
     findall(M, member(unit(M, _, _, _), Us), Ms).
 
+test(long_label_in_json_error_clipped, true(L =< 200)) :-
+    length(Cs, 900), maplist(=(0'a), Cs), string_codes(Long, Cs),
+    format(string(T), "[{\"input_nodes\": [{\"label\": \"~s]\"}]}]", [Long]),
+    json_error_(T, R-1),
+    foon_reason_message(json(R), M),
+    string_length(M, L).
+
 :- end_tests(read_foon_json).
