@@ -163,7 +163,7 @@ def _draw(drawings, trees: list) -> None:
 def _load(args):
     goal_file = read_goal_arg(args.goal)        # bad input fails before the FOON loads
     kitchen_file = read_kitchen_arg(args.kitchen)
-    kb = open_kb(args.foon, args.cache_dir)
+    kb = open_kb(args.foon, args.cache_dir, args.strict)
     robot = load_profile(kb, args.robot) if args.robot else None
     human = load_profile(kb, args.human, name="human") if args.human else None
     goals = resolve_goals(kb, goal_file, level=args.level)  # unknown goals fail before output
