@@ -42,7 +42,7 @@ from .execution.runner import AttemptRecord, ExecutionReport, LeftStep, StepReco
 from .model import Node, Step, TaskTree
 
 __all__ = ["Recording", "RecordingError", "read_recording", "read_report", "new_log_path",
-           "LIST_PROPERTIES"]
+           "LIST_PROPERTIES", "AttemptLog", "read_attempts"]
 
 LIST_PROPERTIES = frozenset({"sources"})
 """Recording properties that are lists even when they hold one value."""
@@ -109,12 +109,17 @@ class Recording:
         return self.report.to_json()
 
 
-def _rows(reader, store=None) -> dict[str, list[dict]]:
-    """Every row of every chunk of ``store``, per entity path: data columns by component name."""
+def _rows(reader, store=None, content=None) -> dict[str, list[dict]]:
+    """Every row of every chunk of ``store``, per entity path: data columns by component name.
+
+    ``content`` (entity path filters) keeps only the chunks of those entities."""
     import pyarrow as pa
 
     rows: dict[str, list[dict]] = {}
-    for chunk in reader.stream(store=store):
+    stream = reader.stream(store=store)
+    if content is not None:
+        stream = stream.filter(content=content)
+    for chunk in stream:
         batch = chunk.to_record_batch()
         columns = []
         for i, fld in enumerate(batch.schema):
@@ -258,6 +263,86 @@ def read_recording(path: os.PathLike | str) -> Recording:
     return Recording(str(path), store.application_id, store.recording_id, properties, tree, kitchen,
                      graph_nodes, graph_edges, attempts, report, bool(blueprint), inventories, log,
                      views, timeline)
+
+
+@dataclass(frozen=True)
+class AttemptLog:
+    """What a run recording says about attempts: the plan's steps and every attempt.
+
+    The light read-back of :func:`read_attempts`, made for learning
+    success rates from many recordings (:mod:`foonlogic.learn`).
+
+    Attributes
+    ----------
+    path : str
+        The file read.
+    properties : dict
+        The run's recording properties (goal, robot, seed, ...).
+    steps : tuple of Step
+        The plan's steps, in plan order (attempt ``step`` ``i`` is ``steps[i - 1]``).
+    attempts : tuple of AttemptRecord
+        Every attempt, in order.
+    """
+
+    path: str
+    properties: dict = field(compare=False)
+    steps: tuple[Step, ...]
+    attempts: tuple[AttemptRecord, ...]
+
+
+def read_attempts(path: os.PathLike | str) -> AttemptLog:
+    """Read only the plan, the properties and the attempts of the recording at ``path``.
+
+    Several times faster than :func:`read_recording` (about 5 ms a file):
+    the other entities (graph, kitchen, blueprint) are filtered out by
+    the rerun SDK before they are decoded.
+
+    Raises
+    ------
+    FoonPathError
+        If there is no such file.
+    RecordingError
+        If the file is not a rerun recording of a foonlogic run, or an
+        attempt names a step the plan does not have.
+    """
+    from rerun.chunk import RrdReader
+
+    path = Path(path)
+    if not path.is_file():
+        raise FoonPathError(str(path), f"no such recording: {path}")
+    try:
+        reader = RrdReader(path)
+        if not reader.recordings():
+            raise RecordingError(f"{path}: the file holds no recording")
+        rows = _rows(reader, content=["/plan", "/execution/attempts", "/__properties/**"])
+    except RecordingError:
+        raise
+    except (OSError, ValueError, RuntimeError) as exc:
+        raise RecordingError(f"{path}: not a readable rerun recording ({exc})") from exc
+    plan = _merged(rows.get("/plan", []))
+    if "steps" not in plan:
+        raise RecordingError(f"{path}: not a foonlogic run recording (it has no plan)")
+    try:
+        steps = tuple(_step(json.loads(s)) for s in _many(plan, "steps"))
+        attempt_rows = sorted(_ordered(rows.get("/execution/attempts", [])),
+                              key=lambda r: _one(r, "seq", 0))
+        attempts = tuple(AttemptRecord(int(_one(r, "step")), _one(r, "performer"),
+                                       int(_one(r, "attempt")), _one(r, "outcome"))
+                         for r in attempt_rows)
+    except (KeyError, TypeError, ValueError) as exc:
+        raise RecordingError(f"{path}: a damaged plan or attempt row ({exc})") from exc
+    for a in attempts:
+        if not 1 <= a.step <= len(steps):
+            raise RecordingError(f"{path}: an attempt at step {a.step}, but the plan has "
+                                 f"{len(steps)} step(s)")
+    props_row = _merged(rows.get("/__properties/foonlogic", []))
+    properties = {}
+    for key, value in props_row.items():
+        if key.startswith("@"):
+            continue
+        values = value if isinstance(value, list) else [value]
+        properties[key] = values if key in LIST_PROPERTIES or len(values) != 1 else values[0]
+    return AttemptLog(str(path), properties, steps, attempts)
 
 
 def read_report(path: os.PathLike | str) -> ExecutionReport:

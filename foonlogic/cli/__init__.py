@@ -23,6 +23,7 @@ COMMAND_MODULES = [
     "kb_commands",
     "retrieve",
     "execute",
+    "learn",
     "generalize",
     "analyze",
     "motion",

@@ -32,7 +32,7 @@ from __future__ import annotations
 import logging
 import sys
 from dataclasses import dataclass
-from typing import IO, Iterable, Protocol, runtime_checkable
+from typing import IO, Callable, Iterable, Mapping, Protocol, runtime_checkable
 
 import numpy as np
 
@@ -192,18 +192,44 @@ class SimulatedRobot:
         The generator, or a seed for ``numpy.random.default_rng``.
     performer : str
         The name it performs under (``"robot"``).
+    rates : mapping of int to float, or callable, optional
+        The robot's *true* rates, when they differ from the plan's: a
+        mapping from unit ids to rates (units it does not hold use the
+        plan's rate) or a function of the :class:`~foonlogic.model.Step`.
+        This is how a hidden profile drives simulated runs whose
+        recordings ``foonlogic learn`` then reads (``docs/learning.md``);
+        :meth:`probability` still answers the plan's rate.
+
+    Examples
+    --------
+    >>> from foonlogic.model import Step
+    >>> never = SimulatedRobot(0, rates={1: 0.0})
+    >>> step = Step(1, "pour", (), (), 0.9)
+    >>> never.probability(step), never.perform(Instruction(step, 1, 1, "robot", 1))
+    (0.9, 'failed')
     """
 
-    def __init__(self, rng: int | np.random.Generator | None = None, *, performer: str = "robot"):
+    def __init__(self, rng: int | np.random.Generator | None = None, *, performer: str = "robot",
+                 rates: Mapping[int, float] | Callable[[Step], float] | None = None):
         self.rng = _rng(rng)
         self.performer = performer
+        self.rates = rates
 
     def probability(self, step: Step) -> float:
         return robot_rate(step)
 
+    def true_rate(self, step: Step) -> float:
+        """The rate the simulation draws against: ``rates``' if given, else the plan's."""
+        if self.rates is None:
+            return robot_rate(step)
+        if callable(self.rates):
+            return float(self.rates(step))
+        rate = self.rates.get(step.unit)
+        return robot_rate(step) if rate is None else float(rate)
+
     def perform(self, instruction: Instruction) -> str:
         draw = float(self.rng.random())
-        rate = robot_rate(instruction.step)
+        rate = self.true_rate(instruction.step)
         outcome = "done" if draw < rate else "failed"
         log.debug("robot %s: draw %.4f against %.4f: %s", instruction.step.motion, draw, rate,
                   outcome)
