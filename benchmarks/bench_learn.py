@@ -14,6 +14,7 @@ from __future__ import annotations
 import argparse
 import os
 import platform
+import resource
 import statistics
 import subprocess
 import sys
@@ -64,26 +65,35 @@ def main() -> int:
         raise SystemExit(f"{folder} holds other recordings: give --data an empty folder")
     from foonlogic.learn import learn_profile
 
-    cli, api = [], []
+    cli, cli_cpu, api, api_cpu = [], [], [], []
+
+    def child_cpu() -> float:
+        r = resource.getrusage(resource.RUSAGE_CHILDREN)
+        return r.ru_utime + r.ru_stime
+
     with tempfile.TemporaryDirectory() as tmp:
         for _ in range(args.repeat):
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), child_cpu()
             subprocess.run([sys.executable, "-m", "foonlogic", "learn", str(folder), "-o",
                             os.path.join(tmp, "learned.tsv"), "--quiet"], check=True,
                            stdout=subprocess.DEVNULL)
             cli.append(time.perf_counter() - t0)
-            t0 = time.perf_counter()
+            cli_cpu.append(child_cpu() - c0)
+            t0, c0 = time.perf_counter(), time.process_time()
             learned = learn_profile(paths)
             api.append(time.perf_counter() - t0)
+            api_cpu.append(time.process_time() - c0)
     attempts = learned.to_json()["attempts"]
     print(f"{time.strftime('%Y-%m-%d')}, {platform.machine()} {cpu_model()}, {os.cpu_count()} "
           f"cores, Python {platform.python_version()}, load average "
           f"{' '.join(f'{x:.1f}' for x in load_average())}")
-    print(f"| recordings | attempts | foonlogic learn (process) | learn_profile() | target |")
-    print(f"|---|---|---|---|---|")
+    print("| recordings | attempts | foonlogic learn (process): wall (CPU) | learn_profile(): "
+          "wall (CPU) | target |")
+    print("|---|---|---|---|---|")
     best_cli = min(cli)
-    print(f"| {len(paths)} | {attempts} | {best_cli:.2f} s (median {statistics.median(cli):.2f}) "
-          f"| {min(api):.2f} s | < 10 s {'met' if best_cli < 10 else 'MISSED'} |")
+    print(f"| {len(paths)} | {attempts} | {best_cli:.2f} s ({min(cli_cpu):.2f} s) "
+          f"| {min(api):.2f} s ({min(api_cpu):.2f} s) | < 10 s "
+          f"{'met' if best_cli < 10 else 'MISSED'} (wall) |")
     return 0
 
 

@@ -14,6 +14,9 @@ use the ``label<TAB>rate`` lines of FOON course material::
 
 A line with three fields is an override (motion, object, rate); ``*``
 names the default; a rate of 0.01 says "cannot do it" (section 7.1.1).
+A header row ``motion<TAB>rate<TAB>duration`` adds a column of seconds
+per motion (``-`` for none), for schedules (:func:`unit_durations`,
+:mod:`foonlogic.schedule`).
 Profiles are registered in a knowledge base's store under a name, and
 several coexist.  The rules that pick a unit's rate are in
 ``kb/weights.pl``.
@@ -39,7 +42,7 @@ from .errors import FoonPathError, FoonSyntaxError, PrologError, UnknownLabelErr
 from .kb import EXAMPLES, KnowledgeBase
 
 __all__ = ["Profile", "ProfileEntry", "load_profile", "profiles", "drop_profile",
-           "unit_rate", "profile_path", "ROBOTS"]
+           "unit_rate", "unit_durations", "profile_path", "ROBOTS"]
 
 ROBOTS = EXAMPLES / "robots"
 """The folder of the robot profiles that ship with foonlogic (``nao.tsv``)."""
@@ -160,6 +163,29 @@ def unit_rate(kb: KnowledgeBase, unit: int, robot: str | None = None,
     except PrologError as exc:
         raise _profile_error(kb, exc) from exc
     return float(reply["rate"]), float(reply["human_rate"])
+
+
+def unit_durations(kb: KnowledgeBase, units: "list[int] | tuple[int, ...]",
+                   profile: str | None = None) -> list[float | None]:
+    """How long the performer of ``profile`` takes for each unit, in seconds.
+
+    The profile's ``duration`` column (a header row ``motion<TAB>rate<TAB>duration``;
+    overrides, the motion's, then its default), else the FOON's own times of
+    the unit (end minus start); ``profile`` None uses the FOON's times only.
+    None where nothing says.  The rules are in ``kb/weights.pl``.
+
+    Raises
+    ------
+    UnknownLabelError
+        For an unknown profile.
+    KeyError
+        For a unit that does not exist.
+    """
+    try:
+        reply = kb.call("unit_durations", units=[int(u) for u in units], profile=profile)
+    except PrologError as exc:
+        raise _profile_error(kb, exc) from exc
+    return [None if d is None else float(d) for d in reply]
 
 
 def _profile_error(kb: KnowledgeBase, exc: PrologError) -> Exception:

@@ -19,7 +19,8 @@ It re-exports the modules that each hold one part of the knowledge base:
   - writer.pl:  writing the id dialect and JSON.
   - cache.pl:   a compiled cache for fast reloading (load_foon_cached/2).
   - weights.pl: robot profiles, the success rates of motions (section 7.1);
-  - retrieval.pl: task trees, greedy, optimal and all (chapters 5 and 7).
+  - retrieval.pl: task trees, greedy, optimal and all (chapters 5 and 7);
+  - team_api.pl: endpoints for performers (durations, teams).
 */
 
 :- reexport(store).
@@ -43,4 +44,5 @@ It re-exports the modules that each hold one part of the knowledge base:
 :- reexport(weights).
 :- reexport(retrieval).
 :- use_module(retrieval_api, []).
+:- use_module(team_api, []).
 :- use_module(py_api, []).

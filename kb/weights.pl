@@ -10,15 +10,19 @@
             unit_human_rate/3,          % +Profile, +Unit, -Rate
             unit_rate_source/3,         % +Profile, +Unit, -Source
             robot_profile_version/2,    % +Profile, -Version
+            unit_duration/3,            % +Profile, +Unit, -Seconds
+            unit_duration_source/3,     % +Profile, +Unit, -Source
+            unit_foon_duration/2,       % +Unit, -Seconds
             profile_reason_message/2    % +Reason, -Message
           ]).
 :- use_module(library(apply), [maplist/2, maplist/3, foldl/4]).
-:- use_module(library(lists), [member/2, min_list/2]).
+:- use_module(library(lists), [member/2, min_list/2, append/3, last/2]).
+:- use_module(library(yall)).
 :- use_module(library(error), [must_be/2, existence_error/2, domain_error/2,
                                type_error/2]).
 :- use_module(library(readutil), [read_line_to_string/2]).
 :- use_module(store).
-:- use_module(schema, [unit/2, unit_object/6, unit_weight/3]).
+:- use_module(schema, [unit/2, unit_object/6, unit_weight/3, unit_time/3]).
 
 /** <module> Robot profiles: success rates of motions (section 7.1)
 
@@ -65,6 +69,27 @@ Profile files use the `label<TAB>rate` lines of FOON course material
     pour	0.9
     pour	pot	0.01            an override: pouring with a pot
     *	0.5                     the default for other motions
+
+A profile may also say how long its performer takes for a motion, in
+seconds, for schedules (foonlogic.schedule).  A header row naming the
+columns `motion<TAB>rate<TAB>duration` turns the third column into a
+duration; after it a line is `motion<TAB>rate<TAB>seconds`,
+`motion<TAB>object<TAB>rate<TAB>seconds` or `*<TAB>rate<TAB>seconds`,
+and `-` stands for "not given" in either column:
+
+    motion	rate	duration
+    pour	0.9	12
+    pour	pot	0.01	40        pouring from a pot is slow too
+    stir	-	8                 a duration only
+    *	0.5	20
+
+Entries are then duration(Motion, Seconds), duration(Motion, Object,
+Seconds) and default_duration(Seconds) too.  The duration of unit U for
+profile P (unit_duration/3) is, first that applies: the highest duration
+among P's overrides for U's motion and an object label of U (the slowest
+object decides); P's duration for U's motion; the FOON's own times of U
+(end minus start of its motion line, when both are times such as
+`1:10`); P's default duration.  Without any it fails.
 
 Loading is atomic: a malformed file raises
 
@@ -120,20 +145,69 @@ read_robot_profile(File, Entries) :-
                        close(In)).
 
 profile_lines_(In, File, N, Entries) :-
+    profile_lines_(In, File, N, rate, Entries).
+
+profile_lines_(In, File, N, Cols, Entries) :-
     read_line_to_string(In, Line0),
     (   Line0 == end_of_file
     ->  Entries = []
     ;   split_string(Line0, "", " \t\r", [Line]),
         (   ( Line == "" ; sub_string(Line, 0, 1, _, "#") )
+        ->  Entries = Rest, Cols1 = Cols
+        ;   profile_header_(Line, Cols1)
         ->  Entries = Rest
-        ;   profile_line_(Line, File, N, Entry),
-            Entries = [Entry|Rest]
+        ;   profile_line_(Cols, Line, File, N, LineEntries),
+            append(LineEntries, Rest, Entries),
+            Cols1 = Cols
         ),
         N1 is N + 1,
-        profile_lines_(In, File, N1, Rest)
+        profile_lines_(In, File, N1, Cols1, Rest)
     ).
 
-profile_line_(Line, File, N, Entry) :-
+% a header row names the columns: motion, [object,] rate [, duration]
+profile_header_(Line, Cols) :-
+    split_string(Line, "\t", " ", Fields0),
+    exclude_empty_(Fields0, Fields1),
+    maplist([F, L]>>string_lower(F, L), Fields1, Fields),
+    Fields = ["motion"|_],
+    (   memberchk(Fields, [["motion", "rate", "duration"],
+                           ["motion", "object", "rate", "duration"]])
+    ->  Cols = rate_duration
+    ;   memberchk(Fields, [["motion", "rate"], ["motion", "object", "rate"]])
+    ->  Cols = rate
+    ).
+
+profile_line_(rate, Line, File, N, [Entry]) :-
+    rate_line_(Line, File, N, Entry).
+profile_line_(rate_duration, Line, File, N, Entries) :-
+    split_string(Line, "\t", " ", Fields0),
+    exclude_empty_(Fields0, Fields),
+    (   Fields = [_, _]
+    ->  rate_line_(Line, File, N, Entry),
+        Entries = [Entry]
+    ;   Fields = [Label, RateText, DurText]
+    ->  optional_rate_(RateText, File, N, Line, Rate),
+        profile_duration_text_(DurText, File, N, Line, Dur),
+        (   Label == "*"
+        ->  Pairs = [Rate-default, Dur-default_duration]
+        ;   label_key_(Label, M),
+            Pairs = [Rate-rate(M), Dur-duration(M)]
+        ),
+        pair_entries_(Pairs, Entries)
+    ;   Fields = [Label, Object, RateText, DurText]
+    ->  (   Label == "*"
+        ->  profile_syntax_(star_override, File, N, Line)
+        ;   true
+        ),
+        optional_rate_(RateText, File, N, Line, Rate),
+        profile_duration_text_(DurText, File, N, Line, Dur),
+        label_key_(Label, M),
+        label_key_(Object, O),
+        pair_entries_([Rate-override(M, O), Dur-duration(M, O)], Entries)
+    ;   profile_syntax_(duration_fields(Fields), File, N, Line)
+    ).
+
+rate_line_(Line, File, N, Entry) :-
     split_string(Line, "\t", " ", Fields0),
     exclude_empty_(Fields0, Fields),
     (   Fields = [Label, RateText]
@@ -153,6 +227,26 @@ profile_line_(Line, File, N, Entry) :-
         label_key_(Object, O),
         Entry = override(M, O, Rate)
     ;   profile_syntax_(fields(Fields), File, N, Line)
+    ).
+
+% Value-Head pairs to entries Head(..., Value), skipping values not given
+pair_entries_([], []).
+pair_entries_([V-H|Ps], Es) :-
+    (   V == none
+    ->  Es = Es1
+    ;   H =.. L0, append(L0, [V], L), E =.. L, Es = [E|Es1]
+    ),
+    pair_entries_(Ps, Es1).
+
+optional_rate_("-", _, _, _, none) :- !.
+optional_rate_(Text, File, N, Line, Rate) :-
+    profile_rate_text_(Text, File, N, Line, Rate).
+
+profile_duration_text_("-", _, _, _, none) :- !.
+profile_duration_text_(Text, File, N, Line, D) :-
+    (   catch(number_string(D0, Text), _, fail), D0 >= 0
+    ->  D is float(D0)
+    ;   profile_syntax_(bad_duration(Text), File, N, Line)
     ).
 
 exclude_empty_([], []).
@@ -197,7 +291,14 @@ entry_(rate(M0, R0), rate(M, R)) :- !, key_(M0, M), rate_(R0, R).
 entry_(override(M0, O0, R0), override(M, O, R)) :- !,
     key_(M0, M), key_(O0, O), rate_(R0, R).
 entry_(default(R0), default(R)) :- !, rate_(R0, R).
+entry_(duration(M0, D0), duration(M, D)) :- !, key_(M0, M), duration_(D0, D).
+entry_(duration(M0, O0, D0), duration(M, O, D)) :- !, key_(M0, M), key_(O0, O), duration_(D0, D).
+entry_(default_duration(D0), default_duration(D)) :- !, duration_(D0, D).
 entry_(E, _) :- type_error(robot_profile_entry, E).
+
+duration_(D0, D) :-
+    must_be(number, D0),
+    (   D0 >= 0 -> D is float(D0) ; domain_error(duration, D0) ).
 
 key_(T, K) :-
     must_be(text, T),
@@ -225,6 +326,15 @@ put_entry_(S, Name, override(M, O, R)) :-
 put_entry_(S, Name, default(R)) :-
     retractall(profile_entry_(S, Name, default(_))),
     assertz(profile_entry_(S, Name, default(R))).
+put_entry_(S, Name, duration(M, D)) :-
+    retractall(profile_entry_(S, Name, duration(M, _))),
+    assertz(profile_entry_(S, Name, duration(M, D))).
+put_entry_(S, Name, duration(M, O, D)) :-
+    retractall(profile_entry_(S, Name, duration(M, O, _))),
+    assertz(profile_entry_(S, Name, duration(M, O, D))).
+put_entry_(S, Name, default_duration(D)) :-
+    retractall(profile_entry_(S, Name, default_duration(_))),
+    assertz(profile_entry_(S, Name, default_duration(D))).
 
 %!  robot_profile_drop(+Name:atom) is det.
 %
@@ -365,6 +475,72 @@ source_rate_(foon(R), R).
 source_rate_(default(R), R).
 source_rate_(assumed(R), R).
 
+%!  unit_duration(+Profile, +Unit:integer, -Seconds:float) is semidet.
+%
+%   Seconds is how long the performer of Profile (`none`: no profile,
+%   the FOON's times only) takes for Unit, by the rules of the module
+%   documentation.  Fails when neither the profile nor the FOON says.
+%
+%   @error existence_error(robot_profile, Profile) for an unknown profile.
+%   @error existence_error(foon_unit, Unit) if Unit is not a unit.
+
+unit_duration(Profile, U, D) :-
+    unit_duration_source(Profile, U, Source),
+    Source \== none,
+    arg(_, Source, D), number(D), !.
+
+%!  unit_duration_source(+Profile, +Unit, -Source) is det.
+%
+%   As unit_duration/3, saying where the duration comes from:
+%   override(Object, D), motion(D), foon(D), default(D) or `none`.
+
+unit_duration_source(Profile, U, Source) :-
+    must_be(integer, U),
+    (   unit(U, Motion0)
+    ->  true
+    ;   existence_error(foon_unit, U)
+    ),
+    (   Profile == none
+    ->  (   unit_foon_duration(U, D) -> Source = foon(D) ; Source = none )
+    ;   known_profile_(Profile, S),
+        downcase_atom(Motion0, Motion),
+        (   findall(D-O, ( profile_entry_(S, Profile, duration(Motion, O, D)),
+                           unit_has_label_(U, O) ), Pairs),
+            Pairs \== []
+        ->  keysort(Pairs, Sorted),
+            last(Sorted, D-O),
+            Source = override(O, D)
+        ;   profile_entry_(S, Profile, duration(Motion, D))
+        ->  Source = motion(D)
+        ;   unit_foon_duration(U, D)
+        ->  Source = foon(D)
+        ;   profile_entry_(S, Profile, default_duration(D))
+        ->  Source = default(D)
+        ;   Source = none
+        )
+    ).
+
+%!  unit_foon_duration(+Unit:integer, -Seconds:float) is semidet.
+%
+%   Seconds is end minus start of Unit's motion line when both are
+%   times (`1:10`, `0:29`, `1:02:03`, or plain seconds) and the end is
+%   after the start; fails for `Assumed` and other annotations.
+
+unit_foon_duration(U, D) :-
+    unit_time(U, A, B),
+    time_seconds_(A, SA),
+    time_seconds_(B, SB),
+    SB > SA,
+    D is float(SB - SA).
+
+time_seconds_(T, S) :-
+    atom_string(T, Text),
+    split_string(Text, ":", " ", Parts),
+    Parts \== [],
+    length(Parts, N), N =< 3,
+    maplist([P, X]>>( catch(number_string(X, P), _, fail), X >= 0 ), Parts, Xs),
+    foldl([X, A0, A]>>(A is A0 * 60 + X), Xs, 0, S).
+
 %!  profile_reason_message(+Reason, -Message:string) is det.
 %
 %   Message says in words what was wrong with a profile line, for the
@@ -397,5 +573,10 @@ profile_reason_(bad_rate(T)) -->
     [ 'the success rate must be a number from 0 to 1, not \'~w\''-[T] ].
 profile_reason_(rate_out_of_range(T)) -->
     [ 'the success rate must be from 0 to 1, not ~w'-[T] ].
+profile_reason_(bad_duration(T)) -->
+    [ 'a duration is a number of seconds, 0 or more (or -), not \'~w\''-[T] ].
+profile_reason_(duration_fields(Fs)) -->
+    { length(Fs, N) },
+    [ 'after the header motion<TAB>rate<TAB>duration a line is motion<TAB>rate<TAB>seconds, motion<TAB>object<TAB>rate<TAB>seconds or *<TAB>rate<TAB>seconds, found ~w field(s)'-[N] ].
 profile_reason_(star_override) -->
     [ 'an override names a motion, not *' ].

@@ -150,3 +150,65 @@ test(retrieval_uses_profile, Ms == [grill]) :-
     maplist([X, M]>>unit(X, M), Us, Ms).
 
 :- end_tests(unit_rate).
+
+% timed.txt-like FOON written on the fly: one unit with times, one without
+timed_foon :-
+    current_store(S),
+    store_clear(S),
+    drop_all,
+    profile_file(["O\tbread", "S\tsliced", "O\tgrill", "S\ton",
+                  "M\tgrill\t0:50\t1:05", "O\tbread", "S\ttoasted", "//",
+                  "O\tbread", "S\tsliced", "O\ttoaster", "S\ton",
+                  "M\ttoast\tAssumed\tAssumed", "O\tbread", "S\ttoasted", "//"], F0),
+    file_name_extension(F0, txt, F),
+    rename_file(F0, F),
+    load_foon(F).
+
+:- begin_tests(unit_duration, [setup(timed_foon), cleanup(drop_all)]).
+
+test(header_and_columns, Es == [rate(grill, 0.9), duration(grill, 12.0),
+                                override(grill, bread, 0.5), duration(grill, bread, 30.0),
+                                duration(toast, 8.0), default(0.5),
+                                default_duration(20.0)]) :-
+    profile_file(["# a timed profile", "motion\trate\tduration", "grill\t0.9\t12",
+                  "grill\tbread\t0.5\t30", "toast\t-\t8", "*\t0.5\t20"], F),
+    load_robot_profile(F, p),
+    findall(E, robot_profile_entry(p, E), Es).
+test(without_header_three_fields_are_an_override, Es == [override(grill, '0.9', 0.5)]) :-
+    profile_file(["grill\t0.9\t0.5"], F),
+    load_robot_profile(F, p),
+    findall(E, robot_profile_entry(p, E), Es).
+test(bad_duration, error(syntax_error(robot_profile(bad_duration("soon"))),
+                         robot_profile_source(_, 2, _))) :-
+    profile_file(["motion\trate\tduration", "grill\t0.9\tsoon"], F),
+    load_robot_profile(F, p).
+test(too_many_fields, error(syntax_error(robot_profile(duration_fields(_))), _)) :-
+    profile_file(["motion\trate\tduration", "grill\ta\tb\tc\td"], F),
+    load_robot_profile(F, p).
+test(foon_times, D == 15.0) :-
+    unit_of(grill, U),
+    unit_duration(none, U, D).
+test(assumed_times_give_none, fail) :-
+    unit_of(toast, U),
+    unit_duration(none, U, _).
+test(profile_motion_before_foon, D == 12.0) :-
+    robot_profile_add(p, [duration(grill, 12)]),
+    unit_of(grill, U),
+    unit_duration(p, U, D).
+test(slowest_override, S == override(bread, 30.0)) :-
+    robot_profile_add(p, [duration(grill, 12), duration(grill, bread, 30),
+                          duration(grill, grill, 3)]),
+    unit_of(grill, U),
+    unit_duration_source(p, U, S).
+test(foon_before_default, [A, B] == [15.0, 20.0]) :-
+    robot_profile_add(p, [default_duration(20)]),
+    unit_of(grill, G), unit_duration(p, G, A),
+    unit_of(toast, T), unit_duration(p, T, B).
+test(durations_do_not_change_rates, R == 0.4) :-
+    robot_profile_add(p, [duration(grill, 12), rate(grill, 0.4)]),
+    unit_of(grill, U),
+    unit_rate(p, U, R).
+test(bad_entry, error(domain_error(duration, -1))) :-
+    robot_profile_add(p, [duration(grill, -1)]).
+
+:- end_tests(unit_duration).

@@ -24,6 +24,7 @@ COMMAND_MODULES = [
     "retrieve",
     "execute",
     "learn",
+    "schedule",
     "generalize",
     "analyze",
     "motion",

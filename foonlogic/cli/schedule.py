@@ -1,0 +1,92 @@
+"""``foonlogic schedule``: a parallel schedule of a task tree on its performers.
+
+Retrieves the task tree as ``retrieve`` does (optimal by default, with M
+human steps), then schedules it: steps between which no object passes
+run at the same time on different performers.  Prints start, end and
+performer per step, the makespan and the critical-path lower bound; with
+``--plot`` draws a Gantt chart.  The scheduler is
+:func:`foonlogic.schedule.schedule` (docs/schedules.md).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from ..retrieval import describe_missing, plan_text, retrieve
+from ..schedule import DEFAULT_DURATION, EXACT_MAX, plan_durations, plot_schedule, schedule
+from .argtypes import human_steps, positive_number, whole_number
+from .common import CommandError, print_json
+from .retrieve import _FORMS, _common_options, _load
+
+__all__ = ["register", "EXIT_NO_TREE"]
+
+EXIT_NO_TREE = 2
+"""Exit status when the goal has no task tree."""
+
+
+def register(sub) -> None:
+    p = sub.add_parser(
+        "schedule", help="schedule a task tree's steps in parallel on its performers",
+        description="Retrieve the task tree that makes the goal (as 'retrieve' does), then "
+                    "schedule its steps: a step starts when the steps it depends on (those "
+                    "whose outputs it takes) have ended and its performer is free, so steps "
+                    "of the robot and of the human without a dependency run at the same time. "
+                    "Durations come from each performer's profile (a 'duration' column), else "
+                    "the FOON's times of the unit, else --default-duration. Prints start, end "
+                    "and performer of every step, the makespan and the critical-path lower "
+                    "bound. Up to --exact-max steps the schedule is optimal (exhaustive "
+                    "search); above, list scheduling (a heuristic; it says how far it may be "
+                    "from the bound). " + _FORMS,
+        epilog="Exit status: 0 when the goal has a task tree (and it was scheduled), 2 when it "
+               "has none (the output says what the kitchen lacks), 1 on errors.")
+    _common_options(p)
+    p.add_argument("--method", choices=("optimal", "greedy"), default="optimal",
+                   help="how the task tree is retrieved (default: optimal)")
+    p.add_argument("--human-steps", type=human_steps, default=0, metavar="M|auto",
+                   help="give the M steps the robot is worst at to the human (default: 0); "
+                        "auto chooses M as 'plan' does")
+    p.add_argument("--default-duration", type=positive_number, default=DEFAULT_DURATION,
+                   metavar="SECONDS",
+                   help="seconds of a step that neither a profile nor the FOON times "
+                        f"(default: {DEFAULT_DURATION:g})")
+    p.add_argument("--exact-max", type=whole_number, default=EXACT_MAX, metavar="N",
+                   help=f"search exhaustively (optimal) up to N steps (default: {EXACT_MAX})")
+    p.add_argument("--plot", metavar="OUT.png", default=None,
+                   help="also draw the schedule as a Gantt chart (PNG, written atomically)")
+    p.set_defaults(func=cmd_schedule)
+
+
+def cmd_schedule(args) -> int:
+    kb, goals, is_list, kitchen, robot, human = _load(args)
+    if len(goals) != 1:
+        raise CommandError(f"schedule takes one goal; {args.goal} holds {len(goals)}")
+    tree = retrieve(kb, goals[0], kitchen, method=args.method, level=args.level, robot=robot,
+                    human=human, human_steps=args.human_steps, timeout=args.timeout,
+                    epsilon=args.epsilon, target=args.target,
+                    max_human_steps=args.max_human_steps)
+    if not tree.found:
+        if args.json:
+            print_json({"plan": tree.to_json(), "schedule": None})
+        else:
+            print(plan_text(tree))
+        return EXIT_NO_TREE
+    durations = plan_durations(kb, tree, {"robot": robot, "human": human},
+                               default=args.default_duration)
+    from ..execution import plan_kitchen
+
+    result = schedule(tree, kitchen=plan_kitchen(tree, kitchen), durations=durations,
+                      exact_max=args.exact_max)
+    if args.plot:
+        try:
+            plot_schedule(result, args.plot, title=str(tree.goal))
+        except OSError as exc:
+            raise CommandError(f"cannot write {args.plot}: {exc.strerror or exc}") from None
+    if args.json:
+        print_json({"plan": tree.to_json(), "schedule": result.to_json()})
+    else:
+        print(plan_text(tree))
+        print(result.text())
+        if args.plot:
+            print(f"wrote {args.plot}", file=sys.stderr)
+    return 0

@@ -1,0 +1,571 @@
+"""Parallel schedules: steps that do not depend on one another run at the same time.
+
+A task tree is a list of steps in an executable order; executed by one
+performer it takes the sum of its durations.  With several performers
+(the robot and the human of section 7.3, or a team,
+:mod:`foonlogic.team`), steps without a dependency between them may run
+at the same time on different performers (section 7.5.3: "plan for
+manipulations that may be parallel and ensure that the order of
+sequences are preserved").  A *schedule* gives every step a performer, a
+start and an end; its *makespan* is when the last step ends.
+
+Dependencies
+------------
+Step ``j`` depends on an earlier step ``i`` when an object passes between
+them: an input of ``j`` is an output of ``i`` (compared at the tree's
+hierarchy level) and the kitchen did not hold it at the start
+(:func:`passes_object`).  This is the default rule; the rule for objects
+whose state a step changes (the knife that step 8 makes dirty while step
+9 needs it clean) belongs to the execution semantics of the state-change
+work and plugs in as another :data:`DependencyRule`: pass ``rules=`` to
+:func:`schedule`, or append it to :data:`DEPENDENCY_RULES`, the rules used
+by default.  Every rule gets the steps, the kitchen and the level and
+returns pairs ``(i, j)`` of 0-based step indices meaning "``j`` starts
+after ``i`` ends"; the pairs of all rules are joined.
+
+Durations
+---------
+Per step and performer (:func:`plan_durations`): the performer
+profile's ``duration`` column (``kb/weights.pl``: its override for an
+object of the unit, else its motion's), else the FOON's own times of the
+unit (end minus start of the motion line), else the profile's default
+duration, else :data:`DEFAULT_DURATION` — the same order as success rates.
+
+The scheduler, and how good it is
+---------------------------------
+Each step has the performers it may go to (by default just its planned
+one).  The problem — precedence constraints, one step at a time per
+performer, performer-dependent durations, minimum makespan — is NP-hard
+in general (it contains multiprocessor scheduling).  :func:`schedule`
+
+- with at most ``exact_max`` steps (default 8) searches exhaustively: a
+  branch and bound over every precedence-feasible order of the steps and
+  every choice of performer, each step placed at the earliest time its
+  predecessors and its performer allow (into an idle gap if one fits).
+  Those placements generate every *active* schedule, and some active
+  schedule is optimal (Kolisch 1996, for the serial schedule generation
+  scheme), so the result is optimal; the tests check it against an
+  independent enumeration of every performer's order of its steps;
+- with more steps uses list scheduling: the step whose remaining
+  critical path is longest goes first, to the performer that finishes
+  it earliest, into an idle gap if one fits.  A heuristic: the makespan is
+  at most the sum of all durations and at least ``lower_bound``; the
+  result says whether it met the bound (then it is optimal too).
+
+``critical_path`` is the longest chain of dependent steps (each at its
+fastest eligible performer), a lower bound on any makespan; it is reached
+when performers are plenty.  ``lower_bound`` is the largest of it, the
+busiest performer's work on the steps only it may do, and all the work
+(each step at its fastest) shared evenly by all performers.
+
+Examples
+--------
+>>> from foonlogic.model import Node, Step, TaskTree
+>>> a, b, c, d = (Node(x) for x in "abcd")
+>>> tree = TaskTree(d, (Step(1, "cut", (a,), (b,), 1.0, "robot"),
+...                     Step(2, "pour", (a,), (c,), 1.0, "human"),
+...                     Step(3, "mix", (b, c), (d,), 1.0, "robot")))
+>>> s = schedule(tree, kitchen=[a], durations={"cut": 4, "pour": 3, "mix": 2})
+>>> [(x.step, x.performer, x.start, x.end) for x in s.slots]
+[(1, 'robot', 0.0, 4.0), (2, 'human', 0.0, 3.0), (3, 'robot', 4.0, 6.0)]
+>>> s.makespan, s.critical_path, s.optimal
+(6.0, 6.0, True)
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+import os
+from bisect import bisect_right
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Callable, Iterable, Mapping, Sequence
+
+from .model import Node, Step, TaskTree
+
+if TYPE_CHECKING:
+    from .kb import KnowledgeBase
+
+__all__ = ["Slot", "Schedule", "DependencyRule", "DEPENDENCY_RULES", "DEFAULT_DURATION",
+           "passes_object", "dependencies", "schedule", "plan_durations", "critical_path",
+           "plot_schedule", "EXACT_MAX"]
+
+DEFAULT_DURATION = 10.0
+"""Seconds a step takes when neither a profile nor the FOON says."""
+
+EXACT_MAX = 8
+"""Up to this many steps :func:`schedule` searches exhaustively (optimal)."""
+
+DependencyRule = Callable[[Sequence[Step], Sequence[Node], int], Iterable[tuple[int, int]]]
+"""A rule of dependencies: ``rule(steps, kitchen, level)`` gives pairs ``(i, j)`` of
+0-based step indices, ``j`` to start after ``i`` ends."""
+
+
+def passes_object(steps: Sequence[Step], kitchen: Sequence[Node], level: int = 3) \
+        -> set[tuple[int, int]]:
+    """The default rule: ``(i, j)`` when an object passes from step ``i`` to step ``j``.
+
+    An input of ``j`` that the kitchen did not hold at the start is
+    made by the earlier steps that output it; ``j`` depends on every one
+    of them (a step that outputs an object unchanged hands it on too).
+
+    Examples
+    --------
+    >>> a, b, c = Node("a"), Node("b"), Node("c")
+    >>> steps = [Step(1, "x", (a,), (b,), 1.0), Step(2, "y", (a,), (c,), 1.0),
+    ...          Step(3, "z", (b, c), (a,), 1.0)]
+    >>> sorted(passes_object(steps, [a]))
+    [(0, 2), (1, 2)]
+    """
+    have = {n.key(level) for n in kitchen}
+    makers: dict = {}
+    pairs: set[tuple[int, int]] = set()
+    for j, step in enumerate(steps):
+        for node in step.inputs:
+            key = node.key(level)
+            if key not in have:
+                pairs.update((i, j) for i in makers.get(key, ()))
+        for node in step.outputs:
+            makers.setdefault(node.key(level), []).append(j)
+    return pairs
+
+
+DEPENDENCY_RULES: list[DependencyRule] = [passes_object]
+"""The rules :func:`dependencies` joins by default: the hook for further rules
+(the state-change rule of the execution semantics plugs in here)."""
+
+
+def dependencies(steps: Sequence[Step], kitchen: Iterable[Node] = (), level: int = 3, *,
+                 rules: Sequence[DependencyRule] | None = None) -> set[tuple[int, int]]:
+    """The pairs ``(i, j)`` (0-based, ``i`` before ``j`` in the plan) of all ``rules``.
+
+    Raises
+    ------
+    ValueError
+        If a rule gives a pair that is not of two steps, or that goes
+        against the plan's order (the plan is executable in that order,
+        so every dependency must point forward).
+    """
+    kitchen = list(kitchen)
+    out: set[tuple[int, int]] = set()
+    for rule in (DEPENDENCY_RULES if rules is None else rules):
+        for i, j in rule(steps, kitchen, level):
+            if not (0 <= i < j < len(steps)):
+                raise ValueError(f"dependency rule {getattr(rule, '__name__', rule)!r} gave "
+                                 f"({i}, {j}): a dependency is (i, j) with i < j, two steps "
+                                 f"of the plan's {len(steps)}")
+            out.add((int(i), int(j)))
+    return out
+
+
+@dataclass(frozen=True)
+class Slot:
+    """One step of a schedule: ``step`` is its place in the plan, from 1."""
+
+    step: int
+    unit: int
+    motion: str
+    performer: str
+    start: float
+    end: float
+
+    def to_json(self) -> dict:
+        return {"step": self.step, "unit": self.unit, "motion": self.motion,
+                "performer": self.performer, "start": self.start, "end": self.end}
+
+
+@dataclass(frozen=True)
+class Schedule:
+    """A schedule of a task tree's steps on performers.
+
+    Attributes
+    ----------
+    slots : tuple of Slot
+        One per step, in plan order.
+    makespan : float
+        When the last step ends (0 for no steps).
+    critical_path : float
+        The longest chain of dependent steps: a lower bound on the makespan.
+    lower_bound : float
+        The largest of ``critical_path``, the work of the busiest performer
+        on the steps only it may do, and all the work over all performers.
+    dependencies : tuple of (int, int)
+        ``(i, j)``: step ``j`` starts after step ``i`` ends (plan numbers, from 1).
+    performers : tuple of str
+        The performers, in the order their lanes are drawn.
+    method : str
+        ``"exact"`` (exhaustive search) or ``"list"`` (list scheduling; also for
+        few steps when its schedule already meets the lower bound).
+    optimal : bool
+        Whether the makespan is proven optimal (exact search done, or the
+        lower bound met).
+    """
+
+    slots: tuple[Slot, ...]
+    makespan: float
+    critical_path: float
+    lower_bound: float
+    dependencies: tuple[tuple[int, int], ...]
+    performers: tuple[str, ...]
+    method: str
+    optimal: bool
+    sequential: float = 0.0
+    """The sum of the durations: the makespan of doing one step after another."""
+
+    def lane(self, performer: str) -> tuple[Slot, ...]:
+        """The slots of ``performer``, by start time."""
+        return tuple(sorted((s for s in self.slots if s.performer == performer),
+                            key=lambda s: (s.start, s.step)))
+
+    def to_json(self) -> dict:
+        return {"makespan": self.makespan, "critical_path": self.critical_path,
+                "lower_bound": self.lower_bound, "sequential": self.sequential,
+                "method": self.method, "optimal": self.optimal,
+                "performers": list(self.performers),
+                "dependencies": [list(p) for p in self.dependencies],
+                "steps": [s.to_json() for s in self.slots]}
+
+    def text(self) -> str:
+        """The schedule as a table, as ``foonlogic schedule`` prints it."""
+        how = ("exhaustive search: optimal" if self.method == "exact" and self.optimal else
+               "list scheduling: " + ("optimal (meets the lower bound)" if self.optimal else
+                                      f"heuristic, at most {_pct_over(self)} above the lower bound"))
+        lines = [f"schedule: {len(self.slots)} step(s) on {len(self.performers)} performer(s), "
+                 f"makespan {_num(self.makespan)} s (critical path {_num(self.critical_path)} s, "
+                 f"one after another {_num(self.sequential)} s; {how})",
+                 f"  {'step':>4}  {'performer':<12} {'start':>8} {'end':>8}  motion"]
+        for s in sorted(self.slots, key=lambda s: (s.start, s.step)):
+            lines.append(f"  {s.step:>4}  {s.performer:<12} {_num(s.start):>8} {_num(s.end):>8}"
+                         f"  {s.motion}")
+        return "\n".join(lines)
+
+
+def _num(x: float) -> str:
+    return f"{x:.4g}" if x != int(x) else str(int(x))
+
+
+def _pct_over(s: Schedule) -> str:
+    if s.lower_bound <= 0:
+        return "0%"
+    return f"{100 * (s.makespan / s.lower_bound - 1):.3g}%"
+
+
+# -- durations ----------------------------------------------------------------
+
+def _duration_fn(durations, steps: Sequence[Step]) -> Callable[[int, str], float]:
+    if durations is None:
+        return lambda i, p: DEFAULT_DURATION
+    if isinstance(durations, (int, float)):
+        value = float(durations)
+        return lambda i, p: value
+    if isinstance(durations, Mapping):
+        return lambda i, p: float(durations.get(steps[i].motion, DEFAULT_DURATION))
+    return lambda i, p: float(durations(i, steps[i], p))
+
+
+def plan_durations(kb: "KnowledgeBase", tree: TaskTree,
+                   profiles: Mapping[str, str | None] | None = None, *,
+                   default: float = DEFAULT_DURATION) -> Callable[[int, Step, str], float]:
+    """Durations of ``tree``'s steps per performer, from profiles and the FOON's times.
+
+    ``profiles`` maps each performer to its profile's name (None: the
+    FOON's times only); a performer it does not name uses the FOON's
+    times.  Asks Prolog once per profile.
+
+    Returns
+    -------
+    callable
+        ``duration(i, step, performer)`` in seconds, for :func:`schedule`.
+    """
+    from .weights import unit_durations
+
+    units = [s.unit for s in tree.steps]
+    table: dict[str | None, list[float | None]] = {}
+
+    def of(profile: str | None) -> list[float | None]:
+        if profile not in table:
+            table[profile] = unit_durations(kb, units, profile) if units else []
+        return table[profile]
+
+    profiles = dict(profiles or {})
+    for p in set(profiles.values()):
+        of(p)
+
+    def duration(i: int, step: Step, performer: str) -> float:
+        d = of(profiles.get(performer))[i]
+        return default if d is None else d
+    return duration
+
+
+# -- the scheduler ----------------------------------------------------------------
+
+def critical_path(n: int, deps: Iterable[tuple[int, int]], duration: Sequence[float]) -> float:
+    """The longest path through the dependency graph, a step weighing its duration."""
+    succ: list[list[int]] = [[] for _ in range(n)]
+    for i, j in deps:
+        succ[i].append(j)
+    tail = [0.0] * n
+    for i in range(n - 1, -1, -1):                 # dependencies point forward
+        tail[i] = duration[i] + max((tail[j] for j in succ[i]), default=0.0)
+    return max(tail, default=0.0)
+
+
+class _Lanes:
+    """Each performer's busy intervals, sorted, for placing a step into the first gap that fits."""
+
+    def __init__(self, performers: Iterable[str]):
+        self.starts: dict[str, list[float]] = {p: [] for p in performers}
+        self.ends: dict[str, list[float]] = {p: [] for p in performers}
+
+    def fit(self, p: str, est: float, d: float) -> tuple[float, int]:
+        starts, ends = self.starts[p], self.ends[p]
+        m = len(ends)
+        if not m or est >= ends[-1]:
+            return est, m
+        k = bisect_right(ends, est)
+        t = est
+        while k < m:
+            if t + d <= starts[k]:
+                return t, k
+            if ends[k] > t:
+                t = ends[k]
+            k += 1
+        return t, k
+
+    def put(self, p: str, k: int, start: float, end: float) -> None:
+        self.starts[p].insert(k, start)
+        self.ends[p].insert(k, end)
+
+    def take(self, p: str, k: int) -> None:
+        del self.starts[p][k]
+        del self.ends[p][k]
+
+
+def _list_schedule(n, preds, succ, eligible, dur, tail):
+    lanes = _Lanes({p for ps in eligible for p in ps})
+    start, end, who = [0.0] * n, [0.0] * n, [""] * n
+    left = [len(preds[i]) for i in range(n)]
+    ready = [(-tail[i], i) for i in range(n) if not left[i]]
+    heapq.heapify(ready)
+    while ready:
+        _, i = heapq.heappop(ready)
+        est = max((end[p] for p in preds[i]), default=0.0)
+        best = None
+        for rank, p in enumerate(eligible[i]):
+            d = dur[i][p]
+            s, k = lanes.fit(p, est, d)
+            cand = (s + d, s, rank, p, k)
+            if best is None or cand < best:
+                best = cand
+        f, s, _, p, k = best
+        lanes.put(p, k, s, f)
+        start[i], end[i], who[i] = s, f, p
+        for j in succ[i]:
+            left[j] -= 1
+            if not left[j]:
+                heapq.heappush(ready, (-tail[j], j))
+    return start, end, who
+
+
+def _exact_schedule(n, preds, succ, eligible, dur, mindur, tail, best, node_limit):
+    """Branch and bound over step orders and performers; ``best`` (makespan, plan) to beat."""
+    lanes = _Lanes({p for ps in eligible for p in ps})
+    start, end, who = [0.0] * n, [0.0] * n, [""] * n
+    done = [False] * n
+    left = [len(preds[i]) for i in range(n)]
+    state = {"best": best, "nodes": 0, "complete": True}
+
+    def bound(span: float) -> float:
+        head = [0.0] * n
+        lb = span
+        for i in range(n):                          # plan order is a topological order
+            if done[i]:
+                continue
+            head[i] = max((end[p] if done[p] else head[p] + mindur[p] for p in preds[i]),
+                          default=0.0)
+            lb = max(lb, head[i] + tail[i])
+        return lb
+
+    def dfs(count: int, span: float) -> None:
+        if count == n:
+            if span < state["best"][0] - 1e-12:
+                state["best"] = (span, (list(start), list(end), list(who)))
+            return
+        state["nodes"] += 1
+        if state["nodes"] > node_limit:
+            state["complete"] = False
+            return
+        if bound(span) >= state["best"][0] - 1e-12:
+            return
+        ready = sorted((i for i in range(n) if not done[i] and not left[i]),
+                       key=lambda i: -tail[i])
+        for i in ready:
+            est = max((end[p] for p in preds[i]), default=0.0)
+            for p in eligible[i]:
+                d = dur[i][p]
+                s, k = lanes.fit(p, est, d)
+                lanes.put(p, k, s, s + d)
+                start[i], end[i], who[i], done[i] = s, s + d, p, True
+                for j in succ[i]:
+                    left[j] -= 1
+                dfs(count + 1, max(span, s + d))
+                for j in succ[i]:
+                    left[j] += 1
+                done[i] = False
+                lanes.take(p, k)
+                if not state["complete"]:
+                    return
+
+    dfs(0, 0.0)
+    return state["best"], state["complete"]
+
+
+def schedule(tree: TaskTree | Sequence[Step], *, kitchen: Iterable[Node] = (),
+             durations=None, performers: Mapping[int, Sequence[str]] | Sequence[str] | None = None,
+             rules: Sequence[DependencyRule] | None = None, level: int | None = None,
+             exact_max: int = EXACT_MAX, node_limit: int = 200_000) -> Schedule:
+    """Schedule the steps of ``tree`` on performers, steps without dependencies in parallel.
+
+    Parameters
+    ----------
+    tree : TaskTree or sequence of Step
+        The plan, in an executable order.
+    kitchen : iterable of Node
+        What the kitchen holds at the start (its objects pass to no step).
+    durations : mapping, callable, number or None
+        Seconds per step: a mapping from motion to seconds, a function
+        ``duration(i, step, performer)`` (``i`` from 0; see
+        :func:`plan_durations`), one number for every step, or None for
+        :data:`DEFAULT_DURATION`.
+    performers : mapping or sequence, optional
+        Who may do each step: a mapping from the step's plan number (from
+        1) to performer names, or one sequence of names for every step (a
+        pool).  Default: each step's planned ``performer``.
+    rules : sequence of DependencyRule, optional
+        Dependency rules (default :data:`DEPENDENCY_RULES`).
+    level : int, optional
+        The level at which objects are compared (default: the tree's, else 3).
+    exact_max : int
+        Search exhaustively (optimal) up to this many steps; list
+        scheduling above.
+    node_limit : int
+        Most search nodes of the exhaustive search (it then keeps the best
+        found and says it is not proven optimal).
+
+    Returns
+    -------
+    Schedule
+
+    Raises
+    ------
+    ValueError
+        For a step with no performer, a negative or non-finite duration,
+        or a rule's bad pair.
+    """
+    steps = tuple(tree.steps if isinstance(tree, TaskTree) else tree)
+    if level is None:
+        level = tree.level if isinstance(tree, TaskTree) else 3
+    n = len(steps)
+    if isinstance(performers, Mapping):
+        eligible = [tuple(performers.get(i + 1) or (steps[i].performer,)) for i in range(n)]
+    elif performers is not None:
+        pool = tuple(performers)
+        if not pool:
+            raise ValueError("the pool of performers is empty")
+        eligible = [pool] * n
+    else:
+        eligible = [(s.performer,) for s in steps]
+    eligible = [tuple(dict.fromkeys(ps)) for ps in eligible]
+    fn = _duration_fn(durations, steps)
+    dur: list[dict[str, float]] = []
+    for i in range(n):
+        row = {}
+        for p in eligible[i]:
+            d = fn(i, p)
+            if not (d >= 0 and math.isfinite(d)):
+                raise ValueError(f"step {i + 1} ({steps[i].motion}) by {p}: a duration is a "
+                                 f"finite number of seconds, 0 or more, not {d!r}")
+            row[p] = float(d)
+        dur.append(row)
+    deps = dependencies(steps, kitchen, level, rules=rules)
+    preds: list[list[int]] = [[] for _ in range(n)]
+    succ: list[list[int]] = [[] for _ in range(n)]
+    for i, j in sorted(deps):
+        preds[j].append(i)
+        succ[i].append(j)
+    mindur = [min(dur[i].values()) for i in range(n)]
+    tail = [0.0] * n
+    for i in range(n - 1, -1, -1):
+        tail[i] = mindur[i] + max((tail[j] for j in succ[i]), default=0.0)
+    cp = max(tail, default=0.0)
+    only: dict[str, float] = {}
+    for i in range(n):
+        if len(eligible[i]) == 1:
+            only[eligible[i][0]] = only.get(eligible[i][0], 0.0) + mindur[i]
+    work = sum(mindur) / max(1, len({p for ps in eligible for p in ps}))
+    lower = max(cp, max(only.values(), default=0.0), work)
+    start, end, who = _list_schedule(n, preds, succ, eligible, dur, tail)
+    span = max(end, default=0.0)
+    method, optimal = "list", span <= lower + 1e-9
+    if n <= exact_max and not optimal:
+        (span, (start, end, who)), complete = _exact_schedule(
+            n, preds, succ, eligible, dur, mindur, tail, (span, (start, end, who)), node_limit)
+        method, optimal = "exact", complete or span <= lower + 1e-9
+    names = tuple(dict.fromkeys(p for ps in eligible for p in ps))
+    slots = tuple(Slot(i + 1, steps[i].unit, steps[i].motion, who[i], start[i], end[i])
+                  for i in range(n))
+    return Schedule(slots, span, cp, lower, tuple((i + 1, j + 1) for i, j in sorted(deps)),
+                    names, method, optimal, sum(dur[i][who[i]] for i in range(n)))
+
+
+# -- the Gantt chart ----------------------------------------------------------------
+
+def plot_schedule(s: Schedule, path: os.PathLike | str, *, title: str = "") -> None:
+    """Draw ``s`` as a Gantt chart (PNG): one lane per performer, a bar per step.
+
+    Each bar is labelled with the step's number and motion; the dashed
+    line is the critical-path lower bound.  Written atomically.
+
+    Raises
+    ------
+    OSError
+        If the file cannot be written.
+    """
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from .fileio import atomic_output
+
+    lanes = list(s.performers)
+    colours = plt.get_cmap("tab10")
+    height = max(2.2, 0.7 * len(lanes) + 1.4)
+    fig, ax = plt.subplots(figsize=(max(6.0, min(16.0, 0.35 * len(s.slots) + 5)), height),
+                           dpi=120)
+    for row, p in enumerate(lanes):
+        for slot in s.lane(p):
+            width = max(slot.end - slot.start, 1e-9)
+            ax.broken_barh([(slot.start, width)], (row - 0.38, 0.76),
+                           facecolors=colours(row % 10), edgecolors="white", linewidth=1)
+            if len(s.slots) <= 60:
+                ax.text(slot.start + width / 2, row, f"{slot.step} {slot.motion}", ha="center",
+                        va="center", fontsize=7, color="white", clip_on=True)
+    if s.critical_path > 0:
+        ax.axvline(s.critical_path, color="black", ls="--", lw=1,
+                   label=f"critical path {_num(s.critical_path)} s")
+        ax.legend(loc="upper right", fontsize=7)
+    ax.set_yticks(range(len(lanes)))
+    ax.set_yticklabels(lanes)
+    ax.set_ylim(-0.6, len(lanes) - 0.4)
+    ax.invert_yaxis()
+    ax.set_xlim(0, max(s.makespan, 1e-9) * 1.02)
+    ax.set_xlabel("time (s)")
+    ax.set_title((title + ": " if title else "") +
+                 f"makespan {_num(s.makespan)} s ({s.method}"
+                 + (", optimal" if s.optimal else "") + ")", fontsize=9)
+    fig.tight_layout()
+    try:
+        with atomic_output(path, suffix=".png") as tmp:
+            fig.savefig(tmp, format="png")
+    finally:
+        plt.close(fig)
