@@ -20,6 +20,7 @@ It re-exports the modules that each hold one part of the knowledge base:
   - cache.pl:   a compiled cache for fast reloading (load_foon_cached/2).
   - weights.pl: robot profiles, the success rates of motions (section 7.1);
   - retrieval.pl: task trees, greedy, optimal and all (chapters 5 and 7);
+  - team.pl:    teams of performers, the most probable tree and assignment;
   - team_api.pl: endpoints for performers (durations, teams).
 */
 
@@ -44,5 +45,6 @@ It re-exports the modules that each hold one part of the knowledge base:
 :- reexport(weights).
 :- reexport(retrieval).
 :- use_module(retrieval_api, []).
+:- reexport(team).
 :- use_module(team_api, []).
 :- use_module(py_api, []).

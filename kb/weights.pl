@@ -2,6 +2,7 @@
           [ load_robot_profile/2,       % +File, ?Name
             read_robot_profile/2,       % +File, -Entries
             robot_profile_add/2,        % +Name, +Entries
+            robot_profile_best_of/2,    % +Name, +Members
             robot_profile_drop/1,       % +Name
             robot_profile/1,            % ?Name
             robot_profile_entry/2,      % ?Name, ?Entry
@@ -70,6 +71,11 @@ Profile files use the `label<TAB>rate` lines of FOON course material
     pour	pot	0.01            an override: pouring with a pot
     *	0.5                     the default for other motions
 
+A profile can also be the best of several (robot_profile_best_of/2):
+its rate for a unit is the highest rate any of its members has for it,
+which is how a team of performers without limits is searched
+(team.pl): every step goes to its best performer.
+
 A profile may also say how long its performer takes for a motion, in
 seconds, for schedules (foonlogic.schedule).  A header row naming the
 columns `motion<TAB>rate<TAB>duration` turns the third column into a
@@ -99,6 +105,7 @@ and leaves the profiles as they were.
 */
 
 :- dynamic profile_/2,                  % Store, Name
+           profile_best_of_/3,          % Store, Name, Members
            profile_entry_/3,            % Store, Name, Entry
            profile_source_/3,           % Store, Name, File
            profile_version_/1.          % a counter, raised by every change
@@ -311,6 +318,7 @@ rate_(R0, R) :-
 profile_put_(S, Name, Entries) :-
     bump_version_,
     retractall(profile_(S, Name)),
+    retractall(profile_best_of_(S, Name, _)),
     retractall(profile_entry_(S, Name, _)),
     retractall(profile_source_(S, Name, _)),
     assertz(profile_(S, Name)),
@@ -345,8 +353,54 @@ robot_profile_drop(Name) :-
     current_store(S),
     bump_version_,
     retractall(profile_(S, Name)),
+    retractall(profile_best_of_(S, Name, _)),
     retractall(profile_entry_(S, Name, _)),
     retractall(profile_source_(S, Name, _)).
+
+%!  robot_profile_best_of(+Name:atom, +Members:list) is det.
+%
+%   Registers Name as the best of Members: its rate for a unit (as a
+%   robot's, unit_rate/3, or as a human's, unit_human_rate/3) is the
+%   highest rate of its members, robot(P) meaning unit_rate(P, ...) and
+%   human(P) unit_human_rate(P, ...), P a profile or `none`.
+%   Registering the same members again changes nothing (no new
+%   robot_profile_version/2).  A member may not itself be a best-of
+%   profile.
+%
+%   @error domain_error(best_of_members, Members) for an empty list.
+%   @error type_error(best_of_member, M) for another term.
+%   @error existence_error(robot_profile, P) for an unknown member profile.
+
+robot_profile_best_of(Name, Members) :-
+    must_be(atom, Name),
+    must_be(list, Members),
+    (   Members == [] -> domain_error(best_of_members, Members) ; true ),
+    current_store(S),
+    maplist(best_member_(S), Members),
+    (   profile_best_of_(S, Name, Members0), Members0 == Members
+    ->  true
+    ;   transaction(( profile_put_(S, Name, []),
+                      assertz(profile_best_of_(S, Name, Members)) ))
+    ).
+
+best_member_(S, M) :-
+    (   M = robot(P) -> true ; M = human(P) -> true ; type_error(best_of_member, M) ),
+    must_be(atom, P),
+    (   P == none -> true
+    ;   profile_(S, P), \+ profile_best_of_(S, P, _) -> true
+    ;   existence_error(robot_profile, P)
+    ).
+
+best_of_rate_(Ms, U, best(Member, R)) :-
+    findall(R0-M, ( member(M, Ms), member_rate_(M, U, R0) ), Pairs),
+    best_pair_(Pairs, R-Member).
+
+member_rate_(robot(P), U, R) :- unit_rate(P, U, R).
+member_rate_(human(P), U, R) :- unit_human_rate(P, U, R).
+
+% the first pair of the highest rate
+best_pair_([P|Ps], Best) :- foldl(better_, Ps, P, Best).
+better_(R-M, R0-M0, B) :- ( R > R0 -> B = R-M ; B = R0-M0 ).
 
 bump_version_ :-
     (   retract(profile_version_(V0)) -> true ; V0 = 0 ),
@@ -403,7 +457,8 @@ unit_rate(Profile, U, Rate) :-
 %!  unit_rate_source(+Profile, +Unit, -Source) is det.
 %
 %   As unit_rate/3, saying where the rate comes from: override(Object, R),
-%   motion(R), foon(R), default(R) or assumed(1.0).
+%   motion(R), foon(R), default(R), assumed(1.0), or best(Member, R)
+%   for a best-of profile.
 
 unit_rate_source(Profile, U, Source) :-
     must_be(integer, U),
@@ -414,8 +469,11 @@ unit_rate_source(Profile, U, Source) :-
     (   Profile == none
     ->  (   unit_weight(U, _, R) -> Source = foon(R) ; Source = assumed(1.0) )
     ;   known_profile_(Profile, S),
-        downcase_atom(Motion0, Motion),
-        profile_source_rate_(S, Profile, U, Motion, true, Source)
+        (   profile_best_of_(S, Profile, Ms)
+        ->  best_of_rate_(Ms, U, Source)
+        ;   downcase_atom(Motion0, Motion),
+            profile_source_rate_(S, Profile, U, Motion, true, Source)
+        )
     ).
 
 %!  unit_human_rate(+Profile, +Unit:integer, -Rate:float) is det.
@@ -436,8 +494,11 @@ unit_human_rate(Profile, U, Rate) :-
     ->  true
     ;   existence_error(foon_unit, U)
     ),
-    downcase_atom(Motion0, Motion),
-    profile_source_rate_(S, Profile, U, Motion, false, Source),
+    (   profile_best_of_(S, Profile, Ms)
+    ->  best_of_rate_(Ms, U, Source)
+    ;   downcase_atom(Motion0, Motion),
+        profile_source_rate_(S, Profile, U, Motion, false, Source)
+    ),
     source_rate_(Source, Rate).
 
 known_profile_(Profile, S) :-
@@ -474,6 +535,7 @@ source_rate_(motion(R), R).
 source_rate_(foon(R), R).
 source_rate_(default(R), R).
 source_rate_(assumed(R), R).
+source_rate_(best(_, R), R).
 
 %!  unit_duration(+Profile, +Unit:integer, -Seconds:float) is semidet.
 %

@@ -27,6 +27,7 @@ from ..model import TaskTree
 from .argtypes import human_steps, unit_interval, whole_number
 from .common import CommandError, add_foon_option, foon_paths, open_kb, print_json
 from .progress import progress_bar
+from .teams import RobotAction, add_team_options, plan_team_text, team_from_args, team_plan
 
 __all__ = ["register", "EXIT_ABORTED", "EXIT_NO_TREE", "RRD_MAGIC", "MAIN_JOB", "print_steps", "viewer_command",
            "serve_command"]
@@ -127,9 +128,11 @@ def register(sub) -> None:
     p.add_argument("--kitchen", required=True, metavar="KITCHEN",
                    help="what the kitchen holds: a JSON file (a list of objects, canonical or "
                         "course form) or FOON-text object blocks, or the same inline")
-    p.add_argument("--robot", default=None, metavar="PROFILE",
+    p.add_argument("--robot", default=None, metavar="PROFILE", action=RobotAction,
                    help="robot profile: a file of motion success rates, or a bundled profile's "
-                        "name such as 'nao' (default: the rates in the FOON, else 1)")
+                        "name such as 'nao' (default: the rates in the FOON, else 1); repeat "
+                        "it for a team of robots, each simulated with its own rates")
+    add_team_options(p)
     p.add_argument("--human", default=None, metavar="PROFILE",
                    help="the human assistant's profile (same format as --robot): retrieval "
                         "plans with its rates, and the scripted human succeeds at each step with "
@@ -275,7 +278,7 @@ def _open_recording(args, path: Path, name: str):
     return rec
 
 
-def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict) -> int:
+def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict, team=None) -> int:
     import numpy as np
     import rerun as rr
 
@@ -288,12 +291,37 @@ def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict) -> int:
     out = sys.stderr if args.json or args.stdout else sys.stdout
     human = (InteractiveHuman(sys.stdin, out, rate=rate)
              if args.interactive else ScriptedHuman(rate, human_rng))
-    policy = make_policy(args.on_failure, args.retries)
+    handover = "human"
+    extra = None
+    if team is not None:
+        # one executor per performer, each with its own generator spawned from the seed
+        extra = {}
+        rngs = np.random.default_rng(seed).spawn(len(team.performers) + 2)[2:]
+        for p, rng in zip(team.performers, rngs):
+            if p.kind == "robot":
+                extra[p.name] = SimulatedRobot(rng, performer=p.name)
+            else:
+                h_rate = None if (p.profile and args.human_rate is None) else (
+                    1.0 if args.human_rate is None else args.human_rate)
+                extra[p.name] = (InteractiveHuman(sys.stdin, out, rate=h_rate, performer=p.name)
+                                 if args.interactive else
+                                 ScriptedHuman(h_rate, rng, performer=p.name))
+        humans = [p.name for p in team.performers if p.kind == "human"]
+        handover = humans[0] if humans else handover
+        rate = None
+    if team is not None and args.on_failure == "human" and not humans:
+        policy = make_policy("retry", args.retries)
+        print("foonlogic: warning: the team has no human to hand failed steps to: "
+              "--on-failure retry", file=sys.stderr)
+    else:
+        policy = make_policy(args.on_failure, args.retries, to=handover)
     path = _recording_path(args, tree.goal)
     properties = {**properties, "seed": seed, "interactive": bool(args.interactive),
                   "human": str(profile) if profile else "none", "human_rate": rate}
     if not args.json:
         from ..retrieval import plan_text
+        if team is not None:
+            print(team.describe(), file=out)
         print(plan_text(tree), file=out)
         print(f"seed {seed}; on failure: {policy.name} (retries {policy.retries})\n", file=out)
     bar = None
@@ -307,7 +335,7 @@ def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict) -> int:
         raise
     try:
         report = execute(tree, kitchen, robot=robot, human=human, policy=policy, recording=rec,
-                         properties=properties,
+                         properties=properties, executors=extra,
                          progress=(lambda _r: bar.update(1)) if bar is not None else None)
     except BaseException:
         _close(rec, args)
@@ -411,6 +439,10 @@ def cmd_execute(args) -> int:
     kb = open_kb(args.foon, args.cache_dir)
     goal = _resolve_goal(kb, _read_goal(args.goal), args.level)
     kitchen = _read_kitchen(args.kitchen)
+    team = team_from_args(args)
+    if team is not None:
+        return _plan_and_execute_team(args, kb, goal, kitchen, team,
+                                      sources=[str(p) for p in foon_paths(args.foon)])
     return _plan_and_execute(args, kb, goal, kitchen, robot=args.robot, human_steps=args.human_steps,
                              method=args.method, level=args.level,
                              sources=[str(p) for p in foon_paths(args.foon)], human=args.human)
@@ -449,6 +481,23 @@ def _plan_and_execute(args, kb, goal, kitchen, *, robot, human_steps, method, le
     properties = {"sources": sources, "robot": str(robot) if robot else "none",
                   "human_steps_asked": str(human_steps)}
     return _execute_recorded(args, tree, plan_kitchen(tree, kitchen), properties)
+
+
+def _plan_and_execute_team(args, kb, goal, kitchen, team, *, sources) -> int:
+    from ..execution.kitchen import plan_kitchen
+
+    if args.human is not None and args.human_rate is not None:
+        raise CommandError("--human-rate is the rate of a human without a profile: not with "
+                           "--human")
+    plan, _ = team_plan(kb, goal, kitchen, team, args)
+    if not plan.found:
+        print(f"foonlogic: error: {plan_team_text(plan).splitlines()[-1]}", file=sys.stderr)
+        return EXIT_NO_TREE
+    properties = {"sources": sources, "robot": "team",
+                  "team": json.dumps(team.to_json()["performers"]),
+                  "team_method": plan.method or "", "human_steps_asked": str(args.human_steps)}
+    return _execute_recorded(args, plan.tree, plan_kitchen(plan.tree, kitchen), properties,
+                             team=team)
 
 
 def viewer_command(path: os.PathLike | str, web: bool = False) -> list[str]:

@@ -21,6 +21,7 @@ from ..retrieval import (choose_human_steps, describe_missing, goal_nodes, plan_
 from ..weights import load_profile
 from .argtypes import human_steps, positive_number, unit_interval
 from .common import CommandError, add_foon_option, open_kb, print_json
+from .teams import RobotAction, add_team_options, plan_team_text, team_from_args, team_plan, team_table
 from .progress import progress_bar
 
 __all__ = ["register", "EXIT_NO_TREE", "plot_success_table"]
@@ -43,10 +44,13 @@ def _common_options(p: argparse.ArgumentParser) -> None:
                         "text; a list of goals is answered goal by goal")
     p.add_argument("--kitchen", required=True, metavar="KITCHEN",
                    help="the objects the kitchen holds (same forms as --goal)")
-    p.add_argument("--robot", metavar="PROFILE", default=None,
+    p.add_argument("--robot", metavar="PROFILE", default=None, action=RobotAction,
                    help="robot profile: a file of motion success rates (label<TAB>rate lines) "
                         "or a bundled profile's name (nao); default: the FOON's weighted motion "
-                        "lines, else every motion succeeds")
+                        "lines, else every motion succeeds. Repeat it for a team of robots "
+                        "(each step to the best one; with --human and --human-steps M the "
+                        "human takes at most M steps)")
+    add_team_options(p)
     p.add_argument("--human", metavar="PROFILE", default=None,
                    help="the human assistant's profile (default: the human always succeeds)")
     p.add_argument("--level", type=int, choices=(1, 2, 3), default=3,
@@ -108,7 +112,13 @@ def register(sub) -> None:
 def _load(args):
     goals, is_list = read_goals(args.goal)
     kitchen = read_objects(args.kitchen)
+    team = team_from_args(args)
     kb = open_kb(args.foon, args.cache_dir)
+    args.team_obj = team
+    if team is not None:
+        for goal in goals:
+            goal_nodes(kb, goal, level=args.level)
+        return kb, goals, is_list, kitchen, None, None
     robot = load_profile(kb, args.robot) if args.robot else None
     human = load_profile(kb, args.human, name="human") if args.human else None
     for goal in goals:                          # unknown goals fail before any output
@@ -124,6 +134,8 @@ def cmd_retrieve(args) -> int:
     if args.limit < 1:
         raise CommandError("--limit must be at least 1")
     kb, goals, is_list, kitchen, robot, human = _load(args)
+    if args.team_obj is not None:
+        return _retrieve_team(args, kb, goals, is_list, kitchen)
     results: list[Any] = []
     bar = _progress(len(goals), "retrieving")
     try:
@@ -170,6 +182,79 @@ def cmd_retrieve(args) -> int:
     return 0 if found else EXIT_NO_TREE
 
 
+def _retrieve_team(args, kb, goals, is_list, kitchen) -> int:
+    if args.method != "optimal":
+        raise CommandError("a team plan is the optimum of tree and assignment: use --method "
+                           "optimal (the default)")
+    plans = [team_plan(kb, goal, kitchen, args.team_obj, args)[0] for goal in goals]
+    if args.json:
+        out = [p.to_json() for p in plans]
+        print_json(out if is_list else out[0])
+    else:
+        print("\n\n".join(plan_team_text(p) for p in plans))
+    return 0 if all(p.found for p in plans) else EXIT_NO_TREE
+
+
+def _plan_team(args, kb, goals, is_list, kitchen) -> int:
+    from ..team import Team
+    team: Team = args.team_obj
+    outputs = []
+    for goal in goals:
+        humans = [p for p in team.performers if p.kind == "human"]
+        if len(humans) != 1:
+            plan, _ = team_plan(kb, goal, kitchen, team, args)
+            outputs.append((plan, None, None))
+            continue
+        cap = args.max_human_steps
+        if args.team and humans[0].max_steps is not None:
+            cap = humans[0].max_steps if cap is None else min(cap, humans[0].max_steps)
+        table = team_table(kb, goal, kitchen, team, level=args.level, timeout=args.timeout,
+                           max_m=cap)
+        found = [t for t in table if t.found]
+        if not found:
+            outputs.append((table[0], None, None))
+            continue
+        if args.human_steps == "auto":
+            m = choose_human_steps([t.tree for t in found], epsilon=args.epsilon,
+                                   target=args.target, max_steps=cap)
+        elif args.human_steps < len(found):
+            m = args.human_steps
+        else:
+            raise CommandError(f"--human-steps {args.human_steps}: the table for "
+                               f"{found[0].tree.goal} has {len(found)} rows (budgets 0 to "
+                               f"{len(found) - 1})")
+        outputs.append((found[m], found, m))
+    if args.plot:
+        plan, table, m = outputs[0]
+        if table is None:
+            raise CommandError("--plot draws the table over the human's budget: the team needs "
+                               "exactly one human, and a task tree")
+        plot_success_table([t.tree for t in table], m, args.plot, title=str(plan.tree.goal))
+    if args.json:
+        out = [{"goal": plan.tree.goal.to_json(),
+                "table": None if table is None else [
+                    {"human_steps": i, "success_probability": t.tree.success_probability,
+                     "steps": len(t.tree.steps), "units": list(t.tree.units)}
+                    for i, t in enumerate(table)],
+                "chosen": m, "plan": plan.to_json()} for plan, table, m in outputs]
+        print_json(out if is_list else out[0])
+    else:
+        for i, (plan, table, m) in enumerate(outputs):
+            if i:
+                print()
+            if table is not None:
+                print(f"success table for {plan.tree.goal} (M = most steps the human takes):")
+                print(f"  {'M':>3}  {'success':>10}  {'steps':>5}  units")
+                for k, t in enumerate(table):
+                    mark = "  <- chosen" if k == m else ""
+                    print(f"  {k:>3}  {_pct(t.tree.success_probability):>10}  "
+                          f"{len(t.tree.steps):>5}  {' '.join(map(str, t.tree.units))}{mark}")
+            print(plan_team_text(plan))
+        if args.plot:
+            print(f"wrote {args.plot}", file=sys.stderr)
+    return 0 if all(p.found for p, _, _ in outputs) else EXIT_NO_TREE
+
+
 def _found(r) -> bool:
     return all(t.found for t in r) if isinstance(r, list) else r.found
 
@@ -178,6 +263,8 @@ def cmd_plan(args) -> int:
     kb, goals, is_list, kitchen, robot, human = _load(args)
     if args.plot and is_list and len(goals) > 1:
         raise CommandError("--plot draws one table: give one goal")
+    if args.team_obj is not None:
+        return _plan_team(args, kb, goals, is_list, kitchen)
     outputs = []
     found = True
     for goal in goals:

@@ -18,6 +18,7 @@ from ..schedule import DEFAULT_DURATION, EXACT_MAX, plan_durations, plot_schedul
 from .argtypes import human_steps, positive_number, whole_number
 from .common import CommandError, print_json
 from .retrieve import _FORMS, _common_options, _load
+from .teams import plan_team_text, team_plan
 
 __all__ = ["register", "EXIT_NO_TREE"]
 
@@ -61,18 +62,28 @@ def cmd_schedule(args) -> int:
     kb, goals, is_list, kitchen, robot, human = _load(args)
     if len(goals) != 1:
         raise CommandError(f"schedule takes one goal; {args.goal} holds {len(goals)}")
-    tree = retrieve(kb, goals[0], kitchen, method=args.method, level=args.level, robot=robot,
-                    human=human, human_steps=args.human_steps, timeout=args.timeout,
-                    epsilon=args.epsilon, target=args.target,
-                    max_human_steps=args.max_human_steps)
+    team = args.team_obj
+    if team is not None:
+        plan, _ = team_plan(kb, goals[0], kitchen, team, args)
+        tree = plan.tree
+        profiles = {p.name: (f"team:{p.name}" if p.profile else None) for p in team.performers}
+        text = plan_team_text(plan)
+        plan_json = plan.to_json()
+    else:
+        tree = retrieve(kb, goals[0], kitchen, method=args.method, level=args.level, robot=robot,
+                        human=human, human_steps=args.human_steps, timeout=args.timeout,
+                        epsilon=args.epsilon, target=args.target,
+                        max_human_steps=args.max_human_steps)
+        profiles = {"robot": robot, "human": human}
+        text = plan_text(tree)
+        plan_json = tree.to_json()
     if not tree.found:
         if args.json:
-            print_json({"plan": tree.to_json(), "schedule": None})
+            print_json({"plan": plan_json, "schedule": None})
         else:
-            print(plan_text(tree))
+            print(text)
         return EXIT_NO_TREE
-    durations = plan_durations(kb, tree, {"robot": robot, "human": human},
-                               default=args.default_duration)
+    durations = plan_durations(kb, tree, profiles, default=args.default_duration)
     from ..execution import plan_kitchen
 
     result = schedule(tree, kitchen=plan_kitchen(tree, kitchen), durations=durations,
@@ -83,9 +94,9 @@ def cmd_schedule(args) -> int:
         except OSError as exc:
             raise CommandError(f"cannot write {args.plot}: {exc.strerror or exc}") from None
     if args.json:
-        print_json({"plan": tree.to_json(), "schedule": result.to_json()})
+        print_json({"plan": plan_json, "schedule": result.to_json()})
     else:
-        print(plan_text(tree))
+        print(text)
         print(result.text())
         if args.plot:
             print(f"wrote {args.plot}", file=sys.stderr)

@@ -337,7 +337,8 @@ def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None =
             recording: "rr.RecordingStream | None" = None,
             properties: Mapping[str, Any] | None = None,
             progress: Callable[[StepRecord], None] | None = None,
-            clock: Callable[[], float] = time.time) -> ExecutionReport:
+            clock: Callable[[], float] = time.time,
+            executors: Mapping[str, Executor] | None = None) -> ExecutionReport:
     """Execute ``tree`` from what ``kitchen`` holds, step by step.
 
     Parameters
@@ -364,6 +365,9 @@ def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None =
         Called with each :class:`StepRecord` as the step ends.
     clock : callable
         Wall-clock time in seconds, for the recording's ``time`` timeline.
+    executors : mapping of str to Executor, optional
+        More performers by name, for plans whose steps name others than
+        ``"robot"`` and ``"human"`` (a team's, :mod:`foonlogic.team`).
 
     Returns
     -------
@@ -382,10 +386,12 @@ def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None =
     if not tree.found:
         missing = ", ".join(str(n) for n in tree.missing) or "nothing known"
         raise ExecutionError(f"there is no task tree for {tree.goal} to execute (missing: {missing})")
+    extra_executors = executors
     executors: dict[str, Executor] = {
         "robot": robot if robot is not None else SimulatedRobot(),
         "human": human if human is not None else ScriptedHuman(),
     }
+    executors.update(extra_executors or {})
     for s in tree.steps:
         if s.performer not in executors:
             raise ExecutionError(f"step {s.motion} (unit {s.unit}) is for {s.performer!r}, "
