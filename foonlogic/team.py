@@ -50,12 +50,12 @@ import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Iterable, Sequence
+from typing import Iterable, Sequence
 
 from .errors import FoonError, FoonPathError, FoonSyntaxError
-from .kb import EXAMPLES, KnowledgeBase
-from .model import Node, State, Step, TaskTree
-from .objects_io import KitchenItem, read_objects
+from .kb import EXAMPLES, KnowledgeBase  # noqa: F401 (EXAMPLES: doctest)
+from .model import Node, State, TaskTree  # noqa: F401 (Node, State: doctest)
+from .objects_io import KitchenItem, read_objects  # noqa: F401 (read_objects: doctest)
 
 __all__ = ["KINDS", "Performer", "Team", "TeamPlan", "TeamError", "read_team", "simple_team",
            "register_team", "team_retrieve"]
