@@ -20,7 +20,9 @@ It re-exports the modules that each hold one part of the knowledge base:
   - cache.pl:   a compiled cache for fast reloading (load_foon_cached/2).
   - output.pl:  writing a file safely (with_output_file/3; docs/outputs.md);
   - weights.pl: robot profiles, the success rates of motions (section 7.1);
-  - retrieval.pl: task trees, greedy, optimal and all (chapters 5 and 7).
+  - retrieval.pl: task trees, greedy, optimal and all (chapters 5 and 7);
+  - team.pl:    teams of performers, the most probable tree and assignment;
+  - team_api.pl: endpoints for performers (durations, teams).
 */
 
 :- reexport(store).
@@ -45,4 +47,6 @@ It re-exports the modules that each hold one part of the knowledge base:
 :- reexport(weights).
 :- reexport(retrieval).
 :- use_module(retrieval_api, []).
+:- reexport(team).
+:- use_module(team_api, []).
 :- use_module(py_api, []).
