@@ -1,6 +1,8 @@
 """Make a synthetic universal FOON of N distinct functional units.
 
-The file is in the id dialect of the public FOON data set and looks like
+The file is in the id dialect of the public FOON data set (or, with
+``--dialect label``, the label-only dialect of FOON course material, as
+the course's universal FOONs are written) and looks like
 real data: object, state and motion labels are drawn from the vocabulary
 of real FOON files (``../shared/foon-sample`` by default, else the
 embedded examples in ``kb/examples``), objects have one to three states,
@@ -109,24 +111,29 @@ Obj = tuple[str, tuple[tuple[str, str | None], ...], tuple[str, ...]]
 
 
 class _Writer:
-    """Writes units in the id dialect with one stable id per label."""
+    """Writes units in the id dialect with one stable id per label, or in the
+    label-only dialect of FOON course material (no ids, no flags; times as
+    ``<start,end>``)."""
 
-    def __init__(self, out):
+    def __init__(self, out, dialect: str = "id"):
         self.out = out
+        self.labels_only = dialect == "label"
         self.ids: dict[tuple[str, str], int] = {}
         self.counts: dict[str, int] = {}
 
-    def _id(self, kind: str, label: str) -> int:
+    def _id(self, kind: str, label: str) -> str:
+        if self.labels_only:
+            return ""
         key = (kind, label)
         if key not in self.ids:
             self.ids[key] = self.counts.get(kind, 0)
             self.counts[kind] = self.ids[key] + 1
-        return self.ids[key]
+        return str(self.ids[key])
 
     def obj(self, o: Obj, flag: int) -> None:
         label, states, ingredients = o
         w = self.out.write
-        w(f"O{self._id('O', label)}\t{label}\t{flag}\n")
+        w(f"O\t{label}\n" if self.labels_only else f"O{self._id('O', label)}\t{label}\t{flag}\n")
         for s, rel in states:
             line = f"S{self._id('S', s)}\t{s}"
             if ingredients and s == "contains" and rel is None:
@@ -139,7 +146,10 @@ class _Writer:
              active: int) -> None:
         for i, o in enumerate(inputs):
             self.obj(o, 1 if i == active else 0)
-        self.out.write(f"M{self._id('M', motion)}\t{motion}\t{times[0]}\t{times[1]}\n")
+        if self.labels_only:
+            self.out.write(f"M\t{motion}\t<{times[0]},{times[1]}>\n")
+        else:
+            self.out.write(f"M{self._id('M', motion)}\t{motion}\t{times[0]}\t{times[1]}\n")
         for i, o in enumerate(outputs):
             self.obj(o, 1 if i == active else 0)
         self.out.write("//\n")
@@ -153,7 +163,7 @@ def _level3_key(motion: str, inputs: list[Obj], outputs: list[Obj]) -> tuple:
 
 
 def generate(out, units: int, seed: int, vocab: Vocabulary, recipe_length: tuple[int, int] = (8, 30),
-             progress=None) -> int:
+             progress=None, dialect: str = "id", pantry: int | None = None) -> int:
     """Write ``units`` distinct units to the text stream ``out``; return how many.
 
     Parameters
@@ -170,9 +180,12 @@ def generate(out, units: int, seed: int, vocab: Vocabulary, recipe_length: tuple
         Bounds of the length of a recipe chain.
     progress : callable, optional
         Called with the number of units written so far, every 1000 units.
+    dialect : {"id", "label"}
+        The id dialect of FOON-111 (default) or the label-only dialect of
+        FOON course material.
     """
     rng = np.random.default_rng(seed)
-    w = _Writer(out)
+    w = _Writer(out, dialect)
     seen: set = set()
     objects, states, relations, motions = vocab.objects, vocab.states, vocab.relations, vocab.motions
     # a Zipf-like preference for some labels, as in real recipes
@@ -209,22 +222,27 @@ def generate(out, units: int, seed: int, vocab: Vocabulary, recipe_length: tuple
             ingredients = tuple(sorted(set(ingredients) | {pick(objects)}))
         return (label, tuple(dict.fromkeys(changed)), ingredients)
 
+    pool = [new_obj() for _ in range(pantry)] if pantry else []
+
+    def fresh() -> Obj:
+        return pool[int(rng.integers(len(pool)))] if pool else new_obj()
+
     written = 0
     clock = 0
     while written < units:
         length = int(rng.integers(recipe_length[0], recipe_length[1] + 1))
-        carried: list[Obj] = [new_obj()]
+        carried: list[Obj] = [fresh()]
         for _ in range(length):
             if written >= units:
                 break
             n_in = int(rng.integers(1, 5))
-            inputs = carried[: max(1, n_in - 1)] + [new_obj() for _ in range(max(0, n_in - len(carried)))]
+            inputs = carried[: max(1, n_in - 1)] + [fresh() for _ in range(max(0, n_in - len(carried)))]
             motion = pick(motions)
             main = evolve(inputs[0])
             outputs = [main] + [evolve(o) for o in inputs[1:] if rng.random() < 0.3]
             key = _level3_key(motion, inputs, outputs)
             if key in seen:
-                carried = [new_obj()]
+                carried = [fresh()]
                 continue
             seen.add(key)
             if rng.random() < 0.4:
@@ -255,6 +273,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--vocabulary", nargs="+", metavar="PATH", default=None,
                         help="FOON files or folders whose labels are used (default: "
                              "../shared/foon-sample if present, plus kb/examples)")
+    parser.add_argument("--dialect", choices=("id", "label"), default="id",
+                        help="id: FOON-111's O<id>/S<id>/M<id> lines (default); label: the "
+                             "label-only dialect of FOON course material (no ids or flags, "
+                             "times as <start,end>)")
+    parser.add_argument("--pantry", type=int, default=None, metavar="K",
+                        help="draw the objects that enter recipes from a fixed pool of K "
+                             "objects, so that recipes share starting objects as real ones do "
+                             "(default: every one made anew)")
     args = parser.parse_args(argv)
     if args.units < 1:
         parser.error("--units must be at least 1")
@@ -266,7 +292,8 @@ def main(argv: list[str] | None = None) -> int:
     with tmp.open("w", encoding="utf-8", newline="\n") as out:
         out.write(f"# Synthetic universal FOON: {args.units} units, seed {args.seed}\n")
         out.write("# Source:\tsynthetic://gen_synthetic.py\n//\n")
-        n = generate(out, args.units, args.seed, vocab)
+        n = generate(out, args.units, args.seed, vocab, dialect=args.dialect,
+                     pantry=args.pantry)
     tmp.replace(out_path)
     print(f"wrote {out_path}: {n} units ({len(vocab.objects)} object, {len(vocab.states)} state, "
           f"{len(vocab.motions)} motion labels)", file=sys.stderr)

@@ -12,7 +12,12 @@
             tree_probability/5,         % +Units, +Options, +M, -Probability, -Human
             tree_substitutions/5,       % +Goal, +Kitchen, +Tree, +Options, -Uses
             nearest_objects/4,          % +Goal, +Level, +Max, -Texts
-            node_text/2                 % +Node, -Text
+            node_text/2,                % +Node, -Text
+            kitchen_prepare/3,          % +Items, -Kitchen, +Options
+            kitchen_items/2,            % +Kitchen, -Items
+            kitchen_unmatched/3,        % +Kitchen, +Level, -Items
+            kitchen_unmatched_positions/3, % +Kitchen, +Level, -Positions
+            kitchen_drop/1              % +Kitchen
           ]).
 :- use_module(library(apply), [maplist/2, maplist/3, foldl/4, foldl/5, include/3, exclude/3,
                                partition/4]).
@@ -480,14 +485,13 @@ retrieve_tree_(Goal, Kitchen, Options, Result) :-
     ),
     (   method_tree_(Method, P1, Tree)
     ->  Result = tree(Tree)
+    ;   option(explain(false), Options)
+    ->  Result = missing([])
     ;   (   p_graph(P1, G1), ( G1 == none ; g_whole(G1, true) )
         ->  prepare_(Goal, Kitchen, Options, relevant, P)
         ;   P = P1
         ),
-        (   option(explain(false), Options)
-        ->  Result = missing([])
-        ;   why_no_tree_(P, Result)
-        )
+        why_no_tree_(P, Result)
     ).
 
 why_no_tree_(P, Result) :-
@@ -565,8 +569,8 @@ task_tree_goal(Goal, Kitchen, tree(Units, _, _), Options, Node) :-
     ->  true
     ;   goal_keys_(Level, Goal, _, Nodes),
         member(Node, Nodes),
-        member(Item0, Kitchen),
-        item_(Item0, Item),
+        kitchen_items(Kitchen, Items),
+        member(Item, Items),
         item_key_match_(Level, Item, Node)
     ->  true
     ;   goal_keys_(Level, Goal, _, [Node|_])
@@ -584,7 +588,7 @@ tree_substitutions(Goal, Kitchen, tree(Units, _, _), Options, Uses) :-
     (   Matcher == exact
     ->  Uses = []
     ;   option(level(Level), Options, 3),
-        maplist(item_, Kitchen, Items),
+        kitchen_items(Kitchen, Items),
         goal_keys_(Level, Goal, GKs, _),
         kitchen_term_keys_(Level, Items, A),
         foldl(unit_uses_(Level, Matcher, Items, A, GKs), Units, []-[], _-Rev),
@@ -621,23 +625,66 @@ goal_nodes(Goal, Level, Nodes) :-
     sort(Ns0, Ns1),
     include(item_key_match_(Level, Item), Ns1, Nodes).
 
-candidate_node_(Item, node(L, Ss, Is)) :-
+candidate_node_(Item, Node) :-
+    object_table_(T),
+    candidate_node_(T, Item, Node).
+
+% candidate_node_(+Table, +Item, -Node): the FOON objects with Item's
+% label (in lower case for a course item), from the object table
+candidate_node_(ot(ByLabel, ByLower), Item, Node) :-
     item_label_(Item, Label),
     (   Item = course(_, _, _, _)
-    ->  course_label_(Label, L)
+    ->  get_assoc(Label, ByLower, Ls),
+        member(L, Ls)
     ;   L = Label
     ),
-    unit_object(_, _, _, L, Ss, Is).
-
-course_label_(Lower, L) :-
-    (   L = Lower
-    ;   foon_label_(L),
-        L \== Lower,
-        downcase_atom(L, Lower)
-    ).
+    get_assoc(L, ByLabel, Nodes),
+    member(Node, Nodes).
 
 foon_label_(L) :-
-    distinct(L, unit_object(_, _, _, L, _, _)).
+    object_table_(ot(ByLabel, _)),
+    gen_assoc(L, ByLabel, _).
+
+% object_table_(-Table): per store, ot(ByLabel, ByLower): every FOON
+% label to its distinct objects (sorted), and every label in lower case to
+% the labels that are it in lower case.  Built once by one pass over the
+% objects (not one per kitchen item: matching a 1,200-item course kitchen
+% against a 2,400-unit FOON scanned the objects once per item) and kept
+% like the level index.
+object_table_(Table) :-
+    store_cached_(retrieval_objects, build_object_table_, Table).
+
+build_object_table_(ot(ByLabel, ByLower)) :-
+    findall(L-node(L, Ss, Is), unit_object(_, _, _, L, Ss, Is), Ps0),
+    sort(Ps0, Ps),
+    group_pairs_by_key(Ps, Groups),
+    list_to_assoc(Groups, ByLabel),
+    findall(Lo-L, ( member(L-_, Groups), downcase_atom(L, Lo) ), LPs0),
+    msort(LPs0, LPs),
+    group_pairs_by_key(LPs, LGroups),
+    list_to_assoc(LGroups, ByLower).
+
+% store_cached_(+Key, :Build, -Value): Value, made by call(Build, Value)
+% once per store and kept in a global variable until the store changes: a
+% marker in the store's level_cache/2 relation, which merge.pl empties
+% whenever a file is loaded (and store_clear/1 too), says it is valid
+:- meta_predicate store_cached_(+, 1, -).
+
+store_cached_(Key, Build, Value) :-
+    current_store(S),
+    (   S:level_cache(Key, Var),
+        nb_current(Var, Value0)
+    ->  Value = Value0
+    ;   call(Build, Value),
+        forall(retract(cache_var_(S, Key, Old)),
+               ( nb_current(Old, _) -> nb_delete(Old) ; true )),
+        gensym(foon_retrieval_cache_, Var),
+        assertz(cache_var_(S, Key, Var)),
+        assertz(S:level_cache(Key, Var)),
+        nb_setval(Var, Value)
+    ).
+
+:- dynamic cache_var_/3.                % Store, Key, GlobalVariable
 
 item_label_(node(L, _, _), L).
 item_label_(course(L, _, _, _), L).
@@ -808,6 +855,188 @@ item_text_(course(L, Ss, Is, C), T) :-
     node_text(node(L, Ss1, Is), T).
 
 % -------------------------------------------------------------------
+% Kitchens as values
+%
+% A kitchen state is kitchen(Items, Levels, Uses, Ground): Items the kitchen's
+% items in canonical form (item_/2); Levels is levels(LV1, LV2, LV3), the
+% argument of a level unbound until the kitchen is matched at it, then
+%
+%     lv(Gen, Avail, Unmatched, Derivable, Graphs)
+%
+%   Gen:       the level index it was matched against (a load makes a new
+%              index, and the kitchen is matched anew)
+%   Avail:     assoc key number -> kitchen, the keys the items stand for
+%   Unmatched: the positions (from 0) of the items that stand for no
+%              FOON object at the level
+%   Derivable: none, or d(Usable, Made) of the forward pass
+%   Graphs:    [wg(ProfileKey, Graph)], the whole FOON's graphs for it
+%
+% Uses is `prepared` for a kitchen of kitchen_prepare/3, whose queries
+% all take the whole FOON's graph, or the number of queries asked of it;
+% Ground is true if the items are ground.
+% The parts are filled in place (nb_setarg/3) as queries need them, so
+% that a kitchen is matched, passed over and made into a graph once.
+% Prepared kitchens live in global variables, named by their number; a
+% plain list is turned into a state once and kept until another list is
+% asked (per store), so that many goals asked of one list pay once too.
+
+%!  kitchen_prepare(+Items:list, -Kitchen, +Options:list) is det.
+%
+%   Kitchen is a prepared kitchen, `foon_kitchen(N)`, accepted wherever a
+%   kitchen list is (task_tree/4, success_table/4, missing_items/4,
+%   retrieve_tree/4) with the same answers.  Preparing matches the items
+%   against the FOON of the current store at level(L) (default 3), makes
+%   the forward pass and builds the whole FOON's graph for the profiles
+%   robot(R) and human(H) (default `none`); other levels and profiles are
+%   prepared by their first query.  A later load into the store makes the
+%   kitchen match itself again on its next query.  Options timeout(S)
+%   (default 10) bounds the preparation.  kitchen_drop/1 frees it.
+
+kitchen_prepare(Items0, foon_kitchen(N), Options) :-
+    must_be(list, Items0),
+    must_be(list, Options),
+    maplist(item_, Items0, Items),
+    option(level(Level), Options, 3),
+    must_be(between(1, 3), Level),
+    option(robot(Robot), Options, none),
+    option(human(Human), Options, none),
+    known_profile_(Robot),
+    known_profile_(Human),
+    flag(foon_retrieval_kitchen, N, N + 1),
+    kitchen_var_(N, Var),
+    nb_setval(Var, kitchen(Items, levels(_, _, _), prepared, true)),
+    time_limited_(Options, prepare_kitchen_(Var, Level, Robot, Human, Options)).
+
+prepare_kitchen_(Var, Level, Robot, Human, Options) :-
+    nb_getval(Var, State),
+    level_index_(Level, Gen, Index),
+    kitchen_level_(State, Level, Gen, Index, LV),
+    option(timeout(T), Options, 10),
+    limits_(T, inf, Lim),
+    whole_graph_(LV, Index, Robot, Human, Lim, _).
+
+kitchen_var_(N, Var) :-
+    atom_concat(foon_kitchen_, N, Var).
+
+%!  kitchen_unmatched(+Kitchen, +Level, -Items:list) is det.
+%
+%   Items are the items of Kitchen (a prepared kitchen or a list) that
+%   stand for no FOON object of the current store at Level, in the order
+%   of the kitchen, in canonical form.
+
+kitchen_unmatched(Kitchen, Level, Items) :-
+    kitchen_unmatched_positions(Kitchen, Level, Ps),
+    kitchen_state_(Kitchen, State),
+    arg(1, State, All),
+    findall(I, ( member(P, Ps), nth0(P, All, I) ), Items).
+
+%!  kitchen_unmatched_positions(+Kitchen, +Level, -Positions:list) is det.
+%
+%   As kitchen_unmatched/3, the positions of those items (from 0).
+
+kitchen_unmatched_positions(Kitchen, Level, Ps) :-
+    must_be(between(1, 3), Level),
+    kitchen_state_(Kitchen, State),
+    level_index_(Level, Gen, Index),
+    kitchen_level_(State, Level, Gen, Index, LV),
+    arg(3, LV, Ps).
+
+%!  kitchen_items(+Kitchen, -Items:list) is det.
+%
+%   Items are the items of Kitchen in canonical form (node/3, course/4).
+
+kitchen_items(Kitchen, Items) :-
+    kitchen_state_(Kitchen, State),
+    arg(1, State, Items).
+
+%!  kitchen_drop(+Kitchen) is det.
+%
+%   Forget a prepared kitchen; using it later is an existence error.
+
+kitchen_drop(foon_kitchen(N)) :-
+    must_be(integer, N),
+    kitchen_var_(N, Var),
+    (   nb_current(Var, _) -> nb_delete(Var) ; true ).
+
+% kitchen_state_(+Kitchen, -State): the state of a prepared kitchen, or of
+% a list (made, or the one kept for the last list of the store)
+kitchen_state_(foon_kitchen(N), State) :- !,
+    must_be(integer, N),
+    kitchen_var_(N, Var),
+    (   nb_current(Var, State0)
+    ->  State = State0
+    ;   existence_error(foon_kitchen, foon_kitchen(N))
+    ).
+kitchen_state_(Kitchen, State) :-
+    must_be(list, Kitchen),
+    current_store(S),
+    atom_concat(foon_list_kitchen_, S, Var),
+    (   nb_current(Var, lk(Kitchen0, State0)),
+        Kitchen0 == Kitchen
+    ->  State = State0
+    ;   maplist(item_, Kitchen, Items),
+        (   ground(Items) -> Ground = true ; Ground = false ),
+        State0 = kitchen(Items, levels(_, _, _), 0, Ground),
+        (   ground(Kitchen)
+        ->  nb_setval(Var, lk(Kitchen, State0)),
+            nb_getval(Var, lk(_, State))
+        ;   State = State0
+        )
+    ).
+
+% kitchen_use_(+State, -Whole): count a query of the kitchen; Whole is
+% true when it takes the whole FOON's graph (a prepared kitchen, or a
+% list asked again)
+kitchen_use_(State, Whole) :-
+    arg(3, State, Uses),
+    (   Uses == prepared
+    ->  Whole = true
+    ;   U is Uses + 1,
+        nb_setarg(3, State, U),
+        (   U >= 2 -> Whole = true ; Whole = false )
+    ).
+
+% kitchen_level_(+State, +Level, +Gen, +Index, -LV): the kitchen's level
+% state for the index Gen, matched now if it was not yet (or against an
+% older index)
+kitchen_level_(State, Level, Gen, Index, LV) :-
+    arg(2, State, Levels),
+    arg(Level, Levels, LV0),
+    (   nonvar(LV0),
+        arg(1, LV0, Gen0),
+        Gen0 == Gen
+    ->  LV = LV0
+    ;   arg(1, State, Items),
+        kitchen_match_(Level, Index, Items, Avail, Unmatched),
+        nb_setarg(Level, Levels, lv(Gen, Avail, Unmatched, none, [])),
+        arg(Level, Levels, LV)
+    ).
+
+% kitchen_match_(+Level, +Index, +Items, -Avail, -Unmatched): the keys the
+% items stand for, as numbers of the index (a key no unit mentions stays
+% a term), and the positions of the items that stand for none.  Each item
+% is looked up in the object table (its label) and the index (its keys,
+% by binary search): time proportional to the kitchen, not to kitchen
+% times FOON.
+kitchen_match_(Level, Index, Items, Avail, Unmatched) :-
+    object_table_(T),
+    foldl(item_ids_(Level, T, Index), Items, Matches, 0, _),
+    findall(I, ( member(m(_, Is, _), Matches), member(I, Is) ), Ids0),
+    sort(Ids0, Ids),
+    findall(Id-kitchen, member(Id, Ids), Pairs),
+    list_to_assoc(Pairs, Avail),
+    findall(P, member(m(P, _, none), Matches), Unmatched).
+
+% item_ids_(+Level, +Table, +Index, +Item, -Match, +P0, -P): Match is
+% m(P0, Ids, Flag) for the item at position P0: its keys' numbers, and
+% Flag `none` if it stands for no FOON object
+item_ids_(Level, T, Index, Item, m(P0, Ids, Flag), P0, P) :-
+    P is P0 + 1,
+    item_keys_(Level, T, Item, Ks, []),
+    maplist(ix_id_(Index), Ks, Ids),
+    (   member(Id, Ids), integer(Id) -> Flag = some ; Flag = none ).
+
+% -------------------------------------------------------------------
 % Preparing a query: the relevant graph
 %
 % p(Level, GoalKeys, Avail, Graph, M, Lim, Kitchen, Matcher)
@@ -854,7 +1083,7 @@ prepare_(Goal, Kitchen, Options, P) :-
 % is asked again; relevant always builds the goal's own graph (for the
 % missing-items search); light (greedy, which explores lazily) none
 prepare_(Goal, Kitchen, Options, Mode,
-         p(Level, GoalKeys, Avail, Graph, M, Lim, Items, Matcher, Index, Robot-Human, Gen)) :-
+         p(Level, GoalKeys, Avail, Graph, M, Lim, Items, Matcher, Index, Robot-Human, LV)) :-
     must_be(list, Options),
     option(level(Level), Options, 3),
     must_be(integer, Level),
@@ -873,27 +1102,30 @@ prepare_(Goal, Kitchen, Options, Mode,
     ),
     (   D == inf -> true ; must_be(nonneg, D) ),
     option(matcher(Matcher), Options, exact),
-    must_be(list, Kitchen),
     limits_(T, D, Lim),
+    kitchen_state_(Kitchen, KS),
+    kitchen_use_(KS, Whole),
+    arg(1, KS, Items),
     level_index_(Level, Gen, Index),
     goal_keys_fast_(Level, Index, Goal, GoalKeys),
-    kitchen_cached_(Level, Gen, Index, Kitchen, Items, Avail0, Uses),
+    kitchen_level_(KS, Level, Gen, Index, LV),
+    arg(2, LV, Avail0),
     (   Mode == light
     ->  Avail = Avail0,
         Graph = none
     ;   Mode == full,
         Matcher == exact,
-        ground(Kitchen)
+        arg(4, KS, true)                % a ground kitchen
     ->  Avail = Avail0,
-        (   Uses >= 2                   % a kitchen asked again: the whole FOON once
-        ->  whole_graph_(Gen, Index, Items, Robot, Human, Avail0, Lim, Graph)
+        (   Whole == true               % a kitchen asked again: the whole FOON once
+        ->  whole_graph_(LV, Index, Robot, Human, Lim, Graph)
         ;   relevant_budget_(Index, Budget),
             build_graph_(gctx(Level, Robot, Human, Matcher, Items, GoalKeys, Lim, Index),
                          Budget, Avail0, _, Graph0)
         ->  Graph = Graph0
         ;   % the goal's graph spans much of the FOON: the whole one costs
             % little more, and the kitchen's later queries reuse it
-            whole_graph_(Gen, Index, Items, Robot, Human, Avail0, Lim, Graph)
+            whole_graph_(LV, Index, Robot, Human, Lim, Graph)
         )
     ;   build_graph_(gctx(Level, Robot, Human, Matcher, Items, GoalKeys, Lim, Index),
                      inf, Avail0, Avail, Graph)
@@ -1023,56 +1255,20 @@ index_units_([O|Os], [U-u(In, Out)|Ps]) :-
     index_units_(Rest, Ps).
 
 
-% kitchen_cached_(+Level, +Gen, +Index, +Kitchen, -Items, -Avail, -Uses):
-% the kitchen's items and the keys it makes available; the last kitchen
-% of each index is kept, so that many goals asked of one kitchen convert
-% it once
-kitchen_cached_(Level, Gen, Index, Kitchen, Items, Avail, Uses) :-
-    atom_concat(Gen, '_kitchen', Var),
-    atom_concat(Gen, '_uses', UVar),
-    (   nb_current(Var, k(Kitchen0, Items0, Avail0, _)),
-        Kitchen0 == Kitchen
-    ->  Items = Items0, Avail = Avail0,
-        (   nb_current(UVar, U0) -> Uses is U0 + 1 ; Uses = 1 ),
-        nb_setval(UVar, Uses)
-    ;   maplist(item_, Kitchen, Items),
-        kitchen_keys_(Level, Index, Items, Avail),
-        Uses = 1,
-        (   ground(Kitchen)
-        ->  flag(foon_retrieval_kitchen, Serial, Serial + 1),
-            nb_setval(Var, k(Kitchen, Items, Avail, Serial)),
-            nb_setval(UVar, 1)
-        ;   true
-        )
-    ).
-
-% kitchen_serial_(+Gen, +Items, -Serial): the number of the kitchen kept
-% for the index if Items are its items, else `none`; the caches of the
-% kitchen's derivable keys and whole graph are keyed by it, so that they
-% neither copy nor compare the kitchen again
-kitchen_serial_(Gen, Items, Serial) :-
-    atom_concat(Gen, '_kitchen', Var),
-    (   nb_current(Var, k(_, Items0, _, S)),
-        Items0 == Items
-    ->  Serial = S
-    ;   Serial = none
-    ).
-
-% derivable_(+Gen, +Index, +Items, +Avail, -Usable, -Made): one forward
-% pass over the whole FOON from the kitchen, in time linear in its size
-% (Dowling and Gallier's counters for Horn clauses): a unit fires when
-% the count of its inputs neither available nor made drops to 0, and then
-% makes its outputs.  Usable: the units that fire (ordered); Made: the
-% keys they make that the kitchen lacks (ordered), exactly the derivable
-% keys.  Kept for the last kitchen of the index.
-derivable_(Gen, Index, Items, Avail, Usable, Made) :-
-    atom_concat(Gen, '_derivable', Var),
-    kitchen_serial_(Gen, Items, Serial),
-    (   Serial \== none,
-        nb_current(Var, d(Serial, Usable0, Made0))
+% lv_derivable_(+LV, +Index, -Usable, -Made): one forward pass over the
+% whole FOON from the kitchen of the level state LV (kitchen_level_/5), in
+% time linear in its size (Dowling and Gallier's counters for Horn
+% clauses): a unit fires when the count of its inputs neither available
+% nor made drops to 0, and then makes its outputs.  Usable: the units that
+% fire (ordered); Made: the keys they make that the kitchen lacks
+% (ordered), exactly the derivable keys.  Kept in LV.
+lv_derivable_(LV, Index, Usable, Made) :-
+    arg(4, LV, D),
+    (   D = d(Usable0, Made0)
     ->  Usable = Usable0, Made = Made0
-    ;   forward_pass_(Index, Avail, Usable, Made),
-        (   Serial == none -> true ; nb_setval(Var, d(Serial, Usable, Made)) )
+    ;   arg(2, LV, Avail),
+        forward_pass_(Index, Avail, Usable, Made),
+        nb_setarg(4, LV, d(Usable, Made))
     ).
 
 forward_pass_(ix(Units, _, _, Keys, Cons), Avail, Usable, Made) :-
@@ -1126,30 +1322,29 @@ fp_consumers_([C|Cs], Wait, R0, R) :-
     (   N =:= 0 -> R1 = [C|R0] ; R1 = R0 ),
     fp_consumers_(Cs, Wait, R1, R).
 
-% whole_graph_(+Gen, +Index, +Items, +Robot, +Human, +Avail, +Lim, -Graph)
+% whole_graph_(+LV, +Index, +Robot, +Human, +Lim, -Graph)
 %
-% The graph of the whole FOON for a kitchen and profiles, built once and
-% kept for the last kitchen of the index (profile changes show in
-% robot_profile_version/2), so that queries after the first pay for the
-% search only.  The forward pass (derivable_/6) first cuts the FOON to
-% its usable units; Knuth's pass and the producers' order then work on
-% those alone, which changes no value (a unit with an input that cannot
-% be made never fires in Knuth's pass).  Equal to the relevant graph of
-% any goal where that graph reaches (the search never leaves it), except
-% that it holds no unusable unit, which no tree has, and that its AllProd
-% is Prod (only the missing-items search, which builds the goal's own
-% graph, needs the unusable producers).
-whole_graph_(Gen, Index, Items, Robot, Human, Avail, Lim, Graph) :-
-    atom_concat(Gen, '_graph', Var),
+% The graph of the whole FOON for the kitchen of the level state LV and
+% profiles, built once and kept in LV (the last four profile pairs;
+% profile changes show in robot_profile_version/2), so that queries after
+% the first pay for the search only.  The forward pass (lv_derivable_/4)
+% first cuts the FOON to its usable units; Knuth's pass and the
+% producers' order then work on those alone, which changes no value (a
+% unit with an input that cannot be made never fires in Knuth's pass).
+% Equal to the relevant graph of any goal where that graph reaches (the
+% search never leaves it), except that it holds no unusable unit, which no
+% tree has, and that its AllProd is Prod (only the missing-items search,
+% which builds the goal's own graph, needs the unusable producers).
+whole_graph_(LV, Index, Robot, Human, Lim, Graph) :-
     robot_profile_version(Robot, RV),
     robot_profile_version(Human, HV),
     Key = wk(Robot, RV, Human, HV),
-    kitchen_serial_(Gen, Items, Serial),
-    (   Serial \== none,
-        nb_current(Var, wg(Serial, Key0, Graph0)),
+    arg(5, LV, Graphs),
+    (   member(wg(Key0, Graph0), Graphs),
         Key0 == Key
     ->  Graph = Graph0
-    ;   derivable_(Gen, Index, Items, Avail, Usable, _),
+    ;   arg(2, LV, Avail),
+        lv_derivable_(LV, Index, Usable, _),
         Index = ix(Units, _, _, _, _),
         findall(U-u(In, Out, R, H),
                 ( member(U, Usable),
@@ -1172,18 +1367,18 @@ whole_graph_(Gen, Index, Items, Robot, Human, Avail, Lim, Graph) :-
         group_pairs_by_key(KEs, Groups),
         maplist(producer_units_, Groups, ProdPairs),
         list_to_assoc(ProdPairs, Prod),
-        Graph = g(Prod, Info, Derivable, Prod,
-                  lazy(none, Prod, Info, Avail, Derivable), true),
-        (   Serial == none -> true ; nb_setval(Var, wg(Serial, Key, Graph)) )
+        Graph1 = g(Prod, Info, Derivable, Prod,
+                   lazy(none, Prod, Info, Avail, Derivable), true),
+        take_(3, Graphs, Keep),
+        nb_setarg(5, LV, [wg(Key, Graph1)|Keep]),
+        arg(5, LV, [wg(_, Graph)|_])    % the kept copy: its bounds are kept too
     ).
 
 producer_units_(K-Es, K-Us) :-
     maplist(arg(3), Es, Us).
 
 forget_index_(Gen) :-
-    forall(member(Suffix, ['', '_kitchen', '_uses', '_graph', '_derivable']),
-           ( atom_concat(Gen, Suffix, V),
-             ( nb_current(V, _) -> nb_delete(V) ; true ) )).
+    (   nb_current(Gen, _) -> nb_delete(Gen) ; true ).
 
 ix_has_key_(Index, K) :-
     ix_id_(Index, K, Id),
@@ -1271,48 +1466,62 @@ depth_ok_(Lim, N) :-
     ;   throw(error(query_limit(depth, D), context(task_tree/4, _)))
     ).
 
-% kitchen_keys_(+Level, +Index, +Items, -Avail): the kitchen's keys, as
-% numbers of the index (a key no unit mentions stays a term), found by
-% merging the sorted keys with the index's
-kitchen_keys_(Level, Index, Items, Avail) :-
-    foldl(item_keys_(Level), Items, Ks0, []),
-    sort(Ks0, Ks),
-    Index = ix(_, _, _, Keys, _),
-    compound_name_arguments(Keys, _, KeyList),
-    join_ids_(Ks, KeyList, 1, Ids0),
-    sort(Ids0, Ids),
-    findall(I-kitchen, member(I, Ids), Pairs),
-    list_to_assoc(Pairs, Avail).
-
-% kitchen_term_keys_(+Level, +Items, -Avail): the same with key terms
+% kitchen_term_keys_(+Level, +Items, -Avail): the kitchen's keys, as
+% terms (not numbers of the index)
 kitchen_term_keys_(Level, Items, Avail) :-
-    foldl(item_keys_(Level), Items, Ks0, []),
+    object_table_(T),
+    foldl(item_keys_(Level, T), Items, Ks0, []),
     sort(Ks0, Ks),
     findall(K-kitchen, member(K, Ks), Pairs),
     list_to_assoc(Pairs, Avail).
 
-% item_keys_(+Level, +Item, -Keys, ?Tail): difference list
-item_keys_(Level, node(L, Ss, Is), [K|T], T) :- !,
+% item_keys_(+Level, +Table, +Item, -Keys, ?Tail): the keys at Level of
+% the FOON objects Item stands for (a node item: its own key, whether or
+% not the FOON has it), as a difference list
+item_keys_(Level, _, node(L, Ss, Is), [K|T], T) :- !,
     node_key(Level, node(L, Ss, Is), K).
-item_keys_(Level, Item, Ks, T) :-
-    findall(K, ( candidate_node_(Item, N),
-                 item_key_match_(Level, Item, N),
-                 node_key(Level, N, K) ), Ks0),
-    sort(Ks0, Ks1),
+item_keys_(Level, _, course(CL, CSs, CIs, CC), Ks, T) :-
+    course_table_(Level, Sigs),
+    (   Level =:= 3 -> Is = CIs ; Is = [] ),
+    (   Level =:= 1 -> Sig = CL ; Sig = sig(CL, CSs, CC, Is) ),
+    (   get_assoc(Sig, Sigs, Ks1) -> true ; Ks1 = [] ),
     append(Ks1, T, Ks).
 
-% join_ids_(+Keys, +IndexKeys, +I, -Ids): both sorted; IndexKeys numbered
-% from I
-join_ids_([], _, _, []) :- !.
-join_ids_(Ks, [], _, Ks) :- !.
-join_ids_([K|Ks], [X|Xs], I, Ids) :-
-    compare(O, K, X),
-    (   O == (=)
-    ->  Ids = [I|Ids1], I1 is I + 1, join_ids_(Ks, Xs, I1, Ids1)
-    ;   O == (<)
-    ->  Ids = [K|Ids1], join_ids_(Ks, [X|Xs], I, Ids1)
-    ;   I1 is I + 1, join_ids_([K|Ks], Xs, I1, Ids)
-    ).
+% course_table_(+Level, -Sigs): per store and level, every signature a
+% course item can have to stand for a FOON object (kitchen_item_matches/3)
+% to the keys of the objects it stands for, so that a course item is
+% matched by one look-up.  At level 1 the signature is the label in lower
+% case; above, sig(Lower, Plain, Container, Ingredients), one per
+% container the object allows (each related object, or `none` when it has
+% none) and per plain-state set (its plain states, and, with ingredients,
+% the plain states less any one), Ingredients [] at level 2.
+course_table_(Level, Sigs) :-
+    store_cached_(course_signatures(Level), build_course_table_(Level), Sigs).
+
+build_course_table_(Level, Sigs) :-
+    object_table_(ot(ByLabel, _)),
+    findall(Sig-K, ( gen_assoc(_, ByLabel, Nodes),
+                     member(N, Nodes),
+                     course_signature_(Level, N, Sig),
+                     node_key(Level, N, K) ), Ps0),
+    sort(Ps0, Ps),
+    group_pairs_by_key(Ps, Groups),
+    list_to_assoc(Groups, Sigs).
+
+course_signature_(1, node(L, _, _), Lower) :- !,
+    downcase_atom(L, Lower).
+course_signature_(Level, node(L, Ss, Is), sig(Lower, CSs, CC, SIs)) :-
+    downcase_atom(L, Lower),
+    include(atom, Ss, Plain),
+    findall(R, ( member(S, Ss), state_relative(S, R) ), Rels0),
+    sort(Rels0, Rels),
+    (   Rels == [] -> CC = none ; member(CC, Rels) ),
+    (   CSs = Plain
+    ;   Is \== [],
+        member(X, Plain),
+        subtract(Plain, [X], CSs)
+    ),
+    (   Level =:= 3 -> SIs = Is ; SIs = [] ).
 
 % build_graph_(+Ctx, +Budget, +Avail0, -Avail, -Graph): the goal's
 % relevant graph; fails if it would hold more than Budget units (`inf`:
@@ -1365,14 +1574,24 @@ object_bounds_(Prod, Info, Avail, Derivable, b(Bits, Closure, H, Cap)) :-
     ->  Bits = none, Closure = none, H = none
     ;   numbered_bits_(Us, 0, BitPairs),
         list_to_assoc(BitPairs, Bits),
-        assoc_to_keys(Derivable, Ks),
-        findall(K-0, member(K, Ks), Z),
-        list_to_assoc(Z, C0),
+        % the keys by the size of their best derivation (Knuth's pass):
+        % the inputs of a key's best producer come before it, so that the
+        % rounds below settle in few passes
+        findall(Sz-K, gen_assoc(K, Derivable, pv(_, Sz)), SzKs0),
+        keysort(SzKs0, SzKs),
+        pairs_values(SzKs, Ks),
+        findall(K-0, member(K, Ks), Z0),
+        list_to_assoc_any_(Z0, C0),
         closure_fix_(40, Ks, Prod, Info, Avail, Bits, C0, Closure),
         findall(K-1.0, member(K, Ks), O),
-        list_to_assoc(O, H0),
+        list_to_assoc_any_(O, H0),
         h_fix_(30, Ks, Prod, Info, Avail, Bits, Closure, H0, H)
     ).
+
+% list_to_assoc_any_(+Pairs, -Assoc): Pairs in any order of keys (each once)
+list_to_assoc_any_(Pairs, Assoc) :-
+    keysort(Pairs, Sorted),
+    list_to_assoc(Sorted, Assoc).
 
 numbered_bits_([], _, []).
 numbered_bits_([U|Us], I, [U-B|Ps]) :-
@@ -2025,12 +2244,23 @@ valid_(Units, Info, A, GKs) :-
     ( get_assoc(K, A, _) ; get_assoc(K, Made, _) ),
     !.
 
+% passes over the units in their order, each unit firing as soon as its
+% inputs are had (a chain in firing order fires in one pass), until a
+% pass fires none
 closure_(Units, Info, A, Made0, Made, Left) :-
-    partition(fires_(Info, A, Made0), Units, Fire, Rest),
-    (   Fire == []
-    ->  Made = Made0, Left = Rest
-    ;   foldl(made_(Info), Fire, Made0, Made1),
-        closure_(Rest, Info, A, Made1, Made, Left)
+    fire_pass_(Units, Info, A, Made0, Made1, Rest, false, Fired),
+    (   Fired == false
+    ->  Made = Made1, Left = Rest
+    ;   closure_(Rest, Info, A, Made1, Made, Left)
+    ).
+
+fire_pass_([], _, _, M, M, [], F, F).
+fire_pass_([U|Us], Info, A, M0, M, Rest, F0, F) :-
+    (   fires_(Info, A, M0, U)
+    ->  made_(Info, U, M0, M1),
+        fire_pass_(Us, Info, A, M1, M, Rest, true, F)
+    ;   Rest = [U|Rest1],
+        fire_pass_(Us, Info, A, M0, M, Rest1, F0, F)
     ).
 
 fires_(Info, A, Made, U) :-
@@ -2102,7 +2332,7 @@ optimal_(P, Seed0, Tree) :-
     ;   p_solvable(P),
         p_goal_keys(P, GKs),
         empty_assoc(E),
-        (   Seed0 == none, greedy_(P, G0)
+        (   Seed0 == none, dp_seed_(P, G0)
         ->  G0 = tree(GUs, _, _),
             length(GUs, GN),
             p_lim(P, Lim0),
@@ -2119,6 +2349,91 @@ optimal_(P, Seed0, Tree) :-
         ),
         arg(2, Best, Tree),
         Tree \== none
+    ).
+
+% dp_seed_(+P, -Tree): the tree to beat, read off Knuth's pass in time
+% proportional to the tree: from the goal key of the best estimate, each
+% needed key takes its first producer (the best estimate), whose inputs
+% have smaller derivations (so no cycle), then the set is made minimal.
+% (Greedy's tree served before; Algorithm 2 wanders over much of a large
+% FOON before it finds one.)
+dp_seed_(P, tree(Order, 1.0, [])) :-
+    p_graph(P, G),
+    g_prod(G, Prod),
+    g_info(G, Info),
+    g_derivable(G, D),
+    p_avail(P, A),
+    p_goal_keys(P, GKs),
+    findall(k(NE, Z, K), ( member(K, GKs), get_assoc(K, D, pv(E, Z)), NE is -E ), Ks),
+    msort(Ks, [k(_, _, GK)|_]),
+    empty_assoc(E0),
+    dp_units_([GK], Prod, Info, A, E0, E0, Chosen),
+    assoc_to_keys(Chosen, Units0),
+    % an executable order: a unit's inputs have smaller derivations
+    findall(Z-U, ( member(U, Units0),
+                   get_assoc(U, Info, u(In, _, _, _)),
+                   foldl(input_size_(A, D), In, 1, Z) ), ZUs0),
+    keysort(ZUs0, ZUs),
+    pairs_values(ZUs, Units1),
+    minimise_(P, Units1, Units),
+    seed_order_(Units, GKs, Info, A, Order).
+
+% seed_order_(+Units, +GKs, +Info, +A, -Order): the order gen_/9 gives a
+% tree: the post-order of its supplier graph from the goal, each needed
+% key supplied by its first maker in Units (an executable order)
+seed_order_(Units, GKs, Info, A, Order) :-
+    empty_assoc(E),
+    foldl(seed_maker_(Info), Units, E, Makers),
+    (   member(GK, GKs), get_assoc(GK, Makers, G0) -> true ),
+    empty_assoc(S0),
+    add_edge_(goal, G0, S0, S1),
+    foldl(seed_edges_(Info, A, Makers), Units, S1, S),
+    order_(S, Order0),
+    (   length(Units, N), length(Order0, N),
+        empty_assoc(M0),
+        foldl(fires_then_(Info, A), Order0, M0, _)
+    ->  Order = Order0
+    ;   firing_order_(Units, Info, A, Order)     % a first maker after its consumer
+    ).
+
+fires_then_(Info, A, U, M0, M) :-
+    fires_(Info, A, M0, U),
+    made_(Info, U, M0, M).
+
+seed_maker_(Info, U, M0, M) :-
+    get_assoc(U, Info, u(_, Out, _, _)),
+    foldl(first_key_(U), Out, M0, M).
+
+seed_edges_(Info, A, Makers, U, S0, S) :-
+    get_assoc(U, Info, u(In, _, _, _)),
+    foldl(seed_edge_(A, Makers, U), In, S0, S).
+
+seed_edge_(A, Makers, U, K, S0, S) :-
+    (   \+ get_assoc(K, A, _),
+        get_assoc(K, Makers, W)
+    ->  add_edge_(U, W, S0, S)
+    ;   S = S0
+    ).
+
+input_size_(A, D, K, Z0, Z) :-
+    (   get_assoc(K, A, _) -> Z = Z0
+    ;   get_assoc(K, D, pv(_, ZK)) -> Z is Z0 + ZK
+    ;   Z = Z0
+    ).
+
+dp_units_([], _, _, _, _, C, C).
+dp_units_([K|Ks], Prod, Info, A, Seen, C0, C) :-
+    (   ( get_assoc(K, A, _) ; get_assoc(K, Seen, _) )
+    ->  dp_units_(Ks, Prod, Info, A, Seen, C0, C)
+    ;   put_assoc(K, Seen, t, Seen1),
+        get_assoc(K, Prod, [U|_]),
+        (   get_assoc(U, C0, _)
+        ->  dp_units_(Ks, Prod, Info, A, Seen1, C0, C)
+        ;   put_assoc(U, C0, t, C1),
+            get_assoc(U, Info, u(In, _, _, _)),
+            append(In, Ks, Ks1),
+            dp_units_(Ks1, Prod, Info, A, Seen1, C1, C)
+        )
     ).
 
 seed_best_(P, tree(Units, _, _), best(Prob, tree(Units, Prob, Human))) :-
@@ -2350,15 +2665,15 @@ greedy_loop_(P, Queue, Made, Fired0, Links, Idle, Fired) :-
 greedy_solvable_(P) :-
     p_graph(P, none),
     !,
-    P = p(Level, GKs, Avail0, _, _, Lim, Items, Matcher, Index, Robot-Human, Gen),
+    P = p(Level, GKs, Avail0, _, _, Lim, Items, Matcher, Index, Robot-Human, LV),
     (   Matcher == exact
-    ->  derivable_(Gen, Index, Items, Avail0, _, Made),
+    ->  lv_derivable_(LV, Index, _, Made),
         member(K, GKs),
         ( get_assoc(K, Avail0, _) ; ord_memberchk(K, Made) ),
         !
     ;   build_graph_(gctx(Level, Robot, Human, Matcher, Items, GKs, Lim, Index),
                      inf, Avail0, Avail, Graph),
-        p_solvable(p(Level, GKs, Avail, Graph, 0, Lim, Items, Matcher, Index, Robot-Human, Gen))
+        p_solvable(p(Level, GKs, Avail, Graph, 0, Lim, Items, Matcher, Index, Robot-Human, LV))
     ).
 greedy_solvable_(P) :-
     p_solvable(P).

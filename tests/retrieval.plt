@@ -449,9 +449,9 @@ test(forward_pass_agrees_with_knuth) :-
     examples,
     forall(member(Kitchen0, [oj, mash, tea, none]),
            ( kitchen_named(Kitchen0, K),
-             foon_retrieval:level_index_(3, Gen, Ix),
-             foon_retrieval:kitchen_cached_(3, Gen, Ix, K, Items, Avail, _),
-             foon_retrieval:derivable_(Gen, Ix, Items, Avail, Usable, Made),
+             kitchen_lv(K, Ix, LV),
+             arg(2, LV, Avail),
+             foon_retrieval:lv_derivable_(LV, Ix, Usable, Made),
              arg(1, Ix, Units),
              findall(U-u(In, Out, 1.0, 1.0), gen_assoc(U, Units, u(In, Out)), Ps),
              list_to_assoc(Ps, Info),
@@ -530,7 +530,12 @@ test(new_load_seen, [Before, After, Ms] == [[], [node(bread, [buttered], []), no
 
 % the keys the forward pass finds derivable from kitchen K (as terms)
 made_keys(K, Keys) :-
-    foon_retrieval:level_index_(3, Gen, Ix),
-    foon_retrieval:kitchen_cached_(3, Gen, Ix, K, Items, Avail, _),
-    foon_retrieval:derivable_(Gen, Ix, Items, Avail, _, Made),
+    kitchen_lv(K, Ix, LV),
+    foon_retrieval:lv_derivable_(LV, Ix, _, Made),
     maplist(foon_retrieval:ix_key_(Ix), Made, Keys).
+
+% the level-3 index and the state of kitchen K at level 3
+kitchen_lv(K, Ix, LV) :-
+    foon_retrieval:level_index_(3, Gen, Ix),
+    foon_retrieval:kitchen_state_(K, State),
+    foon_retrieval:kitchen_level_(State, 3, Gen, Ix, LV).
