@@ -26,12 +26,15 @@ import logging
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Iterable, Iterator
+from typing import TYPE_CHECKING, Iterable, Iterator
 
 from .engine import get_engine
 from .engine.base import Engine, NoSolution
 from .errors import FoonError, FoonPathError, PrologError
 from .model import Node, Stats, State, Unit
+
+if TYPE_CHECKING:
+    from .kitchen import Kitchen
 
 __all__ = ["KnowledgeBase", "LoadReport", "LoadFailure", "FileLoad", "EXAMPLES",
            "default_kb_paths"]
@@ -281,6 +284,21 @@ class KnowledgeBase:
                 if progress is not None:
                     progress(f)
         return report
+
+    def kitchen(self, items: Iterable, *, level: int = 3, robot: str | None = None,
+                human: str | None = None, timeout: float | None = 10.0) -> "Kitchen":
+        """A kitchen prepared once for retrieval in this KB.
+
+        The items (nodes, course-form objects, their JSON dicts or labels)
+        are matched against the FOON at ``level``, and the FOON's graph for
+        them is built for the ``robot`` and ``human`` profiles; the
+        :class:`~foonlogic.kitchen.Kitchen` is then accepted wherever a
+        list of kitchen items is, with the same answers, and each query
+        pays for its own search only.  Its ``unmatched`` items stand for
+        no FOON object.
+        """
+        from .kitchen import Kitchen
+        return Kitchen(self, items, level=level, robot=robot, human=human, timeout=timeout)
 
     def clear(self) -> None:
         """Remove every unit: the KB is empty again."""

@@ -267,7 +267,9 @@ class TaskTree:
     (objects lack) or ``"human_steps"`` (no tree has more than
     ``human_steps`` units).  ``substitutions`` lists the kitchen items a
     retrieval matcher used for objects the kitchen lacks, as
-    ``(needed, have, note)``.
+    ``(needed, have, note)``.  ``note`` says when the answer is partial:
+    the search for what the kitchen lacks was cut off by its share of the
+    time limit, and the sets given are what it had found by then.
     """
 
     goal: Node
@@ -281,6 +283,7 @@ class TaskTree:
     missing_alternatives: tuple[tuple[Node, ...], ...] = ()
     reason: str = ""
     substitutions: tuple[tuple[Node, Node, str], ...] = ()
+    note: str = ""
 
     @property
     def units(self) -> tuple[int, ...]:
@@ -302,5 +305,6 @@ class TaskTree:
             "success_probability": self.success_probability,
             "human_steps": self.human_steps,
             "missing": [n.to_json() for n in self.missing],
+            **({"note": self.note} if self.note else {}),
         }
 

@@ -40,6 +40,7 @@ from typing import Any, Iterable, Iterator, Sequence
 from .engine.base import NoSolution
 from .errors import FoonError, PrologError, UnknownLabelError
 from .kb import EXAMPLES, KnowledgeBase
+from .kitchen import Kitchen
 from .model import Node, State, Step, TaskTree
 from .objects_io import CourseObject, KitchenItem, object_to_json, read_objects
 
@@ -110,7 +111,8 @@ def retrieve(kb: KnowledgeBase, goal: KitchenItem | str, kitchen: Iterable[Kitch
              method: str = "optimal", level: int = 3, robot: str | None = None,
              human_steps: int | str = 0, human: str | None = None,
              timeout: float | None = 10.0, epsilon: float = 0.2, target: float = 0.5,
-             max_human_steps: int | None = None, explain: bool = True) -> TaskTree:
+             max_human_steps: int | None = None, explain: bool = True,
+             explain_timeout: float | str | None = "auto") -> TaskTree:
     """The task tree that makes ``goal`` from ``kitchen``, or why there is none.
 
     ``method="optimal"`` gives a tree of the highest success probability
@@ -121,7 +123,13 @@ def retrieve(kb: KnowledgeBase, goal: KitchenItem | str, kitchen: Iterable[Kitch
     ``max_human_steps`` (by default the length of the best tree without
     help, minus one).  With ``explain``
     False a failure comes back at once, without searching for what the
-    kitchen lacks (``missing`` is then empty).
+    kitchen lacks (``missing`` is then empty).  That search has its own
+    budget, ``explain_timeout`` seconds (``"auto"``: a quarter of
+    ``timeout``, at most 1 s; None: no limit of its own): cut off, it
+    returns the sets it has found so far with a ``note``, never an error.
+    ``kitchen`` may be a prepared :class:`~foonlogic.kitchen.Kitchen`
+    (:meth:`~foonlogic.kb.KnowledgeBase.kitchen`), which is matched and
+    made into a graph once for all its queries.
 
     Returns
     -------
@@ -143,7 +151,8 @@ def retrieve(kb: KnowledgeBase, goal: KitchenItem | str, kitchen: Iterable[Kitch
     if method not in METHODS:
         raise ValueError(f"method must be one of {', '.join(METHODS)} (task_trees() gives every "
                          f"tree), not {method!r}")
-    kitchen = list(kitchen)
+    if not isinstance(kitchen, Kitchen):
+        kitchen = list(kitchen)
     if human_steps == "auto":
         if method == "optimal":
             table = success_table(kb, goal, kitchen, level=level, robot=robot, human=human,
@@ -168,6 +177,14 @@ def retrieve(kb: KnowledgeBase, goal: KitchenItem | str, kitchen: Iterable[Kitch
         raise ValueError(f"human_steps must be a number >= 0 or 'auto', not {human_steps!r}")
     args = _query_args(goal, kitchen, level, robot, human, human_steps, timeout, method)
     args["explain"] = bool(explain)
+    if explain_timeout is None:
+        args["explain_timeout"] = "inf"
+    elif explain_timeout != "auto":
+        if isinstance(explain_timeout, bool) or not isinstance(explain_timeout, (int, float)) \
+                or not explain_timeout > 0:
+            raise ValueError(f"explain_timeout must be a positive number of seconds, None or "
+                             f"'auto', not {explain_timeout!r}")
+        args["explain_timeout"] = float(explain_timeout)
     return _tree(_call(kb, "retrieve", args))
 
 
@@ -331,11 +348,16 @@ def _query_args(goal, kitchen, level, robot, human, human_steps, timeout, method
 
 
 class _Kitchen:
-    """A kitchen on its way to Prolog: JSON made once, and only if needed."""
+    """A kitchen on its way to Prolog: JSON made once, and only if needed;
+    a prepared :class:`~foonlogic.kitchen.Kitchen` goes by its id."""
 
     def __init__(self, items) -> None:
+        self.prepared = items if isinstance(items, Kitchen) else None
         self.items = list(items)
         self._json: list | None = None
+        if self.prepared is not None:
+            self.key = None
+            return
         try:
             self.key = tuple(self.items)
             hash(self.key)
@@ -369,6 +391,10 @@ _DIGESTS: "weakref.WeakKeyDictionary[KnowledgeBase, dict]" = weakref.WeakKeyDict
 def _with_kitchen_id(kb: KnowledgeBase, args: dict) -> dict:
     kitchen: _Kitchen = args["kitchen"]
     out = dict(args)
+    if kitchen.prepared is not None and kitchen.prepared.belongs_to(kb):
+        del out["kitchen"]
+        out["kitchen_id"] = kitchen.prepared.id
+        return out
     if len(kitchen.items) < 8:                 # small kitchens travel as they are
         out["kitchen"] = kitchen.json()
         return out
@@ -401,6 +427,7 @@ def _retrying(kb: KnowledgeBase, args: dict, run):
         except PrologError as exc:
             if exc.type == "existence" and exc.data.get("kind") == "kitchen_id":
                 _forget_kitchens(kb)           # the store lost it: send it again
+                args["kitchen"].prepared = None
                 return run(_with_kitchen_id(kb, args))
             raise
     except (UnknownLabelError, PrologError) as exc:
@@ -458,4 +485,5 @@ def _tree(d: dict) -> TaskTree:
                                    for alt in d.get("missing_alternatives") or ()),
         reason=str(d.get("reason") or ""),
         substitutions=subs,
+        note=str(d.get("note") or ""),
     )

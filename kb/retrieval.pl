@@ -34,7 +34,7 @@
 :- use_module(library(error), [must_be/2, domain_error/2, existence_error/2,
                                type_error/2]).
 :- use_module(library(solution_sequences), [distinct/2]).
-:- use_module(library(ugraphs), [vertices_edges_to_ugraph/3, neighbours/3, reachable/3]).
+:- use_module(library(ugraphs), [vertices_edges_to_ugraph/3]).
 :- use_module(library(ordsets), [ord_disjoint/2, ord_union/3, ord_memberchk/2]).
 :- use_module(library(time), [call_with_time_limit/2]).
 :- use_module(store).
@@ -234,7 +234,20 @@ fewest objects, then with the best probability, give the alternatives,
 e.g. `[[node('electric kettle', [empty], [])], [node(stove, [off], [])]]`:
 "the robot would need an electric kettle or a stove".  Only sets of the
 smallest size found are kept (up to three), and the search is a best
-effort of at most 2000 steps: an explanation, not a proof.
+effort of at most 400 steps (flag foonlogic_missing_max_steps): an
+explanation, not a proof.  It starts from one set read off a Knuth pass
+that counts missing objects (polynomial; dp_missing_/7), so it always
+has an answer to give and cuts every branch that would miss more.
+
+An explanation never dominates the answer: retrieve_tree/4 gives it its
+own budget, option explain_timeout(S) (default a quarter of the
+timeout, at most 1 s; `inf`: none), and when it is cut off it returns
+`missing(Alternatives, cut_off(S))` with the sets found by then (at
+least the Knuth pass's, when that pass finished), never a time-limit
+error.  For a kitchen asked again (or a prepared one) the graph of the
+search is the kitchen's: every unit of the FOON with the rounds of
+leaves and cycle objects made missable, made once (explain_graph_/6),
+so that each goal pays for its own search only.
 
 ## Limits
 
@@ -289,6 +302,7 @@ the object available through a kitchen item, e.g. a similar one.
 
 :- create_prolog_flag(foonlogic_bounds_max_units, 2000, [type(integer), keep(true)]).
 :- create_prolog_flag(foonlogic_relevant_min_units, 500, [type(integer), keep(true)]).
+:- create_prolog_flag(foonlogic_missing_max_steps, 400, [type(integer), keep(true)]).
 
 %!  kitchen_has(+Matcher, +Level, +Needed, +Kitchen:list, -Have, -Note) is nondet.
 %
@@ -459,7 +473,7 @@ missing_items_(Goal, Kitchen, Alternatives, Options) :-
     prepare_(Goal, Kitchen, Options, relevant, P),
     (   p_solvable(P)
     ->  Alternatives = []
-    ;   missing_(P, Alternatives)
+    ;   missing_(P, top([], 0, none), Alternatives)
     ).
 
 %!  retrieve_tree(+Goal, +Kitchen, +Options, -Result) is det.
@@ -487,14 +501,136 @@ retrieve_tree_(Goal, Kitchen, Options, Result) :-
     ->  Result = tree(Tree)
     ;   option(explain(false), Options)
     ->  Result = missing([])
-    ;   (   p_graph(P1, G1), ( G1 == none ; g_whole(G1, true) )
-        ->  prepare_(Goal, Kitchen, Options, relevant, P)
-        ;   P = P1
-        ),
-        why_no_tree_(P, Result)
+    ;   explain_(Goal, Kitchen, Options, P1, Result)
     ).
 
-why_no_tree_(P, Result) :-
+% explain_(+Goal, +Kitchen, +Options, +P1, -Result): why there is no tree,
+% within the explanation's own budget (explain_budget_/2); cut off, it
+% gives what it found so far, missing(Alternatives, cut_off(Seconds)),
+% never an error
+explain_(Goal, Kitchen, Options, P1, Result) :-
+    explain_budget_(Options, Budget),
+    Top = top([], 0, none),
+    Run = explain_run_(Goal, Kitchen, Options, P1, Top, Result),
+    (   Budget == inf
+    ->  call(Run)
+    ;   catch(call_with_time_limit(Budget, Run, explain),
+              time_limit_exceeded(explain),
+              cut_off_result_(Top, Budget, Result))
+    ).
+
+explain_run_(Goal, Kitchen, Options, P1, Top, Result) :-
+    (   P1 = p(_, _, _, _, _, Lim, Items, exact, Index, Robot-Human, LV),
+        ground(Items)
+    ->  explain_graph_(LV, Index, Robot, Human, Lim, EG),
+        p_set_graph(P1, EG, P)
+    ;   p_graph(P1, G1), ( G1 == none ; g_whole(G1, true) )
+    ->  prepare_(Goal, Kitchen, Options, relevant, P)
+    ;   P = P1
+    ),
+    why_no_tree_(P, Top, Result).
+
+% explain_graph_(+LV, +Index, +Robot, +Human, +Lim, -Graph): the graph the
+% missing-items search of every goal of the kitchen shares, built once and
+% kept with the kitchen's whole graphs (whole_graph_/6):
+%
+%     g(Prod, Info, Derivable, AllProd, Bounds, explain(Rounds))
+%
+% Prod, Derivable and Bounds are the whole graph's; Info holds every unit
+% of the FOON (usable or not), AllProd every producer of every key the
+% kitchen lacks, and Rounds the rounds of relax_/8 for the whole FOON,
+% r(Missable, Relaxed, Derivable, MProd) each: the leaves missable, then
+% also the keys on cycles, and so on.  What a goal's explanation needs
+% from its own graph is the part of these its keys reach, and none of
+% them depends on the goal (relax_/8 stops at the first round that makes
+% a goal key; missing_/3 takes the same round), so a no-tree goal costs
+% its own search only (it cost a relevant graph and a relax_ over it,
+% about the whole FOON when the goal cannot be made).
+explain_graph_(LV, Index, Robot, Human, Lim, Graph) :-
+    whole_graph_(LV, Index, Robot, Human, Lim, Whole),
+    robot_profile_version(Robot, RV),
+    robot_profile_version(Human, HV),
+    Key = ek(Robot, RV, Human, HV),
+    arg(5, LV, Graphs),
+    (   member(wg(Key0, Graph0), Graphs),
+        Key0 == Key
+    ->  Graph = Graph0
+    ;   arg(2, LV, Avail),
+        Index = ix(Units, IxProd, _, Keys, _),
+        findall(U-u(In, Out, R, H),
+                ( gen_assoc(U, Units, u(In, Out)),
+                  tick_(Lim),
+                  unit_rate(Robot, U, R),
+                  unit_human_rate(Human, U, H) ), IPairs),
+        list_to_assoc(IPairs, Info),
+        compound_name_arity(Keys, _, NK),
+        findall(K-Us, ( between(1, NK, K),
+                        \+ get_assoc(K, Avail, _),
+                        arg(K, IxProd, Us) ), APairs),
+        list_to_assoc(APairs, AllProd),
+        findall(K-1, member(K-[], APairs), Leaves),
+        list_to_assoc(Leaves, Missable0),
+        Whole = g(Prod, _, Derivable, _, Bounds, _),
+        Graph1 = g(Prod, Info, Derivable, AllProd, Bounds, explain(rounds([], Missable0))),
+        arg(5, LV, Graphs1),
+        nb_setarg(5, LV, [wg(Key, Graph1)|Graphs1]),
+        arg(5, LV, [wg(_, Graph)|_])
+    ).
+
+% select_round_(+Rounds, +A, +AllProd, +Info, +GKs, -Round): the first
+% round of relax_/8 that makes a goal key, or the last; Rounds is
+% rounds(Done, Next), the rounds made so far, in order, and the missable
+% keys of the next (`none`: no key is left to make missable).  Rounds are
+% made when a goal needs them and kept for the kitchen's later goals.
+select_round_(Rounds, A, AllProd, Info, GKs, Round) :-
+    arg(1, Rounds, Done),
+    (   member(Round, Done),
+        Round = r(_, Relaxed, Derivable, _),
+        member(K, GKs),
+        ( get_assoc(K, Relaxed, _) ; get_assoc(K, Derivable, _) )
+    ->  true
+    ;   arg(2, Rounds, Next),
+        Next \== none
+    ->  next_round_(Rounds, A, AllProd, Info, Next),
+        select_round_(Rounds, A, AllProd, Info, GKs, Round)
+    ;   last(Done, Round)
+    ).
+
+next_round_(Rounds, A, AllProd, Info, M0) :-
+    put_all_(A, M0, Relaxed0),
+    knuth_(miss, Relaxed0, AllProd, Info, D0, Unset),
+    missing_producers_(AllProd, Info, Relaxed0, D0, MProd0),
+    cycle_keys_(Unset, AllProd, Info, New0),
+    exclude(pair_in_assoc_(M0), New0, New),
+    (   New == []
+    ->  Next = none
+    ;   foldl([X-V, B0, B]>>put_assoc(X, B0, V, B), New, M0, Next)
+    ),
+    arg(1, Rounds, Done),
+    append(Done, [r(M0, Relaxed0, D0, MProd0)], Done1),
+    nb_setarg(1, Rounds, Done1),
+    nb_setarg(2, Rounds, Next).
+
+% explain_budget_(+Options, -Seconds): option explain_timeout(S) (`inf`:
+% none); by default a quarter of the query's timeout, at most 1 s
+explain_budget_(Options, Budget) :-
+    (   option(explain_timeout(B0), Options)
+    ->  (   B0 == inf -> Budget = inf
+        ;   must_be(positive_number, B0), Budget = B0
+        )
+    ;   option(timeout(T), Options, 10),
+        (   number(T) -> Budget is min(1.0, T / 4) ; Budget = 1.0 )
+    ).
+
+cut_off_result_(Top, Budget, missing(Alts, cut_off(Budget))) :-
+    arg(1, Top, Kept),
+    (   Kept \== []
+    ->  sort_candidates_(Kept, Alts)
+    ;   arg(3, Top, Fallback),
+        (   Fallback == none -> Alts = [] ; Alts = [Fallback] )
+    ).
+
+why_no_tree_(P, Top, Result) :-
     p_m(P, M),
     (   M > 0,
         p_set_m(P, 0, P0),
@@ -507,7 +643,7 @@ why_no_tree_(P, Result) :-
         findall(N, ( member(_-tree(Ts, _, _), Table), length(Ts, N) ), Ns),
         max_list(Ns, Max),
         Result = human_steps(Max)
-    ;   missing_(P, Alts),
+    ;   missing_(P, Top, Alts),
         Result = missing(Alts)
     ).
 
@@ -913,7 +1049,8 @@ prepare_kitchen_(Var, Level, Robot, Human, Options) :-
     kitchen_level_(State, Level, Gen, Index, LV),
     option(timeout(T), Options, 10),
     limits_(T, inf, Lim),
-    whole_graph_(LV, Index, Robot, Human, Lim, _).
+    whole_graph_(LV, Index, Robot, Human, Lim, Graph),
+    g_bounds(Graph, _).                 % the bounds of optimal retrieval, kept with it
 
 kitchen_var_(N, Var) :-
     atom_concat(foon_kitchen_, N, Var).
@@ -1574,55 +1711,121 @@ object_bounds_(Prod, Info, Avail, Derivable, b(Bits, Closure, H, Cap)) :-
     ->  Bits = none, Closure = none, H = none
     ;   numbered_bits_(Us, 0, BitPairs),
         list_to_assoc(BitPairs, Bits),
-        % the keys by the size of their best derivation (Knuth's pass):
-        % the inputs of a key's best producer come before it, so that the
-        % rounds below settle in few passes
-        findall(Sz-K, gen_assoc(K, Derivable, pv(_, Sz)), SzKs0),
-        keysort(SzKs0, SzKs),
-        pairs_values(SzKs, Ks),
-        findall(K-0, member(K, Ks), Z0),
-        list_to_assoc_any_(Z0, C0),
-        closure_fix_(40, Ks, Prod, Info, Avail, Bits, C0, Closure),
-        findall(K-1.0, member(K, Ks), O),
-        list_to_assoc_any_(O, H0),
-        h_fix_(30, Ks, Prod, Info, Avail, Bits, Closure, H0, H)
+        % one pass over the strongly connected components of the keys'
+        % dependency graph (a key depends on the inputs of its producers),
+        % successors first: a component's closure is the union over its
+        % keys, and H settles within it (the rounds were over the whole
+        % graph, up to 40 and 30 of them)
+        assoc_to_keys(Derivable, Ks),
+        foldl(key_successors_(Prod, Info, Avail, Derivable), Ks, SuccPairs, []),
+        list_to_assoc(SuccPairs, Succ),
+        sccs_(Ks, Succ, SCCs),
+        empty_assoc(E),
+        foldl(scc_closure_(Prod, Info, Avail, Bits), SCCs, E, Closure),
+        foldl(scc_h_(Prod, Info, Avail, Bits, Closure), SCCs, E, H)
     ).
 
-% list_to_assoc_any_(+Pairs, -Assoc): Pairs in any order of keys (each once)
-list_to_assoc_any_(Pairs, Assoc) :-
-    keysort(Pairs, Sorted),
-    list_to_assoc(Sorted, Assoc).
+key_successors_(Prod, Info, Avail, Derivable, K, [K-Is|T], T) :-
+    (   get_assoc(K, Prod, Us) -> true ; Us = [] ),
+    findall(I, ( member(U, Us),
+                 get_assoc(U, Info, u(In, _, _, _)),
+                 member(I, In),
+                 \+ get_assoc(I, Avail, _),
+                 get_assoc(I, Derivable, _) ), Is0),
+    sort(Is0, Is).
+
+scc_closure_(Prod, Info, Avail, Bits, Ms, C0, C) :-
+    foldl(member_closure_(Prod, Info, Avail, Bits, C0), Ms, 0, X),
+    foldl(put_value_(X), Ms, C0, C).
+
+member_closure_(Prod, Info, Avail, Bits, C, K, X0, X) :-
+    (   get_assoc(K, Prod, Us) -> true ; Us = [] ),
+    foldl(producer_closure_(Info, Avail, Bits, C), Us, X0, X).
+
+put_value_(V, K, A0, A) :-
+    put_assoc(K, A0, V, A).
+
+scc_h_(Prod, Info, Avail, Bits, Closure, Ms, H0, H) :-
+    foldl(put_value_(1.0), Ms, H0, H1),
+    (   Ms = [_]
+    ->  N = 1                           % no cycle through it but a self-loop: 2 rounds
+    ;   N = 30
+    ),
+    h_fix_(N, Ms, Prod, Info, Avail, Bits, Closure, H1, H).
+
+% sccs_(+Vertices, +Succ, -SCCs): Tarjan's strongly connected components
+% of the graph Succ (assoc vertex -> successors), each a list, every
+% component after the components it reaches (successors first)
+sccs_(Vs, Succ, SCCs) :-
+    T = tarjan(0, [], []),              % counter, stack, components (setarg/3)
+    empty_assoc(E),
+    foldl(scc_visit_(Succ, T), Vs, E-E, _),
+    arg(3, T, Rev),
+    reverse(Rev, SCCs).
+
+% the state of the vertices: Index-Low, assocs vertex -> number, and the
+% stack membership as Low's entry being on(L)
+scc_visit_(Succ, T, V, S0, S) :-
+    S0 = Index0-_,
+    (   get_assoc(V, Index0, _) -> S = S0 ; scc_strong_(V, Succ, T, S0, S) ).
+
+scc_strong_(V, Succ, T, Index0-Low0, S) :-
+    arg(1, T, N0),
+    N is N0 + 1,
+    setarg(1, T, N),
+    arg(2, T, Stack0),
+    setarg(2, T, [V|Stack0]),
+    put_assoc(V, Index0, N, Index1),
+    put_assoc(V, Low0, on(N), Low1),
+    (   get_assoc(V, Succ, Ws) -> true ; Ws = [] ),
+    foldl(scc_edge_(V, Succ, T), Ws, Index1-Low1, Index2-Low2),
+    get_assoc(V, Low2, on(LV)),
+    (   LV =:= N
+    ->  arg(2, T, Stack),
+        scc_pop_(Stack, V, Comp, Rest, Low2, Low3),
+        setarg(2, T, Rest),
+        arg(3, T, Comps),
+        setarg(3, T, [Comp|Comps]),
+        S = Index2-Low3
+    ;   S = Index2-Low2
+    ).
+
+scc_edge_(V, Succ, T, W, S0, S) :-
+    S0 = Index0-_,
+    (   get_assoc(W, Index0, _)
+    ->  S0 = _-Low0,
+        get_assoc(W, Low0, LW0),
+        (   LW0 = on(_)
+        ->  get_assoc(W, Index0, IW),
+            lower_(V, IW, Low0, Low),
+            S = Index0-Low
+        ;   S = S0
+        )
+    ;   scc_strong_(W, Succ, T, S0, S1),
+        S1 = Index1-Low1,
+        get_assoc(W, Low1, LW),
+        (   LW = on(L) -> lower_(V, L, Low1, Low) ; Low = Low1 ),
+        S = Index1-Low
+    ).
+
+lower_(V, X, Low0, Low) :-
+    get_assoc(V, Low0, on(L0)),
+    (   X < L0 -> put_assoc(V, Low0, on(X), Low) ; Low = Low0 ).
+
+% pop the stack down to V: the component; its vertices leave the stack
+scc_pop_([X|Xs], V, [X|Comp], Rest, Low0, Low) :-
+    get_assoc(X, Low0, on(L)),
+    put_assoc(X, Low0, off(L), Low1),
+    (   X == V
+    ->  Comp = [], Rest = Xs, Low = Low1
+    ;   scc_pop_(Xs, V, Comp, Rest, Low1, Low)
+    ).
 
 numbered_bits_([], _, []).
 numbered_bits_([U|Us], I, [U-B|Ps]) :-
     B is 1 << I,
     I1 is I + 1,
     numbered_bits_(Us, I1, Ps).
-
-closure_fix_(N, Ks, Prod, Info, Avail, Bits, C0, C) :-
-    foldl(closure_step_(Prod, Info, Avail, Bits), Ks, C0-false, C1-Changed),
-    (   Changed == true, N > 0
-    ->  N1 is N - 1,
-        closure_fix_(N1, Ks, Prod, Info, Avail, Bits, C1, C)
-    ;   Changed == true
-    ->  % not settled: every key may involve every unit (still a safe closure)
-        assoc_to_values(Bits, Bs),
-        foldl([B, X0, X]>>(X is X0 \/ B), Bs, 0, All),
-        findall(K-All, member(K, Ks), KAs),
-        list_to_assoc(KAs, C)
-    ;   C = C1
-    ).
-
-closure_step_(Prod, Info, Avail, Bits, K, C0-Ch0, C-Ch) :-
-    (   get_assoc(K, Prod, Us) -> true ; Us = [] ),
-    foldl(producer_closure_(Info, Avail, Bits, C0), Us, 0, New),
-    get_assoc(K, C0, Old),
-    (   New =:= Old
-    ->  C = C0, Ch = Ch0
-    ;   X is Old \/ New,
-        put_assoc(K, C0, X, C),
-        Ch = true
-    ).
 
 producer_closure_(Info, Avail, Bits, C, U, X0, X) :-
     get_assoc(U, Bits, B),
@@ -2785,22 +2988,34 @@ drop_if_redundant_(P, U, Us0, Us) :-
 %
 % mgen_(+P, +Missable, +Needs, +C0, +S0, +O0, +Miss0, +Top, -C, -Miss)
 
-missing_(P, Alternatives) :-
+% missing_(+P, +Top, -Alternatives): Top, top(Kept, Start, Fallback), holds
+% the candidates kept so far (and a set read off Knuth's pass), so that an
+% explanation cut off by its budget still gives what it found
+missing_(P, Top, Alternatives) :-
     p_graph(P, G),
     g_all_prod(G, AllProd),
     g_info(G, Info),
     p_avail(P, A),
     % leaves: needed keys that no unit makes
-    assoc_to_list(AllProd, KPs),
-    findall(K-1, member(K-[], KPs), Leaves),
-    list_to_assoc(Leaves, Missable0),
     p_goal_keys(P, GKs),
-    relax_(A, AllProd, Info, GKs, Missable0, Missable, Relaxed, Derivable),
-    missing_producers_(AllProd, Info, Relaxed, Derivable, MProd),
+    (   g_whole(G, explain(Rounds))     % the kitchen's rounds (explain_graph_/6)
+    ->  select_round_(Rounds, A, AllProd, Info, GKs, r(Missable, Relaxed, Derivable, MProd))
+    ;   % leaves: needed keys that no unit makes
+        assoc_to_list(AllProd, KPs),
+        findall(K-1, member(K-[], KPs), Leaves),
+        list_to_assoc(Leaves, Missable0),
+        relax_(A, AllProd, Info, GKs, Missable0, Missable, Relaxed, Derivable),
+        missing_producers_(AllProd, Info, Relaxed, Derivable, MProd)
+    ),
+    (   dp_missing_(P, MProd, Missable, Relaxed, Derivable, Fallback, Cand)
+    ->  nb_setarg(3, Top, Fallback),
+        nb_setarg(1, Top, [Cand])       % the set to beat: the search cuts larger ones
+    ;   true
+    ),
     empty_assoc(E),
     p_lim(P, Lim),
     arg(4, Lim, Start),
-    Top = top([], Start),
+    nb_setarg(2, Top, Start),
     catch(( member(GK, GKs),
             mgen_(P, MProd, Missable, [need(goal, GK)], E, E, o(E, E), E, Top, C, S, Miss),
             keep_candidate_(C, S, Miss, Top),
@@ -2810,7 +3025,62 @@ missing_(P, Alternatives) :-
           error(query_limit(_, _), _),
           true),
     arg(1, Top, Kept),
-    sort_candidates_(Kept, Alternatives).
+    (   Kept == [],
+        arg(3, Top, Fallback1),
+        Fallback1 \== none
+    ->  Alternatives = [Fallback1]     % the search's steps ran out first
+    ;   sort_candidates_(Kept, Alternatives)
+    ).
+
+% dp_missing_(+P, +MProd, +Missable, +Relaxed, +Derivable, -Nodes, -Cand): one set
+% of missing objects read off Knuth's pass (Mode miss) in time
+% proportional to the tree: from the goal key of the fewest missing
+% objects, each needed key is missing (if missable) or takes its first
+% producer (the fewest missing objects); checked to make the goal
+% (a shared object counted once may make the set smaller than the pass's
+% estimate, never invalid; the check guards against ties that close a
+% cycle); Cand is it as a candidate of keep_candidate_/4.  Fails if no goal key can be made even with missing objects.
+dp_missing_(P, MProd, Missable, Relaxed, Derivable, Nodes, Cand) :-
+    p_goal_keys(P, GKs),
+    p_avail(P, A),
+    p_graph(P, G),
+    g_info(G, Info),
+    findall(V-K, ( member(K, GKs),
+                   ( get_assoc(K, Derivable, V) ; get_assoc(K, Relaxed, V), number(V) ) ),
+            VKs0),
+    keysort(VKs0, [_-GK|_]),
+    empty_assoc(E),
+    dp_miss_([goal-GK], MProd, Missable, A, Info, E, E, Units, E, Miss),
+    assoc_to_keys(Units, Us),
+    assoc_to_list(Miss, MissPairs),
+    foldl([K-_, X0, X]>>put_assoc(K, X0, kitchen, X), MissPairs, A, A1),
+    valid_(Us, Info, A1, GKs),
+    findall(N, ( member(K-Cons, MissPairs), miss_node_(P, Cons, K, N) ), Nodes),
+    pairs_keys(MissPairs, Ks),
+    length(Ks, NK),
+    firing_order_(Us, Info, A1, Order),
+    findall(U-(R-H), ( member(U, Us), get_assoc(U, Info, u(_, _, R, H)) ), RHs),
+    list_to_assoc(RHs, C),
+    prob_(C, Order, 0, Prob, _),
+    NProb is -Prob,
+    Cand = cand(NK, Ks, NProb, Nodes-Order).
+
+dp_miss_([], _, _, _, _, _, U, U, M, M).
+dp_miss_([Cons-K|Ks], MProd, Missable, A, Info, Seen, U0, U, M0, M) :-
+    (   ( get_assoc(K, A, _) ; get_assoc(K, Seen, _) )
+    ->  dp_miss_(Ks, MProd, Missable, A, Info, Seen, U0, U, M0, M)
+    ;   put_assoc(K, Seen, t, Seen1),
+        (   get_assoc(K, Missable, _)
+        ->  put_assoc(K, M0, Cons, M1),
+            dp_miss_(Ks, MProd, Missable, A, Info, Seen1, U0, U, M1, M)
+        ;   get_assoc(K, MProd, [W|_]),
+            put_assoc(W, U0, t, U1),
+            get_assoc(W, Info, u(In, _, _, _)),
+            findall(W-I, member(I, In), New),
+            append(New, Ks, Ks1),
+            dp_miss_(Ks1, MProd, Missable, A, Info, Seen1, U1, U, M0, M)
+        )
+    ).
 
 % relax_(+A, +AllProd, +Info, +GKs, +Missable0, -Missable, -Relaxed, -Derivable)
 %
@@ -2826,25 +3096,38 @@ relax_(A, AllProd, Info, GKs, M0, M, Relaxed, D) :-
     knuth_(miss, Relaxed0, AllProd, Info, D0, Unset),
     (   ( member(K, GKs), ( get_assoc(K, Relaxed0, _) ; get_assoc(K, D0, _) ) )
     ->  M = M0, Relaxed = Relaxed0, D = D0
-    ;   findall(X-Y, ( member(X, Unset),
-                       get_assoc(X, AllProd, Us),
-                       member(U, Us),
-                       get_assoc(U, Info, u(In, _, _, _)),
-                       member(Y, In),
-                       memberchk(Y, Unset) ), Edges),
-        vertices_edges_to_ugraph(Unset, Edges, Graph),
-        findall(X-1, ( member(X, Unset),
-                       neighbours(X, Graph, Ns),
-                       member(Y, Ns),
-                       reachable(Y, Graph, R),
-                       memberchk(X, R) ), New0),
-        sort(New0, New),
+    ;   cycle_keys_(Unset, AllProd, Info, New0),
+        exclude(pair_in_assoc_(M0), New0, New),   % a round that adds none ends
         (   New == []
         ->  M = M0, Relaxed = Relaxed0, D = D0
         ;   foldl([X-V, B0, B]>>put_assoc(X, B0, V, B), New, M0, M1),
             relax_(A, AllProd, Info, GKs, M1, M, Relaxed, D)
         )
     ).
+
+% cycle_keys_(+Unset, +AllProd, +Info, -New): Key-1 for the keys of Unset
+% on a cycle of Unset keys (a key's edges go to its producers' inputs):
+% those of a strongly connected component of more than one key, or with
+% an edge to itself (one pass, linear; was a reachability search per key)
+cycle_keys_(Unset0, AllProd, Info, New) :-
+    sort(Unset0, Unset),
+    findall(X-Y, ( member(X, Unset),
+                   get_assoc(X, AllProd, Us),
+                   member(U, Us),
+                   get_assoc(U, Info, u(In, _, _, _)),
+                   member(Y, In),
+                   ord_memberchk(Y, Unset) ), Edges),
+    vertices_edges_to_ugraph(Unset, Edges, Graph),
+    list_to_assoc(Graph, Succ),
+    sccs_(Unset, Succ, SCCs),
+    findall(X-1, ( member(C, SCCs),
+                   (   C = [_, _|_] -> member(X, C)
+                   ;   C = [X], get_assoc(X, Succ, Ns), ord_memberchk(X, Ns)
+                   ) ), New0),
+    sort(New0, New).
+
+pair_in_assoc_(Assoc, K-_) :-
+    get_assoc(K, Assoc, _).
 
 put_all_(A, B0, B) :-
     assoc_to_list(A, Ps),
@@ -2879,7 +3162,8 @@ mgen_(P, MProd, Missable, Needs0, C0, S0, O0, Miss0, Top, C, S, Miss) :-
     tick_(Lim),
     arg(4, Lim, Count),
     arg(2, Top, Start),
-    Count - Start < 2000,
+    current_prolog_flag(foonlogic_missing_max_steps, MaxSteps),
+    Count - Start < MaxSteps,
     O0 = o(_, Assign),
     (   get_assoc(K, A, _)
     ->  mgen_(P, MProd, Missable, Needs, C0, S0, O0, Miss0, Top, C, S, Miss)
@@ -2919,7 +3203,7 @@ miss_node_(P, Cons, Id, Node) :-
 % once a candidate is kept, only candidates missing no more objects than
 % the best one, and no superset of a kept set, are of interest (missing
 % sets only grow along a branch)
-miss_bound_ok_(Miss, top(Kept, _)) :-
+miss_bound_ok_(Miss, top(Kept, _, _)) :-
     (   Kept == []
     ->  true
     ;   Kept = [cand(Best, _, _, _)|_],

@@ -127,8 +127,13 @@ query_args_(Args, Goal, Kitchen, Options) :-
     option_arg_(Args, max_depth, inf, D),
     (   get_dict(method, Args, M0), M0 \== null -> atom_string(Method, M0) ; Method = optimal ),
     (   get_dict(explain, Args, false) -> Explain = false ; Explain = true ),
+    (   get_dict(explain_timeout, Args, ET0), ET0 \== null
+    ->  ( ET0 == "inf" -> ET = inf ; ET = ET0 ),
+        Extra = [explain_timeout(ET)]
+    ;   Extra = []
+    ),
     Options = [level(Level), human_steps(M), robot(Robot), human(Human),
-               timeout(T), max_depth(D), method(Method), explain(Explain)].
+               timeout(T), max_depth(D), method(Method), explain(Explain)|Extra].
 
 % Kitchens are sent once: `kitchen_put` keeps the items under an id (a
 % digest of their JSON, made by Python) in the current store, and queries
@@ -154,12 +159,43 @@ kitchen_arg_(Args, Kitchen) :-
     (   get_dict(kitchen_id, Args, Id0), Id0 \== null
     ->  atom_string(Id, Id0),
         current_store(S),
-        (   kitchen_slot_(S, Id, Var), nb_current(Var, Items)
+        (   prepared_kitchen_(S, Id, Handle)
+        ->  Kitchen = Handle
+        ;   kitchen_slot_(S, Id, Var), nb_current(Var, Items)
         ->  Kitchen = Items
         ;   existence_error(kitchen_id, Id)
         )
     ;   maplist(dict_item_, Args.kitchen, Kitchen)
     ).
+
+% Prepared kitchens (KnowledgeBase.kitchen): `kitchen_prepare` matches
+% the items against the store's FOON and builds their graph once
+% (kitchen_prepare/3), and replies with an id that queries name in
+% `kitchen_id`, and the positions of the items that stand for no FOON
+% object; `kitchen_drop` forgets kitchens by id.
+:- dynamic prepared_kitchen_/3.        % Store, Id, foon_kitchen(N)
+
+py_api:endpoint(kitchen_prepare, Args, _{id: Id, unmatched: Unmatched}) :-
+    maplist(dict_item_, Args.kitchen, Items),
+    option_arg_(Args, level, 3, Level),
+    profile_arg_(Args, robot, Robot),
+    profile_arg_(Args, human, Human),
+    option_arg_(Args, timeout, inf, T),
+    kitchen_prepare(Items, Handle, [level(Level), robot(Robot), human(Human), timeout(T)]),
+    Handle = foon_kitchen(N),
+    format(atom(Id), 'prepared-~w', [N]),
+    current_store(S),
+    assertz(prepared_kitchen_(S, Id, Handle)),
+    kitchen_unmatched_positions(Handle, Level, Unmatched).
+py_api:endpoint(kitchen_unmatched, Args, Unmatched) :-
+    kitchen_arg_(Args, Kitchen),
+    option_arg_(Args, level, 3, Level),
+    kitchen_unmatched_positions(Kitchen, Level, Unmatched).
+py_api:endpoint(kitchen_drop, Args, true) :-
+    current_store(S),
+    forall(( member(Id0, Args.ids), atom_string(Id, Id0),
+             retract(prepared_kitchen_(S, Id, Handle)) ),
+           kitchen_drop(Handle)).
 
 option_arg_(Args, Key, Default, Value) :-
     (   get_dict(Key, Args, V), V \== null -> Value = V ; Value = Default ).
@@ -226,8 +262,13 @@ failure_json_(Goal, Options, Method, Result, Reply) :-
     node_dict(Node, GD0),
     goal_dict_(Goal, GD0, GD),
     (   Result = human_steps(Max)
-    ->  Reason = human_steps, Alts = [], Flat = []
-    ;   Result = missing(Alts0),
+    ->  Reason = human_steps, Alts = [], Flat = [], Note = ""
+    ;   (   Result = missing(Alts0, cut_off(S))
+        ->  format(string(Note), "the search for what the kitchen lacks was cut off after \c
+                                  ~w s (its share of the time limit): the sets given are \c
+                                  what it found by then, perhaps not the smallest", [S])
+        ;   Result = missing(Alts0), Note = ""
+        ),
         maplist(maplist(node_dict), Alts0, Alts),
         flatten_alts_(Alts0, Flat1),
         maplist(node_dict, Flat1, Flat),
@@ -236,7 +277,7 @@ failure_json_(Goal, Options, Method, Result, Reply) :-
     Reply = _{found: false, goal: GD, units: [], success_probability: 0.0,
               human_steps: M, missing: Flat, missing_alternatives: Alts,
               level: Level, method: Method, reason: Reason, max_units: Max,
-              substitutions: []}.
+              substitutions: [], note: Note}.
 
 % the goal as asked (canonical) for a node, the matched FOON object for a
 % course-form goal

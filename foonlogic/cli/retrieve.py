@@ -113,6 +113,9 @@ def _load(args):
     human = load_profile(kb, args.human, name="human") if args.human else None
     for goal in goals:                          # unknown goals fail before any output
         goal_nodes(kb, goal, level=args.level)
+    # matched, passed over and made into a graph once for every goal
+    kitchen = kb.kitchen(kitchen, level=args.level, robot=robot, human=human,
+                         timeout=args.timeout)
     return kb, goals, is_list, kitchen, robot, human
 
 
