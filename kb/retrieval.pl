@@ -616,7 +616,8 @@ next_round_(Rounds, A, AllProd, Info, M0) :-
 explain_budget_(Options, Budget) :-
     (   option(explain_timeout(B0), Options)
     ->  (   B0 == inf -> Budget = inf
-        ;   must_be(positive_number, B0), Budget = B0
+        ;   must_be(number, B0), B0 > 0 -> Budget = B0
+        ;   domain_error(positive_timeout, B0)
         )
     ;   option(timeout(T), Options, 10),
         (   number(T) -> Budget is min(1.0, T / 4) ; Budget = 1.0 )
