@@ -458,8 +458,22 @@ def _better_error(kb: KnowledgeBase, args: dict, exc: FoonError) -> FoonError:
     return exc
 
 
+_NODES: dict = {}
+
+
 def _node(d: dict) -> Node:
-    return Node.from_json(d)
+    """``Node.from_json``, remembered: a warm query's tree holds the same nodes again."""
+    try:
+        key = (d["label"], tuple(s if isinstance(s, str) else (s["label"], s.get("relative"))
+                                 for s in d["states"]), tuple(d["ingredients"]))
+        node = _NODES.get(key)
+    except (KeyError, TypeError):
+        return Node.from_json(d)
+    if node is None:
+        if len(_NODES) > 100_000:
+            _NODES.clear()
+        node = _NODES[key] = Node.from_json(d)
+    return node
 
 
 def _tree(d: dict) -> TaskTree:

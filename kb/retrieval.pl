@@ -2536,12 +2536,15 @@ optimal_(P, Seed0, Tree) :-
     ;   p_solvable(P),
         p_goal_keys(P, GKs),
         empty_assoc(E),
-        (   Seed0 == none, dp_seed_(P, G0)
-        ->  G0 = tree(GUs, _, _),
-            length(GUs, GN),
-            p_lim(P, Lim0),
-            depth_ok_(Lim0, GN),
-            Seed = G0
+        (   Seed0 == none, dp_seed_(P, seed(Us0))
+        ->  p_lim(P, Lim0),
+            (   p_m(P, 0), arg(3, Lim0, inf)
+            ->  Seed = seed(Us0, false)  % made minimal only if it is the answer
+            ;   minimise_(P, Us0, Us1),
+                length(Us1, GN),
+                depth_ok_(Lim0, GN),
+                Seed = seed(Us1, true)
+            )
         ;   Seed = Seed0
         ),
         seed_best_(P, Seed, Best),
@@ -2551,17 +2554,39 @@ optimal_(P, Seed0, Tree) :-
             fail
         ;   true
         ),
-        arg(2, Best, Tree),
-        Tree \== none
+        arg(2, Best, Tree0),
+        Tree0 \== none,
+        seed_tree_(P, Tree0, Tree)
     ).
 
-% dp_seed_(+P, -Tree): the tree to beat, read off Knuth's pass in time
-% proportional to the tree: from the goal key of the best estimate, each
-% needed key takes its first producer (the best estimate), whose inputs
-% have smaller derivations (so no cycle), then the set is made minimal.
+% seed_tree_(+P, +Best, -Tree): the answer; the seed of dp_seed_/2, if no
+% tree beat it, made minimal and put in order now.  (With M = 0 a valid
+% set's probability is at most that of its minimal subsets, so an
+% unminimised seed is a safe tree to beat: every tree better than it is
+% still searched, and if none is found its minimal subset, at least as
+% good, is the best.)
+seed_tree_(_, Tree, Tree) :-
+    Tree = tree(_, _, _), !.
+seed_tree_(P, seed(Us0, Minimal), tree(Order, Prob, Human)) :-
+    (   Minimal == true -> Us = Us0 ; minimise_(P, Us0, Us) ),
+    p_graph(P, G),
+    g_info(G, Info),
+    p_avail(P, A),
+    p_goal_keys(P, GKs),
+    seed_order_(Us, GKs, Info, A, Order),
+    findall(U-(R-H), ( member(U, Us), get_assoc(U, Info, u(_, _, R, H)) ), Pairs),
+    list_to_assoc(Pairs, C),
+    p_m(P, M),
+    prob_(C, Order, M, Prob, Human).
+
+% dp_seed_(+P, -Seed): seed(Units), a valid set of units to beat, read off
+% Knuth's pass in time proportional to the tree: from the goal key of the
+% best estimate, each needed key takes its first producer (the best
+% estimate), whose inputs have smaller derivations (so no cycle); Units
+% in an executable order, not yet minimal (seed_tree_/3).
 % (Greedy's tree served before; Algorithm 2 wanders over much of a large
 % FOON before it finds one.)
-dp_seed_(P, tree(Order, 1.0, [])) :-
+dp_seed_(P, seed(Units1)) :-
     p_graph(P, G),
     g_prod(G, Prod),
     g_info(G, Info),
@@ -2578,9 +2603,7 @@ dp_seed_(P, tree(Order, 1.0, [])) :-
                    get_assoc(U, Info, u(In, _, _, _)),
                    foldl(input_size_(A, D), In, 1, Z) ), ZUs0),
     keysort(ZUs0, ZUs),
-    pairs_values(ZUs, Units1),
-    minimise_(P, Units1, Units),
-    seed_order_(Units, GKs, Info, A, Order).
+    pairs_values(ZUs, Units1).
 
 % seed_order_(+Units, +GKs, +Info, +A, -Order): the order gen_/9 gives a
 % tree: the post-order of its supplier graph from the goal, each needed
@@ -2640,6 +2663,8 @@ dp_units_([K|Ks], Prod, Info, A, Seen, C0, C) :-
         )
     ).
 
+seed_best_(P, seed(Units, Minimal), best(Prob, seed(Units, Minimal))) :- !,
+    seed_best_(P, tree(Units, _, _), best(Prob, _)).
 seed_best_(P, tree(Units, _, _), best(Prob, tree(Units, Prob, Human))) :-
     Units \== [],
     p_graph(P, G),
@@ -2974,15 +2999,47 @@ needed_(First, Info, A, [U|Us], V0, V) :-
     ).
 
 % minimise_(+P, +Units, -Minimal): leave out redundant units, last first
+% (removable_/3's test, with the makers and consumers of every key counted
+% once and kept up to date, so that a unit that alone makes a needed key
+% is kept without a look at the others)
 minimise_(P, Units, Minimal) :-
+    p_graph(P, G),
+    g_info(G, Info),
+    p_avail(P, A),
+    p_goal_keys(P, GKs),
+    empty_assoc(E),
+    foldl(count_unit_(Info, 1), Units, E-E, Counts),
     reverse(Units, Rev),
-    foldl(drop_if_redundant_(P), Rev, Units, Minimal).
+    foldl(drop_if_redundant_(Info, A, GKs), Rev, Units-Counts, Minimal-_).
 
-drop_if_redundant_(P, U, Us0, Us) :-
-    (   removable_(P, U, Us0)
-    ->  subtract(Us0, [U], Us)
-    ;   Us = Us0
+drop_if_redundant_(Info, A, GKs, U, Us0-C0, Us-C) :-
+    (   get_assoc(U, Info, u(In, Out, _, _)),
+        forall(member(K, Out), other_maker_or_unneeded_(K, In, A, GKs, C0)),
+        subtract(Us0, [U], Rest),
+        valid_(Rest, Info, A, GKs)
+    ->  Us = Rest,
+        count_unit_(Info, -1, U, C0, C)
+    ;   Us = Us0, C = C0
     ).
+
+other_maker_or_unneeded_(K, In, A, GKs, Makers-Consumers) :-
+    (   get_assoc(K, A, _)
+    ->  true
+    ;   get_assoc(K, Makers, NM), NM > 1
+    ->  true
+    ;   \+ memberchk(K, GKs),
+        (   get_assoc(K, Consumers, NC) -> true ; NC = 0 ),
+        (   memberchk(K, In) -> NC =:= 1 ; NC =:= 0 )
+    ).
+
+count_unit_(Info, D, U, M0-C0, M-C) :-
+    get_assoc(U, Info, u(In, Out, _, _)),
+    foldl(add_count_(D), Out, M0, M),
+    foldl(add_count_(D), In, C0, C).
+
+add_count_(D, K, A0, A) :-
+    (   get_assoc(K, A0, N0) -> N is N0 + D ; N = D ),
+    put_assoc(K, A0, N, A).
 
 % -------------------------------------------------------------------
 % Missing items: the same search with missing leaves allowed

@@ -235,11 +235,32 @@ step_json_(HP, step(U, Motion, Pf, Rate, R), _{unit: U, motion: Motion, inputs: 
                                                 outputs: Outs, success_rate: Rate,
                                                 robot_rate: R, human_rate: H,
                                                 performer: Pf, active: Act}) :-
-    unit_inputs(U, In), maplist(node_dict, In, Ins),
-    unit_outputs(U, Out), maplist(node_dict, Out, Outs),
-    unit_human_rate(HP, U, H),
-    active_nodes_(U, Active),
-    maplist(node_dict, Active, Act).
+    unit_parts_(U, Ins, Outs, Act),
+    unit_human_rate(HP, U, H).
+
+% unit_parts_(+U, -Ins, -Outs, -Act): the JSON of a unit's objects, made
+% once per unit and load (a warm query's tree costs its search, not the
+% conversion of the same units again); kept per store until its level
+% index changes (a load)
+:- dynamic unit_parts_cache_/5, unit_parts_gen_/2.   % Store, U, ...; Store, Gen
+
+unit_parts_(U, Ins, Outs, Act) :-
+    current_store(S),
+    foon_retrieval:level_index_(3, Gen, _),
+    (   unit_parts_gen_(S, Gen0), Gen0 == Gen
+    ->  true
+    ;   retractall(unit_parts_cache_(S, _, _, _, _)),
+        retractall(unit_parts_gen_(S, _)),
+        assertz(unit_parts_gen_(S, Gen))
+    ),
+    (   unit_parts_cache_(S, U, Ins0, Outs0, Act0)
+    ->  Ins = Ins0, Outs = Outs0, Act = Act0
+    ;   unit_inputs(U, In), maplist(node_dict, In, Ins),
+        unit_outputs(U, Out), maplist(node_dict, Out, Outs),
+        active_nodes_(U, Active),
+        maplist(node_dict, Active, Act),
+        assertz(unit_parts_cache_(S, U, Ins, Outs, Act))
+    ).
 
 % the objects of unit U in motion: inputs, then outputs that are no input
 active_nodes_(U, Nodes) :-
@@ -258,7 +279,11 @@ use_json_(use(Needed, Have, Note), _{needed: N, have: H, note: NoteText}) :-
 failure_json_(Goal, Options, Method, Result, Reply) :-
     option(level(Level), Options, 3),
     option(human_steps(M), Options, 0),
-    goal_nodes(Goal, Level, [Node|_]),
+    (   Level =:= 3, Goal = node(L, Ss0, Is0)
+    ->  sort(Ss0, Ss), sort(Is0, Is),   % the one FOON object it matches (it was found)
+        Node = node(L, Ss, Is)
+    ;   goal_nodes(Goal, Level, [Node|_])
+    ),
     node_dict(Node, GD0),
     goal_dict_(Goal, GD0, GD),
     (   Result = human_steps(Max)

@@ -145,7 +145,8 @@ def synthetic_kb(tmp_path_factory):
 
 def _no_tree_goal(kb, kitchen):
     _, goals = _starting_and_goals(kb)
-    return next(g for g in goals if not retrieve(kb, g, kitchen, explain=False).found)
+    return next(g for g in goals
+                if not retrieve(kb, g, kitchen, explain=False, timeout=None).found)
 
 
 def test_explanation_cut_off_gives_a_note(synthetic_kb):
@@ -159,7 +160,7 @@ def test_explanation_cut_off_gives_a_note(synthetic_kb):
     full = retrieve(synthetic_kb, goal, fresh, explain_timeout=None, timeout=None)
     assert not full.found and full.note == "" and full.missing_alternatives
     # what the kitchen lacks, added, makes a tree
-    made = retrieve(synthetic_kb, goal, fresh + list(full.missing_alternatives[0]))
+    made = retrieve(synthetic_kb, goal, fresh + list(full.missing_alternatives[0]), timeout=None)
     assert made.found
     # JSON and text carry the note
     assert cut.to_json()["note"] == cut.note
@@ -169,13 +170,15 @@ def test_explanations_of_a_prepared_kitchen(synthetic_kb):
     start, goals = _starting_and_goals(synthetic_kb)
     items = start[: len(start) // 3]
     kitchen = synthetic_kb.kitchen(items)
-    lacking = [g for g in goals if not retrieve(synthetic_kb, g, kitchen, explain=False).found]
+    lacking = [g for g in goals
+               if not retrieve(synthetic_kb, g, kitchen, explain=False, timeout=None).found]
     assert len(lacking) > 5
     for goal in lacking[:15]:
-        a = retrieve(synthetic_kb, goal, kitchen, explain_timeout=None)
+        a = retrieve(synthetic_kb, goal, kitchen, explain_timeout=None, timeout=None)
         assert not a.found and a.reason in ("missing", "human_steps") and a.note == ""
         if a.missing_alternatives:
-            assert retrieve(synthetic_kb, goal, items + list(a.missing_alternatives[0])).found
+            assert retrieve(synthetic_kb, goal, items + list(a.missing_alternatives[0]),
+                            timeout=None).found
 
 
 def test_explain_timeout_checked(examples_kb):
