@@ -539,3 +539,80 @@ kitchen_lv(K, Ix, LV) :-
     foon_retrieval:level_index_(3, Gen, Ix),
     foon_retrieval:kitchen_state_(K, State),
     foon_retrieval:kitchen_level_(State, 3, Gen, Ix, LV).
+
+:- begin_tests(prepared_kitchen).
+
+% a prepared kitchen gives the answers of the list it was made from, for
+% every output object of the examples, with and without human steps
+test(same_answers_as_list, Prepared == Listed) :-
+    examples,
+    oj_kitchen(K1), mash_kitchen(K2), tea_kitchen(K3),
+    append([K1, K2, K3], K),
+    kitchen_prepare(K, PK, [robot(none)]),
+    findall(G, unit_node(_, output, _, G), Gs0),
+    sort(Gs0, Gs),
+    findall(G-M-R, ( member(G, Gs), member(M, [0, 1]),
+                     retrieve_tree(G, K, [human_steps(M)], R) ), Listed),
+    findall(G-M-R, ( member(G, Gs), member(M, [0, 1]),
+                     retrieve_tree(G, PK, [human_steps(M)], R) ), Prepared),
+    kitchen_drop(PK).
+test(all_trees_same, Prepared == Listed) :-
+    examples, oj_kitchen(K), halved(G),
+    kitchen_prepare(K, PK, []),
+    findall(T, task_tree(G, K, T), Listed),
+    findall(T, task_tree(G, PK, T), Prepared),
+    kitchen_drop(PK).
+test(unmatched_items, [Us, Ps] == [[node(zester, [], []), course(colander, [dry], [], none)], [1, 3]]) :-
+    examples,
+    K = [node(orange, [whole], []), node(zester, [], []),
+         course(orange, [whole], [], none), course(colander, [dry], [], none)],
+    kitchen_prepare(K, PK, []),
+    kitchen_unmatched(PK, 3, Us),
+    kitchen_unmatched_positions(PK, 3, Ps),
+    kitchen_drop(PK).
+test(unmatched_by_level, Us == [node(zester, [], [])]) :-
+    examples,
+    kitchen_prepare([node(orange, [peeled, sideways], []), node(zester, [], [])], PK, []),
+    kitchen_unmatched(PK, 1, Us),
+    kitchen_drop(PK).
+test(dropped, error(existence_error(foon_kitchen, _))) :-
+    examples, oj_kitchen(K), halved(G),
+    kitchen_prepare(K, PK, []),
+    kitchen_drop(PK),
+    task_tree(G, PK, _, [method(optimal)]).
+test(bad_item, error(type_error(kitchen_item, 42))) :-
+    examples,
+    kitchen_prepare([42], _, []).
+% the course signatures give exactly the objects kitchen_item_matches/3
+% accepts, for course items made from every object of the examples
+test(course_signatures_agree) :-
+    examples,
+    findall(N, unit_node(_, _, _, N), Ns0), sort(Ns0, Ns),
+    findall(C, ( member(node(L, Ss, Is), Ns), course_variant(node(L, Ss, Is), C) ), Cs0),
+    sort(Cs0, Cs),
+    foon_retrieval:object_table_(T),
+    forall(( member(Level, [1, 2, 3]), member(C, Cs) ),
+           ( foon_retrieval:item_keys_(Level, T, C, Fast0, []), sort(Fast0, Fast),
+             findall(K, ( member(N, Ns), kitchen_item_matches(Level, C, N),
+                          node_key(Level, N, K) ), Slow0), sort(Slow0, Slow),
+             assertion(Fast == Slow) )).
+
+:- end_tests(prepared_kitchen).
+
+% course items an object may be written as (and near misses)
+course_variant(node(L, Ss, Is), course(Lo, Plain, Is, C)) :-
+    downcase_atom(L, Lo),
+    include(atom, Ss, Plain0),
+    findall(R, ( member(S, Ss), foon_schema:state_relative(S, R) ), Rs),
+    (   Plain = Plain0 ; Plain0 = [_|Plain] ; Plain = [extra|Plain0] ),
+    (   Rs == [] -> C = none ; member(C, Rs) ; C = none ).
+
+:- begin_tests(sccs).
+
+% successors first: {c} before {a, b}, which d reaches
+test(components, Cs == [[c], [a, b], [d]]) :-
+    list_to_assoc([a-[b], b-[a, c], c-[], d-[a, d]], Succ),
+    foon_retrieval:sccs_([a, b, c, d], Succ, Cs0),
+    maplist(msort, Cs0, Cs).
+
+:- end_tests(sccs).
