@@ -95,21 +95,27 @@ def child(args) -> dict:
     rng = random.Random(1)
     first = goals[rng.randrange(len(goals))]
     prepared = hasattr(kb, "kitchen")
-    if args.mode == "first-list":
+    def first_query(kitchen) -> tuple:
         t = clock()
-        tree = retrieve(kb, first, items, explain=False)
-        out["first_ms"] = since(t)
+        try:
+            retrieve(kb, first, kitchen, explain=False, timeout=args.timeout)
+            return since(t)
+        except Exception as exc:                    # reported, with its time
+            w, c = since(t)
+            out["first_error"] = type(exc).__name__
+            return w, c
+
+    if args.mode == "first-list":
+        out["first_ms"] = first_query(items)
         return out
     if prepared:
         t = clock()
-        kitchen = kb.kitchen(items)
+        kitchen = kb.kitchen(items, timeout=args.timeout)
         out["prepare_ms"] = since(t)
         out["unmatched"] = len(kitchen.unmatched)
     else:
         kitchen = items
-    t = clock()
-    tree = retrieve(kb, first, kitchen, explain=False)
-    out["first_ms"] = since(t)
+    out["first_ms"] = first_query(kitchen)
     sample = rng.sample(goals, min(args.n, len(goals)))
     warm, found, lacking = [], 0, []
     for g in sample:
@@ -159,12 +165,44 @@ def bfs_times(kb, items, goals) -> list:
                     have.add(n)
         else:
             have.add(it)
-    times = []
+    times, course_times = [], []
     for g in goals:
         t0 = time.perf_counter()
         _bfs(g, producers, have)
         times.append((time.perf_counter() - t0) * 1000)
-    return times
+    course = [(it.label, it.states, it.ingredients, it.container) if isinstance(it, CourseObject)
+              else it for it in items]
+    in_kitchen = _CourseKitchen(course)
+    for g in goals:
+        t0 = time.perf_counter()
+        _bfs(g, producers, in_kitchen)
+        course_times.append((time.perf_counter() - t0) * 1000)
+    return times, course_times
+
+
+class _CourseKitchen:
+    """``obj in kitchen`` as the course tools check it: item by item, comparing the
+    label, the plain states, the ingredients and the container (a node item: equality)."""
+
+    def __init__(self, items) -> None:
+        self.items = items
+
+    def __contains__(self, n) -> bool:
+        label = n.label.lower()
+        plain = tuple(sorted(s.label for s in n.states if s.relative is None))
+        rel = [s.relative for s in n.states if s.relative is not None]
+        ingredients = tuple(sorted(n.ingredients))
+        for item in self.items:
+            if not isinstance(item, tuple):
+                if item == n:
+                    return True
+                continue
+            lab, st, ing, cont = item
+            if lab == label and ing == ingredients and (cont in rel if cont else not rel) \
+                    and (st == plain or (bool(ingredients) and len(st) + 1 == len(plain)
+                                         and set(st) < set(plain))):
+                return True
+        return False
 
 
 def _bfs(goal, producers, kitchen):
@@ -275,9 +313,10 @@ def main() -> int:
         codes.insert(0, ("before", args.before, args.before_goals, args.before_explained))
     print("| data | code | units | items (unmatched) | load (ms) | prepare (ms) | first query, "
           "prepared (ms) | first query, plain list (ms) | warm optimal median / max (ms) | "
-          "trees | BFS median / max (ms) | ratio (BFS / warm median) | explained median / max "
+          "trees | BFS, dicts, median / max (ms) | BFS, course kitchen check, median / max (ms) "
+          "| ratio BFS / warm median (dicts / course) | explained median / max "
           "(ms) | cut off | errors |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     cli_rows = []
     for name in args.datasets:
         foon, kitchen, goals, _ = sets[name]
@@ -286,15 +325,22 @@ def main() -> int:
             r = run_child(src, "all", foon, kitchen, goals, n, expl, timeout)
             f = run_child(src, "first-list", foon, kitchen, goals, n, expl, timeout)
             warm = [w for w, _ in r["warm"]]
-            bfs = r["bfs"]
+            warm_cpu = [c for _, c in r["warm"]]
+            bfs, course_bfs = r["bfs"]
             prep = r.get("prepare_ms")
             ratio = statistics.median(bfs) / statistics.median(warm)
+            cratio = statistics.median(course_bfs) / statistics.median(warm)
+
+            def first(x):
+                return (f"{x['first_ms'][0]:.0f} (CPU {x['first_ms'][1]:.0f})"
+                        + (f" {x['first_error']}" if "first_error" in x else ""))
             print(f"| {name} | {label} | {r['units']} | {r['items']} ({r.get('unmatched', '-')}) "
                   f"| {r['load_ms'][0]:.0f} | "
                   + (f"{prep[0]:.0f} (CPU {prep[1]:.0f})" if prep else "-")
-                  + f" | {r['first_ms'][0]:.0f} (CPU {r['first_ms'][1]:.0f}) | "
-                  f"{f['first_ms'][0]:.0f} (CPU {f['first_ms'][1]:.0f}) | {med_max(warm)} | "
-                  f"{r['found']} of {r['sampled']} | {med_max(bfs)} | {ratio:.2f} | "
+                  + f" | {first(r)} | {first(f)} | {med_max(warm)} (CPU median "
+                  f"{statistics.median(warm_cpu):.2f}) | "
+                  f"{r['found']} of {r['sampled']} | {med_max(bfs)} | {med_max(course_bfs)} | "
+                  f"{ratio:.2f} / {cratio:.2f} | "
                   f"{med_max([w for w, _ in r['explain']])} | {r['cut_off']} of "
                   f"{len(r['explain'])} | {r['explain_errors']} |")
             if not args.no_cli:
