@@ -250,7 +250,9 @@ def run_cli(src: str, foon, kitchen, goals_file: Path, n: int = 111) -> tuple:
     t0, c0 = time.perf_counter(), os.times()
     run = subprocess.run([sys.executable, "-m", "foonlogic", "retrieve", "--foon", str(foon),
                           "--goal", str(tmp), "--kitchen", str(kitchen), "--json"],
-                         capture_output=True, text=True, env=env, timeout=3600)
+                         capture_output=True, text=True, env=env, timeout=3600,
+                         cwd=src)                   # -m puts the working folder first
+
     wall = time.perf_counter() - t0
     c1 = os.times()
     cpu = (c1.children_user - c0.children_user) + (c1.children_system - c0.children_system)
@@ -286,6 +288,7 @@ def main() -> int:
     ap.add_argument("--before-explained", type=int, default=8, metavar="N",
                     help="goals explained with --before (default: %(default)s)")
     ap.add_argument("--no-cli", action="store_true", help="skip the CLI measure")
+    ap.add_argument("--only-cli", action="store_true", help="only the CLI measure")
     ap.add_argument("--child", default=None, help=argparse.SUPPRESS)
     ap.add_argument("--src", default=str(ROOT), help=argparse.SUPPRESS)
     ap.add_argument("--foon", help=argparse.SUPPRESS)
@@ -321,6 +324,9 @@ def main() -> int:
     for name in args.datasets:
         foon, kitchen, goals, _ = sets[name]
         for label, src, n, expl in codes:
+            if args.only_cli:
+                cli_rows.append((name, label, *run_cli(src, foon, kitchen, goals)))
+                continue
             timeout = 10.0 if label == "after" else 100.0
             r = run_child(src, "all", foon, kitchen, goals, n, expl, timeout)
             f = run_child(src, "first-list", foon, kitchen, goals, n, expl, timeout)
