@@ -1054,7 +1054,7 @@ prepare_kitchen_(Var, Level, Robot, Human, Options) :-
     g_bounds(Graph, _).                 % the bounds of optimal retrieval, kept with it
 
 kitchen_var_(N, Var) :-
-    atom_concat(foon_kitchen_, N, Var).
+    atom_concat(foon_prepared_kitchen_, N, Var).
 
 %!  kitchen_unmatched(+Kitchen, +Level, -Items:list) is det.
 %

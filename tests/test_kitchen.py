@@ -200,3 +200,18 @@ def test_cli_goal_list_one_process(tmp_path, capsys):
     out = json.loads(capsys.readouterr().out)
     assert len(out) == len(goals) and code in (0, 2)
     assert any(t["found"] for t in out)
+
+
+def test_prepared_kitchen_survives_plain_kitchens(examples_kb):
+    # plain kitchens of 8 items or more travel to Prolog once and are kept
+    # under names of their own (the last 16): prepared kitchens are not
+    # among them, however many of either there are
+    start, goals = _starting_and_goals(examples_kb)
+    goal = next(g for g in goals if retrieve(examples_kb, g, start).found)
+    expected = _answer(retrieve(examples_kb, goal, start))
+    kitchens = [examples_kb.kitchen(start) for _ in range(30)]
+    for i in range(60):
+        retrieve(examples_kb, goal, start[i % 3:] + [Node(f"thing {i}")] * 8)
+    assert all(_answer(retrieve(examples_kb, goal, k)) == expected for k in kitchens)
+    for k in kitchens:
+        k.close()
