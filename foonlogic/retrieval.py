@@ -302,10 +302,13 @@ def describe_missing(tree: TaskTree, who: str = "the robot") -> str:
         return (f"no task tree for {tree.goal} has more than {tree.human_steps} steps; "
                 f"the human can take at most N-1 of a tree's N steps")
     alts = tree.missing_alternatives or ((tree.missing,) if tree.missing else ())
+    note = f" ({tree.note})" if tree.note else ""
     if not alts:
+        if tree.note:
+            return f"{who} cannot make {tree.goal} here{note}"
         return f"{who} cannot make {tree.goal} here, and no missing object would help"
     parts = [" and ".join(_article(n) for n in alt) for alt in alts]
-    return f"{who} would need: " + " or ".join(parts)
+    return f"{who} would need: " + " or ".join(parts) + note
 
 
 def plan_text(tree: TaskTree) -> str:

@@ -21,7 +21,7 @@ from foonlogic.kb import EXAMPLES, KnowledgeBase
 from foonlogic.kitchen import Kitchen
 from foonlogic.model import Node, State
 from foonlogic.objects_io import CourseObject, read_objects
-from foonlogic.retrieval import missing_items, retrieve, success_table, task_trees
+from foonlogic.retrieval import missing_items, plan_text, retrieve, success_table, task_trees
 from foonlogic.weights import load_profile
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -164,6 +164,7 @@ def test_explanation_cut_off_gives_a_note(synthetic_kb):
     assert made.found
     # JSON and text carry the note
     assert cut.to_json()["note"] == cut.note
+    assert cut.note in plan_text(cut) and "note" not in full.to_json()
 
 
 def test_explanations_of_a_prepared_kitchen(synthetic_kb):
