@@ -38,6 +38,7 @@
 :- use_module(library(ordsets), [ord_disjoint/2, ord_union/3, ord_memberchk/2]).
 :- use_module(library(time), [call_with_time_limit/2]).
 :- use_module(store).
+:- use_module(retrieval/queue, [heap_new/3, heap_push/2, heap_pop/2, heap_slots/2]).
 :- use_module(schema, [unit/2, unit_object/6, node_key/3, state_label/2,
                        state_relative/2, unit_inputs/2, unit_outputs/2]).
 :- use_module(levels, [level_unit/2]).
@@ -1999,7 +2000,7 @@ knuth_(Mode, Avail, Prod, Info, Final, Unsettled, UnitValues) :-
     forall(( gen_assoc(K, Avail, X), integer(K), K =< MaxK ), nb_setarg(K, Had, X)),
     foldl(knuth_record_(Mode, Had, Slots), UPs, Ws, Ks0, []),
     sort(Ks0, Ks),
-    heap_new_(MaxK, Slots, Heap),
+    heap_new(MaxK, Slots, Heap),
     forall(( member(W, Ws), arg(1, W, 0) ), knuth_offer_(Mode, Heap, W)),
     knuth_loop_(Mode, Heap),
     findall(K-V, ( member(K, Ks), arg(K, Slots, S), arg(1, S, V), nonvar(V) ), FPs),
@@ -2075,85 +2076,8 @@ offer_key_(Heap, Pr, K, S) :-
     (   var(Settled),
         ( var(Offered) ; Pr @< Offered )
     ->  nb_setarg(2, S, Pr),
-        heap_push_(Heap, K)
+        heap_push(Heap, K)
     ;   true
-    ).
-
-% The priority queue: a binary heap of key numbers in an array, with each
-% key's place in it (to move it up when it is offered better) and its
-% priority in its slot (argument 2): heap(Size, Keys, Places, Slots).
-% Nothing is allocated per operation, unlike a tree.
-
-heap_new_(Cap, Slots, heap(0, Keys, Places, Slots)) :-
-    functor(Keys, keys, Cap),
-    functor(Places, places, Cap).
-
-heap_push_(Heap, K) :-
-    Heap = heap(N0, Keys, Places, Slots),
-    arg(K, Places, I0),
-    (   integer(I0), I0 > 0
-    ->  I = I0
-    ;   I is N0 + 1,
-        nb_setarg(1, Heap, I)
-    ),
-    heap_priority_(Slots, K, Pr),
-    sift_up_(I, K, Pr, Keys, Places, Slots).
-
-heap_priority_(Slots, K, Pr) :-
-    arg(K, Slots, S),
-    arg(2, S, Pr).
-
-sift_up_(I, K, Pr, Keys, Places, Slots) :-
-    (   I > 1,
-        Up is I >> 1,
-        arg(Up, Keys, UK),
-        heap_priority_(Slots, UK, UPr),
-        Pr @< UPr
-    ->  nb_setarg(I, Keys, UK),
-        nb_setarg(UK, Places, I),
-        sift_up_(Up, K, Pr, Keys, Places, Slots)
-    ;   nb_setarg(I, Keys, K),
-        nb_setarg(K, Places, I)
-    ).
-
-% heap_pop_(+Heap, -K): the key of least priority, taken out; fails if
-% there is none
-heap_pop_(Heap, K) :-
-    Heap = heap(N, Keys, Places, Slots),
-    N > 0,
-    arg(1, Keys, K),
-    nb_setarg(K, Places, 0),
-    N1 is N - 1,
-    nb_setarg(1, Heap, N1),
-    (   N1 > 0
-    ->  arg(N, Keys, Last),
-        heap_priority_(Slots, Last, LPr),
-        sift_down_(1, Last, LPr, N1, Keys, Places, Slots)
-    ;   true
-    ).
-
-sift_down_(I, K, Pr, N, Keys, Places, Slots) :-
-    L is I << 1,
-    (   L =< N
-    ->  R is L + 1,
-        arg(L, Keys, LK),
-        heap_priority_(Slots, LK, LPr),
-        (   R =< N,
-            arg(R, Keys, RK),
-            heap_priority_(Slots, RK, RPr),
-            RPr @< LPr
-        ->  C = R, CK = RK, CPr = RPr
-        ;   C = L, CK = LK, CPr = LPr
-        ),
-        (   CPr @< Pr
-        ->  nb_setarg(I, Keys, CK),
-            nb_setarg(CK, Places, I),
-            sift_down_(C, K, Pr, N, Keys, Places, Slots)
-        ;   nb_setarg(I, Keys, K),
-            nb_setarg(K, Places, I)
-        )
-    ;   nb_setarg(I, Keys, K),
-        nb_setarg(K, Places, I)
     ).
 
 in_assoc_(Assoc, K) :-
@@ -2184,8 +2108,8 @@ value_of_(prob, p(NP, Z), pv(P, Z)) :- P is -NP.
 value_of_(miss, V, V).
 
 knuth_loop_(Mode, Heap) :-
-    (   heap_pop_(Heap, K)
-    ->  arg(4, Heap, Slots),
+    (   heap_pop(Heap, K)
+    ->  heap_slots(Heap, Slots),
         arg(K, Slots, S),
         arg(2, S, Pr),
         value_of_(Mode, Pr, V),
