@@ -37,6 +37,7 @@
 :- use_module(retrieval/queue, [heap_new/3, heap_push/2, heap_pop/2, heap_slots/2]).
 :- reexport(retrieval/matching, [kitchen_item_matches/3, goal_nodes/3, nearest_objects/4,
                                  node_text/2]).
+:- use_module(retrieval/bounds, [object_bounds_/5, max_rate_/3, sccs_/3]).
 :- use_module(retrieval/matching, [item_/2, item_key_match_/3, item_keys_/5, goal_keys_/4,
                                    kitchen_term_keys_/3, object_table_/1, take_/3]).
 :- use_module(schema, [unit/2, unit_object/6, node_key/3, state_label/2,
@@ -301,7 +302,6 @@ the object available through a kitchen item, e.g. a similar one.
 
 :- multifile kitchen_has/6.
 
-:- create_prolog_flag(foonlogic_bounds_max_units, 2000, [type(integer), keep(true)]).
 :- create_prolog_flag(foonlogic_relevant_min_units, 500, [type(integer), keep(true)]).
 :- create_prolog_flag(foonlogic_missing_max_steps, 400, [type(integer), keep(true)]).
 
@@ -1379,209 +1379,6 @@ build_graph_(Ctx, Budget, Avail0, Avail, g(Prod, Info, Derivable, AllProd, Bound
     usable_producers_(AllProd, Info, Avail, Derivable, Prod),
     Bounds = lazy(none, Prod, Info, Avail, Derivable).   % made when needed
 
-% object_bounds_(+Prod, +Info, +Avail, +Derivable, -Bounds)
-%
-% Bounds is b(Bits, Closure, H, Cap), made for the usable units only (the
-% producers of Prod; every unit of a tree is one): Cap is the best robot
-% rate of any, which no tree beats (it has a robot step, and no factor
-% exceeds 1); Bits gives every usable unit a bit; Closure
-% every derivable key the set (an integer bitset) of the usable units
-% that could take part in making it (its backward closure); H every
-% derivable key an upper bound on the probability of any set of units
-% that makes it:
-%
-%     H(x) = max over producers u of  r(u) * prod_{i in D(u)} H(i)
-%
-% with D(u) some of u's needed inputs whose closures (without u) are
-% pairwise disjoint.  The units that make those inputs are distinct, and
-% each set making i has probability at most H(i), so H(x) bounds the
-% best probability V(x) of making x.  Iterating from H = 1 keeps H >= V at
-% every step (the recursion is monotone and V satisfies it), so the
-% iteration may stop at any round.
-%
-% Closures and H cost time and space quadratic in the graph; above the
-% flag foonlogic_bounds_max_units (2000) usable units they are left out (Bits =
-% Closure = H = none) and the bound uses the producers' best rates only.
-object_bounds_(Prod, Info, Avail, Derivable, b(Bits, Closure, H, Cap)) :-
-    assoc_to_values(Prod, Uss),         % the usable units: no tree has another
-    append(Uss, Us0),
-    sort(Us0, Us),
-    max_rate_(Us, Info, Cap),
-    length(Us, NU),
-    current_prolog_flag(foonlogic_bounds_max_units, MaxU),
-    (   NU > MaxU
-    ->  Bits = none, Closure = none, H = none
-    ;   numbered_bits_(Us, 0, BitPairs),
-        list_to_assoc(BitPairs, Bits),
-        % one pass over the strongly connected components of the keys'
-        % dependency graph (a key depends on the inputs of its producers),
-        % successors first: a component's closure is the union over its
-        % keys, and H settles within it (the rounds were over the whole
-        % graph, up to 40 and 30 of them)
-        assoc_to_keys(Derivable, Ks),
-        foldl(key_successors_(Prod, Info, Avail, Derivable), Ks, SuccPairs, []),
-        list_to_assoc(SuccPairs, Succ),
-        sccs_(Ks, Succ, SCCs),
-        empty_assoc(E),
-        foldl(scc_closure_(Prod, Info, Avail, Bits), SCCs, E, Closure),
-        foldl(scc_h_(Prod, Info, Avail, Bits, Closure), SCCs, E, H)
-    ).
-
-key_successors_(Prod, Info, Avail, Derivable, K, [K-Is|T], T) :-
-    (   get_assoc(K, Prod, Us) -> true ; Us = [] ),
-    findall(I, ( member(U, Us),
-                 get_assoc(U, Info, u(In, _, _, _)),
-                 member(I, In),
-                 \+ get_assoc(I, Avail, _),
-                 get_assoc(I, Derivable, _) ), Is0),
-    sort(Is0, Is).
-
-scc_closure_(Prod, Info, Avail, Bits, Ms, C0, C) :-
-    foldl(member_closure_(Prod, Info, Avail, Bits, C0), Ms, 0, X),
-    foldl(put_value_(X), Ms, C0, C).
-
-member_closure_(Prod, Info, Avail, Bits, C, K, X0, X) :-
-    (   get_assoc(K, Prod, Us) -> true ; Us = [] ),
-    foldl(producer_closure_(Info, Avail, Bits, C), Us, X0, X).
-
-put_value_(V, K, A0, A) :-
-    put_assoc(K, A0, V, A).
-
-scc_h_(Prod, Info, Avail, Bits, Closure, Ms, H0, H) :-
-    foldl(put_value_(1.0), Ms, H0, H1),
-    (   Ms = [_]
-    ->  N = 1                           % no cycle through it but a self-loop: 2 rounds
-    ;   N = 30
-    ),
-    h_fix_(N, Ms, Prod, Info, Avail, Bits, Closure, H1, H).
-
-% sccs_(+Vertices, +Succ, -SCCs): Tarjan's strongly connected components
-% of the graph Succ (assoc vertex -> successors), each a list, every
-% component after the components it reaches (successors first)
-sccs_(Vs, Succ, SCCs) :-
-    T = tarjan(0, [], []),              % counter, stack, components (setarg/3)
-    empty_assoc(E),
-    foldl(scc_visit_(Succ, T), Vs, E-E, _),
-    arg(3, T, Rev),
-    reverse(Rev, SCCs).
-
-% the state of the vertices: Index-Low, assocs vertex -> number, and the
-% stack membership as Low's entry being on(L)
-scc_visit_(Succ, T, V, S0, S) :-
-    S0 = Index0-_,
-    (   get_assoc(V, Index0, _) -> S = S0 ; scc_strong_(V, Succ, T, S0, S) ).
-
-scc_strong_(V, Succ, T, Index0-Low0, S) :-
-    arg(1, T, N0),
-    N is N0 + 1,
-    setarg(1, T, N),
-    arg(2, T, Stack0),
-    setarg(2, T, [V|Stack0]),
-    put_assoc(V, Index0, N, Index1),
-    put_assoc(V, Low0, on(N), Low1),
-    (   get_assoc(V, Succ, Ws) -> true ; Ws = [] ),
-    foldl(scc_edge_(V, Succ, T), Ws, Index1-Low1, Index2-Low2),
-    get_assoc(V, Low2, on(LV)),
-    (   LV =:= N
-    ->  arg(2, T, Stack),
-        scc_pop_(Stack, V, Comp, Rest, Low2, Low3),
-        setarg(2, T, Rest),
-        arg(3, T, Comps),
-        setarg(3, T, [Comp|Comps]),
-        S = Index2-Low3
-    ;   S = Index2-Low2
-    ).
-
-scc_edge_(V, Succ, T, W, S0, S) :-
-    S0 = Index0-_,
-    (   get_assoc(W, Index0, _)
-    ->  S0 = _-Low0,
-        get_assoc(W, Low0, LW0),
-        (   LW0 = on(_)
-        ->  get_assoc(W, Index0, IW),
-            lower_(V, IW, Low0, Low),
-            S = Index0-Low
-        ;   S = S0
-        )
-    ;   scc_strong_(W, Succ, T, S0, S1),
-        S1 = Index1-Low1,
-        get_assoc(W, Low1, LW),
-        (   LW = on(L) -> lower_(V, L, Low1, Low) ; Low = Low1 ),
-        S = Index1-Low
-    ).
-
-lower_(V, X, Low0, Low) :-
-    get_assoc(V, Low0, on(L0)),
-    (   X < L0 -> put_assoc(V, Low0, on(X), Low) ; Low = Low0 ).
-
-% pop the stack down to V: the component; its vertices leave the stack
-scc_pop_([X|Xs], V, [X|Comp], Rest, Low0, Low) :-
-    get_assoc(X, Low0, on(L)),
-    put_assoc(X, Low0, off(L), Low1),
-    (   X == V
-    ->  Comp = [], Rest = Xs, Low = Low1
-    ;   scc_pop_(Xs, V, Comp, Rest, Low1, Low)
-    ).
-
-numbered_bits_([], _, []).
-numbered_bits_([U|Us], I, [U-B|Ps]) :-
-    B is 1 << I,
-    I1 is I + 1,
-    numbered_bits_(Us, I1, Ps).
-
-producer_closure_(Info, Avail, Bits, C, U, X0, X) :-
-    get_assoc(U, Bits, B),
-    get_assoc(U, Info, u(In, _, _, _)),
-    foldl(input_closure_(Avail, C), In, B, BU),
-    X is X0 \/ BU.
-
-input_closure_(Avail, C, K, X0, X) :-
-    (   get_assoc(K, Avail, _) -> X = X0
-    ;   get_assoc(K, C, B) -> X is X0 \/ B
-    ;   X = X0
-    ).
-
-h_fix_(N, Ks, Prod, Info, Avail, Bits, Closure, H0, H) :-
-    foldl(h_step_(Prod, Info, Avail, Bits, Closure), Ks, H0-false, H1-Changed),
-    (   Changed == true, N > 0
-    ->  N1 is N - 1,
-        h_fix_(N1, Ks, Prod, Info, Avail, Bits, Closure, H1, H)
-    ;   H = H1
-    ).
-
-h_step_(Prod, Info, Avail, Bits, Closure, K, H0-Ch0, H-Ch) :-
-    (   get_assoc(K, Prod, Us) -> true ; Us = [] ),
-    foldl(h_producer_(Info, Avail, Bits, Closure, H0), Us, 0.0, New),
-    get_assoc(K, H0, Old),
-    (   New < Old * (1 - 1.0e-12)
-    ->  put_assoc(K, H0, New, H), Ch = true
-    ;   H = H0, Ch = Ch0
-    ).
-
-h_producer_(Info, Avail, Bits, Closure, H, U, V0, V) :-
-    get_assoc(U, Info, u(In, _, R, _)),
-    get_assoc(U, Bits, UB),
-    findall(HV-Set, ( member(K, In),
-                      \+ get_assoc(K, Avail, _),
-                      get_assoc(K, H, HV),
-                      get_assoc(K, Closure, Set0),
-                      Set is Set0 /\ \ UB ), Pairs),
-    keysort(Pairs, Sorted),
-    independent_product_(Sorted, 0, R, VU),
-    V is max(V0, VU).
-
-% multiply, smallest first, the factors whose sets are disjoint from those
-% taken so far
-independent_product_([], _, P, P).
-independent_product_([F-Set|T], Used, P0, P) :-
-    (   Set /\ Used =:= 0
-    ->  P1 is P0 * F,
-        Used1 is Used \/ Set
-    ;   P1 = P0,
-        Used1 = Used
-    ),
-    independent_product_(T, Used1, P1, P).
-
 bfs_([], _, _, A, A, P, P, I, I).
 bfs_([K|Ks], Ctx, B, A0, A, P0, P, I0, I) :-
     (   ( get_assoc(K, A0, _) ; get_assoc(K, P0, _) )
@@ -2395,14 +2192,6 @@ union_sets_(A, B, U) :-
 
 to_ordset_(0, []) :- !.
 to_ordset_(S, S).
-
-max_rate_([], _, 0.0).
-max_rate_([U|Us], Info, Rho) :-
-    foldl(max_rate_step_(Info), [U|Us], 0.0, Rho).
-
-max_rate_step_(Info, X, R0, R) :-
-    get_assoc(X, Info, u(_, _, RX, _)),
-    R is max(R0, RX).
 
 % best_product_(+RHs, +M, -P): the product with up to M factors taken
 % from the human rate instead of the robot rate, chosen at best

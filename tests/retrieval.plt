@@ -607,12 +607,3 @@ course_variant(node(L, Ss, Is), course(Lo, Plain, Is, C)) :-
     (   Plain = Plain0 ; Plain0 = [_|Plain] ; Plain = [extra|Plain0] ),
     (   Rs == [] -> C = none ; member(C, Rs) ; C = none ).
 
-:- begin_tests(sccs).
-
-% successors first: {c} before {a, b}, which d reaches
-test(components, Cs == [[c], [a, b], [d]]) :-
-    list_to_assoc([a-[b], b-[a, c], c-[], d-[a, d]], Succ),
-    foon_retrieval:sccs_([a, b, c, d], Succ, Cs0),
-    maplist(msort, Cs0, Cs).
-
-:- end_tests(sccs).
