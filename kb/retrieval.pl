@@ -7,12 +7,13 @@
             retrieve_tree/4,            % +Goal, +Kitchen, +Options, -Result
             task_tree_steps/3,          % +Tree, +Options, -Steps
             task_tree_goal/5,           % +Goal, +Kitchen, +Tree, +Options, -Node
-            goal_nodes/3,               % +Goal, +Level, -Nodes
-            kitchen_item_matches/3,     % +Level, +Item, +Node
             tree_probability/5,         % +Units, +Options, +M, -Probability, -Human
             tree_substitutions/5,       % +Goal, +Kitchen, +Tree, +Options, -Uses
-            nearest_objects/4,          % +Goal, +Level, +Max, -Texts
-            node_text/2                 % +Node, -Text
+            kitchen_prepare/3,          % +Items, -Kitchen, +Options
+            kitchen_items/2,            % +Kitchen, -Items
+            kitchen_unmatched/3,        % +Kitchen, +Level, -Items
+            kitchen_unmatched_positions/3, % +Kitchen, +Level, -Positions
+            kitchen_drop/1              % +Kitchen
           ]).
 :- use_module(library(apply), [maplist/2, maplist/3, foldl/4, foldl/5, include/3, exclude/3,
                                partition/4]).
@@ -29,10 +30,18 @@
 :- use_module(library(error), [must_be/2, domain_error/2, existence_error/2,
                                type_error/2]).
 :- use_module(library(solution_sequences), [distinct/2]).
-:- use_module(library(ugraphs), [vertices_edges_to_ugraph/3, neighbours/3, reachable/3]).
+:- use_module(library(ugraphs), [vertices_edges_to_ugraph/3]).
 :- use_module(library(ordsets), [ord_disjoint/2, ord_union/3, ord_memberchk/2]).
 :- use_module(library(time), [call_with_time_limit/2]).
 :- use_module(store).
+:- use_module(retrieval/queue, [heap_new/3, heap_push/2, heap_pop/2, heap_slots/2]).
+:- reexport(retrieval/matching, [kitchen_item_matches/3, goal_nodes/3, nearest_objects/4,
+                                 node_text/2]).
+:- use_module(retrieval/bounds, [object_bounds_/5, max_rate_/3, sccs_/3]).
+:- use_module(retrieval/index, [level_index_/3, forward_pass_/4, ix_has_key_/2, ix_id_/3,
+                                ix_key_/3, ix_producers_/3, ix_unit_/4]).
+:- use_module(retrieval/matching, [item_/2, item_key_match_/3, item_keys_/5, goal_keys_/4,
+                                   kitchen_term_keys_/3, object_table_/1, take_/3]).
 :- use_module(schema, [unit/2, unit_object/6, node_key/3, state_label/2,
                        state_relative/2, unit_inputs/2, unit_outputs/2]).
 :- use_module(levels, [level_unit/2]).
@@ -229,7 +238,20 @@ fewest objects, then with the best probability, give the alternatives,
 e.g. `[[node('electric kettle', [empty], [])], [node(stove, [off], [])]]`:
 "the robot would need an electric kettle or a stove".  Only sets of the
 smallest size found are kept (up to three), and the search is a best
-effort of at most 2000 steps: an explanation, not a proof.
+effort of at most 400 steps (flag foonlogic_missing_max_steps): an
+explanation, not a proof.  It starts from one set read off a Knuth pass
+that counts missing objects (polynomial; dp_missing_/7), so it always
+has an answer to give and cuts every branch that would miss more.
+
+An explanation never dominates the answer: retrieve_tree/4 gives it its
+own budget, option explain_timeout(S) (default a quarter of the
+timeout, at most 1 s; `inf`: none), and when it is cut off it returns
+`missing(Alternatives, cut_off(S))` with the sets found by then (at
+least the Knuth pass's, when that pass finished), never a time-limit
+error.  For a kitchen asked again (or a prepared one) the graph of the
+search is the kitchen's: every unit of the FOON with the rounds of
+leaves and cycle objects made missable, made once (explain_graph_/6),
+so that each goal pays for its own search only.
 
 ## Limits
 
@@ -282,8 +304,8 @@ the object available through a kitchen item, e.g. a similar one.
 
 :- multifile kitchen_has/6.
 
-:- create_prolog_flag(foonlogic_bounds_max_units, 2000, [type(integer), keep(true)]).
 :- create_prolog_flag(foonlogic_relevant_min_units, 500, [type(integer), keep(true)]).
+:- create_prolog_flag(foonlogic_missing_max_steps, 400, [type(integer), keep(true)]).
 
 %!  kitchen_has(+Matcher, +Level, +Needed, +Kitchen:list, -Have, -Note) is nondet.
 %
@@ -454,7 +476,7 @@ missing_items_(Goal, Kitchen, Alternatives, Options) :-
     prepare_(Goal, Kitchen, Options, relevant, P),
     (   p_solvable(P)
     ->  Alternatives = []
-    ;   missing_(P, Alternatives)
+    ;   missing_(P, top([], 0, none), Alternatives)
     ).
 
 %!  retrieve_tree(+Goal, +Kitchen, +Options, -Result) is det.
@@ -480,17 +502,139 @@ retrieve_tree_(Goal, Kitchen, Options, Result) :-
     ),
     (   method_tree_(Method, P1, Tree)
     ->  Result = tree(Tree)
-    ;   (   p_graph(P1, G1), ( G1 == none ; g_whole(G1, true) )
-        ->  prepare_(Goal, Kitchen, Options, relevant, P)
-        ;   P = P1
-        ),
-        (   option(explain(false), Options)
-        ->  Result = missing([])
-        ;   why_no_tree_(P, Result)
-        )
+    ;   option(explain(false), Options)
+    ->  Result = missing([])
+    ;   explain_(Goal, Kitchen, Options, P1, Result)
     ).
 
-why_no_tree_(P, Result) :-
+% explain_(+Goal, +Kitchen, +Options, +P1, -Result): why there is no tree,
+% within the explanation's own budget (explain_budget_/2); cut off, it
+% gives what it found so far, missing(Alternatives, cut_off(Seconds)),
+% never an error
+explain_(Goal, Kitchen, Options, P1, Result) :-
+    explain_budget_(Options, Budget),
+    Top = top([], 0, none),
+    Run = explain_run_(Goal, Kitchen, Options, P1, Top, Result),
+    (   Budget == inf
+    ->  call(Run)
+    ;   catch(call_with_time_limit(Budget, Run, explain),
+              time_limit_exceeded(explain),
+              cut_off_result_(Top, Budget, Result))
+    ).
+
+explain_run_(Goal, Kitchen, Options, P1, Top, Result) :-
+    (   P1 = p(_, _, _, _, _, Lim, Items, exact, Index, Robot-Human, LV),
+        ground(Items)
+    ->  explain_graph_(LV, Index, Robot, Human, Lim, EG),
+        p_set_graph(P1, EG, P)
+    ;   p_graph(P1, G1), ( G1 == none ; g_whole(G1, true) )
+    ->  prepare_(Goal, Kitchen, Options, relevant, P)
+    ;   P = P1
+    ),
+    why_no_tree_(P, Top, Result).
+
+% explain_graph_(+LV, +Index, +Robot, +Human, +Lim, -Graph): the graph the
+% missing-items search of every goal of the kitchen shares, built once and
+% kept with the kitchen's whole graphs (whole_graph_/6):
+%
+%     g(Prod, Info, Derivable, AllProd, Bounds, explain(Rounds))
+%
+% Prod, Derivable and Bounds are the whole graph's; Info holds every unit
+% of the FOON (usable or not), AllProd every producer of every key the
+% kitchen lacks, and Rounds the rounds of relax_/8 for the whole FOON,
+% r(Missable, Relaxed, Derivable, MProd) each: the leaves missable, then
+% also the keys on cycles, and so on.  What a goal's explanation needs
+% from its own graph is the part of these its keys reach, and none of
+% them depends on the goal (relax_/8 stops at the first round that makes
+% a goal key; missing_/3 takes the same round), so a no-tree goal costs
+% its own search only (it cost a relevant graph and a relax_ over it,
+% about the whole FOON when the goal cannot be made).
+explain_graph_(LV, Index, Robot, Human, Lim, Graph) :-
+    whole_graph_(LV, Index, Robot, Human, Lim, Whole),
+    robot_profile_version(Robot, RV),
+    robot_profile_version(Human, HV),
+    Key = ek(Robot, RV, Human, HV),
+    arg(5, LV, Graphs),
+    (   member(wg(Key0, Graph0), Graphs),
+        Key0 == Key
+    ->  Graph = Graph0
+    ;   arg(2, LV, Avail),
+        Index = ix(Units, IxProd, _, Keys, _),
+        findall(U-u(In, Out, R, H),
+                ( gen_assoc(U, Units, u(In, Out)),
+                  tick_(Lim),
+                  unit_rate(Robot, U, R),
+                  unit_human_rate(Human, U, H) ), IPairs),
+        list_to_assoc(IPairs, Info),
+        compound_name_arity(Keys, _, NK),
+        findall(K-Us, ( between(1, NK, K),
+                        \+ get_assoc(K, Avail, _),
+                        arg(K, IxProd, Us) ), APairs),
+        list_to_assoc(APairs, AllProd),
+        findall(K-1, member(K-[], APairs), Leaves),
+        list_to_assoc(Leaves, Missable0),
+        Whole = g(Prod, _, Derivable, _, Bounds, _),
+        Graph1 = g(Prod, Info, Derivable, AllProd, Bounds, explain(rounds([], Missable0))),
+        arg(5, LV, Graphs1),
+        nb_setarg(5, LV, [wg(Key, Graph1)|Graphs1]),
+        arg(5, LV, [wg(_, Graph)|_])
+    ).
+
+% select_round_(+Rounds, +A, +AllProd, +Info, +GKs, -Round): the first
+% round of relax_/8 that makes a goal key, or the last; Rounds is
+% rounds(Done, Next), the rounds made so far, in order, and the missable
+% keys of the next (`none`: no key is left to make missable).  Rounds are
+% made when a goal needs them and kept for the kitchen's later goals.
+select_round_(Rounds, A, AllProd, Info, GKs, Round) :-
+    arg(1, Rounds, Done),
+    (   member(Round, Done),
+        Round = r(_, Relaxed, Derivable, _),
+        member(K, GKs),
+        ( get_assoc(K, Relaxed, _) ; get_assoc(K, Derivable, _) )
+    ->  true
+    ;   arg(2, Rounds, Next),
+        Next \== none
+    ->  next_round_(Rounds, A, AllProd, Info, Next),
+        select_round_(Rounds, A, AllProd, Info, GKs, Round)
+    ;   last(Done, Round)
+    ).
+
+next_round_(Rounds, A, AllProd, Info, M0) :-
+    put_all_(A, M0, Relaxed0),
+    knuth_(miss, Relaxed0, AllProd, Info, D0, Unset),
+    missing_producers_(AllProd, Info, Relaxed0, D0, MProd0),
+    cycle_keys_(Unset, AllProd, Info, New0),
+    exclude(pair_in_assoc_(M0), New0, New),
+    (   New == []
+    ->  Next = none
+    ;   foldl([X-V, B0, B]>>put_assoc(X, B0, V, B), New, M0, Next)
+    ),
+    arg(1, Rounds, Done),
+    append(Done, [r(M0, Relaxed0, D0, MProd0)], Done1),
+    nb_setarg(1, Rounds, Done1),
+    nb_setarg(2, Rounds, Next).
+
+% explain_budget_(+Options, -Seconds): option explain_timeout(S) (`inf`:
+% none); by default a quarter of the query's timeout, at most 1 s
+explain_budget_(Options, Budget) :-
+    (   option(explain_timeout(B0), Options)
+    ->  (   B0 == inf -> Budget = inf
+        ;   must_be(number, B0), B0 > 0 -> Budget = B0
+        ;   domain_error(positive_timeout, B0)
+        )
+    ;   option(timeout(T), Options, 10),
+        (   number(T) -> Budget is min(1.0, T / 4) ; Budget = 1.0 )
+    ).
+
+cut_off_result_(Top, Budget, missing(Alts, cut_off(Budget))) :-
+    arg(1, Top, Kept),
+    (   Kept \== []
+    ->  sort_candidates_(Kept, Alts)
+    ;   arg(3, Top, Fallback),
+        (   Fallback == none -> Alts = [] ; Alts = [Fallback] )
+    ).
+
+why_no_tree_(P, Top, Result) :-
     p_m(P, M),
     (   M > 0,
         p_set_m(P, 0, P0),
@@ -503,7 +647,7 @@ why_no_tree_(P, Result) :-
         findall(N, ( member(_-tree(Ts, _, _), Table), length(Ts, N) ), Ns),
         max_list(Ns, Max),
         Result = human_steps(Max)
-    ;   missing_(P, Alts),
+    ;   missing_(P, Top, Alts),
         Result = missing(Alts)
     ).
 
@@ -565,8 +709,8 @@ task_tree_goal(Goal, Kitchen, tree(Units, _, _), Options, Node) :-
     ->  true
     ;   goal_keys_(Level, Goal, _, Nodes),
         member(Node, Nodes),
-        member(Item0, Kitchen),
-        item_(Item0, Item),
+        kitchen_items(Kitchen, Items),
+        member(Item, Items),
         item_key_match_(Level, Item, Node)
     ->  true
     ;   goal_keys_(Level, Goal, _, [Node|_])
@@ -584,7 +728,7 @@ tree_substitutions(Goal, Kitchen, tree(Units, _, _), Options, Uses) :-
     (   Matcher == exact
     ->  Uses = []
     ;   option(level(Level), Options, 3),
-        maplist(item_, Kitchen, Items),
+        kitchen_items(Kitchen, Items),
         goal_keys_(Level, Goal, GKs, _),
         kitchen_term_keys_(Level, Items, A),
         foldl(unit_uses_(Level, Matcher, Items, A, GKs), Units, []-[], _-Rev),
@@ -608,204 +752,187 @@ input_use_(Level, Matcher, Items, A, GKs, Made, K, Uses0, Uses) :-
     ).
 
 % -------------------------------------------------------------------
-% Goals and kitchen items
-
-%!  goal_nodes(+Goal, +Level, -Nodes:list) is det.
+% Kitchens as values
 %
-%   Nodes are the distinct FOON objects (of any unit, input or output)
-%   that Goal matches at Level; [] if none.
+% A kitchen state is kitchen(Items, Levels, Uses, Ground): Items the kitchen's
+% items in canonical form (item_/2); Levels is levels(LV1, LV2, LV3), the
+% argument of a level unbound until the kitchen is matched at it, then
+%
+%     lv(Gen, Avail, Unmatched, Derivable, Graphs)
+%
+%   Gen:       the level index it was matched against (a load makes a new
+%              index, and the kitchen is matched anew)
+%   Avail:     assoc key number -> kitchen, the keys the items stand for
+%   Unmatched: the positions (from 0) of the items that stand for no
+%              FOON object at the level
+%   Derivable: none, or d(Usable, Made) of the forward pass
+%   Graphs:    [wg(ProfileKey, Graph)], the whole FOON's graphs for it
+%
+% Uses is `prepared` for a kitchen of kitchen_prepare/3, whose queries
+% all take the whole FOON's graph, or the number of queries asked of it;
+% Ground is true if the items are ground.
+% The parts are filled in place (nb_setarg/3) as queries need them, so
+% that a kitchen is matched, passed over and made into a graph once.
+% Prepared kitchens live in global variables, named by their number; a
+% plain list is turned into a state once and kept until another list is
+% asked (per store), so that many goals asked of one list pay once too.
 
-goal_nodes(Goal, Level, Nodes) :-
-    item_(Goal, Item),
-    findall(N, candidate_node_(Item, N), Ns0),
-    sort(Ns0, Ns1),
-    include(item_key_match_(Level, Item), Ns1, Nodes).
+%!  kitchen_prepare(+Items:list, -Kitchen, +Options:list) is det.
+%
+%   Kitchen is a prepared kitchen, `foon_kitchen(N)`, accepted wherever a
+%   kitchen list is (task_tree/4, success_table/4, missing_items/4,
+%   retrieve_tree/4) with the same answers.  Preparing matches the items
+%   against the FOON of the current store at level(L) (default 3), makes
+%   the forward pass and builds the whole FOON's graph for the profiles
+%   robot(R) and human(H) (default `none`); other levels and profiles are
+%   prepared by their first query.  A later load into the store makes the
+%   kitchen match itself again on its next query.  Options timeout(S)
+%   (default 10) bounds the preparation.  kitchen_drop/1 frees it.
 
-candidate_node_(Item, node(L, Ss, Is)) :-
-    item_label_(Item, Label),
-    (   Item = course(_, _, _, _)
-    ->  course_label_(Label, L)
-    ;   L = Label
-    ),
-    unit_object(_, _, _, L, Ss, Is).
+kitchen_prepare(Items0, foon_kitchen(N), Options) :-
+    must_be(list, Items0),
+    must_be(list, Options),
+    maplist(item_, Items0, Items),
+    option(level(Level), Options, 3),
+    must_be(between(1, 3), Level),
+    option(robot(Robot), Options, none),
+    option(human(Human), Options, none),
+    known_profile_(Robot),
+    known_profile_(Human),
+    flag(foon_retrieval_kitchen, N, N + 1),
+    kitchen_var_(N, Var),
+    nb_setval(Var, kitchen(Items, levels(_, _, _), prepared, true)),
+    time_limited_(Options, prepare_kitchen_(Var, Level, Robot, Human, Options)).
 
-course_label_(Lower, L) :-
-    (   L = Lower
-    ;   foon_label_(L),
-        L \== Lower,
-        downcase_atom(L, Lower)
+prepare_kitchen_(Var, Level, Robot, Human, Options) :-
+    nb_getval(Var, State),
+    level_index_(Level, Gen, Index),
+    kitchen_level_(State, Level, Gen, Index, LV),
+    option(timeout(T), Options, 10),
+    limits_(T, inf, Lim),
+    whole_graph_(LV, Index, Robot, Human, Lim, Graph),
+    g_bounds(Graph, _).                 % the bounds of optimal retrieval, kept with it
+
+kitchen_var_(N, Var) :-
+    atom_concat(foon_prepared_kitchen_, N, Var).
+
+%!  kitchen_unmatched(+Kitchen, +Level, -Items:list) is det.
+%
+%   Items are the items of Kitchen (a prepared kitchen or a list) that
+%   stand for no FOON object of the current store at Level, in the order
+%   of the kitchen, in canonical form.
+
+kitchen_unmatched(Kitchen, Level, Items) :-
+    kitchen_unmatched_positions(Kitchen, Level, Ps),
+    kitchen_state_(Kitchen, State),
+    arg(1, State, All),
+    findall(I, ( member(P, Ps), nth0(P, All, I) ), Items).
+
+%!  kitchen_unmatched_positions(+Kitchen, +Level, -Positions:list) is det.
+%
+%   As kitchen_unmatched/3, the positions of those items (from 0).
+
+kitchen_unmatched_positions(Kitchen, Level, Ps) :-
+    must_be(between(1, 3), Level),
+    kitchen_state_(Kitchen, State),
+    level_index_(Level, Gen, Index),
+    kitchen_level_(State, Level, Gen, Index, LV),
+    arg(3, LV, Ps).
+
+%!  kitchen_items(+Kitchen, -Items:list) is det.
+%
+%   Items are the items of Kitchen in canonical form (node/3, course/4).
+
+kitchen_items(Kitchen, Items) :-
+    kitchen_state_(Kitchen, State),
+    arg(1, State, Items).
+
+%!  kitchen_drop(+Kitchen) is det.
+%
+%   Forget a prepared kitchen; using it later is an existence error.
+
+kitchen_drop(foon_kitchen(N)) :-
+    must_be(integer, N),
+    kitchen_var_(N, Var),
+    (   nb_current(Var, _) -> nb_delete(Var) ; true ).
+
+% kitchen_state_(+Kitchen, -State): the state of a prepared kitchen, or of
+% a list (made, or the one kept for the last list of the store)
+kitchen_state_(foon_kitchen(N), State) :- !,
+    must_be(integer, N),
+    kitchen_var_(N, Var),
+    (   nb_current(Var, State0)
+    ->  State = State0
+    ;   existence_error(foon_kitchen, foon_kitchen(N))
+    ).
+kitchen_state_(Kitchen, State) :-
+    must_be(list, Kitchen),
+    current_store(S),
+    atom_concat(foon_list_kitchen_, S, Var),
+    (   nb_current(Var, lk(Kitchen0, State0)),
+        Kitchen0 == Kitchen
+    ->  State = State0
+    ;   maplist(item_, Kitchen, Items),
+        (   ground(Items) -> Ground = true ; Ground = false ),
+        State0 = kitchen(Items, levels(_, _, _), 0, Ground),
+        (   ground(Kitchen)
+        ->  nb_setval(Var, lk(Kitchen, State0)),
+            nb_getval(Var, lk(_, State))
+        ;   State = State0
+        )
     ).
 
-foon_label_(L) :-
-    distinct(L, unit_object(_, _, _, L, _, _)).
-
-item_label_(node(L, _, _), L).
-item_label_(course(L, _, _, _), L).
-
-%!  kitchen_item_matches(+Level, +Item, +Node) is semidet.
-%
-%   The kitchen (or goal) item Item stands for the FOON object Node at
-%   Level.  A node item matches when the keys at Level are equal.  A
-%   course item course(Label, PlainStates, Ingredients, Container)
-%   follows FOON course tools, which read an object's `{...}` state as its
-%   ingredients, its `[...]` state as its container and the other state
-%   lines as its states: it matches when the labels agree in lower case
-%   and, from level 2, the plain states agree and Container is the
-%   related object of one of Node's states (`none`: Node has none), and
-%   at level 3 the ingredients agree too.  The store does not keep which
-%   state line held the `{...}`, so one plain state of Node may be the
-%   one that did.  When an object has several `[...]` states, the course
-%   tools keep the last one; any of them matches here.
-
-kitchen_item_matches(Level, Item0, Node) :-
-    item_(Item0, Item),
-    item_key_match_(Level, Item, Node).
-
-item_key_match_(Level, node(L, Ss, Is), Node) :- !,
-    node_key(Level, node(L, Ss, Is), K),
-    node_key(Level, Node, K).
-item_key_match_(Level, course(CL, CSs, CIs, CC), node(L, Ss, Is)) :-
-    downcase_atom(L, CL),
-    (   Level =:= 1
-    ->  true
-    ;   include(atom, Ss, Plain),
-        findall(R, ( member(S, Ss), state_relative(S, R) ), Rels),
-        (   CC == none -> Rels == [] ; memberchk(CC, Rels) ),
-        (   Plain == CSs
-        ->  true
-        ;   Is \== [],
-            select_one_(Plain, CSs)
-        ),
-        (   Level =:= 3 -> Is == CIs ; true )
+% kitchen_use_(+State, -Whole): count a query of the kitchen; Whole is
+% true when it takes the whole FOON's graph (a prepared kitchen, or a
+% list asked again)
+kitchen_use_(State, Whole) :-
+    arg(3, State, Uses),
+    (   Uses == prepared
+    ->  Whole = true
+    ;   U is Uses + 1,
+        nb_setarg(3, State, U),
+        (   U >= 2 -> Whole = true ; Whole = false )
     ).
 
-% Plain is CSs with one more state (the one that held the ingredients)
-select_one_(Plain, CSs) :-
-    member(X, Plain),
-    subtract(Plain, [X], Rest),
-    Rest == CSs,
-    !.
-
-% item_(+Term, -Item): a goal or kitchen item in canonical form
-
-item_(Item, _) :-
-    var(Item), !,
-    type_error(kitchen_item, Item).
-item_(node(L, Ss0, Is0), node(L, Ss, Is)) :- !,
-    must_be(atom, L), must_be(list, Ss0), must_be(list, Is0),
-    sort(Ss0, Ss), sort(Is0, Is).
-item_(node(L, Ss), Item) :- !,
-    item_(node(L, Ss, []), Item).
-item_(course(L0, Ss0, Is0, C0), course(L, Ss, Is, C)) :- !,
-    must_be(atom, L0), must_be(list, Ss0), must_be(list, Is0),
-    downcase_atom(L0, L),
-    sort(Ss0, Ss), sort(Is0, Is),
-    (   ( C0 == none ; C0 == null ) -> C = none ; must_be(atom, C0), C = C0 ).
-item_(Item, _) :-
-    type_error(kitchen_item, Item).
-
-% goal_keys_(+Level, +Goal, -Keys, -Nodes)
-
-goal_keys_(Level, Goal, Keys, Nodes) :-
-    goal_nodes(Goal, Level, Nodes),
-    (   Nodes == []
-    ->  item_(Goal, Item),
-        item_text_(Item, Text),
-        nearest_objects(Goal, Level, 5, Near),
-        atomic_list_concat(Near, '; ', NearText),
-        format(string(Hint), "no FOON object matches it at level ~w; nearest: ~w",
-               [Level, NearText]),
-        throw(error(existence_error(foon_goal, Text), context(task_tree/4, Hint)))
-    ;   maplist(node_key(Level), Nodes, Keys0),
-        sort(Keys0, Keys)
+% kitchen_level_(+State, +Level, +Gen, +Index, -LV): the kitchen's level
+% state for the index Gen, matched now if it was not yet (or against an
+% older index)
+kitchen_level_(State, Level, Gen, Index, LV) :-
+    arg(2, State, Levels),
+    arg(Level, Levels, LV0),
+    (   nonvar(LV0),
+        arg(1, LV0, Gen0),
+        Gen0 == Gen
+    ->  LV = LV0
+    ;   arg(1, State, Items),
+        kitchen_match_(Level, Index, Items, Avail, Unmatched),
+        nb_setarg(Level, Levels, lv(Gen, Avail, Unmatched, none, [])),
+        arg(Level, Levels, LV)
     ).
 
-%!  nearest_objects(+Goal, +Level, +Max, -Texts:list) is det.
-%
-%   Texts describe up to Max FOON objects that are near Goal: if its
-%   label is known, the objects with that label (at Level); otherwise the
-%   labels sharing the most words with it (`juice` finds `orange juice`),
-%   nearest in edit distance among those.
+% kitchen_match_(+Level, +Index, +Items, -Avail, -Unmatched): the keys the
+% items stand for, as numbers of the index (a key no unit mentions stays
+% a term), and the positions of the items that stand for none.  Each item
+% is looked up in the object table (its label) and the index (its keys,
+% by binary search): time proportional to the kitchen, not to kitchen
+% times FOON.
+kitchen_match_(Level, Index, Items, Avail, Unmatched) :-
+    object_table_(T),
+    foldl(item_ids_(Level, T, Index), Items, Matches, 0, _),
+    findall(I, ( member(m(_, Is, _), Matches), member(I, Is) ), Ids0),
+    sort(Ids0, Ids),
+    findall(Id-kitchen, member(Id, Ids), Pairs),
+    list_to_assoc(Pairs, Avail),
+    findall(P, member(m(P, _, none), Matches), Unmatched).
 
-nearest_objects(Goal, Level, Max, Texts) :-
-    item_(Goal, Item),
-    item_label_(Item, Label),
-    downcase_atom(Label, Lower),
-    findall(N, ( foon_label_(L), downcase_atom(L, Lower),
-                 unit_object(_, _, _, L, Ss, Is),
-                 node_cut_(Level, node(L, Ss, Is), N) ), Ns0),
-    (   Ns0 \== []
-    ->  sort(Ns0, Ns),
-        maplist(node_text, Ns, Texts0)
-    ;   label_words_(Lower, Ws),
-        findall(k(NegShared, D)-L,
-                ( foon_label_(L), downcase_atom(L, LL),
-                  label_words_(LL, LWs),
-                  intersection(Ws, LWs, Shared), length(Shared, NShared),
-                  NegShared is -NShared,
-                  edit_distance_(Lower, LL, D) ), Pairs),
-        keysort(Pairs, Sorted),
-        pairs_values(Sorted, Texts0)
-    ),
-    take_(Max, Texts0, Texts).
-
-label_words_(Label, Words) :-
-    split_string(Label, " _-", " _-", Parts),
-    exclude(==(""), Parts, Words0),
-    sort(Words0, Words).
-
-node_cut_(1, node(L, _, _), node(L, [], [])).
-node_cut_(2, node(L, Ss, _), node(L, Ss, [])).
-node_cut_(3, N, N).
-
-take_(N, List, Taken) :-
-    length(List, Len),
-    (   Len =< N -> Taken = List ; length(Taken, N), append(Taken, _, List) ).
-
-edit_distance_(A, B, D) :-
-    atom_codes(A, As),
-    atom_codes(B, Bs),
-    length(Bs, LB),
-    numlist_(0, LB, Row0),
-    foldl(ed_row_(Bs), As, Row0-1, Row-_),
-    last(Row, D).
-
-ed_row_(Bs, A, Prev-I, Row-I1) :-
-    I1 is I + 1,
-    Prev = [P0|Ps],
-    ed_cells_(Bs, A, P0, Ps, I, Cells),
-    Row = [I|Cells].
-
-ed_cells_([], _, _, [], _, []).
-ed_cells_([B|Bs], A, Diag, [Up|Ups], Left, [C|Cs]) :-
-    (   A =:= B -> Cost = 0 ; Cost = 1 ),
-    C is min(min(Up + 1, Left + 1), Diag + Cost),
-    ed_cells_(Bs, A, Up, Ups, C, Cs).
-
-numlist_(L, H, []) :- L > H, !.
-numlist_(L, H, [L|T]) :- L1 is L + 1, numlist_(L1, H, T).
-
-%!  node_text(+Node, -Text:atom) is det.
-%
-%   Text shows Node as people read it: `orange [halved, on [cutting board]]`,
-%   with ingredients in braces.
-
-node_text(node(L, Ss, Is), Text) :-
-    maplist(state_text_, Ss, STs),
-    (   STs == [] -> SPart = '' ; atomic_list_concat(STs, ', ', S0), format(atom(SPart), ' [~w]', [S0]) ),
-    (   Is == [] -> IPart = '' ; atomic_list_concat(Is, ', ', I0), format(atom(IPart), ' {~w}', [I0]) ),
-    atomic_list_concat([L, SPart, IPart], Text).
-
-state_text_(S, T) :-
-    (   state_relative(S, R)
-    ->  state_label(S, SL), format(atom(T), '~w [~w]', [SL, R])
-    ;   T = S
-    ).
-
-item_text_(node(L, Ss, Is), T) :- node_text(node(L, Ss, Is), T).
-item_text_(course(L, Ss, Is, C), T) :-
-    (   C == none -> Ss1 = Ss ; append(Ss, [in(C)], Ss1) ),
-    node_text(node(L, Ss1, Is), T).
+% item_ids_(+Level, +Table, +Index, +Item, -Match, +P0, -P): Match is
+% m(P0, Ids, Flag) for the item at position P0: its keys' numbers, and
+% Flag `none` if it stands for no FOON object
+item_ids_(Level, T, Index, Item, m(P0, Ids, Flag), P0, P) :-
+    P is P0 + 1,
+    item_keys_(Level, T, Item, Ks, []),
+    maplist(ix_id_(Index), Ks, Ids),
+    (   member(Id, Ids), integer(Id) -> Flag = some ; Flag = none ).
 
 % -------------------------------------------------------------------
 % Preparing a query: the relevant graph
@@ -854,7 +981,7 @@ prepare_(Goal, Kitchen, Options, P) :-
 % is asked again; relevant always builds the goal's own graph (for the
 % missing-items search); light (greedy, which explores lazily) none
 prepare_(Goal, Kitchen, Options, Mode,
-         p(Level, GoalKeys, Avail, Graph, M, Lim, Items, Matcher, Index, Robot-Human, Gen)) :-
+         p(Level, GoalKeys, Avail, Graph, M, Lim, Items, Matcher, Index, Robot-Human, LV)) :-
     must_be(list, Options),
     option(level(Level), Options, 3),
     must_be(integer, Level),
@@ -873,27 +1000,30 @@ prepare_(Goal, Kitchen, Options, Mode,
     ),
     (   D == inf -> true ; must_be(nonneg, D) ),
     option(matcher(Matcher), Options, exact),
-    must_be(list, Kitchen),
     limits_(T, D, Lim),
+    kitchen_state_(Kitchen, KS),
+    kitchen_use_(KS, Whole),
+    arg(1, KS, Items),
     level_index_(Level, Gen, Index),
     goal_keys_fast_(Level, Index, Goal, GoalKeys),
-    kitchen_cached_(Level, Gen, Index, Kitchen, Items, Avail0, Uses),
+    kitchen_level_(KS, Level, Gen, Index, LV),
+    arg(2, LV, Avail0),
     (   Mode == light
     ->  Avail = Avail0,
         Graph = none
     ;   Mode == full,
         Matcher == exact,
-        ground(Kitchen)
+        arg(4, KS, true)                % a ground kitchen
     ->  Avail = Avail0,
-        (   Uses >= 2                   % a kitchen asked again: the whole FOON once
-        ->  whole_graph_(Gen, Index, Items, Robot, Human, Avail0, Lim, Graph)
+        (   Whole == true               % a kitchen asked again: the whole FOON once
+        ->  whole_graph_(LV, Index, Robot, Human, Lim, Graph)
         ;   relevant_budget_(Index, Budget),
             build_graph_(gctx(Level, Robot, Human, Matcher, Items, GoalKeys, Lim, Index),
                          Budget, Avail0, _, Graph0)
         ->  Graph = Graph0
         ;   % the goal's graph spans much of the FOON: the whole one costs
             % little more, and the kitchen's later queries reuse it
-            whole_graph_(Gen, Index, Items, Robot, Human, Avail0, Lim, Graph)
+            whole_graph_(LV, Index, Robot, Human, Lim, Graph)
         )
     ;   build_graph_(gctx(Level, Robot, Human, Matcher, Items, GoalKeys, Lim, Index),
                      inf, Avail0, Avail, Graph)
@@ -921,235 +1051,45 @@ goal_keys_fast_(Level, Index, Goal, Keys) :-
         sort(Keys1, Keys)
     ).
 
-% -------------------------------------------------------------------
-% The level index: per store and level, every unit's input and output
-% keys, the producers and the consumers of every key.  Keys are interned:
-% key number I is the I-th key in the standard order of terms, so that
-% comparing numbers compares keys (assoc orders, msort ties and the
-% missing-items candidates come out as they would with the keys
-% themselves); a key no unit mentions stays the term itself.  Built once
-% and kept in a global variable; a marker in the store's level_cache/2
-% relation, which merge.pl empties whenever a file is loaded (and
-% store_clear/1 too), says whether it is still valid.
-%
-% ix(Units, Prod, NU, Keys, Cons)
-%   Units:  assoc Unit -> u(InKeys, OutKeys)   (inputs in position order,
-%           each once; outputs sorted)
-%   Prod:   prod(Us1, ..., Usn): key number -> its producers, by unit id
-%   NU:     the number of units
-%   Keys:   keys(K1, ..., Kn), key number -> key term, in standard order
-%           (looked up by binary search: ix_id_/3)
-%   Cons:   cons(Us1, ..., Usn): key number -> the units with it as input
-
-:- dynamic index_gen_/3.                % Store, Level, GlobalVariable
-
-level_index_(Level, Gen, Index) :-
-    current_store(S),
-    (   S:level_cache(retrieval_index(Level), Gen),
-        nb_current(Gen, Index0)
-    ->  Index = Index0
-    ;   build_index_(Level, Index),
-        (   S:level_cache(retrieval_index(Level), Gen)
-        ->  true
-        ;   forall(retract(index_gen_(S, Level, Old)),
-                   forget_index_(Old)),
-            gensym(foon_retrieval_index_, Gen),
-            assertz(index_gen_(S, Level, Gen)),
-            assertz(S:level_cache(retrieval_index(Level), Gen))
-        ),
-        nb_setval(Gen, Index)
-    ).
-
-% build_index_(+Level, -Index): one pass over the objects of the level's
-% units; the keys are numbered by sorting, never looked up one by one
-build_index_(Level, ix(Units, Prod, NU, Keys, Cons)) :-
-    findall(K-o(U, Role, P),
-            ( level_unit(Level, U),
-              unit_object(U, Role, P, L, Ss, Is),
-              node_key(Level, node(L, Ss, Is), K) ),
-            Occ0),
-    keysort(Occ0, Occ),
-    number_keys_(Occ, none, 0, KeyList, Numbered),
-    compound_name_arguments(Keys, keys, KeyList),
-    key_lists_(Numbered, Prods, Conss),         % Numbered is in key order
-    compound_name_arguments(Prod, prod, Prods),
-    compound_name_arguments(Cons, cons, Conss),
-    msort(Numbered, ByUnit),            % o(U, Role, P, Key), grouped by unit
-    index_units_(ByUnit, UPairs),
-    length(UPairs, NU),
-    list_to_assoc(UPairs, Units).
-
-% key_lists_(+Numbered, -Prods, -Conss): for every key number in order
-% (each has an object), its producers and its consumers, sorted
-key_lists_([], [], []).
-key_lists_([O|Os], [Ps|PT], [Cs|CT]) :-
-    arg(4, O, N),
-    role_run_([O|Os], 4, N, 1, Cs0, Ps0, Rest),
-    sort(Ps0, Ps),
-    sort(Cs0, Cs),
-    key_lists_(Rest, PT, CT).
-
-% role_run_(+Os, +G, +Value, +I, -Ins, -Outs, -Rest): the leading
-% o(Unit, Role, Pos, Key) terms whose argument G is Value, their argument
-% I split by role (inputs, outputs); Rest the terms after them
-role_run_([O|Os], G, V, I, Ins, Outs, Rest) :-
-    arg(G, O, V0),
-    V0 == V,
-    !,
-    arg(I, O, X),
-    arg(2, O, Role),
-    (   Role == input
-    ->  Ins = [X|Ins1], Outs = Outs1
-    ;   Ins = Ins1, Outs = [X|Outs1]
-    ),
-    role_run_(Os, G, V, I, Ins1, Outs1, Rest).
-role_run_(Rest, _, _, _, [], [], Rest).
-
-% number_keys_(+SortedOcc, +Prev, +N, -Keys, -Numbered)
-number_keys_([], _, _, [], []).
-number_keys_([K-o(U, R, P)|T], Prev, N0, Keys, [o(U, R, P, N)|Ns]) :-
-    (   K == Prev
-    ->  N = N0, Keys = Keys1
-    ;   N is N0 + 1, Keys = [K|Keys1]
-    ),
-    number_keys_(T, K, N, Keys1, Ns).
-
-index_units_([], []).
-index_units_([O|Os], [U-u(In, Out)|Ps]) :-
-    O = o(U, _, _, _),
-    role_run_([O|Os], 1, U, 4, In0, Out0, Rest),
-    list_to_set(In0, In),
-    sort(Out0, Out),
-    index_units_(Rest, Ps).
-
-
-% kitchen_cached_(+Level, +Gen, +Index, +Kitchen, -Items, -Avail, -Uses):
-% the kitchen's items and the keys it makes available; the last kitchen
-% of each index is kept, so that many goals asked of one kitchen convert
-% it once
-kitchen_cached_(Level, Gen, Index, Kitchen, Items, Avail, Uses) :-
-    atom_concat(Gen, '_kitchen', Var),
-    atom_concat(Gen, '_uses', UVar),
-    (   nb_current(Var, k(Kitchen0, Items0, Avail0, _)),
-        Kitchen0 == Kitchen
-    ->  Items = Items0, Avail = Avail0,
-        (   nb_current(UVar, U0) -> Uses is U0 + 1 ; Uses = 1 ),
-        nb_setval(UVar, Uses)
-    ;   maplist(item_, Kitchen, Items),
-        kitchen_keys_(Level, Index, Items, Avail),
-        Uses = 1,
-        (   ground(Kitchen)
-        ->  flag(foon_retrieval_kitchen, Serial, Serial + 1),
-            nb_setval(Var, k(Kitchen, Items, Avail, Serial)),
-            nb_setval(UVar, 1)
-        ;   true
-        )
-    ).
-
-% kitchen_serial_(+Gen, +Items, -Serial): the number of the kitchen kept
-% for the index if Items are its items, else `none`; the caches of the
-% kitchen's derivable keys and whole graph are keyed by it, so that they
-% neither copy nor compare the kitchen again
-kitchen_serial_(Gen, Items, Serial) :-
-    atom_concat(Gen, '_kitchen', Var),
-    (   nb_current(Var, k(_, Items0, _, S)),
-        Items0 == Items
-    ->  Serial = S
-    ;   Serial = none
-    ).
-
-% derivable_(+Gen, +Index, +Items, +Avail, -Usable, -Made): one forward
-% pass over the whole FOON from the kitchen, in time linear in its size
-% (Dowling and Gallier's counters for Horn clauses): a unit fires when
-% the count of its inputs neither available nor made drops to 0, and then
-% makes its outputs.  Usable: the units that fire (ordered); Made: the
-% keys they make that the kitchen lacks (ordered), exactly the derivable
-% keys.  Kept for the last kitchen of the index.
-derivable_(Gen, Index, Items, Avail, Usable, Made) :-
-    atom_concat(Gen, '_derivable', Var),
-    kitchen_serial_(Gen, Items, Serial),
-    (   Serial \== none,
-        nb_current(Var, d(Serial, Usable0, Made0))
+% lv_derivable_(+LV, +Index, -Usable, -Made): one forward pass over the
+% whole FOON from the kitchen of the level state LV (kitchen_level_/5), in
+% time linear in its size (Dowling and Gallier's counters for Horn
+% clauses): a unit fires when the count of its inputs neither available
+% nor made drops to 0, and then makes its outputs.  Usable: the units that
+% fire (ordered); Made: the keys they make that the kitchen lacks
+% (ordered), exactly the derivable keys.  Kept in LV.
+lv_derivable_(LV, Index, Usable, Made) :-
+    arg(4, LV, D),
+    (   D = d(Usable0, Made0)
     ->  Usable = Usable0, Made = Made0
-    ;   forward_pass_(Index, Avail, Usable, Made),
-        (   Serial == none -> true ; nb_setval(Var, d(Serial, Usable, Made)) )
+    ;   arg(2, LV, Avail),
+        forward_pass_(Index, Avail, Usable, Made),
+        nb_setarg(4, LV, d(Usable, Made))
     ).
 
-forward_pass_(ix(Units, _, _, Keys, Cons), Avail, Usable, Made) :-
-    functor(Keys, _, NK),
-    functor(Have, have, NK),            % argument K bound: key K available or made
-    forall(( gen_assoc(K, Avail, _), integer(K) ), nb_setarg(K, Have, a)),
-    (   max_assoc(Units, MaxU, _) -> true ; MaxU = 0 ),
-    functor(Wait, wait, MaxU),          % argument U: U's inputs not yet had
-    assoc_to_list(Units, UPairs),
-    foldl(fp_init_(Have, Wait), UPairs, Ready, []),
-    fp_loop_(Ready, Units, Cons, Have, Wait, Fired, [], Made0, []),
-    sort(Fired, Usable),
-    sort(Made0, Made).
-
-fp_init_(Have, Wait, U-u(In, _), R0, R) :-
-    fp_missing_(In, Have, 0, N),
-    nb_setarg(U, Wait, N),
-    (   N =:= 0 -> R0 = [U|R] ; R0 = R ).
-
-fp_missing_([], _, N, N).
-fp_missing_([K|Ks], Have, N0, N) :-
-    arg(K, Have, H),
-    (   var(H) -> N1 is N0 + 1 ; N1 = N0 ),
-    fp_missing_(Ks, Have, N1, N).
-
-% fp_loop_(+Ready, ...): fire the ready units; Fired and Made are
-% difference lists
-fp_loop_([], _, _, _, _, F, F, M, M).
-fp_loop_([U|Us], Units, Cons, Have, Wait, [U|F0], F, M0, M) :-
-    get_assoc(U, Units, u(_, Out)),
-    fp_outputs_(Out, Cons, Have, Wait, Us, Us1, M0, M1),
-    fp_loop_(Us1, Units, Cons, Have, Wait, F0, F, M1, M).
-
-fp_outputs_([], _, _, _, R, R, M, M).
-fp_outputs_([K|Ks], Cons, Have, Wait, R0, R, M0, M) :-
-    arg(K, Have, H),
-    (   var(H)
-    ->  nb_setarg(K, Have, m),
-        M0 = [K|M1],
-        arg(K, Cons, Cs),
-        fp_consumers_(Cs, Wait, R0, R1)
-    ;   M1 = M0, R1 = R0
-    ),
-    fp_outputs_(Ks, Cons, Have, Wait, R1, R, M1, M).
-
-fp_consumers_([], _, R, R).
-fp_consumers_([C|Cs], Wait, R0, R) :-
-    arg(C, Wait, N0),
-    N is N0 - 1,
-    nb_setarg(C, Wait, N),
-    (   N =:= 0 -> R1 = [C|R0] ; R1 = R0 ),
-    fp_consumers_(Cs, Wait, R1, R).
-
-% whole_graph_(+Gen, +Index, +Items, +Robot, +Human, +Avail, +Lim, -Graph)
+% whole_graph_(+LV, +Index, +Robot, +Human, +Lim, -Graph)
 %
-% The graph of the whole FOON for a kitchen and profiles, built once and
-% kept for the last kitchen of the index (profile changes show in
-% robot_profile_version/2), so that queries after the first pay for the
-% search only.  The forward pass (derivable_/6) first cuts the FOON to
-% its usable units; Knuth's pass and the producers' order then work on
-% those alone, which changes no value (a unit with an input that cannot
-% be made never fires in Knuth's pass).  Equal to the relevant graph of
-% any goal where that graph reaches (the search never leaves it), except
-% that it holds no unusable unit, which no tree has, and that its AllProd
-% is Prod (only the missing-items search, which builds the goal's own
-% graph, needs the unusable producers).
-whole_graph_(Gen, Index, Items, Robot, Human, Avail, Lim, Graph) :-
-    atom_concat(Gen, '_graph', Var),
+% The graph of the whole FOON for the kitchen of the level state LV and
+% profiles, built once and kept in LV (the last four profile pairs;
+% profile changes show in robot_profile_version/2), so that queries after
+% the first pay for the search only.  The forward pass (lv_derivable_/4)
+% first cuts the FOON to its usable units; Knuth's pass and the
+% producers' order then work on those alone, which changes no value (a
+% unit with an input that cannot be made never fires in Knuth's pass).
+% Equal to the relevant graph of any goal where that graph reaches (the
+% search never leaves it), except that it holds no unusable unit, which no
+% tree has, and that its AllProd is Prod (only the missing-items search,
+% which builds the goal's own graph, needs the unusable producers).
+whole_graph_(LV, Index, Robot, Human, Lim, Graph) :-
     robot_profile_version(Robot, RV),
     robot_profile_version(Human, HV),
     Key = wk(Robot, RV, Human, HV),
-    kitchen_serial_(Gen, Items, Serial),
-    (   Serial \== none,
-        nb_current(Var, wg(Serial, Key0, Graph0)),
+    arg(5, LV, Graphs),
+    (   member(wg(Key0, Graph0), Graphs),
         Key0 == Key
     ->  Graph = Graph0
-    ;   derivable_(Gen, Index, Items, Avail, Usable, _),
+    ;   arg(2, LV, Avail),
+        lv_derivable_(LV, Index, Usable, _),
         Index = ix(Units, _, _, _, _),
         findall(U-u(In, Out, R, H),
                 ( member(U, Usable),
@@ -1172,52 +1112,16 @@ whole_graph_(Gen, Index, Items, Robot, Human, Avail, Lim, Graph) :-
         group_pairs_by_key(KEs, Groups),
         maplist(producer_units_, Groups, ProdPairs),
         list_to_assoc(ProdPairs, Prod),
-        Graph = g(Prod, Info, Derivable, Prod,
-                  lazy(none, Prod, Info, Avail, Derivable), true),
-        (   Serial == none -> true ; nb_setval(Var, wg(Serial, Key, Graph)) )
+        Graph1 = g(Prod, Info, Derivable, Prod,
+                   lazy(none, Prod, Info, Avail, Derivable), true),
+        take_(3, Graphs, Keep),
+        nb_setarg(5, LV, [wg(Key, Graph1)|Keep]),
+        arg(5, LV, [wg(_, Graph)|_])    % the kept copy: its bounds are kept too
     ).
 
 producer_units_(K-Es, K-Us) :-
     maplist(arg(3), Es, Us).
 
-forget_index_(Gen) :-
-    forall(member(Suffix, ['', '_kitchen', '_uses', '_graph', '_derivable']),
-           ( atom_concat(Gen, Suffix, V),
-             ( nb_current(V, _) -> nb_delete(V) ; true ) )).
-
-ix_has_key_(Index, K) :-
-    ix_id_(Index, K, Id),
-    integer(Id).
-
-% ix_id_(+Index, +Key, -Id): the number of a key (the key itself if no
-% unit mentions it), by binary search; ix_key_(+Index, +Id, -Key) the
-% other way
-ix_id_(ix(_, _, _, Keys, _), K, Id) :-
-    functor(Keys, _, N),
-    (   key_search_(Keys, K, 1, N, I) -> Id = I ; Id = K ).
-
-key_search_(Keys, K, Lo, Hi, I) :-
-    Lo =< Hi,
-    Mid is (Lo + Hi) >> 1,
-    arg(Mid, Keys, X),
-    compare(O, K, X),
-    (   O == (=)
-    ->  I = Mid
-    ;   O == (<)
-    ->  Hi1 is Mid - 1,
-        key_search_(Keys, K, Lo, Hi1, I)
-    ;   Lo1 is Mid + 1,
-        key_search_(Keys, K, Lo1, Hi, I)
-    ).
-
-ix_key_(ix(_, _, _, Keys, _), Id, K) :-
-    (   integer(Id) -> arg(Id, Keys, K) ; K = Id ).
-
-ix_producers_(ix(_, Prod, _, _, _), K, Us) :-
-    (   integer(K) -> arg(K, Prod, Us) ; Us = [] ).
-
-ix_unit_(ix(Units, _, _, _, _), U, In, Out) :-
-    get_assoc(U, Units, u(In, Out)).
 % time_limited_(+Options, :Goal): Goal (det) within the timeout of
 % Options, whatever it does (the search also watches the clock, but
 % building the index or a large graph does not)
@@ -1271,49 +1175,6 @@ depth_ok_(Lim, N) :-
     ;   throw(error(query_limit(depth, D), context(task_tree/4, _)))
     ).
 
-% kitchen_keys_(+Level, +Index, +Items, -Avail): the kitchen's keys, as
-% numbers of the index (a key no unit mentions stays a term), found by
-% merging the sorted keys with the index's
-kitchen_keys_(Level, Index, Items, Avail) :-
-    foldl(item_keys_(Level), Items, Ks0, []),
-    sort(Ks0, Ks),
-    Index = ix(_, _, _, Keys, _),
-    compound_name_arguments(Keys, _, KeyList),
-    join_ids_(Ks, KeyList, 1, Ids0),
-    sort(Ids0, Ids),
-    findall(I-kitchen, member(I, Ids), Pairs),
-    list_to_assoc(Pairs, Avail).
-
-% kitchen_term_keys_(+Level, +Items, -Avail): the same with key terms
-kitchen_term_keys_(Level, Items, Avail) :-
-    foldl(item_keys_(Level), Items, Ks0, []),
-    sort(Ks0, Ks),
-    findall(K-kitchen, member(K, Ks), Pairs),
-    list_to_assoc(Pairs, Avail).
-
-% item_keys_(+Level, +Item, -Keys, ?Tail): difference list
-item_keys_(Level, node(L, Ss, Is), [K|T], T) :- !,
-    node_key(Level, node(L, Ss, Is), K).
-item_keys_(Level, Item, Ks, T) :-
-    findall(K, ( candidate_node_(Item, N),
-                 item_key_match_(Level, Item, N),
-                 node_key(Level, N, K) ), Ks0),
-    sort(Ks0, Ks1),
-    append(Ks1, T, Ks).
-
-% join_ids_(+Keys, +IndexKeys, +I, -Ids): both sorted; IndexKeys numbered
-% from I
-join_ids_([], _, _, []) :- !.
-join_ids_(Ks, [], _, Ks) :- !.
-join_ids_([K|Ks], [X|Xs], I, Ids) :-
-    compare(O, K, X),
-    (   O == (=)
-    ->  Ids = [I|Ids1], I1 is I + 1, join_ids_(Ks, Xs, I1, Ids1)
-    ;   O == (<)
-    ->  Ids = [K|Ids1], join_ids_(Ks, [X|Xs], I, Ids1)
-    ;   I1 is I + 1, join_ids_([K|Ks], Xs, I1, Ids)
-    ).
-
 % build_graph_(+Ctx, +Budget, +Avail0, -Avail, -Graph): the goal's
 % relevant graph; fails if it would hold more than Budget units (`inf`:
 % no limit)
@@ -1330,133 +1191,6 @@ build_graph_(Ctx, Budget, Avail0, Avail, g(Prod, Info, Derivable, AllProd, Bound
     knuth_(prob, Avail, AllProd, Info, Derivable, _),
     usable_producers_(AllProd, Info, Avail, Derivable, Prod),
     Bounds = lazy(none, Prod, Info, Avail, Derivable).   % made when needed
-
-% object_bounds_(+Prod, +Info, +Avail, +Derivable, -Bounds)
-%
-% Bounds is b(Bits, Closure, H, Cap), made for the usable units only (the
-% producers of Prod; every unit of a tree is one): Cap is the best robot
-% rate of any, which no tree beats (it has a robot step, and no factor
-% exceeds 1); Bits gives every usable unit a bit; Closure
-% every derivable key the set (an integer bitset) of the usable units
-% that could take part in making it (its backward closure); H every
-% derivable key an upper bound on the probability of any set of units
-% that makes it:
-%
-%     H(x) = max over producers u of  r(u) * prod_{i in D(u)} H(i)
-%
-% with D(u) some of u's needed inputs whose closures (without u) are
-% pairwise disjoint.  The units that make those inputs are distinct, and
-% each set making i has probability at most H(i), so H(x) bounds the
-% best probability V(x) of making x.  Iterating from H = 1 keeps H >= V at
-% every step (the recursion is monotone and V satisfies it), so the
-% iteration may stop at any round.
-%
-% Closures and H cost time and space quadratic in the graph; above the
-% flag foonlogic_bounds_max_units (2000) usable units they are left out (Bits =
-% Closure = H = none) and the bound uses the producers' best rates only.
-object_bounds_(Prod, Info, Avail, Derivable, b(Bits, Closure, H, Cap)) :-
-    assoc_to_values(Prod, Uss),         % the usable units: no tree has another
-    append(Uss, Us0),
-    sort(Us0, Us),
-    max_rate_(Us, Info, Cap),
-    length(Us, NU),
-    current_prolog_flag(foonlogic_bounds_max_units, MaxU),
-    (   NU > MaxU
-    ->  Bits = none, Closure = none, H = none
-    ;   numbered_bits_(Us, 0, BitPairs),
-        list_to_assoc(BitPairs, Bits),
-        assoc_to_keys(Derivable, Ks),
-        findall(K-0, member(K, Ks), Z),
-        list_to_assoc(Z, C0),
-        closure_fix_(40, Ks, Prod, Info, Avail, Bits, C0, Closure),
-        findall(K-1.0, member(K, Ks), O),
-        list_to_assoc(O, H0),
-        h_fix_(30, Ks, Prod, Info, Avail, Bits, Closure, H0, H)
-    ).
-
-numbered_bits_([], _, []).
-numbered_bits_([U|Us], I, [U-B|Ps]) :-
-    B is 1 << I,
-    I1 is I + 1,
-    numbered_bits_(Us, I1, Ps).
-
-closure_fix_(N, Ks, Prod, Info, Avail, Bits, C0, C) :-
-    foldl(closure_step_(Prod, Info, Avail, Bits), Ks, C0-false, C1-Changed),
-    (   Changed == true, N > 0
-    ->  N1 is N - 1,
-        closure_fix_(N1, Ks, Prod, Info, Avail, Bits, C1, C)
-    ;   Changed == true
-    ->  % not settled: every key may involve every unit (still a safe closure)
-        assoc_to_values(Bits, Bs),
-        foldl([B, X0, X]>>(X is X0 \/ B), Bs, 0, All),
-        findall(K-All, member(K, Ks), KAs),
-        list_to_assoc(KAs, C)
-    ;   C = C1
-    ).
-
-closure_step_(Prod, Info, Avail, Bits, K, C0-Ch0, C-Ch) :-
-    (   get_assoc(K, Prod, Us) -> true ; Us = [] ),
-    foldl(producer_closure_(Info, Avail, Bits, C0), Us, 0, New),
-    get_assoc(K, C0, Old),
-    (   New =:= Old
-    ->  C = C0, Ch = Ch0
-    ;   X is Old \/ New,
-        put_assoc(K, C0, X, C),
-        Ch = true
-    ).
-
-producer_closure_(Info, Avail, Bits, C, U, X0, X) :-
-    get_assoc(U, Bits, B),
-    get_assoc(U, Info, u(In, _, _, _)),
-    foldl(input_closure_(Avail, C), In, B, BU),
-    X is X0 \/ BU.
-
-input_closure_(Avail, C, K, X0, X) :-
-    (   get_assoc(K, Avail, _) -> X = X0
-    ;   get_assoc(K, C, B) -> X is X0 \/ B
-    ;   X = X0
-    ).
-
-h_fix_(N, Ks, Prod, Info, Avail, Bits, Closure, H0, H) :-
-    foldl(h_step_(Prod, Info, Avail, Bits, Closure), Ks, H0-false, H1-Changed),
-    (   Changed == true, N > 0
-    ->  N1 is N - 1,
-        h_fix_(N1, Ks, Prod, Info, Avail, Bits, Closure, H1, H)
-    ;   H = H1
-    ).
-
-h_step_(Prod, Info, Avail, Bits, Closure, K, H0-Ch0, H-Ch) :-
-    (   get_assoc(K, Prod, Us) -> true ; Us = [] ),
-    foldl(h_producer_(Info, Avail, Bits, Closure, H0), Us, 0.0, New),
-    get_assoc(K, H0, Old),
-    (   New < Old * (1 - 1.0e-12)
-    ->  put_assoc(K, H0, New, H), Ch = true
-    ;   H = H0, Ch = Ch0
-    ).
-
-h_producer_(Info, Avail, Bits, Closure, H, U, V0, V) :-
-    get_assoc(U, Info, u(In, _, R, _)),
-    get_assoc(U, Bits, UB),
-    findall(HV-Set, ( member(K, In),
-                      \+ get_assoc(K, Avail, _),
-                      get_assoc(K, H, HV),
-                      get_assoc(K, Closure, Set0),
-                      Set is Set0 /\ \ UB ), Pairs),
-    keysort(Pairs, Sorted),
-    independent_product_(Sorted, 0, R, VU),
-    V is max(V0, VU).
-
-% multiply, smallest first, the factors whose sets are disjoint from those
-% taken so far
-independent_product_([], _, P, P).
-independent_product_([F-Set|T], Used, P0, P) :-
-    (   Set /\ Used =:= 0
-    ->  P1 is P0 * F,
-        Used1 is Used \/ Set
-    ;   P1 = P0,
-        Used1 = Used
-    ),
-    independent_product_(T, Used1, P1, P).
 
 bfs_([], _, _, A, A, P, P, I, I).
 bfs_([K|Ks], Ctx, B, A0, A, P0, P, I0, I) :-
@@ -1576,7 +1310,7 @@ knuth_(Mode, Avail, Prod, Info, Final, Unsettled, UnitValues) :-
     forall(( gen_assoc(K, Avail, X), integer(K), K =< MaxK ), nb_setarg(K, Had, X)),
     foldl(knuth_record_(Mode, Had, Slots), UPs, Ws, Ks0, []),
     sort(Ks0, Ks),
-    heap_new_(MaxK, Slots, Heap),
+    heap_new(MaxK, Slots, Heap),
     forall(( member(W, Ws), arg(1, W, 0) ), knuth_offer_(Mode, Heap, W)),
     knuth_loop_(Mode, Heap),
     findall(K-V, ( member(K, Ks), arg(K, Slots, S), arg(1, S, V), nonvar(V) ), FPs),
@@ -1652,85 +1386,8 @@ offer_key_(Heap, Pr, K, S) :-
     (   var(Settled),
         ( var(Offered) ; Pr @< Offered )
     ->  nb_setarg(2, S, Pr),
-        heap_push_(Heap, K)
+        heap_push(Heap, K)
     ;   true
-    ).
-
-% The priority queue: a binary heap of key numbers in an array, with each
-% key's place in it (to move it up when it is offered better) and its
-% priority in its slot (argument 2): heap(Size, Keys, Places, Slots).
-% Nothing is allocated per operation, unlike a tree.
-
-heap_new_(Cap, Slots, heap(0, Keys, Places, Slots)) :-
-    functor(Keys, keys, Cap),
-    functor(Places, places, Cap).
-
-heap_push_(Heap, K) :-
-    Heap = heap(N0, Keys, Places, Slots),
-    arg(K, Places, I0),
-    (   integer(I0), I0 > 0
-    ->  I = I0
-    ;   I is N0 + 1,
-        nb_setarg(1, Heap, I)
-    ),
-    heap_priority_(Slots, K, Pr),
-    sift_up_(I, K, Pr, Keys, Places, Slots).
-
-heap_priority_(Slots, K, Pr) :-
-    arg(K, Slots, S),
-    arg(2, S, Pr).
-
-sift_up_(I, K, Pr, Keys, Places, Slots) :-
-    (   I > 1,
-        Up is I >> 1,
-        arg(Up, Keys, UK),
-        heap_priority_(Slots, UK, UPr),
-        Pr @< UPr
-    ->  nb_setarg(I, Keys, UK),
-        nb_setarg(UK, Places, I),
-        sift_up_(Up, K, Pr, Keys, Places, Slots)
-    ;   nb_setarg(I, Keys, K),
-        nb_setarg(K, Places, I)
-    ).
-
-% heap_pop_(+Heap, -K): the key of least priority, taken out; fails if
-% there is none
-heap_pop_(Heap, K) :-
-    Heap = heap(N, Keys, Places, Slots),
-    N > 0,
-    arg(1, Keys, K),
-    nb_setarg(K, Places, 0),
-    N1 is N - 1,
-    nb_setarg(1, Heap, N1),
-    (   N1 > 0
-    ->  arg(N, Keys, Last),
-        heap_priority_(Slots, Last, LPr),
-        sift_down_(1, Last, LPr, N1, Keys, Places, Slots)
-    ;   true
-    ).
-
-sift_down_(I, K, Pr, N, Keys, Places, Slots) :-
-    L is I << 1,
-    (   L =< N
-    ->  R is L + 1,
-        arg(L, Keys, LK),
-        heap_priority_(Slots, LK, LPr),
-        (   R =< N,
-            arg(R, Keys, RK),
-            heap_priority_(Slots, RK, RPr),
-            RPr @< LPr
-        ->  C = R, CK = RK, CPr = RPr
-        ;   C = L, CK = LK, CPr = LPr
-        ),
-        (   CPr @< Pr
-        ->  nb_setarg(I, Keys, CK),
-            nb_setarg(CK, Places, I),
-            sift_down_(C, K, Pr, N, Keys, Places, Slots)
-        ;   nb_setarg(I, Keys, K),
-            nb_setarg(K, Places, I)
-        )
-    ;   nb_setarg(I, Keys, K),
-        nb_setarg(K, Places, I)
     ).
 
 in_assoc_(Assoc, K) :-
@@ -1761,8 +1418,8 @@ value_of_(prob, p(NP, Z), pv(P, Z)) :- P is -NP.
 value_of_(miss, V, V).
 
 knuth_loop_(Mode, Heap) :-
-    (   heap_pop_(Heap, K)
-    ->  arg(4, Heap, Slots),
+    (   heap_pop(Heap, K)
+    ->  heap_slots(Heap, Slots),
         arg(K, Slots, S),
         arg(2, S, Pr),
         value_of_(Mode, Pr, V),
@@ -2025,12 +1682,23 @@ valid_(Units, Info, A, GKs) :-
     ( get_assoc(K, A, _) ; get_assoc(K, Made, _) ),
     !.
 
+% passes over the units in their order, each unit firing as soon as its
+% inputs are had (a chain in firing order fires in one pass), until a
+% pass fires none
 closure_(Units, Info, A, Made0, Made, Left) :-
-    partition(fires_(Info, A, Made0), Units, Fire, Rest),
-    (   Fire == []
-    ->  Made = Made0, Left = Rest
-    ;   foldl(made_(Info), Fire, Made0, Made1),
-        closure_(Rest, Info, A, Made1, Made, Left)
+    fire_pass_(Units, Info, A, Made0, Made1, Rest, false, Fired),
+    (   Fired == false
+    ->  Made = Made1, Left = Rest
+    ;   closure_(Rest, Info, A, Made1, Made, Left)
+    ).
+
+fire_pass_([], _, _, M, M, [], F, F).
+fire_pass_([U|Us], Info, A, M0, M, Rest, F0, F) :-
+    (   fires_(Info, A, M0, U)
+    ->  made_(Info, U, M0, M1),
+        fire_pass_(Us, Info, A, M1, M, Rest, true, F)
+    ;   Rest = [U|Rest1],
+        fire_pass_(Us, Info, A, M0, M, Rest1, F0, F)
     ).
 
 fires_(Info, A, Made, U) :-
@@ -2102,12 +1770,15 @@ optimal_(P, Seed0, Tree) :-
     ;   p_solvable(P),
         p_goal_keys(P, GKs),
         empty_assoc(E),
-        (   Seed0 == none, greedy_(P, G0)
-        ->  G0 = tree(GUs, _, _),
-            length(GUs, GN),
-            p_lim(P, Lim0),
-            depth_ok_(Lim0, GN),
-            Seed = G0
+        (   Seed0 == none, dp_seed_(P, seed(Us0))
+        ->  p_lim(P, Lim0),
+            (   p_m(P, 0), arg(3, Lim0, inf)
+            ->  Seed = seed(Us0, false)  % made minimal only if it is the answer
+            ;   minimise_(P, Us0, Us1),
+                length(Us1, GN),
+                depth_ok_(Lim0, GN),
+                Seed = seed(Us1, true)
+            )
         ;   Seed = Seed0
         ),
         seed_best_(P, Seed, Best),
@@ -2117,10 +1788,117 @@ optimal_(P, Seed0, Tree) :-
             fail
         ;   true
         ),
-        arg(2, Best, Tree),
-        Tree \== none
+        arg(2, Best, Tree0),
+        Tree0 \== none,
+        seed_tree_(P, Tree0, Tree)
     ).
 
+% seed_tree_(+P, +Best, -Tree): the answer; the seed of dp_seed_/2, if no
+% tree beat it, made minimal and put in order now.  (With M = 0 a valid
+% set's probability is at most that of its minimal subsets, so an
+% unminimised seed is a safe tree to beat: every tree better than it is
+% still searched, and if none is found its minimal subset, at least as
+% good, is the best.)
+seed_tree_(_, Tree, Tree) :-
+    Tree = tree(_, _, _), !.
+seed_tree_(P, seed(Us0, Minimal), tree(Order, Prob, Human)) :-
+    (   Minimal == true -> Us = Us0 ; minimise_(P, Us0, Us) ),
+    p_graph(P, G),
+    g_info(G, Info),
+    p_avail(P, A),
+    p_goal_keys(P, GKs),
+    seed_order_(Us, GKs, Info, A, Order),
+    findall(U-(R-H), ( member(U, Us), get_assoc(U, Info, u(_, _, R, H)) ), Pairs),
+    list_to_assoc(Pairs, C),
+    p_m(P, M),
+    prob_(C, Order, M, Prob, Human).
+
+% dp_seed_(+P, -Seed): seed(Units), a valid set of units to beat, read off
+% Knuth's pass in time proportional to the tree: from the goal key of the
+% best estimate, each needed key takes its first producer (the best
+% estimate), whose inputs have smaller derivations (so no cycle); Units
+% in an executable order, not yet minimal (seed_tree_/3).
+% (Greedy's tree served before; Algorithm 2 wanders over much of a large
+% FOON before it finds one.)
+dp_seed_(P, seed(Units1)) :-
+    p_graph(P, G),
+    g_prod(G, Prod),
+    g_info(G, Info),
+    g_derivable(G, D),
+    p_avail(P, A),
+    p_goal_keys(P, GKs),
+    findall(k(NE, Z, K), ( member(K, GKs), get_assoc(K, D, pv(E, Z)), NE is -E ), Ks),
+    msort(Ks, [k(_, _, GK)|_]),
+    empty_assoc(E0),
+    dp_units_([GK], Prod, Info, A, E0, E0, Chosen),
+    assoc_to_keys(Chosen, Units0),
+    % an executable order: a unit's inputs have smaller derivations
+    findall(Z-U, ( member(U, Units0),
+                   get_assoc(U, Info, u(In, _, _, _)),
+                   foldl(input_size_(A, D), In, 1, Z) ), ZUs0),
+    keysort(ZUs0, ZUs),
+    pairs_values(ZUs, Units1).
+
+% seed_order_(+Units, +GKs, +Info, +A, -Order): the order gen_/9 gives a
+% tree: the post-order of its supplier graph from the goal, each needed
+% key supplied by its first maker in Units (an executable order)
+seed_order_(Units, GKs, Info, A, Order) :-
+    empty_assoc(E),
+    foldl(seed_maker_(Info), Units, E, Makers),
+    (   member(GK, GKs), get_assoc(GK, Makers, G0) -> true ),
+    empty_assoc(S0),
+    add_edge_(goal, G0, S0, S1),
+    foldl(seed_edges_(Info, A, Makers), Units, S1, S),
+    order_(S, Order0),
+    (   length(Units, N), length(Order0, N),
+        empty_assoc(M0),
+        foldl(fires_then_(Info, A), Order0, M0, _)
+    ->  Order = Order0
+    ;   firing_order_(Units, Info, A, Order)     % a first maker after its consumer
+    ).
+
+fires_then_(Info, A, U, M0, M) :-
+    fires_(Info, A, M0, U),
+    made_(Info, U, M0, M).
+
+seed_maker_(Info, U, M0, M) :-
+    get_assoc(U, Info, u(_, Out, _, _)),
+    foldl(first_key_(U), Out, M0, M).
+
+seed_edges_(Info, A, Makers, U, S0, S) :-
+    get_assoc(U, Info, u(In, _, _, _)),
+    foldl(seed_edge_(A, Makers, U), In, S0, S).
+
+seed_edge_(A, Makers, U, K, S0, S) :-
+    (   \+ get_assoc(K, A, _),
+        get_assoc(K, Makers, W)
+    ->  add_edge_(U, W, S0, S)
+    ;   S = S0
+    ).
+
+input_size_(A, D, K, Z0, Z) :-
+    (   get_assoc(K, A, _) -> Z = Z0
+    ;   get_assoc(K, D, pv(_, ZK)) -> Z is Z0 + ZK
+    ;   Z = Z0
+    ).
+
+dp_units_([], _, _, _, _, C, C).
+dp_units_([K|Ks], Prod, Info, A, Seen, C0, C) :-
+    (   ( get_assoc(K, A, _) ; get_assoc(K, Seen, _) )
+    ->  dp_units_(Ks, Prod, Info, A, Seen, C0, C)
+    ;   put_assoc(K, Seen, t, Seen1),
+        get_assoc(K, Prod, [U|_]),
+        (   get_assoc(U, C0, _)
+        ->  dp_units_(Ks, Prod, Info, A, Seen1, C0, C)
+        ;   put_assoc(U, C0, t, C1),
+            get_assoc(U, Info, u(In, _, _, _)),
+            append(In, Ks, Ks1),
+            dp_units_(Ks1, Prod, Info, A, Seen1, C1, C)
+        )
+    ).
+
+seed_best_(P, seed(Units, Minimal), best(Prob, seed(Units, Minimal))) :- !,
+    seed_best_(P, tree(Units, _, _), best(Prob, _)).
 seed_best_(P, tree(Units, _, _), best(Prob, tree(Units, Prob, Human))) :-
     Units \== [],
     p_graph(P, G),
@@ -2227,14 +2005,6 @@ union_sets_(A, B, U) :-
 
 to_ordset_(0, []) :- !.
 to_ordset_(S, S).
-
-max_rate_([], _, 0.0).
-max_rate_([U|Us], Info, Rho) :-
-    foldl(max_rate_step_(Info), [U|Us], 0.0, Rho).
-
-max_rate_step_(Info, X, R0, R) :-
-    get_assoc(X, Info, u(_, _, RX, _)),
-    R is max(R0, RX).
 
 % best_product_(+RHs, +M, -P): the product with up to M factors taken
 % from the human rate instead of the robot rate, chosen at best
@@ -2350,15 +2120,15 @@ greedy_loop_(P, Queue, Made, Fired0, Links, Idle, Fired) :-
 greedy_solvable_(P) :-
     p_graph(P, none),
     !,
-    P = p(Level, GKs, Avail0, _, _, Lim, Items, Matcher, Index, Robot-Human, Gen),
+    P = p(Level, GKs, Avail0, _, _, Lim, Items, Matcher, Index, Robot-Human, LV),
     (   Matcher == exact
-    ->  derivable_(Gen, Index, Items, Avail0, _, Made),
+    ->  lv_derivable_(LV, Index, _, Made),
         member(K, GKs),
         ( get_assoc(K, Avail0, _) ; ord_memberchk(K, Made) ),
         !
     ;   build_graph_(gctx(Level, Robot, Human, Matcher, Items, GKs, Lim, Index),
                      inf, Avail0, Avail, Graph),
-        p_solvable(p(Level, GKs, Avail, Graph, 0, Lim, Items, Matcher, Index, Robot-Human, Gen))
+        p_solvable(p(Level, GKs, Avail, Graph, 0, Lim, Items, Matcher, Index, Robot-Human, LV))
     ).
 greedy_solvable_(P) :-
     p_solvable(P).
@@ -2455,37 +2225,81 @@ needed_(First, Info, A, [U|Us], V0, V) :-
     ).
 
 % minimise_(+P, +Units, -Minimal): leave out redundant units, last first
+% (removable_/3's test, with the makers and consumers of every key counted
+% once and kept up to date, so that a unit that alone makes a needed key
+% is kept without a look at the others)
 minimise_(P, Units, Minimal) :-
+    p_graph(P, G),
+    g_info(G, Info),
+    p_avail(P, A),
+    p_goal_keys(P, GKs),
+    empty_assoc(E),
+    foldl(count_unit_(Info, 1), Units, E-E, Counts),
     reverse(Units, Rev),
-    foldl(drop_if_redundant_(P), Rev, Units, Minimal).
+    foldl(drop_if_redundant_(Info, A, GKs), Rev, Units-Counts, Minimal-_).
 
-drop_if_redundant_(P, U, Us0, Us) :-
-    (   removable_(P, U, Us0)
-    ->  subtract(Us0, [U], Us)
-    ;   Us = Us0
+drop_if_redundant_(Info, A, GKs, U, Us0-C0, Us-C) :-
+    (   get_assoc(U, Info, u(In, Out, _, _)),
+        forall(member(K, Out), other_maker_or_unneeded_(K, In, A, GKs, C0)),
+        subtract(Us0, [U], Rest),
+        valid_(Rest, Info, A, GKs)
+    ->  Us = Rest,
+        count_unit_(Info, -1, U, C0, C)
+    ;   Us = Us0, C = C0
     ).
+
+other_maker_or_unneeded_(K, In, A, GKs, Makers-Consumers) :-
+    (   get_assoc(K, A, _)
+    ->  true
+    ;   get_assoc(K, Makers, NM), NM > 1
+    ->  true
+    ;   \+ memberchk(K, GKs),
+        (   get_assoc(K, Consumers, NC) -> true ; NC = 0 ),
+        (   memberchk(K, In) -> NC =:= 1 ; NC =:= 0 )
+    ).
+
+count_unit_(Info, D, U, M0-C0, M-C) :-
+    get_assoc(U, Info, u(In, Out, _, _)),
+    foldl(add_count_(D), Out, M0, M),
+    foldl(add_count_(D), In, C0, C).
+
+add_count_(D, K, A0, A) :-
+    (   get_assoc(K, A0, N0) -> N is N0 + D ; N = D ),
+    put_assoc(K, A0, N, A).
 
 % -------------------------------------------------------------------
 % Missing items: the same search with missing leaves allowed
 %
 % mgen_(+P, +Missable, +Needs, +C0, +S0, +O0, +Miss0, +Top, -C, -Miss)
 
-missing_(P, Alternatives) :-
+% missing_(+P, +Top, -Alternatives): Top, top(Kept, Start, Fallback), holds
+% the candidates kept so far (and a set read off Knuth's pass), so that an
+% explanation cut off by its budget still gives what it found
+missing_(P, Top, Alternatives) :-
     p_graph(P, G),
     g_all_prod(G, AllProd),
     g_info(G, Info),
     p_avail(P, A),
     % leaves: needed keys that no unit makes
-    assoc_to_list(AllProd, KPs),
-    findall(K-1, member(K-[], KPs), Leaves),
-    list_to_assoc(Leaves, Missable0),
     p_goal_keys(P, GKs),
-    relax_(A, AllProd, Info, GKs, Missable0, Missable, Relaxed, Derivable),
-    missing_producers_(AllProd, Info, Relaxed, Derivable, MProd),
+    (   g_whole(G, explain(Rounds))     % the kitchen's rounds (explain_graph_/6)
+    ->  select_round_(Rounds, A, AllProd, Info, GKs, r(Missable, Relaxed, Derivable, MProd))
+    ;   % leaves: needed keys that no unit makes
+        assoc_to_list(AllProd, KPs),
+        findall(K-1, member(K-[], KPs), Leaves),
+        list_to_assoc(Leaves, Missable0),
+        relax_(A, AllProd, Info, GKs, Missable0, Missable, Relaxed, Derivable),
+        missing_producers_(AllProd, Info, Relaxed, Derivable, MProd)
+    ),
+    (   dp_missing_(P, MProd, Missable, Relaxed, Derivable, Fallback, Cand)
+    ->  nb_setarg(3, Top, Fallback),
+        nb_setarg(1, Top, [Cand])       % the set to beat: the search cuts larger ones
+    ;   true
+    ),
     empty_assoc(E),
     p_lim(P, Lim),
     arg(4, Lim, Start),
-    Top = top([], Start),
+    nb_setarg(2, Top, Start),
     catch(( member(GK, GKs),
             mgen_(P, MProd, Missable, [need(goal, GK)], E, E, o(E, E), E, Top, C, S, Miss),
             keep_candidate_(C, S, Miss, Top),
@@ -2495,7 +2309,62 @@ missing_(P, Alternatives) :-
           error(query_limit(_, _), _),
           true),
     arg(1, Top, Kept),
-    sort_candidates_(Kept, Alternatives).
+    (   Kept == [],
+        arg(3, Top, Fallback1),
+        Fallback1 \== none
+    ->  Alternatives = [Fallback1]     % the search's steps ran out first
+    ;   sort_candidates_(Kept, Alternatives)
+    ).
+
+% dp_missing_(+P, +MProd, +Missable, +Relaxed, +Derivable, -Nodes, -Cand): one set
+% of missing objects read off Knuth's pass (Mode miss) in time
+% proportional to the tree: from the goal key of the fewest missing
+% objects, each needed key is missing (if missable) or takes its first
+% producer (the fewest missing objects); checked to make the goal
+% (a shared object counted once may make the set smaller than the pass's
+% estimate, never invalid; the check guards against ties that close a
+% cycle); Cand is it as a candidate of keep_candidate_/4.  Fails if no goal key can be made even with missing objects.
+dp_missing_(P, MProd, Missable, Relaxed, Derivable, Nodes, Cand) :-
+    p_goal_keys(P, GKs),
+    p_avail(P, A),
+    p_graph(P, G),
+    g_info(G, Info),
+    findall(V-K, ( member(K, GKs),
+                   ( get_assoc(K, Derivable, V) ; get_assoc(K, Relaxed, V), number(V) ) ),
+            VKs0),
+    keysort(VKs0, [_-GK|_]),
+    empty_assoc(E),
+    dp_miss_([goal-GK], MProd, Missable, A, Info, E, E, Units, E, Miss),
+    assoc_to_keys(Units, Us),
+    assoc_to_list(Miss, MissPairs),
+    foldl([K-_, X0, X]>>put_assoc(K, X0, kitchen, X), MissPairs, A, A1),
+    valid_(Us, Info, A1, GKs),
+    findall(N, ( member(K-Cons, MissPairs), miss_node_(P, Cons, K, N) ), Nodes),
+    pairs_keys(MissPairs, Ks),
+    length(Ks, NK),
+    firing_order_(Us, Info, A1, Order),
+    findall(U-(R-H), ( member(U, Us), get_assoc(U, Info, u(_, _, R, H)) ), RHs),
+    list_to_assoc(RHs, C),
+    prob_(C, Order, 0, Prob, _),
+    NProb is -Prob,
+    Cand = cand(NK, Ks, NProb, Nodes-Order).
+
+dp_miss_([], _, _, _, _, _, U, U, M, M).
+dp_miss_([Cons-K|Ks], MProd, Missable, A, Info, Seen, U0, U, M0, M) :-
+    (   ( get_assoc(K, A, _) ; get_assoc(K, Seen, _) )
+    ->  dp_miss_(Ks, MProd, Missable, A, Info, Seen, U0, U, M0, M)
+    ;   put_assoc(K, Seen, t, Seen1),
+        (   get_assoc(K, Missable, _)
+        ->  put_assoc(K, M0, Cons, M1),
+            dp_miss_(Ks, MProd, Missable, A, Info, Seen1, U0, U, M1, M)
+        ;   get_assoc(K, MProd, [W|_]),
+            put_assoc(W, U0, t, U1),
+            get_assoc(W, Info, u(In, _, _, _)),
+            findall(W-I, member(I, In), New),
+            append(New, Ks, Ks1),
+            dp_miss_(Ks1, MProd, Missable, A, Info, Seen1, U1, U, M0, M)
+        )
+    ).
 
 % relax_(+A, +AllProd, +Info, +GKs, +Missable0, -Missable, -Relaxed, -Derivable)
 %
@@ -2511,25 +2380,38 @@ relax_(A, AllProd, Info, GKs, M0, M, Relaxed, D) :-
     knuth_(miss, Relaxed0, AllProd, Info, D0, Unset),
     (   ( member(K, GKs), ( get_assoc(K, Relaxed0, _) ; get_assoc(K, D0, _) ) )
     ->  M = M0, Relaxed = Relaxed0, D = D0
-    ;   findall(X-Y, ( member(X, Unset),
-                       get_assoc(X, AllProd, Us),
-                       member(U, Us),
-                       get_assoc(U, Info, u(In, _, _, _)),
-                       member(Y, In),
-                       memberchk(Y, Unset) ), Edges),
-        vertices_edges_to_ugraph(Unset, Edges, Graph),
-        findall(X-1, ( member(X, Unset),
-                       neighbours(X, Graph, Ns),
-                       member(Y, Ns),
-                       reachable(Y, Graph, R),
-                       memberchk(X, R) ), New0),
-        sort(New0, New),
+    ;   cycle_keys_(Unset, AllProd, Info, New0),
+        exclude(pair_in_assoc_(M0), New0, New),   % a round that adds none ends
         (   New == []
         ->  M = M0, Relaxed = Relaxed0, D = D0
         ;   foldl([X-V, B0, B]>>put_assoc(X, B0, V, B), New, M0, M1),
             relax_(A, AllProd, Info, GKs, M1, M, Relaxed, D)
         )
     ).
+
+% cycle_keys_(+Unset, +AllProd, +Info, -New): Key-1 for the keys of Unset
+% on a cycle of Unset keys (a key's edges go to its producers' inputs):
+% those of a strongly connected component of more than one key, or with
+% an edge to itself (one pass, linear; was a reachability search per key)
+cycle_keys_(Unset0, AllProd, Info, New) :-
+    sort(Unset0, Unset),
+    findall(X-Y, ( member(X, Unset),
+                   get_assoc(X, AllProd, Us),
+                   member(U, Us),
+                   get_assoc(U, Info, u(In, _, _, _)),
+                   member(Y, In),
+                   ord_memberchk(Y, Unset) ), Edges),
+    vertices_edges_to_ugraph(Unset, Edges, Graph),
+    list_to_assoc(Graph, Succ),
+    sccs_(Unset, Succ, SCCs),
+    findall(X-1, ( member(C, SCCs),
+                   (   C = [_, _|_] -> member(X, C)
+                   ;   C = [X], get_assoc(X, Succ, Ns), ord_memberchk(X, Ns)
+                   ) ), New0),
+    sort(New0, New).
+
+pair_in_assoc_(Assoc, K-_) :-
+    get_assoc(K, Assoc, _).
 
 put_all_(A, B0, B) :-
     assoc_to_list(A, Ps),
@@ -2564,7 +2446,8 @@ mgen_(P, MProd, Missable, Needs0, C0, S0, O0, Miss0, Top, C, S, Miss) :-
     tick_(Lim),
     arg(4, Lim, Count),
     arg(2, Top, Start),
-    Count - Start < 2000,
+    current_prolog_flag(foonlogic_missing_max_steps, MaxSteps),
+    Count - Start < MaxSteps,
     O0 = o(_, Assign),
     (   get_assoc(K, A, _)
     ->  mgen_(P, MProd, Missable, Needs, C0, S0, O0, Miss0, Top, C, S, Miss)
@@ -2604,7 +2487,7 @@ miss_node_(P, Cons, Id, Node) :-
 % once a candidate is kept, only candidates missing no more objects than
 % the best one, and no superset of a kept set, are of interest (missing
 % sets only grow along a branch)
-miss_bound_ok_(Miss, top(Kept, _)) :-
+miss_bound_ok_(Miss, top(Kept, _, _)) :-
     (   Kept == []
     ->  true
     ;   Kept = [cand(Best, _, _, _)|_],

@@ -127,8 +127,13 @@ query_args_(Args, Goal, Kitchen, Options) :-
     option_arg_(Args, max_depth, inf, D),
     (   get_dict(method, Args, M0), M0 \== null -> atom_string(Method, M0) ; Method = optimal ),
     (   get_dict(explain, Args, false) -> Explain = false ; Explain = true ),
+    (   get_dict(explain_timeout, Args, ET0), ET0 \== null
+    ->  ( ET0 == "inf" -> ET = inf ; ET = ET0 ),
+        Extra = [explain_timeout(ET)]
+    ;   Extra = []
+    ),
     Options = [level(Level), human_steps(M), robot(Robot), human(Human),
-               timeout(T), max_depth(D), method(Method), explain(Explain)].
+               timeout(T), max_depth(D), method(Method), explain(Explain)|Extra].
 
 % Kitchens are sent once: `kitchen_put` keeps the items under an id (a
 % digest of their JSON, made by Python) in the current store, and queries
@@ -154,12 +159,43 @@ kitchen_arg_(Args, Kitchen) :-
     (   get_dict(kitchen_id, Args, Id0), Id0 \== null
     ->  atom_string(Id, Id0),
         current_store(S),
-        (   kitchen_slot_(S, Id, Var), nb_current(Var, Items)
+        (   prepared_kitchen_(S, Id, Handle)
+        ->  Kitchen = Handle
+        ;   kitchen_slot_(S, Id, Var), nb_current(Var, Items)
         ->  Kitchen = Items
         ;   existence_error(kitchen_id, Id)
         )
     ;   maplist(dict_item_, Args.kitchen, Kitchen)
     ).
+
+% Prepared kitchens (KnowledgeBase.kitchen): `kitchen_prepare` matches
+% the items against the store's FOON and builds their graph once
+% (kitchen_prepare/3), and replies with an id that queries name in
+% `kitchen_id`, and the positions of the items that stand for no FOON
+% object; `kitchen_drop` forgets kitchens by id.
+:- dynamic prepared_kitchen_/3.        % Store, Id, foon_kitchen(N)
+
+py_api:endpoint(kitchen_prepare, Args, _{id: Id, unmatched: Unmatched}) :-
+    maplist(dict_item_, Args.kitchen, Items),
+    option_arg_(Args, level, 3, Level),
+    profile_arg_(Args, robot, Robot),
+    profile_arg_(Args, human, Human),
+    option_arg_(Args, timeout, inf, T),
+    kitchen_prepare(Items, Handle, [level(Level), robot(Robot), human(Human), timeout(T)]),
+    Handle = foon_kitchen(N),
+    format(atom(Id), 'prepared-~w', [N]),
+    current_store(S),
+    assertz(prepared_kitchen_(S, Id, Handle)),
+    kitchen_unmatched_positions(Handle, Level, Unmatched).
+py_api:endpoint(kitchen_unmatched, Args, Unmatched) :-
+    kitchen_arg_(Args, Kitchen),
+    option_arg_(Args, level, 3, Level),
+    kitchen_unmatched_positions(Kitchen, Level, Unmatched).
+py_api:endpoint(kitchen_drop, Args, true) :-
+    current_store(S),
+    forall(( member(Id0, Args.ids), atom_string(Id, Id0),
+             retract(prepared_kitchen_(S, Id, Handle)) ),
+           kitchen_drop(Handle)).
 
 option_arg_(Args, Key, Default, Value) :-
     (   get_dict(Key, Args, V), V \== null -> Value = V ; Value = Default ).
@@ -199,11 +235,32 @@ step_json_(HP, step(U, Motion, Pf, Rate, R), _{unit: U, motion: Motion, inputs: 
                                                 outputs: Outs, success_rate: Rate,
                                                 robot_rate: R, human_rate: H,
                                                 performer: Pf, active: Act}) :-
-    unit_inputs(U, In), maplist(node_dict, In, Ins),
-    unit_outputs(U, Out), maplist(node_dict, Out, Outs),
-    unit_human_rate(HP, U, H),
-    active_nodes_(U, Active),
-    maplist(node_dict, Active, Act).
+    unit_parts_(U, Ins, Outs, Act),
+    unit_human_rate(HP, U, H).
+
+% unit_parts_(+U, -Ins, -Outs, -Act): the JSON of a unit's objects, made
+% once per unit and load (a warm query's tree costs its search, not the
+% conversion of the same units again); kept per store until its level
+% index changes (a load)
+:- dynamic unit_parts_cache_/5, unit_parts_gen_/2.   % Store, U, ...; Store, Gen
+
+unit_parts_(U, Ins, Outs, Act) :-
+    current_store(S),
+    foon_retrieval:level_index_(3, Gen, _),
+    (   unit_parts_gen_(S, Gen0), Gen0 == Gen
+    ->  true
+    ;   retractall(unit_parts_cache_(S, _, _, _, _)),
+        retractall(unit_parts_gen_(S, _)),
+        assertz(unit_parts_gen_(S, Gen))
+    ),
+    (   unit_parts_cache_(S, U, Ins0, Outs0, Act0)
+    ->  Ins = Ins0, Outs = Outs0, Act = Act0
+    ;   unit_inputs(U, In), maplist(node_dict, In, Ins),
+        unit_outputs(U, Out), maplist(node_dict, Out, Outs),
+        active_nodes_(U, Active),
+        maplist(node_dict, Active, Act),
+        assertz(unit_parts_cache_(S, U, Ins, Outs, Act))
+    ).
 
 % the objects of unit U in motion: inputs, then outputs that are no input
 active_nodes_(U, Nodes) :-
@@ -222,12 +279,21 @@ use_json_(use(Needed, Have, Note), _{needed: N, have: H, note: NoteText}) :-
 failure_json_(Goal, Options, Method, Result, Reply) :-
     option(level(Level), Options, 3),
     option(human_steps(M), Options, 0),
-    goal_nodes(Goal, Level, [Node|_]),
+    (   Level =:= 3, Goal = node(L, Ss0, Is0)
+    ->  sort(Ss0, Ss), sort(Is0, Is),   % the one FOON object it matches (it was found)
+        Node = node(L, Ss, Is)
+    ;   goal_nodes(Goal, Level, [Node|_])
+    ),
     node_dict(Node, GD0),
     goal_dict_(Goal, GD0, GD),
     (   Result = human_steps(Max)
-    ->  Reason = human_steps, Alts = [], Flat = []
-    ;   Result = missing(Alts0),
+    ->  Reason = human_steps, Alts = [], Flat = [], Note = ""
+    ;   (   Result = missing(Alts0, cut_off(S))
+        ->  format(string(Note), "the search for what the kitchen lacks was cut off after \c
+                                  ~w s (its share of the time limit): the sets given are \c
+                                  what it found by then, perhaps not the smallest", [S])
+        ;   Result = missing(Alts0), Note = ""
+        ),
         maplist(maplist(node_dict), Alts0, Alts),
         flatten_alts_(Alts0, Flat1),
         maplist(node_dict, Flat1, Flat),
@@ -236,7 +302,7 @@ failure_json_(Goal, Options, Method, Result, Reply) :-
     Reply = _{found: false, goal: GD, units: [], success_probability: 0.0,
               human_steps: M, missing: Flat, missing_alternatives: Alts,
               level: Level, method: Method, reason: Reason, max_units: Max,
-              substitutions: []}.
+              substitutions: [], note: Note}.
 
 % the goal as asked (canonical) for a node, the matched FOON object for a
 % course-form goal

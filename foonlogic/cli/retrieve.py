@@ -178,7 +178,10 @@ def _load(args):
     human = load_profile(kb, args.human, name="human") if args.human else None
     goals = resolve_goals(kb, goal_file, level=args.level)  # unknown goals fail before output
     args.unmatched_kitchen = check_kitchen(args, kb, kitchen_file)
-    return kb, goals, goal_file.is_list, list(kitchen_file.items), robot, human
+    # matched, passed over and made into a graph once for every goal
+    kitchen = kb.kitchen(list(kitchen_file.items), level=args.level, robot=robot, human=human,
+                         timeout=getattr(args, "timeout", None) or 10)
+    return kb, goals, goal_file.is_list, kitchen, robot, human
 
 
 def _progress(n: int, desc: str):
