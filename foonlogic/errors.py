@@ -80,7 +80,20 @@ class UnknownLabelError(FoonError):
 
 
 class QueryLimitError(FoonError):
-    """A query ran past its time or depth limit."""
+    """A query ran past its time or depth limit.
+
+    Attributes
+    ----------
+    limit : str or None
+        ``"time"`` or ``"depth"`` when known.
+    value : float or None
+        The limit: seconds for ``time``, units for ``depth``.
+    """
+
+    def __init__(self, message: str, limit: str | None = None, value: float | None = None):
+        self.limit = limit
+        self.value = value
+        super().__init__(message)
 
 
 class EngineError(FoonError):

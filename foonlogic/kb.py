@@ -45,8 +45,13 @@ _counter = itertools.count(1)
 
 
 def default_kb_paths() -> list[Path]:
-    """The FOON files used when a command gets no FOON path."""
-    return [EXAMPLES]
+    """The default knowledge base: every bundled example FOON file.
+
+    The FOON files of ``kb/examples/`` and of ``kb/examples/weighted/``
+    (the weighted FOONs of chapter 7), used by every command that is given
+    no FOON path, and by ``foonlogic prolog`` and ``foonlogic run``.
+    """
+    return [EXAMPLES, EXAMPLES / "weighted"]
 
 
 @dataclass(frozen=True)

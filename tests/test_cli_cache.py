@@ -154,7 +154,7 @@ def test_every_command_with_foon_has_the_cache_options():
     def walk(p):
         nonlocal seen
         opts = {o for a in p._actions for o in a.option_strings}
-        if "--foon" in opts:
+        if "--foon" in opts and not p.prog.endswith(" prolog"):   # swipl loads, never a cache
             seen += 1
             assert {"--cache", "--no-cache"} <= opts, p.prog
         for a in p._actions:

@@ -60,8 +60,8 @@ def test_stats_default_is_the_examples(capsys):
     code, out, _ = _run(capsys, "stats", "--json")
     assert code == 0
     data = json.loads(out)
-    assert data["files"] == len(list(EXAMPLES.glob("*.txt")))
-    assert data["levels"] == _figures([EXAMPLES])
+    assert data["files"] == len(list(EXAMPLES.glob("*.txt"))) + len(list(EXAMPLES.glob("weighted/*.txt")))
+    assert data["levels"] == _figures([EXAMPLES, EXAMPLES / "weighted"])
 
 
 def test_stats_table(capsys, fixtures_dir):

@@ -571,7 +571,7 @@ def test_ctrl_c_mid_plan_leaves_a_valid_recording(workdir, capsys, monkeypatch):
     assert f"the recording of this run is at {path.relative_to(workdir)}" in err
     assert rrd_verify(path).returncode == 0
     back = read_recording(path).report
-    assert back.status == "interrupted" and back.reason == "KeyboardInterrupt"
+    assert back.status == "interrupted" and back.reason == "interrupted by the user (Ctrl-C)"
     assert [s.outcome for s in back.steps][-1] == "interrupted"
 
 

@@ -16,6 +16,7 @@ import sys
 
 from ..errors import FoonError
 from .common import CommandError, report_error
+from .progress import set_quiet
 
 __all__ = ["main", "build_parser", "COMMAND_MODULES"]
 
@@ -26,7 +27,21 @@ COMMAND_MODULES = [
     "generalize",
     "analyze",
     "motion",
+    "completion",
 ]
+
+_QUIET_HELP = "show no progress bars (they are shown only on a terminal anyway)"
+
+
+def version_text() -> str:
+    """What ``foonlogic --version`` prints: the package's version and its Python."""
+    from importlib import metadata
+
+    try:
+        version = metadata.version("foonlogic")
+    except metadata.PackageNotFoundError:
+        version = "unknown (not installed)"
+    return f"foonlogic {version} (Python {sys.version.split()[0]})"
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -35,12 +50,32 @@ def build_parser() -> argparse.ArgumentParser:
         prog="foonlogic",
         description="A logical knowledge base for robot task planning built on FOON "
                     "(the functional object-oriented network).",
+        epilog="Commands that read FOON files and are given none use the bundled examples "
+               "(kb/examples/ and kb/examples/weighted/). Progress bars go to stderr, only on "
+               "a terminal; -q/--quiet turns them off. Conventions: docs/cli.md.",
     )
+    parser.add_argument("--version", action="version", version=version_text(),
+                        help="print the version of foonlogic and exit")
+    parser.add_argument("-q", "--quiet", action="store_true", default=False, help=_QUIET_HELP)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
     for name in COMMAND_MODULES:
         importlib.import_module(f"{__name__}.{name}").register(sub)
+    for command in _leaf_parsers(parser):
+        if command is not parser and "--quiet" not in command._option_string_actions:
+            # SUPPRESS: a command's default must not undo `foonlogic --quiet COMMAND`
+            command.add_argument("-q", "--quiet", action="store_true", default=argparse.SUPPRESS,
+                                 help=_QUIET_HELP)
     return parser
+
+
+def _leaf_parsers(parser: argparse.ArgumentParser):
+    """``parser`` and every (sub)command parser under it."""
+    yield parser
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for child in dict.fromkeys(action.choices.values()):
+                yield from _leaf_parsers(child)
 
 
 class _StderrHandler(logging.Handler):
@@ -61,6 +96,19 @@ def _log_to_stderr() -> None:
         logger.addHandler(_StderrHandler(logging.WARNING))
 
 
+def _complete(parser: argparse.ArgumentParser) -> None:
+    """Answer a shell's completion request (``foonlogic completion``), if this is one; else nothing."""
+    import os
+
+    if "_ARGCOMPLETE" not in os.environ:
+        return
+    try:
+        import argcomplete
+    except ImportError:
+        return
+    argcomplete.autocomplete(parser)
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; returns the exit status."""
     argv = list(sys.argv[1:] if argv is None else argv)
@@ -70,15 +118,17 @@ def main(argv: list[str] | None = None) -> int:
         cut = argv.index("--")
         argv, passthrough = argv[:cut], argv[cut + 1:]
     parser = build_parser()
+    _complete(parser)
     args = parser.parse_args(argv)
     args.passthrough = passthrough
+    set_quiet(bool(getattr(args, "quiet", False)))
     try:
         return int(args.func(args) or 0)
     except (FoonError, CommandError) as exc:
         report_error(exc)
         return 1
     except KeyboardInterrupt:
-        print("interrupted", file=sys.stderr)
+        print("foonlogic: interrupted", file=sys.stderr)
         return 130
     except BrokenPipeError:
         return 0

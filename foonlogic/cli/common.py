@@ -24,13 +24,17 @@ import sys
 from pathlib import Path
 from typing import Any, Iterable
 
-from ..errors import FoonSyntaxError
+from ..errors import FoonSyntaxError, QueryLimitError
 from ..kb import KnowledgeBase, default_kb_paths
-from .progress import file_progress
+from .progress import LoadProgress
 
 __all__ = ["CommandError", "report_error", "add_foon_option", "add_cache_options", "open_kb",
-           "print_json", "foon_paths", "default_cache_dir", "cache_file", "ready_cache_dir",
-           "load_cached", "CACHE_ENV"]
+           "print_json", "foon_paths", "add_foon_paths", "given_paths", "default_cache_dir", "cache_file", "ready_cache_dir",
+           "load_cached", "load_files", "warn_deprecated", "add_deprecated_alias", "CACHE_ENV", "DEFAULT_KB_HELP"]
+
+DEFAULT_KB_HELP = ("default: the bundled examples, every FOON file of kb/examples/ and "
+                   "kb/examples/weighted/ (the same knowledge base for every command)")
+"""How every ``--help`` states the default knowledge base."""
 
 CACHE_ENV = "FOONLOGIC_CACHE_DIR"
 """The environment variable naming the default cache folder."""
@@ -46,8 +50,40 @@ def report_error(exc: BaseException) -> None:
         print(f"foonlogic: error: {exc.path}:{exc.line}: {exc.reason}", file=sys.stderr)
         if exc.text.strip():                # an empty file has no line to show
             print(f"    {exc.text}", file=sys.stderr)
+    elif isinstance(exc, QueryLimitError) and exc.limit == "time":
+        print(f"foonlogic: error: {exc}; give more time with --timeout SECONDS", file=sys.stderr)
     else:
         print(f"foonlogic: error: {exc}", file=sys.stderr)
+
+
+def warn_deprecated(old: str, new: str) -> None:
+    """Say on stderr that the spelling ``old`` still works in this release only; ``new`` replaces it."""
+    print(f"foonlogic: warning: {old} is deprecated and goes away in the next release; "
+          f"use {new}", file=sys.stderr)
+
+
+class _DeprecatedStore(argparse.Action):
+    """Stores like ``store`` (or ``store_const``) and warns that the option is deprecated."""
+
+    def __init__(self, option_strings, dest, replacement: str = "", const=None, nargs=None,
+                 **kwargs):
+        self.replacement = replacement
+        if const is not None:
+            nargs = 0
+        super().__init__(option_strings, dest, nargs=nargs, const=const, **kwargs)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        warn_deprecated(option_string, self.replacement)
+        setattr(namespace, self.dest, self.const if self.nargs == 0 else values)
+
+
+def add_deprecated_alias(parser, flag: str, dest: str, replacement: str, **kwargs) -> None:
+    """Keep the old option ``flag`` working into ``dest`` for one release, hidden from --help.
+
+    Giving it prints one warning naming ``replacement``.
+    """
+    parser.add_argument(flag, dest=dest, action=_DeprecatedStore, replacement=replacement,
+                        help=argparse.SUPPRESS, default=argparse.SUPPRESS, **kwargs)
 
 
 def default_cache_dir() -> Path | None:
@@ -68,16 +104,39 @@ def add_cache_options(parser: argparse.ArgumentParser) -> None:
                        help="read the FOON text even if $" + CACHE_ENV + " names a cache folder")
 
 
+def add_foon_paths(parser: argparse.ArgumentParser, *, required: bool = False) -> None:
+    """Add FOON paths both as ``PATH...`` arguments and as ``--foon PATH...``, and the cache options.
+
+    For commands whose only input is FOON files (stats, merge, prolog,
+    expand, generalize, experiment): the paths may be given positionally,
+    and ``--foon`` works too, as on every command that reads FOON files.
+    :func:`given_paths` joins the two.
+    """
+    parser.add_argument("paths", nargs="*", metavar="PATH",
+                        help="FOON files or folders (a folder means its *.txt files); "
+                             + ("at least one" if required else DEFAULT_KB_HELP))
+    parser.add_argument("--foon", nargs="+", metavar="PATH", default=None,
+                        help="more FOON files or folders, the same as PATH arguments (every "
+                             "command that reads FOON files takes --foon)")
+    add_cache_options(parser)
+
+
+def given_paths(args: argparse.Namespace) -> list[str] | None:
+    """The FOON paths of ``args``: its PATH arguments, then its ``--foon`` ones; None if neither."""
+    paths = list(getattr(args, "paths", None) or []) + list(getattr(args, "foon", None) or [])
+    return paths or None
+
+
 def add_foon_option(parser: argparse.ArgumentParser) -> None:
-    """Add ``--foon PATH...`` (default: the embedded example FOONs) and the cache options."""
+    """Add ``--foon PATH...`` (default: the default knowledge base) and the cache options."""
     parser.add_argument("--foon", nargs="+", metavar="PATH", default=None,
                         help="FOON files or folders (a folder means its *.txt files); "
-                             "default: the embedded examples in kb/examples/")
+                             + DEFAULT_KB_HELP)
     add_cache_options(parser)
 
 
 def foon_paths(values: Iterable[str] | None) -> list[Path]:
-    """The FOON paths a command works on (the embedded examples by default)."""
+    """The FOON paths a command works on (the default knowledge base: :data:`DEFAULT_KB_HELP`)."""
     return [Path(v) for v in values] if values else default_kb_paths()
 
 
@@ -112,7 +171,7 @@ def load_cached(kb: KnowledgeBase, paths: list[Path], cache_dir: Path) -> None:
 
 
 def open_kb(paths: Iterable[str] | None, cache_dir: Path | None = None) -> KnowledgeBase:
-    """A knowledge base loaded from ``paths`` (or the embedded examples).
+    """A knowledge base loaded from ``paths`` (or the default knowledge base, every bundled example).
 
     ``cache_dir`` is the compiled cache folder (``args.cache_dir``);
     ``None`` reads the text.
@@ -122,9 +181,14 @@ def open_kb(paths: Iterable[str] | None, cache_dir: Path | None = None) -> Knowl
     if cache_dir is not None:
         load_cached(kb, paths, cache_dir)
     else:
-        files = [Path(f) for p in paths for f in kb.files(p)]
-        kb.load_many(files, progress=file_progress(len(files)))
+        load_files(kb, [Path(f) for p in paths for f in kb.files(p)])
     return kb
+
+
+def load_files(kb: KnowledgeBase, files: list[Path], keep_going: bool = False):
+    """``kb.load_many(files)`` with the loading bar (bytes read; see :mod:`.progress`)."""
+    with LoadProgress(files) as bar:
+        return kb.load_many(files, keep_going=keep_going, progress=bar.step)
 
 
 def print_json(value: Any) -> None:

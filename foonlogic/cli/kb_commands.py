@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import argparse
 import json
 import os
 import shutil
@@ -11,9 +12,9 @@ from pathlib import Path
 from ..engine.base import ensure_swipl_on_path, kb_dir
 from ..errors import FoonError
 from ..kb import KnowledgeBase, LoadReport
-from .common import CommandError, add_cache_options, foon_paths, load_cached, print_json
+from .common import (DEFAULT_KB_HELP, CommandError, add_cache_options, add_foon_paths, foon_paths,
+                     given_paths, load_cached, load_files, print_json, warn_deprecated)
 from .argtypes import output_file
-from .progress import file_progress
 
 __all__ = ["register"]
 
@@ -24,14 +25,12 @@ def register(sub) -> None:
         description="Load FOON files and folders (a folder means its *.txt files, sorted), "
                     "merge them into one universal FOON and print, per hierarchy level, the "
                     "object nodes, motion nodes, total nodes and functional units.")
-    p.add_argument("paths", nargs="*", metavar="PATH",
-                   help="FOON files or folders (default: the embedded examples)")
+    add_foon_paths(p)
     p.add_argument("--json", action="store_true", help="print the figures as JSON")
     p.add_argument("--keep-going", action="store_true",
                    help="load every good file and report every bad one, each on stderr as "
                         "file:line: reason (and in the JSON with --json); exit status 1 if any "
                         "failed")
-    add_cache_options(p)
     p.set_defaults(func=cmd_stats)
 
     p = sub.add_parser(
@@ -39,14 +38,17 @@ def register(sub) -> None:
         description="Merge FOON files and folders into a universal FOON (duplicate units removed, "
                     "provenance kept) and write it in the id dialect. The output is written "
                     "atomically: a failed run leaves no partial file.")
-    p.add_argument("paths", nargs="+", metavar="PATH", help="FOON files or folders")
-    p.add_argument("-o", "--output", required=True, metavar="OUT.txt", type=output_file,
-                   help="the file to write")
-    p.add_argument("--json", metavar="OUT.json", default=None, type=output_file,
-                   help="also write the JSON export (schema: docs/formats.md)")
+    add_foon_paths(p, required=True)
+    p.add_argument("-o", "--output", required=True, action="append", metavar="OUT",
+                   type=output_file,
+                   help="a file to write, its format from its extension: OUT.json the JSON export "
+                        "(schema: docs/formats.md), any other name the FOON text in the id "
+                        "dialect; give -o twice for both")
+    p.add_argument("--json", nargs="?", action=_MergeJson, default=False, metavar="",
+                   help="print what was written as JSON (docs/schemas/merge.json); the old "
+                        "--json OUT.json still writes the export, with a warning (use -o OUT.json)")
     p.add_argument("--keep-going", action="store_true",
                    help="skip bad files (each is reported) instead of stopping at the first")
-    add_cache_options(p)
     p.set_defaults(func=cmd_merge)
 
     p = sub.add_parser(
@@ -55,7 +57,10 @@ def register(sub) -> None:
                     "in the default store. Arguments after -- go to swipl, so "
                     "`foonlogic prolog kb/examples -- -g \"foon_stats(3,S),print(S)\" -t halt` "
                     "runs non-interactively.")
-    p.add_argument("paths", nargs="*", metavar="PATH", help="FOON files or folders to load")
+    p.add_argument("paths", nargs="*", metavar="PATH",
+                   help="FOON files or folders to load; " + DEFAULT_KB_HELP)
+    p.add_argument("--foon", nargs="+", metavar="PATH", default=None,
+                   help="more FOON files or folders, the same as PATH arguments")
     p.epilog = "Everything after -- is passed to swipl unchanged."
     p.set_defaults(func=cmd_prolog)
 
@@ -69,8 +74,7 @@ def _load(paths, keep_going: bool, cache_dir: Path | None = None) -> tuple[Knowl
     files = []
     for path in foon_paths(paths):
         files.extend(kb.files(path) if keep_going is False else _files_or_report(kb, path))
-    report = kb.load_many([Path(f) for f in files], keep_going=keep_going,
-                          progress=file_progress(len(files)))
+    report = load_files(kb, [Path(f) for f in files], keep_going=keep_going)
     return kb, report
 
 
@@ -119,10 +123,9 @@ def _loaded_line(report: LoadReport) -> str:
 
 
 def cmd_stats(args) -> int:
-    kb, report = _load(args.paths, args.keep_going, args.cache_dir)
+    kb, report = _load(given_paths(args), args.keep_going, args.cache_dir)
     levels = {str(level): kb.stats(level).to_json() for level in (1, 2, 3)}
-    errors = [{"path": f.path, "line": f.line, "message": str(getattr(f.error, "reason", f.error))}
-              for f in report.failures]
+    errors = _errors(report)
     if args.json:
         print_json({"files": len(report.files), "unchanged": report.unchanged,
                     "levels": levels, "errors": errors})
@@ -136,24 +139,73 @@ def cmd_stats(args) -> int:
     return 1 if errors else 0
 
 
+class _MergeJson(argparse.Action):
+    """``merge --json`` is a switch; the old ``--json OUT.json`` still writes the export (warned).
+
+    A value that does not end in ``.json`` and exists is a FOON path the
+    switch was followed by (``merge --json kb/examples -o u.txt``).
+    """
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        if values is None:
+            namespace.json = True
+        elif values.lower().endswith(".json") or not os.path.exists(values):
+            warn_deprecated("merge --json OUT.json", "-o OUT.json (--json alone prints JSON)")
+            try:
+                path = output_file(values)
+            except argparse.ArgumentTypeError as exc:
+                raise argparse.ArgumentError(self, str(exc)) from None
+            namespace.output = [*(getattr(namespace, "output", None) or []), path]
+        else:
+            namespace.json = True
+            namespace.json_path_before = values
+
+
+def _merge_outputs(args) -> list[tuple[Path, str]]:
+    """The files ``merge`` writes, each with its format (``foon`` or ``json``)."""
+    outputs = list(args.output)
+    if getattr(args, "json_path_before", None):
+        args.paths = [args.json_path_before, *args.paths]
+    if not given_paths(args):
+        raise CommandError("merge needs at least one FOON file or folder")
+    written = [(Path(o), "json" if str(o).lower().endswith(".json") else "foon") for o in outputs]
+    seen = [str(p.resolve()) for p, _ in written]
+    if len(set(seen)) != len(seen):
+        raise CommandError("-o names the same file twice")
+    return written
+
+
 def cmd_merge(args) -> int:
-    kb, report = _load(args.paths, args.keep_going, args.cache_dir)
+    outputs = _merge_outputs(args)
+    kb, report = _load(given_paths(args), args.keep_going, args.cache_dir)
     _report_failures(report)
     if report.failures and not args.keep_going:
         return 1
-    kb.write(args.output)
-    if args.json:
-        kb.write_json(args.json)
+    for path, kind in outputs:
+        (kb.write_json if kind == "json" else kb.write)(path)
     s = kb.stats(3)
-    print(f"wrote {args.output}: {s.units} units from {len(report.files)} file(s)")
+    if args.json:
+        print_json({"outputs": [{"path": str(p), "format": kind} for p, kind in outputs],
+                    "units": s.units, "files": len(report.files),
+                    "errors": _errors(report)})
+    else:
+        for path, kind in outputs:
+            what = "the JSON export of" if kind == "json" else ""
+            print(f"wrote {path}: {what} {s.units} units from {len(report.files)} file(s)"
+                  .replace(":  ", ": "))
     return 1 if report.failures else 0
+
+
+def _errors(report: LoadReport) -> list[dict]:
+    return [{"path": f.path, "line": f.line, "message": str(getattr(f.error, "reason", f.error))}
+            for f in report.failures]
 
 
 def cmd_prolog(args) -> int:
     ensure_swipl_on_path()
     swipl = shutil.which("swipl")
     extra = list(getattr(args, "passthrough", []))
-    paths = [str(Path(p).absolute()) for p in args.paths]
+    paths = [str(Path(p).absolute()) for p in foon_paths(given_paths(args))]
     for p in paths:
         if not os.path.exists(p):
             raise CommandError(f"no such file or folder: {p}")

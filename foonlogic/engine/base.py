@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import logging
 import os
 import shutil
@@ -74,9 +75,28 @@ def error_from_dict(err: dict) -> Exception:
             return UnknownLabelError(what, tuple(err.get("nearest") or ()))
         if err.get("kind") == "foon_motion":
             return UnknownLabelError(what, tuple(err.get("nearest") or ()), kind="motion")
-    if kind in ("time_limit_exceeded", "query_limit", "resource_error") or "time_limit" in message:
-        return QueryLimitError(message)
+    if kind == "query_limit":
+        return _query_limit_error(err.get("formal", ""), message)
+    if kind in ("time_limit_exceeded", "resource_error") or "time_limit" in message:
+        return QueryLimitError(message.strip())
     return PrologError(message, str(kind), err)
+
+
+_QUERY_LIMIT = re.compile(r"query_limit\((time|depth),\s*([0-9.eE+-]+)\)")
+
+
+def _query_limit_error(formal: str, message: str) -> QueryLimitError:
+    """``query_limit(time, S)`` in words for a user, with no Prolog predicate or option names."""
+    found = _QUERY_LIMIT.fullmatch(formal.strip())
+    if not found:
+        return QueryLimitError(message.strip())
+    limit, value = found.group(1), float(found.group(2))
+    shown = f"{value:g}"
+    if limit == "time":
+        text = f"the task tree search took longer than its time limit of {shown} s"
+    else:
+        text = f"the task tree search went deeper than its limit of {shown} units"
+    return QueryLimitError(text, limit, value)
 
 
 class Engine:

@@ -332,6 +332,18 @@ class _Run:
         )
 
 
+def interruption_text(exc: BaseException) -> str:
+    """Why a run stopped early, in words for its report and recording (no Python class names
+    for the ways a user stops a run)."""
+    if isinstance(exc, KeyboardInterrupt):
+        return "interrupted by the user (Ctrl-C)"
+    if isinstance(exc, (SystemExit, GeneratorExit)):
+        return "stopped"
+    if isinstance(exc, FoonError) and str(exc):
+        return str(exc)
+    return f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
+
+
 def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None = None,
             human: Executor | None = None, policy: FailurePolicy | None = None,
             recording: "rr.RecordingStream | None" = None,
@@ -407,7 +419,7 @@ def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None =
         try:
             status, reason = run.run(progress)
         except BaseException as exc:
-            text = f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
+            text = interruption_text(exc)
             log.error("run interrupted: %s", text)
             # Never hide the original error behind one of logging it.
             try:
