@@ -288,17 +288,22 @@ class TaskTree:
         return tuple(s.unit for s in self.steps)
 
     def to_json(self) -> dict:
+        """The JSON form (docs/schemas/task_tree.json): ``steps`` in order, each with its ``unit``.
+
+        ``units`` is the same list without the unit ids, the name of this
+        release's predecessor, kept for one release (deprecated).
+        """
+        steps = [{"unit": s.unit, "motion": s.motion,
+                  "inputs": [n.to_json() for n in s.inputs],
+                  "outputs": [n.to_json() for n in s.outputs],
+                  "success_rate": s.success_rate,
+                  "performer": s.performer}
+                 for s in self.steps]
         return {
             "found": self.found,
             "goal": self.goal.to_json(),
-            "units": [
-                {"motion": s.motion,
-                 "inputs": [n.to_json() for n in s.inputs],
-                 "outputs": [n.to_json() for n in s.outputs],
-                 "success_rate": s.success_rate,
-                 "performer": s.performer}
-                for s in self.steps
-            ],
+            "steps": steps,
+            "units": [{k: v for k, v in step.items() if k != "unit"} for step in steps],
             "success_probability": self.success_probability,
             "human_steps": self.human_steps,
             "missing": [n.to_json() for n in self.missing],

@@ -269,8 +269,8 @@ def run(capsys, *argv) -> tuple[int, str, str]:
 
 def test_cli_centrality_json(capsys):
     rc, out, _ = run(capsys, "analyze", "centrality", "--foon", str(SALAD), "--alpha", "0.5",
-                     "--json")
-    rows = json.loads(out)
+                     "--json", "--level", "1")
+    rows = json.loads(out)["rows"]
     assert rc == 0
     assert [r["label"] for r in rows] == ["onion", "knife", "bowl", "spoon"]
     assert rows[0]["katz"] == pytest.approx(10 / 3, abs=1e-6)
@@ -283,8 +283,8 @@ def test_cli_centrality_json(capsys):
 
 def test_cli_centrality_by_degree_top(capsys):
     rc, out, _ = run(capsys, "analyze", "centrality", "--foon", str(SALAD), "--by", "degree",
-                     "--top", "1", "--json")
-    assert rc == 0 and [r["label"] for r in json.loads(out)] == ["onion"]
+                     "--top", "1", "--json", "--level", "1")
+    assert rc == 0 and [r["label"] for r in json.loads(out)["rows"]] == ["onion"]
 
 
 def test_cli_motions_json_and_plot(capsys, tmp_path):
@@ -292,7 +292,7 @@ def test_cli_motions_json_and_plot(capsys, tmp_path):
     rc, out, _ = run(capsys, "analyze", "motions", "--foon", str(SALAD), "--level", "3",
                      "--json", "--plot", str(png))
     assert rc == 0
-    assert json.loads(out) == [{"motion": "pick-and-place", "count": 2, "share": 0.5},
+    assert json.loads(out)["rows"] == [{"motion": "pick-and-place", "count": 2, "share": 0.5},
                                {"motion": "slice", "count": 1, "share": 0.25},
                                {"motion": "stir", "count": 1, "share": 0.25}]
     assert png.read_bytes()[:8] == PNG
@@ -311,12 +311,18 @@ def test_cli_text_reports(capsys):
 
 @pytest.mark.parametrize("argv, message", [
     (["--alpha", "2"], "not below 1/κ₁"),
-    (["--plot", "out.jpg"], "PNG"),
+    (["--plot", "out.gif"], "the format of a plot is its extension"),
     (["--top", "-3"], "--top"),
     (["--categories", "/no/such/file.tsv"], "cannot read"),
 ])
 def test_cli_user_errors(capsys, argv, message):
-    rc, out, err = run(capsys, "analyze", "centrality", "--foon", str(SALAD), *argv)
+    if argv[0] == "--plot":                     # a usage error, before any work
+        with pytest.raises(SystemExit) as info:
+            run(capsys, "analyze", "centrality", "--foon", str(SALAD), *argv)
+        assert info.value.code == 2 and message in capsys.readouterr().err
+        return
+    rc, out, err = run(capsys, "analyze", "centrality", "--foon", str(SALAD), "--level", "1",
+                       *argv)
     assert rc == 1 and out == ""
     assert err.startswith("foonlogic: error:") and message in err
     assert err.count("\n") == 1 and "Traceback" not in err

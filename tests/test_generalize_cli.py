@@ -36,11 +36,13 @@ def salad_files(tmp_path):
 def test_similar(overrides, capsys):
     assert main(["similar", "kale", "--source", "overrides", "--overrides", overrides,
                  "--top", "2", "--json"]) == 0
-    assert json.loads(capsys.readouterr().out) == [["lettuce", 0.86], ["spinach", 0.8]]
+    assert json.loads(capsys.readouterr().out) == {
+        "label": "kale", "source": "overrides",
+        "similar": [{"label": "lettuce", "score": 0.86}, {"label": "spinach", "score": 0.8}]}
 
 
 def test_similar_bad_top(capsys):
-    assert main(["similar", "kale", "--source", "overrides", "--top", "0"]) == 1
+    assert main(["similar", "kale", "--source", "overrides", "--top", "-1"]) == 1
     assert "--top" in capsys.readouterr().err
 
 
@@ -131,8 +133,9 @@ def test_every_option_states_its_default(command):
     parser = dict(_parsers())[command]
     for action in parser._actions:
         if isinstance(action, (argparse._HelpAction, argparse._SubParsersAction)) \
-                or action.nargs == 0 or action.required:
-            continue                        # flags, --help, required options, subcommands
+                or action.nargs == 0 or action.required or action.help == argparse.SUPPRESS:
+            continue                        # flags, --help, required options, subcommands,
+                                            # hidden deprecated spellings
         assert "default" in (action.help or ""), \
             f"{command} {action.option_strings or action.dest}: help states no default"
 

@@ -322,11 +322,15 @@ def test_bad_arguments(examples_kb):
 
 def test_json_shape(examples_kb):
     d = retrieve(examples_kb, OJ, OJ_KITCHEN, robot="nao", human_steps=2).to_json()
-    assert set(d) == {"found", "goal", "units", "success_probability", "human_steps", "missing"}
-    assert set(d["units"][0]) == {"motion", "inputs", "outputs", "success_rate", "performer"}
-    assert sum(u["performer"] == "human" for u in d["units"]) == d["human_steps"] == 2
-    assert math.prod(u["success_rate"] for u in d["units"]) == pytest.approx(
+    assert set(d) == {"found", "goal", "steps", "units", "success_probability", "human_steps",
+                      "missing"}
+    assert set(d["steps"][0]) == {"unit", "motion", "inputs", "outputs", "success_rate",
+                                  "performer"}
+    assert sum(u["performer"] == "human" for u in d["steps"]) == d["human_steps"] == 2
+    assert math.prod(u["success_rate"] for u in d["steps"]) == pytest.approx(
         d["success_probability"])
+    # "units", the old name of "steps" (without the unit ids), is kept for one release
+    assert d["units"] == [{k: v for k, v in u.items() if k != "unit"} for u in d["steps"]]
 
 
 def test_choose_human_steps_rule():
@@ -546,7 +550,7 @@ def test_cli_retrieve_json_list(cli, tmp_path):
     run = cli("retrieve", "--foon", WEIGHTED, "--goal", goals, "--kitchen", kitchen,
                "--human-steps", "auto", "--json")
     assert run.returncode == 0, run.stderr
-    out = json.loads(run.stdout)
+    out = json.loads(run.stdout)["goals"]
     assert [r["goal"]["label"] for r in out] == ["tea", "potato"]
     assert [r["human_steps"] for r in out] == [4, 1]
     assert out[0]["success_probability"] == pytest.approx(0.6859)

@@ -307,8 +307,8 @@ def run(capsys, *argv):
 
 def test_cli_code_and_decode(capsys):
     rc, out, _ = run(capsys, "motion", "code", "dice", "--json")
-    assert rc == 0 and json.loads(out) == [{"motion": "dice", "taxon": "cut",
-                                            "code": "111001100100000001", "version": 2}]
+    assert rc == 0 and json.loads(out)["codes"] == [{"motion": "dice", "taxon": "cut",
+                                                     "code": "111001100100000001", "version": 2}]
     rc, out, err = run(capsys, "motion", "code", "pour", "cook")
     assert rc == 1 and "000000000001000001" in out and "'cook'" in err
     rc, out, _ = run(capsys, "motion", "decode", "111001100100000001", "--json")
@@ -324,18 +324,19 @@ def test_cli_encode_nearest_aliases(capsys):
     assert rc == 0 and out.strip() == "000000010100000001"
     rc, out, _ = run(capsys, "motion", "nearest", "pour", "--metric", "contact", "--json",
                      "--top", "1")
-    assert rc == 0 and json.loads(out)[0]["label"] == "sprinkle"
+    assert rc == 0 and json.loads(out)["nearest"][0]["label"] == "sprinkle"
     rc, _, err = run(capsys, "motion", "nearest", "stirr")
     assert rc == 1 and "did you mean: stir" in err
     rc, out, _ = run(capsys, "motion", "aliases", "turn on", "--json")
-    assert rc == 0 and json.loads(out) == [{"label": "turn on", "aliases": ["rotate", "press"]}]
+    assert rc == 0 and json.loads(out)["labels"] == [{"label": "turn on",
+                                                      "aliases": ["rotate", "press"]}]
     rc, out, _ = run(capsys, "motion", "corrections", "--json")
-    assert rc == 0 and {tuple(c["labels"]) for c in json.loads(out)} >= {("grate",)}
+    assert rc == 0 and {tuple(c["labels"]) for c in json.loads(out)["corrections"]} >= {("grate",)}
 
 
 def test_cli_embed(capsys, tmp_path):
     png = tmp_path / "map.png"
     rc, out, _ = run(capsys, "motion", "embed", "--method", "mds", "--json", "--plot", str(png))
-    rows = json.loads(out)
+    rows = json.loads(out)["points"]
     assert rc == 0 and len(rows) == 32 and set(rows[0]) == {"code", "labels", "x", "y"}
     assert png.read_bytes()[:8] == PNG

@@ -148,7 +148,7 @@ def plot_centrality(report: CentralityReport, path: str | Path, *, top: int = 20
     else:
         fig.tight_layout(rect=(0, 0, 1, 0.97))
     path = Path(path)
-    fig.savefig(path, format="png")
+    fig.savefig(path)  # the format is the extension
     return path
 
 
@@ -191,5 +191,5 @@ def plot_frequency(freq: Frequency, path: str | Path, *, top: int = 20,
                  fontsize=11)
     fig.tight_layout()
     path = Path(path)
-    fig.savefig(path, format="png")
+    fig.savefig(path)  # the format is the extension
     return path

@@ -9,10 +9,12 @@ highest first; ``--plot OUT.png`` draws the top ones.
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 from ..errors import FoonError
 from ..kb import KnowledgeBase
+from .argtypes import plot_file
 from .common import CommandError, add_foon_option, open_kb, print_json
 from .progress import progress_bar
 
@@ -63,18 +65,25 @@ def register(sub) -> None:
 
 def _common(p: argparse.ArgumentParser) -> None:
     add_foon_option(p)
-    p.add_argument("--level", type=int, choices=[1, 2, 3], default=1,
+    p.add_argument("--level", type=int, choices=[1, 2, 3], default=None,
                    help="hierarchy level: 1 labels only, 2 with states, 3 with ingredients "
-                        "(default: 1)")
-    p.add_argument("--top", type=int, default=20, metavar="N",
-                   help="show the first N (default 20; 0 for all)")
+                        "(default: 3, as for every command; this release still counts at 1 "
+                        "when --level is not given, with a warning)")
+    p.add_argument("--top", type=int, default=10, metavar="N",
+                   help="show the first N (default 10; 0 for all)")
     p.add_argument("--json", action="store_true",
-                   help="print a JSON list, highest first")
-    p.add_argument("--plot", metavar="OUT.png", default=None,
-                   help="also draw the top N as a PNG bar chart")
+                   help='print a JSON object, its "rows" highest first')
+    p.add_argument("--plot", metavar="OUT.png", default=None, type=plot_file,
+                   help="also draw the top N as a bar chart (the format is the extension: "
+                        ".png, .svg, .pdf, .jpg, ...)")
 
 
 def _load(args) -> KnowledgeBase:
+    if args.level is None:
+        args.level = 1
+        print("foonlogic: warning: analyze without --level counts at level 1 in this release "
+              "only; the default becomes 3, as for every command: give --level 1 to keep these "
+              "figures", file=sys.stderr)
     kb = open_kb(args.foon, args.cache_dir)
     if len(kb) == 0:
         raise CommandError("no functional units loaded: nothing to analyse")
@@ -88,14 +97,7 @@ def _top(args) -> int | None:
 
 
 def _plot_path(args) -> Path | None:
-    if not args.plot:
-        return None
-    path = Path(args.plot)
-    if path.suffix.lower() != ".png":
-        raise CommandError(f"--plot writes a PNG: give a name ending in .png, not {path.name}")
-    if not path.parent.exists():
-        raise CommandError(f"no such folder for --plot: {path.parent}")
-    return path
+    return Path(args.plot) if args.plot else None
 
 
 def cmd_centrality(args) -> int:
@@ -123,9 +125,12 @@ def cmd_centrality(args) -> int:
     finally:
         bar.close()
     if plot is not None:
-        plot_centrality(report, plot, top=top or 20, categories=categories)
+        plot_centrality(report, plot, top=top or len(report.rows), categories=categories)
     if args.json:
-        print_json(report.to_json(top))
+        print_json({"level": args.level, "by": report.by, "objects": len(report.rows),
+                    "edges": report.edges, "kappa1": report.kappa1, "alpha": report.alpha,
+                    "eigenvector_reason": report.eigenvector_reason,
+                    "rows": report.to_json(top)})
         return 0
     eig = "defined" if report.eigenvector_reason is None else f"undefined: {report.eigenvector_reason}"
     print(f"level {args.level}: {len(report.rows)} objects, {report.edges} edges; "
@@ -154,7 +159,8 @@ def cmd_frequency(args) -> int:
     if plot is not None:
         plot_frequency(freq, plot, top=top or len(freq.rows))
     if args.json:
-        print_json(freq.to_json())
+        print_json({"report": args.what, "level": freq.level, "total": freq.total,
+                    "distinct": freq.distinct, "rows": freq.to_json()})
         return 0
     if args.what == "motions":
         _print_motions(freq)

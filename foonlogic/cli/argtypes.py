@@ -19,7 +19,10 @@ import argparse
 from pathlib import Path
 
 __all__ = ["whole_number", "unit_interval", "positive_number", "fraction", "human_steps",
-           "output_file"]
+           "output_file", "plot_file", "PLOT_FORMATS"]
+
+PLOT_FORMATS = ("png", "svg", "pdf", "jpg", "jpeg", "tif", "tiff", "webp", "eps", "ps")
+"""The picture formats every ``--plot`` writes, named by the file's extension."""
 
 
 def _number(text: str, kind=float):
@@ -85,4 +88,22 @@ def output_file(text: str) -> Path:
     folder = path.parent
     if not folder.is_dir():
         raise argparse.ArgumentTypeError(f"no such folder for {text}: {folder}")
+    return path
+
+
+def plot_file(text: str) -> Path:
+    """A picture to write with ``--plot``: its format is its extension (:data:`PLOT_FORMATS`).
+
+    >>> plot_file("chart.svg").suffix
+    '.svg'
+    >>> plot_file("chart.gif")
+    Traceback (most recent call last):
+    ...
+    argparse.ArgumentTypeError: the format of a plot is its extension: give chart.gif a name ending in .png, .svg, .pdf, .jpg, .jpeg, .tif, .tiff, .webp, .eps or .ps
+    """
+    path = output_file(text)
+    if path.suffix.lower().lstrip(".") not in PLOT_FORMATS:
+        names = ", ".join("." + f for f in PLOT_FORMATS[:-1]) + " or ." + PLOT_FORMATS[-1]
+        raise argparse.ArgumentTypeError(f"the format of a plot is its extension: give {text} "
+                                         f"a name ending in {names}")
     return path

@@ -117,7 +117,7 @@ def add_foon_paths(parser: argparse.ArgumentParser, *, required: bool = False) -
                              + ("at least one" if required else DEFAULT_KB_HELP))
     parser.add_argument("--foon", nargs="+", metavar="PATH", default=None,
                         help="more FOON files or folders, the same as PATH arguments (every "
-                             "command that reads FOON files takes --foon)")
+                             "command that reads FOON files takes --foon; default: none more)")
     add_cache_options(parser)
 
 

@@ -20,12 +20,12 @@ import uuid
 from pathlib import Path
 from typing import Any
 
-from ..kb import EXAMPLES, KnowledgeBase
+from ..kb import EXAMPLES, default_kb_paths
 from ..execution import (POLICIES, ExecutionReport, InteractiveHuman, ScriptedHuman,
                          SimulatedRobot, execute, make_policy)
 from ..model import TaskTree
 from .argtypes import human_steps, unit_interval, whole_number
-from .common import CommandError, add_foon_option, foon_paths, open_kb, print_json
+from .common import DEFAULT_KB_HELP, CommandError, add_foon_option, foon_paths, open_kb, print_json
 from .progress import progress_bar
 
 __all__ = ["register", "EXIT_ABORTED", "EXIT_NO_TREE", "RRD_MAGIC", "MAIN_JOB", "print_steps", "viewer_command",
@@ -50,12 +50,12 @@ LOG_FOLDER = Path("logs")
 """Where recordings go by default (relative to the current directory)."""
 
 MAIN_JOB = {
-    "foon": [EXAMPLES / "weighted"],
+    "foon": default_kb_paths(),
     "goal": EXAMPLES / "weighted" / "tea_goal.json",
     "kitchen": EXAMPLES / "weighted" / "tea_kitchen.json",
     "robot": "nao",
 }
-"""What ``foonlogic run`` does: the embedded examples (kb/examples/ and its weighted/ FOONs),
+"""What ``foonlogic run`` does: the default knowledge base (every bundled example FOON),
 the sweetened tea of Figs. 7.1/7.2 from its example kitchen, for the bundled NAO profile."""
 
 
@@ -82,8 +82,9 @@ def _add_run_options(p: argparse.ArgumentParser, *, main_job: bool) -> None:
     p.add_argument("--interactive", action="store_true",
                    help="ask a person at this terminal to do the human's steps "
                         "(answers: done / failed / skip)")
-    p.add_argument("--log", dest="save", default=None, metavar="PATH",
-                   help="where to write the recording (same as --save); an existing file is "
+    p.add_argument("--log", dest="log", default=None, metavar="PATH",
+                   help="where to write the recording (rerun's --save is the same option; "
+                        "giving both with different paths is an error); an existing file is "
                         "never overwritten (default: logs/<goal>-<UTC timestamp>.rrd)")
     p.add_argument("--json", action="store_true",
                    help='print the outcome as JSON: {"status", "steps": [{"motion", "performer", '
@@ -99,6 +100,7 @@ def _add_run_options(p: argparse.ArgumentParser, *, main_job: bool) -> None:
                      "`rerun`); warns and records to the file only when nothing listens there",
         "--url": "--connect: the viewer's address (default: rerun+http://127.0.0.1:9876/proxy)",
         "--headless": "open no viewer (the default here: only the file is written)",
+        "--save": "the same as --log PATH",
     }
     for action in group._group_actions:
         if action.option_strings and action.option_strings[0] in helps:
@@ -148,7 +150,7 @@ def register(sub) -> None:
     p = sub.add_parser(
         "run", help="the main job: plan and execute an embedded example, recorded under logs/",
         description="The whole pipeline on the embedded example knowledge base, with no "
-                    "arguments: load kb/examples/, retrieve a task tree for the bundled example "
+                    "arguments: load the bundled examples, retrieve a task tree for the bundled example "
                     "goal, choose M (the human's steps) automatically for the bundled example "
                     "robot profile, execute it with the simulated robot and a scripted human, "
                     "write a recording under logs/, and print the plan, the step table and the "
@@ -156,6 +158,7 @@ def register(sub) -> None:
         epilog=_EXIT_STATUS)
     _add_run_options(p, main_job=True)
     p.set_defaults(func=cmd_run)
+    p.description += " The knowledge base is the default one of every command: " + DEFAULT_KB_HELP[9:] + "."
 
     p = sub.add_parser(
         "replay", help="open a run recording in the rerun viewer",
@@ -354,6 +357,10 @@ def _with_path(report: ExecutionReport, path: Path) -> ExecutionReport:
 
 def _check_run_options(args) -> None:
     """Refuse options that do not go together, before any output; probe a --connect viewer."""
+    if args.log and args.save and Path(args.log).absolute() != Path(args.save).absolute():
+        raise CommandError(f"--log {args.log} and --save {args.save} both name the recording; "
+                           "give one of them")
+    args.save = args.log or args.save
     if getattr(args, "human", None) and args.human_rate is not None:
         raise CommandError("give --human PROFILE or --human-rate R, not both")
     if args.stdout:
@@ -418,15 +425,14 @@ def cmd_execute(args) -> int:
 
 def cmd_run(args) -> int:
     _check_run_options(args)
-    paths = [EXAMPLES, *MAIN_JOB["foon"]]
-    kb = KnowledgeBase()
-    kb.load_many(paths)
+    paths = MAIN_JOB["foon"]
+    kb = open_kb(paths)
     goal = _read_goal(str(MAIN_JOB["goal"]))
     kitchen = _read_kitchen(str(MAIN_JOB["kitchen"]))
     if args.seed is None:
         args.seed = 0
     if not args.json:
-        print(f"main job: {len(kb.files(EXAMPLES)) + sum(len(kb.files(p)) for p in MAIN_JOB['foon'])} "
+        print(f"main job: {sum(len(kb.files(p)) for p in paths)} "
               f"example FOON files, goal {goal}, robot profile {MAIN_JOB['robot']}, "
               "human steps chosen automatically\n", file=sys.stderr if args.stdout else sys.stdout)
     return _plan_and_execute(args, kb, goal, kitchen, robot=MAIN_JOB["robot"], human_steps="auto",

@@ -11,9 +11,10 @@ from ..experiment import METHODS, plot_successes, random_search
 from ..generalize import compression_stats, generalize, load_categories
 from ..similarity import SOURCES, get_source, most_similar
 from ..similarity.overrides import load_overrides
-from .argtypes import fraction, unit_interval
-from .common import CommandError, add_cache_options, add_foon_option, open_kb, print_json
-from .progress import progress_bar
+from .argtypes import fraction, plot_file, unit_interval
+from .common import (CommandError, add_deprecated_alias, add_foon_option, add_foon_paths,
+                     given_paths, open_kb, print_json)
+from .progress import busy, progress_bar
 
 __all__ = ["register"]
 
@@ -62,9 +63,10 @@ def register(sub) -> None:
     p.add_argument("label", metavar="LABEL", help="an object label, e.g. kale or 'cutting board'")
     _add_source_options(p)
     p.add_argument("--top", type=int, default=10, metavar="N",
-                   help="how many labels to print (default 10)")
+                   help="how many labels to print (default 10; 0 for all)")
     p.add_argument("--json", action="store_true",
-                   help="print [label, score] pairs as JSON (default: a table)")
+                   help='print {"label", "source", "similar": [{"label", "score"}]} as JSON '
+                        "(default: a table)")
     add_foon_option(p)
     p.set_defaults(func=cmd_similar)
 
@@ -76,8 +78,7 @@ def register(sub) -> None:
                     "granulated). Writes the expanded FOON and prints its size per level. With "
                     "--table, prints node counts per level for several thresholds instead "
                     "(like Tables 6.1 and 6.2).")
-    p.add_argument("paths", nargs="*", metavar="PATH",
-                   help="FOON files or folders (default: the embedded examples)")
+    add_foon_paths(p)
     p.add_argument("-o", "--output", metavar="OUT.txt", default=None,
                    help="write the expanded FOON here (id dialect); required without --table "
                         "(default: none)")
@@ -100,7 +101,6 @@ def register(sub) -> None:
     p.add_argument("--csv", metavar="OUT.csv", default=None,
                    help="also save the --table rows as CSV (default: no CSV)")
     p.add_argument("--json", action="store_true", help="print the figures as JSON (default: text)")
-    add_cache_options(p)
     p.set_defaults(func=cmd_expand)
 
     p = sub.add_parser(
@@ -110,8 +110,7 @@ def register(sub) -> None:
                     "lettuce both become 'leafy vegetables'), duplicate units merged. Writes the "
                     "generalized FOON and prints its size per level against the regular FOON and "
                     "the labels left uncategorised.")
-    p.add_argument("paths", nargs="*", metavar="PATH",
-                   help="FOON files or folders (default: the embedded examples)")
+    add_foon_paths(p)
     p.add_argument("-o", "--output", metavar="OUT.txt", required=True,
                    help="write the generalized FOON here (id dialect)")
     p.add_argument("--categories", action="append", metavar="FILE", default=None,
@@ -119,7 +118,6 @@ def register(sub) -> None:
                         "read after kb/data/categories.pl; repeat the option for several files "
                         "(default: kb/data/categories.pl only)")
     p.add_argument("--json", action="store_true", help="print the figures as JSON (default: text)")
-    add_cache_options(p)
     p.set_defaults(func=cmd_generalize)
 
     p = sub.add_parser(
@@ -137,29 +135,31 @@ def register(sub) -> None:
                     "the generalized FOON (a success needs every category filled by a kitchen "
                     "object), SUB the regular FOON with substitution at query time. Prints the "
                     "average time per method (Table 6.4) and the successes per trial (Table 6.5).")
-    e.add_argument("paths", nargs="*", metavar="PATH",
-                   help="FOON files or folders (default: the embedded examples)")
+    add_foon_paths(e)
     e.add_argument("--trials", type=int, default=10, metavar="N", help="number of trials (default 10)")
     e.add_argument("--goals", type=int, default=50, metavar="K", help="goals per trial (default 50)")
     e.add_argument("--kitchen-fraction", type=fraction, default=0.5, metavar="F",
                    help="share of the starting objects each kitchen holds, 0 < F <= 1 (default 0.5)")
     e.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
-    e.add_argument("--methods", nargs="+", choices=METHODS, default=list(METHODS),
-                   help="methods to compare (default: all four)")
+    e.add_argument("--compare", nargs="+", choices=METHODS, default=list(METHODS),
+                   dest="methods", metavar="KB",
+                   help="the knowledge bases to compare: REG, EXP, GEN, SUB (default: all four)")
+    add_deprecated_alias(e, "--methods", "methods", "--compare", nargs="+", choices=METHODS)
     e.add_argument("--threshold", type=unit_interval, default=0.9, metavar="T",
                    help="similarity threshold of EXP and SUB (default 0.9)")
     _add_source_options(e)
-    e.add_argument("--retrieval", choices=("greedy", "optimal"), default="greedy",
-                   help="retrieval method: greedy (Algorithm 2, as in the dissertation) or "
-                        "optimal (default: greedy)")
+    e.add_argument("--method", choices=("greedy", "optimal"), default="greedy", dest="retrieval",
+                   help="retrieval method, as in `retrieve`: greedy (Algorithm 2, as in the "
+                        "dissertation's experiment) or optimal (default: greedy)")
+    add_deprecated_alias(e, "--retrieval", "retrieval", "--method", choices=("greedy", "optimal"))
     e.add_argument("--timeout", type=float, default=10.0, metavar="SECONDS",
                    help="time per retrieval; a search past it counts as no tree (default 10)")
     e.add_argument("--csv", metavar="OUT.csv", default=None,
                    help="save every retrieval as a CSV row (default: no CSV)")
-    e.add_argument("--plot", metavar="OUT.png", default=None,
-                   help="save a bar chart of the successes per trial (PNG; default: no plot)")
+    e.add_argument("--plot", metavar="OUT.png", default=None, type=plot_file,
+                   help="save a bar chart of the successes per trial (the format is the "
+                        "extension: .png, .svg, .pdf, .jpg, ...; default: no plot)")
     e.add_argument("--json", action="store_true", help="print the results as JSON (default: text)")
-    add_cache_options(e)
     e.set_defaults(func=cmd_random_search)
 
     _extend_retrieve(sub)
@@ -240,8 +240,8 @@ def cmd_retrieve_improvised(args, plain) -> int:
             gen.close()
         kb.close()
     if args.json:
-        out = [a.to_json() for a in answers]
-        print_json(out if is_list else out[0])
+        from .retrieve import goals_json
+        print_json(goals_json([a.to_json() for a in answers], is_list))
     else:
         for i, a in enumerate(answers):
             if i:
@@ -272,17 +272,20 @@ def _print_improvised(answer) -> None:
 
 
 def cmd_similar(args) -> int:
-    if args.top < 1:
-        raise CommandError("--top must be at least 1")
+    if args.top < 0:
+        raise CommandError(f"--top must be 0 or more, not {args.top}")
     src = source_from_args(args)
     kb = open_kb(args.foon, args.cache_dir)
     try:
         candidates = vocabulary_of(kb, src.overrides.labels() if src.overrides else ())
     finally:
         kb.close()
-    best = most_similar(args.label, candidates, src, args.top)
+    with progress_bar(None, f"scoring ({src.name})", "pair") as bar:
+        best = most_similar(args.label, candidates, src, args.top or len(candidates),
+                            progress=bar.update)
     if args.json:
-        print_json([[label, score] for label, score in best])
+        print_json({"label": args.label, "source": src.name,
+                    "similar": [{"label": label, "score": score} for label, score in best]})
         return 0
     if not any(s > 0 for _, s in best) and not src.knows(args.label):
         print(f"{args.label!r} is unknown to {src.name} and has no overrides: every score is 0",
@@ -302,9 +305,10 @@ def cmd_expand(args) -> int:
     if args.table is None and not args.output:
         raise CommandError("expand needs -o OUT.txt (or --table T ... for a table)")
     src = source_from_args(args)
-    kb = open_kb(args.paths or None, args.cache_dir)
+    kb = open_kb(given_paths(args), args.cache_dir)
     try:
         options = dict(vocabulary=tuple(args.vocabulary), unseen=args.unseen, combine=args.combine)
+        _score_pairs(kb, src, args.vocabulary)
         if args.table is not None:
             bar = progress_bar(len(kb) * len(args.table), "expanding", "unit")
             try:
@@ -318,7 +322,8 @@ def cmd_expand(args) -> int:
                     for r in rows:
                         w.writerow(r.to_json())
             if args.json:
-                print_json([r.to_json() for r in rows])
+                print_json({"source": src.name, "units": len(kb),
+                            "rows": [r.to_json() for r in rows]})
                 return 0
             print(f"FOON-EXP ({src.name}) of {len(kb)} units")
             print(f"{'threshold':<11}{'level':<9}{'object nodes':>13}{'motion nodes':>14}"
@@ -354,6 +359,18 @@ def cmd_expand(args) -> int:
     return 0
 
 
+def _score_pairs(kb, src, vocabulary) -> None:
+    """Score (or read from the cache) the label pairs an expansion needs, with a bar per pair.
+
+    ``expand`` then finds them scored (they are cached in this Prolog).
+    """
+    from ..similarity import cache_pairs
+
+    with progress_bar(None, f"scoring ({src.name})", "pair") as bar:
+        cache_pairs(kb, src, kb.call("store_labels"), vocabulary_of(kb, sorted(set(vocabulary))),
+                    progress=bar.update)
+
+
 def _print_compare(name: str, reg, other) -> None:
     print(f"{'level':<9}{'object nodes':>22}{'motion nodes':>22}{'total nodes':>22}")
     print(f"{'':<9}{'regular':>11}{name:>11}{'regular':>11}{name:>11}{'regular':>11}{name:>11}")
@@ -363,11 +380,12 @@ def _print_compare(name: str, reg, other) -> None:
 
 
 def cmd_generalize(args) -> int:
-    kb = open_kb(args.paths or None, args.cache_dir)
+    kb = open_kb(given_paths(args), args.cache_dir)
     try:
         for f in args.categories or ():
             load_categories(kb, f)
-        gen = generalize(kb)
+        with busy("generalizing"):
+            gen = generalize(kb)
         try:
             gen.write(args.output)
             stats = compression_stats(kb, gen)
@@ -396,7 +414,7 @@ def cmd_random_search(args) -> int:
     if args.timeout <= 0:
         raise CommandError("--timeout must be more than 0")
     src = source_from_args(args)
-    kb = open_kb(args.paths or None, args.cache_dir)
+    kb = open_kb(given_paths(args), args.cache_dir)
     try:
         total = args.trials * args.goals * len(args.methods)
         bar = progress_bar(total, "searching", "goal")

@@ -10,7 +10,9 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+from .argtypes import plot_file
 from .common import CommandError, print_json
+from .progress import busy
 
 __all__ = ["register"]
 
@@ -37,7 +39,7 @@ def register(sub) -> None:
     c.add_argument("labels", nargs="+", metavar="LABEL", help="motion labels")
     _version(c)
     c.add_argument("--json", action="store_true",
-                   help='print [{"motion", "taxon", "code", "version"}]')
+                   help='print {"codes": [{"motion", "taxon", "code", "version"}], "missing"}')
     c.set_defaults(func=cmd_code)
 
     d = cmds.add_parser("decode", help="the named attributes of a motion code",
@@ -67,7 +69,7 @@ def register(sub) -> None:
                    help="show the N nearest (default 10; 0 for all)")
     _version(n, default=None, extra="; default: the code's version, 2 for a label")
     n.add_argument("--json", action="store_true",
-                   help='print [{"label", "code", "distance"}], nearest first')
+                   help='print {"query", "nearest": [{"label", "code", "distance"}]}, nearest first')
     n.set_defaults(func=cmd_nearest)
 
     m = cmds.add_parser("embed", help="a 2D map of all motion codes (t-SNE or MDS)",
@@ -82,9 +84,10 @@ def register(sub) -> None:
                    help="t-SNE perplexity (default 15, as in the dissertation)")
     m.add_argument("--seed", type=int, default=0, help="t-SNE random seed (default 0)")
     _version(m)
-    m.add_argument("--plot", metavar="OUT.png", default=None, help="draw the map as a PNG")
+    m.add_argument("--plot", metavar="OUT.png", default=None, type=plot_file,
+                   help="draw the map (the format is the extension: .png, .svg, .pdf, .jpg, ...)")
     m.add_argument("--json", action="store_true",
-                   help='print [{"code", "labels", "x", "y"}]')
+                   help='print {"points": [{"code", "labels", "x", "y"}], ...}')
     m.set_defaults(func=cmd_embed)
 
     a = cmds.add_parser("aliases", help="motion alias classes of Table 3.2",
@@ -118,8 +121,8 @@ def register(sub) -> None:
                    help="whose trajectory bits these are (default: active)")
     s.add_argument("--metric", choices=["hamming", "contact", "trajectory", "combined"],
                    default="hamming", help=_METRIC_HELP + " (default: hamming)")
-    s.add_argument("--top", type=int, default=5, metavar="N",
-                   help="show the N nearest motions (default 5)")
+    s.add_argument("--top", type=int, default=10, metavar="N",
+                   help="show the N nearest motions (default 10; 0 for all)")
     s.add_argument("--json", action="store_true", help="print the estimate as JSON")
     s.set_defaults(func=cmd_estimate)
 
@@ -155,7 +158,8 @@ def cmd_code(args) -> int:
             missing.append(label)
         out.extend(found)
     if args.json:
-        print_json([t.to_json() for t in out])
+        print_json({"version": args.code_version, "codes": [t.to_json() for t in out],
+                    "missing": missing})
     else:
         for t in out:
             via = "" if t.taxon == t.motion else f"  (as {t.taxon!r})"
@@ -235,7 +239,8 @@ def cmd_nearest(args) -> int:
     except ValueError as exc:
         raise CommandError(str(exc)) from None
     if args.json:
-        print_json([n.to_json() for n in found])
+        print_json({"query": args.query, "as": query, "metric": args.metric, "version": version,
+                    "nearest": [n.to_json() for n in found]})
         return 0
     shown = args.query if query == args.query else f"{args.query} (as {query!r})"
     print(f"nearest to {shown} by the {args.metric} distance:")
@@ -248,19 +253,17 @@ def cmd_nearest(args) -> int:
 def cmd_embed(args) -> int:
     from ..taxonomy.embedding import embed_motions, plot_embedding
 
-    if args.plot and Path(args.plot).suffix.lower() != ".png":
-        raise CommandError(f"--plot writes a PNG: give a name ending in .png, not {args.plot}")
-    if args.plot and not Path(args.plot).parent.exists():
-        raise CommandError(f"no such folder for --plot: {Path(args.plot).parent}")
     try:
-        emb = embed_motions(args.code_version, args.metric, args.method,
-                            perplexity=args.perplexity, seed=args.seed)
+        with busy(f"embedding the motion codes ({args.method})"):
+            emb = embed_motions(args.code_version, args.metric, args.method,
+                                perplexity=args.perplexity, seed=args.seed)
     except ValueError as exc:
         raise CommandError(str(exc)) from None
     if args.plot:
         plot_embedding(emb, args.plot)
     if args.json:
-        print_json(emb.to_json())
+        print_json({"version": emb.version, "metric": emb.metric, "method": emb.method,
+                    "points": emb.to_json()})
         return 0
     for p in emb.points:
         print(f"{p.x:>9.3f} {p.y:>9.3f}  {p.code}  {', '.join(p.labels)}")
@@ -275,14 +278,14 @@ def cmd_aliases(args) -> int:
     if not args.labels:
         rows = all_alias_classes()
         if args.json:
-            print_json(rows)
+            print_json({"classes": rows})
         else:
             for r in rows:
                 print(f"{r['alias']}: {', '.join(r['motions'])}")
         return 0
     rows = [{"label": label, "aliases": alias_classes(label)} for label in args.labels]
     if args.json:
-        print_json(rows)
+        print_json({"labels": rows})
     else:
         for r in rows:
             print(f"{r['label']}: {', '.join(r['aliases']) if r['aliases'] else '(no alias class)'}")
@@ -347,7 +350,7 @@ def cmd_corrections(args) -> int:
 
     rows = [c for v in (1, 2) for c in load_taxonomy(v).corrections]
     if args.json:
-        print_json([c.to_json() for c in rows])
+        print_json({"corrections": [c.to_json() for c in rows]})
         return 0
     for c in rows:
         print(f"v{c.version} {', '.join(c.labels)}: printed {c.printed!r}, used {c.corrected!r}")

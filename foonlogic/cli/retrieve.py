@@ -19,7 +19,7 @@ from ..objects_io import read_goals, read_objects
 from ..retrieval import (choose_human_steps, describe_missing, goal_nodes, plan_text, retrieve,
                          success_table, task_trees)
 from ..weights import load_profile
-from .argtypes import human_steps, positive_number, unit_interval
+from .argtypes import human_steps, plot_file, positive_number, unit_interval
 from .common import CommandError, add_foon_option, open_kb, print_json
 from .progress import progress_bar
 
@@ -100,8 +100,9 @@ def register(sub) -> None:
                    help="a row for every M for which some tree has more than M steps (by "
                         "default the rows stop at the length of the best tree without help, "
                         "minus one; the last rows of a full table can take long)")
-    p.add_argument("--plot", metavar="OUT.png", default=None,
-                   help="also draw the table as a bar chart (PNG), the chosen M in red")
+    p.add_argument("--plot", metavar="OUT.png", default=None, type=plot_file,
+                   help="also draw the table as a bar chart, the chosen M in red (the format is "
+                        "the extension: .png, .svg, .pdf, .jpg, ...)")
     p.set_defaults(func=cmd_plan)
 
 
@@ -117,7 +118,7 @@ def _load(args):
 
 
 def _progress(n: int, desc: str):
-    return progress_bar(n, desc, "goal") if n >= 5 else None
+    return progress_bar(n, desc, "goal")
 
 
 def cmd_retrieve(args) -> int:
@@ -153,8 +154,9 @@ def cmd_retrieve(args) -> int:
             bar.close()
     found = all(_found(r) for r in results)
     if args.json:
-        out = [[t.to_json() for t in r] if isinstance(r, list) else r.to_json() for r in results]
-        print_json(out if is_list else out[0])
+        out = [_all_json(goal, r, args.limit) if isinstance(r, list) else r.to_json()
+               for goal, r in zip(goals, results)]
+        print_json(goals_json(out, is_list))
     else:
         for i, r in enumerate(results):
             if i:
@@ -170,6 +172,24 @@ def cmd_retrieve(args) -> int:
     return 0 if found else EXIT_NO_TREE
 
 
+def goals_json(answers: list[dict], is_list: bool) -> dict:
+    """The top level of ``retrieve``/``plan --json``: one goal's object, or ``{"goals": [...]}``.
+
+    Always an object (docs/cli.md): a goal file holding a list gives one
+    entry per goal under ``"goals"``, in order.
+    """
+    return {"goals": answers} if is_list else answers[0]
+
+
+def _all_json(goal, trees: list, limit: int) -> dict:
+    """``retrieve --method all --json`` for one goal: every tree under ``"trees"``."""
+    found = bool(trees) and trees[0].found
+    return {"goal": trees[0].goal.to_json() if trees else goal.to_json(), "found": found,
+            "trees": [t.to_json() for t in trees] if found else [],
+            "missing": [] if found else [n.to_json() for n in trees[0].missing],
+            "limit": limit, "truncated": found and len(trees) >= limit}
+
+
 def _found(r) -> bool:
     return all(t.found for t in r) if isinstance(r, list) else r.found
 
@@ -180,28 +200,32 @@ def cmd_plan(args) -> int:
         raise CommandError("--plot draws one table: give one goal")
     outputs = []
     found = True
-    for goal in goals:
-        table = success_table(kb, goal, kitchen, level=args.level, robot=robot, human=human,
-                              timeout=args.timeout,
-                              max_human_steps=("best" if args.all_rows is False
-                                               and args.max_human_steps is None
-                                               else args.max_human_steps))
-        if not table:
-            tree = retrieve(kb, goal, kitchen, level=args.level, robot=robot, human=human,
-                            timeout=args.timeout)
-            outputs.append((goal, table, None, tree))
-            found = False
-            continue
-        if args.human_steps == "auto":
-            m = choose_human_steps(table, epsilon=args.epsilon, target=args.target,
-                                   max_steps=args.max_human_steps)
-        elif args.human_steps < len(table):
-            m = args.human_steps
-        else:
-            raise CommandError(f"--human-steps {args.human_steps}: every task tree for "
-                               f"{table[0].goal} has at most {len(table)} steps, and the human "
-                               f"can take at most N-1 of N")
-        outputs.append((goal, table, m, table[m]))
+    bar = _progress(len(goals), "planning (a search per number of human steps)")
+    with bar:
+        for goal in goals:
+            table = success_table(kb, goal, kitchen, level=args.level, robot=robot, human=human,
+                                  timeout=args.timeout,
+                                  max_human_steps=("best" if args.all_rows is False
+                                                   and args.max_human_steps is None
+                                                   else args.max_human_steps))
+            if not table:
+                tree = retrieve(kb, goal, kitchen, level=args.level, robot=robot, human=human,
+                                timeout=args.timeout)
+                outputs.append((goal, table, None, tree))
+                found = False
+                bar.update(1)
+                continue
+            if args.human_steps == "auto":
+                m = choose_human_steps(table, epsilon=args.epsilon, target=args.target,
+                                       max_steps=args.max_human_steps)
+            elif args.human_steps < len(table):
+                m = args.human_steps
+            else:
+                raise CommandError(f"--human-steps {args.human_steps}: every task tree for "
+                                   f"{table[0].goal} has at most {len(table)} steps, and the human "
+                                   f"can take at most N-1 of N")
+            outputs.append((goal, table, m, table[m]))
+            bar.update(1)
     if args.plot:
         goal, table, m, tree = outputs[0]
         if not table:
@@ -209,13 +233,11 @@ def cmd_plan(args) -> int:
                                f"{describe_missing(tree)}")
         plot_success_table(table, m, args.plot, title=f"{tree.goal}")
     if args.json:
-        out = [{"goal": tree.goal.to_json(),
-                "table": [{"human_steps": t.human_steps, "success_probability":
-                           t.success_probability, "steps": len(t.steps),
-                           "units": list(t.units)} for t in table],
+        out = [{"goal": tree.goal.to_json(), "found": tree.found,
+                "table": [t.to_json() for t in table],
                 "chosen": m, "plan": tree.to_json()}
                for goal, table, m, tree in outputs]
-        print_json(out if is_list else out[0])
+        print_json(goals_json(out, is_list))
     else:
         for i, (goal, table, m, tree) in enumerate(outputs):
             if i:
@@ -246,7 +268,7 @@ def _pct(p: float) -> str:
 
 
 def plot_success_table(table, chosen: int | None, path: str | Path, title: str = "") -> Path:
-    """Draw a success table as a bar chart (Fig. 7.5) and save it as PNG.
+    """Draw a success table as a bar chart (Fig. 7.5) and save it (the format is the extension).
 
     One bar per number of human steps ``M``, its height the best success
     probability in percent, labelled with its value; the chosen ``M`` is
@@ -279,7 +301,7 @@ def plot_success_table(table, chosen: int | None, path: str | Path, title: str =
     fig.tight_layout()
     out = Path(path)
     try:
-        fig.savefig(out, format="png")
+        fig.savefig(out)                    # the format is the extension
     except OSError as exc:
         raise CommandError(f"cannot write {out}: {exc.strerror or exc}") from None
     finally:

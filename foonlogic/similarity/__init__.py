@@ -241,17 +241,19 @@ def similarity(a: str, b: str, source: SimilaritySource) -> float:
 
 
 def most_similar(label: str, candidates: Iterable[str], source: SimilaritySource,
-                 top: int = 10) -> list[tuple[str, float]]:
+                 top: int = 10,
+                 progress: Callable[[int], None] | None = None) -> list[tuple[str, float]]:
     """The ``top`` candidates most similar to ``label``, best first.
 
     Ties are broken by label so the answer is stable; ``label`` itself is
     left out.  The source's scores come through :meth:`SimilaritySource.scores`
-    (the disk cache).
+    (the disk cache); ``progress``, if given, is called with the number of
+    pairs scored as scoring goes on.
     """
     others = sorted(set(candidates) - {label})
     ov = source.overrides
     todo = [(label, c) for c in others if ov is None or ov.get(label, c) is None]
-    raw = source.scores(todo)
+    raw = source.scores(todo, progress=progress, step=20)
     scored = []
     for c in others:
         s = ov.get(label, c) if ov is not None else None

@@ -228,5 +228,5 @@ def plot_embedding(embedding: Embedding, path: str | Path, *, title: str | None 
     fig.tight_layout()
     _place_labels(fig, ax, notes, xy)
     path = Path(path)
-    fig.savefig(path, format="png")
+    fig.savefig(path)  # the format is the extension
     return path
