@@ -40,9 +40,9 @@ setup: ## provide SWI-Prolog >= 9.1.12 and .venv/ (idempotent, fast when done)
 
 run: setup ## set up, then run the main job on the embedded examples (ARGS=... passed on)
 	@if $(VENV)/bin/foonlogic run --help >/dev/null 2>&1; then \
-	    echo "==> foonlogic run $(ARGS)"; $(VENV)/bin/foonlogic run $(ARGS); \
+	    echo "==> foonlogic run $(ARGS)" >&2; $(VENV)/bin/foonlogic run $(ARGS); \
 	else \
-	    echo "==> foonlogic stats $(ARGS)"; $(VENV)/bin/foonlogic stats $(ARGS); \
+	    echo "==> foonlogic stats $(ARGS)" >&2; $(VENV)/bin/foonlogic stats $(ARGS); \
 	fi
 
 test: setup ## set up, then plunit (tests/*.plt) and pytest with FOONLOGIC_ENGINE=janus and =pyswip

@@ -14,6 +14,9 @@ set -Eeuo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
+# Everything set-up prints is a message for a person: all of it goes to stderr,
+# so that `make run ARGS=--json` prints only the command's JSON on stdout.
+exec 1>&2
 
 MIN_SWIPL="9.1.12"                  # janus-swi needs 9.1.12 or newer
 SWIPL_PREFIX="$ROOT/.swipl"         # where a source build is installed
@@ -356,6 +359,9 @@ print(f"    pyswip: SWI-Prolog {version}; numpy {numpy.__version__}; rerun-sdk {
 EOF
     printf '%s\n' "$want_stamp" >"$STAMP"
 fi
+
+# `source .venv/bin/activate` puts foonlogic, rerun (from rerun-sdk) and swipl on PATH.
+bash "$ROOT/scripts/link_swipl.sh" "$VENV" "$SWIPL_BIN"
 
 # ---------------------------------------------------------------- 4. extra data
 
