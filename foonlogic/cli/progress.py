@@ -53,6 +53,13 @@ def progress_enabled() -> bool:
         return False
 
 
+def _columns() -> int:
+    try:
+        return os.get_terminal_size(sys.stderr.fileno()).columns
+    except (OSError, ValueError, AttributeError):
+        return 0
+
+
 class _Ticker:
     """Refreshes a bar every ``_TICK`` seconds until stopped (elapsed time keeps moving)."""
 
@@ -83,8 +90,12 @@ class _Bar:
         from tqdm import tqdm
 
         enabled = progress_enabled()
+        if enabled and _columns() == 0:          # a terminal that gives no size: tqdm would
+            options.setdefault("ncols", 80)       # draw nothing at 0 columns
+        else:
+            options.setdefault("dynamic_ncols", True)
         self.bar = tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, disable=not enabled,
-                        leave=False, dynamic_ncols=True, **options)
+                        leave=False, **options)
         self._ticker = _Ticker(self.bar, poll) if enabled else None
         self.closed = False
 
