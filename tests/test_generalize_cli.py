@@ -179,7 +179,7 @@ def _cache_runs(tmp_path, overrides):
                    "--overrides", overrides, "--json"],
         "generalize": ["generalize", salad, "-o", str(tmp_path / "gen.txt"), "--json"],
         "experiment": ["experiment", "random-search", salad, "--trials", "1", "--goals", "1",
-                       "--methods", "REG", "--source", "overrides", "--json"],
+                       "--compare", "REG", "--source", "overrides", "--json"],
     }
 
 
