@@ -15,6 +15,7 @@ from ..kb import KnowledgeBase, LoadReport
 from .common import (DEFAULT_KB_HELP, CommandError, add_cache_options, add_foon_paths, foon_paths,
                      given_paths, load_cached, load_files, print_json, warn_deprecated)
 from .argtypes import output_file
+from .progress import busy
 
 __all__ = ["register"]
 
@@ -124,7 +125,8 @@ def _loaded_line(report: LoadReport) -> str:
 
 def cmd_stats(args) -> int:
     kb, report = _load(given_paths(args), args.keep_going, args.cache_dir)
-    levels = {str(level): kb.stats(level).to_json() for level in (1, 2, 3)}
+    with busy("counting nodes and units per level"):
+        levels = {str(level): kb.stats(level).to_json() for level in (1, 2, 3)}
     errors = _errors(report)
     if args.json:
         print_json({"files": len(report.files), "unchanged": report.unchanged,
@@ -182,7 +184,8 @@ def cmd_merge(args) -> int:
     if report.failures and not args.keep_going:
         return 1
     for path, kind in outputs:
-        (kb.write_json if kind == "json" else kb.write)(path)
+        with busy(f"writing {path}"):
+            (kb.write_json if kind == "json" else kb.write)(path)
     s = kb.stats(3)
     if args.json:
         print_json({"outputs": [{"path": str(p), "format": kind} for p, kind in outputs],
