@@ -194,7 +194,7 @@ def test_interrupted_run_leaves_a_valid_recording(tmp_path, exc):
     assert result.returncode == 0, result.stderr
     back = read_report(path)
     assert back.status == "interrupted"
-    assert back.reason == ("RuntimeError: arm fault" if isinstance(exc, RuntimeError) else "KeyboardInterrupt")
+    assert back.reason == ("RuntimeError: arm fault" if isinstance(exc, RuntimeError) else "interrupted by the user (Ctrl-C)")
     assert table(back) == [(1, "cut", "robot", 1, "done"), (2, "squeeze", "human", 1, "done"),
                            (3, "pour", "robot", 1, "interrupted")]
     assert [(s.step, s.why) for s in back.left] == [(3, "interrupted"), (4, "not reached")]
