@@ -13,13 +13,16 @@ It re-exports the modules that each hold one part of the knowledge base:
 
   - store.pl:   named stores, one FOON each (with_store/2);
   - schema.pl:  the FOON model as facts (unit/2, unit_object/6, ...);
-  - reader.pl:  reading FOON text in both dialects;
+  - reader.pl:  reading FOON text in both dialects (json_reader.pl: JSON unit lists);
   - merge.pl:   load_foon/1, merging files into a universal FOON;
   - levels.pl:  the three levels of hierarchy and foon_stats/2;
   - writer.pl:  writing the id dialect and JSON.
   - cache.pl:   a compiled cache for fast reloading (load_foon_cached/2).
+  - output.pl:  writing a file safely (with_output_file/3; docs/outputs.md);
   - weights.pl: robot profiles, the success rates of motions (section 7.1);
-  - retrieval.pl: task trees, greedy, optimal and all (chapters 5 and 7).
+  - retrieval.pl: task trees, greedy, optimal and all (chapters 5 and 7);
+  - team.pl:    teams of performers, the most probable tree and assignment;
+  - team_api.pl: endpoints for performers (durations, teams).
 */
 
 :- reexport(store).
@@ -29,6 +32,7 @@ It re-exports the modules that each hold one part of the knowledge base:
 :- reexport(levels).
 :- reexport(writer).
 :- reexport(cache).
+:- reexport(output).
 :- reexport(category).
 :- reexport(similarity).
 :- reexport(expansion).
@@ -43,4 +47,6 @@ It re-exports the modules that each hold one part of the knowledge base:
 :- reexport(weights).
 :- reexport(retrieval).
 :- use_module(retrieval_api, []).
+:- reexport(team).
+:- use_module(team_api, []).
 :- use_module(py_api, []).

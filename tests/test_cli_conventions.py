@@ -159,11 +159,15 @@ def _json_commands(tmp: Path) -> dict[str, tuple[str, list]]:
     both.write_text(json.dumps(json.loads((W / "tea_kitchen.json").read_text())
                                + json.loads((W / "mashed_potato_kitchen.json").read_text())))
     salad = EX / "kale_salad.txt"
+    team = tmp / "team.toml"
+    team.write_text('[[performer]]\nname = "arm"\nprofile = "nao"\n'
+                    '[[performer]]\nname = "helper"\nkind = "human"\nmax_steps = 2\n')
     positions = tmp / "pos.csv"
     positions.write_text("\n".join(f"{0.01 * i},0,0" for i in range(40)))
     return {
         "stats": ("stats", ["stats", "--json"]),
-        "merge": ("merge", ["merge", EX, "-o", tmp / "u.txt", "-o", tmp / "u.json", "--json"]),
+        "merge": ("merge", ["merge", EX, "-o", tmp / "u.txt", "-o", tmp / "u.json", "--export",
+                            tmp / "x.json", "--json"]),
         "retrieve": ("retrieve", ["retrieve", *tea, "--json"]),
         "retrieve-all": ("retrieve", ["retrieve", *potato, "--method", "all", "--json"]),
         "retrieve-list": ("retrieve", ["retrieve", "--goal", goals, "--kitchen", both, "--json"]),
@@ -177,6 +181,11 @@ def _json_commands(tmp: Path) -> dict[str, tuple[str, list]]:
         "plan-list": ("plan", ["plan", "--goal", goals, "--kitchen", both, "--json"]),
         "execute": ("execute", ["execute", *potato, "--seed", "1", "--log", tmp / "x.rrd", "--json"]),
         "run": ("execute", ["run", "--log", tmp / "run.rrd", "--json"]),
+        "learn": ("learn", ["learn", tmp / "x.rrd", "-o", tmp / "learned.tsv", "--json"]),
+        "schedule": ("schedule", ["schedule", *tea, "--json"]),
+        "schedule-team": ("schedule", ["schedule", *tea[:4], "--team", team, "--json"]),
+        "retrieve-team": ("retrieve", ["retrieve", *tea[:4], "--team", team, "--json"]),
+        "plan-team": ("plan", ["plan", *tea[:4], "--team", team, "--json"]),
         "similar": ("similar", ["similar", "kale", "--source", "overrides", "--json"]),
         "expand": ("expand", ["expand", salad, "-o", tmp / "e.txt", "--source", "overrides", "--json"]),
         "expand-table": ("expand", ["expand", salad, "--table", "0.9", "0.8", "--source",
@@ -247,6 +256,14 @@ def test_item6_every_json_output_matches_its_schema(json_outputs):
     assert isinstance(json.loads(runs["plan"].stdout)["table"][0]["steps"], list)
     assert json.loads(runs["execute"].stdout)["steps"][0]["outcome"] == "done"
     assert json.loads(runs["retrieve-list"].stdout)["goals"][1]["goal"]["label"] == "potato"
+    # a team's plan: the same steps, each with its performer's kind and rates
+    assert json.loads(runs["retrieve-team"].stdout)["steps"][0]["rates"]
+    assert isinstance(json.loads(runs["plan-team"].stdout)["table"][0]["steps"], list)
+    # merge -o by extension: OUT.json the unit list (a FOON that loads again); --export the export
+    merged = json.loads(runs["merge"].stdout)
+    assert [o["format"] for o in merged["outputs"]] == ["foon", "units", "export"]
+    assert isinstance(json.loads((runs["merge"].args[-2]).read_text())["units"], list)
+    assert "motion_node" in json.loads((runs["merge"].args[5]).read_text())[0]
 
 
 def test_item6_schemas_allow_the_fields_other_commands_add():
@@ -271,9 +288,9 @@ def test_item6_schemas_allow_the_fields_other_commands_add():
 
 
 def test_item6_old_spellings_warn_and_conflicts_fail(tmp_path):
-    # merge --json OUT.json (now: -o OUT.json) still writes the export, with a warning
+    # merge --json OUT.json (now: --export OUT.json) still writes the export, with a warning
     old = foonlogic("merge", EX / "tea.txt", "-o", tmp_path / "u.txt", "--json", tmp_path / "u.json")
-    assert old.returncode == 0 and "deprecated" in old.stderr and "-o OUT.json" in old.stderr
+    assert old.returncode == 0 and "deprecated" in old.stderr and "--export OUT.json" in old.stderr
     assert json.loads((tmp_path / "u.json").read_text())["units"]
     # experiment --retrieval (now --method) and --methods (now --compare)
     exp = foonlogic("experiment", "random-search", EX / "tea.txt", "--trials", "1", "--goals", "1",

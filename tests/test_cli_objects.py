@@ -88,3 +88,66 @@ def test_foon_text_blocks_with_byte_order_mark(tmp_path):
     marked = tmp_path / "kitchen.txt"
     marked.write_bytes("\ufeffO\tkettle\nS\tempty\n".encode("utf-8"))
     assert [str(o) for o in read_objects(marked)] == ["kettle [empty]"]
+
+
+# name: (file content, what the error says after the file's name)
+BREAKS_A_RULE = {
+    "numeric states": ('[{"label": "tea", "states": 5}]', ": item 1: states: expected a list"),
+    "deep": ("[" * 5000, ":1: JSON nested more than 100 deep"),
+    "huge number": ('{"label": ' + "1" * 5000 + "}", ": item 1: label: expected a string, not "
+                                                    "a number of 5,000 characters"),
+    "unknown key": ('[{"label": "tea", "ingredient": []}]', ': item 1: unknown key "ingredient"'),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BREAKS_A_RULE))
+@pytest.mark.parametrize("command", ("retrieve", "plan", "execute"))
+@pytest.mark.parametrize("option", ("--goal", "--kitchen"))
+def test_file_breaking_a_rule_is_one_error(tmp_path, capsys, command, option, case):
+    content, says = BREAKS_A_RULE[case]
+    bad = tmp_path / "bad.json"
+    bad.write_text(content)
+    files = {"--goal": GOAL, "--kitchen": KITCHEN, option: bad}
+    extra = ["--seed", "1", "--log", tmp_path / "run.rrd"] if command == "execute" else []
+    code, out, err = _run(capsys, [command, "--foon", FOON, "--goal", files["--goal"],
+                                   "--kitchen", files["--kitchen"], *extra])
+    assert code == 1 and out == ""
+    assert err.startswith(f"foonlogic: error: {bad}{says}"), err
+    assert len(err.splitlines()) <= 2 and len(err) < 600
+    assert not (tmp_path / "run.rrd").exists()
+
+
+def test_syntax_error_on_a_long_line_quotes_around_it(tmp_path, capsys):
+    bad = tmp_path / "goal.json"
+    bad.write_text('[{"label": "' + "tea" * 400_000 + '" "states": []}]')
+    code, out, err = _run(capsys, ["retrieve", "--foon", FOON, "--goal", bad,
+                                   "--kitchen", KITCHEN])
+    assert code == 1 and out == ""
+    first, shown = err.splitlines()
+    assert first == (f"foonlogic: error: {bad}:1: not valid JSON: Expecting ',' delimiter "
+                     "(column 1200015)")
+    assert shown.startswith("    …") and shown.endswith('" "states": []}]')
+    assert len(shown) < 220
+
+
+def test_kitchen_from_a_pipe_and_a_folder_refused(tmp_path, capsys):
+    import os
+    import threading
+
+    fifo = tmp_path / "kitchen.fifo"          # what --kitchen <(...) passes: /dev/fd/N
+    os.mkfifo(fifo)
+
+    def feed() -> None:
+        with open(fifo, "wb") as f:
+            f.write(KITCHEN.read_bytes())
+    writer = threading.Thread(target=feed, daemon=True)
+    writer.start()
+    code, out, err = _run(capsys, ["retrieve", "--foon", FOON, "--goal", GOAL,
+                                   "--kitchen", fifo, "--json"])
+    writer.join(timeout=10)
+    assert code == 0, err
+    assert json.loads(out)["found"] is True
+    code, out, err = _run(capsys, ["retrieve", "--foon", FOON, "--goal", GOAL,
+                                   "--kitchen", tmp_path])
+    assert code == 1 and out == ""
+    assert err == f"foonlogic: error: {tmp_path} is a folder, not a goal or kitchen file\n"

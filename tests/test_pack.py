@@ -30,16 +30,28 @@ def _expected_units() -> str:
     return run.stdout.strip()
 
 
+def _checkout_copy(tmp_path: Path) -> Path:
+    """What pack_install needs of a checkout, copied (its build step writes files there)."""
+    copy = tmp_path / "foonlogic"
+    copy.mkdir()
+    for name in ("pack.pl", "Makefile"):
+        shutil.copy2(ROOT / name, copy / name)
+    for folder in ("kb", "prolog"):
+        shutil.copytree(ROOT / folder, copy / folder)
+    return copy
+
+
 def test_pack_install_from_a_checkout_gives_library_foonlogic(tmp_path):
+    checkout = _checkout_copy(tmp_path)
     packs = tmp_path / "packs"
     packs.mkdir()
-    install = (f"pack_install('file://{ROOT}', [link(true), pack_directory('{packs}'), "
+    install = (f"pack_install('file://{checkout}', [link(true), pack_directory('{packs}'), "
                "interactive(false), server(false), register(false), test(false)])")
     run = _swipl(f"{install}, attach_packs('{packs}', []), "
                  + QUERY.format(examples=ROOT / "kb" / "examples"), tmp_path)
     assert run.returncode == 0, run.stderr
     assert run.stdout.strip().splitlines()[-1] == _expected_units()
-    assert (packs / "foonlogic").resolve() == ROOT.resolve()      # linked, not copied
+    assert (packs / "foonlogic").resolve() == checkout.resolve()      # linked, not copied
 
 
 def test_pack_attach_in_place(tmp_path):

@@ -75,7 +75,7 @@ def _common(p: argparse.ArgumentParser) -> None:
                    help='print a JSON object, its "rows" highest first')
     p.add_argument("--plot", metavar="OUT.png", default=None, type=plot_file,
                    help="also draw the top N as a bar chart (the format is the extension: "
-                        ".png, .svg, .pdf, .jpg, ...)")
+                        ".png, .svg, .pdf, .jpg, ...; '-': a PNG on standard output)")
 
 
 def _load(args) -> KnowledgeBase:
@@ -84,7 +84,7 @@ def _load(args) -> KnowledgeBase:
         print("foonlogic: warning: analyze without --level counts at level 1 in this release "
               "only; the default becomes 3, as for every command: give --level 1 to keep these "
               "figures", file=sys.stderr)
-    kb = open_kb(args.foon, args.cache_dir)
+    kb = open_kb(args.foon, args.cache_dir, args.strict)
     if len(kb) == 0:
         raise CommandError("no functional units loaded: nothing to analyse")
     return kb

@@ -12,6 +12,17 @@ cache file per list of FOON paths, named by a hash of their absolute
 paths, used when it is still valid (same files, sizes, times and
 content) and rewritten otherwise.  The choice is ``args.cache_dir``,
 which commands pass to :func:`open_kb` with their paths.
+
+Warnings and ``--strict``
+-------------------------
+:func:`add_cache_options` (and so :func:`add_foon_option`) gives
+``--strict`` (``args.strict``), which turns the warnings about a
+command's input into errors: what loading would otherwise warn about and
+go past -- a degenerate unit (no motion line, no output objects), a file
+that looks cut off, a folder entry that is not a regular file -- and
+kitchen items that match no FOON object (:func:`check_kitchen`).  Without
+it each is one line ``foonlogic: warning: FILE:LINE: ...`` on stderr and
+the work goes on.  Commands pass ``args.strict`` to :func:`open_kb`.
 """
 
 from __future__ import annotations
@@ -26,15 +37,28 @@ from typing import Any, Iterable
 
 from ..errors import FoonSyntaxError, QueryLimitError
 from ..kb import KnowledgeBase, default_kb_paths
+from ..objects_io import ObjectsFile
 from .progress import LoadProgress
 
-__all__ = ["CommandError", "report_error", "add_foon_option", "add_cache_options", "open_kb",
-           "print_json", "foon_paths", "add_foon_paths", "given_paths", "default_cache_dir", "cache_file", "ready_cache_dir",
-           "load_cached", "load_files", "warn_deprecated", "add_deprecated_alias", "CACHE_ENV", "DEFAULT_KB_HELP"]
+__all__ = ["CommandError", "report_error", "add_foon_option", "add_cache_options",
+           "add_strict_option", "open_kb", "print_json", "foon_paths", "add_foon_paths",
+           "given_paths", "default_cache_dir", "cache_file", "ready_cache_dir", "load_cached",
+           "load_files", "check_kitchen", "warn_deprecated", "add_deprecated_alias",
+           "GOAL_HELP", "CACHE_ENV", "MAX_WARNINGS", "DEFAULT_KB_HELP"]
 
 DEFAULT_KB_HELP = ("default: the bundled examples, every FOON file of kb/examples/ and "
                    "kb/examples/weighted/ (the same knowledge base for every command)")
 """How every ``--help`` states the default knowledge base."""
+
+GOAL_HELP = ("the object to make: a JSON or FOON-text file, the same inline, or a bare label "
+             "such as 'fork'; a goal given by its label alone stands for the one FOON object "
+             "of that label (at --level 1, for any of them); when the FOON has several, the "
+             "error lists them: give the states, e.g. '{\"label\": \"potato\", "
+             "\"states\": [\"mashed\"]}'")
+"""The help of ``--goal``, the same for every command that takes one (:mod:`foonlogic.inputs`)."""
+
+MAX_WARNINGS = 20
+"""The most unmatched kitchen items warned about one by one (then one line for the rest)."""
 
 CACHE_ENV = "FOONLOGIC_CACHE_DIR"
 """The environment variable naming the default cache folder."""
@@ -92,8 +116,17 @@ def default_cache_dir() -> Path | None:
     return Path(value) if value else None
 
 
+def add_strict_option(parser: argparse.ArgumentParser) -> None:
+    """Add ``--strict`` (result in ``args.strict``): loading warnings become errors."""
+    parser.add_argument("--strict", action="store_true", dest="strict",
+                        help="treat warnings about the input as errors (exit status 1): what "
+                             "loading would warn about and go past (a unit without a motion line "
+                             "or without outputs, a file cut off, a folder entry that is not a "
+                             "regular file), and kitchen items that match no FOON object")
+
+
 def add_cache_options(parser: argparse.ArgumentParser) -> None:
-    """Add ``--cache DIR`` and ``--no-cache`` (result in ``args.cache_dir``)."""
+    """Add the loading options: ``--cache DIR``, ``--no-cache`` (``args.cache_dir``), ``--strict``."""
     group = parser.add_mutually_exclusive_group()
     group.add_argument("--cache", metavar="DIR", type=Path, dest="cache_dir",
                        default=default_cache_dir(),
@@ -102,6 +135,7 @@ def add_cache_options(parser: argparse.ArgumentParser) -> None:
                             "caches are rewritten (default: $" + CACHE_ENV + ", else no cache)")
     group.add_argument("--no-cache", action="store_const", const=None, dest="cache_dir",
                        help="read the FOON text even if $" + CACHE_ENV + " names a cache folder")
+    add_strict_option(parser)
 
 
 def add_foon_paths(parser: argparse.ArgumentParser, *, required: bool = False) -> None:
@@ -113,7 +147,8 @@ def add_foon_paths(parser: argparse.ArgumentParser, *, required: bool = False) -
     :func:`given_paths` joins the two.
     """
     parser.add_argument("paths", nargs="*", metavar="PATH",
-                        help="FOON files or folders (a folder means its *.txt files); "
+                        help="FOON files or folders (text or the JSON unit list; a folder means "
+                             "its *.txt and *.json FOON files); "
                              + ("at least one" if required else DEFAULT_KB_HELP))
     parser.add_argument("--foon", nargs="+", metavar="PATH", default=None,
                         help="more FOON files or folders, the same as PATH arguments (every "
@@ -130,8 +165,8 @@ def given_paths(args: argparse.Namespace) -> list[str] | None:
 def add_foon_option(parser: argparse.ArgumentParser) -> None:
     """Add ``--foon PATH...`` (default: the default knowledge base) and the cache options."""
     parser.add_argument("--foon", nargs="+", metavar="PATH", default=None,
-                        help="FOON files or folders (a folder means its *.txt files); "
-                             + DEFAULT_KB_HELP)
+                        help="FOON files or folders (text or the JSON unit list; a folder means "
+                             "its *.txt and *.json FOON files); " + DEFAULT_KB_HELP)
     add_cache_options(parser)
 
 
@@ -165,33 +200,74 @@ def ready_cache_dir(cache_dir: Path) -> Path:
     return Path(cache_dir)
 
 
-def load_cached(kb: KnowledgeBase, paths: list[Path], cache_dir: Path) -> None:
+def load_cached(kb: KnowledgeBase, paths: list[Path], cache_dir: Path,
+                strict: bool = False) -> None:
     """Load ``paths`` into the empty ``kb`` through the cache file for them in ``cache_dir``."""
-    kb.load_cached(paths, cache_file(ready_cache_dir(Path(cache_dir)), paths))
+    kb.load_cached(paths, cache_file(ready_cache_dir(Path(cache_dir)), paths), strict=strict)
 
 
-def open_kb(paths: Iterable[str] | None, cache_dir: Path | None = None) -> KnowledgeBase:
+def open_kb(paths: Iterable[str] | None, cache_dir: Path | None = None,
+            strict: bool = False) -> KnowledgeBase:
     """A knowledge base loaded from ``paths`` (or the default knowledge base, every bundled example).
 
     ``cache_dir`` is the compiled cache folder (``args.cache_dir``);
-    ``None`` reads the text.
+    ``None`` reads the text.  ``strict`` is ``args.strict``.
     """
     paths = foon_paths(paths)
     kb = KnowledgeBase()
     if cache_dir is not None:
-        load_cached(kb, paths, cache_dir)
+        load_cached(kb, paths, cache_dir, strict)
     else:
-        load_files(kb, [Path(f) for p in paths for f in kb.files(p)])
+        load_files(kb, [Path(f) for p in paths for f in kb.files(p, strict=strict)], strict=strict)
     return kb
 
 
-def load_files(kb: KnowledgeBase, files: list[Path], keep_going: bool = False):
+def load_files(kb: KnowledgeBase, files: list[Path], keep_going: bool = False,
+               strict: bool = False):
     """``kb.load_many(files)`` with the loading bar (bytes read; see :mod:`.progress`)."""
     with LoadProgress(files) as bar:
-        return kb.load_many(files, keep_going=keep_going, progress=bar.step)
+        return kb.load_many(files, keep_going=keep_going, progress=bar.step, strict=strict)
 
 
 def print_json(value: Any) -> None:
     """Print ``value`` as indented JSON on stdout."""
     json.dump(value, sys.stdout, indent=2, ensure_ascii=False)
     sys.stdout.write("\n")
+
+
+def check_kitchen(args: argparse.Namespace, kb: KnowledgeBase, kitchen: ObjectsFile) -> list[dict]:
+    """Warn about the kitchen items that match no FOON object; with ``--strict``, refuse them.
+
+    Each is one line on stderr, ``foonlogic: warning: KITCHEN: item N:
+    'mashr' matches no FOON object (nearest: masher, ...)`` (at most
+    :data:`MAX_WARNINGS`, then one line for the rest).
+
+    Returns
+    -------
+    list of dict
+        The unmatched items as ``--json`` outputs list them
+        (``"unmatched_kitchen"``): ``{"item", "label", "nearest"}``.
+
+    Raises
+    ------
+    CommandError
+        With ``--strict``, if any item matches no FOON object.
+    """
+    from ..inputs import unmatched_kitchen
+
+    unmatched = unmatched_kitchen(kb, kitchen.items)
+    strict = bool(getattr(args, "strict", False))
+    if strict and len(unmatched) == 1:
+        raise CommandError(f"{unmatched[0].message(kitchen.name)} (an error with --strict)")
+    kind = "error" if strict else "warning"
+    for u in unmatched[:MAX_WARNINGS]:
+        print(f"foonlogic: {kind}: {u.message(kitchen.name)}", file=sys.stderr)
+    if len(unmatched) > MAX_WARNINGS:
+        more = len(unmatched) - MAX_WARNINGS
+        print(f"foonlogic: {kind}: {kitchen.name}: {more} more item(s) match no FOON object"
+              + ("" if strict else " (all listed in --json output as unmatched_kitchen)"),
+              file=sys.stderr)
+    if strict and unmatched:
+        raise CommandError(f"{kitchen.name}: {len(unmatched)} item(s) match no FOON object "
+                           "(--strict; without it they are warnings)")
+    return [u.to_json() for u in unmatched]

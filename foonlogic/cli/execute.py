@@ -21,12 +21,17 @@ from pathlib import Path
 from typing import Any
 
 from ..kb import EXAMPLES, default_kb_paths
-from ..execution import (POLICIES, ExecutionReport, InteractiveHuman, ScriptedHuman,
-                         SimulatedRobot, execute, make_policy)
+from ..execution import (POLICIES, ExecutionReport, InteractionClosed, InteractiveHuman,
+                         ScriptedHuman, SimulatedRobot, execute, make_policy)
 from ..model import TaskTree
-from .argtypes import human_steps, unit_interval, whole_number
-from .common import DEFAULT_KB_HELP, CommandError, add_foon_option, foon_paths, open_kb, print_json
+from ..serving import (DEFAULT_BIND, DEFAULT_VIEWER_URL, ServeError, grpc_url, listen_port,
+                       serve_command, serve_recording, start_web_viewer, stop_process,
+                       viewer_command, viewer_listens, web_viewer_url)
+from .argtypes import bind_address, human_steps, unit_interval, whole_number
+from .common import (DEFAULT_KB_HELP, GOAL_HELP, CommandError, add_foon_option, check_kitchen,
+                     foon_paths, open_kb, print_json)
 from .progress import progress_bar
+from .teams import RobotAction, add_team_options, plan_team_text, team_from_args, team_plan
 
 __all__ = ["register", "EXIT_ABORTED", "EXIT_NO_TREE", "RRD_MAGIC", "MAIN_JOB", "print_steps", "viewer_command",
            "serve_command"]
@@ -81,11 +86,16 @@ def _add_run_options(p: argparse.ArgumentParser, *, main_job: bool) -> None:
                         ")")
     p.add_argument("--interactive", action="store_true",
                    help="ask a person at this terminal to do the human's steps "
-                        "(answers: done / failed / skip)")
+                        "(answers: done / failed / skip; another answer is asked again, up to "
+                        f"{InteractiveHuman.TERMINAL_TRIES} times at a terminal and "
+                        f"{InteractiveHuman.PIPE_TRIES} when the input is not one, then the run "
+                        "stops with an error, as when the input ends)")
     p.add_argument("--log", dest="log", default=None, metavar="PATH",
                    help="where to write the recording (rerun's --save is the same option; "
-                        "giving both with different paths is an error); an existing file is "
-                        "never overwritten (default: logs/<goal>-<UTC timestamp>.rrd)")
+                        "giving both with different paths is an error); created exclusively: "
+                        "an existing file is never overwritten, and of two runs given the same "
+                        "path the second is refused; a device or FIFO is written directly; "
+                        "'-' is --stdout (default: logs/<goal>-<UTC timestamp>.rrd)")
     p.add_argument("--json", action="store_true",
                    help='print the outcome as JSON: {"status", "steps": [{"motion", "performer", '
                         '"attempts", "outcome", ...}], "recording", "left", ...}')
@@ -102,9 +112,20 @@ def _add_run_options(p: argparse.ArgumentParser, *, main_job: bool) -> None:
         "--headless": "open no viewer (the default here: only the file is written)",
         "--save": "the same as --log PATH",
     }
+    helps["--serve"] = ("serve the run live while it goes on: a gRPC server (--port) and the "
+                        "web viewer (--web-port) on --bind, their addresses printed before the "
+                        "first step; when the run ends, the finished recording is served on the "
+                        "same addresses until Ctrl-C, SIGTERM or SIGHUP (no browser is opened)")
     for action in group._group_actions:
         if action.option_strings and action.option_strings[0] in helps:
             action.help = helps[action.option_strings[0]]
+    group.add_argument("--bind", type=bind_address, default=DEFAULT_BIND, metavar="ADDRESS",
+                       help="--serve: the address to listen on (default: 127.0.0.1, this "
+                            "machine only; 0.0.0.0 for every interface)")
+    group.add_argument("--port", type=_port, default=9876, metavar="N",
+                       help="--serve: the gRPC port (default: 9876; 0: a free one)")
+    group.add_argument("--web-port", type=_port, default=9090, metavar="N",
+                       help="--serve: the web viewer's HTTP port (default: 9090; 0: a free one)")
 
 
 def register(sub) -> None:
@@ -119,19 +140,15 @@ def register(sub) -> None:
                     "`foonlogic log summary`).",
         epilog=_EXIT_STATUS)
     add_foon_option(p)
-    p.add_argument("--goal", required=True, metavar="GOAL",
-                   help="the object to make: a JSON or FOON-text file holding one object, the "
-                        "object inline (JSON or FOON text), or a bare label such as 'fork'; a "
-                        "label without states stands for the one FOON object of that label (at "
-                        "--level 1, for any of them); when the FOON has several, the error lists "
-                        "them: give the states, e.g. '{\"label\": \"potato\", \"states\": "
-                        "[\"mashed\"]}'")
+    p.add_argument("--goal", required=True, metavar="GOAL", help=GOAL_HELP + " (one goal)")
     p.add_argument("--kitchen", required=True, metavar="KITCHEN",
                    help="what the kitchen holds: a JSON file (a list of objects, canonical or "
                         "course form) or FOON-text object blocks, or the same inline")
-    p.add_argument("--robot", default=None, metavar="PROFILE",
+    p.add_argument("--robot", default=None, metavar="PROFILE", action=RobotAction,
                    help="robot profile: a file of motion success rates, or a bundled profile's "
-                        "name such as 'nao' (default: the rates in the FOON, else 1)")
+                        "name such as 'nao' (default: the rates in the FOON, else 1); repeat "
+                        "it for a team of robots, each simulated with its own rates")
+    add_team_options(p)
     p.add_argument("--human", default=None, metavar="PROFILE",
                    help="the human assistant's profile (same format as --robot): retrieval "
                         "plans with its rates, and the scripted human succeeds at each step with "
@@ -181,7 +198,7 @@ def register(sub) -> None:
                    help="--serve: the gRPC port (default: 9876; 0: a free one)")
     p.add_argument("--web-port", type=_port, default=9090, metavar="N",
                    help="--serve: the web viewer's HTTP port (default: 9090; 0: a free one)")
-    p.add_argument("--bind", default="127.0.0.1", metavar="ADDRESS",
+    p.add_argument("--bind", type=bind_address, default=DEFAULT_BIND, metavar="ADDRESS",
                    help="--serve: the address to listen on (default: 127.0.0.1, this machine "
                         "only; 0.0.0.0 for every interface)")
     p.add_argument("--print-command", action="store_true",
@@ -237,22 +254,22 @@ def print_steps(report: ExecutionReport, out=None) -> None:
 
 # -- the recording -------------------------------------------------------------------
 
-def _recording_path(args, goal) -> Path:
-    from ..recordings import new_log_path
+def _recording_path(args, goal) -> tuple[Path, bool]:
+    """Where the recording goes, claimed (created exclusively); and whether it was created."""
+    from ..recordings import claim_log_path, new_log_path
 
     if args.save:
-        path = Path(args.save)
-        if path.exists():
-            raise CommandError(f"{path} exists; a recording never overwrites a file "
-                               "(give another --log path)")
-        if not path.parent.is_dir():
-            raise CommandError(f"no such folder for the recording: {path.parent}")
-        return path
-    return new_log_path(goal, LOG_FOLDER)
+        return claim_log_path(args.save)
+    return new_log_path(goal, LOG_FOLDER), True
 
 
-def _open_recording(args, path: Path, name: str):
-    """The run's recording stream: the file at ``path``, plus a live viewer if asked."""
+def _open_recording(args, path: Path, name: str, out=None):
+    """The run's recording stream: the file at ``path``, plus a live viewer if asked.
+
+    With ``--serve`` the gRPC server listens on ``--bind``/``--port`` and the
+    web viewer is started (``args.web_viewer``); both addresses are printed
+    on ``out`` at once.
+    """
     import rerun as rr
 
     from ..viz.rerun import APPLICATION_ID, default_blueprint
@@ -269,18 +286,27 @@ def _open_recording(args, path: Path, name: str):
         if args.connect and args.viewer_listens:
             sinks.append(rr.GrpcSink(args.url) if args.url else rr.GrpcSink())
         if args.serve:
-            server = rr.GrpcServerSink()
-            sinks.append(server)
-        rec.set_sinks(*sinks, default_blueprint=blueprint)
-        if server is not None:
-            rr.serve_web_viewer(open_browser=True, connect_to=server.uri)
+            try:
+                server = rr.GrpcServerSink(bind_ip=args.bind, port=args.port)
+                sinks.append(server)
+                rec.set_sinks(*sinks, default_blueprint=blueprint)
+            except (RuntimeError, OSError) as exc:
+                raise ServeError(f"cannot listen on {args.bind} port {args.port} ({exc}); give "
+                                 "another --port, or 0 for a free one") from None
+            grpc = grpc_url(args.bind, args.port)
+            args.web_viewer = start_web_viewer(grpc, args.bind, args.web_port)
+            print(f"serving the run live (Ctrl-C or SIGTERM stops)\n"
+                  f"  web viewer: {web_viewer_url(args.bind, args.web_port, grpc)}\n"
+                  f"  gRPC:       {grpc}   (rerun --connect {grpc})", file=out or sys.stdout,
+                  flush=True)
+        else:
+            rec.set_sinks(*sinks, default_blueprint=blueprint)
     rec.send_recording_name(name)
     return rec
 
 
-def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict) -> int:
+def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict, team=None) -> int:
     import numpy as np
-    import rerun as rr
 
     seed = args.seed if args.seed is not None else secrets.randbits(32)
     robot_rng, human_rng = np.random.default_rng(seed).spawn(2)
@@ -291,36 +317,66 @@ def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict) -> int:
     out = sys.stderr if args.json or args.stdout else sys.stdout
     human = (InteractiveHuman(sys.stdin, out, rate=rate)
              if args.interactive else ScriptedHuman(rate, human_rng))
-    policy = make_policy(args.on_failure, args.retries)
-    path = _recording_path(args, tree.goal)
+    handover = "human"
+    extra = None
+    if team is not None:
+        # one executor per performer, each with its own generator spawned from the seed
+        extra = {}
+        rngs = np.random.default_rng(seed).spawn(len(team.performers) + 2)[2:]
+        for p, rng in zip(team.performers, rngs):
+            if p.kind == "robot":
+                extra[p.name] = SimulatedRobot(rng, performer=p.name)
+            else:
+                h_rate = None if (p.profile and args.human_rate is None) else (
+                    1.0 if args.human_rate is None else args.human_rate)
+                extra[p.name] = (InteractiveHuman(sys.stdin, out, rate=h_rate, performer=p.name)
+                                 if args.interactive else
+                                 ScriptedHuman(h_rate, rng, performer=p.name))
+        humans = [p.name for p in team.performers if p.kind == "human"]
+        handover = humans[0] if humans else handover
+        rate = None
+    if team is not None and args.on_failure == "human" and not humans:
+        policy = make_policy("retry", args.retries)
+        print("foonlogic: warning: the team has no human to hand failed steps to: "
+              "--on-failure retry", file=sys.stderr)
+    else:
+        policy = make_policy(args.on_failure, args.retries, to=handover)
+    path, claimed = _recording_path(args, tree.goal)
     properties = {**properties, "seed": seed, "interactive": bool(args.interactive),
                   "human": str(profile) if profile else "none", "human_rate": rate}
     if not args.json:
         from ..retrieval import plan_text
+        if team is not None:
+            print(team.describe(), file=out)
         print(plan_text(tree), file=out)
         print(f"seed {seed}; on failure: {policy.name} (retries {policy.retries})\n", file=out)
     bar = None
     if not args.interactive:
         bar = progress_bar(len(tree.steps), "executing", "step")
     try:
-        rec = _open_recording(args, path, f"{tree.goal} ({path.stem})")
+        rec = _open_recording(args, path, f"{tree.goal} ({path.stem})", out)
     except BaseException:
-        if path.exists() and path.stat().st_size == 0:
-            path.unlink()               # the name reserved by new_log_path
+        _stop_web_viewer(args)
+        if claimed and path.is_file() and path.stat().st_size == 0:
+            path.unlink()               # the name claimed for this run, never a device
         raise
     try:
         report = execute(tree, kitchen, robot=robot, human=human, policy=policy, recording=rec,
-                         properties=properties,
+                         properties=properties, executors=extra,
                          progress=(lambda _r: bar.update(1)) if bar is not None else None)
+    except InteractionClosed as exc:
+        _close(rec, args)           # the person stopped answering: one line says it all
+        raise CommandError(f"{exc}; the run so far is recorded in {path}") from None
     except BaseException:
         _close(rec, args)
+        _stop_web_viewer(args)
         print(f"foonlogic: the recording of this run is at {path}", file=sys.stderr)
         raise
     finally:
         if bar is not None:
             bar.close()
     _close(rec, args)
-    rr.script_teardown(args)
+    _stop_web_viewer(args)
     if args.stdout:
         with open(path, "rb") as recording:
             shutil.copyfileobj(recording, sys.stdout.buffer)
@@ -333,7 +389,18 @@ def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict) -> int:
     else:
         print_steps(report, out)
         print(f"recording: {path}", file=out)
-    return 0 if report.status == "done" else EXIT_ABORTED
+    status = 0 if report.status == "done" else EXIT_ABORTED
+    if args.serve:                      # the finished recording, on the same addresses
+        serve_recording(path, bind=args.bind, port=args.port, web_port=args.web_port, out=out,
+                        wait_for_ports=10)
+    return status
+
+
+def _stop_web_viewer(args) -> None:
+    proc = getattr(args, "web_viewer", None)
+    if proc is not None:
+        args.web_viewer = None
+        stop_process(proc, timeout=5)
 
 
 def _close(rec, args) -> None:
@@ -357,10 +424,16 @@ def _with_path(report: ExecutionReport, path: Path) -> ExecutionReport:
 
 def _check_run_options(args) -> None:
     """Refuse options that do not go together, before any output; probe a --connect viewer."""
-    if args.log and args.save and Path(args.log).absolute() != Path(args.save).absolute():
+    if args.log and args.save and args.log != args.save and (
+            "-" in (args.log, args.save)
+            or Path(args.log).absolute() != Path(args.save).absolute()):
         raise CommandError(f"--log {args.log} and --save {args.save} both name the recording; "
                            "give one of them")
     args.save = args.log or args.save
+    if args.save == "-":                # --log -: the recording goes to standard output
+        args.save, args.stdout = None, True
+        if args.json:
+            raise CommandError("--log - and --json both write to standard output; give one")
     if getattr(args, "human", None) and args.human_rate is not None:
         raise CommandError("give --human PROFILE or --human-rate R, not both")
     if args.stdout:
@@ -369,55 +442,46 @@ def _check_run_options(args) -> None:
         if sys.stdout.isatty():
             raise CommandError("--stdout writes the binary recording to standard output: pipe "
                                "it (| rerun -) or redirect it to a file")
-    if args.save and Path(args.save).exists():
-        raise CommandError(f"{args.save} exists; a recording never overwrites a file "
-                           "(give another --log path)")
+    if args.save:
+        from ..output import OutputError, output_target
+        try:
+            kind = output_target(args.save).kind
+        except OutputError as exc:
+            raise CommandError(f"--log: {exc}") from None
+        if kind == "replace":
+            raise CommandError(f"{args.save} exists; a recording never overwrites a file "
+                               "(give another --log path)")
+    if args.serve:                      # busy ports: one line now, before any recording
+        args.port = listen_port(args.bind, args.port, "--port")
+        args.web_port = listen_port(args.bind, args.web_port, "--web-port")
+        if args.port == args.web_port:
+            args.web_port = listen_port(args.bind, 0, "--web-port")
     args.viewer_listens = False
     if args.connect:
         url = args.url or DEFAULT_VIEWER_URL
-        args.viewer_listens = viewer_listens(url)
+        try:
+            args.viewer_listens = viewer_listens(url)
+        except ServeError as exc:
+            raise CommandError(f"--url: {exc}") from None
         if not args.viewer_listens:
             print(f"foonlogic: warning: no viewer is listening at {url} (start one with "
                   "`rerun`); the run is recorded to the file only", file=sys.stderr)
 
 
-DEFAULT_VIEWER_URL = "rerun+http://127.0.0.1:9876/proxy"
-"""Where ``--connect`` streams without ``--url`` (rerun's default)."""
-
-
-def viewer_listens(url: str, timeout: float = 1.0) -> bool:
-    """Whether something accepts TCP connections at the host and port of the rerun ``url``.
-
-    Raises
-    ------
-    CommandError
-        If ``url`` is not a rerun gRPC address (``rerun[+http|+https]://HOST[:PORT]/proxy``).
-    """
-    import socket
-    from urllib.parse import urlsplit
-
-    try:
-        parts = urlsplit(url)
-        port = parts.port
-    except ValueError as exc:
-        raise CommandError(f"--url: not a rerun address: {url} ({exc})") from None
-    if parts.scheme not in ("rerun", "rerun+http", "rerun+https") or not parts.hostname:
-        raise CommandError(f"--url: not a rerun address: {url} (expected e.g. "
-                           f"{DEFAULT_VIEWER_URL})")
-    if port is None:
-        port = 80 if parts.scheme == "rerun+http" else 443
-    try:
-        with socket.create_connection((parts.hostname, port), timeout=timeout):
-            return True
-    except OSError:
-        return False
-
-
 def cmd_execute(args) -> int:
+    from ..inputs import read_goal_arg, read_kitchen_arg
+
     _check_run_options(args)
-    kb = open_kb(args.foon, args.cache_dir)
-    goal = _resolve_goal(kb, _read_goal(args.goal), args.level)
-    kitchen = _read_kitchen(args.kitchen)
+    goal_file = read_goal_arg(args.goal)        # bad input fails before the FOON loads
+    kitchen_file = read_kitchen_arg(args.kitchen)
+    kb = open_kb(args.foon, args.cache_dir, args.strict)
+    goal = _one_goal(kb, goal_file, args.level)
+    check_kitchen(args, kb, kitchen_file)
+    kitchen = list(kitchen_file.items)
+    team = team_from_args(args)
+    if team is not None:
+        return _plan_and_execute_team(args, kb, goal, kitchen, team,
+                                      sources=[str(p) for p in foon_paths(args.foon)])
     return _plan_and_execute(args, kb, goal, kitchen, robot=args.robot, human_steps=args.human_steps,
                              method=args.method, level=args.level,
                              sources=[str(p) for p in foon_paths(args.foon)], human=args.human)
@@ -427,8 +491,12 @@ def cmd_run(args) -> int:
     _check_run_options(args)
     paths = MAIN_JOB["foon"]
     kb = open_kb(paths)
-    goal = _read_goal(str(MAIN_JOB["goal"]))
-    kitchen = _read_kitchen(str(MAIN_JOB["kitchen"]))
+    from ..inputs import read_goal_arg, read_kitchen_arg
+
+    goal = _one_goal(kb, read_goal_arg(str(MAIN_JOB["goal"])), 3)
+    kitchen_file = read_kitchen_arg(str(MAIN_JOB["kitchen"]))
+    check_kitchen(args, kb, kitchen_file)
+    kitchen = list(kitchen_file.items)
     if args.seed is None:
         args.seed = 0
     if not args.json:
@@ -457,66 +525,21 @@ def _plan_and_execute(args, kb, goal, kitchen, *, robot, human_steps, method, le
     return _execute_recorded(args, tree, plan_kitchen(tree, kitchen), properties)
 
 
-def viewer_command(path: os.PathLike | str, web: bool = False) -> list[str]:
-    """The command that opens ``path`` in the rerun viewer (the ``rerun`` of this Python)."""
-    rerun = shutil.which("rerun", path=str(Path(sys.executable).parent)) or shutil.which("rerun")
-    base = [rerun] if rerun else [sys.executable, "-m", "rerun"]
-    return [*base, *(["--web-viewer"] if web else []), str(path)]
+def _plan_and_execute_team(args, kb, goal, kitchen, team, *, sources) -> int:
+    from ..execution.kitchen import plan_kitchen
 
-
-def serve_command(path: os.PathLike | str, port: int, web_port: int,
-                  bind: str = "127.0.0.1", *, direct: bool = False) -> list[str]:
-    """The command that serves ``path`` over gRPC on ``port`` and the web viewer on ``web_port``.
-
-    It opens no viewer and no browser (``rerun --serve-web``).  With
-    ``direct``, the command runs the rerun binary itself rather than the
-    ``rerun`` wrapper script (which runs it as a child of its own), when the
-    binary is found: then a signal sent to the command reaches the server.
-    """
-    binary = _rerun_binary() if direct else None
-    base = [binary] if binary else viewer_command(path)[:-1]
-    return [*base, "--serve-web", "--bind", bind, "--port", str(port),
-            "--web-viewer-port", str(web_port), str(path)]
-
-
-def _rerun_binary() -> str | None:
-    """The rerun executable the ``rerun`` wrapper of the SDK runs, if it is there."""
-    if os.environ.get("RERUN_CLI_PATH"):
-        return os.environ["RERUN_CLI_PATH"]
-    try:
-        import rerun_cli
-    except ImportError:
-        return None
-    binary = Path(rerun_cli.__file__).parent / ("rerun.exe" if os.name == "nt" else "rerun")
-    return str(binary) if binary.is_file() and os.access(binary, os.X_OK) else None
-
-
-def _die_with_parent():
-    """A ``preexec_fn`` that has Linux kill the child when this process dies, else None.
-
-    ``prctl(PR_SET_PDEATHSIG, SIGKILL)``: even a SIGKILLed foonlogic leaves no
-    server behind.  The C library is looked up here, before the fork.
-    """
-    if not sys.platform.startswith("linux"):
-        return None
-    import ctypes
-    import signal
-
-    try:
-        prctl = ctypes.CDLL(None, use_errno=True).prctl
-    except (OSError, AttributeError):
-        return None
-    parent = os.getpid()
-
-    def preexec() -> None:
-        prctl(1, int(signal.SIGKILL), 0, 0, 0)          # PR_SET_PDEATHSIG
-        if os.getppid() != parent:                      # the parent died before the call
-            os._exit(1)
-    return preexec
-
-
-class _Stopped(Exception):
-    """SIGTERM or SIGHUP arrived while serving."""
+    if args.human is not None and args.human_rate is not None:
+        raise CommandError("--human-rate is the rate of a human without a profile: not with "
+                           "--human")
+    plan, _ = team_plan(kb, goal, kitchen, team, args)
+    if not plan.found:
+        print(f"foonlogic: error: {plan_team_text(plan).splitlines()[-1]}", file=sys.stderr)
+        return EXIT_NO_TREE
+    properties = {"sources": sources, "robot": "team",
+                  "team": json.dumps(team.to_json()["performers"]),
+                  "team_method": plan.method or "", "human_steps_asked": str(args.human_steps)}
+    return _execute_recorded(args, plan.tree, plan_kitchen(plan.tree, kitchen), properties,
+                             team=team)
 
 
 def _port(text: str) -> int:
@@ -525,96 +548,6 @@ def _port(text: str) -> int:
         raise argparse.ArgumentTypeError(f"a port is a number from 0 to 65535, not {text!r}")
     return port
 
-
-def _listen_port(bind: str, port: int, option: str) -> int:
-    """``port`` if it is free on ``bind`` (a free one for 0); else a CommandError."""
-    import socket
-
-    family = socket.AF_INET6 if ":" in bind else socket.AF_INET
-    try:
-        with socket.socket(family, socket.SOCK_STREAM) as sock:
-            sock.bind((bind, port))
-            return sock.getsockname()[1]
-    except OSError as exc:
-        if port == 0:
-            raise CommandError(f"cannot listen on {bind} ({exc.strerror or exc})") from None
-        raise CommandError(f"cannot listen on {bind} port {port} ({exc.strerror or exc}); "
-                           f"give another {option}, or 0 for a free one") from None
-
-
-def _serve(args, path: Path) -> int:
-    """Serve ``path`` with the rerun executable until it stops or Ctrl-C; no viewer opens."""
-    import signal
-    import threading
-    from urllib.parse import quote
-
-    port = _listen_port(args.bind, args.port, "--port")
-    web_port = _listen_port(args.bind, args.web_port, "--web-port")
-    if port == web_port:
-        web_port = _listen_port(args.bind, 0, "--web-port")
-    command = serve_command(path, port, web_port, args.bind)
-    if args.print_command:
-        print(" ".join(_quote(c) for c in command))
-        return 0
-    host = "127.0.0.1" if args.bind in ("0.0.0.0", "::", "") else args.bind
-    host = f"[{host}]" if ":" in host else host
-    grpc = f"rerun+http://{host}:{port}/proxy"
-    print(f"serving {path} (Ctrl-C or SIGTERM stops)\n"
-          f"  web viewer: http://{host}:{web_port}/?url={quote(grpc, safe='')}\n"
-          f"  gRPC:       {grpc}   (rerun --connect {grpc})", flush=True)
-    env = {**os.environ, "RUST_LOG": os.environ.get("RUST_LOG", "warn")}
-    # The rerun binary itself where it is found (the `rerun` script runs it as a child), in
-    # a process group of its own that every signal below goes to. On Linux the kernel also
-    # kills it when this process dies, even by SIGKILL.
-    run = serve_command(path, port, web_port, args.bind, direct=True)
-    group = hasattr(os, "killpg")
-    try:
-        proc = subprocess.Popen(run, stdin=subprocess.DEVNULL, env=env, start_new_session=group,
-                                preexec_fn=_die_with_parent())
-    except (OSError, subprocess.SubprocessError) as exc:
-        raise CommandError(f"cannot start rerun ({exc}); try: "
-                           f"{' '.join(_quote(c) for c in command)}") from exc
-
-    def signal_all(sig) -> None:
-        try:
-            os.killpg(proc.pid, sig) if group else proc.send_signal(sig)
-        except ProcessLookupError:
-            pass
-
-    stopping = []
-
-    def stop(signum, _frame) -> None:
-        if not stopping:                # a second signal waits for the first to finish
-            stopping.append(signum)
-            raise _Stopped(signum)
-
-    # SIGTERM (kill, timeout, systemd) and SIGHUP (the terminal closed) stop the server as
-    # Ctrl-C does; by default they would end this process alone.
-    previous = {}
-    if threading.current_thread() is threading.main_thread():
-        for name in ("SIGTERM", "SIGHUP"):
-            if hasattr(signal, name):
-                previous[name] = signal.signal(getattr(signal, name), stop)
-    try:
-        status = proc.wait()
-    except (KeyboardInterrupt, _Stopped):
-        signal_all(signal.SIGINT)
-        try:
-            proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            signal_all(signal.SIGKILL if group else signal.SIGTERM)
-            proc.wait()
-        print("stopped serving", file=sys.stderr)
-        return 0
-    finally:
-        if proc.poll() is None:         # any other exception: never leave the server behind
-            signal_all(signal.SIGKILL if group else signal.SIGTERM)
-            proc.wait()
-        for name, handler in previous.items():
-            signal.signal(getattr(signal, name), handler)
-    if status != 0:
-        raise CommandError(f"the rerun server stopped with exit status {status}")
-    return 0
 
 
 def _has_display() -> bool:
@@ -654,7 +587,11 @@ def cmd_replay(args) -> int:
     path = Path(args.file)
     check_recording_file(path)
     if args.serve:
-        return _serve(args, path)
+        if args.print_command:
+            print(" ".join(_quote(c) for c in serve_command(path, args.port, args.web_port,
+                                                            args.bind)))
+            return 0
+        return serve_recording(path, bind=args.bind, port=args.port, web_port=args.web_port)
     command = viewer_command(path, args.web)
     shown = " ".join(_quote(c) for c in command)
     if args.print_command:
@@ -689,6 +626,8 @@ def cmd_log_summary(args) -> int:
             if isinstance(value, list):
                 value = ", ".join(str(v) for v in value)
             print(f"{key}: {value}")
+    for note in rec.notes:
+        print(f"note: {note}")
     print()
     print_steps(rec.report)
     return 0
@@ -699,67 +638,13 @@ def _quote(text: str) -> str:
     return shlex.quote(text)
 
 
-def _read_goal(text: str):
-    """The goal a ``--goal`` value names: a file or inline object (JSON, FOON text), or a label."""
-    from ..objects_io import ObjectsError, read_objects
+def _one_goal(kb, goals, level: int):
+    """The one goal of ``goals`` (an ObjectsFile), resolved (:mod:`foonlogic.inputs`)."""
+    from ..inputs import resolve_goals
 
-    try:
-        items = read_objects(text)
-    except ObjectsError as exc:
-        if os.path.exists(text):         # a file that holds no usable object: say what is wrong
-            raise CommandError(str(exc)) from None
-        if os.sep in text or text.endswith((".json", ".txt")):
-            raise CommandError(f"no such goal file: {text}") from None
-        return text                      # a bare label
-    if len(items) != 1:
-        where = f"{text} holds" if os.path.exists(text) else "--goal names"
-        raise CommandError(f"{where} {len(items)} objects; give one goal")
-    return items[0]
-
-
-def _resolve_goal(kb, goal, level: int):
-    """A goal given by its label alone, as the one FOON object of that label.
-
-    At level 1 (labels only) the goal is left as it is.  A goal with states
-    or ingredients is left too (retrieval says when it is not in the FOON).
-
-    Raises
-    ------
-    CommandError
-        If several FOON objects have the label (they are listed).
-    UnknownLabelError
-        If none has it.
-    """
-    from ..model import Node
-    from ..retrieval import goal_nodes
-
-    if level == 1:
-        return goal
-    if isinstance(goal, Node):
-        if goal.states or goal.ingredients:
-            return goal
-        label = goal.label
-    elif isinstance(goal, str):
-        label = goal
-    else:
-        return goal
-    nodes = list(dict.fromkeys(goal_nodes(kb, label, level=1)))
-    if len(nodes) == 1:
-        return nodes[0]
-    listed = ", ".join(str(n) for n in nodes)
-    example = json.dumps({k: v for k, v in nodes[0].to_json().items() if v}, ensure_ascii=False)
-    raise CommandError(f"goal {label!r} names {len(nodes)} FOON objects ({listed}); give its "
-                       f"states, e.g. --goal '{example}'")
-
-
-def _read_kitchen(text: str) -> list:
-    """The kitchen items a ``--kitchen`` value names (a file, or inline JSON or FOON text)."""
-    from ..objects_io import ObjectsError, read_objects
-
-    try:
-        return read_objects(text)
-    except ObjectsError as exc:
-        raise CommandError(f"--kitchen: {exc}") from None
+    if len(goals.items) != 1:
+        raise CommandError(f"{goals.name} holds {len(goals.items)} objects; give one goal")
+    return resolve_goals(kb, goals, level=level)[0]
 
 
 def _profile(kb, name_or_path, name=None):

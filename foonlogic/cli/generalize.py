@@ -9,9 +9,10 @@ import sys
 from ..expand import expand, expansion_table, vocabulary_of
 from ..experiment import METHODS, plot_successes, random_search
 from ..generalize import compression_stats, generalize, load_categories
+from ..output import open_output
 from ..similarity import SOURCES, get_source, most_similar
 from ..similarity.overrides import load_overrides
-from .argtypes import fraction, plot_file, unit_interval
+from .argtypes import fraction, output_file, plot_file, unit_interval
 from .common import (CommandError, add_deprecated_alias, add_foon_option, add_foon_paths,
                      given_paths, open_kb, print_json)
 from .progress import busy, progress_bar
@@ -79,7 +80,7 @@ def register(sub) -> None:
                     "--table, prints node counts per level for several thresholds instead "
                     "(like Tables 6.1 and 6.2).")
     add_foon_paths(p)
-    p.add_argument("-o", "--output", metavar="OUT.txt", default=None,
+    p.add_argument("-o", "--output", metavar="OUT.txt", default=None, type=output_file,
                    help="write the expanded FOON here (id dialect); required without --table "
                         "(default: none)")
     p.add_argument("--threshold", type=unit_interval, default=0.9, metavar="T",
@@ -98,8 +99,12 @@ def register(sub) -> None:
     p.add_argument("--table", nargs="+", type=unit_interval, metavar="T", default=None,
                    help="print node counts per level for each of these thresholds (default: "
                         "none; expand at --threshold and write -o)")
-    p.add_argument("--csv", metavar="OUT.csv", default=None,
+    p.add_argument("--csv", metavar="OUT.csv", default=None, type=output_file,
                    help="also save the --table rows as CSV (default: no CSV)")
+    p.add_argument("--plot", metavar="OUT.png", default=None, type=plot_file,
+                   help="with --table: also draw total nodes per level against the threshold, "
+                        "the unexpanded FOON dotted (the format is the extension: .png, .svg, "
+                        ".pdf, .jpg, ...; default: no plot)")
     p.add_argument("--json", action="store_true", help="print the figures as JSON (default: text)")
     p.set_defaults(func=cmd_expand)
 
@@ -111,7 +116,7 @@ def register(sub) -> None:
                     "generalized FOON and prints its size per level against the regular FOON and "
                     "the labels left uncategorised.")
     add_foon_paths(p)
-    p.add_argument("-o", "--output", metavar="OUT.txt", required=True,
+    p.add_argument("-o", "--output", metavar="OUT.txt", required=True, type=output_file,
                    help="write the generalized FOON here (id dialect)")
     p.add_argument("--categories", action="append", metavar="FILE", default=None,
                    help="one more category file (object_category/2, category_parent/2 facts), "
@@ -154,7 +159,7 @@ def register(sub) -> None:
     add_deprecated_alias(e, "--retrieval", "retrieval", "--method", choices=("greedy", "optimal"))
     e.add_argument("--timeout", type=float, default=10.0, metavar="SECONDS",
                    help="time per retrieval; a search past it counts as no tree (default 10)")
-    e.add_argument("--csv", metavar="OUT.csv", default=None,
+    e.add_argument("--csv", metavar="OUT.csv", default=None, type=output_file,
                    help="save every retrieval as a CSV row (default: no CSV)")
     e.add_argument("--plot", metavar="OUT.png", default=None, type=plot_file,
                    help="save a bar chart of the successes per trial (the format is the "
@@ -206,20 +211,24 @@ def cmd_retrieve_improvised(args, plain) -> int:
         raise CommandError("--substitute and --generalize give one tree: use --method optimal or greedy")
     if args.human_steps not in (0, "0"):
         raise CommandError("--substitute and --generalize do not take --human-steps")
+    from ..inputs import read_goal_arg, read_kitchen_arg, resolve_goals
     from ..model import Node
-    from ..objects_io import read_goals, read_objects
     from ..substitution import retrieve_generalized, retrieve_substituted
     from ..weights import load_profile
+    from .common import check_kitchen
     from .retrieve import EXIT_NO_TREE
-    goals, is_list = read_goals(args.goal)
-    kitchen = read_objects(args.kitchen)
-    if not all(isinstance(x, Node) for x in list(goals) + list(kitchen)):
+    goal_file = read_goal_arg(args.goal)
+    kitchen_file = read_kitchen_arg(args.kitchen)
+    kitchen = list(kitchen_file.items)
+    if not all(isinstance(x, Node) for x in list(goal_file.items) + kitchen):
         raise CommandError("--substitute and --generalize need goals and kitchens in the canonical "
                            "form (label, states, ingredients), not the course form")
     src = source_from_args(args) if args.substitute else None
-    kb = open_kb(args.foon, args.cache_dir)
+    kb = open_kb(args.foon, args.cache_dir, args.strict)
     gen = None
     try:
+        goals = resolve_goals(kb, goal_file, level=args.level)
+        unmatched = check_kitchen(args, kb, kitchen_file)
         robot = load_profile(kb, args.robot) if args.robot else None
         if args.generalize:
             from ..generalize import generalize as make_gen
@@ -241,7 +250,7 @@ def cmd_retrieve_improvised(args, plain) -> int:
         kb.close()
     if args.json:
         from .retrieve import goals_json
-        print_json(goals_json([a.to_json() for a in answers], is_list))
+        print_json(goals_json([a.to_json() for a in answers], goal_file.is_list, unmatched))
     else:
         for i, a in enumerate(answers):
             if i:
@@ -275,7 +284,7 @@ def cmd_similar(args) -> int:
     if args.top < 0:
         raise CommandError(f"--top must be 0 or more, not {args.top}")
     src = source_from_args(args)
-    kb = open_kb(args.foon, args.cache_dir)
+    kb = open_kb(args.foon, args.cache_dir, args.strict)
     try:
         candidates = vocabulary_of(kb, src.overrides.labels() if src.overrides else ())
     finally:
@@ -304,8 +313,10 @@ def _stats_rows(kb):
 def cmd_expand(args) -> int:
     if args.table is None and not args.output:
         raise CommandError("expand needs -o OUT.txt (or --table T ... for a table)")
+    if args.plot and args.table is None:
+        raise CommandError("--plot draws the --table: give --table T ...")
     src = source_from_args(args)
-    kb = open_kb(given_paths(args), args.cache_dir)
+    kb = open_kb(given_paths(args), args.cache_dir, args.strict)
     try:
         options = dict(vocabulary=tuple(args.vocabulary), unseen=args.unseen, combine=args.combine)
         _score_pairs(kb, src, args.vocabulary)
@@ -316,11 +327,22 @@ def cmd_expand(args) -> int:
             finally:
                 bar.close()
             if args.csv:
-                with open(args.csv, "w", newline="", encoding="utf-8") as f:
+                with open_output(args.csv, "w", newline="") as f:
                     w = csv.DictWriter(f, fieldnames=list(rows[0].to_json()))
                     w.writeheader()
                     for r in rows:
                         w.writerow(r.to_json())
+            if args.plot:
+                from ..viz.level_plots import plot_expansion_table
+                try:
+                    plot_expansion_table(rows, args.plot,
+                                         regular={s.level: s for s in _stats_rows(kb)},
+                                         title=f"FOON-EXP ({src.name}) of {len(kb)} units: "
+                                               "total nodes per level")
+                except (OSError, ValueError) as exc:
+                    raise CommandError(f"cannot write {args.plot}: "
+                                       f"{getattr(exc, 'strerror', None) or exc}") from None
+                print(f"wrote {args.plot}", file=sys.stderr)
             if args.json:
                 print_json({"source": src.name, "units": len(kb),
                             "rows": [r.to_json() for r in rows]})
@@ -380,7 +402,7 @@ def _print_compare(name: str, reg, other) -> None:
 
 
 def cmd_generalize(args) -> int:
-    kb = open_kb(given_paths(args), args.cache_dir)
+    kb = open_kb(given_paths(args), args.cache_dir, args.strict)
     try:
         for f in args.categories or ():
             load_categories(kb, f)
@@ -414,7 +436,7 @@ def cmd_random_search(args) -> int:
     if args.timeout <= 0:
         raise CommandError("--timeout must be more than 0")
     src = source_from_args(args)
-    kb = open_kb(given_paths(args), args.cache_dir)
+    kb = open_kb(given_paths(args), args.cache_dir, args.strict)
     try:
         total = args.trials * args.goals * len(args.methods)
         bar = progress_bar(total, "searching", "goal")

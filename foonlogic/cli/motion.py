@@ -85,7 +85,8 @@ def register(sub) -> None:
     m.add_argument("--seed", type=int, default=0, help="t-SNE random seed (default 0)")
     _version(m)
     m.add_argument("--plot", metavar="OUT.png", default=None, type=plot_file,
-                   help="draw the map (the format is the extension: .png, .svg, .pdf, .jpg, ...)")
+                   help="draw the map (the format is the extension: .png, .svg, .pdf, .jpg, ...; "
+                        "'-': a PNG on standard output)")
     m.add_argument("--json", action="store_true",
                    help='print {"points": [{"code", "labels", "x", "y"}], ...}')
     m.set_defaults(func=cmd_embed)

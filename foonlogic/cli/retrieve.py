@@ -10,17 +10,20 @@ prints that plan (and draws the table as a bar chart with ``--plot``).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import sys
 from pathlib import Path
 from typing import Any
 
-from ..errors import FoonError
-from ..objects_io import read_goals, read_objects
-from ..retrieval import (choose_human_steps, describe_missing, goal_nodes, plan_text, retrieve,
+from ..inputs import read_goal_arg, read_kitchen_arg, resolve_goals
+from ..output import open_output
+from ..retrieval import (choose_human_steps, describe_missing, plan_text, retrieve,
                          success_table, task_trees)
 from ..weights import load_profile
-from .argtypes import human_steps, plot_file, positive_number, unit_interval
-from .common import CommandError, add_foon_option, open_kb, print_json
+from .argtypes import human_steps, output_file, plot_file, positive_number, unit_interval
+from .common import (GOAL_HELP, CommandError, add_foon_option, check_kitchen, open_kb,
+                     print_json)
+from .teams import RobotAction, add_team_options, plan_team_text, team_from_args, team_plan, team_table
 from .progress import progress_bar
 
 __all__ = ["register", "EXIT_NO_TREE", "plot_success_table"]
@@ -33,20 +36,24 @@ _FORMS = ("Goals and kitchens are files (or inline text) in the canonical JSON f
           '{"label": "in", "relative": "bowl"}), in the course form of FOON course tools '
           '(a "container" key: kitchen.json and goal_nodes.json are read as they are), or as '
           "FOON-text object blocks (O and S lines). A goal file holding a list answers "
-          "each goal in turn, loading the FOON once.")
+          "each goal in turn, loading the FOON once. A goal may also be a bare label. Kitchen "
+          "items that match no FOON object are warned about (with the nearest labels; "
+          "listed as unmatched_kitchen in --json output); --strict makes them errors.")
 
 
 def _common_options(p: argparse.ArgumentParser) -> None:
     add_foon_option(p)
     p.add_argument("--goal", required=True, metavar="GOAL",
-                   help="the object to make: a JSON file, FOON-text object blocks, or inline "
-                        "text; a list of goals is answered goal by goal")
+                   help=GOAL_HELP + "; a list of goals is answered goal by goal")
     p.add_argument("--kitchen", required=True, metavar="KITCHEN",
                    help="the objects the kitchen holds (same forms as --goal)")
-    p.add_argument("--robot", metavar="PROFILE", default=None,
+    p.add_argument("--robot", metavar="PROFILE", default=None, action=RobotAction,
                    help="robot profile: a file of motion success rates (label<TAB>rate lines) "
                         "or a bundled profile's name (nao); default: the FOON's weighted motion "
-                        "lines, else every motion succeeds")
+                        "lines, else every motion succeeds. Repeat it for a team of robots "
+                        "(each step to the best one; with --human and --human-steps M the "
+                        "human takes at most M steps)")
+    add_team_options(p)
     p.add_argument("--human", metavar="PROFILE", default=None,
                    help="the human assistant's profile (default: the human always succeeds)")
     p.add_argument("--level", type=int, choices=(1, 2, 3), default=3,
@@ -64,6 +71,14 @@ def _common_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--max-human-steps", type=int, default=None, metavar="K",
                    help="--human-steps auto: the most steps the human will take")
     p.add_argument("--json", action="store_true", help="print the results as JSON")
+    draw = p.add_argument_group(
+        "drawing the task tree (one goal; object nodes green, motion nodes coloured by "
+        "performer: robot blue, human orange)")
+    for fmt, what in (("dot", "graphviz DOT text (needs nothing installed)"),
+                      ("svg", "SVG, drawn by graphviz"), ("png", "PNG, drawn by graphviz")):
+        draw.add_argument(f"--{fmt}", metavar=f"OUT.{fmt}", default=None, type=_drawing_file,
+                          help=f"also write the task tree as {what}; '-' for stdout "
+                               "(default: not drawn)")
 
 
 def register(sub) -> None:
@@ -106,15 +121,65 @@ def register(sub) -> None:
     p.set_defaults(func=cmd_plan)
 
 
+def _drawing_file(text: str):
+    return text if text == "-" else output_file(text)
+
+
+def _drawings(args) -> list[tuple[str, Any]]:
+    """The (format, path) pairs asked for with --dot/--svg/--png, checked before any work."""
+    out = [(fmt, getattr(args, fmt)) for fmt in ("dot", "svg", "png")
+           if getattr(args, fmt, None) is not None]
+    if sum(1 for _, p in out if p == "-") > 1:
+        raise CommandError("only one of --dot/--svg/--png can write to stdout ('-')")
+    if any(p == "-" for _, p in out) and args.json:
+        raise CommandError("--json prints on stdout: write the drawing to a file, not '-'")
+    if out and getattr(args, "method", None) == "all":
+        raise CommandError("--dot/--svg/--png draw one task tree: not with --method all")
+    if any(fmt != "dot" for fmt, _ in out):
+        from ..viz.tree_graph import graphviz_available
+        if not graphviz_available():
+            raise CommandError("--svg and --png need graphviz's dot program (Debian package "
+                               "graphviz, installed by scripts/setup.sh); --dot needs nothing")
+    return out
+
+
+def _draw(drawings, trees: list) -> None:
+    """Write the drawings of the one tree in ``trees`` (nothing for a tree not found)."""
+    from ..viz.tree_graph import render_tree
+
+    if not drawings:
+        return
+    if len(trees) != 1:
+        raise CommandError("--dot/--svg/--png draw one task tree: give one goal")
+    tree = trees[0]
+    if not tree.found:
+        print(f"no task tree for {tree.goal}: nothing drawn", file=sys.stderr)
+        return
+    for fmt, path in drawings:
+        try:
+            written = render_tree(tree, path, fmt)
+        except (OSError, ValueError) as exc:
+            raise CommandError(f"cannot write {path}: {getattr(exc, 'strerror', None) or exc}") \
+                from None
+        if written is not None:
+            print(f"wrote {written}", file=sys.stderr)
+
+
 def _load(args):
-    goals, is_list = read_goals(args.goal)
-    kitchen = read_objects(args.kitchen)
-    kb = open_kb(args.foon, args.cache_dir)
+    goal_file = read_goal_arg(args.goal)        # bad input fails before the FOON loads
+    kitchen_file = read_kitchen_arg(args.kitchen)
+    team = team_from_args(args)
+    kb = open_kb(args.foon, args.cache_dir, args.strict)
+    args.team_obj = team
+    if team is not None:
+        goals = resolve_goals(kb, goal_file, level=args.level)
+        args.unmatched_kitchen = check_kitchen(args, kb, kitchen_file)
+        return kb, goals, goal_file.is_list, list(kitchen_file.items), None, None
     robot = load_profile(kb, args.robot) if args.robot else None
     human = load_profile(kb, args.human, name="human") if args.human else None
-    for goal in goals:                          # unknown goals fail before any output
-        goal_nodes(kb, goal, level=args.level)
-    return kb, goals, is_list, kitchen, robot, human
+    goals = resolve_goals(kb, goal_file, level=args.level)  # unknown goals fail before output
+    args.unmatched_kitchen = check_kitchen(args, kb, kitchen_file)
+    return kb, goals, goal_file.is_list, list(kitchen_file.items), robot, human
 
 
 def _progress(n: int, desc: str):
@@ -124,7 +189,10 @@ def _progress(n: int, desc: str):
 def cmd_retrieve(args) -> int:
     if args.limit < 1:
         raise CommandError("--limit must be at least 1")
+    drawings = _drawings(args)
     kb, goals, is_list, kitchen, robot, human = _load(args)
+    if args.team_obj is not None:
+        return _retrieve_team(args, kb, goals, is_list, kitchen)
     results: list[Any] = []
     bar = _progress(len(goals), "retrieving")
     try:
@@ -153,32 +221,127 @@ def cmd_retrieve(args) -> int:
         if bar is not None:
             bar.close()
     found = all(_found(r) for r in results)
+    if drawings and len(goals) != 1:
+        raise CommandError("--dot/--svg/--png draw one task tree: give one goal")
     if args.json:
         out = [_all_json(goal, r, args.limit) if isinstance(r, list) else r.to_json()
                for goal, r in zip(goals, results)]
-        print_json(goals_json(out, is_list))
+        print_json(goals_json(out, is_list, args.unmatched_kitchen))
     else:
-        for i, r in enumerate(results):
-            if i:
-                print()
-            if isinstance(r, list):
-                if r and r[0].found:
-                    print(f"{len(r)} task tree(s) for {r[0].goal}"
-                          + (" (the first {})".format(args.limit) if len(r) >= args.limit else ""))
-                for j, t in enumerate(r, start=1):
-                    print((f"#{j} " if t.found else "") + plan_text(t))
-            else:
-                print(plan_text(r))
+        _text_out(drawings, _print_results, results, args)
+    _draw(drawings, results)
     return 0 if found else EXIT_NO_TREE
 
 
-def goals_json(answers: list[dict], is_list: bool) -> dict:
+def _text_out(drawings, fn, *a) -> None:
+    """Run ``fn`` printing on stdout, or on stderr when a drawing goes to stdout."""
+    if any(p == "-" for _, p in drawings):
+        with contextlib.redirect_stdout(sys.stderr):
+            fn(*a)
+    else:
+        fn(*a)
+
+
+def _print_results(results, args) -> None:
+    for i, r in enumerate(results):
+        if i:
+            print()
+        if isinstance(r, list):
+            if r and r[0].found:
+                print(f"{len(r)} task tree(s) for {r[0].goal}"
+                      + (" (the first {})".format(args.limit) if len(r) >= args.limit else ""))
+            for j, t in enumerate(r, start=1):
+                print((f"#{j} " if t.found else "") + plan_text(t))
+        else:
+            print(plan_text(r))
+
+
+def _retrieve_team(args, kb, goals, is_list, kitchen) -> int:
+    if args.method != "optimal":
+        raise CommandError("a team plan is the optimum of tree and assignment: use --method "
+                           "optimal (the default)")
+    plans = [team_plan(kb, goal, kitchen, args.team_obj, args)[0] for goal in goals]
+    if args.json:
+        out = [p.to_json() for p in plans]
+        print_json(goals_json(out, is_list, getattr(args, "unmatched_kitchen", None)))
+    else:
+        print("\n\n".join(plan_team_text(p) for p in plans))
+    return 0 if all(p.found for p in plans) else EXIT_NO_TREE
+
+
+def _plan_team(args, kb, goals, is_list, kitchen) -> int:
+    from ..team import Team
+    team: Team = args.team_obj
+    outputs = []
+    for goal in goals:
+        humans = [p for p in team.performers if p.kind == "human"]
+        if len(humans) != 1:
+            plan, _ = team_plan(kb, goal, kitchen, team, args)
+            outputs.append((plan, None, None))
+            continue
+        cap = args.max_human_steps
+        if args.team and humans[0].max_steps is not None:
+            cap = humans[0].max_steps if cap is None else min(cap, humans[0].max_steps)
+        table = team_table(kb, goal, kitchen, team, level=args.level, timeout=args.timeout,
+                           max_m=cap)
+        found = [t for t in table if t.found]
+        if not found:
+            outputs.append((table[0], None, None))
+            continue
+        if args.human_steps == "auto":
+            m = choose_human_steps([t.tree for t in found], epsilon=args.epsilon,
+                                   target=args.target, max_steps=cap)
+        elif args.human_steps < len(found):
+            m = args.human_steps
+        else:
+            raise CommandError(f"--human-steps {args.human_steps}: the table for "
+                               f"{found[0].tree.goal} has {len(found)} rows (budgets 0 to "
+                               f"{len(found) - 1})")
+        outputs.append((found[m], found, m))
+    if args.plot:
+        plan, table, m = outputs[0]
+        if table is None:
+            raise CommandError("--plot draws the table over the human's budget: the team needs "
+                               "exactly one human, and a task tree")
+        plot_success_table([t.tree for t in table], m, args.plot, title=str(plan.tree.goal))
+    if args.json:
+        out = [{"goal": plan.tree.goal.to_json(),
+                "found": plan.found,
+                "table": None if table is None else [
+                    {**t.to_json(), "human_steps": i} for i, t in enumerate(table)],
+                "chosen": m, "plan": plan.to_json()} for plan, table, m in outputs]
+        print_json(goals_json(out, is_list, getattr(args, "unmatched_kitchen", None)))
+    else:
+        for i, (plan, table, m) in enumerate(outputs):
+            if i:
+                print()
+            if table is not None:
+                print(f"success table for {plan.tree.goal} (M = most steps the human takes):")
+                print(f"  {'M':>3}  {'success':>10}  {'steps':>5}  units")
+                for k, t in enumerate(table):
+                    mark = "  <- chosen" if k == m else ""
+                    print(f"  {k:>3}  {_pct(t.tree.success_probability):>10}  "
+                          f"{len(t.tree.steps):>5}  {' '.join(map(str, t.tree.units))}{mark}")
+            print(plan_team_text(plan))
+        if args.plot:
+            print(f"wrote {args.plot}", file=sys.stderr)
+    return 0 if all(p.found for p, _, _ in outputs) else EXIT_NO_TREE
+
+
+def goals_json(answers: list[dict], is_list: bool,
+               unmatched_kitchen: list[dict] | None = None) -> dict:
     """The top level of ``retrieve``/``plan --json``: one goal's object, or ``{"goals": [...]}``.
 
     Always an object (docs/cli.md): a goal file holding a list gives one
-    entry per goal under ``"goals"``, in order.
+    entry per goal under ``"goals"``, in order.  ``unmatched_kitchen`` (the
+    kitchen items that match no FOON object, :func:`.common.check_kitchen`)
+    is said once, at the top level, as it is about the one kitchen of all
+    the goals.
     """
-    return {"goals": answers} if is_list else answers[0]
+    out = {"goals": answers} if is_list else dict(answers[0])
+    if unmatched_kitchen is not None:
+        out["unmatched_kitchen"] = unmatched_kitchen
+    return out
 
 
 def _all_json(goal, trees: list, limit: int) -> dict:
@@ -195,9 +358,14 @@ def _found(r) -> bool:
 
 
 def cmd_plan(args) -> int:
+    drawings = _drawings(args)
     kb, goals, is_list, kitchen, robot, human = _load(args)
     if args.plot and is_list and len(goals) > 1:
         raise CommandError("--plot draws one table: give one goal")
+    if drawings and len(goals) != 1:
+        raise CommandError("--dot/--svg/--png draw one task tree: give one goal")
+    if args.team_obj is not None:
+        return _plan_team(args, kb, goals, is_list, kitchen)
     outputs = []
     found = True
     bar = _progress(len(goals), "planning (a search per number of human steps)")
@@ -237,30 +405,35 @@ def cmd_plan(args) -> int:
                 "table": [t.to_json() for t in table],
                 "chosen": m, "plan": tree.to_json()}
                for goal, table, m, tree in outputs]
-        print_json(goals_json(out, is_list))
+        print_json(goals_json(out, is_list, args.unmatched_kitchen))
     else:
-        for i, (goal, table, m, tree) in enumerate(outputs):
-            if i:
-                print()
-            if not table:
-                print(plan_text(tree))
-                continue
-            print(f"success table for {tree.goal} (M = human steps):")
-            print(f"  {'M':>3}  {'success':>10}  {'steps':>5}  units")
-            for t in table:
-                mark = "  <- chosen" if t.human_steps == m else ""
-                print(f"  {t.human_steps:>3}  {_pct(t.success_probability):>10}  "
-                      f"{len(t.steps):>5}  {' '.join(map(str, t.units))}{mark}")
-            if args.human_steps == "auto":
-                print(f"chosen M = {m} (epsilon {args.epsilon}, target {args.target}"
-                      + (f", at most {args.max_human_steps} human steps"
-                         if args.max_human_steps is not None else "") + ")")
-            else:
-                print(f"M = {m} (as asked)")
-            print(plan_text(tree))
-        if args.plot:
-            print(f"wrote {args.plot}", file=sys.stderr)
+        _text_out(drawings, _print_plans, outputs, args)
+    _draw(drawings, [tree for _, _, _, tree in outputs])
     return 0 if found else EXIT_NO_TREE
+
+
+def _print_plans(outputs, args) -> None:
+    for i, (goal, table, m, tree) in enumerate(outputs):
+        if i:
+            print()
+        if not table:
+            print(plan_text(tree))
+            continue
+        print(f"success table for {tree.goal} (M = human steps):")
+        print(f"  {'M':>3}  {'success':>10}  {'steps':>5}  units")
+        for t in table:
+            mark = "  <- chosen" if t.human_steps == m else ""
+            print(f"  {t.human_steps:>3}  {_pct(t.success_probability):>10}  "
+                  f"{len(t.steps):>5}  {' '.join(map(str, t.units))}{mark}")
+        if args.human_steps == "auto":
+            print(f"chosen M = {m} (epsilon {args.epsilon}, target {args.target}"
+                  + (f", at most {args.max_human_steps} human steps"
+                     if args.max_human_steps is not None else "") + ")")
+        else:
+            print(f"M = {m} (as asked)")
+        print(plan_text(tree))
+    if args.plot:
+        print(f"wrote {args.plot}", file=sys.stderr)
 
 
 def _pct(p: float) -> str:
@@ -301,7 +474,8 @@ def plot_success_table(table, chosen: int | None, path: str | Path, title: str =
     fig.tight_layout()
     out = Path(path)
     try:
-        fig.savefig(out)                    # the format is the extension
+        with open_output(out, "wb") as f:
+            fig.savefig(f, format=out.suffix.lower().lstrip(".") or "png")  # the extension
     except OSError as exc:
         raise CommandError(f"cannot write {out}: {exc.strerror or exc}") from None
     finally:

@@ -32,11 +32,11 @@ from __future__ import annotations
 import logging
 import sys
 from dataclasses import dataclass
-from typing import IO, Iterable, Protocol, runtime_checkable
+from typing import IO, Callable, Iterable, Mapping, Protocol, runtime_checkable
 
 import numpy as np
 
-from ..errors import FoonError
+from ..errors import FoonError, shorten
 from ..model import Node, Step
 
 __all__ = [
@@ -192,18 +192,44 @@ class SimulatedRobot:
         The generator, or a seed for ``numpy.random.default_rng``.
     performer : str
         The name it performs under (``"robot"``).
+    rates : mapping of int to float, or callable, optional
+        The robot's *true* rates, when they differ from the plan's: a
+        mapping from unit ids to rates (units it does not hold use the
+        plan's rate) or a function of the :class:`~foonlogic.model.Step`.
+        This is how a hidden profile drives simulated runs whose
+        recordings ``foonlogic learn`` then reads (``docs/learning.md``);
+        :meth:`probability` still answers the plan's rate.
+
+    Examples
+    --------
+    >>> from foonlogic.model import Step
+    >>> never = SimulatedRobot(0, rates={1: 0.0})
+    >>> step = Step(1, "pour", (), (), 0.9)
+    >>> never.probability(step), never.perform(Instruction(step, 1, 1, "robot", 1))
+    (0.9, 'failed')
     """
 
-    def __init__(self, rng: int | np.random.Generator | None = None, *, performer: str = "robot"):
+    def __init__(self, rng: int | np.random.Generator | None = None, *, performer: str = "robot",
+                 rates: Mapping[int, float] | Callable[[Step], float] | None = None):
         self.rng = _rng(rng)
         self.performer = performer
+        self.rates = rates
 
     def probability(self, step: Step) -> float:
         return robot_rate(step)
 
+    def true_rate(self, step: Step) -> float:
+        """The rate the simulation draws against: ``rates``' if given, else the plan's."""
+        if self.rates is None:
+            return robot_rate(step)
+        if callable(self.rates):
+            return float(self.rates(step))
+        rate = self.rates.get(step.unit)
+        return robot_rate(step) if rate is None else float(rate)
+
     def perform(self, instruction: Instruction) -> str:
         draw = float(self.rng.random())
-        rate = robot_rate(instruction.step)
+        rate = self.true_rate(instruction.step)
         outcome = "done" if draw < rate else "failed"
         log.debug("robot %s: draw %.4f against %.4f: %s", instruction.step.motion, draw, rate,
                   outcome)
@@ -267,7 +293,12 @@ class InteractiveHuman:
     """A person at a terminal: prints the instruction, asks how it went.
 
     The person answers ``done``, ``failed`` or ``skip`` (or ``d``/``f``/``s``);
-    any other answer is refused and the question asked again.
+    any other answer is refused and the question asked again, up to
+    ``tries`` answers in all: an input that is not a terminal (a pipe, a
+    file) gets :data:`PIPE_TRIES`, since what did not answer three times
+    will not answer, and a terminal :data:`TERMINAL_TRIES`.  An answer is
+    one line of at most :data:`MAX_ANSWER` characters (a longer one is read
+    as several).
 
     Parameters
     ----------
@@ -280,37 +311,62 @@ class InteractiveHuman:
         plan's rate of each step (:func:`human_rate`).
     performer : str
         The name it performs under (``"human"``).
+    tries : int, optional
+        How many answers to read for one question (default: by the input,
+        as above).
 
     Raises
     ------
     InteractionClosed
-        From :meth:`perform`, when the input ends before an answer.
+        From :meth:`perform`, when the input ends before an answer, or
+        after ``tries`` answers none of which was one of the above.
     """
 
     prompt = "done / failed / skip? "
+    PIPE_TRIES = 3
+    TERMINAL_TRIES = 10
+    MAX_ANSWER = 1000
 
     def __init__(self, input: IO[str] | None = None, output: IO[str] | None = None, *,
-                 rate: float | None = 1.0, performer: str = "human"):
+                 rate: float | None = 1.0, performer: str = "human", tries: int | None = None):
         self.input = input
         self.output = output
         self.rate = None if rate is None else float(rate)
         self.performer = performer
+        if tries is not None and tries < 1:
+            raise ValueError(f"tries must be 1 or more, not {tries!r}")
+        self.tries = tries
 
     def probability(self, step: Step) -> float:
         return human_rate(step) if self.rate is None else self.rate
 
+    def _tries(self, inp: IO[str]) -> tuple[int, bool]:
+        """How many answers to read, and whether ``inp`` is a terminal."""
+        try:
+            terminal = bool(inp.isatty())
+        except (AttributeError, OSError, ValueError):
+            terminal = False
+        if self.tries is not None:
+            return self.tries, terminal
+        return (self.TERMINAL_TRIES if terminal else self.PIPE_TRIES), terminal
+
     def perform(self, instruction: Instruction) -> str:
         out = self.output or sys.stdout
         inp = self.input or sys.stdin
+        tries, terminal = self._tries(inp)
+        step = f"step {instruction.index} ({instruction.step.motion})"
         print(f"\nPlease do {instruction.text()}", file=out)
-        while True:
+        for _ in range(tries):
             print(self.prompt, end="", file=out, flush=True)
-            answer = inp.readline()
+            answer = inp.readline(self.MAX_ANSWER)
             if answer == "":
                 print("", file=out)
-                raise InteractionClosed(
-                    f"no answer for step {instruction.index} ({instruction.step.motion}): input closed")
+                raise InteractionClosed(f"no answer for {step}: input closed")
             outcome = _ANSWERS.get(answer.strip().lower())
             if outcome is not None:
                 return outcome
-            print(f"please answer done, failed or skip (not {answer.strip()!r})", file=out)
+            shown = shorten(answer.strip(), 60)
+            print(f"please answer done, failed or skip (not {shown!r})", file=out)
+        where = "" if terminal else " (the input is not a terminal)"
+        raise InteractionClosed(f"no answer for {step} after {tries} tries{where}: the "
+                                "answers are done, failed or skip")

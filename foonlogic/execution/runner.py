@@ -335,6 +335,8 @@ class _Run:
 def interruption_text(exc: BaseException) -> str:
     """Why a run stopped early, in words for its report and recording (no Python class names
     for the ways a user stops a run)."""
+    if getattr(exc, "signum", None) is not None:     # SIGTERM/SIGHUP (serving.Stopped)
+        return str(exc)
     if isinstance(exc, KeyboardInterrupt):
         return "interrupted by the user (Ctrl-C)"
     if isinstance(exc, (SystemExit, GeneratorExit)):
@@ -349,7 +351,8 @@ def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None =
             recording: "rr.RecordingStream | None" = None,
             properties: Mapping[str, Any] | None = None,
             progress: Callable[[StepRecord], None] | None = None,
-            clock: Callable[[], float] = time.time) -> ExecutionReport:
+            clock: Callable[[], float] = time.time,
+            executors: Mapping[str, Executor] | None = None) -> ExecutionReport:
     """Execute ``tree`` from what ``kitchen`` holds, step by step.
 
     Parameters
@@ -376,6 +379,9 @@ def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None =
         Called with each :class:`StepRecord` as the step ends.
     clock : callable
         Wall-clock time in seconds, for the recording's ``time`` timeline.
+    executors : mapping of str to Executor, optional
+        More performers by name, for plans whose steps name others than
+        ``"robot"`` and ``"human"`` (a team's, :mod:`foonlogic.team`).
 
     Returns
     -------
@@ -394,10 +400,12 @@ def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None =
     if not tree.found:
         missing = ", ".join(str(n) for n in tree.missing) or "nothing known"
         raise ExecutionError(f"there is no task tree for {tree.goal} to execute (missing: {missing})")
+    extra_executors = executors
     executors: dict[str, Executor] = {
         "robot": robot if robot is not None else SimulatedRobot(),
         "human": human if human is not None else ScriptedHuman(),
     }
+    executors.update(extra_executors or {})
     for s in tree.steps:
         if s.performer not in executors:
             raise ExecutionError(f"step {s.motion} (unit {s.unit}) is for {s.performer!r}, "
@@ -420,7 +428,12 @@ def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None =
             status, reason = run.run(progress)
         except BaseException as exc:
             text = interruption_text(exc)
-            log.error("run interrupted: %s", text)
+            if isinstance(exc, FoonError):
+                # A user-facing error (input closed, ...): its message says it all, and
+                # the caller reports it; the log has it for library users.
+                log.info("run interrupted: %s", text)
+            else:
+                log.error("run interrupted: %s", text)
             # Never hide the original error behind one of logging it.
             try:
                 run.interrupted()
