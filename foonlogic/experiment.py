@@ -38,6 +38,7 @@ import logging
 import os
 import time
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Callable, Sequence
 
 import numpy as np
@@ -294,5 +295,6 @@ def plot_successes(result: RandomSearchResult, path: os.PathLike | str) -> None:
     ax.legend()
     fig.tight_layout()
     with open_output(path, "wb") as f:
-        fig.savefig(f, format="png", dpi=120)
+        fig.savefig(f, format=Path(str(path)).suffix.lower().lstrip(".") or "png",  # the extension
+                    dpi=120)
     plt.close(fig)

@@ -312,6 +312,13 @@ def test_item6_plot_format_from_the_extension(tmp_path):
         run = foonlogic("analyze", "motions", "--level", "1", "--plot", tmp_path / name)
         assert run.returncode == 0, run.stderr
         assert (tmp_path / name).read_bytes().startswith(magic), name
+    # every --plot, those that write through foonlogic.output included
+    exp = foonlogic("experiment", "random-search", EX / "tea.txt", "--trials", "1", "--goals",
+                    "1", "--source", "overrides", "--plot", tmp_path / "e.svg")
+    assert exp.returncode == 0, exp.stderr
+    assert (tmp_path / "e.svg").read_bytes().startswith(b"<?xml")
+    st = foonlogic("stats", EX / "tea.txt", "--plot", tmp_path / "s.pdf")
+    assert st.returncode == 0 and (tmp_path / "s.pdf").read_bytes().startswith(b"%PDF"), st.stderr
     bad = foonlogic("motion", "embed", "--method", "mds", "--plot", tmp_path / "m.gif")
     assert bad.returncode == 2 and "the format of a plot is its extension" in bad.stderr
     assert not (tmp_path / "m.gif").exists()
