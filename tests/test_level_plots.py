@@ -34,11 +34,12 @@ def test_stats_plot(tmp_path, capsys, suffix):
 
 
 def test_stats_plot_refuses_other_formats(tmp_path, capsys):
+    # the one --plot rule (docs/cli.md): the format is the extension, one matplotlib writes
     with pytest.raises(SystemExit) as exc:
-        main(["stats", str(EXAMPLES), "--plot", str(tmp_path / "x.jpg")])
+        main(["stats", str(EXAMPLES), "--plot", str(tmp_path / "x.gif")])
     assert exc.value.code == 2
-    assert "a plot is written as .png or .svg, not 'x.jpg'" in capsys.readouterr().err
-    assert not (tmp_path / "x.jpg").exists()
+    assert "the format of a plot is its extension: give" in capsys.readouterr().err
+    assert not (tmp_path / "x.gif").exists()
 
 
 def test_stats_plot_bad_folder_fails_before_loading(tmp_path, capsys):
