@@ -325,8 +325,8 @@ def test_cli_retrieve_and_plan_with_a_team(tmp_path, capsys):
     assert main(["retrieve", *_cli("--robot", a, "--robot", b, "--json")]) == 0
     data = json.loads(capsys.readouterr().out)
     assert data["method"] == "team" and data["team_method"] == "best"
-    assert {s["performer"] for s in data["units"]} <= {"robot_a", "robot_b"}
-    assert all(s["rates"][s["performer"]] == max(s["rates"].values()) for s in data["units"])
+    assert {s["performer"] for s in data["steps"]} <= {"robot_a", "robot_b"}
+    assert all(s["rates"][s["performer"]] == max(s["rates"].values()) for s in data["steps"])
     team = tmp_path / "team.toml"
     team.write_text(f'[[performer]]\nname = "a"\nprofile = "{a}"\n'
                     f'[[performer]]\nname = "b"\nprofile = "{b}"\n'
@@ -362,5 +362,5 @@ def test_cli_execute_and_schedule_with_a_team(tmp_path, capsys):
     assert main(["schedule", *_cli("--robot", a, "--robot", b, "--human-steps", "2", "--json")]) == 0
     data = json.loads(capsys.readouterr().out)
     lanes = {s["performer"] for s in data["schedule"]["steps"]}
-    assert lanes == {s["performer"] for s in data["plan"]["units"]}
+    assert lanes == {s["performer"] for s in data["plan"]["steps"]}
     assert data["schedule"]["makespan"] <= data["schedule"]["sequential"]

@@ -151,7 +151,7 @@ def plot_centrality(report: CentralityReport, path: str | Path, *, top: int = 20
         fig.tight_layout(rect=(0, 0, 1, 0.97))
     path = Path(path)
     with open_output(path, "wb") as f:
-        fig.savefig(f, format="png")
+        fig.savefig(f, format=path.suffix.lower().lstrip(".") or "png")  # the format is the extension
     return path
 
 
@@ -195,5 +195,5 @@ def plot_frequency(freq: Frequency, path: str | Path, *, top: int = 20,
     fig.tight_layout()
     path = Path(path)
     with open_output(path, "wb") as f:
-        fig.savefig(f, format="png")
+        fig.savefig(f, format=path.suffix.lower().lstrip(".") or "png")  # the format is the extension
     return path

@@ -19,7 +19,9 @@ import argparse
 from pathlib import Path
 
 __all__ = ["whole_number", "unit_interval", "positive_number", "fraction", "human_steps",
-           "output_file", "bind_address", "plot_file"]
+           "output_file", "bind_address", "plot_file", "PLOT_FORMATS"]
+
+from ..viz.level_plots import PLOT_FORMATS
 
 
 def _number(text: str, kind=float):
@@ -107,8 +109,25 @@ def bind_address(text: str) -> str:
 
 
 def plot_file(text: str) -> Path:
-    """A plot to write: an :func:`output_file` named ``.png`` or ``.svg`` (the format it gets)."""
+    """A picture to write with ``--plot``: its format is its extension (:data:`PLOT_FORMATS`).
+
+    ``-`` (standard output) writes a PNG, the one format a name without an
+    extension can mean.
+
+    >>> plot_file("chart.svg").suffix
+    '.svg'
+    >>> plot_file("chart.gif")
+    Traceback (most recent call last):
+    ...
+    argparse.ArgumentTypeError: the format of a plot is its extension: give chart.gif a name ending in .png, .svg, .pdf, .jpg, .jpeg, .tif, .tiff, .webp, .eps or .ps
+    """
+    from ..output import is_stdout
+
     path = output_file(text)
-    if path.suffix.lower() not in (".png", ".svg"):
-        raise argparse.ArgumentTypeError(f"a plot is written as .png or .svg, not {path.name!r}")
+    if is_stdout(text):
+        return path
+    if path.suffix.lower().lstrip(".") not in PLOT_FORMATS:
+        names = ", ".join("." + f for f in PLOT_FORMATS[:-1]) + " or ." + PLOT_FORMATS[-1]
+        raise argparse.ArgumentTypeError(f"the format of a plot is its extension: give {text} "
+                                         f"a name ending in {names}")
     return path

@@ -20,7 +20,7 @@ import uuid
 from pathlib import Path
 from typing import Any
 
-from ..kb import EXAMPLES, KnowledgeBase
+from ..kb import EXAMPLES, default_kb_paths
 from ..execution import (POLICIES, ExecutionReport, InteractionClosed, InteractiveHuman,
                          ScriptedHuman, SimulatedRobot, execute, make_policy)
 from ..model import TaskTree
@@ -28,8 +28,8 @@ from ..serving import (DEFAULT_BIND, DEFAULT_VIEWER_URL, ServeError, grpc_url, l
                        serve_command, serve_recording, start_web_viewer, stop_process,
                        viewer_command, viewer_listens, web_viewer_url)
 from .argtypes import bind_address, human_steps, unit_interval, whole_number
-from .common import (GOAL_HELP, CommandError, add_foon_option, check_kitchen, foon_paths,
-                     open_kb, print_json)
+from .common import (DEFAULT_KB_HELP, GOAL_HELP, CommandError, add_foon_option, check_kitchen,
+                     foon_paths, open_kb, print_json)
 from .progress import progress_bar
 from .teams import RobotAction, add_team_options, plan_team_text, team_from_args, team_plan
 
@@ -55,12 +55,12 @@ LOG_FOLDER = Path("logs")
 """Where recordings go by default (relative to the current directory)."""
 
 MAIN_JOB = {
-    "foon": [EXAMPLES / "weighted"],
+    "foon": default_kb_paths(),
     "goal": EXAMPLES / "weighted" / "tea_goal.json",
     "kitchen": EXAMPLES / "weighted" / "tea_kitchen.json",
     "robot": "nao",
 }
-"""What ``foonlogic run`` does: the embedded examples (kb/examples/ and its weighted/ FOONs),
+"""What ``foonlogic run`` does: the default knowledge base (every bundled example FOON),
 the sweetened tea of Figs. 7.1/7.2 from its example kitchen, for the bundled NAO profile."""
 
 
@@ -90,8 +90,9 @@ def _add_run_options(p: argparse.ArgumentParser, *, main_job: bool) -> None:
                         f"{InteractiveHuman.TERMINAL_TRIES} times at a terminal and "
                         f"{InteractiveHuman.PIPE_TRIES} when the input is not one, then the run "
                         "stops with an error, as when the input ends)")
-    p.add_argument("--log", dest="save", default=None, metavar="PATH",
-                   help="where to write the recording (same as --save); created exclusively: "
+    p.add_argument("--log", dest="log", default=None, metavar="PATH",
+                   help="where to write the recording (rerun's --save is the same option; "
+                        "giving both with different paths is an error); created exclusively: "
                         "an existing file is never overwritten, and of two runs given the same "
                         "path the second is refused; a device or FIFO is written directly; "
                         "'-' is --stdout (default: logs/<goal>-<UTC timestamp>.rrd)")
@@ -109,6 +110,7 @@ def _add_run_options(p: argparse.ArgumentParser, *, main_job: bool) -> None:
                      "`rerun`); warns and records to the file only when nothing listens there",
         "--url": "--connect: the viewer's address (default: rerun+http://127.0.0.1:9876/proxy)",
         "--headless": "open no viewer (the default here: only the file is written)",
+        "--save": "the same as --log PATH",
     }
     helps["--serve"] = ("serve the run live while it goes on: a gRPC server (--port) and the "
                         "web viewer (--web-port) on --bind, their addresses printed before the "
@@ -165,7 +167,7 @@ def register(sub) -> None:
     p = sub.add_parser(
         "run", help="the main job: plan and execute an embedded example, recorded under logs/",
         description="The whole pipeline on the embedded example knowledge base, with no "
-                    "arguments: load kb/examples/, retrieve a task tree for the bundled example "
+                    "arguments: load the bundled examples, retrieve a task tree for the bundled example "
                     "goal, choose M (the human's steps) automatically for the bundled example "
                     "robot profile, execute it with the simulated robot and a scripted human, "
                     "write a recording under logs/, and print the plan, the step table and the "
@@ -173,6 +175,7 @@ def register(sub) -> None:
         epilog=_EXIT_STATUS)
     _add_run_options(p, main_job=True)
     p.set_defaults(func=cmd_run)
+    p.description += " The knowledge base is the default one of every command: " + DEFAULT_KB_HELP[9:] + "."
 
     p = sub.add_parser(
         "replay", help="open a run recording in the rerun viewer",
@@ -421,6 +424,12 @@ def _with_path(report: ExecutionReport, path: Path) -> ExecutionReport:
 
 def _check_run_options(args) -> None:
     """Refuse options that do not go together, before any output; probe a --connect viewer."""
+    if args.log and args.save and args.log != args.save and (
+            "-" in (args.log, args.save)
+            or Path(args.log).absolute() != Path(args.save).absolute()):
+        raise CommandError(f"--log {args.log} and --save {args.save} both name the recording; "
+                           "give one of them")
+    args.save = args.log or args.save
     if args.save == "-":                # --log -: the recording goes to standard output
         args.save, args.stdout = None, True
         if args.json:
@@ -480,9 +489,8 @@ def cmd_execute(args) -> int:
 
 def cmd_run(args) -> int:
     _check_run_options(args)
-    paths = [EXAMPLES, *MAIN_JOB["foon"]]
-    kb = KnowledgeBase()
-    kb.load_many(paths)
+    paths = MAIN_JOB["foon"]
+    kb = open_kb(paths)
     from ..inputs import read_goal_arg, read_kitchen_arg
 
     goal = _one_goal(kb, read_goal_arg(str(MAIN_JOB["goal"])), 3)
@@ -492,7 +500,7 @@ def cmd_run(args) -> int:
     if args.seed is None:
         args.seed = 0
     if not args.json:
-        print(f"main job: {len(kb.files(EXAMPLES)) + sum(len(kb.files(p)) for p in MAIN_JOB['foon'])} "
+        print(f"main job: {sum(len(kb.files(p)) for p in paths)} "
               f"example FOON files, goal {goal}, robot profile {MAIN_JOB['robot']}, "
               "human steps chosen automatically\n", file=sys.stderr if args.stdout else sys.stdout)
     return _plan_and_execute(args, kb, goal, kitchen, robot=MAIN_JOB["robot"], human_steps="auto",

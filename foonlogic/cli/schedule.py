@@ -14,7 +14,7 @@ import sys
 
 from ..retrieval import plan_text, retrieve
 from ..schedule import DEFAULT_DURATION, EXACT_MAX, plan_durations, plot_schedule, schedule
-from .argtypes import human_steps, positive_number, whole_number
+from .argtypes import human_steps, plot_file, positive_number, whole_number
 from .common import CommandError, print_json
 from .retrieve import _FORMS, _common_options, _load
 from .teams import plan_team_text, team_plan
@@ -52,8 +52,9 @@ def register(sub) -> None:
                         f"(default: {DEFAULT_DURATION:g})")
     p.add_argument("--exact-max", type=whole_number, default=EXACT_MAX, metavar="N",
                    help=f"search exhaustively (optimal) up to N steps (default: {EXACT_MAX})")
-    p.add_argument("--plot", metavar="OUT.png", default=None,
-                   help="also draw the schedule as a Gantt chart (PNG, written atomically)")
+    p.add_argument("--plot", metavar="OUT.png", default=None, type=plot_file,
+                   help="also draw the schedule as a Gantt chart (the format is the extension: "
+                        ".png, .svg, .pdf, .jpg, ...; '-': a PNG on standard output)")
     p.set_defaults(func=cmd_schedule)
 
 
@@ -78,7 +79,8 @@ def cmd_schedule(args) -> int:
         plan_json = tree.to_json()
     if not tree.found:
         if args.json:
-            print_json({"plan": plan_json, "schedule": None})
+            print_json({"plan": plan_json, "schedule": None,
+                        "unmatched_kitchen": args.unmatched_kitchen})
         else:
             print(text)
         return EXIT_NO_TREE
@@ -93,7 +95,8 @@ def cmd_schedule(args) -> int:
         except OSError as exc:
             raise CommandError(f"cannot write {args.plot}: {exc.strerror or exc}") from None
     if args.json:
-        print_json({"plan": plan_json, "schedule": result.to_json()})
+        print_json({"plan": plan_json, "schedule": result.to_json(),
+                    "unmatched_kitchen": args.unmatched_kitchen})
     else:
         print(text)
         print(result.text())

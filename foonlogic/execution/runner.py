@@ -332,6 +332,20 @@ class _Run:
         )
 
 
+def interruption_text(exc: BaseException) -> str:
+    """Why a run stopped early, in words for its report and recording (no Python class names
+    for the ways a user stops a run)."""
+    if getattr(exc, "signum", None) is not None:     # SIGTERM/SIGHUP (serving.Stopped)
+        return str(exc)
+    if isinstance(exc, KeyboardInterrupt):
+        return "interrupted by the user (Ctrl-C)"
+    if isinstance(exc, (SystemExit, GeneratorExit)):
+        return "stopped"
+    if isinstance(exc, FoonError) and str(exc):
+        return str(exc)
+    return f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
+
+
 def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None = None,
             human: Executor | None = None, policy: FailurePolicy | None = None,
             recording: "rr.RecordingStream | None" = None,
@@ -413,16 +427,12 @@ def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None =
         try:
             status, reason = run.run(progress)
         except BaseException as exc:
-            if getattr(exc, "signum", None) is not None:     # SIGTERM/SIGHUP (serving.Stopped)
-                text = str(exc)
-                log.error("run interrupted: %s", text)
-            elif isinstance(exc, FoonError):
+            text = interruption_text(exc)
+            if isinstance(exc, FoonError):
                 # A user-facing error (input closed, ...): its message says it all, and
                 # the caller reports it; the log has it for library users.
-                text = str(exc)
                 log.info("run interrupted: %s", text)
             else:
-                text = f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
                 log.error("run interrupted: %s", text)
             # Never hide the original error behind one of logging it.
             try:
