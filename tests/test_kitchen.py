@@ -198,7 +198,7 @@ def test_cli_goal_list_one_process(tmp_path, capsys):
     (tmp_path / "kitchen.json").write_text(json.dumps([n.to_json() for n in start]))
     code = main(["retrieve", "--foon", str(EXAMPLES), "--goal", str(tmp_path / "goals.json"),
                  "--kitchen", str(tmp_path / "kitchen.json"), "--json", "--no-cache"])
-    out = json.loads(capsys.readouterr().out)
+    out = json.loads(capsys.readouterr().out)["goals"]     # a goal list: one object, its goals
     assert len(out) == len(goals) and code in (0, 2)
     assert any(t["found"] for t in out)
 
