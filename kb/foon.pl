@@ -42,5 +42,7 @@ It re-exports the modules that each hold one part of the knowledge base:
 :- use_module(analysis_api, []).
 :- reexport(weights).
 :- reexport(retrieval).
+:- reexport(semantics).
+:- use_module(semantics_api, []).
 :- use_module(retrieval_api, []).
 :- use_module(py_api, []).

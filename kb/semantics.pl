@@ -1,0 +1,449 @@
+:- module(foon_semantics,
+          [ step_effects/4,             % +Level, +Inputs, +Outputs, -Effects
+            unit_effects/3,             % +Level, +Unit, -Effects
+            kitchen_state/4,            % +Level, +Items, +Needs, -State
+            state_items/2,              % +State, -Items
+            state_has/3,                % +Level, +State, +Node
+            state_missing/4,            % +Level, +State, +Effects, -Missing
+            state_apply/6,              % +Level, +State0, +Effects, -State, -Added, -Removed
+            executable_order/5,         % +Level, +Steps, +State0, +GoalKeys, -Order
+            order_conflict/5,           % +Level, +Steps, +State0, +GoalKeys, -Conflict
+            conflict_text/2,            % +Conflict, -Text
+            executable_units/5,         % +Units, +Items, +GoalKeys, +Options, -Result
+            steps_probability/5         % +Units, +Options, +M, -Probability, -Performers
+          ]).
+:- use_module(library(apply), [maplist/3, foldl/4, include/3, exclude/3]).
+:- use_module(library(lists), [member/2, append/3, nth1/3, reverse/2]).
+:- use_module(library(solution_sequences), [distinct/2]).
+:- use_module(library(assoc), [empty_assoc/1, put_assoc/4, get_assoc/3, del_assoc/4,
+                               assoc_to_values/2]).
+:- use_module(library(pairs), [pairs_values/2]).
+:- use_module(library(option), [option/2, option/3]).
+:- use_module(library(error), [must_be/2]).
+:- use_module(schema, [unit/2, node_key/3, unit_inputs/2, unit_outputs/2, unit_object/6]).
+:- use_module(weights, [unit_rate/3, unit_human_rate/3]).
+:- use_module(retrieval, [kitchen_item_matches/3, node_text/2]).
+
+/** <module> Execution semantics: what a functional unit does to the kitchen
+
+One definition, used by retrieval's post-pass (executable_units/5), the
+simulator (foonlogic.execution, through semantics_api.pl) and the PDDL
+export (foonlogic.pddl, from unit_effects/3).  docs/semantics.md states
+it for people; in short, with objects compared by their key at level L
+(node_key/3):
+
+  - a unit *needs* its inputs: each must be present to start it;
+  - an input that reappears identical among the outputs is *kept*
+    (a tool put back, a pot left on the stove);
+  - an input whose label reappears among the outputs in other states
+    or with other ingredients is *changed*: it is gone after the unit
+    and the output is there (knife [clean] -> knife [dirty]);
+  - an input whose label is not among the outputs is *kept*: FOON
+    annotations leave out tools they do not change (bowl, spoon,
+    cutting board are most of the 640 such inputs of the sample corpus),
+    so reading them as used up would break most recipes;
+  - every output that is not a kept input comes in.
+
+The kitchen is a multiset: an item listed twice is two objects (two
+bowls [empty]); an item marked `unlimited` (faucet water, salt in a
+shaker) is never used up, so changing it leaves it where it was.
+
+Effects are `effects(Needs, Keeps, Changes, Adds)`: Needs the inputs (one
+per key), Keeps those left as they are, Changes `change(In, Out)` pairs
+(Out the first output of In's label that is no input), Adds the outputs
+that come in.  A state is an assoc from key to `c(Node, Count)`, Count
+a positive integer or `inf`.
+*/
+
+%!  step_effects(+Level:integer, +Inputs:list, +Outputs:list, -Effects) is det.
+%
+%   Effects of a step with these input and output nodes at Level.
+
+step_effects(Level, Inputs, Outputs, effects(Needs, Keeps, Changes, Adds)) :-
+    must_be(oneof([1, 2, 3]), Level),
+    must_be(list, Inputs),
+    must_be(list, Outputs),
+    distinct_keys_(Level, Inputs, Needs),
+    distinct_keys_(Level, Outputs, Outs),
+    maplist(node_key(Level), Needs, InKeys),
+    exclude(key_in_(Level, InKeys), Outs, Adds),
+    maplist(node_key(Level), Outs, OutKeys),
+    effects_(Needs, Level, OutKeys, Adds, Keeps, Changes).
+
+effects_([], _, _, _, [], []).
+effects_([N|Ns], Level, OutKeys, Adds, Keeps, Changes) :-
+    node_key(Level, N, K),
+    N = node(Label, _, _),
+    (   memberchk(K, OutKeys)
+    ->  Keeps = [N|Keeps1], Changes = Changes1
+    ;   member(Out, Adds), Out = node(Label, _, _)
+    ->  Keeps = Keeps1, Changes = [change(N, Out)|Changes1]
+    ;   Keeps = [N|Keeps1], Changes = Changes1
+    ),
+    effects_(Ns, Level, OutKeys, Adds, Keeps1, Changes1).
+
+key_in_(Level, Keys, N) :-
+    node_key(Level, N, K),
+    memberchk(K, Keys).
+
+distinct_keys_(Level, Nodes, Distinct) :-
+    foldl(distinct_key_(Level), Nodes, []-[], _-Rev),
+    reverse(Rev, Distinct).
+
+distinct_key_(Level, N, Ks0-Ns0, Ks-Ns) :-
+    node_key(Level, N, K),
+    (   memberchk(K, Ks0) -> Ks = Ks0, Ns = Ns0 ; Ks = [K|Ks0], Ns = [N|Ns0] ).
+
+%!  unit_effects(+Level:integer, +Unit:integer, -Effects) is det.
+%
+%   The effects of FOON unit Unit (step_effects/4 of its objects).
+
+unit_effects(Level, U, Effects) :-
+    must_be(integer, U),
+    unit_inputs(U, Ins),
+    unit_outputs(U, Outs),
+    step_effects(Level, Ins, Outs, Effects).
+
+%!  kitchen_state(+Level, +Items:list, +Needs:list, -State) is det.
+%
+%   The state of a kitchen of Items, each `item(KitchenItem, Count)`
+%   with Count a positive integer or `inf` (unlimited) and KitchenItem a
+%   node/3 or a course-form course/4 term.  An item enters as the first
+%   node of Needs it stands for (kitchen_item_matches/3), else as itself
+%   (a course-form item that stands for none of Needs is left out).
+%   Items of one key add up.
+
+kitchen_state(Level, Items, Needs, State) :-
+    must_be(list, Items),
+    empty_assoc(S0),
+    foldl(add_item_(Level, Needs), Items, S0, State).
+
+add_item_(Level, Needs, item(Item, Count), S0, S) :-
+    (   member(N, Needs), kitchen_item_matches(Level, Item, N)
+    ->  Node = N
+    ;   Item = node(_, _, _)
+    ->  Node = Item
+    ;   Node = none
+    ),
+    (   Node == none
+    ->  S = S0
+    ;   node_key(Level, Node, K),
+        (   get_assoc(K, S0, c(N0, C0))
+        ->  count_add_(C0, Count, C), put_assoc(K, S0, c(N0, C), S)
+        ;   put_assoc(K, S0, c(Node, Count), S)
+        )
+    ).
+
+count_add_(inf, _, inf) :- !.
+count_add_(_, inf, inf) :- !.
+count_add_(A, B, C) :- C is A + B.
+
+%!  state_items(+State, -Items:list) is det.
+%
+%   The objects of State as `item(Node, Count)`, in key order.
+
+state_items(State, Items) :-
+    assoc_to_values(State, Vs),
+    maplist([c(N, C), item(N, C)]>>true, Vs, Items).
+
+%!  state_has(+Level, +State, +Node) is semidet.
+%
+%   True if an object of Node's key is present.
+
+state_has(Level, State, Node) :-
+    node_key(Level, Node, K),
+    get_assoc(K, State, _).
+
+%!  state_missing(+Level, +State, +Effects, -Missing:list) is det.
+%
+%   The needed nodes of Effects that State lacks ([]: the step can start).
+
+state_missing(Level, State, effects(Needs, _, _, _), Missing) :-
+    exclude(state_has(Level, State), Needs, Missing).
+
+%!  state_apply(+Level, +State0, +Effects, -State, -Added, -Removed) is det.
+%
+%   State is State0 after a step of Effects: each changed input used up
+%   (one object of its key, none of an unlimited one), each added output
+%   one more.  Added lists the outputs not present before, Removed the
+%   inputs of which no object is left.
+
+state_apply(Level, S0, effects(_, _, Changes, Adds), S, Added, Removed) :-
+    foldl(use_up_(Level), Changes, S0-[], S1-Rem0),
+    reverse(Rem0, Removed),
+    foldl(bring_(Level), Adds, S1, S),
+    include(was_absent_(Level, S0), Adds, Added).
+
+was_absent_(Level, S0, N) :- \+ state_has(Level, S0, N).
+
+use_up_(Level, change(In, _), S0-R0, S-R) :-
+    node_key(Level, In, K),
+    (   get_assoc(K, S0, c(N, C))
+    ->  (   C == inf
+        ->  S = S0, R = R0
+        ;   C > 1
+        ->  C1 is C - 1, put_assoc(K, S0, c(N, C1), S), R = R0
+        ;   del_assoc(K, S0, _, S), R = [N|R0]
+        )
+    ;   S = S0, R = R0
+    ).
+
+bring_(Level, N, S0, S) :-
+    node_key(Level, N, K),
+    (   get_assoc(K, S0, c(N0, C0))
+    ->  count_add_(C0, 1, C), put_assoc(K, S0, c(N0, C), S)
+    ;   put_assoc(K, S0, c(N, 1), S)
+    ).
+
+%!  executable_order(+Level, +Steps:list, +State0, +GoalKeys:list, -Order:list) is semidet.
+%
+%   Order is a permutation of Steps, each `s(Id, Effects)`, that runs
+%   from State0 (every step's needs present when it starts) and ends
+%   with an object of some key of GoalKeys present (GoalKeys [] asks
+%   nothing).  The search is depth first, trying first the steps that
+%   use up nothing another remaining step needs, then the given order;
+%   as the state depends only on the set of steps done, sets that
+%   failed are remembered.  Fails if there is no such order, or none in
+%   200 000 expansions.
+
+executable_order(Level, Steps, S0, GoalKeys, Order) :-
+    must_be(list, Steps),
+    trie_new(Trie),
+    Budget = budget(200000),
+    length(Steps, N),
+    numlist_(1, N, Ixs),
+    pair_up_(Ixs, Steps, Indexed),
+    catch(once(search_(ctx(Level, GoalKeys, Trie, Budget), Indexed, S0, [], Order0)),
+          foon_semantics_budget, fail),
+    trie_destroy(Trie),
+    Order = Order0.
+
+numlist_(L, H, []) :- L > H, !.
+numlist_(L, H, [L|T]) :- L1 is L + 1, numlist_(L1, H, T).
+
+pair_up_([], [], []).
+pair_up_([I|Is], [S|Ss], [I-S|Ps]) :- pair_up_(Is, Ss, Ps).
+
+search_(ctx(Level, GoalKeys, _, _), [], S, _, []) :- !,
+    goal_present_(Level, S, GoalKeys).
+search_(Ctx, Rem, S, Done, Order) :-
+    Ctx = ctx(Level, _, Trie, Budget),
+    msort(Done, DoneKey),
+    \+ trie_lookup(Trie, DoneKey, _),
+    arg(1, Budget, B0),
+    (   B0 =< 0 -> throw(foon_semantics_budget) ; B is B0 - 1, nb_setarg(1, Budget, B) ),
+    candidates_(Level, Rem, S, Cands),
+    (   member(I-Step, Cands),
+        Step = s(_, E),
+        state_apply(Level, S, E, S1, _, _),
+        exclude_ix_(Rem, I, Rem1),
+        search_(Ctx, Rem1, S1, [I|Done], Order1)
+    *-> Order = [Step|Order1]
+    ;   trie_insert(Trie, DoneKey, failed),
+        fail
+    ).
+
+goal_present_(_, _, []) :- !.
+goal_present_(_, S, Keys) :-
+    member(K, Keys),
+    get_assoc(K, S, _), !.
+
+exclude_ix_([], _, []).
+exclude_ix_([J-X|T], I, R) :-
+    (   J == I -> R = T ; R = [J-X|R1], exclude_ix_(T, I, R1) ).
+
+% the steps of Rem that can start in S: harmless ones (using up nothing
+% another remaining step needs) first, each group in the given order
+candidates_(Level, Rem, S, Cands) :-
+    include(ready_(Level, S), Rem, Ready),
+    findall(K, ( member(_-s(_, effects(Needs, _, _, _)), Rem),
+                 member(N, Needs), node_key(Level, N, K) ), NeedKeys0),
+    msort(NeedKeys0, NeedKeys),
+    partition_harmless_(Ready, Level, Rem, NeedKeys, Harmless, Harmful),
+    append(Harmless, Harmful, Cands).
+
+ready_(Level, S, _-s(_, E)) :- state_missing(Level, S, E, []).
+
+partition_harmless_([], _, _, _, [], []).
+partition_harmless_([I-St|T], Level, Rem, NeedKeys, H, F) :-
+    St = s(_, effects(Own, _, Changes, _)),
+    (   member(change(In, _), Changes),
+        node_key(Level, In, K),
+        needed_by_other_(K, Level, Own, NeedKeys)
+    ->  H = H1, F = [I-St|F1]
+    ;   H = [I-St|H1], F = F1
+    ),
+    partition_harmless_(T, Level, Rem, NeedKeys, H1, F1).
+
+% K is needed by a remaining step other than the one whose needs are Own
+needed_by_other_(K, Level, Own, NeedKeys) :-
+    include(==(K), NeedKeys, Hits),
+    length(Hits, N),
+    (   member(O, Own), node_key(Level, O, K) -> N > 1 ; N > 0 ).
+
+%!  order_conflict(+Level, +Steps:list, +State0, +GoalKeys, -Conflict) is semidet.
+%
+%   Runs Steps (`s(Id, Effects)`) in the given order from State0 and
+%   describes the first thing that goes wrong:
+%   `conflict(I, IdI, Node, J, IdJ, Into)`: step I (1-based) needs Node,
+%   which step J used up, changing it into Into (J = 0, IdJ and Into
+%   `none` if no step did: the kitchen holds too few);
+%   `goal_gone(J, IdJ, Node)`: every step ran but step J changed the
+%   goal object Node.  Fails if nothing goes wrong.
+
+order_conflict(Level, Steps, S0, GoalKeys, Conflict) :-
+    conflict_(Steps, 1, Level, S0, GoalKeys, [], Conflict).
+
+conflict_([], _, Level, S, GoalKeys, Done, goal_gone(J, IdJ, Node)) :-
+    \+ goal_present_(Level, S, GoalKeys),
+    (   member(J-s(IdJ, effects(_, _, Changes, _)), Done),
+        member(change(Node, _), Changes),
+        node_key(Level, Node, K), memberchk(K, GoalKeys)
+    ->  true
+    ;   J = 0, IdJ = none, Node = none
+    ).
+conflict_([s(Id, E)|Steps], I, Level, S, GoalKeys, Done, Conflict) :-
+    (   state_missing(Level, S, E, [X|_])
+    ->  node_key(Level, X, K),
+        (   member(J-s(IdJ, effects(_, _, Changes, _)), Done),
+            member(change(In, Into), Changes),
+            node_key(Level, In, K)
+        ->  Conflict = conflict(I, Id, X, J, IdJ, Into)
+        ;   Conflict = conflict(I, Id, X, 0, none, none)
+        )
+    ;   state_apply(Level, S, E, S1, _, _),
+        I1 is I + 1,
+        conflict_(Steps, I1, Level, S1, GoalKeys, [I-s(Id, E)|Done], Conflict)
+    ).
+
+%!  conflict_text(+Conflict, -Text:string) is det.
+%
+%   Conflict in words: "step 9 (unit 12) needs knife [clean], which
+%   step 8 (unit 11) changes into knife [dirty]".
+
+conflict_text(conflict(I, Id, X, 0, _, _), Text) :- !,
+    node_text(X, XT),
+    format(string(Text), "step ~d (unit ~w) needs ~w, which the kitchen does not hold \c
+                          (or holds too few of)", [I, Id, XT]).
+conflict_text(conflict(I, Id, X, J, IdJ, Into), Text) :- !,
+    node_text(X, XT),
+    node_text(Into, IT),
+    format(string(Text), "step ~d (unit ~w) needs ~w, which step ~d (unit ~w) changes into ~w",
+           [I, Id, XT, J, IdJ, IT]).
+conflict_text(goal_gone(0, _, _), "no step leaves the goal in the kitchen") :- !.
+conflict_text(goal_gone(J, IdJ, Node), Text) :-
+    node_text(Node, NT),
+    format(string(Text), "the goal ~w is changed again by step ~d (unit ~w)", [NT, J, IdJ]).
+
+%!  executable_units(+Units:list, +Items:list, +GoalKeys:list, +Options, -Result) is det.
+%
+%   Puts the FOON units Units (a task tree, in an order valid when
+%   nothing is used up) in an order that executes under this semantics
+%   from the kitchen Items (`item(KitchenItem, Count)`, see
+%   kitchen_state/4), repairing it with units that restore a used-up
+%   object when no order exists.  Result is
+%
+%     - `ordered(Order)`: Order, a permutation of Units, executes;
+%     - `repaired(Order, Added)`: Order holds Units and the restoring
+%       units Added (a unit may be added more than once) and executes;
+%     - `conflict(Conflict)`: neither; Conflict (order_conflict/5) is
+%       what goes wrong in the given order.
+%
+%   Options: level(L) (3), repair(Bool) (true), max_repairs(N) (4),
+%   robot(Profile) (to rank restoring units by their rate).
+
+executable_units(Units, Items, GoalKeys, Options, Result) :-
+    must_be(list(integer), Units),
+    option(level(Level), Options, 3),
+    maplist(unit_step_(Level), Units, Steps),
+    steps_needs_(Steps, Needs0),
+    restoring_needs_(Level, Needs0, Needs),
+    kitchen_state(Level, Items, Needs, S0),
+    (   executable_order(Level, Steps, S0, GoalKeys, Order)
+    ->  maplist(step_id_, Order, Ids), Result = ordered(Ids)
+    ;   order_conflict(Level, Steps, S0, GoalKeys, Conflict)
+    ->  option(repair(Repair), Options, true),
+        option(max_repairs(Max), Options, 4),
+        (   Repair == true,
+            repair_(Max, Level, Steps, S0, GoalKeys, Options, Conflict, Order, Added)
+        ->  maplist(step_id_, Order, Ids), Result = repaired(Ids, Added)
+        ;   Result = conflict(Conflict)
+        )
+    ;   Result = conflict(goal_gone(0, none, none))
+    ).
+
+unit_step_(Level, U, s(U, E)) :- unit_effects(Level, U, E).
+step_id_(s(Id, _), Id).
+
+steps_needs_(Steps, Needs) :-
+    findall(N, ( member(s(_, effects(Ns, _, _, _)), Steps), member(N, Ns) ), Needs).
+
+% the inputs of the units that could restore what the steps use up, so
+% kitchen items they need enter the state too
+restoring_needs_(Level, Needs0, Needs) :-
+    findall(N, ( member(X, Needs0), restorer_(Level, X, R),
+                 unit_inputs(R, Ins), member(N, Ins) ), More),
+    append(Needs0, More, Needs).
+
+% R makes an object of X's key from something else of X's label
+restorer_(Level, X, R) :-
+    X = node(Label, _, _),
+    node_key(Level, X, K),
+    distinct(R, ( unit_object(R, output, _, Label, Ss, Is),
+                  node_key(Level, node(Label, Ss, Is), K) )),
+    unit_inputs(R, Ins),
+    \+ ( member(I, Ins), node_key(Level, I, K) ).
+
+% repair_(+Left, ..., +Conflict, -Order, -Added): insert a restoring unit
+% before the step whose needed object was used up, and order again
+repair_(Left, Level, Steps, S0, GoalKeys, Options, conflict(I, _, X, J, _, _),
+        Order, Added) :-
+    Left > 0, J > 0,
+    option(robot(Robot), Options, none),
+    findall(NR-R, ( restorer_(Level, X, R), unit_rate(Robot, R, Rate), NR is -Rate ), Rs0),
+    keysort(Rs0, Rs),
+    member(_-R, Rs),
+    unit_step_(Level, R, RS),
+    I0 is I - 1,
+    length(Before, I0),
+    append(Before, After, Steps),
+    append(Before, [RS|After], Steps1),
+    (   executable_order(Level, Steps1, S0, GoalKeys, Order)
+    ->  Added = [R]
+    ;   order_conflict(Level, Steps1, S0, GoalKeys, C1),
+        C1 \= conflict(I, _, X, _, _, _),
+        Left1 is Left - 1,
+        repair_(Left1, Level, Steps1, S0, GoalKeys, Options, C1, Order, Added1),
+        Added = [R|Added1]
+    ), !.
+
+%!  steps_probability(+Units:list, +Options, +M:integer, -Probability, -Performers:list) is semidet.
+%
+%   The success probability of a plan of Units (repeats allowed) with M
+%   human steps: the M steps of the lowest robot rate (ties: higher
+%   human rate first, then earlier) go to the human (section 7.3), the
+%   product of the performers' rates.  Performers lists `robot` or
+%   `human` per step.  Fails if M is not below the number of steps
+%   (except 0 of 0).  Options: robot(P), human(P).
+
+steps_probability(Units, Options, M, Prob, Performers) :-
+    option(robot(Robot), Options, none),
+    option(human(HumanP), Options, none),
+    length(Units, N),
+    (   N =:= 0
+    ->  M =:= 0, Prob = 1.0, Performers = []
+    ;   M < N,
+        findall(k(R, NH, I)-(R-H),
+                ( nth1(I, Units, U), unit_rate(Robot, U, R),
+                  unit_human_rate(HumanP, U, H), NH is -H ), Ks),
+        msort(Ks, Sorted),
+        length(HumanKs, M),
+        append(HumanKs, _, Sorted),
+        findall(I, member(k(_, _, I)-_, HumanKs), HumanIs),
+        findall(Pf-F, ( member(k(_, _, I)-(R-H), Ks),
+                        (   memberchk(I, HumanIs) -> Pf = human, F = H ; Pf = robot, F = R ) ),
+                PFs),
+        pairs_values(PFs, Fs),
+        foldl([F, P0, P]>>(P is P0 * F), Fs, 1.0, Prob),
+        findall(Pf, member(Pf-_, PFs), Performers)
+    ).

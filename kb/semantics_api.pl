@@ -1,0 +1,167 @@
+:- module(foon_semantics_api,
+          [ kitchen_items_json/3,       % +Args, +Kitchen, -Items
+            kitchen_items_labels/3,     % +Args, +Items0, -Items
+            effects_json/2,             % +Effects, -Dict
+            conflict_json/2             % +Conflict, -Dict
+          ]).
+:- use_module(library(apply), [maplist/3, maplist/4]).
+:- use_module(library(lists), [member/2]).
+:- use_module(library(error), [must_be/2]).
+:- use_module(schema, [unit/2]).
+:- use_module(writer, [node_dict/2]).
+:- use_module(semantics).
+
+/** <module> py_api endpoints for the execution semantics (semantics.pl)
+
+The simulator (foonlogic.execution.kitchen) and the PDDL export
+(foonlogic.pddl) ask these; retrieval's post-pass is in retrieval_api.pl.
+
+  - `unit_effects` `{level, units: [U] | null}`: the effects of the
+    given units (null: every unit), as
+    `[{unit, needs, keeps, changes: [{from, to}], adds}]`;
+  - `step_effects` `{level, steps: [{inputs, outputs}]}`: the same for
+    steps given by their objects;
+  - `kitchen_state` `{level, kitchen, needs, unlimited}`: the state a
+    kitchen starts in, `[{object, count, unlimited}]`;
+  - `state_step` `{level, state, step: {inputs, outputs}}`:
+    `{missing, state, added, removed}` (state, added and removed only
+    when nothing is missing).
+
+A kitchen item is an object in the canonical or course JSON form; the
+key `"unlimited": true` marks one that never runs out; `unlimited`
+(a list of labels, optional) marks every item of those labels.  An item
+listed twice is two objects.
+*/
+
+:- multifile py_api:endpoint/3.
+
+py_api:endpoint(unit_effects, Args, Reply) :-
+    level_arg_(Args, Level),
+    (   get_dict(units, Args, Us), Us \== null
+    ->  true
+    ;   findall(U, unit(U, _), Us)
+    ),
+    findall(D, ( member(U, Us), unit_effects(Level, U, E), effects_json(E, D0),
+                 put_dict(unit, D0, U, D) ), Reply).
+py_api:endpoint(step_effects, Args, Reply) :-
+    level_arg_(Args, Level),
+    maplist(step_effects_json_(Level), Args.steps, Reply).
+py_api:endpoint(kitchen_state, Args, Reply) :-
+    level_arg_(Args, Level),
+    maplist(json_node_, Args.needs, Needs),
+    kitchen_items_json(Args, Args.kitchen, Items),
+    kitchen_state(Level, Items, Needs, State),
+    state_json_(State, Reply).
+py_api:endpoint(state_step, Args, Reply) :-
+    level_arg_(Args, Level),
+    json_state_(Level, Args.state, S0),
+    maplist(json_node_, Args.step.inputs, Ins),
+    maplist(json_node_, Args.step.outputs, Outs),
+    step_effects(Level, Ins, Outs, E),
+    state_missing(Level, S0, E, Missing),
+    maplist(node_dict, Missing, MissingJ),
+    (   Missing == []
+    ->  state_apply(Level, S0, E, S, Added, Removed),
+        state_json_(S, SJ),
+        maplist(node_dict, Added, AddedJ),
+        maplist(node_dict, Removed, RemovedJ),
+        Reply = _{missing: [], state: SJ, added: AddedJ, removed: RemovedJ}
+    ;   Reply = _{missing: MissingJ, state: null, added: [], removed: []}
+    ).
+
+%!  kitchen_items_json(+Args:dict, +Kitchen:list, -Items:list) is det.
+%
+%   Items, `item(Term, Count)` for kitchen_state/4, from the kitchen's
+%   JSON objects: Count is `inf` for an object with `"unlimited": true`
+%   or whose label is in `Args.unlimited`, else 1.
+
+kitchen_items_json(Args, Kitchen, Items) :-
+    maplist(kitchen_item_json_, Kitchen, Items0),
+    kitchen_items_labels(Args, Items0, Items).
+
+kitchen_item_json_(D, item(Item, Count)) :-
+    foon_retrieval_api:dict_item_(D, Item),
+    (   get_dict(unlimited, D, true) -> Count = inf ; Count = 1 ).
+
+%!  kitchen_items_labels(+Args:dict, +Items0:list, -Items:list) is det.
+%
+%   Items0 with every item whose label (in lower case) is in
+%   `Args.unlimited` made unlimited.
+
+kitchen_items_labels(Args, Items0, Items) :-
+    unlimited_labels_(Args, Labels),
+    maplist(item_by_label_(Labels), Items0, Items).
+
+item_by_label_(Labels, item(Item, C0), item(Item, C)) :-
+    arg(1, Item, Label),
+    downcase_atom(Label, Lower),
+    (   memberchk(Lower, Labels) -> C = inf ; C = C0 ).
+
+unlimited_labels_(Args, Labels) :-
+    (   get_dict(unlimited, Args, Ls), is_list(Ls)
+    ->  maplist([S, A]>>(atom_string(A0, S), downcase_atom(A0, A)), Ls, Labels)
+    ;   Labels = []
+    ).
+
+%!  effects_json(+Effects, -Dict:dict) is det.
+
+effects_json(effects(Needs, Keeps, Changes, Adds),
+             _{needs: NJ, keeps: KJ, changes: CJ, adds: AJ}) :-
+    maplist(node_dict, Needs, NJ),
+    maplist(node_dict, Keeps, KJ),
+    maplist([change(F, T), _{from: FJ, to: TJ}]>>(node_dict(F, FJ), node_dict(T, TJ)),
+            Changes, CJ),
+    maplist(node_dict, Adds, AJ).
+
+%!  conflict_json(+Conflict, -Dict:dict) is det.
+%
+%   `{text, step, unit, needs, by_step, by_unit, into}` (order_conflict/5).
+
+conflict_json(C, D) :-
+    conflict_text(C, Text),
+    (   C = conflict(I, Id, X, J, IdJ, Into)
+    ->  node_dict(X, XJ),
+        ( Into == none -> IJ = null ; node_dict(Into, IJ) ),
+        ( IdJ == none -> IdJJ = null ; IdJJ = IdJ ),
+        D = _{text: Text, step: I, unit: Id, needs: XJ, by_step: J, by_unit: IdJJ, into: IJ}
+    ;   C = goal_gone(J, IdJ, Node),
+        ( Node == none -> NJ = null ; node_dict(Node, NJ) ),
+        ( IdJ == none -> IdJJ = null ; IdJJ = IdJ ),
+        D = _{text: Text, step: null, unit: null, needs: NJ, by_step: J, by_unit: IdJJ,
+              into: null}
+    ).
+
+step_effects_json_(Level, S, D) :-
+    get_dict(inputs, S, InsJ),
+    get_dict(outputs, S, OutsJ),
+    maplist(json_node_, InsJ, Ins),
+    maplist(json_node_, OutsJ, Outs),
+    step_effects(Level, Ins, Outs, E),
+    effects_json(E, D).
+
+state_json_(State, Reply) :-
+    state_items(State, Items),
+    maplist([item(N, C), _{object: NJ, count: CJ, unlimited: U}]>>
+            (   node_dict(N, NJ),
+                ( C == inf -> CJ = null, U = true ; CJ = C, U = false )
+            ), Items, Reply).
+
+json_state_(Level, Js, State) :-
+    maplist(json_state_item_, Js, Items),
+    maplist([item(N, _), N]>>true, Items, Needs),
+    kitchen_state(Level, Items, Needs, State).
+
+json_state_item_(J, item(N, C)) :-
+    get_dict(object, J, O),
+    node_dict(N, O),
+    (   get_dict(unlimited, J, true)
+    ->  C = inf
+    ;   get_dict(count, J, C),
+        must_be(positive_integer, C)
+    ).
+
+json_node_(D, N) :- node_dict(N, D).
+
+level_arg_(Args, Level) :-
+    (   get_dict(level, Args, L), L \== null -> Level = L ; Level = 3 ),
+    must_be(oneof([1, 2, 3]), Level).
