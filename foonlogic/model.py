@@ -268,6 +268,15 @@ class TaskTree:
     ``human_steps`` units).  ``substitutions`` lists the kitchen items a
     retrieval matcher used for objects the kitchen lacks, as
     ``(needed, have, note)``.
+
+    Retrieval's post-pass (``docs/semantics.md``) says in ``order`` how
+    the tree was made executable: ``"as_found"``, ``"reordered"`` or
+    ``"repaired"`` (with the units it added in ``restoring_units``); ""
+    when not asked.  A tree that cannot execute comes with ``found``
+    False, ``reason == "conflict"`` and ``conflict`` saying why ("step 2
+    (unit 5) needs knife [clean], which step 1 (unit 4) changes into
+    knife [dirty]").  ``planner`` names the planner that made the plan
+    (``method == "planner"``).
     """
 
     goal: Node
@@ -281,6 +290,10 @@ class TaskTree:
     missing_alternatives: tuple[tuple[Node, ...], ...] = ()
     reason: str = ""
     substitutions: tuple[tuple[Node, Node, str], ...] = ()
+    order: str = ""
+    restoring_units: tuple[int, ...] = ()
+    conflict: str = ""
+    planner: str | None = None
 
     @property
     def units(self) -> tuple[int, ...]:
@@ -302,5 +315,9 @@ class TaskTree:
             "success_probability": self.success_probability,
             "human_steps": self.human_steps,
             "missing": [n.to_json() for n in self.missing],
+            **({"order": self.order, "restoring_units": list(self.restoring_units)}
+               if self.order else {}),
+            **({"reason": self.reason, "conflict": self.conflict} if self.conflict else {}),
+            **({"planner": self.planner} if self.planner else {}),
         }
 

@@ -15,7 +15,10 @@ A goal or kitchen file holds objects in one of three forms:
   either dialect, optionally separated by ``//``.
 
 A JSON file holds one object or a list of objects (the two forms may be
-mixed).
+mixed).  In a kitchen, ``"unlimited": true`` on an object marks an item
+that never runs out (faucet water, salt in a shaker; read into an
+:class:`Unlimited`), see ``docs/semantics.md``; an object listed twice
+is two objects (two bowls).
 
 Examples
 --------
@@ -39,7 +42,7 @@ from typing import Any, Union
 from .errors import FoonError, FoonSyntaxError
 from .model import Node, State
 
-__all__ = ["CourseObject", "KitchenItem", "object_from_json", "object_to_json",
+__all__ = ["CourseObject", "Unlimited", "KitchenItem", "object_from_json", "object_to_json",
            "parse_objects", "read_objects", "read_goals", "ObjectsError"]
 
 
@@ -103,18 +106,60 @@ class CourseObject:
         return text
 
 
-KitchenItem = Union[Node, CourseObject]
-"""What a kitchen holds and what a goal names: a node or a course-form object."""
+@dataclass(frozen=True)
+class Unlimited:
+    """A kitchen item that never runs out: ``"unlimited": true`` in a kitchen file.
+
+    Using it up (a unit that changes it, see ``docs/semantics.md``) leaves
+    it in the kitchen: water from a faucet, salt from a shaker.
+
+    Examples
+    --------
+    >>> water = object_from_json({"label": "water", "states": [{"label": "in",
+    ...                           "relative": "faucet"}], "unlimited": True})
+    >>> str(water), water.to_json()["unlimited"]
+    ('water [in [faucet]] (unlimited)', True)
+    """
+
+    item: Union[Node, CourseObject]
+
+    @property
+    def label(self) -> str:
+        return self.item.label
+
+    def as_node(self) -> Node:
+        """The item's node (see :meth:`CourseObject.as_node`)."""
+        return self.item if isinstance(self.item, Node) else self.item.as_node()
+
+    def to_json(self) -> dict:
+        """The item's JSON form with ``"unlimited": true``."""
+        return {**self.item.to_json(), "unlimited": True}
+
+    def __str__(self) -> str:
+        return f"{self.item} (unlimited)"
+
+
+KitchenItem = Union[Node, CourseObject, Unlimited]
+"""What a kitchen holds and what a goal names: a node or a course-form object
+(a kitchen item may be :class:`Unlimited`)."""
 
 
 def object_from_json(value: Any) -> KitchenItem:
     """A :class:`Node` or, for a dict with a ``container`` key, a :class:`CourseObject`.
 
+    With ``"unlimited": true`` the object comes as an :class:`Unlimited`.
+
     Raises
     ------
     ValueError
-        If ``value`` is neither form.
+        If ``value`` is neither form, or ``unlimited`` is not true or false.
     """
+    if isinstance(value, dict) and "unlimited" in value:
+        flag = value["unlimited"]
+        if not isinstance(flag, bool):
+            raise ValueError(f"'unlimited' must be true or false in {value!r}")
+        inner = object_from_json({k: v for k, v in value.items() if k != "unlimited"})
+        return Unlimited(inner) if flag else inner
     if isinstance(value, dict) and "container" in value:
         return CourseObject.from_json(value)
     return Node.from_json(value)

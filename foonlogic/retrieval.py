@@ -41,14 +41,14 @@ from .engine.base import NoSolution
 from .errors import FoonError, PrologError, UnknownLabelError
 from .kb import EXAMPLES, KnowledgeBase
 from .model import Node, State, Step, TaskTree
-from .objects_io import CourseObject, KitchenItem, object_to_json, read_objects
+from .objects_io import CourseObject, KitchenItem, Unlimited, object_to_json, read_objects
 
 __all__ = ["task_trees", "retrieve", "success_table", "choose_human_steps",
            "missing_items", "describe_missing", "plan_text", "goal_nodes", "METHODS"]
 
 log = logging.getLogger(__name__)
 
-METHODS = ("optimal", "greedy")
+METHODS = ("optimal", "greedy", "planner")
 """The methods of :func:`retrieve`; :func:`task_trees` gives every tree."""
 
 
@@ -110,12 +110,27 @@ def retrieve(kb: KnowledgeBase, goal: KitchenItem | str, kitchen: Iterable[Kitch
              method: str = "optimal", level: int = 3, robot: str | None = None,
              human_steps: int | str = 0, human: str | None = None,
              timeout: float | None = 10.0, epsilon: float = 0.2, target: float = 0.5,
-             max_human_steps: int | None = None, explain: bool = True) -> TaskTree:
+             max_human_steps: int | None = None, explain: bool = True,
+             executable: bool = True, repair: bool = True, unlimited: Iterable[str] = (),
+             planner: str = "fast-downward") -> TaskTree:
     """The task tree that makes ``goal`` from ``kitchen``, or why there is none.
 
     ``method="optimal"`` gives a tree of the highest success probability
     (exactly: ties keep the first found), ``"greedy"`` the tree of
-    Algorithm 2.  ``human_steps="auto"`` picks the number of human steps
+    Algorithm 2, ``"planner"`` the plan of a PDDL planner on the FOON's
+    PDDL form (:func:`foonlogic.planning.plan`; ``planner`` is
+    ``"fast-downward"`` or ``"pyperplan"``).
+
+    With ``executable`` (the default) the tree found goes through the
+    post-pass of ``kb/semantics.pl`` (``docs/semantics.md``): its steps
+    come in an order that executes as the kitchen changes
+    (``order == "reordered"`` when that differs from the search's), or,
+    with ``repair``, with units added that restore a used-up object
+    (``order == "repaired"``, counted in the probability), or the tree
+    is reported as a conflict (``found`` False, ``reason ==
+    "conflict"``).  ``unlimited`` names labels of kitchen items that
+    never run out (as ``"unlimited": true`` on an item does).
+    ``human_steps="auto"`` picks the number of human steps
     with :func:`choose_human_steps` (parameters ``epsilon``, ``target``,
     ``max_human_steps``) from :func:`success_table`, whose rows go up to
     ``max_human_steps`` (by default the length of the best tree without
@@ -144,37 +159,47 @@ def retrieve(kb: KnowledgeBase, goal: KitchenItem | str, kitchen: Iterable[Kitch
         raise ValueError(f"method must be one of {', '.join(METHODS)} (task_trees() gives every "
                          f"tree), not {method!r}")
     kitchen = list(kitchen)
+    post = {"executable": bool(executable), "repair": bool(repair),
+            "unlimited": sorted({str(u).lower() for u in unlimited})}
     if human_steps == "auto":
         if method == "optimal":
             table = success_table(kb, goal, kitchen, level=level, robot=robot, human=human,
                                   timeout=timeout,
                                   max_human_steps=("best" if max_human_steps is None
-                                                   else max_human_steps))
-            if not table:
+                                                   else max_human_steps), _post=post)
+            found = [t for t in table if t.found]
+            if not found:
                 return retrieve(kb, goal, kitchen, level=level, robot=robot, human=human,
-                                timeout=timeout)
+                                timeout=timeout, executable=executable, repair=repair,
+                                unlimited=unlimited)
             return table[choose_human_steps(table, epsilon=epsilon, target=target,
                                             max_steps=max_human_steps)]
-        tree = retrieve(kb, goal, kitchen, method=method, level=level, robot=robot,
-                        human=human, timeout=timeout)
+        again = dict(method=method, level=level, robot=robot, human=human, timeout=timeout,
+                     executable=executable, repair=repair, unlimited=unlimited, planner=planner)
+        tree = retrieve(kb, goal, kitchen, **again)
         if not tree.found:
             return tree
-        table = [retrieve(kb, goal, kitchen, method=method, level=level, robot=robot,
-                          human=human, human_steps=m, timeout=timeout)
+        table = [retrieve(kb, goal, kitchen, human_steps=m, **again)
                  for m in range(max(len(tree.steps), 1))]
         return table[choose_human_steps(table, epsilon=epsilon, target=target,
                                         max_steps=max_human_steps)]
     if not isinstance(human_steps, int) or isinstance(human_steps, bool) or human_steps < 0:
         raise ValueError(f"human_steps must be a number >= 0 or 'auto', not {human_steps!r}")
+    if method == "planner":
+        from .planning import plan
+        return plan(kb, goal, kitchen, planner=planner, level=level, robot=robot, human=human,
+                    human_steps=human_steps, unlimited=unlimited, timeout=timeout)
     args = _query_args(goal, kitchen, level, robot, human, human_steps, timeout, method)
     args["explain"] = bool(explain)
+    args.update(post)
     return _tree(_call(kb, "retrieve", args))
 
 
 def success_table(kb: KnowledgeBase, goal: KitchenItem | str, kitchen: Iterable[KitchenItem | str],
                   *, robot: str | None = None, level: int = 3, human: str | None = None,
                   timeout: float | None = 10.0,
-                  max_human_steps: int | str | None = None) -> list[TaskTree]:
+                  max_human_steps: int | str | None = None,
+                  _post: dict | None = None) -> list[TaskTree]:
     """The optimal tree for every number of human steps (Fig. 7.5).
 
     Entry ``M`` is the best tree with ``M`` human steps; the list stops
@@ -193,6 +218,7 @@ def success_table(kb: KnowledgeBase, goal: KitchenItem | str, kitchen: Iterable[
             raise ValueError(f"max_human_steps must be a number >= 0 or 'best', "
                              f"not {max_human_steps!r}")
         args["max_human_steps"] = max_human_steps
+    args.update(_post or {})
     return [_tree(d) for d in _call(kb, "success_table", args)]
 
 
@@ -281,6 +307,9 @@ def describe_missing(tree: TaskTree, who: str = "the robot") -> str:
     """
     if tree.found:
         return ""
+    if tree.reason == "conflict":
+        return (f"the task tree found does not execute as the kitchen changes: {tree.conflict}"
+                " (no order of its steps, nor a unit that restores the object, avoids it)")
     if tree.reason == "human_steps":
         return (f"no task tree for {tree.goal} has more than {tree.human_steps} steps; "
                 f"the human can take at most N-1 of a tree's N steps")
@@ -349,7 +378,7 @@ class _Kitchen:
 
 
 def _item_json(item: Any) -> dict:
-    if isinstance(item, (Node, CourseObject, str)):
+    if isinstance(item, (Node, CourseObject, Unlimited, str)):
         return object_to_json(item)
     if isinstance(item, dict):
         from .objects_io import object_from_json
@@ -458,4 +487,8 @@ def _tree(d: dict) -> TaskTree:
                                    for alt in d.get("missing_alternatives") or ()),
         reason=str(d.get("reason") or ""),
         substitutions=subs,
+        order=str(d.get("order") or ""),
+        restoring_units=tuple(int(u) for u in d.get("restoring_units") or ()),
+        conflict=str((d.get("conflict") or {}).get("text") or ""),
+        planner=d.get("planner"),
     )

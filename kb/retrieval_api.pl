@@ -2,11 +2,15 @@
 :- use_module(library(apply), [maplist/3]).
 :- use_module(library(lists), [member/2, append/3, select/3, max_list/2]).
 :- use_module(library(option), [option/3]).
+:- use_module(library(error), [must_be/2]).
 :- use_module(store).
-:- use_module(schema, [unit_inputs/2, unit_outputs/2, unit_node/4, object_flag/4]).
+:- use_module(schema, [unit/2, unit_inputs/2, unit_outputs/2, unit_node/4, object_flag/4,
+                       node_key/3]).
 :- use_module(writer, [node_dict/2]).
 :- use_module(weights).
 :- use_module(retrieval).
+:- use_module(semantics, [executable_units/5, steps_probability/5]).
+:- use_module(semantics_api, [kitchen_items_json/3, kitchen_items_labels/3, conflict_json/2]).
 
 /** <module> py_api endpoints for task-tree retrieval and robot profiles
 
@@ -77,8 +81,24 @@ py_api:endpoint(retrieve, Args, Reply) :-
     option(method(Method), Options, optimal),
     retrieve_tree(Goal, Kitchen, Options, Result),
     (   Result = tree(Tree)
-    ->  tree_json_(Goal, Kitchen, Tree, Options, Method, Reply)
+    ->  executable_json_(Args, Goal, Kitchen, Tree, Options, Method, Reply)
     ;   failure_json_(Goal, Options, Method, Result, Reply)
+    ).
+py_api:endpoint(units_tree, Args, Reply) :-
+    % a plan made elsewhere (a PDDL planner): its units as a task tree,
+    % the M-human-steps rule applied (semantics:steps_probability/5)
+    query_args_(Args, Goal, Kitchen, Options),
+    option(method(Method), Options, optimal),
+    option(human_steps(M), Options, 0),
+    Units = Args.units,
+    must_be(list(integer), Units),
+    (   steps_probability(Units, Options, M, P, Performers)
+    ->  option(robot(Robot), Options, none),
+        option(human(HumanP), Options, none),
+        maplist(position_step_(Robot, HumanP), Units, Performers, Steps),
+        tree_json_steps_(Goal, Kitchen, tree(Units, P, []), Steps, M, Options, Method, Reply)
+    ;   length(Units, N),
+        failure_json_(Goal, Options, Method, human_steps(N), Reply)
     ).
 py_api:endpoint(task_trees, Args, Reply) :-
     query_args_(Args, Goal, Kitchen, Options0),
@@ -94,7 +114,8 @@ py_api:endpoint(success_table, Args, Reply) :-
     ),
     success_table(Goal, Kitchen, Table, Options),
     findall(D, ( member(M-Tree, Table),
-                 tree_json_(Goal, Kitchen, Tree, [human_steps(M)|Options], optimal, D) ),
+                 executable_json_(Args, Goal, Kitchen, Tree, [human_steps(M)|Options],
+                                  optimal, D) ),
             Reply).
 py_api:endpoint(missing_items, Args, Reply) :-
     query_args_(Args, Goal, Kitchen, Options),
@@ -138,7 +159,7 @@ query_args_(Args, Goal, Kitchen, Options) :-
 
 py_api:endpoint(kitchen_put, Args, true) :-
     atom_string(Id, Args.id),
-    maplist(dict_item_, Args.kitchen, Items),
+    kitchen_items_json(_{}, Args.kitchen, Items),
     current_store(S),
     (   retract(kitchen_slot_(S, Id, Var0)) -> true ; gensym(foon_kitchen_, Var0) ),
     nb_setval(Var0, Items),
@@ -151,15 +172,68 @@ py_api:endpoint(kitchen_put, Args, true) :-
     ).
 
 kitchen_arg_(Args, Kitchen) :-
+    kitchen_counted_(Args, Items),
+    maplist(arg(1), Items, Kitchen).
+
+% kitchen_counted_(+Args, -Items): the kitchen as item(Term, Count) terms
+% (semantics.pl; Count inf for an unlimited item)
+kitchen_counted_(Args, Items) :-
     (   get_dict(kitchen_id, Args, Id0), Id0 \== null
     ->  atom_string(Id, Id0),
         current_store(S),
-        (   kitchen_slot_(S, Id, Var), nb_current(Var, Items)
-        ->  Kitchen = Items
+        (   kitchen_slot_(S, Id, Var), nb_current(Var, Items0)
+        ->  Items = Items0
         ;   existence_error(kitchen_id, Id)
         )
-    ;   maplist(dict_item_, Args.kitchen, Kitchen)
+    ;   kitchen_items_json(_{}, Args.kitchen, Items)
     ).
+
+% executable_json_(+Args, +Goal, +Kitchen, +Tree, +Options, +Method, -Reply):
+% the post-pass of semantics.pl on a tree retrieval found: its units in an
+% order that executes, repaired with restoring units, or the conflict
+% (`"executable": false` in Args: the tree as found)
+executable_json_(Args, Goal, Kitchen, Tree, Options, Method, Reply) :-
+    (   get_dict(executable, Args, false)
+    ->  tree_json_(Goal, Kitchen, Tree, Options, Method, Reply)
+    ;   Tree = tree(Units, P, Human),
+        option(level(Level), Options, 3),
+        task_tree_goal(Goal, Kitchen, Tree, Options, GoalNode),
+        node_key(Level, GoalNode, GK),
+        kitchen_counted_(Args, Items0),
+        kitchen_items_labels(Args, Items0, Items),
+        (   get_dict(repair, Args, false) -> Repair = false ; Repair = true ),
+        executable_units(Units, Items, [GK], [repair(Repair)|Options], R),
+        executable_reply_(R, Goal, Kitchen, Units, P, Human, Options, Method, Reply)
+    ).
+
+executable_reply_(ordered(Ids), Goal, Kitchen, Units, P, Human, Options, Method, Reply) :-
+    ( Ids == Units -> Order = as_found ; Order = reordered ),
+    tree_json_(Goal, Kitchen, tree(Ids, P, Human), Options, Method, Reply0),
+    Reply = Reply0.put(_{order: Order, restoring_units: []}).
+executable_reply_(repaired(Ids, Added), Goal, Kitchen, _, _, _, Options, Method, Reply) :-
+    option(human_steps(M), Options, 0),
+    steps_probability(Ids, Options, M, P, Performers),
+    option(robot(Robot), Options, none),
+    option(human(HumanP), Options, none),
+    maplist(position_step_(Robot, HumanP), Ids, Performers, Steps),
+    tree_json_steps_(Goal, Kitchen, tree(Ids, P, []), Steps, M, Options, Method, Reply0),
+    Reply = Reply0.put(_{order: repaired, restoring_units: Added}).
+executable_reply_(conflict(C), Goal, _, Units, _, _, Options, Method, Reply) :-
+    conflict_json(C, CJ),
+    option(level(Level), Options, 3),
+    option(human_steps(M), Options, 0),
+    goal_nodes(Goal, Level, [Node|_]),
+    node_dict(Node, GD0),
+    goal_dict_(Goal, GD0, GD),
+    Reply = _{found: false, goal: GD, units: [], success_probability: 0.0,
+              human_steps: M, missing: [], missing_alternatives: [],
+              level: Level, method: Method, reason: conflict, conflict: CJ,
+              conflict_units: Units, substitutions: []}.
+
+position_step_(Robot, HumanP, U, Pf, step(U, Motion, Pf, Rate, R)) :-
+    unit(U, Motion),
+    unit_rate(Robot, U, R),
+    (   Pf == human -> unit_human_rate(HumanP, U, Rate) ; Rate = R ).
 
 option_arg_(Args, Key, Default, Value) :-
     (   get_dict(Key, Args, V), V \== null -> Value = V ; Value = Default ).
@@ -181,16 +255,20 @@ dict_item_(D, Node) :-
     node_dict(Node, D).
 
 tree_json_(Goal, Kitchen, Tree, Options, Method, Reply) :-
-    Tree = tree(_, P, Human),
+    Tree = tree(_, _, Human),
+    task_tree_steps(Tree, Options, Steps),
+    length(Human, M),
+    tree_json_steps_(Goal, Kitchen, Tree, Steps, M, Options, Method, Reply).
+
+tree_json_steps_(Goal, Kitchen, Tree, Steps, M, Options, Method, Reply) :-
+    Tree = tree(_, P, _),
     option(level(Level), Options, 3),
     task_tree_goal(Goal, Kitchen, Tree, Options, GoalNode),
     node_dict(GoalNode, GD),
-    task_tree_steps(Tree, Options, Steps),
     option(human(HumanProfile), Options, none),
     maplist(step_json_(HumanProfile), Steps, Units),
     tree_substitutions(Goal, Kitchen, Tree, Options, Uses),
     maplist(use_json_, Uses, Subs),
-    length(Human, M),
     Reply = _{found: true, goal: GD, units: Units, success_probability: P,
               human_steps: M, missing: [], missing_alternatives: [],
               level: Level, method: Method, reason: "", substitutions: Subs}.

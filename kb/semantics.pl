@@ -2,6 +2,7 @@
           [ step_effects/4,             % +Level, +Inputs, +Outputs, -Effects
             unit_effects/3,             % +Level, +Unit, -Effects
             kitchen_state/4,            % +Level, +Items, +Needs, -State
+            kitchen_item_node/4,        % +Level, +Item, +Needs, -Node
             state_items/2,              % +State, -Items
             state_has/3,                % +Level, +State, +Node
             state_missing/4,            % +Level, +State, +Effects, -Missing
@@ -108,10 +109,8 @@ unit_effects(Level, U, Effects) :-
 %
 %   The state of a kitchen of Items, each `item(KitchenItem, Count)`
 %   with Count a positive integer or `inf` (unlimited) and KitchenItem a
-%   node/3 or a course-form course/4 term.  An item enters as the first
-%   node of Needs it stands for (kitchen_item_matches/3), else as itself
-%   (a course-form item that stands for none of Needs is left out).
-%   Items of one key add up.
+%   node/3 or a course-form course/4 term, entering as
+%   kitchen_item_node/4 says.  Items of one key add up.
 
 kitchen_state(Level, Items, Needs, State) :-
     must_be(list, Items),
@@ -119,19 +118,28 @@ kitchen_state(Level, Items, Needs, State) :-
     foldl(add_item_(Level, Needs), Items, S0, State).
 
 add_item_(Level, Needs, item(Item, Count), S0, S) :-
+    kitchen_item_node(Level, Item, Needs, Node),
+    node_key(Level, Node, K),
+    (   get_assoc(K, S0, c(N0, C0))
+    ->  count_add_(C0, Count, C), put_assoc(K, S0, c(N0, C), S)
+    ;   put_assoc(K, S0, c(Node, Count), S)
+    ).
+
+%!  kitchen_item_node(+Level, +Item, +Needs:list, -Node) is det.
+%
+%   The object kitchen item Item is in a plan whose steps need Needs:
+%   the first node of Needs it stands for (kitchen_item_matches/3),
+%   else itself; a course-form item `course(L, Ss, Is, C)` then becomes
+%   `node(L, Ss + [in(C)], Is)` (no `in` state when C is `none`).
+
+kitchen_item_node(Level, Item, Needs, Node) :-
     (   member(N, Needs), kitchen_item_matches(Level, Item, N)
     ->  Node = N
-    ;   Item = node(_, _, _)
-    ->  Node = Item
-    ;   Node = none
-    ),
-    (   Node == none
-    ->  S = S0
-    ;   node_key(Level, Node, K),
-        (   get_assoc(K, S0, c(N0, C0))
-        ->  count_add_(C0, Count, C), put_assoc(K, S0, c(N0, C), S)
-        ;   put_assoc(K, S0, c(Node, Count), S)
-        )
+    ;   Item = course(L, Ss, Is, C)
+    ->  (   C == none -> Ss1 = Ss ; Ss1 = [in(C)|Ss] ),
+        sort(Ss1, Ss2),
+        Node = node(L, Ss2, Is)
+    ;   Node = Item
     ).
 
 count_add_(inf, _, inf) :- !.
@@ -144,7 +152,9 @@ count_add_(A, B, C) :- C is A + B.
 
 state_items(State, Items) :-
     assoc_to_values(State, Vs),
-    maplist([c(N, C), item(N, C)]>>true, Vs, Items).
+    maplist(c_item_, Vs, Items).
+
+c_item_(c(N, C), item(N, C)).
 
 %!  state_has(+Level, +State, +Node) is semidet.
 %
@@ -417,6 +427,8 @@ repair_(Left, Level, Steps, S0, GoalKeys, Options, conflict(I, _, X, J, _, _),
         Added = [R|Added1]
     ), !.
 
+times_(F, P0, P) :- P is P0 * F.
+
 %!  steps_probability(+Units:list, +Options, +M:integer, -Probability, -Performers:list) is semidet.
 %
 %   The success probability of a plan of Units (repeats allowed) with M
@@ -444,6 +456,6 @@ steps_probability(Units, Options, M, Prob, Performers) :-
                         (   memberchk(I, HumanIs) -> Pf = human, F = H ; Pf = robot, F = R ) ),
                 PFs),
         pairs_values(PFs, Fs),
-        foldl([F, P0, P]>>(P is P0 * F), Fs, 1.0, Prob),
+        foldl(times_, Fs, 1.0, Prob),
         findall(Pf, member(Pf-_, PFs), Performers)
     ).

@@ -10,19 +10,23 @@
 :- use_module(schema, [unit/2]).
 :- use_module(writer, [node_dict/2]).
 :- use_module(semantics).
+:- use_module(weights, [unit_rate/3]).
 
 /** <module> py_api endpoints for the execution semantics (semantics.pl)
 
 The simulator (foonlogic.execution.kitchen) and the PDDL export
 (foonlogic.pddl) ask these; retrieval's post-pass is in retrieval_api.pl.
 
-  - `unit_effects` `{level, units: [U] | null}`: the effects of the
-    given units (null: every unit), as
-    `[{unit, needs, keeps, changes: [{from, to}], adds}]`;
+  - `unit_effects` `{level, units: [U] | null, robot}`: the effects of
+    the given units (null: every unit), as
+    `[{unit, motion, rate, needs, keeps, changes: [{from, to}], adds}]`
+    (rate: the robot profile's, null robot: the FOON's own);
   - `step_effects` `{level, steps: [{inputs, outputs}]}`: the same for
     steps given by their objects;
   - `kitchen_state` `{level, kitchen, needs, unlimited}`: the state a
     kitchen starts in, `[{object, count, unlimited}]`;
+  - `kitchen_nodes` (same arguments): the object each item enters as
+    (kitchen_item_node/4), `[{object, unlimited}]`, in order;
   - `state_step` `{level, state, step: {inputs, outputs}}`:
     `{missing, state, added, removed}` (state, added and removed only
     when nothing is missing).
@@ -41,8 +45,10 @@ py_api:endpoint(unit_effects, Args, Reply) :-
     ->  true
     ;   findall(U, unit(U, _), Us)
     ),
+    (   get_dict(robot, Args, R0), R0 \== null -> atom_string(Robot, R0) ; Robot = none ),
     findall(D, ( member(U, Us), unit_effects(Level, U, E), effects_json(E, D0),
-                 put_dict(unit, D0, U, D) ), Reply).
+                 unit(U, Motion), unit_rate(Robot, U, Rate),
+                 D = D0.put(_{unit: U, motion: Motion, rate: Rate}) ), Reply).
 py_api:endpoint(step_effects, Args, Reply) :-
     level_arg_(Args, Level),
     maplist(step_effects_json_(Level), Args.steps, Reply).
@@ -52,6 +58,11 @@ py_api:endpoint(kitchen_state, Args, Reply) :-
     kitchen_items_json(Args, Args.kitchen, Items),
     kitchen_state(Level, Items, Needs, State),
     state_json_(State, Reply).
+py_api:endpoint(kitchen_nodes, Args, Reply) :-
+    level_arg_(Args, Level),
+    maplist(json_node_, Args.needs, Needs),
+    kitchen_items_json(Args, Args.kitchen, Items),
+    maplist(item_node_json_(Level, Needs), Items, Reply).
 py_api:endpoint(state_step, Args, Reply) :-
     level_arg_(Args, Level),
     json_state_(Level, Args.state, S0),
@@ -99,7 +110,7 @@ item_by_label_(Labels, item(Item, C0), item(Item, C)) :-
 
 unlimited_labels_(Args, Labels) :-
     (   get_dict(unlimited, Args, Ls), is_list(Ls)
-    ->  maplist([S, A]>>(atom_string(A0, S), downcase_atom(A0, A)), Ls, Labels)
+    ->  maplist(lower_atom_, Ls, Labels)
     ;   Labels = []
     ).
 
@@ -109,9 +120,21 @@ effects_json(effects(Needs, Keeps, Changes, Adds),
              _{needs: NJ, keeps: KJ, changes: CJ, adds: AJ}) :-
     maplist(node_dict, Needs, NJ),
     maplist(node_dict, Keeps, KJ),
-    maplist([change(F, T), _{from: FJ, to: TJ}]>>(node_dict(F, FJ), node_dict(T, TJ)),
-            Changes, CJ),
+    maplist(change_json_, Changes, CJ),
     maplist(node_dict, Adds, AJ).
+
+change_json_(change(F, T), _{from: FJ, to: TJ}) :-
+    node_dict(F, FJ),
+    node_dict(T, TJ).
+
+item_node_json_(Level, Needs, item(I, C), _{object: NJ, unlimited: U}) :-
+    kitchen_item_node(Level, I, Needs, N),
+    node_dict(N, NJ),
+    (   C == inf -> U = true ; U = false ).
+
+lower_atom_(S, A) :-
+    atom_string(A0, S),
+    downcase_atom(A0, A).
 
 %!  conflict_json(+Conflict, -Dict:dict) is det.
 %
@@ -141,14 +164,15 @@ step_effects_json_(Level, S, D) :-
 
 state_json_(State, Reply) :-
     state_items(State, Items),
-    maplist([item(N, C), _{object: NJ, count: CJ, unlimited: U}]>>
-            (   node_dict(N, NJ),
-                ( C == inf -> CJ = null, U = true ; CJ = C, U = false )
-            ), Items, Reply).
+    maplist(state_item_json_, Items, Reply).
+
+state_item_json_(item(N, C), _{object: NJ, count: CJ, unlimited: U}) :-
+    node_dict(N, NJ),
+    (   C == inf -> CJ = null, U = true ; CJ = C, U = false ).
 
 json_state_(Level, Js, State) :-
     maplist(json_state_item_, Js, Items),
-    maplist([item(N, _), N]>>true, Items, Needs),
+    maplist(arg(1), Items, Needs),
     kitchen_state(Level, Items, Needs, State).
 
 json_state_item_(J, item(N, C)) :-

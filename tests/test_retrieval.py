@@ -322,7 +322,12 @@ def test_bad_arguments(examples_kb):
 
 def test_json_shape(examples_kb):
     d = retrieve(examples_kb, OJ, OJ_KITCHEN, robot="nao", human_steps=2).to_json()
-    assert set(d) == {"found", "goal", "units", "success_probability", "human_steps", "missing"}
+    assert set(d) == {"found", "goal", "units", "success_probability", "human_steps", "missing",
+                      "order", "restoring_units"}               # the post-pass's two keys
+    assert d["order"] in ("as_found", "reordered") and d["restoring_units"] == []
+    plain = retrieve(examples_kb, OJ, OJ_KITCHEN, robot="nao", executable=False).to_json()
+    assert set(plain) == {"found", "goal", "units", "success_probability", "human_steps",
+                          "missing"}
     assert set(d["units"][0]) == {"motion", "inputs", "outputs", "success_rate", "performer"}
     assert sum(u["performer"] == "human" for u in d["units"]) == d["human_steps"] == 2
     assert math.prod(u["success_rate"] for u in d["units"]) == pytest.approx(

@@ -1,11 +1,17 @@
-"""The kitchen while a plan runs: which objects are present, in which states.
+"""The kitchen while a plan runs: which objects are present, how many, in which states.
 
-A step may start only when every input is present (compared at the task
-tree's hierarchy level).  When it is done, each input that reappears
-among the outputs under the same label has changed into that output and
-leaves the kitchen; the outputs come in.  Inputs that are not among the
-outputs (a carton poured from, a tool put aside) stay, since the FOON
-annotation does not say they are used up.
+The rules are the execution semantics of ``kb/semantics.pl`` (see
+``docs/semantics.md`` and :mod:`foonlogic.semantics`), asked through
+its endpoints, so the simulator, retrieval's post-pass and the PDDL
+export agree.  A step may start only when every input is present
+(compared at the task tree's hierarchy level).  When it is done, each
+input that reappears among the outputs under the same label in other
+states has changed into that output and one object of it leaves the
+kitchen (none, if it is :class:`~foonlogic.objects_io.Unlimited`);
+the outputs come in.  Inputs that reappear identical, or whose label is
+not among the outputs (a carton poured from, a tool put aside), stay,
+since the FOON annotation does not say they are used up.  An object
+listed twice is two objects.
 
 Examples
 --------
@@ -25,38 +31,66 @@ Examples
 
 from __future__ import annotations
 
-from typing import Any, Iterable
+from typing import TYPE_CHECKING, Any, Iterable
 
 from ..model import Node, Step, TaskTree
+from ..objects_io import Unlimited
+
+if TYPE_CHECKING:
+    from ..kb import KnowledgeBase
 
 __all__ = ["Kitchen", "plan_kitchen", "leaf_inputs", "as_node"]
 
 
 class Kitchen:
-    """The objects present, keyed by their identity at ``level``.
+    """The objects present, keyed by their identity at ``level``, with their counts.
 
     Parameters
     ----------
-    nodes : iterable of Node
-        What the kitchen holds at the start.
+    nodes : iterable of Node or Unlimited
+        What the kitchen holds at the start; a node listed twice is two
+        objects, an :class:`~foonlogic.objects_io.Unlimited` one never
+        runs out.
     level : int
         The hierarchy level (1, 2 or 3) at which two nodes are the same object.
+    kb : KnowledgeBase, optional
+        Where to ask the semantics (by default an empty KB of this process).
     """
 
-    def __init__(self, nodes: Iterable[Node] = (), level: int = 3):
+    def __init__(self, nodes: Iterable[Node | Unlimited] = (), level: int = 3, *,
+                 kb: "KnowledgeBase | None" = None):
+        from ..semantics import semantics_kb
         self.level = level
-        self._present: dict = {}
+        self._kb = kb or semantics_kb()
+        items = []
         for node in nodes:
-            self._present.setdefault(node.key(level), node)
+            if isinstance(node, Unlimited):
+                items.append({**node.as_node().to_json(), "unlimited": True})
+            else:
+                items.append(as_node(node).to_json())
+        self._set(self._kb.call("kitchen_state", level=level, kitchen=items, needs=[]))
+
+    def _set(self, state: list[dict]) -> None:
+        self._state = state
+        self._present: dict = {}
+        for entry in state:
+            node = Node.from_json(entry["object"])
+            self._present[node.key(self.level)] = (node, None if entry["unlimited"]
+                                                   else int(entry["count"]))
 
     @property
     def nodes(self) -> tuple[Node, ...]:
-        """The objects present, sorted by their text."""
-        return tuple(sorted(self._present.values(), key=str))
+        """The objects present (one per kind), sorted by their text."""
+        return tuple(sorted((n for n, _ in self._present.values()), key=str))
+
+    def count(self, node: Node) -> int | None:
+        """How many objects of ``node``'s kind are present (None: unlimited)."""
+        entry = self._present.get(node.key(self.level))
+        return 0 if entry is None else entry[1]
 
     def labels(self) -> frozenset[str]:
         """The labels of the objects present."""
-        return frozenset(n.label for n in self._present.values())
+        return frozenset(n.label for n, _ in self._present.values())
 
     def has(self, node: Node) -> bool:
         """Whether ``node`` is present (at the kitchen's level)."""
@@ -67,28 +101,41 @@ class Kitchen:
         return tuple(n for n in nodes if not self.has(n))
 
     def add(self, node: Node) -> bool:
-        """Put ``node`` in the kitchen; False if it was there already."""
+        """Put one object ``node`` in the kitchen; False if one was there already."""
         key = node.key(self.level)
-        if key in self._present:
-            return False
-        self._present[key] = node
-        return True
+        had = key in self._present
+        state = [dict(e) for e in self._state]
+        for e in state:
+            if Node.from_json(e["object"]).key(self.level) == key:
+                if not e["unlimited"]:
+                    e["count"] += 1
+                break
+        else:
+            state.append({"object": node.to_json(), "count": 1, "unlimited": False})
+        self._set(state)
+        return not had
 
     def apply(self, step: Step) -> tuple[tuple[Node, ...], tuple[Node, ...]]:
         """Update the kitchen for ``step`` done; return ``(added, removed)``.
 
         ``added`` are the outputs that were not present before, ``removed``
-        the inputs that changed into an output and are gone.
+        the inputs that changed into an output and of which none is left.
+
+        Raises
+        ------
+        ValueError
+            If an input of ``step`` is not present.
         """
-        out_labels = {n.label for n in step.outputs}
-        out_keys = {n.key(self.level) for n in step.outputs}
-        removed = []
-        for node in step.inputs:
-            key = node.key(self.level)
-            if node.label in out_labels and key not in out_keys and key in self._present:
-                removed.append(self._present.pop(key))
-        added = [node for node in step.outputs if self.add(node)]
-        return tuple(added), tuple(removed)
+        reply = self._kb.call("state_step", level=self.level, state=self._state,
+                              step={"inputs": [n.to_json() for n in step.inputs],
+                                    "outputs": [n.to_json() for n in step.outputs]})
+        if reply["missing"]:
+            raise ValueError(f"step {step.motion} (unit {step.unit}) cannot start: not in the "
+                             "kitchen: " + ", ".join(str(Node.from_json(n))
+                                                     for n in reply["missing"]))
+        self._set(reply["state"])
+        return (tuple(map(Node.from_json, reply["added"])),
+                tuple(map(Node.from_json, reply["removed"])))
 
 
 def as_node(item: Any) -> Node:
@@ -105,27 +152,37 @@ def as_node(item: Any) -> Node:
 
 def leaf_inputs(tree: TaskTree) -> tuple[Node, ...]:
     """The inputs of ``tree`` that no earlier step makes: what must be in the kitchen."""
-    state = Kitchen((), tree.level)
+    made: set = set()
     leaves: list[Node] = []
     for step in tree.steps:
         for node in step.inputs:
-            if not state.has(node):
+            if node.key(tree.level) not in made:
                 leaves.append(node)
-                state.add(node)
-        state.apply(step)
+                made.add(node.key(tree.level))
+        made.update(n.key(tree.level) for n in step.outputs)
     return tuple(dict.fromkeys(leaves))
 
 
-def plan_kitchen(tree: TaskTree, items: Iterable[Any]) -> tuple[Node, ...]:
+def plan_kitchen(tree: TaskTree, items: Iterable[Any], *, unlimited: Iterable[str] = (),
+                 kb: "KnowledgeBase | None" = None) -> tuple[Node | Unlimited, ...]:
     """The kitchen to execute ``tree`` in, from the items retrieval was given.
 
-    Retrieval matched the tree's leaf inputs to kitchen items (perhaps a
-    course-form object, or a substitute); they enter the kitchen in the
-    FOON's words.  The other items come as they are, except those whose
-    label a leaf input already has (the same object, written another way).
+    Each item enters as the first input of the tree's steps it stands for
+    (retrieval's matcher, ``kitchen_item_matches/3``: a course-form
+    object, another way of writing the same node), else as itself, in
+    order; an item listed twice is two objects.  Items marked
+    :class:`~foonlogic.objects_io.Unlimited`, or whose label is in
+    ``unlimited``, come back as :class:`~foonlogic.objects_io.Unlimited`.
     """
-    leaves = leaf_inputs(tree)
-    labels = {n.label for n in leaves}
-    others = [n for n in map(as_node, items) if n.label not in labels]
-    return tuple(dict.fromkeys([*leaves, *others]))
-
+    from ..semantics import semantics_kb
+    from ..retrieval import _item_json
+    try:
+        payload = [_item_json(i) for i in items]
+    except TypeError as exc:
+        raise TypeError(f"a kitchen item is a Node, a course-form object or a label: {exc}") \
+            from None
+    needs = [n.to_json() for s in tree.steps for n in s.inputs]
+    reply = (kb or semantics_kb()).call("kitchen_nodes", level=tree.level, kitchen=payload,
+                                        needs=needs, unlimited=list(unlimited))
+    return tuple(Unlimited(Node.from_json(d["object"])) if d["unlimited"]
+                 else Node.from_json(d["object"]) for d in reply)
