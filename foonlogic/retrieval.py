@@ -166,7 +166,8 @@ def retrieve(kb: KnowledgeBase, goal: KitchenItem | str, kitchen: Iterable[Kitch
             table = success_table(kb, goal, kitchen, level=level, robot=robot, human=human,
                                   timeout=timeout,
                                   max_human_steps=("best" if max_human_steps is None
-                                                   else max_human_steps), _post=post)
+                                                   else max_human_steps),
+                                  executable=executable, repair=repair, unlimited=unlimited)
             found = [t for t in table if t.found]
             if not found:
                 return retrieve(kb, goal, kitchen, level=level, robot=robot, human=human,
@@ -198,8 +199,8 @@ def retrieve(kb: KnowledgeBase, goal: KitchenItem | str, kitchen: Iterable[Kitch
 def success_table(kb: KnowledgeBase, goal: KitchenItem | str, kitchen: Iterable[KitchenItem | str],
                   *, robot: str | None = None, level: int = 3, human: str | None = None,
                   timeout: float | None = 10.0,
-                  max_human_steps: int | str | None = None,
-                  _post: dict | None = None) -> list[TaskTree]:
+                  max_human_steps: int | str | None = None, executable: bool = True,
+                  repair: bool = True, unlimited: Iterable[str] = ()) -> list[TaskTree]:
     """The optimal tree for every number of human steps (Fig. 7.5).
 
     Entry ``M`` is the best tree with ``M`` human steps; the list stops
@@ -218,7 +219,8 @@ def success_table(kb: KnowledgeBase, goal: KitchenItem | str, kitchen: Iterable[
             raise ValueError(f"max_human_steps must be a number >= 0 or 'best', "
                              f"not {max_human_steps!r}")
         args["max_human_steps"] = max_human_steps
-    args.update(_post or {})
+    args.update(executable=bool(executable), repair=bool(repair),
+                unlimited=sorted({str(u).lower() for u in unlimited}))
     return [_tree(d) for d in _call(kb, "success_table", args)]
 
 
@@ -307,6 +309,8 @@ def describe_missing(tree: TaskTree, who: str = "the robot") -> str:
     """
     if tree.found:
         return ""
+    if tree.reason == "no_plan":
+        return f"{tree.planner or 'the planner'} found no plan ({tree.conflict})"
     if tree.reason == "conflict":
         return (f"the task tree found does not execute as the kitchen changes: {tree.conflict}"
                 " (no order of its steps, nor a unit that restores the object, avoids it)")
@@ -324,7 +328,8 @@ def plan_text(tree: TaskTree) -> str:
     """A numbered, readable plan (what ``foonlogic retrieve`` prints)."""
     if not tree.found:
         return f"no task tree for {tree.goal}: {describe_missing(tree)}"
-    lines = [f"task tree for {tree.goal} ({tree.method}, level {tree.level}): "
+    method = f"planner {tree.planner}" if tree.planner else tree.method
+    lines = [f"task tree for {tree.goal} ({method}, level {tree.level}): "
              f"{len(tree.steps)} step(s), success probability {_percent(tree.success_probability)}"
              + (f", {tree.human_steps} by the human" if tree.human_steps else "")]
     if not tree.steps:
@@ -336,6 +341,11 @@ def plan_text(tree: TaskTree) -> str:
                      f"{ins} -> {outs}")
     for needed, have, note in tree.substitutions:
         lines.append(f"  used {have} for {needed} ({note})")
+    if tree.order == "reordered":
+        lines.append("  (steps reordered so that each finds its objects as the kitchen changes)")
+    elif tree.order == "repaired":
+        lines.append("  (units added to restore used-up objects: "
+                     + ", ".join(str(u) for u in tree.restoring_units) + ")")
     return "\n".join(lines)
 
 

@@ -172,8 +172,7 @@ state_item_json_(item(N, C), _{object: NJ, count: CJ, unlimited: U}) :-
 
 json_state_(Level, Js, State) :-
     maplist(json_state_item_, Js, Items),
-    maplist(arg(1), Items, Needs),
-    kitchen_state(Level, Items, Needs, State).
+    kitchen_state(Level, Items, [], State).     % node items enter as themselves
 
 json_state_item_(J, item(N, C)) :-
     get_dict(object, J, O),

@@ -22,6 +22,7 @@ __all__ = ["main", "build_parser", "COMMAND_MODULES"]
 COMMAND_MODULES = [
     "kb_commands",
     "retrieve",
+    "pddl",
     "execute",
     "generalize",
     "analyze",

@@ -138,8 +138,16 @@ def register(sub) -> None:
     p.add_argument("--human-steps", type=human_steps, default=0, metavar="M|auto",
                    help="how many steps the human does (the M least likely for the robot), or "
                         "'auto' to choose M where more help stops paying (default: 0)")
-    p.add_argument("--method", choices=("optimal", "greedy"), default="optimal",
-                   help="retrieval method (default: optimal)")
+    p.add_argument("--method", choices=("optimal", "greedy", "planner"), default="optimal",
+                   help="retrieval method (default: optimal); planner: a PDDL planner's plan "
+                        "(see --planner)")
+    p.add_argument("--planner", choices=("fast-downward", "pyperplan"), default="fast-downward",
+                   help="--method planner: Fast Downward, optimal on the action costs (the "
+                        "default), or pyperplan (no costs)")
+    p.add_argument("--unlimited", action="append", default=[], metavar="LABEL",
+                   help="kitchen items of this label never run out (faucet water, salt in a "
+                        "shaker); repeat for several; see docs/semantics.md (default: none, "
+                        "besides items marked \"unlimited\": true)")
     p.add_argument("--level", type=int, choices=(1, 2, 3), default=3,
                    help="hierarchy level of the retrieval (default: 3)")
     _add_run_options(p, main_job=False)
@@ -440,15 +448,18 @@ def _plan_and_execute(args, kb, goal, kitchen, *, robot, human_steps, method, le
 
     profile = _profile(kb, robot)
     human_profile = _profile(kb, human, name="human")
+    unlimited = getattr(args, "unlimited", None) or ()
     tree = retrieve(kb, goal, kitchen, method=method, level=level, robot=profile,
-                    human_steps=human_steps, human=human_profile)
+                    human_steps=human_steps, human=human_profile, unlimited=unlimited,
+                    planner=getattr(args, "planner", None) or "fast-downward")
     if not tree.found:
         print(f"foonlogic: error: no task tree for {tree.goal}: {describe_missing(tree)}",
               file=sys.stderr)
         return EXIT_NO_TREE
     properties = {"sources": sources, "robot": str(robot) if robot else "none",
                   "human_steps_asked": str(human_steps)}
-    return _execute_recorded(args, tree, plan_kitchen(tree, kitchen), properties)
+    return _execute_recorded(args, tree, plan_kitchen(tree, kitchen, unlimited=unlimited),
+                             properties)
 
 
 def viewer_command(path: os.PathLike | str, web: bool = False) -> list[str]:

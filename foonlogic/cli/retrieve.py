@@ -63,6 +63,10 @@ def _common_options(p: argparse.ArgumentParser) -> None:
                         "(default: 0.5; if no M reaches it, the M of the best one)")
     p.add_argument("--max-human-steps", type=int, default=None, metavar="K",
                    help="--human-steps auto: the most steps the human will take")
+    p.add_argument("--unlimited", action="append", default=[], metavar="LABEL",
+                   help="kitchen items of this label never run out (faucet water, salt in a "
+                        "shaker); repeat for several (default: none, besides items marked "
+                        "\"unlimited\": true; see docs/semantics.md)")
     p.add_argument("--json", action="store_true", help="print the results as JSON")
 
 
@@ -77,9 +81,21 @@ def register(sub) -> None:
                "(the output says what the kitchen lacks), 1 for errors such as a goal that is "
                "not in the FOON.")
     _common_options(p)
-    p.add_argument("--method", choices=("optimal", "greedy", "all"), default="optimal",
+    p.add_argument("--method", choices=("optimal", "greedy", "all", "planner"), default="optimal",
                    help="optimal: the highest success probability (exact); greedy: Algorithm 2, "
-                        "the first unit whose inputs are all at hand; all: every task tree")
+                        "the first unit whose inputs are all at hand; all: every task tree; "
+                        "planner: a PDDL planner's plan on the FOON's PDDL form (see --planner, "
+                        "docs/semantics.md)")
+    p.add_argument("--planner", choices=("fast-downward", "pyperplan"), default="fast-downward",
+                   help="--method planner: Fast Downward, optimal on the action costs (the "
+                        "most probable plan; the default), or pyperplan (no costs: a short plan)")
+    p.add_argument("--search-order", action="store_true",
+                   help="give the tree in the search's order, without the post-pass that "
+                        "orders it to execute as the kitchen changes, repairs it or reports "
+                        "the conflict (docs/semantics.md; not with --method all or planner)")
+    p.add_argument("--no-repair", action="store_true",
+                   help="the post-pass only reorders: a tree that no order makes executable "
+                        "is reported as a conflict, no restoring unit is added")
     p.add_argument("--human-steps", type=human_steps, default=0, metavar="M|auto",
                    help="give the M steps the robot is worst at to a human (0 <= M <= N-1 for "
                         "a tree of N steps); auto chooses M (see --epsilon, --target)")
@@ -123,6 +139,8 @@ def _progress(n: int, desc: str):
 def cmd_retrieve(args) -> int:
     if args.limit < 1:
         raise CommandError("--limit must be at least 1")
+    if args.search_order and args.method in ("all", "planner"):
+        raise CommandError(f"--search-order does not go with --method {args.method}")
     kb, goals, is_list, kitchen, robot, human = _load(args)
     results: list[Any] = []
     bar = _progress(len(goals), "retrieving")
@@ -145,7 +163,10 @@ def cmd_retrieve(args) -> int:
                                         robot=robot, human=human, human_steps=args.human_steps,
                                         timeout=args.timeout, epsilon=args.epsilon,
                                         target=args.target,
-                                        max_human_steps=args.max_human_steps))
+                                        max_human_steps=args.max_human_steps,
+                                        executable=not args.search_order,
+                                        repair=not args.no_repair, unlimited=args.unlimited,
+                                        planner=args.planner))
             if bar is not None:
                 bar.update(1)
     finally:
@@ -185,7 +206,8 @@ def cmd_plan(args) -> int:
                               timeout=args.timeout,
                               max_human_steps=("best" if args.all_rows is False
                                                and args.max_human_steps is None
-                                               else args.max_human_steps))
+                                               else args.max_human_steps),
+                              unlimited=args.unlimited)
         if not table:
             tree = retrieve(kb, goal, kitchen, level=args.level, robot=robot, human=human,
                             timeout=args.timeout)

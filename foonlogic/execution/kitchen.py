@@ -59,29 +59,32 @@ class Kitchen:
 
     def __init__(self, nodes: Iterable[Node | Unlimited] = (), level: int = 3, *,
                  kb: "KnowledgeBase | None" = None):
-        from ..semantics import semantics_kb
         self.level = level
-        self._kb = kb or semantics_kb()
-        items = []
-        for node in nodes:
-            if isinstance(node, Unlimited):
-                items.append({**node.as_node().to_json(), "unlimited": True})
+        self._kb = kb
+        self._present: dict = {}                # key -> (node, count; None: unlimited)
+        for item in nodes:
+            node = as_node(item)
+            key = node.key(level)
+            first, count = self._present.get(key, (node, 0))
+            if isinstance(item, Unlimited) or count is None:
+                self._present[key] = (first, None)
             else:
-                items.append(as_node(node).to_json())
-        self._set(self._kb.call("kitchen_state", level=level, kitchen=items, needs=[]))
-
-    def _set(self, state: list[dict]) -> None:
-        self._state = state
-        self._present: dict = {}
-        for entry in state:
-            node = Node.from_json(entry["object"])
-            self._present[node.key(self.level)] = (node, None if entry["unlimited"]
-                                                   else int(entry["count"]))
+                self._present[key] = (first, count + 1)
 
     @property
     def nodes(self) -> tuple[Node, ...]:
         """The objects present (one per kind), sorted by their text."""
         return tuple(sorted((n for n, _ in self._present.values()), key=str))
+
+    def items(self) -> tuple[Node | Unlimited, ...]:
+        """The objects present, one per object (an unlimited kind once, as Unlimited).
+
+        ``Kitchen(k.items(), k.level)`` is a copy of ``k``.
+        """
+        out: list[Node | Unlimited] = []
+        for node, count in sorted(self._present.values(), key=lambda e: str(e[0])):
+            out.extend([Unlimited(node)] if count is None else [node] * count)
+        return tuple(out)
 
     def count(self, node: Node) -> int | None:
         """How many objects of ``node``'s kind are present (None: unlimited)."""
@@ -103,37 +106,42 @@ class Kitchen:
     def add(self, node: Node) -> bool:
         """Put one object ``node`` in the kitchen; False if one was there already."""
         key = node.key(self.level)
-        had = key in self._present
-        state = [dict(e) for e in self._state]
-        for e in state:
-            if Node.from_json(e["object"]).key(self.level) == key:
-                if not e["unlimited"]:
-                    e["count"] += 1
-                break
-        else:
-            state.append({"object": node.to_json(), "count": 1, "unlimited": False})
-        self._set(state)
-        return not had
+        first, count = self._present.get(key, (node, 0))
+        self._present[key] = (first, None if count is None else count + 1)
+        return count == 0
 
     def apply(self, step: Step) -> tuple[tuple[Node, ...], tuple[Node, ...]]:
         """Update the kitchen for ``step`` done; return ``(added, removed)``.
 
         ``added`` are the outputs that were not present before, ``removed``
         the inputs that changed into an output and of which none is left.
+        The step's effects are those of ``kb/semantics.pl`` (endpoint
+        ``state_step``), asked about the objects of the step's kinds
+        (no others can change).
 
         Raises
         ------
         ValueError
             If an input of ``step`` is not present.
         """
-        reply = self._kb.call("state_step", level=self.level, state=self._state,
-                              step={"inputs": [n.to_json() for n in step.inputs],
-                                    "outputs": [n.to_json() for n in step.outputs]})
+        from ..semantics import semantics_kb
+        keys = {n.key(self.level) for n in (*step.inputs, *step.outputs)}
+        part = [{"object": node.to_json(), "count": count, "unlimited": count is None}
+                for key, (node, count) in self._present.items() if key in keys]
+        reply = (self._kb or semantics_kb()).call(
+            "state_step", level=self.level, state=part,
+            step={"inputs": [n.to_json() for n in step.inputs],
+                  "outputs": [n.to_json() for n in step.outputs]})
         if reply["missing"]:
             raise ValueError(f"step {step.motion} (unit {step.unit}) cannot start: not in the "
                              "kitchen: " + ", ".join(str(Node.from_json(n))
                                                      for n in reply["missing"]))
-        self._set(reply["state"])
+        for key in keys:
+            self._present.pop(key, None)
+        for entry in reply["state"]:
+            node = Node.from_json(entry["object"])
+            self._present[node.key(self.level)] = (node, None if entry["unlimited"]
+                                                   else int(entry["count"]))
         return (tuple(map(Node.from_json, reply["added"])),
                 tuple(map(Node.from_json, reply["removed"])))
 

@@ -195,7 +195,7 @@ class _Run:
         self.tree = tree
         self.steps = tree.steps
         self.kitchen = kitchen
-        self.initial = kitchen.nodes
+        self.initial = kitchen.items()
         self.executors = executors
         self.policy = policy
         self.recorder = recorder

@@ -1,0 +1,153 @@
+"""Benchmark: plans that execute, and PDDL planners as a method (issue 14).
+
+On the merged sample corpus (../shared/foon-sample) with a kitchen of all
+its starting objects (objects no unit outputs), for every object some
+unit outputs as goal:
+
+1. *stalls*: the optimal tree as the search returns it
+   (``executable=False``) and after the post-pass of ``kb/semantics.pl``
+   (the default), each run in the simulator with every step succeeding;
+   how many stall ("cannot start"), how many the post-pass reordered,
+   repaired or reported as a conflict;
+2. *planners*: per goal, optimal retrieval (with the post-pass) against
+   Fast Downward (optimal, on the action costs) and pyperplan through
+   unified-planning: time (ms), plan length, success probability and the
+   share of goals each solves.  Without a profile every rate is 1.0, so
+   the NAO profile is used (costs differ).
+
+Run:  .venv/bin/python benchmarks/bench_semantics.py [--sections stalls planners]
+      [--goals N] [--corpus DIR]
+Markdown tables for benchmarks/RESULTS.md go to stdout.
+"""
+
+from __future__ import annotations
+
+import argparse
+import platform
+import statistics
+import sys
+import time
+from datetime import date
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from benchmarks._common import cpu_model, mem_total, swipl_version  # noqa: E402
+from foonlogic.execution import SimulatedRobot, execute, plan_kitchen  # noqa: E402
+from foonlogic.experiment import goal_pool, starting_pool  # noqa: E402
+from foonlogic.kb import KnowledgeBase  # noqa: E402
+from foonlogic.planning import PlannerError  # noqa: E402
+from foonlogic.retrieval import retrieve  # noqa: E402
+from foonlogic.weights import load_profile  # noqa: E402
+
+
+def machine() -> str:
+    return (f"{date.today().isoformat()}, {cpu_model()}, {mem_total()} RAM, Python "
+            f"{platform.python_version()}, {swipl_version()}")
+
+
+def stalls(tree, kitchen) -> bool:
+    """Whether ``tree`` stalls in the simulator with every step succeeding."""
+    report = execute(tree, plan_kitchen(tree, kitchen), robot=SimulatedRobot(0))
+    return report.status != "done"
+
+
+def section_stalls(kb, kitchen, goals) -> None:
+    print("## Plans that execute (`benchmarks/bench_semantics.py --sections stalls`)\n")
+    print(machine() + ".\n")
+    print(f"Merged sample corpus: {len(kb)} units, kitchen of all {len(kitchen)} starting "
+          f"objects, every one of the {len(goals)} objects some unit outputs as goal, optimal "
+          "retrieval, no profile; each tree run in the simulator with every step succeeding.\n")
+    before = {"trees": 0, "stall": 0}
+    after = {"trees": 0, "stall": 0, "as_found": 0, "reordered": 0, "repaired": 0,
+             "conflict": 0}
+    ms = []
+    for g in goals:
+        t0 = retrieve(kb, g, kitchen, executable=False)
+        if t0.found:
+            before["trees"] += 1
+            before["stall"] += stalls(t0, kitchen)
+        t_start = time.perf_counter()
+        t1 = retrieve(kb, g, kitchen)
+        ms.append((time.perf_counter() - t_start) * 1000)
+        if t1.reason == "conflict":
+            after["conflict"] += 1
+        elif t1.found:
+            after["trees"] += 1
+            after[t1.order] += 1
+            after["stall"] += stalls(t1, kitchen)
+    print("| retrieval | trees returned | stall in the simulator | as found | reordered | "
+          "repaired | reported as conflict |")
+    print("|---|---|---|---|---|---|---|")
+    print(f"| before (search only) | {before['trees']} | {before['stall']} | | | | |")
+    print(f"| after (post-pass) | {after['trees']} | {after['stall']} | {after['as_found']} | "
+          f"{after['reordered']} | {after['repaired']} | {after['conflict']} |")
+    print(f"\nOptimal retrieval with the post-pass through Python: median "
+          f"{statistics.median(ms):.1f} ms, p95 {sorted(ms)[int(0.95 * (len(ms) - 1))]:.1f} ms, "
+          f"max {max(ms):.1f} ms per goal.\n")
+
+
+def section_planners(kb, kitchen, goals) -> None:
+    print("## Optimal retrieval vs PDDL planners (`benchmarks/bench_semantics.py --sections "
+          "planners`)\n")
+    print(machine() + ".\n")
+    load_profile(kb, "nao")
+    print(f"Merged sample corpus, kitchen of all {len(kitchen)} starting objects, "
+          f"{len(goals)} goals (objects some unit outputs), NAO profile; the planners through "
+          "unified-planning on the goal's PDDL task (`foonlogic.pddl`), time including "
+          "writing and reading the PDDL; 10 s per goal.\n")
+    rows = {}
+    for name, kwargs in (("optimal (post-pass)", {"method": "optimal"}),
+                         ("Fast Downward (optimal)", {"method": "planner",
+                                                      "planner": "fast-downward"}),
+                         ("pyperplan", {"method": "planner", "planner": "pyperplan"})):
+        times, lengths, probs, solved, errors = [], [], [], 0, 0
+        for g in goals:
+            t0 = time.perf_counter()
+            try:
+                tree = retrieve(kb, g, kitchen, robot="nao", timeout=10.0, **kwargs)
+            except PlannerError:
+                errors += 1
+                continue
+            finally:
+                times.append((time.perf_counter() - t0) * 1000)
+            if tree.found:
+                solved += 1
+                lengths.append(len(tree.steps))
+                probs.append(tree.success_probability)
+        rows[name] = (times, lengths, probs, solved, errors)
+    print("| method | solved | median time (ms) | p95 | max | median length | mean length | "
+          "mean probability |")
+    print("|---|---|---|---|---|---|---|---|")
+    for name, (times, lengths, probs, solved, errors) in rows.items():
+        st = sorted(times)
+        print(f"| {name} | {solved} of {len(goals)} ({100 * solved / len(goals):.0f}%)"
+              + (f", {errors} errors" if errors else "") +
+              f" | {statistics.median(st):.0f} | {st[int(0.95 * (len(st) - 1))]:.0f} | "
+              f"{st[-1]:.0f} | {statistics.median(lengths) if lengths else 0:g} | "
+              f"{statistics.mean(lengths) if lengths else 0:.1f} | "
+              f"{statistics.mean(probs) if probs else 0:.4f} |")
+    print()
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sections", nargs="+", choices=("stalls", "planners"),
+                    default=["stalls", "planners"])
+    ap.add_argument("--corpus", type=Path, default=ROOT.parent.parent / "shared" / "foon-sample")
+    ap.add_argument("--goals", type=int, default=None, help="only the first N goals")
+    args = ap.parse_args()
+    corpus = args.corpus if args.corpus.exists() else Path("/work/shared/foon-sample")
+    kb = KnowledgeBase([corpus])
+    kitchen, goals = starting_pool(kb), goal_pool(kb)
+    if args.goals:
+        goals = goals[:args.goals]
+    if "stalls" in args.sections:
+        section_stalls(kb, kitchen, goals)
+    if "planners" in args.sections:
+        section_planners(kb, kitchen, goals)
+
+
+if __name__ == "__main__":
+    main()

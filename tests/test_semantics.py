@@ -1,0 +1,242 @@
+"""The execution semantics (kb/semantics.pl) through retrieval, the simulator and the CLI.
+
+Fixtures are the FOONs of tests/fixtures/semantics/: the knife conflict
+(orderable), one needing a restoring unit (washing the knife), one that is
+impossible (the conflict is reported), water that never runs out, and two
+bowls of one label.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from foonlogic import KnowledgeBase
+from foonlogic.cli import main
+from foonlogic.execution import Kitchen, SimulatedRobot, execute, plan_kitchen
+from foonlogic.model import Node, State, Step
+from foonlogic.objects_io import Unlimited, object_from_json, parse_objects
+from foonlogic.retrieval import describe_missing, plan_text, retrieve
+from foonlogic.semantics import step_effects, unit_effects
+from foonlogic.weights import load_profile
+
+FIX = Path(__file__).parent / "fixtures" / "semantics"
+
+
+def n(label: str, *states: str) -> Node:
+    return Node(label, tuple(State(s) for s in states))
+
+
+SANDWICH = n("sandwich", "assembled")
+KNIFE_KITCHEN = [n("tomato", "whole"), n("knife", "clean"), n("butter", "soft"),
+                 n("bread", "plain"), n("plate", "empty")]
+SALAD = n("salad", "mixed")
+SALAD_KITCHEN = [n("tomato", "whole"), n("onion", "whole"), n("knife", "clean"),
+                 n("bowl", "empty"), n("sink", "on")]
+NOODLES = n("noodles", "cooked")
+WATER = n("water", "in faucet")
+NOODLE_KITCHEN = [n("pot", "empty"), n("kettle", "empty"), n("noodles", "dry")]
+BATTER = n("batter", "mixed")
+BOWL = n("bowl", "empty")
+BATTER_KITCHEN = [n("egg", "whole"), n("flour", "dry")]
+
+
+@pytest.fixture(scope="module")
+def fix_kb():
+    """One knowledge base per fixture file, loaded on first use."""
+    kbs: dict[str, KnowledgeBase] = {}
+
+    def get(name: str) -> KnowledgeBase:
+        if name not in kbs:
+            kbs[name] = KnowledgeBase([FIX / f"{name}.txt"])
+        return kbs[name]
+    yield get
+    for kb in kbs.values():
+        kb.close()
+
+
+def runs_through(tree, kitchen) -> bool:
+    """Whether the simulator runs every step of ``tree`` (every attempt succeeds)."""
+    report = execute(tree, plan_kitchen(tree, kitchen), robot=SimulatedRobot(0))
+    return report.status == "done" and report.goal_made
+
+
+def unit_of(kb, motion: str, output: Node) -> int:
+    return next(u.id for u in kb.units() if u.motion == motion and output in u.outputs)
+
+
+# -- the rules -----------------------------------------------------------------------
+
+def test_effects_keep_change_and_add():
+    e = step_effects([((n("tomato", "whole"), n("knife", "clean"), Node("cutting board")),
+                       (n("tomato", "sliced"), n("knife", "dirty"), Node("cutting board")))])[0]
+    assert e.keeps == (Node("cutting board"),)
+    assert e.changes == ((n("tomato", "whole"), n("tomato", "sliced")),
+                         (n("knife", "clean"), n("knife", "dirty")))
+    assert e.adds == (n("tomato", "sliced"), n("knife", "dirty"))
+
+
+def test_unit_effects_come_with_motion_and_rate(fix_kb):
+    kb = fix_kb("restore")
+    wash = unit_of(kb, "wash", n("knife", "clean"))
+    (e,) = unit_effects(kb, [wash])
+    assert (e.unit, e.motion, e.rate) == (wash, "wash", 1.0)
+    assert e.changes == ((n("knife", "dirty"), n("knife", "clean")),)
+
+
+# -- the simulator's kitchen ------------------------------------------------------------
+
+def test_kitchen_two_bowls_are_two_objects():
+    k = Kitchen([BOWL, BOWL, n("egg", "whole"), n("flour", "dry")])
+    assert k.count(BOWL) == 2
+    k.apply(Step(1, "crack", (n("egg", "whole"), BOWL), (n("bowl", "egg inside"),), 1.0))
+    assert k.count(BOWL) == 1 and k.has(n("bowl", "egg inside"))
+    added, removed = k.apply(Step(2, "pour", (n("flour", "dry"), BOWL),
+                                  (n("bowl", "flour inside"),), 1.0))
+    assert removed == (BOWL,) and not k.has(BOWL)
+
+
+def test_kitchen_unlimited_item_never_runs_out():
+    k = Kitchen([Unlimited(WATER), n("pot", "empty")])
+    fill = Step(1, "fill", (WATER, n("pot", "empty")), (n("water", "in pot"), n("pot", "full")),
+                1.0)
+    added, removed = k.apply(fill)
+    assert removed == (n("pot", "empty"),)
+    assert k.has(WATER) and k.count(WATER) is None
+
+
+def test_kitchen_refuses_a_step_whose_input_is_missing():
+    with pytest.raises(ValueError, match="cannot start: not in the kitchen: knife"):
+        Kitchen([n("tomato", "whole")]).apply(
+            Step(1, "cut", (n("tomato", "whole"), n("knife", "clean")),
+                 (n("tomato", "sliced"),), 1.0))
+
+
+def test_unlimited_in_kitchen_files():
+    (water, bowl) = parse_objects('[{"label": "water", "states": ["in faucet"], '
+                                  '"unlimited": true}, {"label": "bowl", "unlimited": false}]')
+    assert water == Unlimited(WATER) and bowl == Node("bowl")
+    assert water.to_json()["unlimited"] is True
+    with pytest.raises(ValueError, match="'unlimited' must be true or false"):
+        object_from_json({"label": "salt", "unlimited": "yes"})
+
+
+# -- retrieval's post-pass ---------------------------------------------------------------
+
+def test_knife_conflict_is_ordered(fix_kb):
+    kb = fix_kb("knife")
+    tree = retrieve(kb, SANDWICH, KNIFE_KITCHEN)
+    assert tree.found and tree.order in ("as_found", "reordered")
+    motions = [s.motion for s in tree.steps]
+    assert motions.index("spread") < motions.index("cut")
+    assert runs_through(tree, KNIFE_KITCHEN)
+
+
+def test_restoring_unit_is_added_and_counted(fix_kb, tmp_path):
+    kb = fix_kb("restore")
+    profile = tmp_path / "washer.txt"
+    profile.write_text("wash\t0.5\ncut\t0.9\nmix\t1.0\n")
+    load_profile(kb, profile)
+    before = retrieve(kb, SALAD, SALAD_KITCHEN, robot="washer", executable=False)
+    tree = retrieve(kb, SALAD, SALAD_KITCHEN, robot="washer")
+    wash = unit_of(kb, "wash", n("knife", "clean"))
+    assert [s.motion for s in before.steps].count("wash") == 0
+    assert tree.found and tree.order == "repaired" and tree.restoring_units == (wash,)
+    assert [s.motion for s in tree.steps] == ["cut", "wash", "cut", "mix"]
+    assert tree.success_probability == pytest.approx(before.success_probability * 0.5)
+    assert runs_through(tree, SALAD_KITCHEN) and not runs_through(before, SALAD_KITCHEN)
+    assert "units added to restore used-up objects" in plan_text(tree)
+    # the M-human-steps rule covers the added unit: the wash is the worst step
+    helped = retrieve(kb, SALAD, SALAD_KITCHEN, robot="washer", human_steps=1)
+    assert [s.performer for s in helped.steps] == ["robot", "human", "robot", "robot"]
+    assert helped.success_probability == pytest.approx(0.9 * 0.9)
+
+
+def test_no_repair_reports_the_conflict(fix_kb):
+    tree = retrieve(fix_kb("restore"), SALAD, SALAD_KITCHEN, repair=False)
+    assert not tree.found and tree.reason == "conflict"
+
+
+def test_impossible_tree_is_reported_not_returned(fix_kb):
+    kb = fix_kb("impossible")
+    tree = retrieve(kb, SALAD, SALAD_KITCHEN)
+    assert not tree.found and tree.reason == "conflict" and tree.steps == ()
+    assert "needs knife [clean], which step 1" in tree.conflict
+    assert "changes into knife [dirty]" in tree.conflict
+    assert "does not execute as the kitchen changes" in describe_missing(tree)
+    assert retrieve(kb, SALAD, SALAD_KITCHEN, executable=False).found
+
+
+def test_unlimited_items(fix_kb):
+    kb = fix_kb("unlimited")
+    limited = retrieve(kb, NOODLES, [WATER, *NOODLE_KITCHEN])
+    assert not limited.found and limited.reason == "conflict"
+    for kitchen, extra in (([Unlimited(WATER), *NOODLE_KITCHEN], {}),
+                           ([WATER, *NOODLE_KITCHEN], {"unlimited": ["water"]})):
+        tree = retrieve(kb, NOODLES, kitchen, **extra)
+        assert tree.found, tree
+        report = execute(tree, plan_kitchen(tree, kitchen, **extra), robot=SimulatedRobot(0))
+        assert report.status == "done"
+
+
+def test_two_bowls(fix_kb):
+    kb = fix_kb("bowls")
+    one = retrieve(kb, BATTER, [BOWL, *BATTER_KITCHEN])
+    assert not one.found and "needs bowl [empty]" in one.conflict
+    two = retrieve(kb, BATTER, [BOWL, BOWL, *BATTER_KITCHEN])
+    assert two.found and runs_through(two, [BOWL, BOWL, *BATTER_KITCHEN])
+
+
+def test_large_kitchens_keep_their_flags(fix_kb):
+    """Eight items or more travel once, by digest: counts and flags must survive."""
+    kb = fix_kb("unlimited")
+    pad = [n(f"spare {i}") for i in range(10)]
+    assert retrieve(kb, NOODLES, [Unlimited(WATER), *NOODLE_KITCHEN, *pad]).found
+    assert not retrieve(kb, NOODLES, [WATER, *NOODLE_KITCHEN, *pad]).found
+    bowls = fix_kb("bowls")
+    assert retrieve(bowls, BATTER, [BOWL, BOWL, *BATTER_KITCHEN, *pad]).found
+    assert not retrieve(bowls, BATTER, [BOWL, *BATTER_KITCHEN, *pad]).found
+
+
+# -- the command line -----------------------------------------------------------------------
+
+def _file(tmp_path, name, objs) -> str:
+    path = tmp_path / name
+    path.write_text(json.dumps([o.to_json() for o in objs]))
+    return str(path)
+
+
+def test_cli_reports_the_conflict(tmp_path, capsys):
+    kitchen = _file(tmp_path, "k.json", SALAD_KITCHEN)
+    goal = json.dumps(SALAD.to_json())
+    status = main(["retrieve", "--foon", str(FIX / "impossible.txt"), "--goal", goal,
+                   "--kitchen", kitchen])
+    out = capsys.readouterr().out
+    assert status == 2 and "step 2 (unit" in out and "changes into knife [dirty]" in out
+    status = main(["retrieve", "--foon", str(FIX / "impossible.txt"), "--goal", goal,
+                   "--kitchen", kitchen, "--search-order"])
+    assert status == 0 and "3 step(s)" in capsys.readouterr().out
+
+
+def test_cli_unlimited_label(tmp_path, capsys):
+    kitchen = _file(tmp_path, "k.json", [WATER, *NOODLE_KITCHEN])
+    args = ["retrieve", "--foon", str(FIX / "unlimited.txt"), "--goal",
+            json.dumps(NOODLES.to_json()), "--kitchen", kitchen]
+    assert main(args) == 2
+    capsys.readouterr()
+    assert main([*args, "--unlimited", "water"]) == 0
+    assert "3 step(s)" in capsys.readouterr().out
+
+
+def test_cli_execute_a_repaired_plan(tmp_path, capsys):
+    kitchen = _file(tmp_path, "k.json", SALAD_KITCHEN)
+    status = main(["execute", "--foon", str(FIX / "restore.txt"), "--goal",
+                   json.dumps(SALAD.to_json()), "--kitchen", kitchen, "--human-rate", "1",
+                   "--seed", "1", "--log", str(tmp_path / "run.rrd"), "--headless", "--json"])
+    out = capsys.readouterr().out
+    assert status == 0, out
+    report = json.loads(out)
+    assert report["status"] == "done" and [s["motion"] for s in report["steps"]] == \
+        ["cut", "wash", "cut", "mix"]
