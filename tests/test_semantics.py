@@ -9,6 +9,7 @@ bowls of one label.
 from __future__ import annotations
 
 import json
+import sys
 from pathlib import Path
 
 import pytest
@@ -22,25 +23,9 @@ from foonlogic.retrieval import describe_missing, plan_text, retrieve
 from foonlogic.semantics import step_effects, unit_effects
 from foonlogic.weights import load_profile
 
-FIX = Path(__file__).parent / "fixtures" / "semantics"
-
-
-def n(label: str, *states: str) -> Node:
-    return Node(label, tuple(State(s) for s in states))
-
-
-SANDWICH = n("sandwich", "assembled")
-KNIFE_KITCHEN = [n("tomato", "whole"), n("knife", "clean"), n("butter", "soft"),
-                 n("bread", "plain"), n("plate", "empty")]
-SALAD = n("salad", "mixed")
-SALAD_KITCHEN = [n("tomato", "whole"), n("onion", "whole"), n("knife", "clean"),
-                 n("bowl", "empty"), n("sink", "on")]
-NOODLES = n("noodles", "cooked")
-WATER = n("water", "in faucet")
-NOODLE_KITCHEN = [n("pot", "empty"), n("kettle", "empty"), n("noodles", "dry")]
-BATTER = n("batter", "mixed")
-BOWL = n("bowl", "empty")
-BATTER_KITCHEN = [n("egg", "whole"), n("flour", "dry")]
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from semantics_cases import (BATTER, BATTER_KITCHEN, BOWL, FIX, KNIFE_KITCHEN,  # noqa: E402
+                             NOODLE_KITCHEN, NOODLES, SALAD, SALAD_KITCHEN, SANDWICH, WATER, n)
 
 
 @pytest.fixture(scope="module")
