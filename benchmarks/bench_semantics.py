@@ -16,7 +16,7 @@ unit outputs as goal:
    the NAO profile is used (costs differ).
 
 Run:  .venv/bin/python benchmarks/bench_semantics.py [--sections stalls planners]
-      [--goals N] [--corpus DIR]
+      [--goals N] [--every N] [--corpus DIR]
 Markdown tables for benchmarks/RESULTS.md go to stdout.
 """
 
@@ -137,6 +137,8 @@ def main() -> None:
                     default=["stalls", "planners"])
     ap.add_argument("--corpus", type=Path, default=ROOT.parent.parent / "shared" / "foon-sample")
     ap.add_argument("--goals", type=int, default=None, help="only the first N goals")
+    ap.add_argument("--every", type=int, default=1, metavar="N",
+                    help="planners: every Nth goal only (default: 1, every goal)")
     args = ap.parse_args()
     corpus = args.corpus if args.corpus.exists() else Path("/work/shared/foon-sample")
     kb = KnowledgeBase([corpus])
@@ -146,7 +148,7 @@ def main() -> None:
     if "stalls" in args.sections:
         section_stalls(kb, kitchen, goals)
     if "planners" in args.sections:
-        section_planners(kb, kitchen, goals)
+        section_planners(kb, kitchen, goals[::args.every])
 
 
 if __name__ == "__main__":

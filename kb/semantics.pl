@@ -16,6 +16,7 @@
 :- use_module(library(apply), [maplist/3, foldl/4, include/3, exclude/3]).
 :- use_module(library(lists), [member/2, append/3, nth1/3, reverse/2]).
 :- use_module(library(solution_sequences), [distinct/2]).
+:- use_module(library(ordsets), [ord_memberchk/2]).
 :- use_module(library(assoc), [empty_assoc/1, put_assoc/4, get_assoc/3, del_assoc/4,
                                assoc_to_values/2]).
 :- use_module(library(pairs), [pairs_values/2]).
@@ -214,12 +215,12 @@ bring_(Level, N, S0, S) :-
 %   use up nothing another remaining step needs, then the given order;
 %   as the state depends only on the set of steps done, sets that
 %   failed are remembered.  Fails if there is no such order, or none in
-%   200 000 expansions.
+%   50 000 expansions.
 
 executable_order(Level, Steps, S0, GoalKeys, Order) :-
     must_be(list, Steps),
     trie_new(Trie),
-    Budget = budget(200000),
+    Budget = budget(50000),
     length(Steps, N),
     numlist_(1, N, Ixs),
     pair_up_(Ixs, Steps, Indexed),
@@ -242,6 +243,11 @@ search_(Ctx, Rem, S, Done, Order) :-
     \+ trie_lookup(Trie, DoneKey, _),
     arg(1, Budget, B0),
     (   B0 =< 0 -> throw(foon_semantics_budget) ; B is B0 - 1, nb_setarg(1, Budget, B) ),
+    (   reachable_needs_(Level, Rem, S)
+    ->  true
+    ;   trie_insert(Trie, DoneKey, failed),
+        fail
+    ),
     candidates_(Level, Rem, S, Cands),
     (   member(I-Step, Cands),
         Step = s(_, E),
@@ -252,6 +258,18 @@ search_(Ctx, Rem, S, Done, Order) :-
     ;   trie_insert(Trie, DoneKey, failed),
         fail
     ).
+
+% every need of a remaining step is present or added by a remaining step
+% (else no order of the rest can work: prune)
+reachable_needs_(Level, Rem, S) :-
+    findall(K, ( member(_-s(_, effects(_, _, _, Adds)), Rem),
+                 member(A, Adds), node_key(Level, A, K) ), AddKeys0),
+    sort(AddKeys0, AddKeys),
+    forall(( member(_-s(_, effects(Needs, _, _, _)), Rem), member(N, Needs) ),
+           (   state_has(Level, S, N)
+           ->  true
+           ;   node_key(Level, N, K), ord_memberchk(K, AddKeys)
+           )).
 
 goal_present_(_, _, []) :- !.
 goal_present_(_, S, Keys) :-

@@ -225,3 +225,30 @@ def test_cli_execute_a_repaired_plan(tmp_path, capsys):
     report = json.loads(out)
     assert report["status"] == "done" and [s["motion"] for s in report["steps"]] == \
         ["cut", "wash", "cut", "mix"]
+
+
+# -- the sample corpus ---------------------------------------------------------------------
+
+def test_sample_corpus_trees_execute(sample_dir):
+    """Every tree retrieve returns on the merged corpus runs without a stall.
+
+    The kitchen holds all starting objects; every sixteenth goal of the objects
+    some unit outputs (the benchmark, benchmarks/bench_semantics.py, takes
+    them all), with every step succeeding.
+    """
+    from foonlogic.experiment import goal_pool, starting_pool
+    kb = KnowledgeBase([sample_dir])
+    try:
+        kitchen, goals = starting_pool(kb), goal_pool(kb)[::16]
+        ran = 0
+        for goal in goals:
+            tree = retrieve(kb, goal, kitchen, explain=False)
+            if tree.found:
+                ran += 1
+                report = execute(tree, plan_kitchen(tree, kitchen), robot=SimulatedRobot(0))
+                assert report.status == "done", (str(goal), report.reason)
+            else:
+                assert tree.reason in ("missing", "conflict")
+        assert ran >= len(goals) // 4
+    finally:
+        kb.close()
