@@ -104,7 +104,7 @@ def test_unlimited_in_kitchen_files():
                                   '"unlimited": true}, {"label": "bowl", "unlimited": false}]')
     assert water == Unlimited(WATER) and bowl == Node("bowl")
     assert water.to_json()["unlimited"] is True
-    with pytest.raises(ValueError, match="'unlimited' must be true or false"):
+    with pytest.raises(ValueError, match='unlimited: expected true or false, not the string "yes"'):
         object_from_json({"label": "salt", "unlimited": "yes"})
 
 
