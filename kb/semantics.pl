@@ -380,6 +380,8 @@ conflict_text(goal_gone(J, IdJ, Node), Text) :-
 %   Options: level(L) (3), repair(Bool) (true), max_repairs(N) (4),
 %   robot(Profile) (to rank restoring units by their rate).
 
+executable_units([], _, _, _, Result) :- !,
+    Result = ordered([]).                       % the kitchen holds the goal
 executable_units(Units, Items, GoalKeys, Options, Result) :-
     must_be(list(integer), Units),
     option(level(Level), Options, 3),

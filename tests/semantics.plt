@@ -162,6 +162,11 @@ test(two_bowls) :-
     assertion(R1 = conflict(conflict(2, Pour, B, 1, Crack, _))),
     assertion(R2 == ordered([Crack, Pour, Mix])).
 
+test(empty_tree_is_ordered) :-
+    executable_units([], [item(course(orange, [whole], [], bowl), 1)],
+                     [node(orange, [whole, in(bowl)], [])], [], R),
+    assertion(R == ordered([])).
+
 :- end_tests(executable_units).
 
 :- begin_tests(steps_probability).
