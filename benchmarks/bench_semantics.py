@@ -98,20 +98,24 @@ def section_planners(kb, kitchen, goals) -> None:
           "unified-planning on the goal's PDDL task (`foonlogic.pddl`), time including "
           "writing and reading the PDDL; 10 s per goal.\n")
     rows = {}
+    per_goal: dict[str, list] = {}
     for name, kwargs in (("optimal (post-pass)", {"method": "optimal"}),
                          ("Fast Downward (optimal)", {"method": "planner",
                                                       "planner": "fast-downward"}),
                          ("pyperplan", {"method": "planner", "planner": "pyperplan"})):
         times, lengths, probs, solved, errors = [], [], [], 0, 0
+        per_goal[name] = found_p = []
         for g in goals:
             t0 = time.perf_counter()
             try:
                 tree = retrieve(kb, g, kitchen, robot="nao", timeout=10.0, **kwargs)
             except PlannerError:
                 errors += 1
+                found_p.append(None)
                 continue
             finally:
                 times.append((time.perf_counter() - t0) * 1000)
+            found_p.append(tree.success_probability if tree.found else None)
             if tree.found:
                 solved += 1
                 lengths.append(len(tree.steps))
@@ -128,7 +132,15 @@ def section_planners(kb, kitchen, goals) -> None:
               f"{st[-1]:.0f} | {statistics.median(lengths) if lengths else 0:g} | "
               f"{statistics.mean(lengths) if lengths else 0:.1f} | "
               f"{statistics.mean(probs) if probs else 0:.4f} |")
-    print()
+    opt, fd = per_goal["optimal (post-pass)"], per_goal["Fast Downward (optimal)"]
+    both = [(a, b) for a, b in zip(opt, fd) if a is not None and b is not None]
+    same = sum(abs(a - b) <= 1e-9 * max(1.0, b) for a, b in both)
+    better = sum(b > a + 1e-9 for a, b in both)
+    only_fd = sum(a is None and b is not None for a, b in zip(opt, fd))
+    only_opt = sum(a is not None and b is None for a, b in zip(opt, fd))
+    print(f"\nGoals both solve: {len(both)}; the same probability: {same}; Fast Downward's plan "
+          f"more probable: {better}. Solved by Fast Downward only: {only_fd}; by optimal "
+          f"retrieval only: {only_opt}.\n")
 
 
 def main() -> None:

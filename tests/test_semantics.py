@@ -17,7 +17,7 @@ import pytest
 from foonlogic import KnowledgeBase
 from foonlogic.cli import main
 from foonlogic.execution import Kitchen, SimulatedRobot, execute, plan_kitchen
-from foonlogic.model import Node, State, Step
+from foonlogic.model import Node, Step
 from foonlogic.objects_io import Unlimited, object_from_json, parse_objects
 from foonlogic.retrieval import describe_missing, plan_text, retrieve
 from foonlogic.semantics import step_effects, unit_effects
