@@ -13,7 +13,10 @@ naming the engine.  The M-human-steps rule applies as for any tree.
 action costs (``-ln`` of the success rates): its plan is the most
 probable one under the execution semantics.  ``"pyperplan"`` supports
 no action costs, so it is given the problem without them and finds a
-short plan, not necessarily the most probable one.
+short plan, not necessarily the most probable one; as it has no time
+limit of its own and no memory bound, it runs in a child process
+limited to ``timeout`` seconds and :data:`PYPERPLAN_MEMORY` bytes
+(status ``TIMEOUT`` or ``MEMORY`` when it exceeds them).
 
 Examples
 --------
@@ -79,28 +82,88 @@ def solve_task(task: PddlTask, planner: str = "fast-downward",
     problem = PDDLReader().parse_problem_string(task.domain, task.problem)
     solve_problem = problem
     if planner == "pyperplan":
-        solve_problem = problem.clone()
-        solve_problem.clear_quality_metrics()
-    try:
-        with up.OneshotPlanner(name=PLANNERS[planner]) as engine:
-            result = engine.solve(solve_problem,
-                                  timeout=None if planner == "pyperplan" else timeout)
-    except Exception as exc:                    # the engines raise many kinds
-        raise PlannerError(f"{planner} failed: {exc}") from exc
-    status = result.status.name
-    if result.status not in (Status.SOLVED_SATISFICING, Status.SOLVED_OPTIMALLY) \
-            or result.plan is None:
-        return None, status
+        # pyperplan has no time limit and no memory bound (it once took 23 GB on a goal of
+        # the sample corpus): it runs in a child process with both
+        status, steps = _bounded_pyperplan(task, timeout)
+        if steps is None:
+            return None, status
+        from unified_planning.plans import ActionInstance, SequentialPlan
+        found = SequentialPlan([ActionInstance(problem.action(name),
+                                               [problem.object(o) for o in objs])
+                                for name, objs in steps])
+    else:
+        try:
+            with up.OneshotPlanner(name=PLANNERS[planner]) as engine:
+                result = engine.solve(solve_problem, timeout=timeout)
+        except Exception as exc:                # the engines raise many kinds
+            raise PlannerError(f"{planner} failed: {exc}") from exc
+        status = result.status.name
+        if result.status not in (Status.SOLVED_SATISFICING, Status.SOLVED_OPTIMALLY) \
+                or result.plan is None:
+            return None, status
+        found = result.plan
     with up.PlanValidator(problem_kind=problem.kind) as validator:
-        check = validator.validate(problem, result.plan)
+        check = validator.validate(problem, found)
     if check.status != ValidationResultStatus.VALID:
         raise PlannerError(f"the plan of {planner} is not valid: {check.reason or check.status}")
     units = []
-    for ai in result.plan.actions:
+    for ai in found.actions:
         unit = task.unit_of(ai.action.name)
         if unit is not None:
             units.append(unit)
     return units, status
+
+
+PYPERPLAN_MEMORY = 2 * 1024 ** 3
+"""The address space pyperplan's child process may use (bytes)."""
+
+
+def _pyperplan_child(domain: str, problem_text: str, memory: int, conn) -> None:
+    import resource
+    import warnings
+    resource.setrlimit(resource.RLIMIT_AS, (memory, memory))
+    try:
+        import unified_planning.shortcuts as up
+        from unified_planning.io import PDDLReader
+        up.get_environment().credits_stream = None
+        problem = PDDLReader().parse_problem_string(domain, problem_text)
+        problem.clear_quality_metrics()        # pyperplan supports no action costs
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            with up.OneshotPlanner(name="pyperplan") as engine:
+                result = engine.solve(problem)
+        steps = None if result.plan is None else [
+            (ai.action.name, [str(p) for p in ai.actual_parameters]) for ai in result.plan.actions]
+        conn.send((result.status.name, steps))
+    except MemoryError:
+        conn.send(("MEMORY", None))
+    except Exception as exc:                    # noqa: BLE001 - reported to the parent
+        conn.send(("ERROR: " + str(exc), None))
+
+
+def _bounded_pyperplan(task: PddlTask, timeout: float | None):
+    """Run pyperplan in a child process, bounded in time and memory: (status, steps)."""
+    import multiprocessing as mp
+    ctx = mp.get_context("spawn")
+    ours, theirs = ctx.Pipe(duplex=False)
+    child = ctx.Process(target=_pyperplan_child,
+                        args=(task.domain, task.problem, PYPERPLAN_MEMORY, theirs), daemon=True)
+    child.start()
+    try:
+        if not ours.poll(timeout if timeout is not None else None):
+            return "TIMEOUT", None
+        status, steps = ours.recv()
+    except EOFError:
+        return "MEMORY", None                  # killed before it could answer
+    finally:
+        if child.is_alive():
+            child.kill()
+        child.join(5)
+    if status.startswith("ERROR: "):
+        raise PlannerError(f"pyperplan failed: {status[7:]}")
+    if steps is None:
+        return status, None
+    return status, steps
 
 
 def plan(kb: "KnowledgeBase", goal: Any, kitchen: Iterable[Any], *,

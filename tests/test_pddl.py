@@ -222,3 +222,12 @@ def test_cli_retrieve_and_execute_with_a_planner(tmp_path, capsys):
     assert main(["execute", *args, "--seed", "1", "--log", str(tmp_path / "run.rrd"),
                  "--headless", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["status"] == "done"
+
+
+def test_pyperplan_is_bounded_in_time(fix_kb):
+    """pyperplan has no limits of its own: it runs in a child process that is stopped."""
+    task = pddl_task(fix_kb("knife"), SANDWICH, KNIFE_KITCHEN)
+    units, status = solve_task(task, "pyperplan", timeout=0.001)
+    assert units is None and status == "TIMEOUT"
+    units, status = solve_task(task, "pyperplan", timeout=60)
+    assert units is not None and len(units) == 3
