@@ -49,7 +49,7 @@ from typing import Iterable, Sequence
 from .errors import FoonError, shorten
 from .kb import EXAMPLES, KnowledgeBase  # noqa: F401 - EXAMPLES for the doctest
 from .model import Node
-from .objects_io import (CourseObject, KitchenItem, NoSuchObjectsFile, ObjectsError,
+from .objects_io import (CourseObject, KitchenItem, NoSuchObjectsFile, ObjectsError, Unlimited,
                          ObjectsFile, check_label, load_objects)
 from .retrieval import goal_nodes
 
@@ -216,7 +216,8 @@ def unmatched_kitchen(kb: KnowledgeBase, kitchen: Iterable[KitchenItem | str], *
     out: list[UnmatchedItem] = []
     for i, item in enumerate(kitchen, start=1):
         label = item if isinstance(item, str) else item.label
-        known = label.lower() in by_lower if isinstance(item, CourseObject) else label in exact
+        inner = item.item if isinstance(item, Unlimited) else item
+        known = label.lower() in by_lower if isinstance(inner, CourseObject) else label in exact
         if known:
             continue
         near: tuple[str, ...] = ()

@@ -270,6 +270,15 @@ class TaskTree:
     ``(needed, have, note)``.  ``note`` says when the answer is partial:
     the search for what the kitchen lacks was cut off by its share of the
     time limit, and the sets given are what it had found by then.
+
+    Retrieval's post-pass (``docs/semantics.md``) says in ``order`` how
+    the tree was made executable: ``"as_found"``, ``"reordered"`` or
+    ``"repaired"`` (with the units it added in ``restoring_units``); ""
+    when not asked.  A tree that cannot execute comes with ``found``
+    False, ``reason == "conflict"`` and ``conflict`` saying why ("step 2
+    (unit 5) needs knife [clean], which step 1 (unit 4) changes into
+    knife [dirty]").  ``planner`` names the planner that made the plan
+    (``method == "planner"``).
     """
 
     goal: Node
@@ -284,6 +293,10 @@ class TaskTree:
     reason: str = ""
     substitutions: tuple[tuple[Node, Node, str], ...] = ()
     note: str = ""
+    order: str = ""
+    restoring_units: tuple[int, ...] = ()
+    conflict: str = ""
+    planner: str | None = None
 
     @property
     def units(self) -> tuple[int, ...]:
@@ -311,5 +324,9 @@ class TaskTree:
             "human_steps": self.human_steps,
             "missing": [n.to_json() for n in self.missing],
             **({"note": self.note} if self.note else {}),
+            **({"order": self.order, "restoring_units": list(self.restoring_units)}
+               if self.order else {}),
+            **({"reason": self.reason, "conflict": self.conflict} if self.conflict else {}),
+            **({"planner": self.planner} if self.planner else {}),
         }
 

@@ -15,7 +15,10 @@ A goal or kitchen file holds objects in one of three forms:
   either dialect, optionally separated by ``//``.
 
 A JSON file holds one object or a list of objects (the two forms may be
-mixed).
+mixed).  In a kitchen, ``"unlimited": true`` on an object marks an item
+that never runs out (faucet water, salt in a shaker; read into an
+:class:`Unlimited`), see ``docs/semantics.md``; an object listed twice
+is two objects (two bowls).
 
 Every object is checked before it is used, and a file that breaks a rule
 is one :class:`ObjectsError` (or :class:`~foonlogic.errors.FoonSyntaxError`
@@ -57,7 +60,8 @@ from typing import Any, Union
 from .errors import QUOTE_LIMIT, FoonError, FoonSyntaxError, shorten
 from .model import Node, State
 
-__all__ = ["CourseObject", "KitchenItem", "ObjectsFile", "object_from_json", "object_to_json",
+__all__ = ["CourseObject", "Unlimited", "KitchenItem", "ObjectsFile", "object_from_json",
+           "object_to_json",
            "parse_objects", "parse_objects_file", "load_objects", "read_objects", "read_goals",
            "check_label", "ObjectsError", "NoSuchObjectsFile", "MAX_FILE_BYTES",
            "MAX_LABEL_LENGTH", "MAX_STATES", "MAX_JSON_DEPTH"]
@@ -75,8 +79,8 @@ MAX_JSON_DEPTH = 100
 """How deep a goal or kitchen file's JSON may nest before it is refused unread (a file
 in the forms above nests 4 deep; deeper files within the limit fail the object check)."""
 
-_CANONICAL_KEYS = ("label", "states", "ingredients")
-_COURSE_KEYS = ("label", "states", "ingredients", "container")
+_CANONICAL_KEYS = ("label", "states", "ingredients", "unlimited")
+_COURSE_KEYS = ("label", "states", "ingredients", "container", "unlimited")
 _STATE_KEYS = ("label", "relative")
 # C0 and C1 controls, DEL, and the bidirectional-text controls (which reorder what a
 # terminal shows: U+202E makes "gnp.exe" look like "exe.png"), and lone surrogates.
@@ -129,6 +133,8 @@ class CourseObject:
             If ``value`` breaks a rule of the form (see the module's notes).
         """
         item, _ = _checked_item(value, "object", course=True)
+        if isinstance(item, Unlimited):         # the flag is the kitchen's, not the object's
+            item = item.item
         assert isinstance(item, CourseObject)
         return item
 
@@ -146,8 +152,42 @@ class CourseObject:
         return text
 
 
-KitchenItem = Union[Node, CourseObject]
-"""What a kitchen holds and what a goal names: a node or a course-form object."""
+@dataclass(frozen=True)
+class Unlimited:
+    """A kitchen item that never runs out: ``"unlimited": true`` in a kitchen file.
+
+    Using it up (a unit that changes it, see ``docs/semantics.md``) leaves
+    it in the kitchen: water from a faucet, salt from a shaker.
+
+    Examples
+    --------
+    >>> water = object_from_json({"label": "water", "states": [{"label": "in",
+    ...                           "relative": "faucet"}], "unlimited": True})
+    >>> str(water), water.to_json()["unlimited"]
+    ('water [in [faucet]] (unlimited)', True)
+    """
+
+    item: Union[Node, CourseObject]
+
+    @property
+    def label(self) -> str:
+        return self.item.label
+
+    def as_node(self) -> Node:
+        """The item's node (see :meth:`CourseObject.as_node`)."""
+        return self.item if isinstance(self.item, Node) else self.item.as_node()
+
+    def to_json(self) -> dict:
+        """The item's JSON form with ``"unlimited": true``."""
+        return {**self.item.to_json(), "unlimited": True}
+
+    def __str__(self) -> str:
+        return f"{self.item} (unlimited)"
+
+
+KitchenItem = Union[Node, CourseObject, Unlimited]
+"""What a kitchen holds and what a goal names: a node or a course-form object
+(a kitchen item may be :class:`Unlimited`)."""
 
 
 @dataclass(frozen=True)
@@ -183,6 +223,8 @@ class ObjectsFile:
 
 def object_from_json(value: Any) -> KitchenItem:
     """A :class:`Node` or, for a dict with a ``container`` key, a :class:`CourseObject`.
+
+    With ``"unlimited": true`` the object comes as an :class:`Unlimited`.
 
     Raises
     ------
@@ -405,14 +447,20 @@ def _checked_item(value: Any, where: str, course: bool | None = None
     ingredients = _labels(_entries(value.get("ingredients"), where, "ingredients", "ingredient"),
                           f"{where}: ingredients", "ingredient")
     bare = "states" not in value and "ingredients" not in value and "container" not in value
+    unlimited = value.get("unlimited", False)
+    if not isinstance(unlimited, bool):
+        raise ObjectsError(f"{where}: unlimited: expected true or false, not {_what(unlimited)}")
+    item: KitchenItem
     if course:
         plain = _labels(states, f"{where}: states", "state")
         container = value.get("container")
         if container is not None and not _is_label(container):
             check_label(container, f"{where}: container")
-        return CourseObject(label, tuple(plain), tuple(ingredients), container), bare
-    return Node(label, tuple(_state(x, where, i) for i, x in enumerate(states)),
-                tuple(ingredients)), bare
+        item = CourseObject(label, tuple(plain), tuple(ingredients), container)
+    else:
+        item = Node(label, tuple(_state(x, where, i) for i, x in enumerate(states)),
+                    tuple(ingredients))
+    return (Unlimited(item) if unlimited else item), bare
 
 
 def _entries(value: Any, where: str, key: str, what: str) -> list:

@@ -46,6 +46,8 @@ It re-exports the modules that each hold one part of the knowledge base:
 :- use_module(analysis_api, []).
 :- reexport(weights).
 :- reexport(retrieval).
+:- reexport(semantics).
+:- use_module(semantics_api, []).
 :- use_module(retrieval_api, []).
 :- reexport(team).
 :- use_module(team_api, []).

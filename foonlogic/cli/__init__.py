@@ -27,6 +27,7 @@ __all__ = ["main", "build_parser", "COMMAND_MODULES"]
 COMMAND_MODULES = [
     "kb_commands",
     "retrieve",
+    "pddl",
     "execute",
     "learn",
     "schedule",
