@@ -1,7 +1,7 @@
 # foonlogic: the single entry point.   `make help` lists the targets.
 #
 #   make run     set up, then run the main job on the embedded example FOONs
-#   make test    set up, then every test: plunit, then pytest on both bridges
+#   make test    set up, then every test: plunit, pytest on both bridges, the linters
 #
 # Every target that needs the environment runs `make setup` first, which is
 # fast when nothing is missing (scripts/setup.sh, docs/setup.md).
@@ -27,8 +27,8 @@ ARGS ?=
 # choicepoint, a singleton variable); `PLUNIT_STRICT=` keeps only errors.
 PLUNIT_STRICT ?= --on-warning=status
 
-.PHONY: help setup run test test-prolog test-python bench clean distclean install \
-        _plunit _pytest-janus _pytest-pyswip
+.PHONY: help setup run test test-prolog test-python lint format bench clean distclean install \
+        _plunit _pytest-janus _pytest-pyswip _lint
 
 help: ## list the targets
 	@echo "foonlogic targets:"
@@ -45,8 +45,8 @@ run: setup ## set up, then run the main job on the embedded examples (ARGS=... p
 	    echo "==> foonlogic stats $(ARGS)"; $(VENV)/bin/foonlogic stats $(ARGS); \
 	fi
 
-test: setup ## set up, then plunit (tests/*.plt) and pytest with FOONLOGIC_ENGINE=janus and =pyswip
-	@$(MAKE) -k _plunit _pytest-janus _pytest-pyswip \
+test: setup ## set up, then plunit, pytest with FOONLOGIC_ENGINE=janus and =pyswip, and the linters
+	@$(MAKE) -k _plunit _pytest-janus _pytest-pyswip _lint \
 	    || { echo "make test: FAILED (see the messages above)" >&2; exit 1; }
 
 test-prolog: setup ## only the plunit tests (tests/*.plt)
@@ -54,6 +54,13 @@ test-prolog: setup ## only the plunit tests (tests/*.plt)
 
 test-python: setup ## only pytest (tests/ and doctests in foonlogic/), on both bridges
 	@$(MAKE) -k _pytest-janus _pytest-pyswip
+
+lint: setup ## ruff check, ruff format --check and mypy (settings in pyproject.toml)
+	@$(MAKE) _lint
+
+format: setup ## rewrite the Python files: ruff's automatic fixes (import order...), then ruff format
+	$(PY) -m ruff check --fix-only --quiet .
+	$(PY) -m ruff format .
 
 bench: setup ## run every benchmarks/bench_*.py (results go in benchmarks/RESULTS.md by hand)
 	@if [ -z "$(BENCH)" ]; then echo "make bench: no benchmarks/bench_*.py yet"; exit 0; fi; \
@@ -63,7 +70,7 @@ install: ## nothing to build: SWI-Prolog's pack_install runs this (pack.pl, prol
 	@echo "foonlogic: the Prolog pack needs no build (kb/ is loaded as it is)"
 
 clean: ## remove caches and generated files (keeps .venv/, .swipl/, .cache/ and logs/)
-	rm -rf .pytest_cache .hypothesis build benchmarks/data
+	rm -rf .pytest_cache .hypothesis .ruff_cache .mypy_cache build benchmarks/data
 	find . \( -path ./.venv -o -path ./.swipl -o -path ./.cache -o -path ./.git \) -prune \
 	    -o \( -name __pycache__ -o -name '*.qlf' \) -prune -exec rm -rf {} +
 
@@ -91,3 +98,14 @@ _pytest-janus _pytest-pyswip:
 	if [ $$rc -eq 5 ]; then echo "make test: ERROR: pytest ran no tests with FOONLOGIC_ENGINE=$$engine (exit 5)" >&2; exit 1; fi; \
 	if [ $$rc -ne 0 ]; then echo "make test: pytest FAILED with FOONLOGIC_ENGINE=$$engine (exit $$rc)" >&2; fi; \
 	exit $$rc
+
+# All three run, whatever the first finds; the step fails if any of them did.
+# `make format` fixes what ruff format --check (and the fixable part of ruff
+# check) reports.
+_lint:
+	@failed=(); \
+	echo "==> ruff check"; $(PY) -m ruff check . || failed+=("ruff check"); \
+	echo "==> ruff format --check"; $(PY) -m ruff format --check . || failed+=("ruff format --check (run: make format)"); \
+	echo "==> mypy"; $(PY) -m mypy || failed+=("mypy"); \
+	if [ $${#failed[@]} -gt 0 ]; then printf 'make lint: FAILED: %s\n' "$${failed[@]}" >&2; exit 1; fi; \
+	echo "==> lint: ruff and mypy passed"

@@ -311,7 +311,7 @@ venv_ok() {
 import importlib.util, sys
 sys.exit(any(importlib.util.find_spec(m) is None
              for m in ("foonlogic", "janus_swi", "pyswip", "numpy", "rerun", "pytest",
-                       "starlette", "uvicorn", "graphviz", "playwright")))' 2>/dev/null
+                       "starlette", "uvicorn", "graphviz", "playwright", "ruff", "mypy")))' 2>/dev/null
 }
 
 if venv_ok; then
