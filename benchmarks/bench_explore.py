@@ -36,7 +36,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 from _common import cpu_model, load_average, mem_total  # noqa: E402
-from explore_support import chromium, request, running_explorer  # noqa: E402
+from explore_support import chromium, running_explorer  # noqa: E402
 
 EX = ROOT / "kb" / "examples"
 TEA = {"goal": json.loads((EX / "weighted" / "tea_goal.json").read_text()),

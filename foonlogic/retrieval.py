@@ -17,6 +17,9 @@ their JSON dicts; a plain string is a node with that label and no states.
 
 Examples
 --------
+>>> from foonlogic.kb import EXAMPLES
+>>> from foonlogic.model import State
+>>> from foonlogic.objects_io import read_objects
 >>> kb = KnowledgeBase([EXAMPLES / "weighted" / "mashed_potato_fig7_3.txt"])
 >>> kitchen = read_objects(EXAMPLES / "weighted" / "mashed_potato_kitchen.json")
 >>> goal = Node("potato", (State("mashed"),))
@@ -39,9 +42,9 @@ from typing import Any, Iterable, Iterator, Sequence
 
 from .engine.base import NoSolution
 from .errors import FoonError, PrologError, UnknownLabelError
-from .kb import EXAMPLES, KnowledgeBase
-from .model import Node, State, Step, TaskTree
-from .objects_io import CourseObject, KitchenItem, object_to_json, read_objects
+from .kb import KnowledgeBase
+from .model import Node, Step, TaskTree
+from .objects_io import CourseObject, KitchenItem, object_to_json
 
 __all__ = ["task_trees", "retrieve", "success_table", "choose_human_steps",
            "missing_items", "describe_missing", "plan_text", "goal_nodes", "METHODS"]
@@ -274,6 +277,7 @@ def describe_missing(tree: TaskTree, who: str = "the robot") -> str:
 
     Examples
     --------
+    >>> from foonlogic.model import State
     >>> t = TaskTree(Node("tea"), found=False, reason="missing", missing_alternatives=(
     ...     (Node("stove", (State("off"),)),), (Node("electric kettle", (State("empty"),)),)))
     >>> describe_missing(t)

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from foonlogic.analysis import (Projection, centrality, centrality_of, eigenvector_centrality,
+from foonlogic.analysis import (Projection, centrality, eigenvector_centrality,
                                 eigenvector_status, katz_alpha, katz_centrality,
                                 motion_frequency, object_frequency, out_degree, projection,
                                 spectral_radius, state_frequency, strongly_connected_components)

@@ -26,7 +26,7 @@ from foonlogic.kb import EXAMPLES, KnowledgeBase
 from foonlogic.model import Node, State, TaskTree
 from foonlogic.objects_io import CourseObject, ObjectsError, parse_objects, read_goals, read_objects
 from foonlogic.retrieval import (choose_human_steps, describe_missing, goal_nodes, missing_items,
-                                 plan_text, retrieve, success_table, task_trees)
+                                 retrieve, success_table, task_trees)
 from foonlogic.weights import load_profile, profiles, unit_rate
 
 ROOT = Path(__file__).resolve().parents[1]
