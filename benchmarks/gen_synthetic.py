@@ -57,7 +57,7 @@ class Vocabulary:
     relations: list[str] = field(default_factory=list)
     motions: list[str] = field(default_factory=list)
 
-    def complete(self) -> "Vocabulary":
+    def complete(self) -> Vocabulary:
         """Fill any empty list from a small built-in vocabulary."""
         for name, words in _FALLBACK.items():
             if len(getattr(self, name)) < 3:

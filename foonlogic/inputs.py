@@ -44,7 +44,7 @@ import difflib
 import json
 import os
 from dataclasses import dataclass
-from typing import Iterable, Sequence
+from collections.abc import Iterable, Sequence
 
 from .errors import FoonError, shorten
 from .kb import EXAMPLES, KnowledgeBase  # noqa: F401 - EXAMPLES for the doctest

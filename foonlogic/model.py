@@ -51,7 +51,7 @@ class State:
         return {"label": self.label, "relative": self.relative}
 
     @classmethod
-    def from_json(cls, value: Any) -> "State":
+    def from_json(cls, value: Any) -> State:
         """Read a state from its JSON form (string or dict)."""
         if isinstance(value, str):
             return cls(value)
@@ -100,7 +100,7 @@ class Node:
             return (self.label, self.states, self.ingredients)
         raise ValueError(f"hierarchy level must be 1, 2 or 3, not {level!r}")
 
-    def at_level(self, level: int) -> "Node":
+    def at_level(self, level: int) -> Node:
         """This node with the details ``level`` ignores removed."""
         if level == 1:
             return Node(self.label)
@@ -118,7 +118,7 @@ class Node:
         }
 
     @classmethod
-    def from_json(cls, value: Any) -> "Node":
+    def from_json(cls, value: Any) -> Node:
         """Read a node from its canonical JSON object."""
         if not isinstance(value, dict) or not isinstance(value.get("label"), str):
             raise ValueError(f"an object is a JSON object with a string 'label', not {value!r}")
@@ -177,7 +177,7 @@ class Unit:
     objects: tuple[ObjectUse, ...] = field(default=(), compare=False, repr=False)
 
     @classmethod
-    def from_json(cls, d: dict) -> "Unit":
+    def from_json(cls, d: dict) -> Unit:
         """Read a unit from the JSON schema of ``kb/writer.pl``."""
         uses = []
         for role, key in (("input", "inputs"), ("output", "outputs")):

@@ -120,7 +120,7 @@ class CourseObject:
                 "ingredients": list(self.ingredients), "container": self.container}
 
     @classmethod
-    def from_json(cls, value: Any) -> "CourseObject":
+    def from_json(cls, value: Any) -> CourseObject:
         """Read a course-form object (a dict with a ``container`` key).
 
         Raises

@@ -38,7 +38,8 @@ import hashlib
 import json
 import logging
 import weakref
-from typing import Any, Iterable, Iterator, Sequence
+from typing import Any
+from collections.abc import Iterable, Iterator, Sequence
 
 from .engine.base import NoSolution
 from .errors import FoonError, PrologError, UnknownLabelError
@@ -364,10 +365,10 @@ def _item_json(item: Any) -> dict:
 
 # Kitchens go to Prolog once per knowledge base: kitchen_put keeps them
 # under a digest of their JSON, and queries then send only the digest.
-_KITCHENS: "weakref.WeakKeyDictionary[KnowledgeBase, set[str]]" = weakref.WeakKeyDictionary()
+_KITCHENS: weakref.WeakKeyDictionary[KnowledgeBase, set[str]] = weakref.WeakKeyDictionary()
 
 
-_DIGESTS: "weakref.WeakKeyDictionary[KnowledgeBase, dict]" = weakref.WeakKeyDictionary()
+_DIGESTS: weakref.WeakKeyDictionary[KnowledgeBase, dict] = weakref.WeakKeyDictionary()
 
 
 def _with_kitchen_id(kb: KnowledgeBase, args: dict) -> dict:

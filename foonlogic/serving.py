@@ -43,7 +43,7 @@ import sys
 import threading
 import time
 from pathlib import Path
-from typing import Callable
+from collections.abc import Callable
 from urllib.parse import quote
 
 from .errors import FoonError
@@ -303,7 +303,7 @@ class signals_as_interrupt:
             self._raised = True
             raise Stopped(signum)
 
-    def __enter__(self) -> "signals_as_interrupt":
+    def __enter__(self) -> signals_as_interrupt:
         if threading.current_thread() is threading.main_thread():
             for name in self.NAMES:
                 if hasattr(signal, name):

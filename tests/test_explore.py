@@ -86,7 +86,7 @@ def test_search_is_by_label_best_first(server):
     assert [o["text"] for o in d1["objects"]][:1] == ["whipped cream"]
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _units(foons: tuple[str, ...], level: int):
     with KnowledgeBase(foons) as kb:
         return kb.units(level)

@@ -18,7 +18,8 @@ The plots use matplotlib's object API (no pyplot, no display needed).
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Callable, Mapping, Sequence, Union
+from typing import Union
+from collections.abc import Callable, Mapping, Sequence
 
 from ..output import open_output
 
@@ -62,7 +63,7 @@ def load_category_file(path: str | Path) -> dict[str, str]:
     return out
 
 
-def _lookup(categories: Categories) -> Callable[[str], "str | None"]:
+def _lookup(categories: Categories) -> Callable[[str], str | None]:
     if categories is None:
         return lambda _label: None
     if callable(categories):

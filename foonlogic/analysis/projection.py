@@ -23,7 +23,7 @@ Examples
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Iterable
+from collections.abc import Iterable
 
 import numpy as np
 
@@ -61,7 +61,7 @@ class Projection:
                 raise ValueError(f"the projection has no self-loops, but got ({i}, {j})")
 
     @classmethod
-    def from_edges(cls, nodes: Iterable, edges: Iterable[tuple], level: int | None = None) -> "Projection":
+    def from_edges(cls, nodes: Iterable, edges: Iterable[tuple], level: int | None = None) -> Projection:
         """A projection from nodes (Nodes, labels or JSON dicts) and edges between them.
 
         Edges name nodes by index or by the same value as in ``nodes``;

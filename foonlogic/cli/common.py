@@ -29,7 +29,8 @@ import json
 import os
 import sys
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any
+from collections.abc import Iterable
 
 from ..errors import FoonSyntaxError
 from ..kb import KnowledgeBase, default_kb_paths

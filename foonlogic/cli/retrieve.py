@@ -237,7 +237,7 @@ def _print_results(results, args) -> None:
         if isinstance(r, list):
             if r and r[0].found:
                 print(f"{len(r)} task tree(s) for {r[0].goal}"
-                      + (" (the first {})".format(args.limit) if len(r) >= args.limit else ""))
+                      + (f" (the first {args.limit})" if len(r) >= args.limit else ""))
             for j, t in enumerate(r, start=1):
                 print((f"#{j} " if t.found else "") + plan_text(t))
         else:

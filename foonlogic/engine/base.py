@@ -16,7 +16,7 @@ __all__ = ["Engine", "get_engine", "kb_dir", "decode_reply", "NoSolution"]
 
 log = logging.getLogger(__name__)
 
-_ENGINE: "Engine | None" = None
+_ENGINE: Engine | None = None
 
 
 class NoSolution(Exception):

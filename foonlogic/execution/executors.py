@@ -32,7 +32,8 @@ from __future__ import annotations
 import logging
 import sys
 from dataclasses import dataclass
-from typing import IO, Iterable, Protocol, runtime_checkable
+from typing import IO, Protocol, runtime_checkable
+from collections.abc import Iterable
 
 import numpy as np
 

@@ -25,7 +25,8 @@ Examples
 
 from __future__ import annotations
 
-from typing import Any, Iterable
+from typing import Any
+from collections.abc import Iterable
 
 from ..model import Node, Step, TaskTree
 

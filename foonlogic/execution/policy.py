@@ -81,7 +81,7 @@ class Decision:
                 "action": self.action, "to": self.to, "reason": self.reason}
 
     @classmethod
-    def from_json(cls, d: dict) -> "Decision":
+    def from_json(cls, d: dict) -> Decision:
         return cls(d["action"], d.get("reason", ""), d.get("to"), int(d.get("step", 0)),
                    d.get("performer", ""), int(d.get("attempt", 0)))
 

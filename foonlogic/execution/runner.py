@@ -30,7 +30,8 @@ import logging
 import math
 import time
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Callable, Iterable, Mapping
+from typing import TYPE_CHECKING, Any
+from collections.abc import Callable, Iterable, Mapping
 
 from ..errors import FoonError
 from ..model import Node, Step, TaskTree
@@ -334,7 +335,7 @@ class _Run:
 
 def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None = None,
             human: Executor | None = None, policy: FailurePolicy | None = None,
-            recording: "rr.RecordingStream | None" = None,
+            recording: rr.RecordingStream | None = None,
             properties: Mapping[str, Any] | None = None,
             progress: Callable[[StepRecord], None] | None = None,
             clock: Callable[[], float] = time.time) -> ExecutionReport:

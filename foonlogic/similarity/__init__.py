@@ -38,7 +38,7 @@ import itertools
 import logging
 import os
 import re
-from typing import Callable, Iterable
+from collections.abc import Callable, Iterable
 
 from ..errors import FoonError
 

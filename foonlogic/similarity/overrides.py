@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
-from typing import Iterator, Mapping
+from collections.abc import Iterator, Mapping
 
 from ..errors import FoonError
 
@@ -54,7 +54,7 @@ class Overrides:
                 self._scores[_key(a, b)] = s
 
     @classmethod
-    def from_text(cls, text: str, path: str = "<text>") -> "Overrides":
+    def from_text(cls, text: str, path: str = "<text>") -> Overrides:
         """Read the overrides file format from ``text``.
 
         Raises

@@ -41,7 +41,8 @@ from __future__ import annotations
 
 import functools
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any
+from collections.abc import Mapping
 
 from ..engine import get_engine
 from ..engine.base import Engine
@@ -240,7 +241,7 @@ def _version_number(version: int | str) -> int:
     raise ValueError(f"motion code version must be 1 or 2, not {version!r}")
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _layout(version: int, engine: Engine) -> Layout:
     d = engine.call(_STORE, "motion_layout", {"version": version})
     fields = tuple(
@@ -251,7 +252,7 @@ def _layout(version: int, engine: Engine) -> Layout:
     return Layout(version, int(d["length"]), fields, weights)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _taxonomy(version: int, engine: Engine) -> Taxonomy:
     layout = _layout(version, engine)
     entries = tuple(MotionEntry(label, row["code"], version)

@@ -28,7 +28,8 @@ import math
 import os
 import uuid
 from contextlib import contextmanager
-from typing import TYPE_CHECKING, Any, Callable, Iterator, Mapping
+from typing import TYPE_CHECKING, Any
+from collections.abc import Callable, Iterator, Mapping
 
 import rerun as rr
 import rerun.blueprint as rrb
@@ -189,7 +190,7 @@ def _json(value: Any) -> str:
     return json.dumps(value, ensure_ascii=False, sort_keys=True)
 
 
-def _inventory_markdown(title: str, kitchen: "Kitchen", added=(), removed=()) -> str:
+def _inventory_markdown(title: str, kitchen: Kitchen, added=(), removed=()) -> str:
     lines = [f"## {title}", "", "| object | states | ingredients |", "|---|---|---|"]
     fresh = set(added)
     for node in kitchen.nodes:
@@ -257,7 +258,7 @@ class RunRecorder:
     def _log_text(self, text: str, level: str = "INFO") -> None:
         self.rec.log("log", rr.TextLog(text, level=level))
 
-    def _graph(self, kitchen: "Kitchen", running: int | None = None) -> None:
+    def _graph(self, kitchen: Kitchen, running: int | None = None) -> None:
         labels, colors = [], []
         for i, step in enumerate(self.tree.steps, start=1):
             status = "running" if i == running else self.status.get(i, "planned")
@@ -278,7 +279,7 @@ class RunRecorder:
             labels.append(str(node))
         self.rec.log("tree", rr.GraphNodes.from_fields(labels=labels, colors=colors))
 
-    def _space(self, kitchen: "Kitchen", step: Step | None = None, made=()) -> None:
+    def _space(self, kitchen: Kitchen, step: Step | None = None, made=()) -> None:
         present = kitchen.labels()
         active = {n.label for n in step.moving_inputs} if step is not None else set()
         inputs = {n.label for n in step.inputs} if step is not None else set()
@@ -313,7 +314,7 @@ class RunRecorder:
 
     # -- the run -------------------------------------------------------------
 
-    def begin(self, kitchen: "Kitchen", properties: Mapping[str, Any], probabilities) -> None:
+    def begin(self, kitchen: Kitchen, properties: Mapping[str, Any], probabilities) -> None:
         """Log the plan (static), the properties and the state before step 1."""
         rec, tree = self.rec, self.tree
         props = {k: v for k, v in properties.items() if v is not None}
@@ -372,7 +373,7 @@ class RunRecorder:
                        f"planned success {planned:.4g}")
         self._flush()
 
-    def step_started(self, instruction: "Instruction", kitchen: "Kitchen", remaining: float) -> None:
+    def step_started(self, instruction: Instruction, kitchen: Kitchen, remaining: float) -> None:
         """Log that ``instruction``'s performer starts an attempt."""
         self._at(instruction.index)
         self.performer[instruction.index] = instruction.performer
@@ -381,7 +382,7 @@ class RunRecorder:
         self._log_text(f"step {instruction.index}/{instruction.total}: {instruction.performer} "
                        f"starts attempt {instruction.attempt}: {instruction.line()}")
 
-    def attempt(self, instruction: "Instruction", outcome: str, remaining: float,
+    def attempt(self, instruction: Instruction, outcome: str, remaining: float,
                 attempts: int) -> None:
         """Log the outcome of an attempt (one row of ``execution/attempts``)."""
         i, step = instruction.index, instruction.step
@@ -398,7 +399,7 @@ class RunRecorder:
                        f"{instruction.attempt}: {step.motion} {outcome}", level)
         self._flush()
 
-    def decision(self, decision: "Decision", step: Step) -> None:
+    def decision(self, decision: Decision, step: Step) -> None:
         """Log a failure policy's decision (one row of ``execution/decisions``)."""
         self._at(decision.step)
         fields = dict(seq=self._next_seq(), step=decision.step, performer=decision.performer,
@@ -411,7 +412,7 @@ class RunRecorder:
                        f"{' to the ' + decision.to if decision.to else ''}: {decision.reason}",
                        "WARN" if decision.action != "abort" else "ERROR")
 
-    def kitchen_changed(self, index: int, step: Step, kitchen: "Kitchen", added, removed) -> None:
+    def kitchen_changed(self, index: int, step: Step, kitchen: Kitchen, added, removed) -> None:
         """Log the kitchen after step ``index`` was done."""
         self._at(index)
         self._graph(kitchen)
@@ -421,7 +422,7 @@ class RunRecorder:
             media_type="text/markdown"))
         self._flush()
 
-    def finish(self, report: "ExecutionReport") -> None:
+    def finish(self, report: ExecutionReport) -> None:
         """Log the end of the run: its result row, a summary table and a last log line."""
         rec = self.rec
         self._at(max(self.index, 0))
