@@ -23,6 +23,7 @@ import os
 import platform
 import sys
 import time
+from functools import partial
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -59,11 +60,11 @@ def main(argv: list[str] | None = None) -> int:
     print("| level | objects | edges | kappa1 | projection | kappa1 | katz | eigen | total |")
     print("|---|---|---|---|---|---|---|---|---|")
     for level in (1, 2, 3):
-        t_proj, g = best(lambda: projection(kb, level), args.repeat)
-        t_k, k = best(lambda: spectral_radius(g), args.repeat)
-        t_katz, _ = best(lambda: katz_centrality(g, kappa1=k), args.repeat)
-        t_eig, _ = best(lambda: eigenvector_centrality(g), args.repeat)
-        t_all, _ = best(lambda: centrality(kb, level), args.repeat)
+        t_proj, g = best(partial(projection, kb, level), args.repeat)
+        t_k, k = best(partial(spectral_radius, g), args.repeat)
+        t_katz, _ = best(partial(katz_centrality, g, kappa1=k), args.repeat)
+        t_eig, _ = best(partial(eigenvector_centrality, g), args.repeat)
+        t_all, _ = best(partial(centrality, kb, level), args.repeat)
         print(f"| {level} | {len(g.nodes)} | {len(g.edges)} | {k:.3f} | {1000 * t_proj:.0f} ms "
               f"| {1000 * t_k:.0f} ms | {1000 * t_katz:.0f} ms | {1000 * t_eig:.0f} ms "
               f"| {1000 * t_all:.0f} ms |")

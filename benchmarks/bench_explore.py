@@ -102,7 +102,7 @@ def main() -> int:
             picks = [rng.choice(objs["objects"]) for _ in range(args.requests)]
             queries = iter(picks)
 
-            def hood():
+            def hood(queries=queries, level=level):
                 o = next(queries)
                 obj = {k: o[k] for k in ("label", "states", "ingredients")}
                 _ok(server.get(f"/api/neighbourhood?object={quote(json.dumps(obj))}"

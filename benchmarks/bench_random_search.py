@@ -91,7 +91,7 @@ def main() -> int:
     print(f"\n### FOON-GEN\n\ngeneralized in {time.perf_counter() - t0:.2f} s")
     print("| level | regular units | general units | regular object nodes | general object nodes |")
     print("|---|---|---|---|---|")
-    for r_, g_ in zip(gs.regular, gs.general):
+    for r_, g_ in zip(gs.regular, gs.general, strict=True):
         print(f"| {r_.level} | {r_.units} | {g_.units} | {r_.object_nodes} | {g_.object_nodes} |")
     sys.stdout.flush()
 

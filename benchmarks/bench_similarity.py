@@ -66,7 +66,7 @@ def child(mode: str, corpus: str, folder: str | None) -> dict:
         src.disk_cache = ScoreCache(folder, src.cache_name, src.fingerprint())
     t = time.perf_counter()
     if mode == "cold":
-        src._wn                                   # open WordNet on its own, to time it
+        _ = src._wn                               # open WordNet on its own, to time it
         out["open_s"] = time.perf_counter() - t
     t0 = time.perf_counter()
     scores = src.scores(pairs)
@@ -137,7 +137,7 @@ def main() -> int:
               "WordNet opened |")
         print("|---|---|---|---|---|---|---|")
         for name, r in rows:
-            def f(key):
+            def f(key, r=r):
                 return f"{r[key]:.2f}" if key in r else "-"
             print(f"| {name} | {f('open_s')} | {f('score_s')} | {f('push_s')} | {f('total_s')} | "
                   f"{r.get('computed', r['pairs'])} | {r.get('wordnet_opened', True)} |")

@@ -52,7 +52,7 @@ import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Union
+from typing import Any
 
 from .errors import QUOTE_LIMIT, FoonError, FoonSyntaxError, shorten
 from .model import Node, State
@@ -146,7 +146,7 @@ class CourseObject:
         return text
 
 
-KitchenItem = Union[Node, CourseObject]
+KitchenItem = Node | CourseObject
 """What a kitchen holds and what a goal names: a node or a course-form object."""
 
 

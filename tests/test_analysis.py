@@ -43,7 +43,7 @@ def toy(edges: str) -> Projection:
 
 
 def by_label(g: Projection, values) -> dict[str, float]:
-    return {n.label: float(v) for n, v in zip(g.nodes, values)}
+    return {n.label: float(v) for n, v in zip(g.nodes, values, strict=True)}
 
 
 # -- small graphs with hand-computed answers ---------------------------------------

@@ -44,7 +44,7 @@ def test_runs_end_to_end(kb, source, tmp_path):
         assert 0 <= t.successes <= t.goals == 4
         assert t.mean_ms >= 0
     # the expanded FOON holds the regular one, so it solves at least as much
-    for reg, exp in zip(res.successes("REG"), res.successes("EXP")):
+    for reg, exp in zip(res.successes("REG"), res.successes("EXP"), strict=True):
         assert exp >= reg
     assert res.sizes["EXP"] >= res.sizes["REG"] >= res.sizes["GEN"]
     assert "REG" in res.time_table() and "2240.2" in res.time_table()

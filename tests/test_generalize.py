@@ -86,7 +86,7 @@ def test_generalize_sample_corpus(foon_sample_dir):
         gen = generalize(kb)
         try:
             stats = compression_stats(kb, gen)
-            for reg, g in zip(stats.regular, stats.general):
+            for reg, g in zip(stats.regular, stats.general, strict=True):
                 assert g.units <= reg.units
                 assert g.object_nodes < reg.object_nodes
             assert stats.categories_used == stats.general_labels

@@ -61,7 +61,7 @@ def _provenance(kb: KnowledgeBase) -> dict:
     out = {}
     for d in kb.call("units", level=3):
         key = json.dumps([d["motion"], d["inputs"], d["outputs"]], sort_keys=True)
-        out[key] = list(zip(d["sources"], d["source_lines"]))
+        out[key] = list(zip(d["sources"], d["source_lines"], strict=True))
     return out
 
 

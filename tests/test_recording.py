@@ -266,7 +266,7 @@ def _colors_at(path: Path, entity: str, step: int) -> list[tuple[int, int, int]]
             continue
         steps = batch.column(names.index("step")).to_pylist()
         colors = batch.column(names.index("Points2D:colors")).to_pylist()
-        out += [tuple((c >> s) & 255 for s in (24, 16, 8)) for t, cs in zip(steps, colors)
+        out += [tuple((c >> s) & 255 for s in (24, 16, 8)) for t, cs in zip(steps, colors, strict=True)
                 if t == step for c in cs]
     return out
 

@@ -134,7 +134,7 @@ class FoonIndex:
         q = " ".join(text.lower().split())
         lv = self.levels[level]
         hits = []
-        for node, (label, full) in zip(lv.objects, lv.search_keys):
+        for node, (label, full) in zip(lv.objects, lv.search_keys, strict=True):
             if label == q:
                 rank = 0
             elif label.startswith(q):

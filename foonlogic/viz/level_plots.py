@@ -72,7 +72,7 @@ def plot_level_stats(levels: Mapping[int | str, Mapping[str, int]], path: os.Pat
         xs = [int(k) + (i - 1) * width for k in keys]
         ys = [levels[k][field] for k in keys]
         bars = ax.bar(xs, ys, width, label=name, color=colour, edgecolor="#333", linewidth=0.4)
-        for bar, y in zip(bars, ys):
+        for bar, y in zip(bars, ys, strict=True):
             ax.annotate(f"{y}", (bar.get_x() + bar.get_width() / 2, bar.get_height()),
                         ha="center", va="bottom", fontsize=7, xytext=(0, 2),
                         textcoords="offset points")
