@@ -151,7 +151,8 @@ class RandomSearchResult:
 
 def starting_pool(kb: KnowledgeBase) -> list[Node]:
     """The objects some unit takes and no unit makes (level 3), sorted by text."""
-    made, used = set(), set()
+    made: set[Node] = set()
+    used: set[Node] = set()
     for u in kb.units(3):
         made.update(u.outputs)
         used.update(u.inputs)
@@ -255,6 +256,7 @@ def random_search(kb: KnowledgeBase, *, trials: int = 10, goals: int = 50,
                 store, mode, extra = {"REG": (kb, "reg", base), "EXP": (exp, "reg", base),
                                       "GEN": (gen, "gen", base), "SUB": (kb, "sub", sub)}[method]
                 found, times = 0, []
+                assert store is not None        # made above for each method asked for
                 for g in chosen:
                     r = _retrieve(store, mode, g, kitchen, extra)
                     rows.append(GoalRow(trial, method, str(g), bool(r["found"]), float(r["ms"]),
@@ -278,6 +280,7 @@ def plot_successes(result: RandomSearchResult, path: os.PathLike | str) -> None:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import MaxNLocator
     n = max(t.trial for t in result.trials)
     x = np.arange(1, n + 1)
     width = 0.8 / len(result.methods)
@@ -287,7 +290,9 @@ def plot_successes(result: RandomSearchResult, path: os.PathLike | str) -> None:
                label=f"{m} ({result.mean_ms(m):.1f} ms)")
     ax.set_xticks(x)
     ax.set_ylim(0, max(1, int(result.config.get("goals") or 1)))
-    ax.yaxis.get_major_locator().set_params(integer=True)
+    locator = ax.yaxis.get_major_locator()
+    if isinstance(locator, MaxNLocator):    # the default AutoLocator is one
+        locator.set_params(integer=True)
     ax.set_xlabel("trial")
     ax.set_ylabel(f"goals solved (of {result.config.get('goals')})")
     ax.set_title("Random-search experiment (section 6.4)")

@@ -28,6 +28,7 @@ import logging
 import os
 from dataclasses import dataclass
 from collections.abc import Iterable, Iterator
+from typing import Any
 
 from .kb import KnowledgeBase
 from .model import Node, State, Stats, Step, node_from_any
@@ -53,7 +54,7 @@ class CompressionStats:
     def to_json(self) -> dict:
         return {
             "levels": {str(r.level): {"regular": r.to_json(), "general": g.to_json()}
-                       for r, g in zip(self.regular, self.general)},
+                       for r, g in zip(self.regular, self.general, strict=True)},
             "regular_labels": self.regular_labels,
             "general_labels": self.general_labels,
             "categories_used": self.categories_used,
@@ -133,8 +134,10 @@ def compression_stats(regular: KnowledgeBase, general: KnowledgeBase) -> Compres
     """Compare a regular FOON with its generalization at every level."""
     d = regular.call("compression_stats", regular=regular.store, general=general.store)
     levels = d["levels"]
-    reg = tuple(_stats(levels[str(lv)]["regular"]) for lv in (1, 2, 3))
-    gen = tuple(_stats(levels[str(lv)]["general"]) for lv in (1, 2, 3))
+    reg = (_stats(levels["1"]["regular"]), _stats(levels["2"]["regular"]),
+           _stats(levels["3"]["regular"]))
+    gen = (_stats(levels["1"]["general"]), _stats(levels["2"]["general"]),
+           _stats(levels["3"]["general"]))
     return CompressionStats(reg, gen, d["regular_labels"], d["general_labels"],
                             d["categories_used"], tuple(d["uncategorised"]))
 
@@ -203,8 +206,9 @@ def degeneralizations(gen: KnowledgeBase, units: Iterable[int], goal, kitchen: I
         None at all if some slot the kitchen must fill has no kitchen
         object of its category in the needed states: the tree is refused.
     """
-    args = {"units": [int(u) for u in units], "goal": node_from_any(goal).to_json(),
-            "kitchen": [node_from_any(k).to_json() for k in kitchen]}
+    args: dict[str, Any] = {"units": [int(u) for u in units],
+                            "goal": node_from_any(goal).to_json(),
+                            "kitchen": [node_from_any(k).to_json() for k in kitchen]}
     for d in gen.call_all("degeneralize", limit=limit, **args):
         yield _degeneralized(d, rates or {})
 

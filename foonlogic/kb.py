@@ -120,6 +120,9 @@ class KnowledgeBase:
         The Prolog bridge; the process's engine by default.
     """
 
+    generalized_from: KnowledgeBase | None = None
+    """For a FOON-GEN (:func:`foonlogic.generalize.generalize`): the regular FOON it was made from."""
+
     def __init__(self, paths: Iterable[os.PathLike | str] = (), *, store: str | None = None,
                  engine: Engine | None = None):
         self.engine = engine or get_engine()

@@ -49,7 +49,7 @@ import stat
 import sys
 from dataclasses import dataclass
 from pathlib import Path
-from typing import IO
+from typing import IO, TextIO
 from collections.abc import Iterator
 
 from .errors import FoonPathError
@@ -111,16 +111,16 @@ def is_stdout(path: os.PathLike | str | None) -> bool:
 _WRITE_ERRORS = {errno.ENOSPC, errno.EIO, errno.EDQUOT, errno.EFBIG, errno.EROFS}
 """Errors of writing itself (a full disk or device), reported as :class:`OutputError`."""
 
-_reserved: list[IO] = []
+_reserved: list[TextIO] = []
 
 
-def stdout_stream() -> IO:
+def stdout_stream() -> TextIO:
     """The stream that ``-`` writes to: ``sys.stdout``, or the one :func:`reserve_stdout` kept."""
     return _reserved[-1] if _reserved else sys.stdout
 
 
 @contextlib.contextmanager
-def reserve_stdout() -> Iterator[IO]:
+def reserve_stdout() -> Iterator[TextIO]:
     """Keep standard output for a file written to ``-``; ``print`` goes to stderr meanwhile.
 
     A command that writes its result file to ``-`` uses this so that its
@@ -222,7 +222,7 @@ def clean_stale_temps(path: os.PathLike | str) -> list[Path]:
     """
     p = Path(path)
     prefix = f".{p.name}."
-    removed = []
+    removed: list[Path] = []
     try:
         entries = list(os.scandir(p.parent))
     except OSError:
@@ -287,7 +287,8 @@ def open_output(path: os.PathLike | str, mode: str = "w", *, encoding: str | Non
     if mode not in ("w", "wb"):
         raise ValueError(f"mode must be 'w' or 'wb', not {mode!r}")
     binary = mode == "wb"
-    kwargs = {} if binary else {"encoding": encoding, "newline": newline}
+    if binary:
+        encoding = newline = None
     target = output_target(path)
     if target.kind == "stdout":
         stream = stdout_stream().buffer if binary else stdout_stream()
@@ -297,7 +298,7 @@ def open_output(path: os.PathLike | str, mode: str = "w", *, encoding: str | Non
     assert target.path is not None
     if target.kind == "direct":
         try:
-            f = open(target.path, mode, **kwargs)
+            f = open(target.path, mode, encoding=encoding, newline=newline)
         except OSError as exc:
             raise OutputError(target.given, exc.strerror or str(exc)) from None
         try:
@@ -318,7 +319,7 @@ def open_output(path: os.PathLike | str, mode: str = "w", *, encoding: str | Non
     except OSError as exc:
         raise OutputError(target.given, exc.strerror or str(exc)) from None
     try:
-        with open(fd, mode, **kwargs) as f:
+        with open(fd, mode, encoding=encoding, newline=newline) as f:
             yield f
             f.flush()
             os.fsync(f.fileno())

@@ -286,7 +286,7 @@ NO_END = ("the file has no end: the process writing it was killed (SIGKILL, a cr
 
 def _notes(caught) -> tuple[str, ...]:
     """Rerun's warnings on opening a file as notes for a user (no source paths)."""
-    notes = []
+    notes: list[str] = []
     for w in caught:
         text = str(w.message)
         if "no footer" in text or "legacy format" in text:

@@ -341,6 +341,7 @@ class _Kitchen:
     def __init__(self, items) -> None:
         self.items = list(items)
         self._json: list | None = None
+        self.key: tuple | None
         try:
             self.key = tuple(self.items)
             hash(self.key)

@@ -190,7 +190,7 @@ def retrieve_generalized(kb: KnowledgeBase, goal, kitchen: Iterable, *,
     goal = node_from_any(goal)
     kitchen = [node_from_any(k) for k in kitchen]
     own = gen is None
-    g = generalize(kb) if own else gen
+    g = generalize(kb) if gen is None else gen
     try:
         args = _args(goal, kitchen, method, level, timeout, robot)
         args["max_trees"] = int(max_trees)

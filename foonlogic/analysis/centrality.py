@@ -133,7 +133,7 @@ def _perron(src: np.ndarray, dst: np.ndarray, n: int, tol: float = 1e-12,
         norm = np.linalg.norm(y)
         y /= norm
         done = np.max(np.abs(y - x)) < tol
-        x, lam = y, norm
+        x, lam = y, float(norm)
         if done:
             break
     return float(lam - 1.0), x

@@ -18,7 +18,6 @@ The plots use matplotlib's object API (no pyplot, no display needed).
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Union
 from collections.abc import Callable, Mapping, Sequence
 
 from ..output import open_output
@@ -29,7 +28,7 @@ from .frequency import Frequency, MotionCount, ObjectCount, StateCount
 __all__ = ["Categories", "load_category_file", "category_colour", "plot_centrality",
            "plot_frequency"]
 
-Categories = Union[Mapping[str, str], Callable[[str], "str | None"], None]
+Categories = Mapping[str, str] | Callable[[str], "str | None"] | None
 
 _NAMED = (
     (("container", "bowl", "pan", "pot", "dish", "cookware"), "#1f3a93"),
@@ -102,7 +101,7 @@ def _bars(ax, labels: Sequence[str], values: Sequence[float], colours: Sequence[
     ax.set_title(title, fontsize=11)
     ax.set_xlabel(xlabel)
     top = max(values) if len(values) else 1
-    for yi, v in zip(y, values):
+    for yi, v in zip(y, values, strict=True):
         ax.text(v + top * 0.01, yi, format(v, fmt), va="center", fontsize=7.5)
     ax.set_xlim(0, top * 1.15 if top > 0 else 1)
     ax.spines[["top", "right"]].set_visible(False)
@@ -132,11 +131,11 @@ def plot_centrality(report: CentralityReport, path: str | Path, *, top: int = 20
     used: dict[str, str] = {}
     panels = (("degree", "Degree centrality (out-degree)", "out-degree", "d"),
               ("katz", f"Katz centrality (α = {report.alpha:.3g})", "Katz centrality", ".2f"))
-    for ax, (key, heading, xlabel, fmt) in zip(axes, panels):
+    for ax, (key, heading, xlabel, fmt) in zip(axes, panels, strict=True):
         rows: Sequence[ObjectCentrality] = report.ranked(key)[:top]
         cats = [lookup(r.node.label) for r in rows]
         colours = [category_colour(c, others) for c in cats]
-        for c, col in zip(cats, colours):
+        for c, col in zip(cats, colours, strict=True):
             used[c or "uncategorised"] = col
         values = [r.degree if key == "degree" else r.katz for r in rows]
         _bars(ax, [str(r.node) for r in rows], values, colours, heading, xlabel, fmt)
@@ -144,10 +143,10 @@ def plot_centrality(report: CentralityReport, path: str | Path, *, top: int = 20
     fig.suptitle(title or f"Most central objects of the {level}one-mode projection", fontsize=13)
     if categories is not None and used:
         ncol = min(6, len(used))
-        rows = -(-len(used) // ncol)
+        nrows = -(-len(used) // ncol)
         fig.legend(handles=[Patch(color=c, label=k) for k, c in sorted(used.items())],
                    loc="lower center", ncol=ncol, fontsize=8.5, frameon=False)
-        fig.tight_layout(rect=(0, 0.01 + 0.021 * rows * 13 / fig.get_figheight(), 1, 0.97))
+        fig.tight_layout(rect=(0, 0.01 + 0.021 * nrows * 13 / fig.get_figheight(), 1, 0.97))
     else:
         fig.tight_layout(rect=(0, 0, 1, 0.97))
     path = Path(path)
@@ -184,7 +183,7 @@ def plot_frequency(freq: Frequency, path: str | Path, *, top: int = 20,
     ax.set_yticks(y)
     ax.set_yticklabels([_short(t) for t in labels], fontsize=9)
     peak = max(counts) if counts else 1
-    for yi, r in zip(y, rows):
+    for yi, r in zip(y, rows, strict=True):
         ax.text(r.count + peak * 0.01, yi, f"{r.count} ({100 * r.share:.1f}%)", va="center",
                 fontsize=8)
     ax.set_xlim(0, peak * 1.25)

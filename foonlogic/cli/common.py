@@ -140,12 +140,12 @@ def open_kb(paths: Iterable[str] | None, cache_dir: Path | None = None) -> Knowl
     ``cache_dir`` is the compiled cache folder (``args.cache_dir``);
     ``None`` reads the text.
     """
-    paths = foon_paths(paths)
+    found = foon_paths(paths)
     kb = KnowledgeBase()
     if cache_dir is not None:
-        load_cached(kb, paths, cache_dir)
+        load_cached(kb, found, cache_dir)
     else:
-        files = [Path(f) for p in paths for f in kb.files(p)]
+        files = [Path(f) for p in found for f in kb.files(p)]
         kb.load_many(files, progress=file_progress(len(files)))
     return kb
 

@@ -52,7 +52,7 @@ _EXIT_STATUS = (f"Exit status: 0 when every step was done; {EXIT_ABORTED} when t
 LOG_FOLDER = Path("logs")
 """Where recordings go by default (relative to the current directory)."""
 
-MAIN_JOB = {
+MAIN_JOB: dict[str, Any] = {
     "foon": [EXAMPLES / "weighted"],
     "goal": EXAMPLES / "weighted" / "tea_goal.json",
     "kitchen": EXAMPLES / "weighted" / "tea_kitchen.json",
@@ -97,7 +97,9 @@ def _add_run_options(p: argparse.ArgumentParser, *, main_job: bool) -> None:
                    help='print the outcome as JSON: {"status", "steps": [{"motion", "performer", '
                         '"attempts", "outcome", ...}], "recording", "left", ...}')
     group = p.add_argument_group("rerun options (the recording file is always written too)")
-    rr.script_add_args(group)       # --headless, --connect, --serve, --url, --save, --stdout
+    # --headless, --connect, --serve, --url, --save, --stdout (typed for a parser; a group
+    # has the add_argument it calls)
+    rr.script_add_args(group)  # type: ignore[arg-type]
     helps = {
         "--stdout": "also write the recording to standard output when the run ends, to pipe "
                     "into a viewer (`| rerun -`) or a file; the plan, the step table and "
@@ -223,8 +225,7 @@ def print_steps(report: ExecutionReport, out=None) -> None:
              str(s.attempts), s.outcome) for s in report.steps]
     head = ("step", "motion", "performer", "attempts", "outcome")
     widths = [max(len(r[k]) for r in [head, *rows]) for k in range(5)]
-    fmt = "  ".join(["{:>%d}" % widths[0], "{:<%d}" % widths[1], "{:<%d}" % widths[2],
-                     "{:>%d}" % widths[3], "{:<%d}" % widths[4]])
+    fmt = "  ".join(f"{{:{align}{w}}}" for align, w in zip("><<><", widths, strict=True))
     print(fmt.format(*head).rstrip(), file=out)
     for r in rows:
         print(fmt.format(*r).rstrip(), file=out)

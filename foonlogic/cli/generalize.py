@@ -212,7 +212,8 @@ def cmd_retrieve_improvised(args, plain) -> int:
         raise CommandError("--substitute and --generalize do not take --human-steps")
     from ..inputs import read_goal_arg, read_kitchen_arg, resolve_goals
     from ..model import Node
-    from ..substitution import retrieve_generalized, retrieve_substituted
+    from ..substitution import (GeneralizedTree, SubstitutedTree, retrieve_generalized,
+                                retrieve_substituted)
     from ..weights import load_profile
     from .common import check_kitchen
     from .retrieve import EXIT_NO_TREE
@@ -232,9 +233,9 @@ def cmd_retrieve_improvised(args, plain) -> int:
         if args.generalize:
             from ..generalize import generalize as make_gen
             gen = make_gen(kb)
-        answers = []
+        answers: list[SubstitutedTree | GeneralizedTree] = []
         for goal in goals:
-            if args.substitute:
+            if src is not None:                 # --substitute
                 answers.append(retrieve_substituted(
                     kb, goal, kitchen, threshold=args.threshold, source=src,
                     category=args.same_category, method=args.method, level=args.level,
@@ -363,7 +364,7 @@ def cmd_expand(args) -> int:
                 print_json({"threshold": result.threshold, "source": result.source,
                             "new_units": result.new_units, "seconds": result.seconds,
                             "levels": {str(r.level): {"regular": r.to_json(), "expanded": e.to_json()}
-                                       for r, e in zip(reg, exp)}})
+                                       for r, e in zip(reg, exp, strict=True)}})
                 return 0
             print(f"wrote {args.output}: {len(result.kb)} units ({result.new_units} new) at threshold "
                   f"{result.threshold:g} ({result.source}), {result.seconds:.1f} s")
@@ -378,7 +379,7 @@ def cmd_expand(args) -> int:
 def _print_compare(name: str, reg, other) -> None:
     print(f"{'level':<9}{'object nodes':>22}{'motion nodes':>22}{'total nodes':>22}")
     print(f"{'':<9}{'regular':>11}{name:>11}{'regular':>11}{name:>11}{'regular':>11}{name:>11}")
-    for r, o in zip(reg, other):
+    for r, o in zip(reg, other, strict=True):
         print(f"{'Level ' + str(r.level):<9}{r.object_nodes:>11}{o.object_nodes:>11}"
               f"{r.motion_nodes:>11}{o.motion_nodes:>11}{r.total_nodes:>11}{o.total_nodes:>11}")
 

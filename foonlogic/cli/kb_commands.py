@@ -73,7 +73,7 @@ def _load(paths, keep_going: bool, cache_dir: Path | None = None) -> tuple[Knowl
         report = _load_cached(kb, foon_paths(paths), cache_dir, keep_going)
         if report is not None:
             return kb, report
-    files = []
+    files: list[str] = []
     for path in foon_paths(paths):
         files.extend(kb.files(path) if keep_going is False else _files_or_report(kb, path))
     report = kb.load_many([Path(f) for f in files], keep_going=keep_going,
@@ -127,7 +127,7 @@ def _loaded_line(report: LoadReport) -> str:
 
 def cmd_stats(args) -> int:
     kb, report = _load(args.paths, args.keep_going, args.cache_dir)
-    levels = {str(level): kb.stats(level).to_json() for level in (1, 2, 3)}
+    levels: dict[int | str, dict] = {str(level): kb.stats(level).to_json() for level in (1, 2, 3)}
     errors = [{"path": f.path, "line": f.line, "message": str(getattr(f.error, "reason", f.error))}
               for f in report.failures]
     if args.json:
@@ -170,6 +170,7 @@ def cmd_merge(args) -> int:
 def cmd_prolog(args) -> int:
     ensure_swipl_on_path()
     swipl = shutil.which("swipl")
+    assert swipl is not None                # or ensure_swipl_on_path raised
     extra = list(getattr(args, "passthrough", []))
     paths = [str(Path(p).absolute()) for p in args.paths]
     for p in paths:

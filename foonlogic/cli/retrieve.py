@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from ..inputs import read_goal_arg, read_kitchen_arg, resolve_goals
+from ..model import TaskTree
 from ..output import open_output
 from ..retrieval import (choose_human_steps, describe_missing, plan_text, retrieve,
                          success_table, task_trees)
@@ -255,7 +256,7 @@ def cmd_plan(args) -> int:
         raise CommandError("--plot draws one table: give one goal")
     if drawings and len(goals) != 1:
         raise CommandError("--dot/--svg/--png draw one task tree: give one goal")
-    outputs = []
+    outputs: list[tuple[Any, list[TaskTree], int | None, TaskTree]] = []
     found = True
     for goal in goals:
         table = success_table(kb, goal, kitchen, level=args.level, robot=robot, human=human,
@@ -280,11 +281,12 @@ def cmd_plan(args) -> int:
                                f"can take at most N-1 of N")
         outputs.append((goal, table, m, table[m]))
     if args.plot:
-        goal, table, m, tree = outputs[0]
+        goal, table, chosen, tree = outputs[0]
         if not table:
             raise CommandError(f"no task tree for {tree.goal}, nothing to plot: "
                                f"{describe_missing(tree)}")
-        plot_success_table(table, m, args.plot, title=f"{tree.goal}")
+        assert chosen is not None               # a table has its chosen number of human steps
+        plot_success_table(table, chosen, args.plot, title=f"{tree.goal}")
     if args.json:
         out = [{"goal": tree.goal.to_json(),
                 "table": [{"human_steps": t.human_steps, "success_probability":
@@ -301,7 +303,7 @@ def cmd_plan(args) -> int:
 
 
 def _print_plans(outputs, args) -> None:
-    for i, (goal, table, m, tree) in enumerate(outputs):
+    for i, (_goal, table, m, tree) in enumerate(outputs):
         if i:
             print()
         if not table:
@@ -349,7 +351,7 @@ def plot_success_table(table, chosen: int | None, path: str | Path, title: str =
     colours = ["tab:red" if m == chosen else "tab:blue" for m in ms]
     fig, ax = plt.subplots(figsize=(max(4.0, 0.7 * len(ms) + 2), 3.6), dpi=120)
     bars = ax.bar(ms, ps, color=colours)
-    for bar, p in zip(bars, ps):
+    for bar, p in zip(bars, ps, strict=True):
         ax.annotate(f"{p:.4g}%", (bar.get_x() + bar.get_width() / 2, bar.get_height()),
                     ha="center", va="bottom", fontsize=8, xytext=(0, 2),
                     textcoords="offset points")

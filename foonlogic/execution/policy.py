@@ -90,8 +90,11 @@ class Decision:
 class FailurePolicy(Protocol):
     """Decides what happens after a failed attempt."""
 
-    name: str
-    retries: int
+    # Read-only, so that the frozen dataclasses below are policies.
+    @property
+    def name(self) -> str: ...
+    @property
+    def retries(self) -> int: ...
 
     def decide(self, step: Step, performer: str, attempt: int) -> Decision:
         """The decision after ``performer``'s ``attempt``-th try at ``step`` failed."""

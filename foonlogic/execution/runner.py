@@ -285,7 +285,7 @@ class _Run:
             if decision.action == "retry":
                 continue
             if decision.action == "handover":
-                if decision.to not in self.executors:
+                if decision.to is None or decision.to not in self.executors:
                     raise ExecutionError(f"the policy hands step {index} to {decision.to!r}, "
                                          "who has no executor")
                 performer = decision.to

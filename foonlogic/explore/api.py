@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import json
 import logging
+from collections.abc import Awaitable, Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -401,7 +402,7 @@ def tree_json(tree, table) -> dict:
     from ..viz.tree_graph import tree_graph
 
     out = tree.to_json()
-    for d, s in zip(out["units"], tree.steps):
+    for d, s in zip(out["units"], tree.steps, strict=True):
         d.update(unit=s.unit, robot_rate=s.robot_rate, human_rate=s.human_rate)
     out.update(method=tree.method, level=tree.level, reason=tree.reason,
                missing_alternatives=[[n.to_json() for n in alt]
@@ -553,8 +554,11 @@ def create_app(explorer: Explorer, *, local_only: bool = True):
         Route("/api/recordings/{name}", recording),
         Mount("/static", app=StaticFiles(directory=STATIC), name="static"),
     ]
-    app = Starlette(routes=routes, exception_handlers={
+    # Each handler takes the class it is registered for (Starlette types them all as
+    # taking Exception).
+    handlers: dict[Any, Callable[[Request, Any], Awaitable[Response]]] = {
         ApiError: _api_error, HTTPException: _http_error, FoonError: _foon_error,
-        Exception: _unexpected})
+        Exception: _unexpected}
+    app = Starlette(routes=routes, exception_handlers=handlers)
     app.state.explorer = explorer
     return _HostCheck(app, local_only)

@@ -39,8 +39,13 @@ import logging
 import os
 import re
 from collections.abc import Callable, Iterable
+from typing import TYPE_CHECKING
 
 from ..errors import FoonError
+
+if TYPE_CHECKING:
+    from .cache import ScoreCache
+    from .overrides import Overrides
 
 __all__ = [
     "SimilarityDataError",
@@ -79,8 +84,8 @@ class SimilaritySource:
     """
 
     name = "abstract"
-    overrides = None
-    disk_cache = None
+    overrides: Overrides | None = None
+    disk_cache: ScoreCache | None = None
 
     def __init__(self):
         self.computed = 0
@@ -325,6 +330,7 @@ def cache_pairs(kb, source: SimilaritySource, labels: Iterable[str],
     if source.overrides is not None:
         push_overrides(kb, source.overrides)
     labels = sorted(set(labels))
+    pairs: Iterable[tuple[str, str]]
     if others is None:
         pairs = itertools.combinations(labels, 2)
     else:

@@ -40,13 +40,13 @@ class Overrides:
 
     Parameters
     ----------
-    scores : mapping of (str, str) to float
+    scores : mapping of (str, str) to float, optional
         The pairs; the order within a pair does not matter.
     """
 
-    def __init__(self, scores: Mapping[tuple[str, str], float] = ()):
+    def __init__(self, scores: Mapping[tuple[str, str], float] | None = None):
         self._scores: dict[tuple[str, str], float] = {}
-        for (a, b), s in dict(scores).items():
+        for (a, b), s in dict(scores or {}).items():
             s = float(s)
             if not 0.0 <= s <= 1.0:
                 raise ValueError(f"a similarity score is between 0 and 1, not {s!r} for {a!r}/{b!r}")

@@ -408,6 +408,7 @@ def estimate_revolute(orientations, *, variance: float = 0.9, min_rotation: floa
         axis_cos = (k * angles[angles > 0, None]).sum(axis=0) / angles.sum()
     else:
         axis_cos = np.zeros(3)
+    axes: tuple[str, ...]
     if max_rotation < min_rotation or energy.sum() == 0:
         dof, axes = 0, ()
     else:

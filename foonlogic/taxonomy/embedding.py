@@ -149,7 +149,7 @@ def embed_motions(version: int = 2, metric: str = "combined", method: str = "tsn
     else:
         raise ValueError(f"method must be 'tsne' or 'mds', not {method!r}")
     points = tuple(EmbeddedCode(c, tuple(tax.labels_of(c)), float(x), float(y))
-                   for c, (x, y) in zip(codes, xy))
+                   for c, (x, y) in zip(codes, xy, strict=True))
     return Embedding(tax.version, metric, method, points)
 
 
@@ -173,7 +173,7 @@ def _place_labels(fig, ax, notes, xy) -> None:
     dys = [3] + [s * k for k in range(11, 90, 12) for s in (-1, 1)]
     for i in sorted(range(len(notes)), key=lambda k: -pts[k][1]):
         note = notes[i]
-        first = None
+        first: tuple | None = None
         for dx, ha in ((5, "left"), (-5, "right")):
             for dy in dys:
                 note.set_horizontalalignment(ha)
@@ -188,6 +188,7 @@ def _place_labels(fig, ax, notes, xy) -> None:
                 continue
             break
         else:
+            assert first is not None            # set by the first candidate tried
             dx, dy, ha, box = first
             note.set_horizontalalignment(ha)
             note.xyann = (dx, dy)
@@ -209,7 +210,7 @@ def plot_embedding(embedding: Embedding, path: str | Path, *, title: str | None 
     ax = fig.add_subplot()
     colours = {"contact": "#1f4e9c", "non_contact": "#c0392b"}
     notes = []
-    for p, (x, y) in zip(embedding.points, xy):
+    for p, (x, y) in zip(embedding.points, xy, strict=True):
         kind = decode(p.code)["interaction"]
         ax.scatter([x], [y], s=40, color=colours[kind], zorder=3)
         text = textwrap.fill(", ".join(p.labels), width=34)

@@ -135,7 +135,7 @@ def file_recording(path: os.PathLike | str, *, name: str | None = None,
         The default layout (:func:`default_blueprint` by default).
     """
     rec = rr.RecordingStream(APPLICATION_ID, recording_id=uuid.uuid4())
-    rec.save(path, default_blueprint=blueprint or default_blueprint())
+    rec.save(os.fspath(path), default_blueprint=blueprint or default_blueprint())
     try:
         if name:
             rec.send_recording_name(name)
@@ -402,8 +402,9 @@ class RunRecorder:
     def decision(self, decision: Decision, step: Step) -> None:
         """Log a failure policy's decision (one row of ``execution/decisions``)."""
         self._at(decision.step)
-        fields = dict(seq=self._next_seq(), step=decision.step, performer=decision.performer,
-                      attempt=decision.attempt, action=decision.action, reason=decision.reason)
+        fields: dict[str, Any] = dict(seq=self._next_seq(), step=decision.step,
+                                      performer=decision.performer, attempt=decision.attempt,
+                                      action=decision.action, reason=decision.reason)
         if decision.to:
             fields["to"] = decision.to
             self.performer[decision.step] = decision.to

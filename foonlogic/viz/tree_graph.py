@@ -68,7 +68,9 @@ def tree_graph(tree: TaskTree) -> dict:
     ``leaf`` (no step of the tree makes it: it comes from the kitchen).
     """
     level = tree.level
-    motions, objects, edges = [], {}, []
+    motions: list[dict] = []
+    objects: dict[Node, str] = {}
+    edges: list[dict] = []
     made: set[Node] = set()
 
     def obj(node: Node) -> str:
