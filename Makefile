@@ -27,7 +27,7 @@ ARGS ?=
 # choicepoint, a singleton variable); `PLUNIT_STRICT=` keeps only errors.
 PLUNIT_STRICT ?= --on-warning=status
 
-.PHONY: help setup run test test-prolog test-python lint format bench clean distclean install \
+.PHONY: help setup run test test-prolog test-python lint format layers bench clean distclean install \
         _plunit _pytest-janus _pytest-pyswip _lint
 
 help: ## list the targets
@@ -61,6 +61,9 @@ lint: setup ## ruff check, ruff format --check and mypy (settings in pyproject.t
 format: setup ## rewrite the Python files: ruff's automatic fixes (import order...), then ruff format
 	$(PY) -m ruff check --fix-only --quiet .
 	$(PY) -m ruff format .
+
+layers: ## redraw docs/layers.dot and docs/img/layers.svg from the code (docs/design.md)
+	$(PY) scripts/layers.py
 
 bench: setup ## run every benchmarks/bench_*.py (results go in benchmarks/RESULTS.md by hand)
 	@if [ -z "$(BENCH)" ]; then echo "make bench: no benchmarks/bench_*.py yet"; exit 0; fi; \
