@@ -58,9 +58,9 @@ def main() -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
 
+    engine = os.environ.get("FOONLOGIC_ENGINE", "janus")
     print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
-          f"Python {platform.python_version()}, engine {os.environ.get('FOONLOGIC_ENGINE', 'janus')}; "
-          f"{date.today().isoformat()}")
+          f"Python {platform.python_version()}, engine {engine}; {date.today().isoformat()}")
     t0 = time.perf_counter()
     src = get_source(args.source)
     print(f"similarity source {args.source} loaded in {time.perf_counter() - t0:.1f} s")

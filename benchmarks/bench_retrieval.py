@@ -150,7 +150,8 @@ def section_random(corpus: Path, trials: int, per_trial: int, fraction: float, s
                 ok += tree.found
             successes[method].append(ok)
     print(f"### Random search on FOON-REG (section 6.4): {trials} trials x {per_trial} goals, "
-          f"kitchens of {int(fraction * len(pool))} of the {len(pool)} starting objects, seed {seed}\n")
+          f"kitchens of {int(fraction * len(pool))} of the {len(pool)} starting objects, "
+          f"seed {seed}\n")
     print("| method | average time per retrieval (ms) | median | max | Table 6.4, REG (ms) | "
           "mean successes of 50 | successes per trial |")
     print("|---|---|---|---|---|---|---|")

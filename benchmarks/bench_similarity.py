@@ -114,8 +114,9 @@ def main() -> int:
         print(json.dumps(child(args.child, args.corpus, args.folder)))
         return 0
 
+    engine = os.environ.get("FOONLOGIC_ENGINE", "janus")
     print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
-          f"Python {platform.python_version()}, engine {os.environ.get('FOONLOGIC_ENGINE', 'janus')}, "
+          f"Python {platform.python_version()}, engine {engine}, "
           f"load average {os.getloadavg()[0]:.1f}; {date.today().isoformat()}")
     rows = []
     tmp = tempfile.mkdtemp(prefix="bench-similarity-")

@@ -5,7 +5,8 @@ what went wrong so that a caller can catch exactly that.
 
 Examples
 --------
->>> err = FoonSyntaxError("a.txt", 3, "S\\twhole", "a state line (S) must follow an object line (O)")
+>>> err = FoonSyntaxError("a.txt", 3, "S\\twhole",
+...                       "a state line (S) must follow an object line (O)")
 >>> str(err)
 'a.txt:3: a state line (S) must follow an object line (O)\\n    S\\twhole'
 >>> isinstance(err, FoonError)

@@ -121,7 +121,7 @@ class KnowledgeBase:
     """
 
     generalized_from: KnowledgeBase | None = None
-    """For a FOON-GEN (:func:`foonlogic.generalize.generalize`): the regular FOON it was made from."""
+    """For a FOON-GEN (:func:`~foonlogic.generalize.generalize`): the FOON it was made from."""
 
     def __init__(self, paths: Iterable[os.PathLike | str] = (), *, store: str | None = None,
                  engine: Engine | None = None):
@@ -244,7 +244,8 @@ class KnowledgeBase:
         >>> kb.load_file_report(EXAMPLES / "orange_juice_washing.txt").status
         'loaded'
         >>> kb.load_file_report(EXAMPLES / "orange_juice_washing.txt")  # doctest: +ELLIPSIS
-        FileLoad(path='.../orange_juice_washing.txt', status='unchanged', new_units=0, removed_units=0)
+        FileLoad(path='.../orange_juice_washing.txt', status='unchanged', new_units=0,
+                 removed_units=0)
         >>> kb.close()
         """
         reply = self.call("load_file", path=str(path))

@@ -9,7 +9,8 @@ Examples
 --------
 >>> orange = Node("orange", (State("whole"), State("in", "colander")))
 >>> orange.key(1), orange.key(2)
-('orange', ('orange', (State(label='whole', relative=None), State(label='in', relative='colander'))))
+('orange', ('orange', (State(label='whole', relative=None),
+                       State(label='in', relative='colander'))))
 >>> str(orange)
 'orange [whole, in [colander]]'
 >>> Node.from_json(orange.to_json()) == orange

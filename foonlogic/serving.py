@@ -27,7 +27,8 @@ Examples
 >>> bind_address("example.org")
 Traceback (most recent call last):
 ...
-foonlogic.serving.ServeError: not an IP address to listen on: 'example.org' (give e.g. 127.0.0.1, or 0.0.0.0 for every interface)
+foonlogic.serving.ServeError: not an IP address to listen on: 'example.org'
+(give e.g. 127.0.0.1, or 0.0.0.0 for every interface)
 """
 
 from __future__ import annotations

@@ -1,4 +1,7 @@
-"""The commands of chapter 6: similar, expand, generalize, experiment, retrieve --substitute/--generalize."""
+"""The commands of chapter 6.
+
+similar, expand, generalize, experiment, retrieve --substitute/--generalize.
+"""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""``stats --plot`` and ``expand --table … --plot``: the sizes per level drawn (issue 12, item 8)."""
+"""``stats --plot`` and ``expand --table … --plot``: sizes per level drawn (issue 12, item 8)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""kb/ as a SWI-Prolog pack: ``use_module(library(foonlogic))`` after pack_install or pack_attach."""
+"""kb/ as a SWI-Prolog pack: ``use_module(library(foonlogic))`` after pack_install/pack_attach."""
 
 from __future__ import annotations
 

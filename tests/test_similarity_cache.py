@@ -1,4 +1,4 @@
-"""The similarity disk cache and the fast WordNet scorer (foonlogic/similarity/cache.py, wordnet.py)."""
+"""The similarity disk cache and the fast WordNet scorer (``foonlogic/similarity/``)."""
 
 from __future__ import annotations
 

@@ -164,7 +164,8 @@ def cmd_frequency(args) -> int:
         rows = freq.rows
         width = max([len(str(r.node)) for r in rows] + [6])
         print(f"level {freq.level}: {freq.distinct} objects in {freq.total} units")
-        print(f"{'rank':>4}  {'object':<{width}}  {'units':>6}  {'input':>6}  {'output':>6}  {'share':>7}")
+        print(f"{'rank':>4}  {'object':<{width}}  {'units':>6}  "
+              f"{'input':>6}  {'output':>6}  {'share':>7}")
         for i, r in enumerate(rows, start=1):
             print(f"{i:>4}  {str(r.node):<{width}}  {r.count:>6}  {r.inputs:>6}  {r.outputs:>6}  "
                   f"{100 * r.share:>6.1f}%")

@@ -70,7 +70,7 @@ def report_error(exc: BaseException) -> None:
 
 
 def default_cache_dir() -> Path | None:
-    """The cache folder used without ``--cache``/``--no-cache``: ``$FOONLOGIC_CACHE_DIR`` or none."""
+    """The cache folder without ``--cache``/``--no-cache``: ``$FOONLOGIC_CACHE_DIR`` or none."""
     value = os.environ.get(CACHE_ENV, "").strip()
     return Path(value) if value else None
 
@@ -105,7 +105,7 @@ def foon_paths(values: Iterable[str] | None) -> list[Path]:
 
 
 def cache_file(cache_dir: Path, paths: Iterable[Path]) -> Path:
-    """The cache file in ``cache_dir`` for the list of FOON ``paths`` (made of their absolute paths)."""
+    """The cache file in ``cache_dir`` for the FOON ``paths`` (named from their absolute paths)."""
     key = "\n".join(str(Path(p).absolute()) for p in paths)
     return Path(cache_dir) / f"foon-{hashlib.sha1(key.encode()).hexdigest()[:16]}.cache"
 

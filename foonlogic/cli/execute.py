@@ -231,8 +231,8 @@ def print_steps(report: ExecutionReport, out=None) -> None:
         print(fmt.format(*r).rstrip(), file=out)
     for d in report.decisions:
         to = f" to the {d.to}" if d.to else ""
-        print(f"  step {d.step}: {d.performer} attempt {d.attempt} failed -> {d.action}{to} ({d.reason})",
-              file=out)
+        print(f"  step {d.step}: {d.performer} attempt {d.attempt} failed -> "
+              f"{d.action}{to} ({d.reason})", file=out)
     line = f"{report.status}"
     if report.reason:
         line += f": {report.reason}"
@@ -460,9 +460,10 @@ def cmd_run(args) -> int:
     if args.seed is None:
         args.seed = 0
     if not args.json:
-        print(f"main job: {len(kb.files(EXAMPLES)) + sum(len(kb.files(p)) for p in MAIN_JOB['foon'])} "
-              f"example FOON files, goal {goal}, robot profile {MAIN_JOB['robot']}, "
-              "human steps chosen automatically\n", file=sys.stderr if args.stdout else sys.stdout)
+        n_files = len(kb.files(EXAMPLES)) + sum(len(kb.files(p)) for p in MAIN_JOB["foon"])
+        print(f"main job: {n_files} example FOON files, goal {goal}, "
+              f"robot profile {MAIN_JOB['robot']}, human steps chosen automatically\n",
+              file=sys.stderr if args.stdout else sys.stdout)
     return _plan_and_execute(args, kb, goal, kitchen, robot=MAIN_JOB["robot"], human_steps="auto",
                              method="optimal", level=3, sources=[str(p) for p in paths])
 
@@ -544,7 +545,8 @@ def cmd_replay(args) -> int:
         print(f"no display here (DISPLAY and WAYLAND_DISPLAY are unset), so no viewer can open.\n"
               f"To look at {path}:\n"
               f"  - on a machine with a display:  rerun {_quote(str(path))}\n"
-              f"  - in a browser, served from here:  {' '.join(_quote(c) for c in viewer_command(path, True))}\n"
+              f"  - in a browser, served from here:  "
+              f"{' '.join(_quote(c) for c in viewer_command(path, True))}\n"
               f"  - as text:  foonlogic log summary {_quote(str(path))}")
         return 0
     try:

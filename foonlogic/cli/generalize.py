@@ -366,8 +366,8 @@ def cmd_expand(args) -> int:
                             "levels": {str(r.level): {"regular": r.to_json(), "expanded": e.to_json()}
                                        for r, e in zip(reg, exp, strict=True)}})
                 return 0
-            print(f"wrote {args.output}: {len(result.kb)} units ({result.new_units} new) at threshold "
-                  f"{result.threshold:g} ({result.source}), {result.seconds:.1f} s")
+            print(f"wrote {args.output}: {len(result.kb)} units ({result.new_units} new) "
+                  f"at threshold {result.threshold:g} ({result.source}), {result.seconds:.1f} s")
             _print_compare("expanded", reg, exp)
         finally:
             result.kb.close()

@@ -321,8 +321,9 @@ def cache_pairs(kb, source: SimilaritySource, labels: Iterable[str],
     pair) not cached before in this Prolog process, and sends the scores
     above 0 to ``kb/similarity.pl`` under ``source.name`` (``batch``
     scores per call: calls of about 2000 measured faster on both bridges
-    than one call of all 33 000 scores of the sample corpus); also installs the source's overrides.  The scores
-    come from the source's disk cache where it has them
+    than one call of all 33 000 scores of the sample corpus); also
+    installs the source's overrides.  The scores come from the source's
+    disk cache where it has them
     (:meth:`SimilaritySource.scores`).  Returns the number of pairs
     scored or read.  ``progress``, if given, is called with the number of
     pairs computed as scoring goes on.

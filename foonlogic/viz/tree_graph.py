@@ -22,7 +22,8 @@ Examples
 >>> [(n["id"], n["kind"]) for n in g["nodes"]]
 [('m1', 'motion'), ('o1', 'object'), ('o2', 'object'), ('o3', 'object')]
 >>> g["edges"]
-[{'source': 'o1', 'target': 'm1'}, {'source': 'o2', 'target': 'm1'}, {'source': 'm1', 'target': 'o3'}]
+[{'source': 'o1', 'target': 'm1'}, {'source': 'o2', 'target': 'm1'},
+ {'source': 'm1', 'target': 'o3'}]
 >>> print(tree_dot(tree).splitlines()[0])
 digraph "task tree" {
 """
