@@ -45,6 +45,7 @@ def _add_source_options(p) -> None:
 def source_from_args(args):
     """The similarity source an ``args`` namespace asks for (with its overrides and disk cache)."""
     ov = load_overrides(args.overrides) if getattr(args, "overrides", None) else None
+    cache: bool | str | None
     if getattr(args, "no_similarity_cache", False):
         cache = False
     else:

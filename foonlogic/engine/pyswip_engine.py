@@ -47,12 +47,13 @@ class PyswipEngine(Engine):
         Bindings vanish when the query closes, so ``read`` runs first.
         """
         query = self._Query(goal, module=module) if module is not None else self._Query(goal)
+        # pyswip makes both staticmethods by assignment, which mypy does not follow: [misc]
         try:
-            if not query.nextSolution():
+            if not query.nextSolution():  # type: ignore[misc]
                 return None
             return read() if read is not None else True
         finally:
-            query.closeQuery()
+            query.closeQuery()  # type: ignore[misc]
 
     def _run(self, functor, args) -> str:
         result = self._Variable()
