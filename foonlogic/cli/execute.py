@@ -437,7 +437,7 @@ def cmd_execute(args) -> int:
     _check_run_options(args)
     goal_file = read_goal_arg(args.goal)        # bad input fails before the FOON loads
     kitchen_file = read_kitchen_arg(args.kitchen)
-    kb = open_kb(args.foon, args.cache_dir)
+    kb = open_kb(args.foon, args.cache_dir, args.strict)
     goal = _one_goal(kb, goal_file, args.level)
     check_kitchen(args, kb, kitchen_file)
     kitchen = list(kitchen_file.items)

@@ -84,7 +84,7 @@ def cmd_explore(args) -> int:
         if not is_loopback(args.host):
             print(f"foonlogic: warning: listening on {args.host}: anyone who can reach this "
                   f"machine can use the explorer", file=sys.stderr)
-        kb = open_kb(args.foon, args.cache_dir)
+        kb = open_kb(args.foon, args.cache_dir, args.strict)
         explorer = Explorer(kb, kitchens=kitchens, robots=robots, logs=args.logs)
         app = create_app(explorer, local_only=is_loopback(args.host))
     except BaseException:
