@@ -86,7 +86,7 @@ class LoadWarning:
         return {"path": self.path, "line": self.line, "message": self.message}
 
     @classmethod
-    def from_json(cls, d: dict) -> "LoadWarning":
+    def from_json(cls, d: dict) -> LoadWarning:
         line = d.get("line")
         return cls(str(d["path"]), int(line) if line else None, str(d["message"]),
                    str(d.get("code", "")).startswith(("skipped(", "json(skipped(")))
