@@ -84,7 +84,8 @@ def _cases(tmp: Path):
 
 def main() -> None:
     print(f"### {date.today()}: {cpu_model()}, {os.cpu_count()} cores, {mem_total()}, "
-          f"load {' '.join(f'{x:.1f}' for x in load_average())}, {swipl_version()}, Python {platform.python_version()}")
+          f"load {' '.join(f'{x:.1f}' for x in load_average())}, {swipl_version()}, "
+          f"Python {platform.python_version()}")
     print()
     print("| input | size | CPU | wall | result |")
     print("|---|---|---|---|---|")

@@ -90,7 +90,7 @@ def add_strict_option(parser: argparse.ArgumentParser) -> None:
 
 
 def add_cache_options(parser: argparse.ArgumentParser) -> None:
-    """Add the loading options: ``--cache DIR``, ``--no-cache`` (``args.cache_dir``), ``--strict``."""
+    """The loading options: ``--cache DIR``, ``--no-cache`` (``args.cache_dir``), ``--strict``."""
     group = parser.add_mutually_exclusive_group()
     group.add_argument("--cache", metavar="DIR", type=Path, dest="cache_dir",
                        default=default_cache_dir(),
