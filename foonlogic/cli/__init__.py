@@ -27,6 +27,8 @@ COMMAND_MODULES = [
     "kb_commands",
     "retrieve",
     "execute",
+    "learn",
+    "schedule",
     "generalize",
     "analyze",
     "motion",
