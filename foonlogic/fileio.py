@@ -22,7 +22,7 @@ import os
 import tempfile
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Iterator
+from collections.abc import Iterator
 
 __all__ = ["atomic_output", "write_atomic"]
 

@@ -79,7 +79,8 @@ import math
 import os
 from bisect import bisect_right
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Callable, Iterable, Mapping, Sequence
+from typing import TYPE_CHECKING
+from collections.abc import Callable, Iterable, Mapping, Sequence
 
 from .model import Node, Step, TaskTree
 
@@ -263,7 +264,7 @@ def _duration_fn(durations, steps: Sequence[Step]) -> Callable[[int, str], float
     return lambda i, p: float(durations(i, steps[i], p))
 
 
-def plan_durations(kb: "KnowledgeBase", tree: TaskTree,
+def plan_durations(kb: KnowledgeBase, tree: TaskTree,
                    profiles: Mapping[str, str | None] | None = None, *,
                    default: float = DEFAULT_DURATION) -> Callable[[int, Step, str], float]:
     """Durations of ``tree``'s steps per performer, from profiles and the FOON's times.

@@ -50,7 +50,7 @@ import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Iterable, Sequence
+from collections.abc import Iterable, Sequence
 
 from .errors import FoonError, FoonPathError, FoonSyntaxError
 from .kb import EXAMPLES, KnowledgeBase  # noqa: F401 (EXAMPLES: doctest)

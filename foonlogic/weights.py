@@ -165,7 +165,7 @@ def unit_rate(kb: KnowledgeBase, unit: int, robot: str | None = None,
     return float(reply["rate"]), float(reply["human_rate"])
 
 
-def unit_durations(kb: KnowledgeBase, units: "list[int] | tuple[int, ...]",
+def unit_durations(kb: KnowledgeBase, units: list[int] | tuple[int, ...],
                    profile: str | None = None) -> list[float | None]:
     """How long the performer of ``profile`` takes for each unit, in seconds.
 
