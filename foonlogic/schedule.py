@@ -351,13 +351,14 @@ def _list_schedule(n, preds, succ, eligible, dur, tail):
     while ready:
         _, i = heapq.heappop(ready)
         est = max((end[p] for p in preds[i]), default=0.0)
-        best = None
+        best: tuple | None = None
         for rank, p in enumerate(eligible[i]):
             d = dur[i][p]
             s, k = lanes.fit(p, est, d)
             cand = (s + d, s, rank, p, k)
             if best is None or cand < best:
                 best = cand
+        assert best is not None                 # eligible[i] is never empty (see schedule)
         f, s, _, p, k = best
         lanes.put(p, k, s, f)
         start[i], end[i], who[i] = s, f, p

@@ -48,6 +48,7 @@ from __future__ import annotations
 import json
 import os
 import re
+import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 from collections.abc import Iterable, Sequence
@@ -215,7 +216,10 @@ def read_team(path: os.PathLike | str) -> Team:
                                   f"not valid JSON: {exc.msg}") from None
         rows = data.get("performers", data.get("performer")) if isinstance(data, dict) else data
     else:
-        import tomllib
+        if sys.version_info >= (3, 11):
+            import tomllib
+        else:                                   # Python 3.10: the same parser, as a package
+            import tomli as tomllib
         try:
             data = tomllib.loads(text)
         except tomllib.TOMLDecodeError as exc:

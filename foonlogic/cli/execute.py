@@ -21,8 +21,8 @@ from pathlib import Path
 from typing import Any
 
 from ..kb import EXAMPLES, KnowledgeBase
-from ..execution import (POLICIES, ExecutionReport, InteractionClosed, InteractiveHuman,
-                         ScriptedHuman, SimulatedRobot, execute, make_policy)
+from ..execution import (POLICIES, ExecutionReport, Executor, InteractionClosed,
+                         InteractiveHuman, ScriptedHuman, SimulatedRobot, execute, make_policy)
 from ..model import TaskTree
 from ..serving import (DEFAULT_BIND, DEFAULT_VIEWER_URL, ServeError, grpc_url, listen_port,
                        serve_command, serve_recording, start_web_viewer, stop_process,
@@ -316,7 +316,7 @@ def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict, team=None
     human = (InteractiveHuman(sys.stdin, out, rate=rate)
              if args.interactive else ScriptedHuman(rate, human_rng))
     handover = "human"
-    extra = None
+    extra: dict[str, Executor] | None = None
     if team is not None:
         # one executor per performer, each with its own generator spawned from the seed
         extra = {}

@@ -273,7 +273,7 @@ def _retrieve_team(args, kb, goals, is_list, kitchen) -> int:
 def _plan_team(args, kb, goals, is_list, kitchen) -> int:
     from ..team import Team
     team: Team = args.team_obj
-    outputs = []
+    outputs: list[tuple[Any, list | None, int | None]] = []
     for goal in goals:
         humans = [p for p in team.performers if p.kind == "human"]
         if len(humans) != 1:
@@ -283,22 +283,22 @@ def _plan_team(args, kb, goals, is_list, kitchen) -> int:
         cap = args.max_human_steps
         if args.team and humans[0].max_steps is not None:
             cap = humans[0].max_steps if cap is None else min(cap, humans[0].max_steps)
-        table = team_table(kb, goal, kitchen, team, level=args.level, timeout=args.timeout,
-                           max_m=cap)
-        found = [t for t in table if t.found]
+        rows = team_table(kb, goal, kitchen, team, level=args.level, timeout=args.timeout,
+                          max_m=cap)
+        found = [t for t in rows if t.found]
         if not found:
-            outputs.append((table[0], None, None))
+            outputs.append((rows[0], None, None))
             continue
         if args.human_steps == "auto":
-            m = choose_human_steps([t.tree for t in found], epsilon=args.epsilon,
+            k = choose_human_steps([t.tree for t in found], epsilon=args.epsilon,
                                    target=args.target, max_steps=cap)
         elif args.human_steps < len(found):
-            m = args.human_steps
+            k = args.human_steps
         else:
             raise CommandError(f"--human-steps {args.human_steps}: the table for "
                                f"{found[0].tree.goal} has {len(found)} rows (budgets 0 to "
                                f"{len(found) - 1})")
-        outputs.append((found[m], found, m))
+        outputs.append((found[k], found, k))
     if args.plot:
         plan, table, m = outputs[0]
         if table is None:

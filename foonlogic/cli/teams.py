@@ -11,6 +11,7 @@ single-robot code reads), ``args.robots`` all of them.
 from __future__ import annotations
 
 import argparse
+from typing import Any
 
 from ..retrieval import choose_human_steps
 from ..team import Performer, Team, TeamPlan, read_team, register_team, simple_team, team_retrieve
@@ -75,7 +76,7 @@ def team_table(kb, goal, kitchen, team: Team, *, level: int, timeout, max_m: int
     human = _human(team)
     if human is None:
         raise CommandError("a table over human budgets needs a team with exactly one human")
-    rows = []
+    rows: list[tuple[Any, list[dict]]] = []
     m = 0
     while True:
         t = Team(tuple(Performer(p.name, p.kind, p.profile, m) if p is human else p

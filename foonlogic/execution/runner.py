@@ -387,14 +387,13 @@ def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None =
     if not tree.found:
         missing = ", ".join(str(n) for n in tree.missing) or "nothing known"
         raise ExecutionError(f"there is no task tree for {tree.goal} to execute (missing: {missing})")
-    extra_executors = executors
-    executors: dict[str, Executor] = {
+    everyone: dict[str, Executor] = {
         "robot": robot if robot is not None else SimulatedRobot(),
         "human": human if human is not None else ScriptedHuman(),
     }
-    executors.update(extra_executors or {})
+    everyone.update(executors or {})
     for s in tree.steps:
-        if s.performer not in executors:
+        if s.performer not in everyone:
             raise ExecutionError(f"step {s.motion} (unit {s.unit}) is for {s.performer!r}, "
                                  "who has no executor")
     policy = policy if policy is not None else HandOverPolicy(1)
@@ -403,7 +402,7 @@ def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None =
         from ..viz.rerun import RunRecorder
         recorder = RunRecorder(recording, tree, clock=clock)
     state = Kitchen(kitchen, tree.level)
-    run = _Run(tree, state, executors, policy, recorder)
+    run = _Run(tree, state, everyone, policy, recorder)
     props = {"goal": str(tree.goal), "human_steps": tree.human_steps, "level": tree.level,
              "method": tree.method, "policy": policy.name, "retries": policy.retries,
              "planned_success": run.remaining()}
