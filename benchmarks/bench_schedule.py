@@ -66,7 +66,8 @@ def main() -> int:
                 speed = {p: 1.0 + 0.25 * j for j, p in enumerate(names)}
                 t0 = time.process_time()
                 s = schedule(tree, kitchen=kitchen,
-                             durations=lambda i, st, p: table[i] * speed[p],
+                             durations=lambda i, st, p, table=table, speed=speed:
+                                 table[i] * speed[p],
                              performers=names if mode == "free" else None)
                 times.append(time.process_time() - t0)
                 ratios.append(s.makespan / s.lower_bound)
@@ -83,7 +84,7 @@ def main() -> int:
         tree, kitchen = random_plan(rng, n, names, width=3)
         el = {i + 1: tuple(rng.sample(names, rng.randint(1, len(names)))) for i in range(n)}
         table = {(i, p): float(rng.randint(1, 9)) for i in range(n) for p in names}
-        d = lambda i, st, p: table[(i, p)]           # noqa: E731
+        d = lambda i, st, p, table=table: table[(i, p)]  # noqa: E731
         exact = schedule(tree, kitchen=kitchen, durations=d, performers=el)
         heur = schedule(tree, kitchen=kitchen, durations=d, performers=el, exact_max=0)
         same += heur.makespan <= exact.makespan + 1e-9

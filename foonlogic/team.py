@@ -171,7 +171,7 @@ class TeamPlan:
         out["team_method"] = self.method
         if not self.tree.found:
             out["reason"] = self.reason or self.tree.reason
-        for entry, step, rates in zip(out["units"], self.tree.steps, self.rates):
+        for entry, step, rates in zip(out["units"], self.tree.steps, self.rates, strict=True):
             entry["unit"] = step.unit
             entry["kind"] = self.team.performer(step.performer).kind
             entry["rates"] = dict(rates)

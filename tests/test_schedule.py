@@ -86,7 +86,7 @@ def brute_force_makespan(n, deps, eligible, dur) -> float:
         for orders in itertools.product(*(itertools.permutations(ts) for ts in by_perf.values())):
             edges = set(deps)
             for order in orders:
-                edges.update(zip(order, order[1:]))
+                edges.update(zip(order, order[1:], strict=False))
             # longest path (earliest starts) if acyclic, by repeated relaxation
             start = [0.0] * n
             for _ in range(n + 1):
@@ -164,7 +164,7 @@ def test_dependencies_are_objects_passing_and_the_hook_adds_rules():
     assert ruled.slots[1].start == pytest.approx(ruled.slots[0].end)
     assert (1, 2) in ruled.dependencies and ruled.makespan == 15.0
     with pytest.raises(ValueError, match="i < j"):
-        schedule(tree, kitchen=[a], rules=[lambda s, k, l: {(2, 0)}])
+        schedule(tree, kitchen=[a], rules=[lambda s, k, lv: {(2, 0)}])
 
 
 def test_bad_durations_and_empty_plans():

@@ -64,7 +64,7 @@ def best_assignment(units, rates, team: Team) -> float:
             if sum(1 for q in combo if q is p) > cap:
                 ok = False
         if ok:
-            best = max(best, math.prod(rates[u][q.name] for u, q in zip(units, combo)))
+            best = max(best, math.prod(rates[u][q.name] for u, q in zip(units, combo, strict=True)))
     return best
 
 
@@ -74,7 +74,7 @@ def check_plan(kb, plan, team, goal, kitchen, expected: float) -> None:
     assert plan.tree.success_probability == pytest.approx(expected, rel=1e-9, abs=1e-12)
     counts = {}
     p = 1.0
-    for step, rates in zip(plan.tree.steps, plan.rates):
+    for step, rates in zip(plan.tree.steps, plan.rates, strict=True):
         counts[step.performer] = counts.get(step.performer, 0) + 1
         assert step.success_rate == pytest.approx(rates[step.performer])
         p *= rates[step.performer]
@@ -112,7 +112,7 @@ def test_two_complementary_robots_each_step_to_the_better_one(weighted_kb, tmp_p
     assert plan.method == "best"
     assert {s.performer for s in plan.tree.steps} == {"A", "B"}
     product = 1.0
-    for step, rates in zip(plan.tree.steps, plan.rates):
+    for step, rates in zip(plan.tree.steps, plan.rates, strict=True):
         independent = _rates(kb, team, step.unit)
         assert rates == pytest.approx(independent)
         assert step.performer == max(independent, key=lambda n: (independent[n], n == "A"))
@@ -278,7 +278,7 @@ def test_team_optimum_equals_enumeration_on_random_foons(random_kb, problem):
     else:
         assert plan.found, plan
         assert frozenset(plan.tree.units) in trees
-        for step, r in zip(plan.tree.steps, plan.rates):
+        for step, r in zip(plan.tree.steps, plan.rates, strict=True):
             assert r == pytest.approx(rates[step.unit])
         check_plan(kb, plan, team, goal, kitchen, max(feasible))
 

@@ -321,7 +321,7 @@ def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict, team=None
         # one executor per performer, each with its own generator spawned from the seed
         extra = {}
         rngs = np.random.default_rng(seed).spawn(len(team.performers) + 2)[2:]
-        for p, rng in zip(team.performers, rngs):
+        for p, rng in zip(team.performers, rngs, strict=True):
             if p.kind == "robot":
                 extra[p.name] = SimulatedRobot(rng, performer=p.name)
             else:

@@ -133,7 +133,7 @@ def plan_team_text(plan: TeamPlan) -> str:
     if plan.rates:
         lines.append("  rates per step (* the performer chosen):")
         lines.append("  " + f"{'step':>6}  " + "  ".join(f"{n[:12]:>12}" for n in names))
-        for i, (step, rates) in enumerate(zip(plan.tree.steps, plan.rates), start=1):
+        for i, (step, rates) in enumerate(zip(plan.tree.steps, plan.rates, strict=True), start=1):
             cells = [f"{100 * rates.get(n, 0):>10.4g}%" + ("*" if n == step.performer else " ")
                      for n in names]
             lines.append("  " + f"{i:>6}  " + " ".join(cells))
