@@ -52,8 +52,8 @@ def main() -> int:
     print(f"{time.strftime('%Y-%m-%d')}, {platform.machine()} {cpu_model()}, {os.cpu_count()} "
           f"cores, Python {platform.python_version()}, load average "
           f"{' '.join(f'{x:.1f}' for x in load_average())}")
-    print("| performers | assignment | steps | median CPU time | max CPU time | makespan / lower bound "
-          "(median, max) | target |")
+    print("| performers | assignment | steps | median CPU time | max CPU time "
+          "| makespan / lower bound (median, max) | target |")
     print("|---|---|---|---|---|---|---|")
     for k in (2, 4, 8):
         names = [f"p{j}" for j in range(k)]

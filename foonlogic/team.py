@@ -286,7 +286,7 @@ def simple_team(robots: Sequence[str], human: str | None = None,
 
 
 def register_team(kb: KnowledgeBase, team: Team) -> list[dict]:
-    """Load each performer's profile into ``kb`` (as ``team:<name>``); the team as Prolog wants it."""
+    """Load each performer's profile into ``kb`` (``team:<name>``); the team as Prolog wants it."""
     from .weights import load_profile
 
     out = []

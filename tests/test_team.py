@@ -69,7 +69,7 @@ def best_assignment(units, rates, team: Team) -> float:
 
 
 def check_plan(kb, plan, team, goal, kitchen, expected: float) -> None:
-    """The plan is a tree, meets the limits, and its probability is its assignment's and ``expected``."""
+    """The plan is a tree within the limits, of its assignment's probability, ``expected``."""
     assert plan.found
     assert plan.tree.success_probability == pytest.approx(expected, rel=1e-9, abs=1e-12)
     counts = {}

@@ -96,7 +96,7 @@ def team_table(kb, goal, kitchen, team: Team, *, level: int, timeout, max_m: int
 
 
 def team_plan(kb, goal, kitchen, team: Team, args) -> tuple[TeamPlan, list[TeamPlan] | None]:
-    """The plan ``retrieve``/``execute``/``schedule`` use for a team (and the table, for ``auto``)."""
+    """The team plan of ``retrieve``/``execute``/``schedule`` (and, for ``auto``, the table)."""
     if getattr(args, "method", "optimal") not in ("optimal",):
         raise CommandError("a team plan is the optimum of tree and assignment: use --method optimal")
     if args.human_steps == "auto" and not args.team and _human(team) is not None:
