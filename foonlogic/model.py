@@ -268,7 +268,9 @@ class TaskTree:
     (objects lack) or ``"human_steps"`` (no tree has more than
     ``human_steps`` units).  ``substitutions`` lists the kitchen items a
     retrieval matcher used for objects the kitchen lacks, as
-    ``(needed, have, note)``.
+    ``(needed, have, note)``.  ``note`` says when the answer is partial:
+    the search for what the kitchen lacks was cut off by its share of the
+    time limit, and the sets given are what it had found by then.
     """
 
     goal: Node
@@ -282,6 +284,7 @@ class TaskTree:
     missing_alternatives: tuple[tuple[Node, ...], ...] = ()
     reason: str = ""
     substitutions: tuple[tuple[Node, Node, str], ...] = ()
+    note: str = ""
 
     @property
     def units(self) -> tuple[int, ...]:
@@ -289,19 +292,25 @@ class TaskTree:
         return tuple(s.unit for s in self.steps)
 
     def to_json(self) -> dict:
+        """The JSON form (docs/schemas/task_tree.json): ``steps`` in order, each with its ``unit``.
+
+        ``units`` is the same list without the unit ids, the name of this
+        release's predecessor, kept for one release (deprecated).
+        """
+        steps = [{"unit": s.unit, "motion": s.motion,
+                  "inputs": [n.to_json() for n in s.inputs],
+                  "outputs": [n.to_json() for n in s.outputs],
+                  "success_rate": s.success_rate,
+                  "performer": s.performer}
+                 for s in self.steps]
         return {
             "found": self.found,
             "goal": self.goal.to_json(),
-            "units": [
-                {"motion": s.motion,
-                 "inputs": [n.to_json() for n in s.inputs],
-                 "outputs": [n.to_json() for n in s.outputs],
-                 "success_rate": s.success_rate,
-                 "performer": s.performer}
-                for s in self.steps
-            ],
+            "steps": steps,
+            "units": [{k: v for k, v in step.items() if k != "unit"} for step in steps],
             "success_probability": self.success_probability,
             "human_steps": self.human_steps,
             "missing": [n.to_json() for n in self.missing],
+            **({"note": self.note} if self.note else {}),
         }
 

@@ -77,6 +77,7 @@ from __future__ import annotations
 import heapq
 import math
 import os
+from pathlib import Path
 from bisect import bisect_right
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
@@ -523,7 +524,8 @@ def schedule(tree: TaskTree | Sequence[Step], *, kitchen: Iterable[Node] = (),
 # -- the Gantt chart ----------------------------------------------------------------
 
 def plot_schedule(s: Schedule, path: os.PathLike | str, *, title: str = "") -> None:
-    """Draw ``s`` as a Gantt chart (PNG): one lane per performer, a bar per step.
+    """Draw ``s`` as a Gantt chart (the format of ``path``'s extension, as every ``--plot``;
+    ``-``: a PNG on standard output): one lane per performer, a bar per step.
 
     Each bar is labelled with the step's number and motion; the dashed
     line is the critical-path lower bound.  Written atomically.
@@ -537,7 +539,6 @@ def plot_schedule(s: Schedule, path: os.PathLike | str, *, title: str = "") -> N
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from .fileio import atomic_output
 
     lanes = list(s.performers)
     colours = plt.get_cmap("tab10")
@@ -567,7 +568,10 @@ def plot_schedule(s: Schedule, path: os.PathLike | str, *, title: str = "") -> N
                  + (", optimal" if s.optimal else "") + ")", fontsize=9)
     fig.tight_layout()
     try:
-        with atomic_output(path, suffix=".png") as tmp:
-            fig.savefig(tmp, format="png")
+        from .output import open_output
+
+        fmt = Path(str(path)).suffix.lower().lstrip(".") or "png"
+        with open_output(path, "wb") as f:
+            fig.savefig(f, format=fmt)
     finally:
         plt.close(fig)

@@ -171,10 +171,12 @@ class TeamPlan:
         out["team_method"] = self.method
         if not self.tree.found:
             out["reason"] = self.reason or self.tree.reason
-        for entry, step, rates in zip(out["units"], self.tree.steps, self.rates, strict=True):
-            entry["unit"] = step.unit
-            entry["kind"] = self.team.performer(step.performer).kind
-            entry["rates"] = dict(rates)
+        # each step (with its unit id) gets its performer's kind and every performer's rate;
+        # the deprecated "units" copy of the steps gets the same, as it always had them
+        for i, (step, rates) in enumerate(zip(self.tree.steps, self.rates)):
+            extra = {"kind": self.team.performer(step.performer).kind, "rates": dict(rates)}
+            out["steps"][i].update(extra)
+            out["units"][i].update(extra)
         return out
 
 

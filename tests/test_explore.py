@@ -157,9 +157,11 @@ def test_retrieve_has_the_shape_and_answer_of_the_cli(server, foons):
                     "--human-steps", "auto")
     assert set(cli) <= set(d)                               # the CLI's keys, and more
     assert d["success_probability"] == pytest.approx(cli["success_probability"])
-    assert [u["motion"] for u in d["units"]] == [u["motion"] for u in cli["units"]]
-    assert len(d["units"]) == 8 and d["human_steps"] == cli["human_steps"]
+    assert [u["motion"] for u in d["steps"]] == [u["motion"] for u in cli["steps"]]
+    assert len(d["steps"]) == 8 and d["human_steps"] == cli["human_steps"]
+    assert all(isinstance(s["unit"], int) for s in d["steps"])   # steps carry their unit id
     assert [r["human_steps"] for r in d["table"]] == list(range(len(d["table"])))
+    assert all(isinstance(r["steps"], list) for r in d["table"])  # rows are task trees
     assert d["table"][d["human_steps"]]["success_probability"] == pytest.approx(
         d["success_probability"])
 
@@ -178,14 +180,14 @@ def test_no_tree_says_what_is_missing(server):
                                                     "kitchen_name": "mashed_potato_kitchen"}))
     assert status == 200 and d["found"] is False
     assert d["explanation"].startswith("the robot would need: ")
-    assert d["missing_alternatives"] and d["units"] == []
+    assert d["missing_alternatives"] and d["steps"] == []
 
 
 def test_uploaded_kitchen_text(server):
     kitchen = (WEIGHTED / "tea_kitchen.json").read_text()
     status, d = _json(server.post("/api/retrieve", {"goal": TEA_GOAL, "kitchen": kitchen,
                                                     "robot": "nao"}))
-    assert status == 200 and d["found"] and len(d["units"]) == 8
+    assert status == 200 and d["found"] and len(d["steps"]) == 8
 
 
 MALFORMED = [
@@ -258,7 +260,7 @@ def test_recordings_are_listed_and_read_back(server):
     assert [r["name"] for r in d["recordings"]] == ["tea-run.rrd"]
     status, r = _json(server.get("/api/recordings/tea-run.rrd"))
     assert status == 200 and r["status"] == "done"
-    assert len(r["steps"]) == len(r["plan"]["units"]) == 8
+    assert len(r["steps"]) == len(r["plan"]["steps"]) == 8
 
 
 def test_busy_port_is_one_clear_error(server):
@@ -432,7 +434,7 @@ def test_exports(page, tmp_path):
     assert got["png"][:8] == b"\x89PNG\r\n\x1a\n"
     assert got["dot"].decode().count("shape=box") == 8
     tree = json.loads(got["json"])
-    assert tree["found"] and len(tree["units"]) == 8
+    assert tree["found"] and len(tree["steps"]) == 8
 
 
 @needs_chromium()

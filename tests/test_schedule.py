@@ -230,7 +230,7 @@ def test_cli_schedule_prints_json_and_plots(tmp_path, capsys):
     assert code == 0
     data = json.loads(capsys.readouterr().out)
     sched = data["schedule"]
-    assert len(sched["steps"]) == len(data["plan"]["units"]) == 8
+    assert len(sched["steps"]) == len(data["plan"]["steps"]) == 8
     assert sched["makespan"] < sched["sequential"]
     assert sched["critical_path"] <= sched["makespan"]
     assert {s["performer"] for s in sched["steps"]} == {"robot", "human"}
@@ -247,7 +247,9 @@ def test_cli_schedule_prints_json_and_plots(tmp_path, capsys):
 def test_plot_refuses_a_folder(tmp_path):
     a, b = Node("a"), Node("b")
     s = schedule(TaskTree(b, (Step(1, "cut", (a,), (b,), 1.0),)), kitchen=[a])
-    with pytest.raises(OSError):
+    from foonlogic.output import OutputError
+
+    with pytest.raises(OutputError, match="it is a folder"):    # the rules of foonlogic.output
         plot_schedule(s, tmp_path)
     plot_schedule(s, tmp_path / "x.png")
     assert (tmp_path / "x.png").stat().st_size > 0

@@ -36,15 +36,20 @@ from pathlib import Path
 from typing import Any
 from collections.abc import Iterable
 
-from ..errors import FoonSyntaxError
+from ..errors import FoonSyntaxError, QueryLimitError
 from ..kb import KnowledgeBase, default_kb_paths
 from ..objects_io import ObjectsFile
-from .progress import file_progress
+from .progress import LoadProgress
 
 __all__ = ["CommandError", "report_error", "add_foon_option", "add_cache_options",
-           "add_strict_option", "open_kb",
-           "print_json", "foon_paths", "default_cache_dir", "cache_file", "ready_cache_dir",
-           "load_cached", "check_kitchen", "GOAL_HELP", "CACHE_ENV", "MAX_WARNINGS"]
+           "add_strict_option", "open_kb", "print_json", "foon_paths", "add_foon_paths",
+           "given_paths", "default_cache_dir", "cache_file", "ready_cache_dir", "load_cached",
+           "load_files", "check_kitchen", "warn_deprecated", "add_deprecated_alias",
+           "GOAL_HELP", "CACHE_ENV", "MAX_WARNINGS", "DEFAULT_KB_HELP"]
+
+DEFAULT_KB_HELP = ("default: the bundled examples, every FOON file of kb/examples/ and "
+                   "kb/examples/weighted/ (the same knowledge base for every command)")
+"""How every ``--help`` states the default knowledge base."""
 
 GOAL_HELP = ("the object to make: a JSON or FOON-text file, the same inline, or a bare label "
              "such as 'fork'; a goal given by its label alone stands for the one FOON object "
@@ -70,8 +75,40 @@ def report_error(exc: BaseException) -> None:
         print(f"foonlogic: error: {exc.path}:{exc.line}: {exc.reason}", file=sys.stderr)
         if exc.text.strip():                # an empty file has no line to show
             print(f"    {exc.text}", file=sys.stderr)
+    elif isinstance(exc, QueryLimitError) and exc.limit == "time":
+        print(f"foonlogic: error: {exc}; give more time with --timeout SECONDS", file=sys.stderr)
     else:
         print(f"foonlogic: error: {exc}", file=sys.stderr)
+
+
+def warn_deprecated(old: str, new: str) -> None:
+    """Say on stderr that the spelling ``old`` still works in this release only; ``new`` replaces it."""
+    print(f"foonlogic: warning: {old} is deprecated and goes away in the next release; "
+          f"use {new}", file=sys.stderr)
+
+
+class _DeprecatedStore(argparse.Action):
+    """Stores like ``store`` (or ``store_const``) and warns that the option is deprecated."""
+
+    def __init__(self, option_strings, dest, replacement: str = "", const=None, nargs=None,
+                 **kwargs):
+        self.replacement = replacement
+        if const is not None:
+            nargs = 0
+        super().__init__(option_strings, dest, nargs=nargs, const=const, **kwargs)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        warn_deprecated(option_string, self.replacement)
+        setattr(namespace, self.dest, self.const if self.nargs == 0 else values)
+
+
+def add_deprecated_alias(parser, flag: str, dest: str, replacement: str, **kwargs) -> None:
+    """Keep the old option ``flag`` working into ``dest`` for one release, hidden from --help.
+
+    Giving it prints one warning naming ``replacement``.
+    """
+    parser.add_argument(flag, dest=dest, action=_DeprecatedStore, replacement=replacement,
+                        help=argparse.SUPPRESS, default=argparse.SUPPRESS, **kwargs)
 
 
 def default_cache_dir() -> Path | None:
@@ -102,17 +139,40 @@ def add_cache_options(parser: argparse.ArgumentParser) -> None:
     add_strict_option(parser)
 
 
+def add_foon_paths(parser: argparse.ArgumentParser, *, required: bool = False) -> None:
+    """Add FOON paths both as ``PATH...`` arguments and as ``--foon PATH...``, and the cache options.
+
+    For commands whose only input is FOON files (stats, merge, prolog,
+    expand, generalize, experiment): the paths may be given positionally,
+    and ``--foon`` works too, as on every command that reads FOON files.
+    :func:`given_paths` joins the two.
+    """
+    parser.add_argument("paths", nargs="*", metavar="PATH",
+                        help="FOON files or folders (text or the JSON unit list; a folder means "
+                             "its *.txt and *.json FOON files); "
+                             + ("at least one" if required else DEFAULT_KB_HELP))
+    parser.add_argument("--foon", nargs="+", metavar="PATH", default=None,
+                        help="more FOON files or folders, the same as PATH arguments (every "
+                             "command that reads FOON files takes --foon; default: none more)")
+    add_cache_options(parser)
+
+
+def given_paths(args: argparse.Namespace) -> list[str] | None:
+    """The FOON paths of ``args``: its PATH arguments, then its ``--foon`` ones; None if neither."""
+    paths = list(getattr(args, "paths", None) or []) + list(getattr(args, "foon", None) or [])
+    return paths or None
+
+
 def add_foon_option(parser: argparse.ArgumentParser) -> None:
-    """Add ``--foon PATH...`` (default: the embedded example FOONs) and the cache options."""
+    """Add ``--foon PATH...`` (default: the default knowledge base) and the cache options."""
     parser.add_argument("--foon", nargs="+", metavar="PATH", default=None,
                         help="FOON files or folders (text or the JSON unit list; a folder means "
-                             "its *.txt and *.json FOON files); default: the embedded examples "
-                             "in kb/examples/")
+                             "its *.txt and *.json FOON files); " + DEFAULT_KB_HELP)
     add_cache_options(parser)
 
 
 def foon_paths(values: Iterable[str] | None) -> list[Path]:
-    """The FOON paths a command works on (the embedded examples by default)."""
+    """The FOON paths a command works on (the default knowledge base: :data:`DEFAULT_KB_HELP`)."""
     return [Path(v) for v in values] if values else default_kb_paths()
 
 
@@ -149,7 +209,7 @@ def load_cached(kb: KnowledgeBase, paths: list[Path], cache_dir: Path,
 
 def open_kb(paths: Iterable[str] | None, cache_dir: Path | None = None,
             strict: bool = False) -> KnowledgeBase:
-    """A knowledge base loaded from ``paths`` (or the embedded examples).
+    """A knowledge base loaded from ``paths`` (or the default knowledge base, every bundled example).
 
     ``cache_dir`` is the compiled cache folder (``args.cache_dir``);
     ``None`` reads the text.  ``strict`` is ``args.strict``.
@@ -159,9 +219,15 @@ def open_kb(paths: Iterable[str] | None, cache_dir: Path | None = None,
     if cache_dir is not None:
         load_cached(kb, found, cache_dir, strict)
     else:
-        files = [Path(f) for p in found for f in kb.files(p, strict=strict)]
-        kb.load_many(files, progress=file_progress(len(files)), strict=strict)
+        load_files(kb, [Path(f) for p in paths for f in kb.files(p, strict=strict)], strict=strict)
     return kb
+
+
+def load_files(kb: KnowledgeBase, files: list[Path], keep_going: bool = False,
+               strict: bool = False):
+    """``kb.load_many(files)`` with the loading bar (bytes read; see :mod:`.progress`)."""
+    with LoadProgress(files) as bar:
+        return kb.load_many(files, keep_going=keep_going, progress=bar.step, strict=strict)
 
 
 def print_json(value: Any) -> None:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import argparse
 import json
 import os
 import shutil
@@ -12,10 +13,10 @@ from ..engine.base import ensure_swipl_on_path, kb_dir
 from ..errors import FoonError
 from ..kb import KnowledgeBase, LoadReport
 from ..output import is_stdout
-from .common import (CommandError, add_cache_options, add_strict_option, foon_paths, load_cached,
-                     print_json)
+from .common import (DEFAULT_KB_HELP, CommandError, add_foon_paths, add_strict_option, foon_paths,
+                     given_paths, load_cached, load_files, print_json, warn_deprecated)
 from .argtypes import output_file, plot_file
-from .progress import file_progress
+from .progress import busy
 
 __all__ = ["register"]
 
@@ -29,8 +30,7 @@ def register(sub) -> None:
                     "object nodes, motion nodes, total nodes and functional units. Units without "
                     "a motion line or without outputs are skipped with a warning on stderr "
                     "(foonlogic: warning: FILE:LINE: ...) unless --strict.")
-    p.add_argument("paths", nargs="*", metavar="PATH",
-                   help="FOON files or folders (default: the embedded examples)")
+    add_foon_paths(p)
     p.add_argument("--json", action="store_true",
                    help="print the figures as JSON, with \"warnings\": [{\"path\", \"line\", "
                         "\"message\"}]")
@@ -39,30 +39,38 @@ def register(sub) -> None:
                         "file:line: reason (and in the JSON with --json); exit status 1 if any "
                         "failed")
     p.add_argument("--plot", metavar="OUT.png", default=None, type=plot_file,
-                   help="also draw object, motion and total nodes per level as a bar chart "
-                        "(.png or .svg; default: no plot)")
-    add_cache_options(p)
+                   help="also draw object, motion and total nodes per level as a bar chart (the "
+                        "format is the extension: .png, .svg, .pdf, .jpg, ...; default: no plot)")
     p.set_defaults(func=cmd_stats)
 
     p = sub.add_parser(
         "merge", help="merge FOON files into one universal FOON file",
         description="Merge FOON files and folders into a universal FOON (duplicate units removed, "
-                    "provenance kept) and write it in the id dialect, or, for -o OUT.json, as "
-                    "the JSON unit list of FOON course tools. A regular output file is "
-                    "replaced atomically, keeping its mode and owner: a failed or interrupted "
-                    "run leaves no partial file and no temporary file.")
-    p.add_argument("paths", nargs="+", metavar="PATH", help="FOON files or folders")
-    p.add_argument("-o", "--output", required=True, metavar="OUT.txt", type=output_file,
-                   help="the file to write: FOON text, or for a name ending in .json the JSON "
-                        "unit list ([{\"input_nodes\", \"motion_node\", \"output_nodes\"}]); "
-                        "'-': standard output; a symbolic link's target is replaced, a device "
-                        "or FIFO written directly; see docs/outputs.md")
-    p.add_argument("--json", metavar="OUT.json", default=None, type=output_file,
-                   help="also write the JSON export (schema: docs/formats.md; '-': standard "
-                        "output)")
+                    "provenance kept) and write it: -o picks the format by the extension (the "
+                    "id dialect, or for OUT.json the JSON unit list of FOON course tools, which "
+                    "reads back as a FOON); --export OUT.json writes the JSON export of "
+                    "docs/formats.md. A regular output file is replaced atomically, keeping its "
+                    "mode and owner: a failed or interrupted run leaves no partial file and no "
+                    "temporary file.")
+    add_foon_paths(p, required=True)
+    p.add_argument("-o", "--output", action="append", metavar="OUT", type=output_file,
+                   default=[],
+                   help="a file to write, its format from its extension: a name ending in .json "
+                        "the JSON unit list ([{\"input_nodes\", \"motion_node\", "
+                        "\"output_nodes\"}], a FOON that loads again), any other name the FOON "
+                        "text in the id dialect; '-': the text on standard output; a symbolic "
+                        "link's target is replaced, a device or FIFO written directly (see "
+                        "docs/outputs.md); give -o more than once for several")
+    p.add_argument("--export", action="append", metavar="OUT.json", type=output_file,
+                   default=[],
+                   help="write the JSON export (every node, unit and provenance; schema: "
+                        "docs/formats.md); '-': standard output (default: none)")
+    p.add_argument("--json", nargs="?", action=_MergeJson, default=False, metavar="",
+                   help="print what was written as JSON (docs/schemas/merge.json); the old "
+                        "--json OUT.json still writes the export, with a warning (use "
+                        "--export OUT.json)")
     p.add_argument("--keep-going", action="store_true",
                    help="skip bad files (each is reported) instead of stopping at the first")
-    add_cache_options(p)
     p.set_defaults(func=cmd_merge)
 
     p = sub.add_parser(
@@ -71,7 +79,10 @@ def register(sub) -> None:
                     "in the default store. Arguments after -- go to swipl, so "
                     "`foonlogic prolog kb/examples -- -g \"foon_stats(3,S),print(S)\" -t halt` "
                     "runs non-interactively.")
-    p.add_argument("paths", nargs="*", metavar="PATH", help="FOON files or folders to load")
+    p.add_argument("paths", nargs="*", metavar="PATH",
+                   help="FOON files or folders to load; " + DEFAULT_KB_HELP)
+    p.add_argument("--foon", nargs="+", metavar="PATH", default=None,
+                   help="more FOON files or folders, the same as PATH arguments")
     add_strict_option(p)
     p.epilog = "Everything after -- is passed to swipl unchanged."
     p.set_defaults(func=cmd_prolog)
@@ -91,8 +102,7 @@ def _load(paths, keep_going: bool, cache_dir: Path | None = None,
         files.extend(kb.files(path, strict=strict) if keep_going is False
                      else _files_or_report(kb, path, strict))
         entry_warnings.extend(kb.warnings()[seen:])
-    report = kb.load_many([Path(f) for f in files], keep_going=keep_going,
-                          progress=file_progress(len(files)), strict=strict)
+    report = load_files(kb, [Path(f) for f in files], keep_going=keep_going, strict=strict)
     report.warnings[:0] = entry_warnings
     return kb, report
 
@@ -150,10 +160,10 @@ def _skipped_line(report: LoadReport) -> str | None:
 
 
 def cmd_stats(args) -> int:
-    kb, report = _load(args.paths, args.keep_going, args.cache_dir, args.strict)
-    levels: dict[int | str, dict] = {str(level): kb.stats(level).to_json() for level in (1, 2, 3)}
-    errors = [{"path": f.path, "line": f.line, "message": str(getattr(f.error, "reason", f.error))}
-              for f in report.failures]
+    kb, report = _load(given_paths(args), args.keep_going, args.cache_dir, args.strict)
+    with busy("counting nodes and units per level"):
+        levels = {str(level): kb.stats(level).to_json() for level in (1, 2, 3)}
+    errors = _errors(report)
     if args.json:
         print_json({"files": len(report.files), "unchanged": report.unchanged,
                     "levels": levels, "errors": errors,
@@ -182,21 +192,84 @@ def cmd_stats(args) -> int:
     return 1 if errors else 0
 
 
+class _MergeJson(argparse.Action):
+    """``merge --json`` is a switch; the old ``--json OUT.json`` still writes the export (warned).
+
+    A value that does not end in ``.json`` and exists is a FOON path the
+    switch was followed by (``merge --json kb/examples -o u.txt``).
+    """
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        if values is None:
+            namespace.json = True
+        elif values.lower().endswith(".json") or not os.path.exists(values):
+            warn_deprecated("merge --json OUT.json", "--export OUT.json (--json alone prints JSON)")
+            try:
+                path = output_file(values)
+            except argparse.ArgumentTypeError as exc:
+                raise argparse.ArgumentError(self, str(exc)) from None
+            namespace.export = [*(getattr(namespace, "export", None) or []), path]
+        else:
+            namespace.json = True
+            namespace.json_path_before = values
+
+
+def _merge_outputs(args) -> list[tuple[Path, str]]:
+    """The files ``merge`` writes, each with its format.
+
+    ``foon`` (the id dialect) or ``units`` (the JSON unit list, a name
+    ending in ``.json``) for each ``-o``, by its extension; ``export`` (the
+    JSON export of docs/formats.md) for each ``--export``.
+    """
+    if getattr(args, "json_path_before", None):
+        args.paths = [args.json_path_before, *args.paths]
+    if not given_paths(args):
+        raise CommandError("merge needs at least one FOON file or folder")
+    written = [(Path(o), "units" if str(o).lower().endswith(".json") else "foon")
+               for o in args.output] + [(Path(o), "export") for o in args.export]
+    if not written:
+        raise CommandError("merge needs -o OUT (or --export OUT.json): where to write")
+    stdout = [p for p, _ in written if is_stdout(p)]
+    if len(stdout) > 1:
+        raise CommandError("two outputs name standard output; give one")
+    if stdout and args.json is True:
+        raise CommandError("- and --json both write to standard output; give one")
+    seen = [str(p.resolve()) for p, _ in written if not is_stdout(p)]
+    if len(set(seen)) != len(seen):
+        raise CommandError("-o/--export name the same file twice")
+    return written
+
+
 def cmd_merge(args) -> int:
-    kb, report = _load(args.paths, args.keep_going, args.cache_dir, args.strict)
+    outputs = _merge_outputs(args)
+    kb, report = _load(given_paths(args), args.keep_going, args.cache_dir, args.strict)
     _report_failures(report)
     if report.failures and not args.keep_going:
         return 1
-    kb.write(args.output)
-    if args.json:
-        kb.write_json(args.json)
+    for path, kind in outputs:
+        with busy(f"writing {path}"):
+            (kb.write_json if kind == "export" else kb.write)(path)
     s = kb.stats(3)
-    where = "standard output" if is_stdout(args.output) else args.output
-    print(f"wrote {where}: {s.units} units from {len(report.files)} file(s)")
-    skipped = _skipped_line(report)
-    if skipped:
-        print(skipped)
+    if args.json:
+        print_json({"outputs": [{"path": str(p), "format": kind} for p, kind in outputs],
+                    "units": s.units, "files": len(report.files),
+                    "errors": _errors(report),
+                    "warnings": [w.to_json() for w in report.warnings],
+                    "skipped_units": report.skipped_units})
+    else:
+        for path, kind in outputs:
+            where = "standard output" if is_stdout(path) else path
+            what = {"export": "the JSON export of ", "units": "the JSON unit list of "}.get(kind, "")
+            print(f"wrote {where}: {what}{s.units} units from {len(report.files)} file(s)")
+        skipped = _skipped_line(report)
+        if skipped:
+            print(skipped)
     return 1 if report.failures else 0
+
+
+def _errors(report: LoadReport) -> list[dict]:
+    return [{"path": f.path, "line": f.line, "message": str(getattr(f.error, "reason", f.error))}
+            for f in report.failures]
 
 
 def cmd_prolog(args) -> int:
@@ -204,7 +277,7 @@ def cmd_prolog(args) -> int:
     swipl = shutil.which("swipl")
     assert swipl is not None                # or ensure_swipl_on_path raised
     extra = list(getattr(args, "passthrough", []))
-    paths = [str(Path(p).absolute()) for p in args.paths]
+    paths = [str(Path(p).absolute()) for p in foon_paths(given_paths(args))]
     for p in paths:
         if not os.path.exists(p):
             raise CommandError(f"no such file or folder: {p}")

@@ -21,7 +21,7 @@ from ..output import open_output
 from ..retrieval import (choose_human_steps, describe_missing, plan_text, retrieve,
                          success_table, task_trees)
 from ..weights import load_profile
-from .argtypes import human_steps, output_file, positive_number, unit_interval
+from .argtypes import human_steps, output_file, plot_file, positive_number, unit_interval
 from .common import (GOAL_HELP, CommandError, add_foon_option, check_kitchen, open_kb,
                      print_json)
 from .teams import RobotAction, add_team_options, plan_team_text, team_from_args, team_plan, team_table
@@ -116,8 +116,9 @@ def register(sub) -> None:
                    help="a row for every M for which some tree has more than M steps (by "
                         "default the rows stop at the length of the best tree without help, "
                         "minus one; the last rows of a full table can take long)")
-    p.add_argument("--plot", metavar="OUT.png", default=None, type=output_file,
-                   help="also draw the table as a bar chart (PNG), the chosen M in red")
+    p.add_argument("--plot", metavar="OUT.png", default=None, type=plot_file,
+                   help="also draw the table as a bar chart, the chosen M in red (the format is "
+                        "the extension: .png, .svg, .pdf, .jpg, ...)")
     p.set_defaults(func=cmd_plan)
 
 
@@ -179,11 +180,14 @@ def _load(args):
     human = load_profile(kb, args.human, name="human") if args.human else None
     goals = resolve_goals(kb, goal_file, level=args.level)  # unknown goals fail before output
     args.unmatched_kitchen = check_kitchen(args, kb, kitchen_file)
-    return kb, goals, goal_file.is_list, list(kitchen_file.items), robot, human
+    # matched, passed over and made into a graph once for every goal
+    kitchen = kb.kitchen(list(kitchen_file.items), level=args.level, robot=robot, human=human,
+                         timeout=getattr(args, "timeout", None) or 10)
+    return kb, goals, goal_file.is_list, kitchen, robot, human
 
 
 def _progress(n: int, desc: str):
-    return progress_bar(n, desc, "goal") if n >= 5 else None
+    return progress_bar(n, desc, "goal")
 
 
 def cmd_retrieve(args) -> int:
@@ -224,10 +228,9 @@ def cmd_retrieve(args) -> int:
     if drawings and len(goals) != 1:
         raise CommandError("--dot/--svg/--png draw one task tree: give one goal")
     if args.json:
-        extra = {"unmatched_kitchen": args.unmatched_kitchen}
-        out = [[{**t.to_json(), **extra} for t in r] if isinstance(r, list)
-               else {**r.to_json(), **extra} for r in results]
-        print_json(out if is_list else out[0])
+        out = [_all_json(goal, r, args.limit) if isinstance(r, list) else r.to_json()
+               for goal, r in zip(goals, results)]
+        print_json(goals_json(out, is_list, args.unmatched_kitchen))
     else:
         _text_out(drawings, _print_results, results, args)
     _draw(drawings, results)
@@ -264,7 +267,7 @@ def _retrieve_team(args, kb, goals, is_list, kitchen) -> int:
     plans = [team_plan(kb, goal, kitchen, args.team_obj, args)[0] for goal in goals]
     if args.json:
         out = [p.to_json() for p in plans]
-        print_json(out if is_list else out[0])
+        print_json(goals_json(out, is_list, getattr(args, "unmatched_kitchen", None)))
     else:
         print("\n\n".join(plan_team_text(p) for p in plans))
     return 0 if all(p.found for p in plans) else EXIT_NO_TREE
@@ -307,12 +310,11 @@ def _plan_team(args, kb, goals, is_list, kitchen) -> int:
         plot_success_table([t.tree for t in table], m, args.plot, title=str(plan.tree.goal))
     if args.json:
         out = [{"goal": plan.tree.goal.to_json(),
+                "found": plan.found,
                 "table": None if table is None else [
-                    {"human_steps": i, "success_probability": t.tree.success_probability,
-                     "steps": len(t.tree.steps), "units": list(t.tree.units)}
-                    for i, t in enumerate(table)],
+                    {**t.to_json(), "human_steps": i} for i, t in enumerate(table)],
                 "chosen": m, "plan": plan.to_json()} for plan, table, m in outputs]
-        print_json(out if is_list else out[0])
+        print_json(goals_json(out, is_list, getattr(args, "unmatched_kitchen", None)))
     else:
         for i, (plan, table, m) in enumerate(outputs):
             if i:
@@ -330,6 +332,31 @@ def _plan_team(args, kb, goals, is_list, kitchen) -> int:
     return 0 if all(p.found for p, _, _ in outputs) else EXIT_NO_TREE
 
 
+def goals_json(answers: list[dict], is_list: bool,
+               unmatched_kitchen: list[dict] | None = None) -> dict:
+    """The top level of ``retrieve``/``plan --json``: one goal's object, or ``{"goals": [...]}``.
+
+    Always an object (docs/cli.md): a goal file holding a list gives one
+    entry per goal under ``"goals"``, in order.  ``unmatched_kitchen`` (the
+    kitchen items that match no FOON object, :func:`.common.check_kitchen`)
+    is said once, at the top level, as it is about the one kitchen of all
+    the goals.
+    """
+    out = {"goals": answers} if is_list else dict(answers[0])
+    if unmatched_kitchen is not None:
+        out["unmatched_kitchen"] = unmatched_kitchen
+    return out
+
+
+def _all_json(goal, trees: list, limit: int) -> dict:
+    """``retrieve --method all --json`` for one goal: every tree under ``"trees"``."""
+    found = bool(trees) and trees[0].found
+    return {"goal": trees[0].goal.to_json() if trees else goal.to_json(), "found": found,
+            "trees": [t.to_json() for t in trees] if found else [],
+            "missing": [] if found else [n.to_json() for n in trees[0].missing],
+            "limit": limit, "truncated": found and len(trees) >= limit}
+
+
 def _found(r) -> bool:
     return all(t.found for t in r) if isinstance(r, list) else r.found
 
@@ -345,28 +372,32 @@ def cmd_plan(args) -> int:
         return _plan_team(args, kb, goals, is_list, kitchen)
     outputs: list[tuple[Any, list[TaskTree], int | None, TaskTree]] = []
     found = True
-    for goal in goals:
-        table = success_table(kb, goal, kitchen, level=args.level, robot=robot, human=human,
-                              timeout=args.timeout,
-                              max_human_steps=("best" if args.all_rows is False
-                                               and args.max_human_steps is None
-                                               else args.max_human_steps))
-        if not table:
-            tree = retrieve(kb, goal, kitchen, level=args.level, robot=robot, human=human,
-                            timeout=args.timeout)
-            outputs.append((goal, table, None, tree))
-            found = False
-            continue
-        if args.human_steps == "auto":
-            m = choose_human_steps(table, epsilon=args.epsilon, target=args.target,
-                                   max_steps=args.max_human_steps)
-        elif args.human_steps < len(table):
-            m = args.human_steps
-        else:
-            raise CommandError(f"--human-steps {args.human_steps}: every task tree for "
-                               f"{table[0].goal} has at most {len(table)} steps, and the human "
-                               f"can take at most N-1 of N")
-        outputs.append((goal, table, m, table[m]))
+    bar = _progress(len(goals), "planning (a search per number of human steps)")
+    with bar:
+        for goal in goals:
+            table = success_table(kb, goal, kitchen, level=args.level, robot=robot, human=human,
+                                  timeout=args.timeout,
+                                  max_human_steps=("best" if args.all_rows is False
+                                                   and args.max_human_steps is None
+                                                   else args.max_human_steps))
+            if not table:
+                tree = retrieve(kb, goal, kitchen, level=args.level, robot=robot, human=human,
+                                timeout=args.timeout)
+                outputs.append((goal, table, None, tree))
+                found = False
+                bar.update(1)
+                continue
+            if args.human_steps == "auto":
+                m = choose_human_steps(table, epsilon=args.epsilon, target=args.target,
+                                       max_steps=args.max_human_steps)
+            elif args.human_steps < len(table):
+                m = args.human_steps
+            else:
+                raise CommandError(f"--human-steps {args.human_steps}: every task tree for "
+                                   f"{table[0].goal} has at most {len(table)} steps, and the human "
+                                   f"can take at most N-1 of N")
+            outputs.append((goal, table, m, table[m]))
+            bar.update(1)
     if args.plot:
         goal, table, chosen, tree = outputs[0]
         if not table:
@@ -375,14 +406,11 @@ def cmd_plan(args) -> int:
         assert chosen is not None               # a table has its chosen number of human steps
         plot_success_table(table, chosen, args.plot, title=f"{tree.goal}")
     if args.json:
-        out = [{"goal": tree.goal.to_json(),
-                "table": [{"human_steps": t.human_steps, "success_probability":
-                           t.success_probability, "steps": len(t.steps),
-                           "units": list(t.units)} for t in table],
-                "chosen": m, "plan": tree.to_json(),
-                "unmatched_kitchen": args.unmatched_kitchen}
+        out = [{"goal": tree.goal.to_json(), "found": tree.found,
+                "table": [t.to_json() for t in table],
+                "chosen": m, "plan": tree.to_json()}
                for goal, table, m, tree in outputs]
-        print_json(out if is_list else out[0])
+        print_json(goals_json(out, is_list, args.unmatched_kitchen))
     else:
         _text_out(drawings, _print_plans, outputs, args)
     _draw(drawings, [tree for _, _, _, tree in outputs])
@@ -418,7 +446,7 @@ def _pct(p: float) -> str:
 
 
 def plot_success_table(table, chosen: int | None, path: str | Path, title: str = "") -> Path:
-    """Draw a success table as a bar chart (Fig. 7.5) and save it as PNG.
+    """Draw a success table as a bar chart (Fig. 7.5) and save it (the format is the extension).
 
     One bar per number of human steps ``M``, its height the best success
     probability in percent, labelled with its value; the chosen ``M`` is
@@ -452,7 +480,7 @@ def plot_success_table(table, chosen: int | None, path: str | Path, title: str =
     out = Path(path)
     try:
         with open_output(out, "wb") as f:
-            fig.savefig(f, format="png")
+            fig.savefig(f, format=out.suffix.lower().lstrip(".") or "png")  # the extension
     except OSError as exc:
         raise CommandError(f"cannot write {out}: {exc.strerror or exc}") from None
     finally:

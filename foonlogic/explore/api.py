@@ -392,25 +392,24 @@ def _tree_and_table(ex: Explorer, goal, kitchen, method, level, robot, m, timeou
 def tree_json(tree, table) -> dict:
     """A task tree for the API: ``retrieve --json``'s shape and more.
 
-    Each of ``units`` also has ``unit`` (its id), ``robot_rate`` and
-    ``human_rate``; the tree has ``method``, ``level``, ``reason``,
+    Each of ``steps`` (which carry their ``unit`` id, as everywhere) also
+    has ``robot_rate`` and ``human_rate``; the tree has ``method``, ``level``, ``reason``,
     ``missing_alternatives``, ``explanation`` (why nothing was found, in
     words), ``text`` (the plan as the command line prints it), ``graph``
     (:func:`foonlogic.viz.tree_graph.tree_graph`) and ``table`` (as
-    ``plan --json`` gives it: one row per number of human steps).
+    ``plan --json`` gives it: one task tree per number of human steps).
     """
     from ..viz.tree_graph import tree_graph
 
     out = tree.to_json()
-    for d, s in zip(out["units"], tree.steps, strict=True):
-        d.update(unit=s.unit, robot_rate=s.robot_rate, human_rate=s.human_rate)
+    for d, s in zip(out["steps"], tree.steps):
+        d.update(robot_rate=s.robot_rate, human_rate=s.human_rate)
     out.update(method=tree.method, level=tree.level, reason=tree.reason,
                missing_alternatives=[[n.to_json() for n in alt]
                                      for alt in tree.missing_alternatives],
                explanation=describe_missing(tree), text=plan_text(tree),
                graph=tree_graph(tree) if tree.found else {"nodes": [], "edges": []},
-               table=[{"human_steps": t.human_steps, "success_probability": t.success_probability,
-                       "steps": len(t.steps), "units": list(t.units)} for t in table])
+               table=[t.to_json() for t in table])
     return out
 
 

@@ -231,5 +231,5 @@ def plot_embedding(embedding: Embedding, path: str | Path, *, title: str | None 
     _place_labels(fig, ax, notes, xy)
     path = Path(path)
     with open_output(path, "wb") as f:
-        fig.savefig(f, format="png")
+        fig.savefig(f, format=path.suffix.lower().lstrip(".") or "png")  # the format is the extension
     return path

@@ -1,8 +1,9 @@
 """Plots of a FOON's size per hierarchy level: ``stats --plot`` and ``expand --table … --plot``.
 
-Both draw with matplotlib (the Agg backend: no display needed) into PNG
-or SVG by the file's suffix, written atomically through
-:func:`foonlogic.viz.tree_graph.write_atomically`.
+Both draw with matplotlib (the Agg backend: no display needed) in the
+format the file's extension names (:data:`PLOT_FORMATS`, the rule of every
+``--plot``; ``-`` is a PNG on standard output), written through
+:func:`foonlogic.output.open_output`.
 """
 
 from __future__ import annotations
@@ -12,12 +13,12 @@ import os
 from pathlib import Path
 from collections.abc import Iterable, Mapping
 
-from .tree_graph import write_atomically
+from ..output import is_stdout, open_output
 
 __all__ = ["plot_level_stats", "plot_expansion_table", "PLOT_FORMATS", "plot_format"]
 
-PLOT_FORMATS = ("png", "svg")
-"""The file formats of the plots, chosen by the file's suffix."""
+PLOT_FORMATS = ("png", "svg", "pdf", "jpg", "jpeg", "tif", "tiff", "webp", "eps", "ps")
+"""The picture formats every ``--plot`` writes, named by the file's extension."""
 
 _SERIES = (("object_nodes", "object nodes", "#9be15d"),
            ("motion_nodes", "motion nodes (one per unit)", "#d62728"),
@@ -25,16 +26,20 @@ _SERIES = (("object_nodes", "object nodes", "#9be15d"),
 
 
 def plot_format(path: os.PathLike | str) -> str:
-    """``"png"`` or ``"svg"`` from the file's suffix.
+    """The format of a plot from the file's extension (``-``, standard output: ``"png"``).
 
     Raises
     ------
     ValueError
         For another suffix (a ``.jpg`` is not silently given PNG bytes).
     """
+    if is_stdout(path):
+        return "png"
     fmt = Path(str(path)).suffix.lstrip(".").lower()
     if fmt not in PLOT_FORMATS:
-        raise ValueError(f"a plot is written as .png or .svg, not {Path(str(path)).name!r}")
+        names = ", ".join("." + f for f in PLOT_FORMATS[:-1]) + " or ." + PLOT_FORMATS[-1]
+        raise ValueError(f"the format of a plot is its extension: give {path} a name "
+                         f"ending in {names}")
     return fmt
 
 
@@ -47,7 +52,9 @@ def _save(fig, path: os.PathLike | str) -> Path:
         fig.savefig(buf, format=fmt, metadata={"Date": None} if fmt == "svg" else None)
     finally:
         plt.close(fig)
-    return write_atomically(Path(path), buf.getvalue())
+    with open_output(path, "wb") as f:
+        f.write(buf.getvalue())
+    return Path(path)
 
 
 def _pyplot():

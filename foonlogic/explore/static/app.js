@@ -370,14 +370,14 @@ function showTree(t) {
   const human = t.human_steps ? `, ${t.human_steps} by the human` : "";
   $("#tree-summary").replaceChildren(
     el("span", { text: `Task tree for ${goal}: ` }),
-    el("b", { id: "step-count", text: `${t.units.length} step(s)` }),
+    el("b", { id: "step-count", text: `${t.steps.length} step(s)` }),
     el("span", { text: `, success probability ` }),
     el("b", { id: "probability", text: pct(t.success_probability) }),
     el("span", { text: ` (${t.method}, level ${t.level}${human})` }));
   state.treeCy = makeGraph($("#tree-graph"), t.graph, (n) =>
     n.kind === "motion" ? [n.performer] : (n.goal ? ["goal"] : []));
   fitHeight(state.treeCy, $("#tree-graph"));
-  t.units.forEach((s) => {
+  t.steps.forEach((s) => {
     $("#steps").append(el("li", {},
       el("span", { class: `performer-${s.performer}`, text: `${s.performer} ${pct(s.success_rate)}` }), " ",
       el("span", { class: "motion", text: s.motion }), " ",
@@ -388,7 +388,7 @@ function showTree(t) {
   for (const row of t.table) {
     const tr = el("tr", { class: row.human_steps === t.human_steps ? "chosen-row" : "" },
       el("td", { text: row.human_steps }), el("td", { text: pct(row.success_probability) }),
-      el("td", { text: row.steps }),
+      el("td", { text: row.steps.length }),
       el("td", {}, el("span", { class: "bar", style: `width:${Math.max(1, 160 * row.success_probability)}px` })));
     $("#table tbody").append(tr);
   }
