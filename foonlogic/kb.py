@@ -28,7 +28,8 @@ import re
 import stat
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Iterable, Iterator
+from typing import TYPE_CHECKING
+from collections.abc import Iterable, Iterator
 
 from .engine import get_engine
 from .engine.base import Engine, NoSolution
@@ -396,7 +397,7 @@ class KnowledgeBase:
         return report
 
     def kitchen(self, items: Iterable, *, level: int = 3, robot: str | None = None,
-                human: str | None = None, timeout: float | None = 10.0) -> "Kitchen":
+                human: str | None = None, timeout: float | None = 10.0) -> Kitchen:
         """A kitchen prepared once for retrieval in this KB.
 
         The items (nodes, course-form objects, their JSON dicts or labels)

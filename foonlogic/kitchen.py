@@ -35,7 +35,8 @@ from __future__ import annotations
 
 import threading
 import weakref
-from typing import TYPE_CHECKING, Any, Iterable, Iterator
+from typing import TYPE_CHECKING, Any
+from collections.abc import Iterable, Iterator
 
 if TYPE_CHECKING:
     from .kb import KnowledgeBase
@@ -45,18 +46,18 @@ __all__ = ["Kitchen"]
 # Ids of kitchens that were garbage-collected, per knowledge base: they are
 # dropped in Prolog by the next call that prepares or drops a kitchen (a
 # finalizer never calls into Prolog itself, which may be busy).
-_PENDING: "weakref.WeakKeyDictionary[Any, list[str]]" = weakref.WeakKeyDictionary()
+_PENDING: weakref.WeakKeyDictionary[Any, list[str]] = weakref.WeakKeyDictionary()
 _LOCK = threading.Lock()
 
 
-def _forget_later(kb_ref: "weakref.ref", kitchen_id: str) -> None:
+def _forget_later(kb_ref: weakref.ref, kitchen_id: str) -> None:
     kb = kb_ref()
     if kb is not None:
         with _LOCK:
             _PENDING.setdefault(kb, []).append(kitchen_id)
 
 
-def _drop_pending(kb: "KnowledgeBase") -> None:
+def _drop_pending(kb: KnowledgeBase) -> None:
     with _LOCK:
         ids = _PENDING.pop(kb, [])
     if ids:
@@ -93,7 +94,7 @@ class Kitchen:
         For an unknown profile.
     """
 
-    def __init__(self, kb: "KnowledgeBase", items: Iterable[Any], *, level: int = 3,
+    def __init__(self, kb: KnowledgeBase, items: Iterable[Any], *, level: int = 3,
                  robot: str | None = None, human: str | None = None,
                  timeout: float | None = 10.0) -> None:
         from .retrieval import _item_json
@@ -110,7 +111,7 @@ class Kitchen:
         self._closed = False
         self._finalizer = weakref.finalize(self, _forget_later, self._kb, self.id)
 
-    def belongs_to(self, kb: "KnowledgeBase") -> bool:
+    def belongs_to(self, kb: KnowledgeBase) -> bool:
         """Whether the kitchen was prepared in ``kb`` (and is not closed)."""
         return not self._closed and self._kb() is kb
 
@@ -144,13 +145,13 @@ class Kitchen:
             except Exception:                   # the store is gone: nothing to drop
                 pass
 
-    def _live_kb(self) -> "KnowledgeBase":
+    def _live_kb(self) -> KnowledgeBase:
         kb = self._kb()
         if kb is None or self._closed:
             raise ValueError("this kitchen is closed, or its knowledge base is gone")
         return kb
 
-    def __enter__(self) -> "Kitchen":
+    def __enter__(self) -> Kitchen:
         return self
 
     def __exit__(self, *exc) -> None:

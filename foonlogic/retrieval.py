@@ -43,10 +43,10 @@ from collections.abc import Iterable, Iterator, Sequence
 
 from .engine.base import NoSolution
 from .errors import FoonError, PrologError, UnknownLabelError
-from .kb import EXAMPLES, KnowledgeBase
+from .kb import KnowledgeBase
 from .kitchen import Kitchen
-from .model import Node, State, Step, TaskTree
-from .objects_io import CourseObject, KitchenItem, object_to_json, read_objects
+from .model import Node, Step, TaskTree
+from .objects_io import CourseObject, KitchenItem, object_to_json
 
 __all__ = ["task_trees", "retrieve", "success_table", "choose_human_steps",
            "missing_items", "describe_missing", "plan_text", "goal_nodes", "METHODS"]

@@ -219,7 +219,7 @@ def open_kb(paths: Iterable[str] | None, cache_dir: Path | None = None,
     if cache_dir is not None:
         load_cached(kb, found, cache_dir, strict)
     else:
-        load_files(kb, [Path(f) for p in paths for f in kb.files(p, strict=strict)], strict=strict)
+        load_files(kb, [Path(f) for p in found for f in kb.files(p, strict=strict)], strict=strict)
     return kb
 
 

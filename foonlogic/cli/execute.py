@@ -21,8 +21,8 @@ from pathlib import Path
 from typing import Any
 
 from ..kb import EXAMPLES, default_kb_paths
-from ..execution import (POLICIES, ExecutionReport, InteractionClosed, InteractiveHuman,
-                         ScriptedHuman, SimulatedRobot, execute, make_policy)
+from ..execution import (POLICIES, ExecutionReport, Executor, InteractionClosed,
+                         InteractiveHuman, ScriptedHuman, SimulatedRobot, execute, make_policy)
 from ..model import TaskTree
 from ..serving import (DEFAULT_BIND, DEFAULT_VIEWER_URL, ServeError, grpc_url, listen_port,
                        serve_command, serve_recording, start_web_viewer, stop_process,
@@ -54,7 +54,7 @@ _EXIT_STATUS = (f"Exit status: 0 when every step was done; {EXIT_ABORTED} when t
 LOG_FOLDER = Path("logs")
 """Where recordings go by default (relative to the current directory)."""
 
-MAIN_JOB = {
+MAIN_JOB: dict[str, Any] = {
     "foon": default_kb_paths(),
     "goal": EXAMPLES / "weighted" / "tea_goal.json",
     "kitchen": EXAMPLES / "weighted" / "tea_kitchen.json",

@@ -162,7 +162,7 @@ def _skipped_line(report: LoadReport) -> str | None:
 def cmd_stats(args) -> int:
     kb, report = _load(given_paths(args), args.keep_going, args.cache_dir, args.strict)
     with busy("counting nodes and units per level"):
-        levels = {str(level): kb.stats(level).to_json() for level in (1, 2, 3)}
+        levels: dict[int | str, dict] = {str(lv): kb.stats(lv).to_json() for lv in (1, 2, 3)}
     errors = _errors(report)
     if args.json:
         print_json({"files": len(report.files), "unchanged": report.unchanged,

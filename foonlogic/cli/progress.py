@@ -25,7 +25,7 @@ import os
 import sys
 import threading
 from pathlib import Path
-from typing import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 
 __all__ = ["set_quiet", "is_quiet", "progress_enabled", "progress_bar", "busy", "LoadProgress",
            "file_progress"]
@@ -121,7 +121,7 @@ class _Bar:
             self._ticker.close()
         self.bar.close()
 
-    def __enter__(self) -> "_Bar":
+    def __enter__(self) -> _Bar:
         return self
 
     def __exit__(self, *exc) -> None:
@@ -209,7 +209,7 @@ class LoadProgress:
     def close(self) -> None:
         self.bar.close()
 
-    def __enter__(self) -> "LoadProgress":
+    def __enter__(self) -> LoadProgress:
         return self
 
     def __exit__(self, *exc) -> None:
