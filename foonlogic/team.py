@@ -173,7 +173,7 @@ class TeamPlan:
             out["reason"] = self.reason or self.tree.reason
         # each step (with its unit id) gets its performer's kind and every performer's rate;
         # the deprecated "units" copy of the steps gets the same, as it always had them
-        for i, (step, rates) in enumerate(zip(self.tree.steps, self.rates)):
+        for i, (step, rates) in enumerate(zip(self.tree.steps, self.rates, strict=True)):
             extra = {"kind": self.team.performer(step.performer).kind, "rates": dict(rates)}
             out["steps"][i].update(extra)
             out["units"][i].update(extra)

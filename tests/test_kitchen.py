@@ -105,7 +105,7 @@ def test_kitchen_follows_loads_and_close(fresh_kb):
     kitchen.close()
     kitchen.close()                                         # twice is fine
     with pytest.raises(ValueError):
-        kitchen.unmatched
+        _ = kitchen.unmatched
     # a closed kitchen is still a list of items
     assert _answer(retrieve(fresh_kb, goal, kitchen)) == \
         _answer(retrieve(fresh_kb, goal, items + tea_items))

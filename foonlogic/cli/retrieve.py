@@ -229,7 +229,7 @@ def cmd_retrieve(args) -> int:
         raise CommandError("--dot/--svg/--png draw one task tree: give one goal")
     if args.json:
         out = [_all_json(goal, r, args.limit) if isinstance(r, list) else r.to_json()
-               for goal, r in zip(goals, results)]
+               for goal, r in zip(goals, results, strict=True)]
         print_json(goals_json(out, is_list, args.unmatched_kitchen))
     else:
         _text_out(drawings, _print_results, results, args)

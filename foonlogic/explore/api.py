@@ -402,7 +402,7 @@ def tree_json(tree, table) -> dict:
     from ..viz.tree_graph import tree_graph
 
     out = tree.to_json()
-    for d, s in zip(out["steps"], tree.steps):
+    for d, s in zip(out["steps"], tree.steps, strict=True):
         d.update(robot_rate=s.robot_rate, human_rate=s.human_rate)
     out.update(method=tree.method, level=tree.level, reason=tree.reason,
                missing_alternatives=[[n.to_json() for n in alt]
