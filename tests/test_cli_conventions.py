@@ -86,7 +86,7 @@ def test_item4_one_default_kb_for_every_command():
 # -- 5. progress on a terminal only ----------------------------------------------------
 
 def _stderr_on_a_terminal(*argv) -> tuple[int, bytes]:
-    """Run foonlogic with stderr on a pseudo-terminal (stdout a pipe); its exit status and stderr."""
+    """Run foonlogic with stderr on a pseudo-terminal (stdout a pipe): exit status and stderr."""
     master, slave = pty.openpty()
     fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 100, 0, 0))   # 24 x 100
     proc = subprocess.Popen([sys.executable, "-m", "foonlogic", *map(str, argv)], cwd=ROOT,

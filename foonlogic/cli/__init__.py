@@ -104,7 +104,7 @@ def _log_to_stderr() -> None:
 
 
 def _complete(parser: argparse.ArgumentParser) -> None:
-    """Answer a shell's completion request (``foonlogic completion``), if this is one; else nothing."""
+    """Answer a shell's completion request (``foonlogic completion``) if this is one."""
     import os
 
     if "_ARGCOMPLETE" not in os.environ:

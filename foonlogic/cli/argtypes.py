@@ -119,7 +119,8 @@ def plot_file(text: str) -> Path:
     >>> plot_file("chart.gif")
     Traceback (most recent call last):
     ...
-    argparse.ArgumentTypeError: the format of a plot is its extension: give chart.gif a name ending in .png, .svg, .pdf, .jpg, .jpeg, .tif, .tiff, .webp, .eps or .ps
+    argparse.ArgumentTypeError: the format of a plot is its extension: give chart.gif a name
+    ending in .png, .svg, .pdf, .jpg, .jpeg, .tif, .tiff, .webp, .eps or .ps
     """
     from ..output import is_stdout
 

@@ -82,7 +82,7 @@ def report_error(exc: BaseException) -> None:
 
 
 def warn_deprecated(old: str, new: str) -> None:
-    """Say on stderr that the spelling ``old`` still works in this release only; ``new`` replaces it."""
+    """Say on stderr that ``old`` still works in this release only; ``new`` replaces it."""
     print(f"foonlogic: warning: {old} is deprecated and goes away in the next release; "
           f"use {new}", file=sys.stderr)
 
@@ -140,7 +140,7 @@ def add_cache_options(parser: argparse.ArgumentParser) -> None:
 
 
 def add_foon_paths(parser: argparse.ArgumentParser, *, required: bool = False) -> None:
-    """Add FOON paths both as ``PATH...`` arguments and as ``--foon PATH...``, and the cache options.
+    """Add FOON paths as ``PATH...`` arguments and as ``--foon PATH...``, and the cache options.
 
     For commands whose only input is FOON files (stats, merge, prolog,
     expand, generalize, experiment): the paths may be given positionally,
@@ -209,7 +209,7 @@ def load_cached(kb: KnowledgeBase, paths: list[Path], cache_dir: Path,
 
 def open_kb(paths: Iterable[str] | None, cache_dir: Path | None = None,
             strict: bool = False) -> KnowledgeBase:
-    """A knowledge base loaded from ``paths`` (or the default knowledge base, every bundled example).
+    """A knowledge base loaded from ``paths`` (or the default one: every bundled example).
 
     ``cache_dir`` is the compiled cache folder (``args.cache_dir``);
     ``None`` reads the text.  ``strict`` is ``args.strict``.
