@@ -66,7 +66,7 @@ def child(mode: str, corpus: str, folder: str | None) -> dict:
         src.disk_cache = ScoreCache(folder, src.cache_name, src.fingerprint())
     t = time.perf_counter()
     if mode == "cold":
-        src._wn                                   # open WordNet on its own, to time it
+        _ = src._wn                               # open WordNet on its own, to time it
         out["open_s"] = time.perf_counter() - t
     t0 = time.perf_counter()
     scores = src.scores(pairs)
@@ -114,8 +114,9 @@ def main() -> int:
         print(json.dumps(child(args.child, args.corpus, args.folder)))
         return 0
 
+    engine = os.environ.get("FOONLOGIC_ENGINE", "janus")
     print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
-          f"Python {platform.python_version()}, engine {os.environ.get('FOONLOGIC_ENGINE', 'janus')}, "
+          f"Python {platform.python_version()}, engine {engine}, "
           f"load average {os.getloadavg()[0]:.1f}; {date.today().isoformat()}")
     rows = []
     tmp = tempfile.mkdtemp(prefix="bench-similarity-")
@@ -137,7 +138,7 @@ def main() -> int:
               "WordNet opened |")
         print("|---|---|---|---|---|---|---|")
         for name, r in rows:
-            def f(key):
+            def f(key, r=r):
                 return f"{r[key]:.2f}" if key in r else "-"
             print(f"| {name} | {f('open_s')} | {f('score_s')} | {f('push_s')} | {f('total_s')} | "
                   f"{r.get('computed', r['pairs'])} | {r.get('wordnet_opened', True)} |")

@@ -28,7 +28,8 @@ import re
 import stat
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Iterable, Iterator
+from typing import TYPE_CHECKING
+from collections.abc import Iterable, Iterator
 
 from .engine import get_engine
 from .engine.base import Engine, NoSolution
@@ -94,7 +95,7 @@ class LoadWarning:
         return {"path": self.path, "line": self.line, "message": self.message}
 
     @classmethod
-    def from_json(cls, d: dict) -> "LoadWarning":
+    def from_json(cls, d: dict) -> LoadWarning:
         line = d.get("line")
         return cls(str(d["path"]), int(line) if line else None, str(d["message"]),
                    str(d.get("code", "")).startswith(("skipped(", "json(skipped(")))
@@ -168,6 +169,9 @@ class KnowledgeBase:
     strict : bool, optional
         Load ``paths`` strictly (see :meth:`load`).
     """
+
+    generalized_from: KnowledgeBase | None = None
+    """For a FOON-GEN (:func:`~foonlogic.generalize.generalize`): the FOON it was made from."""
 
     def __init__(self, paths: Iterable[os.PathLike | str] = (), *, store: str | None = None,
                  engine: Engine | None = None, strict: bool = False):
@@ -393,7 +397,7 @@ class KnowledgeBase:
         return report
 
     def kitchen(self, items: Iterable, *, level: int = 3, robot: str | None = None,
-                human: str | None = None, timeout: float | None = 10.0) -> "Kitchen":
+                human: str | None = None, timeout: float | None = 10.0) -> Kitchen:
         """A kitchen prepared once for retrieval in this KB.
 
         The items (nodes, course-form objects, their JSON dicts or labels)
@@ -419,7 +423,7 @@ class KnowledgeBase:
         except NoSolution:
             pass
 
-    def __enter__(self) -> "KnowledgeBase":
+    def __enter__(self) -> KnowledgeBase:
         return self
 
     def __exit__(self, *exc) -> None:

@@ -55,7 +55,7 @@ import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Union
+from typing import Any
 
 from .errors import QUOTE_LIMIT, FoonError, FoonSyntaxError, shorten
 from .model import Node, State
@@ -124,7 +124,7 @@ class CourseObject:
                 "ingredients": list(self.ingredients), "container": self.container}
 
     @classmethod
-    def from_json(cls, value: Any) -> "CourseObject":
+    def from_json(cls, value: Any) -> CourseObject:
         """Read a course-form object (a dict with a ``container`` key).
 
         Raises
@@ -167,7 +167,7 @@ class Unlimited:
     ('water [in [faucet]] (unlimited)', True)
     """
 
-    item: Union[Node, CourseObject]
+    item: Node | CourseObject
 
     @property
     def label(self) -> str:
@@ -185,7 +185,7 @@ class Unlimited:
         return f"{self.item} (unlimited)"
 
 
-KitchenItem = Union[Node, CourseObject, Unlimited]
+KitchenItem = Node | CourseObject | Unlimited
 """What a kitchen holds and what a goal names: a node or a course-form object
 (a kitchen item may be :class:`Unlimited`)."""
 

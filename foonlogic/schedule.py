@@ -80,7 +80,8 @@ import os
 from pathlib import Path
 from bisect import bisect_right
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Callable, Iterable, Mapping, Sequence
+from typing import TYPE_CHECKING
+from collections.abc import Callable, Iterable, Mapping, Sequence
 
 from .model import Node, Step, TaskTree
 
@@ -264,7 +265,7 @@ def _duration_fn(durations, steps: Sequence[Step]) -> Callable[[int, str], float
     return lambda i, p: float(durations(i, steps[i], p))
 
 
-def plan_durations(kb: "KnowledgeBase", tree: TaskTree,
+def plan_durations(kb: KnowledgeBase, tree: TaskTree,
                    profiles: Mapping[str, str | None] | None = None, *,
                    default: float = DEFAULT_DURATION) -> Callable[[int, Step, str], float]:
     """Durations of ``tree``'s steps per performer, from profiles and the FOON's times.
@@ -351,13 +352,14 @@ def _list_schedule(n, preds, succ, eligible, dur, tail):
     while ready:
         _, i = heapq.heappop(ready)
         est = max((end[p] for p in preds[i]), default=0.0)
-        best = None
+        best: tuple | None = None
         for rank, p in enumerate(eligible[i]):
             d = dur[i][p]
             s, k = lanes.fit(p, est, d)
             cand = (s + d, s, rank, p, k)
             if best is None or cand < best:
                 best = cand
+        assert best is not None                 # eligible[i] is never empty (see schedule)
         f, s, _, p, k = best
         lanes.put(p, k, s, f)
         start[i], end[i], who[i] = s, f, p

@@ -27,7 +27,8 @@ Examples
 >>> bind_address("example.org")
 Traceback (most recent call last):
 ...
-foonlogic.serving.ServeError: not an IP address to listen on: 'example.org' (give e.g. 127.0.0.1, or 0.0.0.0 for every interface)
+foonlogic.serving.ServeError: not an IP address to listen on: 'example.org'
+(give e.g. 127.0.0.1, or 0.0.0.0 for every interface)
 """
 
 from __future__ import annotations
@@ -43,7 +44,7 @@ import sys
 import threading
 import time
 from pathlib import Path
-from typing import Callable
+from collections.abc import Callable
 from urllib.parse import quote
 
 from .errors import FoonError
@@ -303,7 +304,7 @@ class signals_as_interrupt:
             self._raised = True
             raise Stopped(signum)
 
-    def __enter__(self) -> "signals_as_interrupt":
+    def __enter__(self) -> signals_as_interrupt:
         if threading.current_thread() is threading.main_thread():
             for name in self.NAMES:
                 if hasattr(signal, name):

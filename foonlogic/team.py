@@ -48,9 +48,10 @@ from __future__ import annotations
 import json
 import os
 import re
+import sys
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Iterable, Sequence
+from collections.abc import Iterable, Sequence
 
 from .errors import FoonError, FoonPathError, FoonSyntaxError
 from .kb import EXAMPLES, KnowledgeBase  # noqa: F401 (EXAMPLES: doctest)
@@ -172,7 +173,7 @@ class TeamPlan:
             out["reason"] = self.reason or self.tree.reason
         # each step (with its unit id) gets its performer's kind and every performer's rate;
         # the deprecated "units" copy of the steps gets the same, as it always had them
-        for i, (step, rates) in enumerate(zip(self.tree.steps, self.rates)):
+        for i, (step, rates) in enumerate(zip(self.tree.steps, self.rates, strict=True)):
             extra = {"kind": self.team.performer(step.performer).kind, "rates": dict(rates)}
             out["steps"][i].update(extra)
             out["units"][i].update(extra)
@@ -217,7 +218,10 @@ def read_team(path: os.PathLike | str) -> Team:
                                   f"not valid JSON: {exc.msg}") from None
         rows = data.get("performers", data.get("performer")) if isinstance(data, dict) else data
     else:
-        import tomllib
+        if sys.version_info >= (3, 11):
+            import tomllib
+        else:                                   # Python 3.10: the same parser, as a package
+            import tomli as tomllib
         try:
             data = tomllib.loads(text)
         except tomllib.TOMLDecodeError as exc:
@@ -284,7 +288,7 @@ def simple_team(robots: Sequence[str], human: str | None = None,
 
 
 def register_team(kb: KnowledgeBase, team: Team) -> list[dict]:
-    """Load each performer's profile into ``kb`` (as ``team:<name>``); the team as Prolog wants it."""
+    """Load each performer's profile into ``kb`` (``team:<name>``); the team as Prolog wants it."""
     from .weights import load_profile
 
     out = []

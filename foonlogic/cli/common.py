@@ -33,7 +33,8 @@ import json
 import os
 import sys
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any
+from collections.abc import Iterable
 
 from ..errors import FoonSyntaxError, QueryLimitError
 from ..kb import KnowledgeBase, default_kb_paths
@@ -81,7 +82,7 @@ def report_error(exc: BaseException) -> None:
 
 
 def warn_deprecated(old: str, new: str) -> None:
-    """Say on stderr that the spelling ``old`` still works in this release only; ``new`` replaces it."""
+    """Say on stderr that ``old`` still works in this release only; ``new`` replaces it."""
     print(f"foonlogic: warning: {old} is deprecated and goes away in the next release; "
           f"use {new}", file=sys.stderr)
 
@@ -111,7 +112,7 @@ def add_deprecated_alias(parser, flag: str, dest: str, replacement: str, **kwarg
 
 
 def default_cache_dir() -> Path | None:
-    """The cache folder used without ``--cache``/``--no-cache``: ``$FOONLOGIC_CACHE_DIR`` or none."""
+    """The cache folder without ``--cache``/``--no-cache``: ``$FOONLOGIC_CACHE_DIR`` or none."""
     value = os.environ.get(CACHE_ENV, "").strip()
     return Path(value) if value else None
 
@@ -126,7 +127,7 @@ def add_strict_option(parser: argparse.ArgumentParser) -> None:
 
 
 def add_cache_options(parser: argparse.ArgumentParser) -> None:
-    """Add the loading options: ``--cache DIR``, ``--no-cache`` (``args.cache_dir``), ``--strict``."""
+    """The loading options: ``--cache DIR``, ``--no-cache`` (``args.cache_dir``), ``--strict``."""
     group = parser.add_mutually_exclusive_group()
     group.add_argument("--cache", metavar="DIR", type=Path, dest="cache_dir",
                        default=default_cache_dir(),
@@ -139,7 +140,7 @@ def add_cache_options(parser: argparse.ArgumentParser) -> None:
 
 
 def add_foon_paths(parser: argparse.ArgumentParser, *, required: bool = False) -> None:
-    """Add FOON paths both as ``PATH...`` arguments and as ``--foon PATH...``, and the cache options.
+    """Add FOON paths as ``PATH...`` arguments and as ``--foon PATH...``, and the cache options.
 
     For commands whose only input is FOON files (stats, merge, prolog,
     expand, generalize, experiment): the paths may be given positionally,
@@ -176,7 +177,7 @@ def foon_paths(values: Iterable[str] | None) -> list[Path]:
 
 
 def cache_file(cache_dir: Path, paths: Iterable[Path]) -> Path:
-    """The cache file in ``cache_dir`` for the list of FOON ``paths`` (made of their absolute paths)."""
+    """The cache file in ``cache_dir`` for the FOON ``paths`` (named from their absolute paths)."""
     key = "\n".join(str(Path(p).absolute()) for p in paths)
     return Path(cache_dir) / f"foon-{hashlib.sha1(key.encode()).hexdigest()[:16]}.cache"
 
@@ -208,17 +209,17 @@ def load_cached(kb: KnowledgeBase, paths: list[Path], cache_dir: Path,
 
 def open_kb(paths: Iterable[str] | None, cache_dir: Path | None = None,
             strict: bool = False) -> KnowledgeBase:
-    """A knowledge base loaded from ``paths`` (or the default knowledge base, every bundled example).
+    """A knowledge base loaded from ``paths`` (or the default one: every bundled example).
 
     ``cache_dir`` is the compiled cache folder (``args.cache_dir``);
     ``None`` reads the text.  ``strict`` is ``args.strict``.
     """
-    paths = foon_paths(paths)
+    found = foon_paths(paths)
     kb = KnowledgeBase()
     if cache_dir is not None:
-        load_cached(kb, paths, cache_dir, strict)
+        load_cached(kb, found, cache_dir, strict)
     else:
-        load_files(kb, [Path(f) for p in paths for f in kb.files(p, strict=strict)], strict=strict)
+        load_files(kb, [Path(f) for p in found for f in kb.files(p, strict=strict)], strict=strict)
     return kb
 
 

@@ -21,8 +21,8 @@ from pathlib import Path
 from typing import Any
 
 from ..kb import EXAMPLES, default_kb_paths
-from ..execution import (POLICIES, ExecutionReport, InteractionClosed, InteractiveHuman,
-                         ScriptedHuman, SimulatedRobot, execute, make_policy)
+from ..execution import (POLICIES, ExecutionReport, Executor, InteractionClosed,
+                         InteractiveHuman, ScriptedHuman, SimulatedRobot, execute, make_policy)
 from ..model import TaskTree
 from ..serving import (DEFAULT_BIND, DEFAULT_VIEWER_URL, ServeError, grpc_url, listen_port,
                        serve_command, serve_recording, start_web_viewer, stop_process,
@@ -54,7 +54,7 @@ _EXIT_STATUS = (f"Exit status: 0 when every step was done; {EXIT_ABORTED} when t
 LOG_FOLDER = Path("logs")
 """Where recordings go by default (relative to the current directory)."""
 
-MAIN_JOB = {
+MAIN_JOB: dict[str, Any] = {
     "foon": default_kb_paths(),
     "goal": EXAMPLES / "weighted" / "tea_goal.json",
     "kitchen": EXAMPLES / "weighted" / "tea_kitchen.json",
@@ -100,7 +100,9 @@ def _add_run_options(p: argparse.ArgumentParser, *, main_job: bool) -> None:
                    help='print the outcome as JSON: {"status", "steps": [{"motion", "performer", '
                         '"attempts", "outcome", ...}], "recording", "left", ...}')
     group = p.add_argument_group("rerun options (the recording file is always written too)")
-    rr.script_add_args(group)       # --headless, --connect, --serve, --url, --save, --stdout
+    # --headless, --connect, --serve, --url, --save, --stdout (typed for a parser; a group
+    # has the add_argument it calls)
+    rr.script_add_args(group)  # type: ignore[arg-type]
     helps = {
         "--stdout": "also write the recording to standard output when the run ends, to pipe "
                     "into a viewer (`| rerun -`) or a file; the plan, the step table and "
@@ -238,15 +240,14 @@ def print_steps(report: ExecutionReport, out=None) -> None:
              str(s.attempts), s.outcome) for s in report.steps]
     head = ("step", "motion", "performer", "attempts", "outcome")
     widths = [max(len(r[k]) for r in [head, *rows]) for k in range(5)]
-    fmt = "  ".join(["{:>%d}" % widths[0], "{:<%d}" % widths[1], "{:<%d}" % widths[2],
-                     "{:>%d}" % widths[3], "{:<%d}" % widths[4]])
+    fmt = "  ".join(f"{{:{align}{w}}}" for align, w in zip("><<><", widths, strict=True))
     print(fmt.format(*head).rstrip(), file=out)
     for r in rows:
         print(fmt.format(*r).rstrip(), file=out)
     for d in report.decisions:
         to = f" to the {d.to}" if d.to else ""
-        print(f"  step {d.step}: {d.performer} attempt {d.attempt} failed -> {d.action}{to} ({d.reason})",
-              file=out)
+        print(f"  step {d.step}: {d.performer} attempt {d.attempt} failed -> "
+              f"{d.action}{to} ({d.reason})", file=out)
     line = f"{report.status}"
     if report.reason:
         line += f": {report.reason}"
@@ -326,12 +327,12 @@ def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict, team=None
     human = (InteractiveHuman(sys.stdin, out, rate=rate)
              if args.interactive else ScriptedHuman(rate, human_rng))
     handover = "human"
-    extra = None
+    extra: dict[str, Executor] | None = None
     if team is not None:
         # one executor per performer, each with its own generator spawned from the seed
         extra = {}
         rngs = np.random.default_rng(seed).spawn(len(team.performers) + 2)[2:]
-        for p, rng in zip(team.performers, rngs):
+        for p, rng in zip(team.performers, rngs, strict=True):
             if p.kind == "robot":
                 extra[p.name] = SimulatedRobot(rng, performer=p.name)
             else:
@@ -612,7 +613,8 @@ def cmd_replay(args) -> int:
         print(f"no display here (DISPLAY and WAYLAND_DISPLAY are unset), so no viewer can open.\n"
               f"To look at {path}:\n"
               f"  - on a machine with a display:  rerun {_quote(str(path))}\n"
-              f"  - in a browser, served from here:  {' '.join(_quote(c) for c in viewer_command(path, True))}\n"
+              f"  - in a browser, served from here:  "
+              f"{' '.join(_quote(c) for c in viewer_command(path, True))}\n"
               f"  - as text:  foonlogic log summary {_quote(str(path))}")
         return 0
     try:

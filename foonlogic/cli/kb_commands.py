@@ -95,7 +95,7 @@ def _load(paths, keep_going: bool, cache_dir: Path | None = None,
         report = _load_cached(kb, foon_paths(paths), cache_dir, keep_going, strict)
         if report is not None:
             return kb, report
-    files = []
+    files: list[str] = []
     entry_warnings = []
     for path in foon_paths(paths):
         seen = len(kb.warnings())
@@ -162,7 +162,7 @@ def _skipped_line(report: LoadReport) -> str | None:
 def cmd_stats(args) -> int:
     kb, report = _load(given_paths(args), args.keep_going, args.cache_dir, args.strict)
     with busy("counting nodes and units per level"):
-        levels = {str(level): kb.stats(level).to_json() for level in (1, 2, 3)}
+        levels: dict[int | str, dict] = {str(lv): kb.stats(lv).to_json() for lv in (1, 2, 3)}
     errors = _errors(report)
     if args.json:
         print_json({"files": len(report.files), "unchanged": report.unchanged,
@@ -275,6 +275,7 @@ def _errors(report: LoadReport) -> list[dict]:
 def cmd_prolog(args) -> int:
     ensure_swipl_on_path()
     swipl = shutil.which("swipl")
+    assert swipl is not None                # or ensure_swipl_on_path raised
     extra = list(getattr(args, "passthrough", []))
     paths = [str(Path(p).absolute()) for p in foon_paths(given_paths(args))]
     for p in paths:

@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from ..inputs import read_goal_arg, read_kitchen_arg, resolve_goals
+from ..model import TaskTree
 from ..output import open_output
 from ..retrieval import (choose_human_steps, describe_missing, plan_text, retrieve,
                          success_table, task_trees)
@@ -249,7 +250,7 @@ def cmd_retrieve(args) -> int:
         raise CommandError("--dot/--svg/--png draw one task tree: give one goal")
     if args.json:
         out = [_all_json(goal, r, args.limit) if isinstance(r, list) else r.to_json()
-               for goal, r in zip(goals, results)]
+               for goal, r in zip(goals, results, strict=True)]
         print_json(goals_json(out, is_list, args.unmatched_kitchen))
     else:
         _text_out(drawings, _print_results, results, args)
@@ -273,7 +274,7 @@ def _print_results(results, args) -> None:
         if isinstance(r, list):
             if r and r[0].found:
                 print(f"{len(r)} task tree(s) for {r[0].goal}"
-                      + (" (the first {})".format(args.limit) if len(r) >= args.limit else ""))
+                      + (f" (the first {args.limit})" if len(r) >= args.limit else ""))
             for j, t in enumerate(r, start=1):
                 print((f"#{j} " if t.found else "") + plan_text(t))
         else:
@@ -296,7 +297,7 @@ def _retrieve_team(args, kb, goals, is_list, kitchen) -> int:
 def _plan_team(args, kb, goals, is_list, kitchen) -> int:
     from ..team import Team
     team: Team = args.team_obj
-    outputs = []
+    outputs: list[tuple[Any, list | None, int | None]] = []
     for goal in goals:
         humans = [p for p in team.performers if p.kind == "human"]
         if len(humans) != 1:
@@ -306,22 +307,22 @@ def _plan_team(args, kb, goals, is_list, kitchen) -> int:
         cap = args.max_human_steps
         if args.team and humans[0].max_steps is not None:
             cap = humans[0].max_steps if cap is None else min(cap, humans[0].max_steps)
-        table = team_table(kb, goal, kitchen, team, level=args.level, timeout=args.timeout,
-                           max_m=cap)
-        found = [t for t in table if t.found]
+        rows = team_table(kb, goal, kitchen, team, level=args.level, timeout=args.timeout,
+                          max_m=cap)
+        found = [t for t in rows if t.found]
         if not found:
-            outputs.append((table[0], None, None))
+            outputs.append((rows[0], None, None))
             continue
         if args.human_steps == "auto":
-            m = choose_human_steps([t.tree for t in found], epsilon=args.epsilon,
+            k = choose_human_steps([t.tree for t in found], epsilon=args.epsilon,
                                    target=args.target, max_steps=cap)
         elif args.human_steps < len(found):
-            m = args.human_steps
+            k = args.human_steps
         else:
             raise CommandError(f"--human-steps {args.human_steps}: the table for "
                                f"{found[0].tree.goal} has {len(found)} rows (budgets 0 to "
                                f"{len(found) - 1})")
-        outputs.append((found[m], found, m))
+        outputs.append((found[k], found, k))
     if args.plot:
         plan, table, m = outputs[0]
         if table is None:
@@ -390,7 +391,7 @@ def cmd_plan(args) -> int:
         raise CommandError("--dot/--svg/--png draw one task tree: give one goal")
     if args.team_obj is not None:
         return _plan_team(args, kb, goals, is_list, kitchen)
-    outputs = []
+    outputs: list[tuple[Any, list[TaskTree], int | None, TaskTree]] = []
     found = True
     bar = _progress(len(goals), "planning (a search per number of human steps)")
     with bar:
@@ -420,11 +421,12 @@ def cmd_plan(args) -> int:
             outputs.append((goal, table, m, table[m]))
             bar.update(1)
     if args.plot:
-        goal, table, m, tree = outputs[0]
+        goal, table, chosen, tree = outputs[0]
         if not table:
             raise CommandError(f"no task tree for {tree.goal}, nothing to plot: "
                                f"{describe_missing(tree)}")
-        plot_success_table(table, m, args.plot, title=f"{tree.goal}")
+        assert chosen is not None               # a table has its chosen number of human steps
+        plot_success_table(table, chosen, args.plot, title=f"{tree.goal}")
     if args.json:
         out = [{"goal": tree.goal.to_json(), "found": tree.found,
                 "table": [t.to_json() for t in table],
@@ -438,7 +440,7 @@ def cmd_plan(args) -> int:
 
 
 def _print_plans(outputs, args) -> None:
-    for i, (goal, table, m, tree) in enumerate(outputs):
+    for i, (_goal, table, m, tree) in enumerate(outputs):
         if i:
             print()
         if not table:
@@ -486,7 +488,7 @@ def plot_success_table(table, chosen: int | None, path: str | Path, title: str =
     colours = ["tab:red" if m == chosen else "tab:blue" for m in ms]
     fig, ax = plt.subplots(figsize=(max(4.0, 0.7 * len(ms) + 2), 3.6), dpi=120)
     bars = ax.bar(ms, ps, color=colours)
-    for bar, p in zip(bars, ps):
+    for bar, p in zip(bars, ps, strict=True):
         ax.annotate(f"{p:.4g}%", (bar.get_x() + bar.get_width() / 2, bar.get_height()),
                     ha="center", va="bottom", fontsize=8, xytext=(0, 2),
                     textcoords="offset points")

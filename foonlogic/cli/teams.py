@@ -11,6 +11,7 @@ single-robot code reads), ``args.robots`` all of them.
 from __future__ import annotations
 
 import argparse
+from typing import Any
 
 from ..retrieval import choose_human_steps
 from ..team import Performer, Team, TeamPlan, read_team, register_team, simple_team, team_retrieve
@@ -75,7 +76,7 @@ def team_table(kb, goal, kitchen, team: Team, *, level: int, timeout, max_m: int
     human = _human(team)
     if human is None:
         raise CommandError("a table over human budgets needs a team with exactly one human")
-    rows = []
+    rows: list[tuple[Any, list[dict]]] = []
     m = 0
     while True:
         t = Team(tuple(Performer(p.name, p.kind, p.profile, m) if p is human else p
@@ -95,7 +96,7 @@ def team_table(kb, goal, kitchen, team: Team, *, level: int, timeout, max_m: int
 
 
 def team_plan(kb, goal, kitchen, team: Team, args) -> tuple[TeamPlan, list[TeamPlan] | None]:
-    """The plan ``retrieve``/``execute``/``schedule`` use for a team (and the table, for ``auto``)."""
+    """The team plan of ``retrieve``/``execute``/``schedule`` (and, for ``auto``, the table)."""
     if getattr(args, "method", "optimal") not in ("optimal",):
         raise CommandError("a team plan is the optimum of tree and assignment: use --method optimal")
     if args.human_steps == "auto" and not args.team and _human(team) is not None:
@@ -132,7 +133,7 @@ def plan_team_text(plan: TeamPlan) -> str:
     if plan.rates:
         lines.append("  rates per step (* the performer chosen):")
         lines.append("  " + f"{'step':>6}  " + "  ".join(f"{n[:12]:>12}" for n in names))
-        for i, (step, rates) in enumerate(zip(plan.tree.steps, plan.rates), start=1):
+        for i, (step, rates) in enumerate(zip(plan.tree.steps, plan.rates, strict=True), start=1):
             cells = [f"{100 * rates.get(n, 0):>10.4g}%" + ("*" if n == step.performer else " ")
                      for n in names]
             lines.append("  " + f"{i:>6}  " + " ".join(cells))

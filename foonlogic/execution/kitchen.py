@@ -31,7 +31,8 @@ Examples
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, Iterable
+from collections.abc import Iterable
+from typing import TYPE_CHECKING, Any
 
 from ..model import Node, Step, TaskTree
 from ..objects_io import Unlimited

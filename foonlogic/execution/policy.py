@@ -81,7 +81,7 @@ class Decision:
                 "action": self.action, "to": self.to, "reason": self.reason}
 
     @classmethod
-    def from_json(cls, d: dict) -> "Decision":
+    def from_json(cls, d: dict) -> Decision:
         return cls(d["action"], d.get("reason", ""), d.get("to"), int(d.get("step", 0)),
                    d.get("performer", ""), int(d.get("attempt", 0)))
 
@@ -90,8 +90,11 @@ class Decision:
 class FailurePolicy(Protocol):
     """Decides what happens after a failed attempt."""
 
-    name: str
-    retries: int
+    # Read-only, so that the frozen dataclasses below are policies.
+    @property
+    def name(self) -> str: ...
+    @property
+    def retries(self) -> int: ...
 
     def decide(self, step: Step, performer: str, attempt: int) -> Decision:
         """The decision after ``performer``'s ``attempt``-th try at ``step`` failed."""

@@ -30,7 +30,8 @@ import logging
 import math
 import time
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Callable, Iterable, Mapping
+from typing import TYPE_CHECKING, Any
+from collections.abc import Callable, Iterable, Mapping
 
 from ..errors import FoonError
 from ..model import Node, Step, TaskTree
@@ -284,7 +285,7 @@ class _Run:
             if decision.action == "retry":
                 continue
             if decision.action == "handover":
-                if decision.to not in self.executors:
+                if decision.to is None or decision.to not in self.executors:
                     raise ExecutionError(f"the policy hands step {index} to {decision.to!r}, "
                                          "who has no executor")
                 performer = decision.to
@@ -348,7 +349,7 @@ def interruption_text(exc: BaseException) -> str:
 
 def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None = None,
             human: Executor | None = None, policy: FailurePolicy | None = None,
-            recording: "rr.RecordingStream | None" = None,
+            recording: rr.RecordingStream | None = None,
             properties: Mapping[str, Any] | None = None,
             progress: Callable[[StepRecord], None] | None = None,
             clock: Callable[[], float] = time.time,
@@ -400,14 +401,13 @@ def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None =
     if not tree.found:
         missing = ", ".join(str(n) for n in tree.missing) or "nothing known"
         raise ExecutionError(f"there is no task tree for {tree.goal} to execute (missing: {missing})")
-    extra_executors = executors
-    executors: dict[str, Executor] = {
+    everyone: dict[str, Executor] = {
         "robot": robot if robot is not None else SimulatedRobot(),
         "human": human if human is not None else ScriptedHuman(),
     }
-    executors.update(extra_executors or {})
+    everyone.update(executors or {})
     for s in tree.steps:
-        if s.performer not in executors:
+        if s.performer not in everyone:
             raise ExecutionError(f"step {s.motion} (unit {s.unit}) is for {s.performer!r}, "
                                  "who has no executor")
     policy = policy if policy is not None else HandOverPolicy(1)
@@ -416,7 +416,7 @@ def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None =
         from ..viz.rerun import RunRecorder
         recorder = RunRecorder(recording, tree, clock=clock)
     state = Kitchen(kitchen, tree.level)
-    run = _Run(tree, state, executors, policy, recorder)
+    run = _Run(tree, state, everyone, policy, recorder)
     props = {"goal": str(tree.goal), "human_steps": tree.human_steps, "level": tree.level,
              "method": tree.method, "policy": policy.name, "retries": policy.retries,
              "planned_success": run.remaining()}

@@ -38,9 +38,14 @@ import itertools
 import logging
 import os
 import re
-from typing import Callable, Iterable
+from collections.abc import Callable, Iterable
+from typing import TYPE_CHECKING
 
 from ..errors import FoonError
+
+if TYPE_CHECKING:
+    from .cache import ScoreCache
+    from .overrides import Overrides
 
 __all__ = [
     "SimilarityDataError",
@@ -79,8 +84,8 @@ class SimilaritySource:
     """
 
     name = "abstract"
-    overrides = None
-    disk_cache = None
+    overrides: Overrides | None = None
+    disk_cache: ScoreCache | None = None
 
     def __init__(self):
         self.computed = 0
@@ -318,8 +323,9 @@ def cache_pairs(kb, source: SimilaritySource, labels: Iterable[str],
     pair) not cached before in this Prolog process, and sends the scores
     above 0 to ``kb/similarity.pl`` under ``source.name`` (``batch``
     scores per call: calls of about 2000 measured faster on both bridges
-    than one call of all 33 000 scores of the sample corpus); also installs the source's overrides.  The scores
-    come from the source's disk cache where it has them
+    than one call of all 33 000 scores of the sample corpus); also
+    installs the source's overrides.  The scores come from the source's
+    disk cache where it has them
     (:meth:`SimilaritySource.scores`).  Returns the number of pairs
     scored or read.  ``progress``, if given, is called with the number of
     pairs computed as scoring goes on.
@@ -327,6 +333,7 @@ def cache_pairs(kb, source: SimilaritySource, labels: Iterable[str],
     if source.overrides is not None:
         push_overrides(kb, source.overrides)
     labels = sorted(set(labels))
+    pairs: Iterable[tuple[str, str]]
     if others is None:
         pairs = itertools.combinations(labels, 2)
     else:
