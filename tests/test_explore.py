@@ -245,9 +245,27 @@ def test_malformed_requests_get_a_json_error(server, method, path, body, status,
 
 
 def test_too_large_body_is_refused(server):
-    got, _, raw = request(server.url + "api/retrieve", data=b" " * (3 * 1024 * 1024),
-                          headers={"Content-Type": "application/json"})
-    assert got == 413 and "larger than" in json.loads(raw)["error"]
+    # The server answers from the Content-Length header, before reading the
+    # body: send the headers and the first bytes, then read the answer (a
+    # client that insisted on sending all 3 MB could meet a closed socket).
+    import socket
+    from urllib.parse import urlsplit
+
+    where = urlsplit(server.url)
+    size = 3 * 1024 * 1024
+    with socket.create_connection((where.hostname, where.port), timeout=60) as sock:
+        sock.sendall((f"POST /api/retrieve HTTP/1.1\r\nHost: {where.netloc}\r\n"
+                      f"Content-Type: application/json\r\nContent-Length: {size}\r\n"
+                      "Connection: close\r\n\r\n").encode() + b" " * 1024)
+        answer = b""
+        while b"\r\n\r\n" not in answer or not answer.rstrip().endswith(b"}"):
+            chunk = sock.recv(65536)
+            if not chunk:
+                break
+            answer += chunk
+    head, _, body = answer.partition(b"\r\n\r\n")
+    assert head.split()[1] == b"413"
+    assert "larger than" in json.loads(body)["error"]
 
 
 def test_foreign_host_header_is_refused(server):
