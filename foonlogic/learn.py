@@ -48,8 +48,8 @@ from pathlib import Path
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 
 from .errors import FoonError, FoonPathError
-from .fileio import write_atomic
 from .model import Node, Step, TaskTree
+from .output import open_output
 from .recordings import AttemptLog, RecordingError, read_attempts
 from .weights import Profile
 
@@ -187,8 +187,13 @@ class LearnedProfile:
         return "\n".join(lines) + "\n"
 
     def write(self, path: os.PathLike | str) -> None:
-        """Write :meth:`to_tsv` to ``path`` atomically."""
-        write_atomic(path, self.to_tsv())
+        """Write :meth:`to_tsv` to ``path`` by the rules of :mod:`foonlogic.output`.
+
+        A regular file is replaced whole (atomically, keeping its mode),
+        ``-`` is standard output, a device or FIFO is written directly.
+        """
+        with open_output(path) as out:
+            out.write(self.to_tsv())
 
     def to_json(self) -> dict:
         return {"performer": self.performer, "by": self.by, "prior": self.prior,
