@@ -363,8 +363,10 @@ def test_search_finds_whipped_cream_and_its_neighbourhood(page, foons):
         made, used, units, count = _expected_neighbourhood(foons, node, level)
         if level != 3:
             page.check(f"input[name=level][value='{level}']")
-            page.wait_for_function("n => window.explorer.cy.nodes().length === n", arg=count,
-                                   timeout=60_000)
+        # the graph is drawn after the answer arrives: wait for the counts (or time out)
+        page.wait_for_function("([n, m]) => window.explorer.cy.nodes().length === n && "
+                               "window.explorer.cy.nodes('.motion').length === m",
+                               arg=[count, units], timeout=60_000)
         assert page.evaluate("window.explorer.cy.nodes().length") == count
         assert page.evaluate("window.explorer.cy.nodes('.motion').length") == units
         assert f"{count} nodes" in page.inner_text("#graph-info")
