@@ -172,6 +172,17 @@ def _many(row: dict, name: str) -> list:
     return list(value) if isinstance(value, list) else [value]
 
 
+def _properties(rows: dict) -> dict:
+    """The run's properties (``/__properties/foonlogic``): one value, or a list where one is kept."""
+    properties = {}
+    for key, value in _merged(rows.get("/__properties/foonlogic", [])).items():
+        if key.startswith("@"):
+            continue
+        values = value if isinstance(value, list) else [value]
+        properties[key] = values if key in LIST_PROPERTIES or len(values) != 1 else values[0]
+    return properties
+
+
 def _merged(rows: list[dict]) -> dict:
     """The static rows of an entity merged into one (components may come in several chunks)."""
     merged: dict = {}
@@ -230,13 +241,7 @@ def read_recording(path: os.PathLike | str) -> Recording:
                     int(_one(plan, "human_steps", 0)), True, (), level, _one(plan, "method", "optimal"))
     kitchen = nodes(_many(plan, "kitchen"))
 
-    props_row = _merged(rows.get("/__properties/foonlogic", []))
-    properties = {}
-    for key, value in props_row.items():
-        if key.startswith("@"):
-            continue
-        values = value if isinstance(value, list) else [value]
-        properties[key] = values if key in LIST_PROPERTIES or len(values) != 1 else values[0]
+    properties = _properties(rows)
 
     graph = _merged(rows.get("/tree", []))
     graph_nodes = tuple(_many(graph, "GraphNodes:node_ids"))
@@ -373,13 +378,7 @@ def read_attempts(path: os.PathLike | str) -> AttemptLog:
         if not 1 <= a.step <= len(steps):
             raise RecordingError(f"{path}: an attempt at step {a.step}, but the plan has "
                                  f"{len(steps)} step(s)")
-    props_row = _merged(rows.get("/__properties/foonlogic", []))
-    properties = {}
-    for key, value in props_row.items():
-        if key.startswith("@"):
-            continue
-        values = value if isinstance(value, list) else [value]
-        properties[key] = values if key in LIST_PROPERTIES or len(values) != 1 else values[0]
+    properties = _properties(rows)
     return AttemptLog(str(path), properties, steps, attempts)
 
 

@@ -160,3 +160,21 @@ def _doctest_names(request, doctest_namespace):
         from foonlogic.kb import EXAMPLES
         doctest_namespace["EXAMPLES"] = EXAMPLES
         doctest_namespace["kb"] = request.getfixturevalue("kb")
+
+
+@pytest.fixture(scope="module")
+def fix_kb():
+    """One knowledge base per FOON of ``tests/fixtures/semantics``, loaded on first use
+    (the execution-semantics and PDDL tests share them)."""
+    from foonlogic.kb import KnowledgeBase
+
+    folder = Path(__file__).resolve().parent / "fixtures" / "semantics"
+    kbs: dict[str, KnowledgeBase] = {}
+
+    def get(name: str) -> KnowledgeBase:
+        if name not in kbs:
+            kbs[name] = KnowledgeBase([folder / f"{name}.txt"])
+        return kbs[name]
+    yield get
+    for kb in kbs.values():
+        kb.close()

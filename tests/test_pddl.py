@@ -40,17 +40,6 @@ def _quiet_pyperplan():
         yield
 
 
-@pytest.fixture(scope="module")
-def fix_kb():
-    kbs: dict[str, KnowledgeBase] = {}
-
-    def get(name: str) -> KnowledgeBase:
-        if name not in kbs:
-            kbs[name] = KnowledgeBase([FIX / f"{name}.txt"])
-        return kbs[name]
-    yield get
-    for kb in kbs.values():
-        kb.close()
 
 
 def parse(task, tmp_path):

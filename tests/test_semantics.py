@@ -28,18 +28,6 @@ from semantics_cases import (BATTER, BATTER_KITCHEN, BOWL, FIX, KNIFE_KITCHEN,  
                              NOODLE_KITCHEN, NOODLES, SALAD, SALAD_KITCHEN, SANDWICH, WATER, n)
 
 
-@pytest.fixture(scope="module")
-def fix_kb():
-    """One knowledge base per fixture file, loaded on first use."""
-    kbs: dict[str, KnowledgeBase] = {}
-
-    def get(name: str) -> KnowledgeBase:
-        if name not in kbs:
-            kbs[name] = KnowledgeBase([FIX / f"{name}.txt"])
-        return kbs[name]
-    yield get
-    for kb in kbs.values():
-        kb.close()
 
 
 def runs_through(tree, kitchen) -> bool:
