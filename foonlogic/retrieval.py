@@ -60,13 +60,19 @@ METHODS = ("optimal", "greedy", "planner")
 def task_trees(kb: KnowledgeBase, goal: KitchenItem | str, kitchen: Iterable[KitchenItem | str], *,
                level: int = 3, robot: str | None = None, human_steps: int = 0,
                human: str | None = None, limit: int | None = None,
-               timeout: float | None = 10.0) -> Iterator[TaskTree]:
+               timeout: float | None = 10.0, executable: bool = True, repair: bool = True,
+               unlimited: Iterable[str] = ()) -> Iterator[TaskTree]:
     """Yield every task tree that makes ``goal`` from ``kitchen``.
 
     Each tree is a set of units (a unit that makes two needed objects is
     in it once), yielded once, in the order of the Prolog backtracking
     query ``task_tree/4`` with ``method(all)`` (Algorithm 3's path trees);
     with ``human_steps`` only the trees of more than that many units.
+    With ``executable`` (the default) each tree goes through the post-pass
+    of :func:`retrieve` (``docs/semantics.md``): it comes in an order that
+    executes, or repaired (with ``repair``), and a tree that conflicts is
+    left out; when none executes, :func:`retrieve` reports the conflict.
+    ``unlimited`` as for :func:`retrieve`.
 
     Parameters
     ----------
@@ -99,6 +105,8 @@ def task_trees(kb: KnowledgeBase, goal: KitchenItem | str, kitchen: Iterable[Kit
         If finding a tree takes longer than ``timeout``.
     """
     args = _query_args(goal, kitchen, level, robot, human, human_steps, timeout, "all")
+    args.update(executable=bool(executable), repair=bool(repair),
+                unlimited=sorted({str(u).lower() for u in unlimited}))
     offset, page = 0, 16
     while limit is None or offset < limit:
         size = page if limit is None else min(page, limit - offset)

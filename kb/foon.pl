@@ -47,6 +47,7 @@ It re-exports the modules that each hold one part of the knowledge base:
 :- reexport(weights).
 :- reexport(retrieval).
 :- reexport(semantics).
+:- reexport(executable).
 :- use_module(semantics_api, []).
 :- use_module(retrieval_api, []).
 :- reexport(team).

@@ -4,12 +4,12 @@
 :- use_module(library(option), [option/3]).
 :- use_module(library(error), [must_be/2]).
 :- use_module(store).
-:- use_module(schema, [unit/2, unit_inputs/2, unit_outputs/2, unit_node/4, object_flag/4,
-                       node_key/3]).
+:- use_module(schema, [unit/2, unit_inputs/2, unit_outputs/2, unit_node/4, object_flag/4]).
 :- use_module(writer, [node_dict/2]).
 :- use_module(weights).
 :- use_module(retrieval).
-:- use_module(semantics, [executable_units/5, steps_probability/5]).
+:- use_module(executable, [exec_context/4, context_units/3, steps_probability/5]).
+:- use_module(retrieval/matching, [goal_keys_/4]).
 :- use_module(semantics_api, [kitchen_items_json/3, kitchen_items_labels/3, conflict_json/2]).
 
 /** <module> py_api endpoints for task-tree retrieval and robot profiles
@@ -77,16 +77,32 @@ entry_json_(default(R), _{motion: "*", object: null, rate: R}).
 % --- retrieval --------------------------------------------------------
 
 py_api:endpoint(retrieve, Args, Reply) :-
-    query_args_(Args, Goal, Kitchen, Options),
-    option(method(Method), Options, optimal),
+    query_args_(Args, Goal, Kitchen, Options0),
+    option(method(Method), Options0, optimal),
+    semantics_options_(Args, Goal, Options0, Ctx, Options),
     retrieve_tree(Goal, Kitchen, Options, Result),
     (   Result = tree(Tree)
-    ->  executable_json_(Args, Goal, Kitchen, Tree, Options, Method, Reply)
+    ->  executable_json_(Ctx, Goal, Kitchen, Tree, Options, Method, Reply)
     ;   failure_json_(Goal, Options, Method, Result, Reply)
     ).
 py_api:endpoint(units_tree, Args, Reply) :-
     % a plan made elsewhere (a PDDL planner): its units as a task tree,
-    % the M-human-steps rule applied (semantics:steps_probability/5)
+    % the M-human-steps rule applied (semantics:steps_probability/5);
+    % `"post_pass": true`: a task tree (a set of units, in an order valid
+    % when nothing is used up) through the post-pass, as retrieve does
+    get_dict(post_pass, Args, true), !,
+    query_args_(Args, Goal, Kitchen, Options0),
+    option(method(Method), Options0, optimal),
+    Units = Args.units,
+    must_be(list(integer), Units),
+    option(human_steps(M), Options0, 0),
+    semantics_options_(Args.put(executable, true), Goal, Options0, Ctx, Options),
+    (   tree_probability(Units, Options, M, P, Human)
+    ->  executable_json_(Ctx, Goal, Kitchen, tree(Units, P, Human), Options, Method, Reply)
+    ;   length(Units, N),
+        failure_json_(Goal, Options, Method, human_steps(N), Reply)
+    ).
+py_api:endpoint(units_tree, Args, Reply) :-
     query_args_(Args, Goal, Kitchen, Options),
     option(method(Method), Options, optimal),
     option(human_steps(M), Options, 0),
@@ -101,20 +117,29 @@ py_api:endpoint(units_tree, Args, Reply) :-
         failure_json_(Goal, Options, Method, human_steps(N), Reply)
     ).
 py_api:endpoint(task_trees, Args, Reply) :-
+    % every tree, through the post-pass: those that execute (ordered or
+    % repaired); a tree that conflicts is left out
     query_args_(Args, Goal, Kitchen, Options0),
-    Options = [method(all)|Options0],
+    semantics_options_(Args, Goal, [method(all)|Options0], Ctx, Options),
     task_tree(Goal, Kitchen, Tree, Options),
-    tree_json_(Goal, Kitchen, Tree, Options, all, Reply).
+    (   Ctx == none
+    ->  tree_json_(Goal, Kitchen, Tree, Options, all, Reply)
+    ;   Tree = tree(Units, P, Human),
+        context_units(Ctx, Units, R),
+        R \= conflict(_),
+        executable_reply_(R, Goal, Kitchen, Units, P, Human, Options, all, Reply)
+    ).
 py_api:endpoint(success_table, Args, Reply) :-
     query_args_(Args, Goal, Kitchen, Options0),
     (   get_dict(max_human_steps, Args, K0), K0 \== null
     ->  ( K0 == "best" -> K = best ; K = K0 ),
-        Options = [max_human_steps(K)|Options0]
-    ;   Options = Options0
+        Options1 = [max_human_steps(K)|Options0]
+    ;   Options1 = Options0
     ),
+    semantics_options_(Args, Goal, Options1, Ctx, Options),
     success_table(Goal, Kitchen, Table, Options),
     findall(D, ( member(M-Tree, Table),
-                 executable_json_(Args, Goal, Kitchen, Tree, [human_steps(M)|Options],
+                 executable_json_(Ctx, Goal, Kitchen, Tree, [human_steps(M)|Options],
                                   optimal, D) ),
             Reply).
 py_api:endpoint(missing_items, Args, Reply) :-
@@ -196,9 +221,8 @@ kitchen_counted_(Args, Items) :-
     (   get_dict(kitchen_id, Args, Id0), Id0 \== null
     ->  atom_string(Id, Id0),
         current_store(S),
-        (   prepared_kitchen_(S, Id, Handle)
-        ->  kitchen_items(Handle, Terms),          % a prepared kitchen: one of each item
-            findall(item(T, 1), member(T, Terms), Items)
+        (   prepared_counted_(S, Id, Items0)       % a prepared kitchen: as it was sent
+        ->  Items = Items0
         ;   kitchen_slot_(S, Id, Var), nb_current(Var, Items0)
         ->  Items = Items0
         ;   existence_error(kitchen_id, Id)
@@ -212,6 +236,7 @@ kitchen_counted_(Args, Items) :-
 % `kitchen_id`, and the positions of the items that stand for no FOON
 % object; `kitchen_drop` forgets kitchens by id.
 :- dynamic prepared_kitchen_/3.        % Store, Id, foon_kitchen(N)
+:- dynamic prepared_counted_/3.        % Store, Id, [item(Term, Count)] (semantics.pl)
 
 py_api:endpoint(kitchen_prepare, Args, _{id: Id, unmatched: Unmatched}) :-
     maplist(dict_item_, Args.kitchen, Items),
@@ -224,6 +249,8 @@ py_api:endpoint(kitchen_prepare, Args, _{id: Id, unmatched: Unmatched}) :-
     format(atom(Id), 'prepared-~w', [N]),
     current_store(S),
     assertz(prepared_kitchen_(S, Id, Handle)),
+    kitchen_items_json(_{}, Args.kitchen, Counted),   % counts and "unlimited", for the post-pass
+    assertz(prepared_counted_(S, Id, Counted)),
     kitchen_unmatched_positions(Handle, Level, Unmatched).
 py_api:endpoint(kitchen_unmatched, Args, Unmatched) :-
     kitchen_arg_(Args, Kitchen),
@@ -233,25 +260,35 @@ py_api:endpoint(kitchen_drop, Args, true) :-
     current_store(S),
     forall(( member(Id0, Args.ids), atom_string(Id, Id0),
              retract(prepared_kitchen_(S, Id, Handle)) ),
-           kitchen_drop(Handle)).
+           ( retractall(prepared_counted_(S, Id, _)), kitchen_drop(Handle) )).
 
-% executable_json_(+Args, +Goal, +Kitchen, +Tree, +Options, +Method, -Reply):
-% the post-pass of semantics.pl on a tree retrieval found: its units in an
-% order that executes, repaired with restoring units, or the conflict
-% (`"executable": false` in Args: the tree as found)
-executable_json_(Args, Goal, Kitchen, Tree, Options, Method, Reply) :-
-    (   get_dict(executable, Args, false)
-    ->  tree_json_(Goal, Kitchen, Tree, Options, Method, Reply)
-    ;   Tree = tree(Units, P, Human),
-        option(level(Level), Options, 3),
-        task_tree_goal(Goal, Kitchen, Tree, Options, GoalNode),
-        node_key(Level, GoalNode, GK),
-        kitchen_counted_(Args, Items0),
-        kitchen_items_labels(Args, Items0, Items),
-        (   get_dict(repair, Args, false) -> Repair = false ; Repair = true ),
-        executable_units(Units, Items, [GK], [repair(Repair)|Options], R),
-        executable_reply_(R, Goal, Kitchen, Units, P, Human, Options, Method, Reply)
-    ).
+% semantics_options_(+Args, +Goal, +Options0, -Ctx, -Options): the
+% post-pass of executable.pl for a query: Ctx its context (exec_context/4:
+% the counted kitchen, the goal's keys, repair), and Options0 with
+% semantics(search_check(Ctx)), with which the optimal search counts only
+% trees that execute (retrieval's option semantics/1); `"executable":
+% false` in Args: Ctx none, the trees as the search finds them
+semantics_options_(Args, _, Options, none, Options) :-
+    get_dict(executable, Args, false), !.
+semantics_options_(Args, Goal, Options0, Ctx,
+                   [semantics(foon_executable:search_check(Ctx))|Options0]) :-
+    option(level(Level), Options0, 3),
+    goal_keys_(Level, Goal, GoalKeys, _),
+    kitchen_counted_(Args, Items0),
+    kitchen_items_labels(Args, Items0, Items),
+    (   get_dict(repair, Args, false) -> Repair = false ; Repair = true ),
+    exec_context(Items, GoalKeys, [repair(Repair)|Options0], Ctx).
+
+% executable_json_(+Ctx, +Goal, +Kitchen, +Tree, +Options, +Method, -Reply):
+% the post-pass on a tree retrieval found: its units in an order that
+% executes, repaired with restoring units, or the conflict (Ctx none: the
+% tree as found)
+executable_json_(none, Goal, Kitchen, Tree, Options, Method, Reply) :- !,
+    tree_json_(Goal, Kitchen, Tree, Options, Method, Reply).
+executable_json_(Ctx, Goal, Kitchen, Tree, Options, Method, Reply) :-
+    Tree = tree(Units, P, Human),
+    context_units(Ctx, Units, R),
+    executable_reply_(R, Goal, Kitchen, Units, P, Human, Options, Method, Reply).
 
 executable_reply_(ordered(Ids), Goal, Kitchen, Units, P, Human, Options, Method, Reply) :-
     ( Ids == Units -> Order = as_found ; Order = reordered ),

@@ -2,6 +2,7 @@
           [ step_effects/4,             % +Level, +Inputs, +Outputs, -Effects
             unit_effects/3,             % +Level, +Unit, -Effects
             kitchen_state/4,            % +Level, +Items, +Needs, -State
+            state_add_items/5,          % +Level, +Items, +Needs, +State0, -State
             kitchen_item_node/4,        % +Level, +Item, +Needs, -Node
             state_items/2,              % +State, -Items
             state_has/3,                % +Level, +State, +Node
@@ -9,27 +10,21 @@
             state_apply/6,              % +Level, +State0, +Effects, -State, -Added, -Removed
             executable_order/5,         % +Level, +Steps, +State0, +GoalKeys, -Order
             order_conflict/5,           % +Level, +Steps, +State0, +GoalKeys, -Conflict
-            conflict_text/2,            % +Conflict, -Text
-            executable_units/5,         % +Units, +Items, +GoalKeys, +Options, -Result
-            steps_probability/5         % +Units, +Options, +M, -Probability, -Performers
+            conflict_text/2             % +Conflict, -Text
           ]).
 :- use_module(library(apply), [maplist/3, foldl/4, include/3, exclude/3]).
-:- use_module(library(lists), [member/2, append/3, nth1/3, reverse/2]).
-:- use_module(library(solution_sequences), [distinct/2]).
+:- use_module(library(lists), [member/2, append/3, reverse/2, clumped/2]).
 :- use_module(library(ordsets), [ord_memberchk/2]).
 :- use_module(library(assoc), [empty_assoc/1, put_assoc/4, get_assoc/3, del_assoc/4,
                                assoc_to_values/2]).
-:- use_module(library(pairs), [pairs_values/2]).
-:- use_module(library(option), [option/2, option/3]).
 :- use_module(library(error), [must_be/2]).
-:- use_module(schema, [unit/2, node_key/3, unit_inputs/2, unit_outputs/2, unit_object/6]).
-:- use_module(weights, [unit_rate/3, unit_human_rate/3]).
-:- use_module(retrieval, [kitchen_item_matches/3, node_text/2]).
+:- use_module(schema, [node_key/3, unit_inputs/2, unit_outputs/2]).
+:- use_module(retrieval/matching, [kitchen_item_matches/3, node_text/2]).
 
 /** <module> Execution semantics: what a functional unit does to the kitchen
 
-One definition, used by retrieval's post-pass (executable_units/5), the
-simulator (foonlogic.execution, through semantics_api.pl) and the PDDL
+One definition, used by retrieval's post-pass and optimal search
+(executable.pl: executable_units/5, search_check/2), the simulator (foonlogic.execution, through semantics_api.pl) and the PDDL
 export (foonlogic.pddl, from unit_effects/3).  docs/semantics.md states
 it for people; in short, with objects compared by their key at level L
 (node_key/3):
@@ -114,8 +109,15 @@ unit_effects(Level, U, Effects) :-
 %   kitchen_item_node/4 says.  Items of one key add up.
 
 kitchen_state(Level, Items, Needs, State) :-
-    must_be(list, Items),
     empty_assoc(S0),
+    state_add_items(Level, Items, Needs, S0, State).
+
+%!  state_add_items(+Level, +Items:list, +Needs:list, +State0, -State) is det.
+%
+%   State is State0 with the kitchen items Items (as kitchen_state/4).
+
+state_add_items(Level, Items, Needs, S0, State) :-
+    must_be(list, Items),
     foldl(add_item_(Level, Needs), Items, S0, State).
 
 add_item_(Level, Needs, item(Item, Count), S0, S) :-
@@ -219,6 +221,7 @@ bring_(Level, N, S0, S) :-
 
 executable_order(Level, Steps, S0, GoalKeys, Order) :-
     must_be(list, Steps),
+    uses_within_counts_(Level, Steps, S0),
     trie_new(Trie),
     Budget = budget(50000),
     length(Steps, N),
@@ -228,6 +231,20 @@ executable_order(Level, Steps, S0, GoalKeys, Order) :-
           foon_semantics_budget, fail),
     trie_destroy(Trie),
     Order = Order0.
+
+% an object no step brings in only runs out: at most as many steps can
+% use it up as the kitchen holds (fails at once what the search below
+% would fail after trying every order: one clean knife, two cuts)
+uses_within_counts_(Level, Steps, S0) :-
+    findall(K, ( member(s(_, effects(_, _, Changes, _)), Steps),
+                 member(change(In, _), Changes), node_key(Level, In, K) ), Used0),
+    msort(Used0, Used),
+    clumped(Used, Uses),
+    findall(K, ( member(s(_, effects(_, _, _, Adds)), Steps),
+                 member(A, Adds), node_key(Level, A, K) ), Added0),
+    sort(Added0, Added),
+    forall(( member(K-N, Uses), \+ ord_memberchk(K, Added) ),
+           ( get_assoc(K, S0, c(_, C)), ( C == inf -> true ; C >= N ) )).
 
 numlist_(L, H, []) :- L > H, !.
 numlist_(L, H, [L|T]) :- L1 is L + 1, numlist_(L1, H, T).
@@ -362,120 +379,3 @@ conflict_text(goal_gone(0, _, _), "no step leaves the goal in the kitchen") :- !
 conflict_text(goal_gone(J, IdJ, Node), Text) :-
     node_text(Node, NT),
     format(string(Text), "the goal ~w is changed again by step ~d (unit ~w)", [NT, J, IdJ]).
-
-%!  executable_units(+Units:list, +Items:list, +GoalKeys:list, +Options, -Result) is det.
-%
-%   Puts the FOON units Units (a task tree, in an order valid when
-%   nothing is used up) in an order that executes under this semantics
-%   from the kitchen Items (`item(KitchenItem, Count)`, see
-%   kitchen_state/4), repairing it with units that restore a used-up
-%   object when no order exists.  Result is
-%
-%     - `ordered(Order)`: Order, a permutation of Units, executes;
-%     - `repaired(Order, Added)`: Order holds Units and the restoring
-%       units Added (a unit may be added more than once) and executes;
-%     - `conflict(Conflict)`: neither; Conflict (order_conflict/5) is
-%       what goes wrong in the given order.
-%
-%   Options: level(L) (3), repair(Bool) (true), max_repairs(N) (4),
-%   robot(Profile) (to rank restoring units by their rate).
-
-executable_units([], _, _, _, Result) :- !,
-    Result = ordered([]).                       % the kitchen holds the goal
-executable_units(Units, Items, GoalKeys, Options, Result) :-
-    must_be(list(integer), Units),
-    option(level(Level), Options, 3),
-    maplist(unit_step_(Level), Units, Steps),
-    steps_needs_(Steps, Needs0),
-    restoring_needs_(Level, Needs0, Needs),
-    kitchen_state(Level, Items, Needs, S0),
-    (   executable_order(Level, Steps, S0, GoalKeys, Order)
-    ->  maplist(step_id_, Order, Ids), Result = ordered(Ids)
-    ;   order_conflict(Level, Steps, S0, GoalKeys, Conflict)
-    ->  option(repair(Repair), Options, true),
-        option(max_repairs(Max), Options, 4),
-        (   Repair == true,
-            repair_(Max, Level, Steps, S0, GoalKeys, Options, Conflict, Order, Added)
-        ->  maplist(step_id_, Order, Ids), Result = repaired(Ids, Added)
-        ;   Result = conflict(Conflict)
-        )
-    ;   Result = conflict(goal_gone(0, none, none))
-    ).
-
-unit_step_(Level, U, s(U, E)) :- unit_effects(Level, U, E).
-step_id_(s(Id, _), Id).
-
-steps_needs_(Steps, Needs) :-
-    findall(N, ( member(s(_, effects(Ns, _, _, _)), Steps), member(N, Ns) ), Needs).
-
-% the inputs of the units that could restore what the steps use up, so
-% kitchen items they need enter the state too
-restoring_needs_(Level, Needs0, Needs) :-
-    findall(N, ( member(X, Needs0), restorer_(Level, X, R),
-                 unit_inputs(R, Ins), member(N, Ins) ), More),
-    append(Needs0, More, Needs).
-
-% R makes an object of X's key from something else of X's label
-restorer_(Level, X, R) :-
-    X = node(Label, _, _),
-    node_key(Level, X, K),
-    distinct(R, ( unit_object(R, output, _, Label, Ss, Is),
-                  node_key(Level, node(Label, Ss, Is), K) )),
-    unit_inputs(R, Ins),
-    \+ ( member(I, Ins), node_key(Level, I, K) ).
-
-% repair_(+Left, ..., +Conflict, -Order, -Added): insert a restoring unit
-% before the step whose needed object was used up, and order again
-repair_(Left, Level, Steps, S0, GoalKeys, Options, conflict(I, _, X, J, _, _),
-        Order, Added) :-
-    Left > 0, J > 0,
-    option(robot(Robot), Options, none),
-    findall(NR-R, ( restorer_(Level, X, R), unit_rate(Robot, R, Rate), NR is -Rate ), Rs0),
-    keysort(Rs0, Rs),
-    member(_-R, Rs),
-    unit_step_(Level, R, RS),
-    I0 is I - 1,
-    length(Before, I0),
-    append(Before, After, Steps),
-    append(Before, [RS|After], Steps1),
-    (   executable_order(Level, Steps1, S0, GoalKeys, Order)
-    ->  Added = [R]
-    ;   order_conflict(Level, Steps1, S0, GoalKeys, C1),
-        C1 \= conflict(I, _, X, _, _, _),
-        Left1 is Left - 1,
-        repair_(Left1, Level, Steps1, S0, GoalKeys, Options, C1, Order, Added1),
-        Added = [R|Added1]
-    ), !.
-
-times_(F, P0, P) :- P is P0 * F.
-
-%!  steps_probability(+Units:list, +Options, +M:integer, -Probability, -Performers:list) is semidet.
-%
-%   The success probability of a plan of Units (repeats allowed) with M
-%   human steps: the M steps of the lowest robot rate (ties: higher
-%   human rate first, then earlier) go to the human (section 7.3), the
-%   product of the performers' rates.  Performers lists `robot` or
-%   `human` per step.  Fails if M is not below the number of steps
-%   (except 0 of 0).  Options: robot(P), human(P).
-
-steps_probability(Units, Options, M, Prob, Performers) :-
-    option(robot(Robot), Options, none),
-    option(human(HumanP), Options, none),
-    length(Units, N),
-    (   N =:= 0
-    ->  M =:= 0, Prob = 1.0, Performers = []
-    ;   M < N,
-        findall(k(R, NH, I)-(R-H),
-                ( nth1(I, Units, U), unit_rate(Robot, U, R),
-                  unit_human_rate(HumanP, U, H), NH is -H ), Ks),
-        msort(Ks, Sorted),
-        length(HumanKs, M),
-        append(HumanKs, _, Sorted),
-        findall(I, member(k(_, _, I)-_, HumanKs), HumanIs),
-        findall(Pf-F, ( member(k(_, _, I)-(R-H), Ks),
-                        (   memberchk(I, HumanIs) -> Pf = human, F = H ; Pf = robot, F = R ) ),
-                PFs),
-        pairs_values(PFs, Fs),
-        foldl(times_, Fs, 1.0, Prob),
-        findall(Pf, member(Pf-_, PFs), Performers)
-    ).

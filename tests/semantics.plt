@@ -184,3 +184,59 @@ test(too_many_human_steps, [fail]) :-
         steps_probability([Wash], [], 1, _, _) )).
 
 :- end_tests(steps_probability).
+
+salad_units_(C1, C2, Mix) :-
+    unit_by(cut, node(tomato, [sliced], []), C1),
+    unit_by(cut, node(onion, [sliced], []), C2),
+    unit_by(mix, node(salad, [mixed], []), Mix).
+
+:- begin_tests(search_check).
+
+test(dead_when_no_unit_brings_it_in) :-
+    in_sem('impossible.txt', (
+        salad_units_(C1, C2, _),
+        salad_kitchen(K), items(K, Items),
+        exec_context(Items, [node(salad, [mixed], [])], [], Ctx),
+        list_to_assoc([C1-x, C2-x], Both),
+        list_to_assoc([C1-x], One),
+        ( search_check(Ctx, dead(Both)) -> BothDead = true ; BothDead = false ),
+        ( search_check(Ctx, dead(One)) -> OneDead = true ; OneDead = false ) )),
+    assertion(BothDead == true),
+    assertion(OneDead == false).
+
+test(not_dead_when_a_unit_restores) :-
+    in_sem('restore.txt', (
+        salad_units_(C1, C2, _),
+        salad_kitchen(K), items(K, Items),
+        exec_context(Items, [node(salad, [mixed], [])], [], Ctx),
+        list_to_assoc([C1-x, C2-x], Both),
+        ( search_check(Ctx, dead(Both)) -> Dead = true ; Dead = false ) )),
+    assertion(Dead == false).
+
+test(values) :-
+    in_sem('restore.txt', (
+        salad_units_(C1, C2, Mix),
+        salad_kitchen(K), items(K, Items),
+        exec_context(Items, [node(salad, [mixed], [])], [], Ctx),
+        search_check(Ctx, value([C1, C2, Mix], 0, 1.0, V)),
+        context_units(Ctx, [C1, C2, Mix], R),
+        exec_context(Items, [node(salad, [mixed], [])], [repair(false)], Ctx2),
+        ( search_check(Ctx2, value([C1, C2, Mix], 0, 1.0, _)) -> Counted = true
+        ; Counted = false ) )),
+    assertion(V =:= 1.0),
+    assertion(R = repaired(_, [_])),
+    assertion(Counted == false).
+
+test(optimal_counts_only_trees_that_execute) :-
+    G = node(salad, [mixed], []),
+    in_sem('alternative.txt', (
+        salad_kitchen(K), items(K, Items),
+        unit_by(tear, node(onion, [sliced], []), Tear),
+        exec_context(Items, [G], [repair(false)], Ctx),
+        Check = foon_executable:search_check(Ctx),
+        task_tree(G, K, tree(Us, _, _), [method(optimal), semantics(Check)]),
+        findall(T, task_tree(G, K, tree(T, _, _), [method(all)]), All) )),
+    assertion(memberchk(Tear, Us)),
+    assertion(length(All, 2)).
+
+:- end_tests(search_check).

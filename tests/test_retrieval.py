@@ -4,7 +4,9 @@ The exactness tests compare the Prolog search with an exhaustive
 enumeration written here, independently of kb/retrieval.pl: every subset
 of the units of a small random FOON is replayed against the kitchen, the
 minimal valid ones are the task trees, and the M-human-step rule is
-applied to each.  Every tree the library returns is replayed too.
+applied to each.  Every tree the library returns is replayed too.  These
+compare the search with the kitchen that only grows (``executable=False``);
+tests/test_retrieval_states.py does the same under the execution semantics.
 """
 
 from __future__ import annotations
@@ -431,14 +433,15 @@ def check_exact(random_kb, problem, with_human):
     ex = Exhaustive(units, kitchen, goal, rates, human_rates)
     expected = ex.trees()
 
-    got = list(task_trees(kb, goal, kitchen, human=human, timeout=None))
+    got = list(task_trees(kb, goal, kitchen, human=human, timeout=None, executable=False))
     assert {frozenset(t.units) for t in got} == expected
     assert len(got) == len(expected)                           # each tree once
     assert all(replay(t, kitchen) for t in got)
 
     for m in range(4):
         best = ex.best(m)
-        tree = retrieve(kb, goal, kitchen, human_steps=m, human=human, timeout=None)
+        tree = retrieve(kb, goal, kitchen, human_steps=m, human=human, timeout=None,
+                        executable=False)
         if best is None:
             assert not tree.found
             continue
@@ -449,12 +452,13 @@ def check_exact(random_kb, problem, with_human):
                                                          rel=1e-9, abs=1e-15)
         assert sum(s.performer == "human" for s in tree.steps) == m
 
-    greedy = retrieve(kb, goal, kitchen, method="greedy", human=human, timeout=None)
+    greedy = retrieve(kb, goal, kitchen, method="greedy", human=human, timeout=None,
+                      executable=False)
     assert greedy.found == bool(expected)
     if expected:
         assert replay(greedy, kitchen) and frozenset(greedy.units) in expected
 
-    table = success_table(kb, goal, kitchen, human=human, timeout=None)
+    table = success_table(kb, goal, kitchen, human=human, timeout=None, executable=False)
     longest = max((len(t) for t in expected), default=0)
     assert len(table) == (max(longest, 1) if expected else 0)
     for m, t in enumerate(table):

@@ -19,7 +19,7 @@ from foonlogic.cli import main
 from foonlogic.execution import Kitchen, SimulatedRobot, execute, plan_kitchen
 from foonlogic.model import Node, Step
 from foonlogic.objects_io import Unlimited, object_from_json, parse_objects
-from foonlogic.retrieval import describe_missing, plan_text, retrieve
+from foonlogic.retrieval import describe_missing, plan_text, retrieve, task_trees
 from foonlogic.semantics import step_effects, unit_effects
 from foonlogic.weights import load_profile
 
@@ -127,6 +127,48 @@ def test_restoring_unit_is_added_and_counted(fix_kb, tmp_path):
     assert helped.success_probability == pytest.approx(0.9 * 0.9)
 
 
+@pytest.mark.parametrize("wash, motions, order", [
+    (0.2, ["cut", "tear", "mix"], ("as_found", "reordered")),   # 0.45 beats 0.81 * 0.2
+    (0.9, ["cut", "wash", "cut", "mix"], ("repaired",)),         # 0.81 * 0.9 beats 0.45
+])
+def test_optimal_takes_the_best_tree_that_executes(fix_kb, tmp_path, wash, motions, order):
+    """The most probable tree (two cuts, one knife) conflicts: optimal weighs its repair
+    against the next tree (tearing the onion), which executes as it is."""
+    kb = fix_kb("alternative")
+    profile = tmp_path / f"wash{wash}.txt"
+    profile.write_text(f"cut\t0.9\ntear\t0.5\nmix\t1.0\nwash\t{wash}\n")
+    name = load_profile(kb, profile, name=f"wash{wash}")
+    plain = retrieve(kb, SALAD, SALAD_KITCHEN, robot=name, executable=False)
+    assert sorted(s.motion for s in plain.steps) == ["cut", "cut", "mix"]
+    assert plain.success_probability == pytest.approx(0.81)
+    tree = retrieve(kb, SALAD, SALAD_KITCHEN, robot=name)
+    assert tree.found and tree.order in order
+    assert sorted(s.motion for s in tree.steps) == sorted(motions)
+    assert tree.success_probability == pytest.approx(max(0.45, 0.81 * wash))
+    assert runs_through(tree, SALAD_KITCHEN)
+    # without repairs the tearing tree is the best that executes
+    unrepaired = retrieve(kb, SALAD, SALAD_KITCHEN, robot=name, repair=False)
+    assert sorted(s.motion for s in unrepaired.steps) == ["cut", "mix", "tear"]
+    assert unrepaired.success_probability == pytest.approx(0.45)
+    # every tree, each made executable: the tearing tree and the repaired cuts
+    trees = list(task_trees(kb, SALAD, SALAD_KITCHEN, robot=name))
+    assert len(trees) == 2 and sum(t.order == "repaired" for t in trees) == 1
+    assert all(runs_through(t, SALAD_KITCHEN) for t in trees)
+    only = list(task_trees(kb, SALAD, SALAD_KITCHEN, robot=name, repair=False))
+    assert [sorted(s.motion for s in t.steps) for t in only] == [["cut", "mix", "tear"]]
+    assert len(list(task_trees(kb, SALAD, SALAD_KITCHEN, robot=name, executable=False))) == 2
+
+
+def test_all_reports_the_conflict_when_no_tree_executes(fix_kb, tmp_path, capsys):
+    kb = fix_kb("impossible")
+    assert list(task_trees(kb, SALAD, SALAD_KITCHEN)) == []
+    kitchen = _file(tmp_path, "k.json", SALAD_KITCHEN)
+    status = main(["retrieve", "--foon", str(FIX / "impossible.txt"), "--goal",
+                   json.dumps(SALAD.to_json()), "--kitchen", kitchen, "--method", "all"])
+    out = capsys.readouterr().out
+    assert status == 2 and "changes into knife [dirty]" in out
+
+
 def test_no_repair_reports_the_conflict(fix_kb):
     tree = retrieve(fix_kb("restore"), SALAD, SALAD_KITCHEN, repair=False)
     assert not tree.found and tree.reason == "conflict"
@@ -171,6 +213,26 @@ def test_large_kitchens_keep_their_flags(fix_kb):
     bowls = fix_kb("bowls")
     assert retrieve(bowls, BATTER, [BOWL, BOWL, *BATTER_KITCHEN, *pad]).found
     assert not retrieve(bowls, BATTER, [BOWL, *BATTER_KITCHEN, *pad]).found
+
+
+def test_prepared_kitchens_keep_counts_and_flags(fix_kb):
+    """A prepared kitchen gives the post-pass its items as given: two bowls, unlimited water."""
+    kb = fix_kb("unlimited")
+    with kb.kitchen([Unlimited(WATER), *NOODLE_KITCHEN]) as kitchen:
+        tree = retrieve(kb, NOODLES, kitchen)
+        assert tree.found, tree
+        assert runs_through(tree, [Unlimited(WATER), *NOODLE_KITCHEN])
+    with kb.kitchen([WATER, *NOODLE_KITCHEN]) as kitchen:
+        assert retrieve(kb, NOODLES, kitchen).reason == "conflict"
+        assert retrieve(kb, NOODLES, kitchen, unlimited=["water"]).found
+    bowls = fix_kb("bowls")
+    with bowls.kitchen([BOWL, BOWL, *BATTER_KITCHEN]) as kitchen:
+        tree = retrieve(bowls, BATTER, kitchen)
+        assert tree.found and runs_through(tree, [BOWL, BOWL, *BATTER_KITCHEN])
+        assert [t.found for t in task_trees(bowls, BATTER, kitchen)] == [True]
+    with bowls.kitchen([BOWL, *BATTER_KITCHEN]) as kitchen:
+        assert retrieve(bowls, BATTER, kitchen).reason == "conflict"
+        assert list(task_trees(bowls, BATTER, kitchen)) == []
 
 
 # -- the command line -----------------------------------------------------------------------

@@ -108,7 +108,7 @@ def register(sub) -> None:
     p.add_argument("--search-order", action="store_true",
                    help="give the tree in the search's order, without the post-pass that "
                         "orders it to execute as the kitchen changes, repairs it or reports "
-                        "the conflict (docs/semantics.md; not with --method all or planner)")
+                        "the conflict (docs/semantics.md; not with --method planner)")
     p.add_argument("--no-repair", action="store_true",
                    help="the post-pass only reorders: a tree that no order makes executable "
                         "is reported as a conflict, no restoring unit is added")
@@ -210,8 +210,8 @@ def cmd_retrieve(args) -> int:
     if args.limit < 1:
         raise CommandError("--limit must be at least 1")
     drawings = _drawings(args)
-    if args.search_order and args.method in ("all", "planner"):
-        raise CommandError(f"--search-order does not go with --method {args.method}")
+    if args.search_order and args.method == "planner":
+        raise CommandError("--search-order does not go with --method planner")
     kb, goals, is_list, kitchen, robot, human = _load(args)
     if args.team_obj is not None:
         return _retrieve_team(args, kb, goals, is_list, kitchen)
@@ -225,11 +225,14 @@ def cmd_retrieve(args) -> int:
                                        "with --method all")
                 trees = list(task_trees(kb, goal, kitchen, level=args.level, robot=robot,
                                         human=human, human_steps=args.human_steps,
-                                        limit=args.limit, timeout=args.timeout))
+                                        limit=args.limit, timeout=args.timeout,
+                                        executable=not args.search_order,
+                                        repair=not args.no_repair, unlimited=args.unlimited))
                 if not trees:
                     trees = [retrieve(kb, goal, kitchen, level=args.level, robot=robot,
                                       human=human, human_steps=args.human_steps,
-                                      timeout=args.timeout)]
+                                      timeout=args.timeout, executable=not args.search_order,
+                                      repair=not args.no_repair, unlimited=args.unlimited)]
                 results.append(trees)
             else:
                 results.append(retrieve(kb, goal, kitchen, method=args.method, level=args.level,
