@@ -23,6 +23,7 @@ Markdown tables for benchmarks/RESULTS.md go to stdout.
 from __future__ import annotations
 
 import argparse
+import os
 import platform
 import statistics
 import sys
@@ -38,7 +39,7 @@ from foonlogic.execution import SimulatedRobot, execute, plan_kitchen  # noqa: E
 from foonlogic.experiment import goal_pool, starting_pool  # noqa: E402
 from foonlogic.kb import KnowledgeBase  # noqa: E402
 from foonlogic.planning import PlannerError  # noqa: E402
-from foonlogic.retrieval import retrieve  # noqa: E402
+from foonlogic.retrieval import _call, _query_args, _tree, retrieve  # noqa: E402
 from foonlogic.weights import load_profile  # noqa: E402
 
 
@@ -53,39 +54,68 @@ def stalls(tree, kitchen) -> bool:
     return report.status != "done"
 
 
+def old_post_pass(kb, goal, kitchen, tree):
+    """What the post-pass made of the search's best tree before the search counted only trees
+    that execute: the tree through the post-pass (the ``units_tree`` endpoint)."""
+    args = _query_args(goal, kitchen, 3, None, None, 0, 10.0, "optimal")
+    args.update(units=list(tree.units), post_pass=True)
+    return _tree(_call(kb, "units_tree", args))
+
+
 def section_stalls(kb, kitchen, goals) -> None:
     print("## Plans that execute (`benchmarks/bench_semantics.py --sections stalls`)\n")
     print(machine() + ".\n")
     print(f"Merged sample corpus: {len(kb)} units, kitchen of all {len(kitchen)} starting "
           f"objects, every one of the {len(goals)} objects some unit outputs as goal, optimal "
           "retrieval, no profile; each tree run in the simulator with every step succeeding.\n")
-    before = {"trees": 0, "stall": 0}
-    after = {"trees": 0, "stall": 0, "as_found": 0, "reordered": 0, "repaired": 0,
-             "conflict": 0}
-    ms = []
+    load0 = os.getloadavg()
+    search = {"trees": 0, "stall": 0}
+    rows = {name: {"trees": 0, "stall": 0, "as_found": 0, "reordered": 0, "repaired": 0,
+                   "conflict": 0} for name in ("post-pass", "optimal")}
+    rescued, worse = 0, 0
+    ms, cpu = [], []
     for g in goals:
         t0 = retrieve(kb, g, kitchen, executable=False)
         if t0.found:
-            before["trees"] += 1
-            before["stall"] += stalls(t0, kitchen)
-        t_start = time.perf_counter()
-        t1 = retrieve(kb, g, kitchen)
-        ms.append((time.perf_counter() - t_start) * 1000)
-        if t1.reason == "conflict":
-            after["conflict"] += 1
-        elif t1.found:
-            after["trees"] += 1
-            after[t1.order] += 1
-            after["stall"] += stalls(t1, kitchen)
+            search["trees"] += 1
+            search["stall"] += stalls(t0, kitchen)
+            old = old_post_pass(kb, g, kitchen, t0)
+        else:
+            old = t0
+        w0, c0 = time.perf_counter(), time.process_time()
+        new = retrieve(kb, g, kitchen)
+        ms.append((time.perf_counter() - w0) * 1000)
+        cpu.append((time.process_time() - c0) * 1000)
+        for name, t in (("post-pass", old), ("optimal", new)):
+            row = rows[name]
+            if t.reason == "conflict":
+                row["conflict"] += 1
+            elif t.found:
+                row["trees"] += 1
+                row[t.order] += 1
+                row["stall"] += stalls(t, kitchen)
+        if old.reason == "conflict" and new.found:
+            rescued += 1
+        if old.found and new.found and new.success_probability < old.success_probability - 1e-12:
+            worse += 1
+    load1 = os.getloadavg()
     print("| retrieval | trees returned | stall in the simulator | as found | reordered | "
           "repaired | reported as conflict |")
     print("|---|---|---|---|---|---|---|")
-    print(f"| before (search only) | {before['trees']} | {before['stall']} | | | | |")
-    print(f"| after (post-pass) | {after['trees']} | {after['stall']} | {after['as_found']} | "
-          f"{after['reordered']} | {after['repaired']} | {after['conflict']} |")
-    print(f"\nOptimal retrieval with the post-pass through Python: median "
-          f"{statistics.median(ms):.1f} ms, p95 {sorted(ms)[int(0.95 * (len(ms) - 1))]:.1f} ms, "
-          f"max {max(ms):.1f} ms per goal.\n")
+    print(f"| search only (`executable=False`) | {search['trees']} | {search['stall']} "
+          "| | | | |")
+    for name, label in (("post-pass", "search's best tree, then the post-pass (before)"),
+                        ("optimal", "optimal counting only trees that execute (now)")):
+        r = rows[name]
+        print(f"| {label} | {r['trees']} | {r['stall']} | {r['as_found']} | {r['reordered']} | "
+              f"{r['repaired']} | {r['conflict']} |")
+    print(f"\nGoals whose best tree conflicts and that now get a tree that executes: {rescued}; "
+          f"goals whose tree is now less probable than before: {worse} (must be 0).\n")
+    print(f"Optimal retrieval with the semantics through Python "
+          f"({os.environ.get('FOONLOGIC_ENGINE', 'janus')}): median "
+          f"{statistics.median(ms):.1f} ms wall / {statistics.median(cpu):.1f} ms CPU, "
+          f"p95 {sorted(ms)[int(0.95 * (len(ms) - 1))]:.1f} ms, max {max(ms):.1f} ms per goal; "
+          f"load average {load0[0]:.2f} before, {load1[0]:.2f} after.\n")
 
 
 def section_planners(kb, kitchen, goals) -> None:
@@ -143,9 +173,58 @@ def section_planners(kb, kitchen, goals) -> None:
           f"retrieval only: {only_opt}.\n")
 
 
+def section_planner_profile(kb, kitchen, goals) -> None:
+    """Where the planner method's time goes, per phase, for Fast Downward."""
+    import unified_planning.shortcuts as up
+    from unified_planning.io import PDDLReader
+
+    from foonlogic.pddl import pddl_task
+    print("## Where the planner method's time goes (`benchmarks/bench_semantics.py --sections "
+          "planner-profile`)\n")
+    print(machine() + ".\n")
+    load_profile(kb, "nao")
+    up.get_environment().credits_stream = None
+    phases: dict[str, list[float]] = {k: [] for k in ("pddl", "parse", "solve", "validate")}
+    cpu: dict[str, list[float]] = {k: [] for k in phases}
+    sizes = []
+    load0 = os.getloadavg()
+    for g in goals:
+        w, c = time.perf_counter(), time.process_time()
+        task = pddl_task(kb, g, kitchen, robot="nao")
+        phases["pddl"].append(time.perf_counter() - w)
+        cpu["pddl"].append(time.process_time() - c)
+        sizes.append(len(task.actions))
+        w, c = time.perf_counter(), time.process_time()
+        problem = PDDLReader().parse_problem_string(task.domain, task.problem)
+        phases["parse"].append(time.perf_counter() - w)
+        cpu["parse"].append(time.process_time() - c)
+        w, c = time.perf_counter(), time.process_time()
+        with up.OneshotPlanner(name="fast-downward-opt") as engine:
+            result = engine.solve(problem, timeout=10.0)
+        phases["solve"].append(time.perf_counter() - w)
+        cpu["solve"].append(time.process_time() - c)
+        w, c = time.perf_counter(), time.process_time()
+        if result.plan is not None:
+            with up.PlanValidator(problem_kind=problem.kind) as validator:
+                validator.validate(problem, result.plan)
+        phases["validate"].append(time.perf_counter() - w)
+        cpu["validate"].append(time.process_time() - c)
+    load1 = os.getloadavg()
+    print(f"{len(goals)} goals, NAO profile; actions per task: median "
+          f"{statistics.median(sizes):g}, max {max(sizes)}; load average {load0[0]:.2f} before, "
+          f"{load1[0]:.2f} after. CPU is this process's (the planner's own processes are not "
+          "in it).\n")
+    print("| phase | median wall (ms) | median CPU (ms) | max wall (ms) |")
+    print("|---|---|---|---|")
+    for k in phases:
+        print(f"| {k} | {1000 * statistics.median(phases[k]):.0f} | "
+              f"{1000 * statistics.median(cpu[k]):.0f} | {1000 * max(phases[k]):.0f} |")
+    print()
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--sections", nargs="+", choices=("stalls", "planners"),
+    ap.add_argument("--sections", nargs="+", choices=("stalls", "planners", "planner-profile"),
                     default=["stalls", "planners"])
     ap.add_argument("--corpus", type=Path, default=ROOT.parent.parent / "shared" / "foon-sample")
     ap.add_argument("--goals", type=int, default=None, help="only the first N goals")
@@ -161,6 +240,8 @@ def main() -> None:
         section_stalls(kb, kitchen, goals)
     if "planners" in args.sections:
         section_planners(kb, kitchen, goals[::args.every])
+    if "planner-profile" in args.sections:
+        section_planner_profile(kb, kitchen, goals[::args.every])
 
 
 if __name__ == "__main__":

@@ -113,23 +113,6 @@ class _Names:
         return self._fresh(_slug(base))
 
 
-def _relevant(effects: list[Effects], goals: list[Node], level: int) -> list[Effects]:
-    """The units that can contribute to a goal: backward closure over what they make."""
-    wanted = {g.key(level) for g in goals}
-    chosen: dict[int, Effects] = {}
-    changed = True
-    while changed:
-        changed = False
-        for e in effects:
-            if e.unit in chosen:
-                continue
-            if any(n.key(level) in wanted for n in e.adds):
-                chosen[e.unit] = e
-                wanted.update(n.key(level) for n in e.needs)
-                changed = True
-    return [e for e in effects if e.unit in chosen]
-
-
 def pddl_task(kb: "KnowledgeBase", goal: Any = None, kitchen: Iterable[Any] | None = None, *,
               level: int = 3, robot: str | None = None, unlimited: Iterable[str] = (),
               relevant_only: bool = True, scale: int = COST_SCALE) -> PddlTask:
@@ -166,21 +149,32 @@ def pddl_task(kb: "KnowledgeBase", goal: Any = None, kitchen: Iterable[Any] | No
     if (goal is None) != (kitchen is None):
         raise ValueError("a PDDL problem needs both a goal and a kitchen (or neither, for the "
                          "domain alone)")
-    effects = unit_effects(kb, None, level=level, robot=robot)
     goals = goal_nodes(kb, goal, level=level) if goal is not None else []
+    unlimited_labels = sorted({u.lower() for u in unlimited})
+    entered = None
     if goal is not None and relevant_only:
-        effects = _relevant(effects, goals, level)
+        payload = [_item_json(i) for i in kitchen or ()]
+        # in Prolog: backward from the goal through what units bring in, of those the units
+        # that can start from the kitchen (forward, nothing used up), of these the ones that
+        # still lead to the goal; only their effects cross to Python
+        chosen = kb.call("pddl_units", level=level, goals=[g.to_json() for g in goals],
+                         kitchen=payload, unlimited=unlimited_labels, robot=robot)
+        effects = unit_effects(kb, chosen["units"], level=level, robot=robot)
+        entered = chosen["kitchen"]
+    else:
+        effects = unit_effects(kb, None, level=level, robot=robot)
     effects = [e for e in effects if e.rate is None or e.rate > 0]
     names = _Names(level)
     things: list[tuple[str, str, str]] = []           # (name, type, form)
     unlimited_keys: set = set()
     if kitchen is not None:
-        payload = [_item_json(i) for i in kitchen]
-        needs = [n.to_json() for e in effects for n in e.needs]
         labels = {n.label for e in effects for n in (*e.needs, *e.adds)} | \
                  {g.label for g in goals}
-        entered = kb.call("kitchen_nodes", level=level, kitchen=payload, needs=needs,
-                          unlimited=sorted({u.lower() for u in unlimited}))
+        if entered is None:
+            payload = [_item_json(i) for i in kitchen]
+            needs = [n.to_json() for e in effects for n in e.needs]
+            entered = kb.call("kitchen_nodes", level=level, kitchen=payload, needs=needs,
+                              unlimited=unlimited_labels)
         for d in entered:
             node = Node.from_json(d["object"])
             if node.label not in labels:

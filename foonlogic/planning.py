@@ -79,7 +79,7 @@ def solve_task(task: PddlTask, planner: str = "fast-downward",
     except ImportError as exc:                  # pragma: no cover - an install problem
         raise PlannerError(f"unified-planning is not installed: {exc}") from exc
     up.get_environment().credits_stream = None
-    problem = PDDLReader().parse_problem_string(task.domain, task.problem)
+    problem = _reader(PDDLReader).parse_problem_string(task.domain, task.problem)
     solve_problem = problem
     if planner == "pyperplan":
         # pyperplan has no time limit and no memory bound (it once took 23 GB on a goal of
@@ -93,8 +93,7 @@ def solve_task(task: PddlTask, planner: str = "fast-downward",
                                 for name, objs in steps])
     else:
         try:
-            with up.OneshotPlanner(name=PLANNERS[planner]) as engine:
-                result = engine.solve(solve_problem, timeout=timeout)
+            result = _engine(PLANNERS[planner]).solve(solve_problem, timeout=timeout)
         except Exception as exc:                # the engines raise many kinds
             raise PlannerError(f"{planner} failed: {exc}") from exc
         status = result.status.name
@@ -102,8 +101,7 @@ def solve_task(task: PddlTask, planner: str = "fast-downward",
                 or result.plan is None:
             return None, status
         found = result.plan
-    with up.PlanValidator(problem_kind=problem.kind) as validator:
-        check = validator.validate(problem, found)
+    check = _engine("sequential_plan_validator").validate(problem, found)
     if check.status != ValidationResultStatus.VALID:
         raise PlannerError(f"the plan of {planner} is not valid: {check.reason or check.status}")
     units = []
@@ -112,6 +110,30 @@ def solve_task(task: PddlTask, planner: str = "fast-downward",
         if unit is not None:
             units.append(unit)
     return units, status
+
+
+_ENGINES: dict[str, Any] = {}
+_READERS: list = []
+
+
+def _reader(make):
+    """unified-planning's PDDL reader, made once per process (making one builds its whole
+    grammar, most of a small task's parsing time)."""
+    if not _READERS:
+        _READERS.append(make())
+    return _READERS[0]
+
+
+def _engine(name: str):
+    """The unified-planning engine ``name``, made once per process (making one costs a
+    factory look-up and, for Fast Downward, locating its files; solving reuses it)."""
+    engine = _ENGINES.get(name)
+    if engine is None:
+        import unified_planning.shortcuts as up
+        engine = (up.PlanValidator(name=name) if name == "sequential_plan_validator"
+                  else up.OneshotPlanner(name=name))
+        _ENGINES[name] = engine
+    return engine
 
 
 PYPERPLAN_MEMORY = 2 * 1024 ** 3

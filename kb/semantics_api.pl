@@ -4,10 +4,12 @@
             effects_json/2,             % +Effects, -Dict
             conflict_json/2             % +Conflict, -Dict
           ]).
-:- use_module(library(apply), [maplist/3, maplist/4]).
+:- use_module(library(apply), [maplist/3, maplist/4, foldl/4, include/3]).
+:- use_module(library(ordsets), [list_to_ord_set/2, ord_memberchk/2, ord_add_element/3,
+                                 ord_union/3]).
 :- use_module(library(lists), [member/2]).
 :- use_module(library(error), [must_be/2]).
-:- use_module(schema, [unit/2]).
+:- use_module(schema, [unit/2, node_key/3]).
 :- use_module(writer, [node_dict/2]).
 :- use_module(semantics).
 :- use_module(weights, [unit_rate/3]).
@@ -27,6 +29,11 @@ The simulator (foonlogic.execution.kitchen) and the PDDL export
     kitchen starts in, `[{object, count, unlimited}]`;
   - `kitchen_nodes` (same arguments): the object each item enters as
     (kitchen_item_node/4), `[{object, unlimited}]`, in order;
+  - `pddl_units` `{level, goals, kitchen, unlimited, robot}`: the units
+    of a rate above 0 a PDDL task for the goal nodes keeps (backward from the goals, of those the
+    ones that can start from the kitchen, of these the ones that still
+    lead to a goal) and the kitchen's items as they enter, `{units,
+    kitchen: [{object, unlimited}]}`;
   - `state_step` `{level, state, step: {inputs, outputs}}`:
     `{missing, state, added, removed}` (state, added and removed only
     when nothing is missing).
@@ -78,6 +85,74 @@ py_api:endpoint(state_step, Args, Reply) :-
         maplist(node_dict, Removed, RemovedJ),
         Reply = _{missing: [], state: SJ, added: AddedJ, removed: RemovedJ}
     ;   Reply = _{missing: MissingJ, state: null, added: [], removed: []}
+    ).
+
+py_api:endpoint(pddl_units, Args, _{units: Units, kitchen: Entered}) :-
+    % the units a PDDL task for the goal nodes needs (foonlogic.pddl): backward
+    % from the goals through what units bring in, of those the ones that can
+    % start from the kitchen (forward, nothing used up), and of these the ones
+    % that still lead to a goal; with the kitchen's items as they enter
+    level_arg_(Args, Level),
+    maplist(json_node_, Args.goals, Goals),
+    kitchen_items_json(Args, Args.kitchen, Items),
+    (   get_dict(robot, Args, R0), R0 \== null -> atom_string(Robot, R0) ; Robot = none ),
+    findall(U-E, ( unit(U, _), unit_rate(Robot, U, Rate), Rate > 0,
+                   unit_effects(Level, U, E) ), All),
+    maplist(node_key(Level), Goals, GK0),
+    sort(GK0, GoalKeys),
+    backward_(All, Level, GoalKeys, Back),
+    findall(N, ( member(_-effects(Ns, _, _, _), Back), member(N, Ns) ), Needs),
+    maplist(item_node_json_(Level, Needs), Items, Entered),
+    findall(K, ( member(item(I, _), Items), kitchen_item_node(Level, I, Needs, Node),
+                 node_key(Level, Node, K) ), Have0),
+    sort(Have0, Have),
+    forward_(Back, Level, Have, Fired),
+    backward_(Fired, Level, GoalKeys, Relevant),
+    findall(U, member(U-_, Relevant), Units).
+
+% backward_(+Pairs, +Level, +Keys, -Chosen): the units (U-Effects, in the
+% order of Pairs) that bring in a wanted key, Keys wanted first and the
+% needs of each unit chosen then
+backward_(Pairs, Level, Keys, Chosen) :-
+    list_to_ord_set(Keys, W0),
+    backward_fix_(Pairs, Level, W0, [], Us),
+    include(pair_in_(Us), Pairs, Chosen).
+
+backward_fix_(Pairs, Level, W0, Us0, Us) :-
+    foldl(back_step_(Level), Pairs, W0-Us0, W-Us1),
+    (   Us1 == Us0 -> Us = Us0 ; backward_fix_(Pairs, Level, W, Us1, Us) ).
+
+back_step_(Level, U-effects(Needs, _, _, Adds), W0-Us0, W-Us) :-
+    (   \+ ord_memberchk(U, Us0),
+        member(A, Adds), node_key(Level, A, K), ord_memberchk(K, W0)
+    ->  ord_add_element(Us0, U, Us),
+        maplist(node_key(Level), Needs, NKs0),
+        list_to_ord_set(NKs0, NKs),
+        ord_union(W0, NKs, W)
+    ;   W = W0, Us = Us0
+    ).
+
+pair_in_(Us, U-_) :- ord_memberchk(U, Us).
+
+% forward_(+Pairs, +Level, +Have, -Fired): the units that can ever start
+% from the keys Have, nothing used up
+forward_(Pairs, Level, Have0, Fired) :-
+    list_to_ord_set(Have0, H0),
+    forward_fix_(Pairs, Level, H0, [], Us),
+    include(pair_in_(Us), Pairs, Fired).
+
+forward_fix_(Pairs, Level, H0, Us0, Us) :-
+    foldl(fore_step_(Level), Pairs, H0-Us0, H-Us1),
+    (   Us1 == Us0 -> Us = Us0 ; forward_fix_(Pairs, Level, H, Us1, Us) ).
+
+fore_step_(Level, U-effects(Needs, _, _, Adds), H0-Us0, H-Us) :-
+    (   \+ ord_memberchk(U, Us0),
+        forall(member(N, Needs), ( node_key(Level, N, K), ord_memberchk(K, H0) ))
+    ->  ord_add_element(Us0, U, Us),
+        maplist(node_key(Level), Adds, AKs0),
+        list_to_ord_set(AKs0, AKs),
+        ord_union(H0, AKs, H)
+    ;   H = H0, Us = Us0
     ).
 
 %!  kitchen_items_json(+Args:dict, +Kitchen:list, -Items:list) is det.

@@ -98,6 +98,15 @@ def test_only_relevant_units_unless_asked(fix_kb, tmp_path):
     assert set(some.actions) == {"u1-cut"} and len(every.actions) == 3
 
 
+def test_units_that_cannot_start_are_left_out(fix_kb):
+    kb = fix_kb("knife")
+    goal = n("tomato", "sliced")
+    no_tomato = [x for x in KNIFE_KITCHEN if x.label != "tomato"]
+    assert pddl_task(kb, goal, no_tomato).actions == {}
+    assert pddl_task(kb, goal, no_tomato, relevant_only=False).actions != {}
+    assert set(pddl_task(kb, goal, KNIFE_KITCHEN).actions) == {"u1-cut"}
+
+
 def test_whole_foon_domain_of_the_sample_corpus(sample_dir, tmp_path):
     kb = KnowledgeBase([sample_dir])
     try:
@@ -180,6 +189,21 @@ def test_fast_downward_finds_the_most_probable_plan(fix_kb, tmp_path):
     fd = retrieve(kb, SALAD, SALAD_KITCHEN, robot="p", method="planner")
     assert fd.success_probability == pytest.approx(best.success_probability)
     assert fd.success_probability == pytest.approx(0.9 * 0.5 * 0.9 * 0.8)
+
+
+@pytest.mark.parametrize("wash", [0.2, 0.9])
+def test_fast_downward_agrees_with_optimal_under_the_semantics(fix_kb, tmp_path, wash):
+    """The most probable tree conflicts (one knife, two cuts): optimal, counting only trees
+    that execute, and Fast Downward, optimal on the costs, find plans of one probability."""
+    kb = fix_kb("alternative")
+    profile = tmp_path / f"w{wash}.txt"
+    profile.write_text(f"cut\t0.9\ntear\t0.5\nmix\t1.0\nwash\t{wash}\n")
+    name = load_profile(kb, profile, name=f"fdw{wash}")
+    best = retrieve(kb, SALAD, SALAD_KITCHEN, robot=name)
+    fd = retrieve(kb, SALAD, SALAD_KITCHEN, robot=name, method="planner")
+    assert best.found and fd.found
+    assert fd.success_probability == pytest.approx(best.success_probability)
+    assert best.success_probability == pytest.approx(max(0.45, 0.81 * wash))
 
 
 def test_planner_human_steps(fix_kb, tmp_path):
