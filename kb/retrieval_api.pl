@@ -3,6 +3,7 @@
 :- use_module(library(lists), [member/2, append/3, select/3, max_list/2]).
 :- use_module(library(option), [option/3]).
 :- use_module(library(error), [must_be/2]).
+:- use_module(library(time), [call_with_time_limit/2]).
 :- use_module(store).
 :- use_module(schema, [unit/2, unit_inputs/2, unit_outputs/2, unit_node/4, object_flag/4,
                        node_key/3]).
@@ -79,9 +80,11 @@ entry_json_(default(R), _{motion: "*", object: null, rate: R}).
 py_api:endpoint(retrieve, Args, Reply) :-
     query_args_(Args, Goal, Kitchen, Options),
     option(method(Method), Options, optimal),
+    get_time(T0),
     retrieve_tree(Goal, Kitchen, Options, Result),
     (   Result = tree(Tree)
-    ->  executable_json_(Args, Goal, Kitchen, Tree, Options, Method, Reply)
+    ->  within_timeout_(Options, T0,
+                        executable_json_(Args, Goal, Kitchen, Tree, Options, Method, Reply))
     ;   failure_json_(Goal, Options, Method, Result, Reply)
     ).
 py_api:endpoint(units_tree, Args, Reply) :-
@@ -112,11 +115,13 @@ py_api:endpoint(success_table, Args, Reply) :-
         Options = [max_human_steps(K)|Options0]
     ;   Options = Options0
     ),
+    get_time(T0),
     success_table(Goal, Kitchen, Table, Options),
-    findall(D, ( member(M-Tree, Table),
-                 executable_json_(Args, Goal, Kitchen, Tree, [human_steps(M)|Options],
-                                  optimal, D) ),
-            Reply).
+    within_timeout_(Options, T0,
+                    findall(D, ( member(M-Tree, Table),
+                                 executable_json_(Args, Goal, Kitchen, Tree,
+                                                  [human_steps(M)|Options], optimal, D) ),
+                            Reply)).
 py_api:endpoint(missing_items, Args, Reply) :-
     query_args_(Args, Goal, Kitchen, Options),
     missing_items(Goal, Kitchen, Alts, Options),
@@ -234,6 +239,21 @@ py_api:endpoint(kitchen_drop, Args, true) :-
     forall(( member(Id0, Args.ids), atom_string(Id, Id0),
              retract(prepared_kitchen_(S, Id, Handle)) ),
            kitchen_drop(Handle)).
+
+% within_timeout_(+Options, +Start, :Goal): Goal (the post-pass) in what is
+% left of the query's timeout(T) since Start, so that the post-pass's
+% order search, bounded by its own node budget (semantics.pl), still never
+% takes a query past its limit: the same query_limit(time, T) error as
+% the search's.
+within_timeout_(Options, T0, Goal) :-
+    option(timeout(T), Options, 10),
+    (   number(T), T > 0
+    ->  get_time(Now),
+        Left is max(0.001, T - (Now - T0)),
+        catch(call_with_time_limit(Left, Goal), time_limit_exceeded,
+              throw(error(query_limit(time, T), context(task_tree/4, _))))
+    ;   once(Goal)
+    ).
 
 % executable_json_(+Args, +Goal, +Kitchen, +Tree, +Options, +Method, -Reply):
 % the post-pass of semantics.pl on a tree retrieval found: its units in an

@@ -18,13 +18,15 @@
 :- use_module(library(solution_sequences), [distinct/2]).
 :- use_module(library(ordsets), [ord_memberchk/2]).
 :- use_module(library(assoc), [empty_assoc/1, put_assoc/4, get_assoc/3, del_assoc/4,
-                               assoc_to_values/2]).
-:- use_module(library(pairs), [pairs_values/2]).
+                               assoc_to_values/2, list_to_assoc/2, assoc_to_list/2]).
+:- use_module(library(pairs), [pairs_values/2, group_pairs_by_key/2]).
 :- use_module(library(option), [option/2, option/3]).
 :- use_module(library(error), [must_be/2]).
 :- use_module(schema, [unit/2, node_key/3, unit_inputs/2, unit_outputs/2, unit_object/6]).
 :- use_module(weights, [unit_rate/3, unit_human_rate/3]).
 :- use_module(retrieval, [kitchen_item_matches/3, node_text/2]).
+
+:- create_prolog_flag(foonlogic_order_max_nodes, 5000, [type(integer), keep(true)]).
 
 /** <module> Execution semantics: what a functional unit does to the kitchen
 
@@ -115,10 +117,31 @@ unit_effects(Level, U, Effects) :-
 
 kitchen_state(Level, Items, Needs, State) :-
     must_be(list, Items),
+    needs_by_label_(Needs, ByLabel),
     empty_assoc(S0),
-    foldl(add_item_(Level, Needs), Items, S0, State).
+    foldl(add_item_(Level, ByLabel), Items, S0, State).
 
-add_item_(Level, Needs, item(Item, Count), S0, S) :-
+% Needs grouped by their label in lower case, each group in the order of
+% Needs: an item can only stand for a need of its own label (a course
+% item's label is compared in lower case), so each item is matched
+% against its group, not against every need (a 1,200-item kitchen and a
+% few hundred needs were 300,000 matches a query).
+needs_by_label_(Needs, ByLabel) :-
+    findall(L-N, ( member(N, Needs), N = node(L0, _, _), downcase_atom(L0, L) ), Pairs0),
+    sort(1, @=<, Pairs0, Pairs),                % stable: the order of Needs within a label
+    group_pairs_by_key(Pairs, Groups),
+    list_to_assoc(Groups, ByLabel).
+
+item_label_(node(L, _, _), L).
+item_label_(node(L, _), L).
+item_label_(course(L, _, _, _), L).
+
+add_item_(Level, ByLabel, item(Item, Count), S0, S) :-
+    (   item_label_(Item, L0), atom(L0)
+    ->  downcase_atom(L0, L),
+        (   get_assoc(L, ByLabel, Needs) -> true ; Needs = [] )
+    ;   Needs = []                              % kitchen_item_node/4 raises the type error
+    ),
     kitchen_item_node(Level, Item, Needs, Node),
     node_key(Level, Node, K),
     (   get_assoc(K, S0, c(N0, C0))
@@ -218,16 +241,75 @@ bring_(Level, N, S0, S) :-
 %   50 000 expansions.
 
 executable_order(Level, Steps, S0, GoalKeys, Order) :-
+    order_budget_(Budget),
+    executable_order_(Budget, Level, Steps, S0, GoalKeys, Order).
+
+% One budget of search nodes (flag foonlogic_order_max_nodes) for all the
+% order searches of one post-pass: the first order and every repair
+% attempt draw from it, so that a tree with no order costs a bounded
+% time, not one budget per restoring unit tried.
+order_budget_(budget(N)) :-
+    current_prolog_flag(foonlogic_order_max_nodes, N).
+
+executable_order_(Budget, Level, Steps, S0, GoalKeys, Order) :-
     must_be(list, Steps),
+    counts_allow_(Level, Steps, S0, GoalKeys),
     trie_new(Trie),
-    Budget = budget(50000),
     length(Steps, N),
     numlist_(1, N, Ixs),
     pair_up_(Ixs, Steps, Indexed),
-    catch(once(search_(ctx(Level, GoalKeys, Trie, Budget), Indexed, S0, [], Order0)),
-          foon_semantics_budget, fail),
-    trie_destroy(Trie),
-    Order = Order0.
+    (   catch(once(search_(ctx(Level, GoalKeys, Trie, Budget), Indexed, S0, [], Order0)),
+              foon_semantics_budget, fail)
+    ->  trie_destroy(Trie), Order = Order0
+    ;   trie_destroy(Trie), fail
+    ).
+
+% counts_allow_(+Level, +Steps, +State0, +GoalKeys) is semidet.
+%
+% A necessary condition for an order, checked before any search: every
+% step that changes an object of key K uses one up, and only the kitchen
+% and the steps that add K supply one, so for every K the steps change
+% at most (objects of K in State0) + (steps adding K) of them, every
+% needed key is in State0 or added by some step, and some goal key is
+% still present at the end.  A tree the kitchen only ever grows for
+% (chapter 5) fails it when, say, two steps change the one knife
+% [clean] and none makes a clean one; the search would have to try
+% every order to find that out.
+counts_allow_(Level, Steps, S0, GoalKeys) :-
+    empty_assoc(T0),
+    foldl(step_counts_(Level), Steps, T0, T),
+    assoc_to_list(T, KCs),
+    forall(member(K-n(Used, Made, Needed), KCs),
+           (   get_assoc(K, S0, c(_, Have))
+           ->  ( Have == inf -> true ; Used =< Have + Made )
+           ;   Used =< Made,
+               ( Needed > 0 -> Made > 0 ; true )
+           )),
+    (   GoalKeys == []
+    ->  true
+    ;   member(G, GoalKeys),
+        (   get_assoc(G, S0, c(_, Have)) -> true ; Have = 0 ),
+        (   get_assoc(G, T, n(U, M, _)) -> true ; U = 0, M = 0 ),
+        ( Have == inf -> true ; Have + M - U >= 1 )
+    ->  true
+    ).
+
+step_counts_(Level, s(_, effects(Needs, _, Changes, Adds)), T0, T) :-
+    foldl(count_key_(Level, needed), Needs, T0, T1),
+    foldl(count_change_(Level), Changes, T1, T2),
+    foldl(count_key_(Level, made), Adds, T2, T).
+
+count_change_(Level, change(In, _), T0, T) :-
+    count_key_(Level, used, In, T0, T).
+
+count_key_(Level, What, Node, T0, T) :-
+    node_key(Level, Node, K),
+    (   get_assoc(K, T0, n(U0, M0, N0)) -> true ; U0 = 0, M0 = 0, N0 = 0 ),
+    (   What == used -> U is U0 + 1, M = M0, N = N0
+    ;   What == made -> U = U0, M is M0 + 1, N = N0
+    ;   U = U0, M = M0, N is N0 + 1
+    ),
+    put_assoc(K, T0, n(U, M, N), T).
 
 numlist_(L, H, []) :- L > H, !.
 numlist_(L, H, [L|T]) :- L1 is L + 1, numlist_(L1, H, T).
@@ -389,13 +471,14 @@ executable_units(Units, Items, GoalKeys, Options, Result) :-
     steps_needs_(Steps, Needs0),
     restoring_needs_(Level, Needs0, Needs),
     kitchen_state(Level, Items, Needs, S0),
-    (   executable_order(Level, Steps, S0, GoalKeys, Order)
+    order_budget_(Budget),
+    (   executable_order_(Budget, Level, Steps, S0, GoalKeys, Order)
     ->  maplist(step_id_, Order, Ids), Result = ordered(Ids)
     ;   order_conflict(Level, Steps, S0, GoalKeys, Conflict)
     ->  option(repair(Repair), Options, true),
         option(max_repairs(Max), Options, 4),
         (   Repair == true,
-            repair_(Max, Level, Steps, S0, GoalKeys, Options, Conflict, Order, Added)
+            repair_(Max, Budget, Level, Steps, S0, GoalKeys, Options, Conflict, Order, Added)
         ->  maplist(step_id_, Order, Ids), Result = repaired(Ids, Added)
         ;   Result = conflict(Conflict)
         )
@@ -426,9 +509,10 @@ restorer_(Level, X, R) :-
 
 % repair_(+Left, ..., +Conflict, -Order, -Added): insert a restoring unit
 % before the step whose needed object was used up, and order again
-repair_(Left, Level, Steps, S0, GoalKeys, Options, conflict(I, _, X, J, _, _),
+repair_(Left, Budget, Level, Steps, S0, GoalKeys, Options, conflict(I, _, X, J, _, _),
         Order, Added) :-
     Left > 0, J > 0,
+    arg(1, Budget, B), B > 0,
     option(robot(Robot), Options, none),
     findall(NR-R, ( restorer_(Level, X, R), unit_rate(Robot, R, Rate), NR is -Rate ), Rs0),
     keysort(Rs0, Rs),
@@ -438,12 +522,12 @@ repair_(Left, Level, Steps, S0, GoalKeys, Options, conflict(I, _, X, J, _, _),
     length(Before, I0),
     append(Before, After, Steps),
     append(Before, [RS|After], Steps1),
-    (   executable_order(Level, Steps1, S0, GoalKeys, Order)
+    (   executable_order_(Budget, Level, Steps1, S0, GoalKeys, Order)
     ->  Added = [R]
     ;   order_conflict(Level, Steps1, S0, GoalKeys, C1),
         C1 \= conflict(I, _, X, _, _, _),
         Left1 is Left - 1,
-        repair_(Left1, Level, Steps1, S0, GoalKeys, Options, C1, Order, Added1),
+        repair_(Left1, Budget, Level, Steps1, S0, GoalKeys, Options, C1, Order, Added1),
         Added = [R|Added1]
     ), !.
 
