@@ -3,7 +3,7 @@
 Retrieval matches every kitchen item against the FOON's objects, makes
 the forward pass over the FOON from what the kitchen holds, and builds
 the FOON's graph for that kitchen; a :class:`Kitchen` does all of it once
-(``kitchen_prepare/3`` in ``kb/retrieval.pl``), so that each later query
+(``kitchen_prepare/3`` in ``kb/retrieval/api.pl``), so that each later query
 pays for its own search only.  It is accepted wherever a list of kitchen
 items is (:func:`~foonlogic.retrieval.retrieve`,
 :func:`~foonlogic.retrieval.task_trees`,

@@ -105,7 +105,7 @@ class CourseObject:
     plain states (state lines without ``{...}`` or ``[...]``) are
     ``states``, the ingredients are ``ingredients`` and ``container`` is
     the related object of a ``[...]`` state (None: there is none); see
-    ``kitchen_item_matches/3`` in ``kb/retrieval.pl`` for levels 1 and 2.
+    ``kitchen_item_matches/3`` in ``kb/retrieval/matching.pl`` for levels 1 and 2.
     """
 
     label: str

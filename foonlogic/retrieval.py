@@ -1,6 +1,6 @@
 """Task-tree retrieval: greedy, optimal and every tree, with human steps.
 
-The search runs in Prolog (``kb/retrieval.pl``, whose module
+The search runs in Prolog (``kb/retrieval/``, whose module
 documentation states the problem and proves the methods exact); this
 module is its Python face.  A *task tree* is a set of functional units
 that makes a goal object from what a kitchen holds, given in an
@@ -266,7 +266,7 @@ def choose_human_steps(table: Sequence[TaskTree], *, epsilon: float = 0.2, targe
     Fig. 7.3 (80.75%; the next step adds 14.25 points) and ``M = 4`` for
     the tea of Figs. 7.1/7.2 (68.59%; the next adds 17.1, the next two
     10.8 each on average).  ``choose_human_steps/3`` in
-    ``kb/retrieval.pl`` is the same rule.
+    ``kb/retrieval/api.pl`` is the same rule.
 
     Raises
     ------

@@ -2,10 +2,12 @@
           [ arg_atom/2,                 % +Text, -Atom
             arg_atoms/2,                % +Texts, -Atoms
             arg_version/2,              % +Version0, -Version
-            arg_option/3                % +Args, +Key, -Value
+            arg_option/3,               % +Args, +Key, -Value
+            arg_item/2                  % +Dict, -Item
           ]).
 :- use_module(library(apply), [maplist/3]).
 :- use_module(library(error), [must_be/2, domain_error/2]).
+:- use_module(writer, [node_dict/2]).
 
 /** <module> Arguments of the py_api endpoints: JSON values to Prolog terms
 
@@ -59,3 +61,21 @@ text_to_atom_(T, _) :- domain_error(motion_version, T).
 arg_option(Args, Key, Value) :-
     get_dict(Key, Args, Value),
     Value \== null.
+
+%!  arg_item(+Dict:dict, -Item) is det.
+%
+%   Item is the goal or kitchen item of the JSON object Dict: a
+%   course(Label, States, Ingredients, Container) item if Dict has a
+%   `container` key (null: `none`), else the node of node_dict/2.
+
+arg_item(D, course(L, Ss, Is, C)) :-
+    is_dict(D),
+    get_dict(container, D, C0), !,
+    atom_string(L, D.label),
+    (   get_dict(states, D, Ss0) -> true ; Ss0 = [] ),
+    (   get_dict(ingredients, D, Is0) -> true ; Is0 = [] ),
+    maplist([S, A]>>atom_string(A, S), Ss0, Ss),
+    maplist([S, A]>>atom_string(A, S), Is0, Is),
+    (   C0 == null -> C = none ; atom_string(C, C0) ).
+arg_item(D, Node) :-
+    node_dict(Node, D).

@@ -20,7 +20,8 @@ It re-exports the modules that each hold one part of the knowledge base:
   - cache.pl:   a compiled cache for fast reloading (load_foon_cached/2).
   - output.pl:  writing a file safely (with_output_file/3; docs/outputs.md);
   - weights.pl: robot profiles, the success rates of motions (section 7.1);
-  - retrieval.pl: task trees, greedy, optimal and all (chapters 5 and 7);
+  - retrieval/api.pl: task trees, greedy, optimal and all (chapters 5 and 7;
+    the modules of kb/retrieval/);
   - team.pl:    teams of performers, the most probable tree and assignment;
   - team_api.pl: endpoints for performers (durations, teams).
 */
@@ -45,7 +46,7 @@ It re-exports the modules that each hold one part of the knowledge base:
 :- reexport(aliases).
 :- use_module(analysis_api, []).
 :- reexport(weights).
-:- reexport(retrieval).
+:- reexport(retrieval/api).
 :- reexport(semantics).
 :- use_module(semantics_api, []).
 :- use_module(retrieval_api, []).

@@ -9,7 +9,7 @@
 :- use_module(library(error), [must_be/2]).
 :- use_module(library(solution_sequences), [limit/2]).
 :- use_module(store).
-:- use_module(retrieval, [task_tree/4, tree_substitutions/5]).
+:- use_module(retrieval/api, [task_tree/4, tree_substitutions/5]).
 :- use_module(substitution, [substitution_options/2, kitchen_substitute/5]).
 :- use_module(category, [generalize_node/2]).
 :- use_module(degeneralize, [degeneralize/5]).
@@ -17,7 +17,7 @@
 /** <module> Retrieval with substitution, and retrieval on FOON-GEN
 
 Two ways of answering a goal the regular FOON cannot make from the
-kitchen, both on top of task_tree/4 (retrieval.pl):
+kitchen, both on top of task_tree/4 (kb/retrieval/api.pl):
 
   - *Substitution at query time* (the Prolog way of FOON-EXP): through
     retrieval's kitchen_has/6 hook, with `matcher(substitute(SubOptions))`

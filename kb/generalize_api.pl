@@ -10,7 +10,7 @@
 :- use_module(expansion).
 :- use_module(degeneralize).
 :- use_module(gen_retrieval).
-:- use_module(retrieval, [task_tree_steps/3, task_tree/4]).
+:- use_module(retrieval/api, [task_tree_steps/3, task_tree/4]).
 :- use_module(writer, [node_dict/2]).
 :- use_module(api_args, [arg_atom/2, arg_atoms/2, arg_option/3]).
 

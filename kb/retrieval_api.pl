@@ -1,14 +1,20 @@
-:- module(foon_retrieval_api, []).
+:- module(foon_retrieval_api,
+          [ query_args_/4,              % +Args, -Goal, -Kitchen, -Options
+            failure_json_/5,            % +Goal, +Options, +Method, +Result, -Reply
+            step_json_/3                % +HumanProfile, +Step, -Dict
+          ]).
 :- use_module(library(apply), [maplist/3]).
 :- use_module(library(lists), [member/2, append/3, select/3, max_list/2]).
 :- use_module(library(option), [option/3]).
 :- use_module(library(error), [must_be/2]).
 :- use_module(store).
+:- use_module(api_args, [arg_item/2]).
 :- use_module(schema, [unit/2, unit_inputs/2, unit_outputs/2, unit_node/4, object_flag/4,
                        node_key/3]).
 :- use_module(writer, [node_dict/2]).
 :- use_module(weights).
-:- use_module(retrieval).
+:- use_module(retrieval/api).
+:- use_module(retrieval/index, [level_index_/3]).
 :- use_module(semantics, [executable_units/5, steps_probability/5]).
 :- use_module(semantics_api, [kitchen_items_json/3, kitchen_items_labels/3, conflict_json/2]).
 
@@ -16,7 +22,7 @@
 
 The endpoints of chapters 5 and 7, added to the table of py_api.pl
 (py_api:endpoint/3 is multifile).  Each converts the JSON arguments and
-calls retrieval.pl or weights.pl.
+calls retrieval (kb/retrieval/api.pl) or weights.pl.
 
 Arguments: `goal` is an object in the canonical JSON form
 `{"label", "states", "ingredients"}` or the course form (with a
@@ -122,12 +128,12 @@ py_api:endpoint(missing_items, Args, Reply) :-
     missing_items(Goal, Kitchen, Alts, Options),
     maplist(maplist(node_dict), Alts, Reply).
 py_api:endpoint(goal_nearest, Args, _{text: Text, nearest: Near}) :-
-    dict_item_(Args.goal, Goal),
+    arg_item(Args.goal, Goal),
     option_arg_(Args, level, 3, Level),
     goal_text_(Goal, Text),
     nearest_objects(Goal, Level, 5, Near).
 py_api:endpoint(goal_nodes, Args, Nodes) :-
-    dict_item_(Args.goal, Goal),
+    arg_item(Args.goal, Goal),
     option_arg_(Args, level, 3, Level),
     goal_nodes(Goal, Level, Nodes0),
     maplist(node_dict, Nodes0, Nodes).
@@ -138,7 +144,7 @@ goal_text_(course(L, Ss, Is, C), T) :-
     node_text(node(L, Ss1, Is), T).
 
 query_args_(Args, Goal, Kitchen, Options) :-
-    dict_item_(Args.goal, Goal),
+    arg_item(Args.goal, Goal),
     kitchen_arg_(Args, Kitchen),
     option_arg_(Args, level, 3, Level),
     option_arg_(Args, human_steps, 0, M),
@@ -214,7 +220,7 @@ kitchen_counted_(Args, Items) :-
 :- dynamic prepared_kitchen_/3.        % Store, Id, foon_kitchen(N)
 
 py_api:endpoint(kitchen_prepare, Args, _{id: Id, unmatched: Unmatched}) :-
-    maplist(dict_item_, Args.kitchen, Items),
+    maplist(arg_item, Args.kitchen, Items),
     option_arg_(Args, level, 3, Level),
     profile_arg_(Args, robot, Robot),
     profile_arg_(Args, human, Human),
@@ -288,19 +294,6 @@ option_arg_(Args, Key, Default, Value) :-
 profile_arg_(Args, Key, P) :-
     (   get_dict(Key, Args, V), V \== null -> atom_string(P, V) ; P = none ).
 
-% dict_item_(+Dict, -Item): canonical or course form (a `container` key)
-dict_item_(D, course(L, Ss, Is, C)) :-
-    is_dict(D),
-    get_dict(container, D, C0), !,
-    atom_string(L, D.label),
-    (   get_dict(states, D, Ss0) -> true ; Ss0 = [] ),
-    (   get_dict(ingredients, D, Is0) -> true ; Is0 = [] ),
-    maplist([S, A]>>atom_string(A, S), Ss0, Ss),
-    maplist([S, A]>>atom_string(A, S), Is0, Is),
-    (   C0 == null -> C = none ; atom_string(C, C0) ).
-dict_item_(D, Node) :-
-    node_dict(Node, D).
-
 tree_json_(Goal, Kitchen, Tree, Options, Method, Reply) :-
     Tree = tree(_, _, Human),
     task_tree_steps(Tree, Options, Steps),
@@ -335,7 +328,7 @@ step_json_(HP, step(U, Motion, Pf, Rate, R), _{unit: U, motion: Motion, inputs: 
 
 unit_parts_(U, Ins, Outs, Act) :-
     current_store(S),
-    foon_retrieval:level_index_(3, Gen, _),
+    level_index_(3, Gen, _),
     (   unit_parts_gen_(S, Gen0), Gen0 == Gen
     ->  true
     ;   retractall(unit_parts_cache_(S, _, _, _, _)),

@@ -24,7 +24,7 @@
 :- use_module(library(error), [must_be/2]).
 :- use_module(schema, [unit/2, node_key/3, unit_inputs/2, unit_outputs/2, unit_object/6]).
 :- use_module(weights, [unit_rate/3, unit_human_rate/3]).
-:- use_module(retrieval, [kitchen_item_matches/3, node_text/2]).
+:- use_module(retrieval/api, [kitchen_item_matches/3, node_text/2]).
 
 /** <module> Execution semantics: what a functional unit does to the kitchen
 

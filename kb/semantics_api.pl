@@ -9,6 +9,7 @@
 :- use_module(library(error), [must_be/2]).
 :- use_module(schema, [unit/2]).
 :- use_module(writer, [node_dict/2]).
+:- use_module(api_args, [arg_item/2]).
 :- use_module(semantics).
 :- use_module(weights, [unit_rate/3]).
 
@@ -91,7 +92,7 @@ kitchen_items_json(Args, Kitchen, Items) :-
     kitchen_items_labels(Args, Items0, Items).
 
 kitchen_item_json_(D, item(Item, Count)) :-
-    foon_retrieval_api:dict_item_(D, Item),
+    arg_item(D, Item),
     (   get_dict(unlimited, D, true) -> Count = inf ; Count = 1 ).
 
 %!  kitchen_items_labels(+Args:dict, +Items0:list, -Items:list) is det.

@@ -16,7 +16,7 @@
 :- use_module(library(time), [call_with_time_limit/2]).
 :- use_module(weights, [unit_rate/3, unit_human_rate/3, robot_profile/1,
                         robot_profile_best_of/2, robot_profile_entry/2]).
-:- use_module(retrieval, [retrieve_tree/4, task_tree/4, success_table/4]).
+:- use_module(retrieval/api, [retrieve_tree/4, task_tree/4, success_table/4]).
 
 /** <module> Teams of performers: the most probable tree and assignment (section 7.5.3)
 
@@ -31,7 +31,7 @@ unit is unit_rate/3 of its profile, a human's unit_human_rate/3.
 
 ## The problem
 
-Given a goal and a kitchen, find a task tree T (retrieval.pl) and an
+Given a goal and a kitchen, find a task tree T (kb/retrieval/api.pl) and an
 assignment a of its units to performers that maximise
 
     P(T, a) = prod_{u in T} r_{a(u)}(u)
@@ -46,8 +46,8 @@ without a limit have no such rule.
 
   - *No limits.*  Units are independent: each goes to its best
     performer, so P(T) = prod_u max_p r_p(u), and the best tree is the
-    optimal retrieval (exact, retrieval.pl) under the best-of profile of
-    the team (robot_profile_best_of/2).
+    optimal retrieval (exact, kb/retrieval/optimal.pl) under the best-of
+    profile of the team (robot_profile_best_of/2).
   - *One human with a budget M and a rate that is the same for every
     unit* (no profile: 1.0, or a profile of a default only), every other
     performer without a limit, at least one of them a robot: with b(u) the best rate of the others and

@@ -3,10 +3,11 @@
 :- use_module(library(lists), [member/2]).
 :- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module(weights, [unit_duration/3]).
-:- use_module(retrieval, [task_tree_goal/5]).
+:- use_module(retrieval/api, [task_tree_goal/5]).
 :- use_module(writer, [node_dict/2]).
 :- use_module(schema, [unit/2]).
 :- use_module(team).
+:- use_module(retrieval_api, [query_args_/4, failure_json_/5, step_json_/3]).
 
 /** <module> py_api endpoints for performers: step durations and teams
 
@@ -39,15 +40,15 @@ duration_or_null_(P, U, D) :-
     (   unit_duration(P, U, D0) -> D = D0 ; D = null ).
 
 py_api:endpoint(team_tree, Args, Reply) :-
-    foon_retrieval_api:query_args_(Args, Goal, Kitchen, Options),
+    query_args_(Args, Goal, Kitchen, Options),
     maplist(performer_arg_, Args.team, Team),
     team_tree(Goal, Kitchen, Team, Result, Options),
     (   Result = team_tree(Units, P, Names, How)
     ->  team_json_(Goal, Kitchen, Team, Units, P, Names, How, Options, Reply)
     ;   Result = missing(Alts)
-    ->  foon_retrieval_api:failure_json_(Goal, Options, team, missing(Alts), Reply0),
+    ->  failure_json_(Goal, Options, team, missing(Alts), Reply0),
         Reply = Reply0.put(_{team_method: null})
-    ;   foon_retrieval_api:failure_json_(Goal, Options, team, missing([]), Reply0),
+    ;   failure_json_(Goal, Options, team, missing([]), Reply0),
         Reply = Reply0.put(_{reason: limits, team_method: null})
     ).
 
@@ -74,7 +75,7 @@ team_step_json_(Team, U, Name, Step) :-
     memberchk(Name-R, Rates),
     memberchk(performer(Name, Kind, _, _), Team),
     unit(U, Motion),
-    foon_retrieval_api:step_json_(none, step(U, Motion, Kind, R, R), Step0),
+    step_json_(none, step(U, Motion, Kind, R, R), Step0),
     dict_pairs(RatesDict, _, Rates),
     (   Kind == human -> HR = R ; HR = null ),
     Step = Step0.put(_{performer: Name, kind: Kind, success_rate: R, robot_rate: R,

@@ -43,7 +43,7 @@ PL_LAYERS = {
     "entry": ("Prolog: the file to load, tools", ["foon", "session", "testing"]),
     "api": ("Prolog: the endpoints Python calls", ["py_api", "retrieval_api", "analysis_api",
                                                    "generalize_api", "api_args"]),
-    "retrieval": ("Prolog: retrieval", ["retrieval", "weights"]),
+    "retrieval": ("Prolog: retrieval", ["weights"]),
     "generalize": ("Prolog: generalize", ["category", "similarity", "expansion", "substitution",
                                           "degeneralize", "gen_retrieval", "derived"]),
     "analysis": ("Prolog: analysis", ["network", "taxonomy", "aliases"]),
@@ -197,7 +197,9 @@ def _imported(node: ast.AST, dotted: str, is_pkg: bool, known: set[str]) -> list
 
 
 def _id(kind: str, name: str) -> str:
-    return f"{kind}_" + re.sub(r"\W", "_", name)
+    """A DOT node id; a folder's ``/`` is ``__``, so that ``retrieval/api`` and
+    ``retrieval_api`` stay two nodes."""
+    return f"{kind}_" + re.sub(r"\W", "_", name.replace("/", "__"))
 
 
 def layers_dot(root: Path = ROOT) -> str:

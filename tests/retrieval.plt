@@ -2,8 +2,9 @@
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
 
-/*  Tests of kb/retrieval.pl.  Fixture FOONs are in tests/fixtures/retrieval/
-    and kb/examples/ (the dissertation's own examples); run with
+/*  Tests of retrieval (kb/retrieval/api.pl and its modules).  Fixture
+    FOONs are in tests/fixtures/retrieval/ and kb/examples/ (the
+    dissertation's own examples); run with
     swipl -g run_tests -t halt tests/retrieval.plt
 */
 
@@ -422,28 +423,28 @@ test(new_load_seen, Ms == [toast, spread]) :-
 % that numbers compare as the keys do
 test(keys_numbered_in_order, Keys == Sorted) :-
     examples,
-    foon_retrieval:level_index_(3, _, Index),
+    foon_retrieval_index:level_index_(3, _, Index),
     arg(4, Index, KeysTerm),
     compound_name_arguments(KeysTerm, _, Keys),
     findall(N, unit_node(_, _, _, N), Ns),
     sort(Ns, Sorted).
 test(level_two_keys, Keys == Sorted) :-
     examples,
-    foon_retrieval:level_index_(2, _, Index),
+    foon_retrieval_index:level_index_(2, _, Index),
     arg(4, Index, KeysTerm),
     compound_name_arguments(KeysTerm, _, Keys),
     findall(L-Ss, unit_node(_, _, _, node(L, Ss, _)), Ks),
     sort(Ks, Sorted).
 test(ids_round_trip, Back == [node(pan, [hot], []) | Keys]) :-
     examples,
-    foon_retrieval:level_index_(3, _, Index),
+    foon_retrieval_index:level_index_(3, _, Index),
     findall(N, unit_node(_, _, _, N), Ns),
     sort(Ns, Keys),
-    maplist(foon_retrieval:ix_id_(Index), [node(pan, [hot], [])|Keys], Ids),
+    maplist(foon_retrieval_index:ix_id_(Index), [node(pan, [hot], [])|Keys], Ids),
     Ids = [Unknown|Numbers],
     assertion(Unknown == node(pan, [hot], [])),    % no unit mentions it
     assertion(forall(member(I, Numbers), integer(I))),
-    maplist(foon_retrieval:ix_key_(Index), Ids, Back).
+    maplist(foon_retrieval_index:ix_key_(Index), Ids, Back).
 % the forward pass makes exactly the keys that Knuth's pass settles
 test(forward_pass_agrees_with_knuth) :-
     examples,
@@ -451,12 +452,12 @@ test(forward_pass_agrees_with_knuth) :-
            ( kitchen_named(Kitchen0, K),
              kitchen_lv(K, Ix, LV),
              arg(2, LV, Avail),
-             foon_retrieval:lv_derivable_(LV, Ix, Usable, Made),
+             foon_retrieval_kitchen:lv_derivable_(LV, Ix, Usable, Made),
              arg(1, Ix, Units),
              findall(U-u(In, Out, 1.0, 1.0), gen_assoc(U, Units, u(In, Out)), Ps),
              list_to_assoc(Ps, Info),
              empty_assoc(E),
-             foon_retrieval:knuth_(prob, Avail, E, Info, Final, _),
+             foon_retrieval_knuth:knuth_(prob, Avail, E, Info, Final, _),
              assoc_to_keys(Final, Settled),
              assertion(Made == Settled),
              findall(U, ( member(U-u(In, _, _, _), Ps),
@@ -531,14 +532,14 @@ test(new_load_seen, [Before, After, Ms] == [[], [node(bread, [buttered], []), no
 % the keys the forward pass finds derivable from kitchen K (as terms)
 made_keys(K, Keys) :-
     kitchen_lv(K, Ix, LV),
-    foon_retrieval:lv_derivable_(LV, Ix, _, Made),
-    maplist(foon_retrieval:ix_key_(Ix), Made, Keys).
+    foon_retrieval_kitchen:lv_derivable_(LV, Ix, _, Made),
+    maplist(foon_retrieval_index:ix_key_(Ix), Made, Keys).
 
 % the level-3 index and the state of kitchen K at level 3
 kitchen_lv(K, Ix, LV) :-
-    foon_retrieval:level_index_(3, Gen, Ix),
-    foon_retrieval:kitchen_state_(K, State),
-    foon_retrieval:kitchen_level_(State, 3, Gen, Ix, LV).
+    foon_retrieval_index:level_index_(3, Gen, Ix),
+    foon_retrieval_kitchen:kitchen_state_(K, State),
+    foon_retrieval_kitchen:kitchen_level_(State, 3, Gen, Ix, LV).
 
 :- begin_tests(prepared_kitchen).
 
@@ -590,9 +591,9 @@ test(course_signatures_agree) :-
     findall(N, unit_node(_, _, _, N), Ns0), sort(Ns0, Ns),
     findall(C, ( member(node(L, Ss, Is), Ns), course_variant(node(L, Ss, Is), C) ), Cs0),
     sort(Cs0, Cs),
-    foon_retrieval:object_table_(T),
+    foon_retrieval_matching:object_table_(T),
     forall(( member(Level, [1, 2, 3]), member(C, Cs) ),
-           ( foon_retrieval:item_keys_(Level, T, C, Fast0, []), sort(Fast0, Fast),
+           ( foon_retrieval_matching:item_keys_(Level, T, C, Fast0, []), sort(Fast0, Fast),
              findall(K, ( member(N, Ns), kitchen_item_matches(Level, C, N),
                           node_key(Level, N, K) ), Slow0), sort(Slow0, Slow),
              assertion(Fast == Slow) )).

@@ -46,10 +46,10 @@ test(admissible) :-
     Gs = [G1|_],
     ignore(task_tree(G1, K, _, Opts)),              % the kitchen's second query
     forall(( member(G, Gs), task_tree(G, K, tree(Us, P, _), Opts), Us \== [] ),
-           ( foon_retrieval:prepare_(G, K, Opts, full, PQ),
-             foon_retrieval:p_graph(PQ, Graph),
-             foon_retrieval:g_bounds(Graph, b(_, _, H, Cap)),
-             foon_retrieval:p_goal_keys(PQ, GKs),
+           ( foon_retrieval_graph:prepare_(G, K, Opts, full, PQ),
+             foon_retrieval_query:p_graph(PQ, Graph),
+             foon_retrieval_bounds:g_bounds(Graph, b(_, _, H, Cap)),
+             foon_retrieval_query:p_goal_keys(PQ, GKs),
              assertion(P =< Cap + 1.0e-12),
              (   H == none
              ->  true

@@ -67,7 +67,7 @@ def tree(tmp_path: Path) -> Path:
         endpoint(stats, _, 1).
         endpoint(stats, _, 2).
         """)
-    _write(tmp_path, "kb/retrieval.pl", """\
+    _write(tmp_path, "kb/retrieval/api.pl", """\
         :- module(foon_retrieval, []).
         :- use_module(core/schema,
                       [unit/2]).
@@ -101,13 +101,13 @@ def tree(tmp_path: Path) -> Path:
 def test_prolog_modules_layers_and_imports(tree):
     modules, edges, endpoints = layers.prolog_graph(tree)
     assert modules == {"foon": "entry", "core/store": "core", "core/schema": "core",
-                       "api/py_api": "api", "retrieval": "retrieval"}      # kb/data/ left out
+                       "api/py_api": "api", "retrieval/api": "retrieval"}      # kb/data/ left out
     assert edges == {("foon", "core/store", "reexport"), ("foon", "core/schema", "reexport"),
                      ("foon", "api/py_api", "use_module"),
                      ("core/schema", "core/store", "use_module"),
                      ("api/py_api", "core/schema", "use_module"),
-                     ("retrieval", "core/schema", "use_module")}
-    assert endpoints == {"api/py_api": {"stats"}, "retrieval": {"task_tree"}}
+                     ("retrieval/api", "core/schema", "use_module")}
+    assert endpoints == {"api/py_api": {"stats"}, "retrieval/api": {"task_tree"}}
 
 
 def test_python_boxes_imports_and_calls(tree):
@@ -125,7 +125,8 @@ def test_check_and_write(tree, capsys):
     err = capsys.readouterr().err
     assert "cli calls 'no_such_endpoint', which no endpoint answers" in err
     dot = (tree / "docs" / "layers.dot").read_text(encoding="utf-8")
-    assert "Python_cli -> Prolog_retrieval" in dot
+    assert "Python_cli -> Prolog_retrieval__api" in dot
+    assert layers._id("Prolog", "retrieval/api") != layers._id("Prolog", "retrieval_api")
     assert 'Prolog_foon [label="foon.pl\\n(re-exports 2 modules)"' in dot
     if shutil.which("dot"):
         assert rc == 0

@@ -1,7 +1,7 @@
 """Task-tree retrieval through Python (foonlogic.retrieval), on both bridges.
 
 The exactness tests compare the Prolog search with an exhaustive
-enumeration written here, independently of kb/retrieval.pl: every subset
+enumeration written here, independently of kb/retrieval/: every subset
 of the units of a small random FOON is replayed against the kitchen, the
 minimal valid ones are the task trees, and the M-human-step rule is
 applied to each.  Every tree the library returns is replayed too.

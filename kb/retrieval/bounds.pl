@@ -1,25 +1,34 @@
 :- module(foon_retrieval_bounds,
           [ object_bounds_/5,           % +Prod, +Info, +Avail, +Derivable, -Bounds
+            g_bounds/2,                 % !Graph, -Bounds
+            bound_ok_/5,                % +Mode, +P, +C0, +Needs, +Outs
             max_rate_/3,                % +Units, +Info, -Rho
             sccs_/3                     % +Vertices, +Succ, -SCCs
           ]).
 :- use_module(library(apply), [foldl/4]).
-:- use_module(library(lists), [member/2, append/2, reverse/2]).
+:- use_module(library(lists), [member/2, append/2, append/3, reverse/2]).
 :- use_module(library(assoc), [empty_assoc/1, get_assoc/3, put_assoc/4, gen_assoc/3,
-                               list_to_assoc/2, assoc_to_keys/2, assoc_to_values/2]).
+                               list_to_assoc/2, assoc_to_keys/2, assoc_to_values/2,
+                               assoc_to_list/2]).
 :- use_module(library(pairs), [pairs_values/2]).
+:- use_module(library(ordsets), [ord_disjoint/2, ord_union/3]).
+:- use_module(query, [p_graph/2, g_prod/2, g_info/2, p_avail/2, p_m/2]).
 
-/** <module> Retrieval: the object bounds of the optimal search (Lemma 3)
+/** <module> Retrieval: the bounds of branch and bound (Lemma 3)
 
-object_bounds_/5 makes, for a graph of usable units, what the bound of
-branch and bound (kb/retrieval.pl, "Optimal retrieval") needs: a bit per
-unit, every derivable key's backward closure (the units that could take
-part in making it) and H, an upper bound on the probability of any set of
+What the bound of branch and bound (optimal.pl, Lemma 3) needs.
+object_bounds_/5 makes, for a graph of usable units, a bit per unit,
+every derivable key's backward closure (the units that could take part
+in making it) and H, an upper bound on the probability of any set of
 units that makes it, by one pass over the strongly connected components
 of the keys' dependency graph (Tarjan's algorithm, sccs_/3, which the
-missing-items search also uses to find the objects on cycles).  The
-admissibility argument is in the comment of object_bounds_/5 and in
-kb/retrieval.pl's module documentation.  Loaded through kb/foon.pl.
+missing-items search also uses to find the objects on cycles); a graph
+makes them once, when first asked (g_bounds/2).  bound_ok_/5 is the test
+of the search (search.pl) at each choice: with the best probability
+found so far, it cuts a branch whose bound B_M(C + D) of Lemma 3 is no
+better.  The admissibility arguments are in the comment of
+object_bounds_/5 and in optimal.pl's module documentation.  Loaded
+through kb/retrieval/api.pl.
 */
 
 :- create_prolog_flag(foonlogic_bounds_max_units, 2000, [type(integer), keep(true)]).
@@ -236,3 +245,120 @@ max_rate_step_(Info, X, R0, R) :-
     get_assoc(X, Info, u(_, _, RX, _)),
     R is max(R0, RX).
 
+% -------------------------------------------------------------------
+% The bounds of a graph and of a partial choice
+
+% g_bounds(!Graph, -Bounds): the object bounds of Graph (object_bounds_/5),
+% made when first asked and kept in the graph (nb_setarg/3: a graph kept
+% with its kitchen serves many queries)
+g_bounds(G, B) :-
+    arg(5, G, L),
+    (   L = lazy(none, Prod, Info, Avail, Derivable)
+    ->  object_bounds_(Prod, Info, Avail, Derivable, B),
+        nb_setarg(1, L, B)
+    ;   L = lazy(B, _, _, _, _)
+    ).
+
+bound_ok_(enum, _, _, _, _).
+bound_ok_(bb(Best), P, C0, Needs, Outs) :-
+    arg(1, Best, B),
+    (   B < 0
+    ->  true
+    ;   p_graph(P, G),
+        g_bounds(G, b(_, _, _, Cap)),
+        B < Cap,                        % no tree can beat the best robot rate
+        bound_(P, C0, Needs, Outs, UB),
+        UB > B
+    ).
+
+% bound_(+P, +C, +Needs, +O, -UB): Lemma 3
+bound_(P, C0, Needs, O0, UB) :-
+    assoc_to_list(C0, UCs),
+    pairs_values(UCs, RHs),
+    p_avail(P, A),
+    p_graph(P, G),
+    g_prod(G, Prod),
+    g_info(G, Info),
+    g_bounds(G, b(Bits, Closure, H, _)),
+    (   Bits == none -> CB = 0 ; foldl(chosen_bit_(Bits), UCs, 0, CB) ),
+    findall(K, ( member(need(_, K), Needs),
+                 \+ get_assoc(K, A, _),
+                 \+ get_assoc(K, O0, _) ), Ks0),
+    sort(Ks0, Ks),
+    findall(F-Set, ( member(K, Ks),
+                     need_factor_(K, Prod, Info, Bits, Closure, H, CB, F, Set) ), Virt0),
+    keysort(Virt0, Virt),
+    independent_factors_(Virt, 0, Fs),
+    findall(R-1.0, member(R, Fs), VRHs),
+    append(RHs, VRHs, All),
+    p_m(P, M),
+    best_product_(All, M, UB).
+
+chosen_bit_(Bits, U-_, X0, X) :-
+    get_assoc(U, Bits, B),
+    X is X0 \/ B.
+
+% a need no chosen unit can take part in making is bounded by H; any
+% other by its best new producer's rate (one new unit at least)
+need_factor_(K, Prod, Info, Bits, Closure, H, CB, F, Set) :-
+    (   Closure \== none,
+        get_assoc(K, Closure, CK),
+        CK /\ CB =:= 0
+    ->  get_assoc(K, H, F),
+        Set = CK
+    ;   ( get_assoc(K, Prod, Us) -> true ; Us = [] ),
+        max_rate_(Us, Info, F),
+        (   Bits == none
+        ->  sort(Us, Set)               % an ordered set of units
+        ;   foldl(unit_bit_(Bits), Us, 0, Set)
+        )
+    ).
+
+unit_bit_(Bits, U, X0, X) :-
+    get_assoc(U, Bits, B),
+    X is X0 \/ B.
+
+independent_factors_([], _, []).
+independent_factors_([F-Set|T], Used, Fs) :-
+    (   disjoint_sets_(Set, Used)
+    ->  Fs = [F|Fs1],
+        union_sets_(Set, Used, Used1)
+    ;   Fs = Fs1,
+        Used1 = Used
+    ),
+    independent_factors_(T, Used1, Fs1).
+
+% sets of units are bitsets (integers), or ordered lists on large graphs
+disjoint_sets_(A, B) :-
+    (   integer(A), integer(B) -> A /\ B =:= 0
+    ;   to_ordset_(A, OA), to_ordset_(B, OB), ord_disjoint(OA, OB)
+    ).
+
+union_sets_(A, B, U) :-
+    (   integer(A), integer(B) -> U is A \/ B
+    ;   to_ordset_(A, OA), to_ordset_(B, OB), ord_union(OA, OB, U)
+    ).
+
+to_ordset_(0, []) :- !.
+to_ordset_(S, S).
+
+% best_product_(+RHs, +M, -P): the product with up to M factors taken
+% from the human rate instead of the robot rate, chosen at best
+best_product_(RHs, M, P) :-
+    findall(k(NG, R, H), ( member(R-H, RHs), gain_(R, H, G), NG is -G ), Ks),
+    msort(Ks, Sorted),
+    best_product_(Sorted, M, 1.0, P).
+
+best_product_([], _, P, P).
+best_product_([k(NG, R, H)|T], M, P0, P) :-
+    (   M > 0, NG < -1.0
+    ->  P1 is P0 * H, M1 is M - 1
+    ;   P1 is P0 * R, M1 = M
+    ),
+    best_product_(T, M1, P1, P).
+
+gain_(R, H, G) :-
+    (   R > 0 -> G is H / R
+    ;   H > 0 -> G = 1.0e300
+    ;   G = 1.0
+    ).

@@ -22,8 +22,17 @@ of the producers and consumers of every key, built by sorting on the
 first query and kept until the store changes (level_index_/3); keys are
 interned (key number I is the I-th key in the standard order of terms).
 forward_pass_/4 is the linear-time derivability pass over it (Dowling and
-Gallier's counters for Horn clauses).  The design is in kb/retrieval.pl's
-module documentation ("Speed").  Loaded through kb/foon.pl.
+Gallier's counters for Horn clauses).
+
+merge.pl's emptying of the store's level_cache/2 on every load, and
+store_clear/1, invalidate the index.  As the keys are interned, the
+search compares small integers, never nested terms, and every order the
+search sees (assoc traversals, sort ties, the order of the missing-items
+candidates) is the order of the keys themselves.  The index is built by
+sorting, never by one look-up per object, and a kitchen is turned into
+numbers by merging its sorted keys with the index's.  How the kitchen and
+the whole FOON's graph are kept is in kb/retrieval/graph.pl ("Speed").
+Loaded through kb/retrieval/api.pl.
 */
 
 % -------------------------------------------------------------------

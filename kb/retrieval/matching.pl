@@ -31,8 +31,8 @@ course item can have to the keys of the objects it stands for, so that an
 item is matched by one look-up (a 1,177-item course kitchen against a
 2,400-unit FOON scanned every object once per item before:
 benchmarks/RESULTS.md).  Unknown goals are errors that name the nearest
-known objects (nearest_objects/4).  Part of kb/retrieval.pl's search;
-loaded through kb/foon.pl.
+known objects (nearest_objects/4).  Its public predicates are re-exported
+by kb/retrieval/api.pl, through which it is loaded.
 */
 
 % -------------------------------------------------------------------

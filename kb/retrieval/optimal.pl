@@ -1,0 +1,247 @@
+:- module(foon_retrieval_optimal,
+          [ optimal_/2,                 % +P, -Tree
+            optimal_/3,                 % +P, +Seed, -Tree
+            table_/4                    % +P0, +M, +MaxUnits, -Table
+          ]).
+:- use_module(library(apply), [foldl/4]).
+:- use_module(library(lists), [member/2]).
+:- use_module(library(assoc), [empty_assoc/1, put_assoc/4, get_assoc/3, list_to_assoc/2,
+                               assoc_to_keys/2]).
+:- use_module(library(pairs), [pairs_values/2]).
+:- use_module(query, [p_graph/2, g_prod/2, g_info/2, g_derivable/2, p_avail/2, p_lim/2,
+                      p_m/2, p_goal_keys/2, p_solvable/1, goal_available_/1, p_set_m/3]).
+:- use_module(limits, [depth_ok_/2]).
+:- use_module(search, [gen_/9, add_edge_/4]).
+:- use_module(trees, [order_/2, prob_/5, minimal_/2, minimise_/3, fires_/4, made_/4,
+                      firing_order_/4, first_key_/4]).
+
+/** <module> Retrieval: optimal retrieval by branch and bound (Lemma 3)
+
+Method `optimal` returns a tree with the highest P_M.  The best tree
+cannot be found object by object: with a unit shared by two subtrees,
+dynamic programming over objects counts it twice, and the M-step rule
+depends on the whole tree.  The problem is NP-hard in general (weighted
+set cover: the goal unit needs n objects, each unit makes some of them
+from the kitchen), so no exact method is polynomial on every FOON.  The
+search of search.pl is made fast instead by pruning with an admissible
+bound (bound_/5 in bounds.pl), exact by construction:
+
+*Lemma 3 (bound).* Let C be the units chosen so far.  To each open need
+whose key no unit of C outputs, attach a set of units that any
+completion must draw from to meet it, and a factor: if no unit of C can
+take part in making the key (its backward closure misses C), the closure
+and H(key), an upper bound on the probability of any set of units that
+makes the key (object_bounds_/5); otherwise the key's producers and the
+best rate among them (a new producer is needed).  Take a family D of
+open needs whose sets are pairwise disjoint.  Every completion T holds C
+and, for each need of D, units from its own set, disjoint from the
+others and from C, whose product is at most the need's factor.  So
+P_M(T) =< B_M(C + D): the best product over the chosen units and one
+virtual unit (rate: the factor, human rate 1) per need of D, choosing
+freely which at most M of them the human does.  Proof: P_M(T)
+multiplies one factor per unit of T, each at most 1; the units counted
+are among T's, disjoint groups bounded by their factors; letting the
+human do the M best instead of the M lowest-rated can only raise the
+product, and one human step stands in for a whole virtual group, which
+also only raises it.
+
+The search starts from a tree to beat read off Knuth's pass (dp_seed_/2,
+in time proportional to the tree), and a branch whose bound is at most the best probability found so far is
+cut; no cut branch holds a better tree, and by Lemma 2 every other tree
+is visited, so the result equals the maximum over all task trees
+(tests/test_retrieval.py checks this against an independent exhaustive
+enumeration in Python on random FOONs).  Producers are tried best first
+(by the dynamic-programming estimate of Knuth's pass), so a good tree
+comes first and most branches are cut at once: on the merged FOON-111
+sample (548 units, a kitchen of its 302 starting objects) the median goal
+takes under 2 ms and the hardest (50-unit trees) about 0.2 s
+(benchmarks/RESULTS.md).  Ties keep the first tree found.
+
+Loaded through kb/retrieval/api.pl.
+*/
+
+% -------------------------------------------------------------------
+% Optimal retrieval: branch and bound
+
+optimal_(P, Tree) :-
+    optimal_(P, none, Tree).
+
+% optimal_(+P, +Seed, -Tree): Seed, a task tree or none, is the tree to
+% beat; with none, greedy's tree is (a task tree found fast, often good)
+optimal_(P, Seed0, Tree) :-
+    (   goal_available_(P)
+    ->  p_m(P, 0),
+        Tree = tree([], 1.0, [])
+    ;   p_solvable(P),
+        p_goal_keys(P, GKs),
+        empty_assoc(E),
+        (   Seed0 == none, dp_seed_(P, seed(Us0))
+        ->  p_lim(P, Lim0),
+            (   p_m(P, 0), arg(3, Lim0, inf)
+            ->  Seed = seed(Us0, false)  % made minimal only if it is the answer
+            ;   minimise_(P, Us0, Us1),
+                length(Us1, GN),
+                depth_ok_(Lim0, GN),
+                Seed = seed(Us1, true)
+            )
+        ;   Seed = Seed0
+        ),
+        seed_best_(P, Seed, Best),
+        (   member(GK, GKs),
+            gen_(bb(Best), P, [need(goal, GK)], E, E, o(E, E), 0, C, S),
+            improving_leaf_(P, C, S, Best),
+            fail
+        ;   true
+        ),
+        arg(2, Best, Tree0),
+        Tree0 \== none,
+        seed_tree_(P, Tree0, Tree)
+    ).
+
+% seed_tree_(+P, +Best, -Tree): the answer; the seed of dp_seed_/2, if no
+% tree beat it, made minimal and put in order now.  (With M = 0 a valid
+% set's probability is at most that of its minimal subsets, so an
+% unminimised seed is a safe tree to beat: every tree better than it is
+% still searched, and if none is found its minimal subset, at least as
+% good, is the best.)
+seed_tree_(_, Tree, Tree) :-
+    Tree = tree(_, _, _), !.
+seed_tree_(P, seed(Us0, Minimal), tree(Order, Prob, Human)) :-
+    (   Minimal == true -> Us = Us0 ; minimise_(P, Us0, Us) ),
+    p_graph(P, G),
+    g_info(G, Info),
+    p_avail(P, A),
+    p_goal_keys(P, GKs),
+    seed_order_(Us, GKs, Info, A, Order),
+    findall(U-(R-H), ( member(U, Us), get_assoc(U, Info, u(_, _, R, H)) ), Pairs),
+    list_to_assoc(Pairs, C),
+    p_m(P, M),
+    prob_(C, Order, M, Prob, Human).
+
+% dp_seed_(+P, -Seed): seed(Units), a valid set of units to beat, read off
+% Knuth's pass in time proportional to the tree: from the goal key of the
+% best estimate, each needed key takes its first producer (the best
+% estimate), whose inputs have smaller derivations (so no cycle); Units
+% in an executable order, not yet minimal (seed_tree_/3).
+% (Greedy's tree served before; Algorithm 2 wanders over much of a large
+% FOON before it finds one.)
+dp_seed_(P, seed(Units1)) :-
+    p_graph(P, G),
+    g_prod(G, Prod),
+    g_info(G, Info),
+    g_derivable(G, D),
+    p_avail(P, A),
+    p_goal_keys(P, GKs),
+    findall(k(NE, Z, K), ( member(K, GKs), get_assoc(K, D, pv(E, Z)), NE is -E ), Ks),
+    msort(Ks, [k(_, _, GK)|_]),
+    empty_assoc(E0),
+    dp_units_([GK], Prod, Info, A, E0, E0, Chosen),
+    assoc_to_keys(Chosen, Units0),
+    % an executable order: a unit's inputs have smaller derivations
+    findall(Z-U, ( member(U, Units0),
+                   get_assoc(U, Info, u(In, _, _, _)),
+                   foldl(input_size_(A, D), In, 1, Z) ), ZUs0),
+    keysort(ZUs0, ZUs),
+    pairs_values(ZUs, Units1).
+
+% seed_order_(+Units, +GKs, +Info, +A, -Order): the order gen_/9 gives a
+% tree: the post-order of its supplier graph from the goal, each needed
+% key supplied by its first maker in Units (an executable order)
+seed_order_(Units, GKs, Info, A, Order) :-
+    empty_assoc(E),
+    foldl(seed_maker_(Info), Units, E, Makers),
+    (   member(GK, GKs), get_assoc(GK, Makers, G0) -> true ),
+    empty_assoc(S0),
+    add_edge_(goal, G0, S0, S1),
+    foldl(seed_edges_(Info, A, Makers), Units, S1, S),
+    order_(S, Order0),
+    (   length(Units, N), length(Order0, N),
+        empty_assoc(M0),
+        foldl(fires_then_(Info, A), Order0, M0, _)
+    ->  Order = Order0
+    ;   firing_order_(Units, Info, A, Order)     % a first maker after its consumer
+    ).
+
+fires_then_(Info, A, U, M0, M) :-
+    fires_(Info, A, M0, U),
+    made_(Info, U, M0, M).
+
+seed_maker_(Info, U, M0, M) :-
+    get_assoc(U, Info, u(_, Out, _, _)),
+    foldl(first_key_(U), Out, M0, M).
+
+seed_edges_(Info, A, Makers, U, S0, S) :-
+    get_assoc(U, Info, u(In, _, _, _)),
+    foldl(seed_edge_(A, Makers, U), In, S0, S).
+
+seed_edge_(A, Makers, U, K, S0, S) :-
+    (   \+ get_assoc(K, A, _),
+        get_assoc(K, Makers, W)
+    ->  add_edge_(U, W, S0, S)
+    ;   S = S0
+    ).
+
+input_size_(A, D, K, Z0, Z) :-
+    (   get_assoc(K, A, _) -> Z = Z0
+    ;   get_assoc(K, D, pv(_, ZK)) -> Z is Z0 + ZK
+    ;   Z = Z0
+    ).
+
+dp_units_([], _, _, _, _, C, C).
+dp_units_([K|Ks], Prod, Info, A, Seen, C0, C) :-
+    (   ( get_assoc(K, A, _) ; get_assoc(K, Seen, _) )
+    ->  dp_units_(Ks, Prod, Info, A, Seen, C0, C)
+    ;   put_assoc(K, Seen, t, Seen1),
+        get_assoc(K, Prod, [U|_]),
+        (   get_assoc(U, C0, _)
+        ->  dp_units_(Ks, Prod, Info, A, Seen1, C0, C)
+        ;   put_assoc(U, C0, t, C1),
+            get_assoc(U, Info, u(In, _, _, _)),
+            append(In, Ks, Ks1),
+            dp_units_(Ks1, Prod, Info, A, Seen1, C1, C)
+        )
+    ).
+
+seed_best_(P, seed(Units, Minimal), best(Prob, seed(Units, Minimal))) :- !,
+    seed_best_(P, tree(Units, _, _), best(Prob, _)).
+seed_best_(P, tree(Units, _, _), best(Prob, tree(Units, Prob, Human))) :-
+    Units \== [],
+    p_graph(P, G),
+    g_info(G, Info),
+    findall(U-(R-H), ( member(U, Units), get_assoc(U, Info, u(_, _, R, H)) ), Pairs),
+    length(Pairs, N),
+    length(Units, N),
+    list_to_assoc(Pairs, C),
+    p_m(P, M),
+    prob_(C, Units, M, Prob, Human),
+    !.
+seed_best_(_, _, best(-1.0, none)).
+
+improving_leaf_(P, C, S, Best) :-
+    order_(S, Order),
+    p_m(P, M),
+    prob_(C, Order, M, Prob, Human),
+    arg(1, Best, B0),
+    Prob > B0,
+    assoc_to_keys(C, Units),
+    minimal_(P, Units),
+    nb_setarg(1, Best, Prob),
+    nb_setarg(2, Best, tree(Order, Prob, Human)).
+
+% table_(+P0, +M, +MaxUnits, -Table): the rows M..MaxUnits of a success
+% table (success_table/4), [M-Tree, ...], the optimal tree with each
+% number of human steps, up to the first M for which there is none
+table_(P0, M, MaxUnits, Table) :-
+    table_(P0, M, MaxUnits, none, Table).
+
+% each M starts from the best tree for M-1 as the tree to beat: still a
+% task tree, usually near the best, so the bound cuts at once
+table_(P0, M, MaxUnits, Seed, Table) :-
+    (   M =< MaxUnits,
+        p_set_m(P0, M, P),
+        optimal_(P, Seed, Tree)
+    ->  Table = [M-Tree|Rest],
+        M1 is M + 1,
+        table_(P0, M1, MaxUnits, Tree, Rest)
+    ;   Table = []
+    ).
