@@ -16,7 +16,7 @@
 :- use_module(schema, [node_key/3, unit_inputs/2, unit_object/6]).
 :- use_module(weights, [unit_rate/3, unit_human_rate/3]).
 :- use_module(semantics, [unit_effects/3, kitchen_state/4, state_add_items/5,
-                          executable_order/5, order_conflict/5]).
+                          executable_order/6, order_budget/1, order_conflict/5]).
 
 /** <module> Task trees that execute: retrieval's post-pass and the search's check
 
@@ -183,13 +183,14 @@ units_result_(xc(Level, GoalKeys, Base, Courses, Options, _), Units, Result) :-
         restoring_needs_(Level, Needs0, Needs),
         state_add_items(Level, Courses, Needs, Base, S0)
     ),
-    (   executable_order(Level, Steps, S0, GoalKeys, Order)
+    order_budget(Budget),
+    (   executable_order(Budget, Level, Steps, S0, GoalKeys, Order)
     ->  maplist(step_id_, Order, Ids), Result = ordered(Ids)
     ;   order_conflict(Level, Steps, S0, GoalKeys, Conflict)
     ->  option(repair(Repair), Options, true),
         option(max_repairs(Max), Options, 4),
         (   Repair == true,
-            repair_(Max, Level, Steps, S0, GoalKeys, Options, Conflict, Order, Added)
+            repair_(Max, Budget, Level, Steps, S0, GoalKeys, Options, Conflict, Order, Added)
         ->  maplist(step_id_, Order, Ids), Result = repaired(Ids, Added)
         ;   Result = conflict(Conflict)
         )
@@ -220,9 +221,10 @@ restorer_(Level, X, R) :-
 
 % repair_(+Left, ..., +Conflict, -Order, -Added): insert a restoring unit
 % before the step whose needed object was used up, and order again
-repair_(Left, Level, Steps, S0, GoalKeys, Options, conflict(I, _, X, J, _, _),
+repair_(Left, Budget, Level, Steps, S0, GoalKeys, Options, conflict(I, _, X, J, _, _),
         Order, Added) :-
     Left > 0, J > 0,
+    arg(1, Budget, B), B > 0,
     option(robot(Robot), Options, none),
     findall(NR-R, ( restorer_(Level, X, R), unit_rate(Robot, R, Rate), NR is -Rate ), Rs0),
     keysort(Rs0, Rs),
@@ -232,12 +234,12 @@ repair_(Left, Level, Steps, S0, GoalKeys, Options, conflict(I, _, X, J, _, _),
     length(Before, I0),
     append(Before, After, Steps),
     append(Before, [RS|After], Steps1),
-    (   executable_order(Level, Steps1, S0, GoalKeys, Order)
+    (   executable_order(Budget, Level, Steps1, S0, GoalKeys, Order)
     ->  Added = [R]
     ;   order_conflict(Level, Steps1, S0, GoalKeys, C1),
         C1 \= conflict(I, _, X, _, _, _),
         Left1 is Left - 1,
-        repair_(Left1, Level, Steps1, S0, GoalKeys, Options, C1, Order, Added1),
+        repair_(Left1, Budget, Level, Steps1, S0, GoalKeys, Options, C1, Order, Added1),
         Added = [R|Added1]
     ), !.
 

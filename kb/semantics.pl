@@ -10,16 +10,21 @@
             state_apply/6,              % +Level, +State0, +Effects, -State, -Added, -Removed
             executable_order/5,         % +Level, +Steps, +State0, +GoalKeys, -Order
             order_conflict/5,           % +Level, +Steps, +State0, +GoalKeys, -Conflict
+            executable_order/6,         % +Budget, +Level, +Steps, +State0, +GoalKeys, -Order
+            order_budget/1,             % -Budget
             conflict_text/2             % +Conflict, -Text
           ]).
 :- use_module(library(apply), [maplist/3, foldl/4, include/3, exclude/3]).
-:- use_module(library(lists), [member/2, append/3, reverse/2, clumped/2]).
+:- use_module(library(lists), [member/2, append/3, reverse/2]).
 :- use_module(library(ordsets), [ord_memberchk/2]).
 :- use_module(library(assoc), [empty_assoc/1, put_assoc/4, get_assoc/3, del_assoc/4,
-                               assoc_to_values/2]).
+                               assoc_to_values/2, list_to_assoc/2, assoc_to_list/2]).
+:- use_module(library(pairs), [group_pairs_by_key/2]).
 :- use_module(library(error), [must_be/2]).
 :- use_module(schema, [node_key/3, unit_inputs/2, unit_outputs/2]).
 :- use_module(retrieval/matching, [kitchen_item_matches/3, node_text/2]).
+
+:- create_prolog_flag(foonlogic_order_max_nodes, 5000, [type(integer), keep(true)]).
 
 /** <module> Execution semantics: what a functional unit does to the kitchen
 
@@ -118,9 +123,30 @@ kitchen_state(Level, Items, Needs, State) :-
 
 state_add_items(Level, Items, Needs, S0, State) :-
     must_be(list, Items),
-    foldl(add_item_(Level, Needs), Items, S0, State).
+    needs_by_label_(Needs, ByLabel),
+    foldl(add_item_(Level, ByLabel), Items, S0, State).
 
-add_item_(Level, Needs, item(Item, Count), S0, S) :-
+% Needs grouped by their label in lower case, each group in the order of
+% Needs: an item can only stand for a need of its own label (a course
+% item's label is compared in lower case), so each item is matched
+% against its group, not against every need (a 1,200-item kitchen and a
+% few hundred needs were 300,000 matches a query).
+needs_by_label_(Needs, ByLabel) :-
+    findall(L-N, ( member(N, Needs), N = node(L0, _, _), downcase_atom(L0, L) ), Pairs0),
+    sort(1, @=<, Pairs0, Pairs),                % stable: the order of Needs within a label
+    group_pairs_by_key(Pairs, Groups),
+    list_to_assoc(Groups, ByLabel).
+
+item_label_(node(L, _, _), L).
+item_label_(node(L, _), L).
+item_label_(course(L, _, _, _), L).
+
+add_item_(Level, ByLabel, item(Item, Count), S0, S) :-
+    (   item_label_(Item, L0), atom(L0)
+    ->  downcase_atom(L0, L),
+        (   get_assoc(L, ByLabel, Needs) -> true ; Needs = [] )
+    ;   Needs = []                              % kitchen_item_node/4 raises the type error
+    ),
     kitchen_item_node(Level, Item, Needs, Node),
     node_key(Level, Node, K),
     (   get_assoc(K, S0, c(N0, C0))
@@ -220,31 +246,81 @@ bring_(Level, N, S0, S) :-
 %   50 000 expansions.
 
 executable_order(Level, Steps, S0, GoalKeys, Order) :-
+    order_budget(Budget),
+    executable_order(Budget, Level, Steps, S0, GoalKeys, Order).
+
+%!  order_budget(-Budget) is det.
+%!  executable_order(!Budget, +Level, +Steps, +State0, +GoalKeys, -Order) is semidet.
+%
+%   As executable_order/5, drawing its expansions from Budget (made by
+%   order_budget/1), which several searches may share.
+
+% One budget of search nodes (flag foonlogic_order_max_nodes) for all the
+% order searches of one post-pass: the first order and every repair
+% attempt draw from it, so that a tree with no order costs a bounded
+% time, not one budget per restoring unit tried.
+order_budget(budget(N)) :-
+    current_prolog_flag(foonlogic_order_max_nodes, N).
+
+executable_order(Budget, Level, Steps, S0, GoalKeys, Order) :-
     must_be(list, Steps),
-    uses_within_counts_(Level, Steps, S0),
+    counts_allow_(Level, Steps, S0, GoalKeys),
     trie_new(Trie),
-    Budget = budget(50000),
     length(Steps, N),
     numlist_(1, N, Ixs),
     pair_up_(Ixs, Steps, Indexed),
-    catch(once(search_(ctx(Level, GoalKeys, Trie, Budget), Indexed, S0, [], Order0)),
-          foon_semantics_budget, fail),
-    trie_destroy(Trie),
-    Order = Order0.
+    (   catch(once(search_(ctx(Level, GoalKeys, Trie, Budget), Indexed, S0, [], Order0)),
+              foon_semantics_budget, fail)
+    ->  trie_destroy(Trie), Order = Order0
+    ;   trie_destroy(Trie), fail
+    ).
 
-% an object no step brings in only runs out: at most as many steps can
-% use it up as the kitchen holds (fails at once what the search below
-% would fail after trying every order: one clean knife, two cuts)
-uses_within_counts_(Level, Steps, S0) :-
-    findall(K, ( member(s(_, effects(_, _, Changes, _)), Steps),
-                 member(change(In, _), Changes), node_key(Level, In, K) ), Used0),
-    msort(Used0, Used),
-    clumped(Used, Uses),
-    findall(K, ( member(s(_, effects(_, _, _, Adds)), Steps),
-                 member(A, Adds), node_key(Level, A, K) ), Added0),
-    sort(Added0, Added),
-    forall(( member(K-N, Uses), \+ ord_memberchk(K, Added) ),
-           ( get_assoc(K, S0, c(_, C)), ( C == inf -> true ; C >= N ) )).
+% counts_allow_(+Level, +Steps, +State0, +GoalKeys) is semidet.
+%
+% A necessary condition for an order, checked before any search: every
+% step that changes an object of key K uses one up, and only the kitchen
+% and the steps that add K supply one, so for every K the steps change
+% at most (objects of K in State0) + (steps adding K) of them, every
+% needed key is in State0 or added by some step, and some goal key is
+% still present at the end.  A tree the kitchen only ever grows for
+% (chapter 5) fails it when, say, two steps change the one knife
+% [clean] and none makes a clean one; the search would have to try
+% every order to find that out.
+counts_allow_(Level, Steps, S0, GoalKeys) :-
+    empty_assoc(T0),
+    foldl(step_counts_(Level), Steps, T0, T),
+    assoc_to_list(T, KCs),
+    forall(member(K-n(Used, Made, Needed), KCs),
+           (   get_assoc(K, S0, c(_, Have))
+           ->  ( Have == inf -> true ; Used =< Have + Made )
+           ;   Used =< Made,
+               ( Needed > 0 -> Made > 0 ; true )
+           )),
+    (   GoalKeys == []
+    ->  true
+    ;   member(G, GoalKeys),
+        (   get_assoc(G, S0, c(_, Have)) -> true ; Have = 0 ),
+        (   get_assoc(G, T, n(U, M, _)) -> true ; U = 0, M = 0 ),
+        ( Have == inf -> true ; Have + M - U >= 1 )
+    ->  true
+    ).
+
+step_counts_(Level, s(_, effects(Needs, _, Changes, Adds)), T0, T) :-
+    foldl(count_key_(Level, needed), Needs, T0, T1),
+    foldl(count_change_(Level), Changes, T1, T2),
+    foldl(count_key_(Level, made), Adds, T2, T).
+
+count_change_(Level, change(In, _), T0, T) :-
+    count_key_(Level, used, In, T0, T).
+
+count_key_(Level, What, Node, T0, T) :-
+    node_key(Level, Node, K),
+    (   get_assoc(K, T0, n(U0, M0, N0)) -> true ; U0 = 0, M0 = 0, N0 = 0 ),
+    (   What == used -> U is U0 + 1, M = M0, N = N0
+    ;   What == made -> U = U0, M is M0 + 1, N = N0
+    ;   U = U0, M = M0, N is N0 + 1
+    ),
+    put_assoc(K, T0, n(U, M, N), T).
 
 numlist_(L, H, []) :- L > H, !.
 numlist_(L, H, [L|T]) :- L1 is L + 1, numlist_(L1, H, T).
