@@ -129,7 +129,7 @@ def section_planners(kb, kitchen, goals) -> None:
           "writing and reading the PDDL; 10 s per goal.\n")
     rows = {}
     per_goal: dict[str, list] = {}
-    for name, kwargs in (("optimal (post-pass)", {"method": "optimal"}),
+    for name, kwargs in (("optimal (executable trees)", {"method": "optimal"}),
                          ("Fast Downward (optimal)", {"method": "planner",
                                                       "planner": "fast-downward"}),
                          ("pyperplan", {"method": "planner", "planner": "pyperplan"})):
@@ -162,22 +162,24 @@ def section_planners(kb, kitchen, goals) -> None:
               f"{st[-1]:.0f} | {statistics.median(lengths) if lengths else 0:g} | "
               f"{statistics.mean(lengths) if lengths else 0:.1f} | "
               f"{statistics.mean(probs) if probs else 0:.4f} |")
-    opt, fd = per_goal["optimal (post-pass)"], per_goal["Fast Downward (optimal)"]
-    both = [(a, b) for a, b in zip(opt, fd) if a is not None and b is not None]
+    opt, fd = per_goal["optimal (executable trees)"], per_goal["Fast Downward (optimal)"]
+    both = [(a, b) for a, b in zip(opt, fd, strict=True) if a is not None and b is not None]
     same = sum(abs(a - b) <= 1e-9 * max(1.0, b) for a, b in both)
     better = sum(b > a + 1e-9 for a, b in both)
-    only_fd = sum(a is None and b is not None for a, b in zip(opt, fd))
-    only_opt = sum(a is not None and b is None for a, b in zip(opt, fd))
+    only_fd = sum(a is None and b is not None for a, b in zip(opt, fd, strict=True))
+    only_opt = sum(a is not None and b is None for a, b in zip(opt, fd, strict=True))
     print(f"\nGoals both solve: {len(both)}; the same probability: {same}; Fast Downward's plan "
           f"more probable: {better}. Solved by Fast Downward only: {only_fd}; by optimal "
           f"retrieval only: {only_opt}.\n")
 
 
 def section_planner_profile(kb, kitchen, goals) -> None:
-    """Where the planner method's time goes, per phase, for Fast Downward."""
+    """Where the planner method's time goes, per phase, for Fast Downward (the steps of
+    :func:`foonlogic.planning.solve_task`, with its engines and reader made once)."""
     import unified_planning.shortcuts as up
     from unified_planning.io import PDDLReader
 
+    from foonlogic import planning
     from foonlogic.pddl import pddl_task
     print("## Where the planner method's time goes (`benchmarks/bench_semantics.py --sections "
           "planner-profile`)\n")
@@ -195,18 +197,16 @@ def section_planner_profile(kb, kitchen, goals) -> None:
         cpu["pddl"].append(time.process_time() - c)
         sizes.append(len(task.actions))
         w, c = time.perf_counter(), time.process_time()
-        problem = PDDLReader().parse_problem_string(task.domain, task.problem)
+        problem = planning._reader(PDDLReader).parse_problem_string(task.domain, task.problem)
         phases["parse"].append(time.perf_counter() - w)
         cpu["parse"].append(time.process_time() - c)
         w, c = time.perf_counter(), time.process_time()
-        with up.OneshotPlanner(name="fast-downward-opt") as engine:
-            result = engine.solve(problem, timeout=10.0)
+        result = planning._engine("fast-downward-opt").solve(problem, timeout=10.0)
         phases["solve"].append(time.perf_counter() - w)
         cpu["solve"].append(time.process_time() - c)
         w, c = time.perf_counter(), time.process_time()
         if result.plan is not None:
-            with up.PlanValidator(problem_kind=problem.kind) as validator:
-                validator.validate(problem, result.plan)
+            planning._engine("sequential_plan_validator").validate(problem, result.plan)
         phases["validate"].append(time.perf_counter() - w)
         cpu["validate"].append(time.process_time() - c)
     load1 = os.getloadavg()

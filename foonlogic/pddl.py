@@ -38,9 +38,10 @@ from __future__ import annotations
 import math
 import os
 import re
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Iterable
+from typing import TYPE_CHECKING, Any
 
 from .model import Node
 from .semantics import Effects, unit_effects
@@ -113,7 +114,7 @@ class _Names:
         return self._fresh(_slug(base))
 
 
-def pddl_task(kb: "KnowledgeBase", goal: Any = None, kitchen: Iterable[Any] | None = None, *,
+def pddl_task(kb: KnowledgeBase, goal: Any = None, kitchen: Iterable[Any] | None = None, *,
               level: int = 3, robot: str | None = None, unlimited: Iterable[str] = (),
               relevant_only: bool = True, scale: int = COST_SCALE) -> PddlTask:
     """The PDDL domain (and, with a goal and a kitchen, the problem) of ``kb``'s FOON.

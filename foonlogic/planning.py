@@ -34,7 +34,8 @@ Examples
 from __future__ import annotations
 
 import logging
-from typing import TYPE_CHECKING, Any, Iterable
+from collections.abc import Iterable
+from typing import TYPE_CHECKING, Any
 
 from .errors import FoonError
 from .model import TaskTree
@@ -188,7 +189,7 @@ def _bounded_pyperplan(task: PddlTask, timeout: float | None):
     return status, steps
 
 
-def plan(kb: "KnowledgeBase", goal: Any, kitchen: Iterable[Any], *,
+def plan(kb: KnowledgeBase, goal: Any, kitchen: Iterable[Any], *,
          planner: str = "fast-downward", level: int = 3, robot: str | None = None,
          human: str | None = None, human_steps: int = 0, unlimited: Iterable[str] = (),
          timeout: float | None = 10.0) -> TaskTree:

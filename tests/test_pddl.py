@@ -159,7 +159,7 @@ def test_planner_plans_execute(fix_kb, planner):
              ("restore", SALAD, SALAD_KITCHEN, {}),
              ("unlimited", NOODLES, [Unlimited(WATER), *NOODLE_KITCHEN], {}),
              ("bowls", BATTER, [BOWL, BOWL, *BATTER_KITCHEN], {})]
-    for name, goal, kitchen, extra in cases:
+    for name, goal, kitchen, _extra in cases:
         tree = retrieve(fix_kb(name), goal, kitchen, method="planner", planner=planner)
         assert tree.found and tree.method == "planner" and tree.planner == planner, name
         assert tree.to_json()["planner"] == planner

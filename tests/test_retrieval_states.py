@@ -144,7 +144,8 @@ def tool_problem(draw):
     if draw(st.booleans()):
         units.append((f"w{len(units)}", [("t", "dirty")], [("t", "clean")], draw(rates),
                       draw(rates)))
-    kitchen = [(x, "s0") for x in ingredients] + [("t", "clean")] * draw(st.sampled_from([1, 1, 1, 2]))
+    tools = [("t", "clean")] * draw(st.sampled_from([1, 1, 1, 2]))
+    kitchen = [(x, "s0") for x in ingredients] + tools
     unlimited = ["t"] if draw(st.integers(0, 5)) == 0 else []
     return units, kitchen, ("g", "s1"), unlimited
 
