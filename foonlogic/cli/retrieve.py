@@ -106,9 +106,11 @@ def register(sub) -> None:
                    help="--method planner: Fast Downward, optimal on the action costs (the "
                         "most probable plan; the default), or pyperplan (no costs: a short plan)")
     p.add_argument("--search-order", action="store_true",
-                   help="give the tree in the search's order, without the post-pass that "
-                        "orders it to execute as the kitchen changes, repairs it or reports "
-                        "the conflict (docs/semantics.md; not with --method planner)")
+                   help="the search as if the kitchen only grew: the best tree (every tree "
+                        "with --method all) in the search's order, without the execution "
+                        "semantics that order it to execute as the kitchen changes, repair it "
+                        "or report the conflict, and by which optimal counts only trees that "
+                        "execute (docs/semantics.md; not with --method planner)")
     p.add_argument("--no-repair", action="store_true",
                    help="the post-pass only reorders: a tree that no order makes executable "
                         "is reported as a conflict, no restoring unit is added")
