@@ -1,6 +1,7 @@
 :- use_module('../kb/foon').
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
+:- use_module(library(predicate_options), [current_predicate_option/3]).
 
 /*  Tests of retrieval (kb/retrieval/api.pl and its modules).  Fixture
     FOONs are in tests/fixtures/retrieval/ and kb/examples/ (the
@@ -361,6 +362,66 @@ test(bad_timeout, error(domain_error(positive_timeout, 0), _)) :-
     task_tree(G, K, _, [timeout(0)]).
 
 :- end_tests(limits).
+
+% the options the endpoints of kb/retrieval_api.pl send to every query
+% (query_args_/4), and success_table's own
+python_options([level(3), human_steps(0), robot(none), human(none), timeout(inf),
+                max_depth(inf), method(optimal), explain(true), explain_timeout(inf)]).
+
+:- begin_tests(options).
+
+test(unknown_option,
+     throws(error(domain_error(retrieval_option, timout(5)),
+                  context(foon_retrieval:task_tree/4, _)))) :-
+    examples, oj_kitchen(K), halved(G),
+    task_tree(G, K, _, [timout(5)]).
+test(unknown_option_table,
+     throws(error(domain_error(retrieval_option, max_human_step(1)),
+                  context(foon_retrieval:success_table/4, _)))) :-
+    examples, oj_kitchen(K), halved(G),
+    success_table(G, K, _, [max_human_step(1)]).
+test(table_option_elsewhere, error(domain_error(retrieval_option, max_human_steps(1)))) :-
+    examples, oj_kitchen(K), halved(G),
+    task_tree(G, K, _, [method(optimal), max_human_steps(1)]).
+test(not_name_value, error(domain_error(retrieval_option, verbose))) :-
+    examples, oj_kitchen(K), halved(G),
+    missing_items(G, K, _, [verbose]).
+test(unknown_option_retrieve, error(domain_error(retrieval_option, bogus(1)))) :-
+    examples, oj_kitchen(K), halved(G),
+    retrieve_tree(G, K, [method(optimal), explain(false), bogus(1)], _).
+test(unknown_option_prepare, error(domain_error(retrieval_option, method(optimal)))) :-
+    examples, oj_kitchen(K),
+    kitchen_prepare(K, _, [level(3), method(optimal)]).
+test(unbound_option, error(instantiation_error)) :-
+    examples, oj_kitchen(K), halved(G),
+    task_tree(G, K, _, [_]).
+test(bad_options, error(type_error(list, fast))) :-
+    examples, oj_kitchen(K), halved(G),
+    task_tree(G, K, _, fast).
+test(name_equals_value, T1 == T2) :-
+    examples, oj_kitchen(K), halved(G),
+    task_tree(G, K, T1, [method = optimal, level = 3]),
+    task_tree(G, K, T2, [method(optimal), level(3)]).
+test(python_options) :-
+    examples, oj_kitchen(K), halved(G), python_options(Opts),
+    once(task_tree(G, K, _, [method(all)|Opts])),
+    retrieve_tree(G, K, Opts, tree(_)),
+    success_table(G, K, [_|_], [max_human_steps(best)|Opts]),
+    missing_items(G, K, [], Opts),
+    kitchen_prepare(K, Kitchen, [level(3), robot(none), human(none), timeout(inf)]),
+    kitchen_drop(Kitchen).
+% the declarations are library(predicate_options)'s, pass_to/2 included
+test(declared, Names == [explain, explain_timeout, human, human_steps, level, matcher,
+                         max_depth, method, robot, timeout]) :-
+    findall(N, ( current_predicate_option(foon_retrieval:task_tree/4, 4, O),
+                 functor(O, N, 1) ), Ns),
+    sort(Ns, Names),
+    once(current_predicate_option(foon_retrieval:success_table/4, 4, level(_))),
+    once(current_predicate_option(foon_retrieval:success_table/4, 4, max_human_steps(_))),
+    once(current_predicate_option(foon_retrieval:retrieve_tree/4, 3, explain(_))),
+    \+ current_predicate_option(foon_retrieval:task_tree/4, 4, max_human_steps(_)).
+
+:- end_tests(options).
 
 :- begin_tests(substitution_hook).
 

@@ -37,6 +37,7 @@
 :- use_module(greedy, [greedy_/2]).
 :- use_module(missing, [missing_/3]).
 :- use_module(explain, [explain_/5]).
+:- use_module(options, [check_options_/3]).
 
 /** <module> Task tree retrieval: greedy, optimal and exhaustive (chapters 5 and 7)
 
@@ -137,6 +138,44 @@ the object available through a kitchen item, e.g. a similar one.
 %   hook gives a kitchen item Have of Kitchen; Note says why (e.g.
 %   similarity(0.86)).  task_tree_steps/3 reports it.
 
+% The options of the queries (library(predicate_options); options.pl
+% makes any other option an error).  One list serves every query: the
+% explanation options, which only retrieve_tree/4 uses, are accepted by
+% the others too (Python sends one list to each).
+:- predicate_options(task_tree/4, 4,
+                     [ level(between(1, 3)),
+                       method(oneof([all, optimal, greedy])),
+                       robot(atom),
+                       human(atom),
+                       human_steps(nonneg),
+                       timeout(retrieval_timeout),
+                       max_depth(retrieval_depth),
+                       matcher(callable),
+                       explain(boolean),
+                       explain_timeout(retrieval_timeout)
+                     ]).
+:- predicate_options(success_table/4, 4,
+                     [ max_human_steps(retrieval_human_steps),
+                       pass_to(task_tree/4, 4)
+                     ]).
+:- predicate_options(missing_items/4, 4, [ pass_to(task_tree/4, 4) ]).
+:- predicate_options(retrieve_tree/4, 3, [ pass_to(task_tree/4, 4) ]).
+:- predicate_options(kitchen_prepare/3, 3,
+                     [ level(between(1, 3)),
+                       robot(atom),
+                       human(atom),
+                       timeout(retrieval_timeout)
+                     ]).
+
+:- multifile error:has_type/2.          % the types of the declarations above
+
+error:has_type(retrieval_timeout, X) :-        % seconds, or inf: none
+    (   X == inf -> true ; number(X), X > 0 ).
+error:has_type(retrieval_depth, X) :-          % units, or inf: any number
+    (   X == inf -> true ; integer(X), X >= 0 ).
+error:has_type(retrieval_human_steps, X) :-    % a number, inf or best
+    (   X == inf -> true ; X == best -> true ; integer(X), X >= 0 ).
+
 %!  task_tree(+Goal, +Kitchen:list, -Tree) is nondet.
 %!  task_tree(+Goal, +Kitchen:list, -Tree, +Options:list) is nondet.
 %
@@ -153,20 +192,30 @@ the object available through a kitchen item, e.g. a similar one.
 %       best tree, det) or `greedy` (Algorithm 2, det);
 %     - robot(P), human(P): profiles of weights.pl (default `none`);
 %     - human_steps(M): steps given to the human (default 0);
-%     - timeout(S), max_depth(N): limits (default 10 s, `inf`);
-%     - matcher(Name): see kitchen_has/6.
+%     - timeout(S), max_depth(N): limits (default 10 s, `inf`; S a
+%       positive number of seconds or `inf`, N a number of units or
+%       `inf`);
+%     - matcher(Name): see kitchen_has/6 (default `exact`);
+%     - explain(Bool), explain_timeout(S): as retrieve_tree/4, without
+%       effect here (accepted so that one option list serves every
+%       retrieval query).
 %
-%   Fails if Goal cannot be made from Kitchen (see missing_items/4).
+%   An option may also be written Name = Value.  Fails if Goal cannot be
+%   made from Kitchen (see missing_items/4).
 %
+%   @error domain_error(retrieval_option, Option) for an option not
+%          listed here (options.pl).
 %   @error existence_error(foon_goal, Text) if no FOON object matches Goal.
 %   @error existence_error(robot_profile, P) for an unknown profile.
+%   @error domain_error(foon_level, L), domain_error(retrieval_method, M),
+%          domain_error(positive_timeout, S) for a bad value.
 %   @error error(query_limit(time, S), _) or query_limit(depth, N).
 
 task_tree(Goal, Kitchen, Tree) :-
     task_tree(Goal, Kitchen, Tree, []).
 
 task_tree(Goal, Kitchen, Tree, Options) :-
-    must_be(list, Options),
+    check_options_(task_tree/4, 4, Options),
     option(method(Method), Options, all),
     must_be(atom, Method),
     (   memberchk(Method, [all, optimal, greedy])
@@ -199,8 +248,12 @@ method_tree_(greedy, P, Tree) :- greedy_(P, Tree), !.
 %   of a full table can take long: to show that no tree has more than M
 %   units, the search must see every tree.  max_human_steps(best) stops
 %   at the length of the best tree without help, minus one.
+%
+%   @error domain_error(retrieval_option, Option) for any other option.
+%   @error as task_tree/4.
 
 success_table(Goal, Kitchen, Table, Options) :-
+    check_options_(success_table/4, 4, Options),
     time_limited_(Options, success_table_(Goal, Kitchen, Table, Options)).
 
 success_table_(Goal, Kitchen, Table, Options) :-
@@ -267,9 +320,13 @@ choose_human_steps(Table, Options, M) :-
 %   candidate trees: adding all the objects of any one set makes a task
 %   tree possible.  [] if Goal can be made already.  Candidates miss as
 %   few objects as possible and then have the highest probability.
-%   Options as task_tree/4.
+%   Options as task_tree/4 (method and human_steps are ignored).
+%
+%   @error domain_error(retrieval_option, Option) for any other option.
+%   @error as task_tree/4.
 
 missing_items(Goal, Kitchen, Alternatives, Options) :-
+    check_options_(missing_items/4, 4, Options),
     time_limited_(Options, missing_items_(Goal, Kitchen, Alternatives, Options)).
 
 missing_items_(Goal, Kitchen, Alternatives, Options) :-
@@ -286,10 +343,20 @@ missing_items_(Goal, Kitchen, Alternatives, Options) :-
 %   missing(Alternatives) (as missing_items/4), or human_steps(MaxUnits)
 %   when trees exist but none has more than M units (MaxUnits is the
 %   size of the largest).  The query is prepared once for all of it.
-%   With option explain(false) a failure is missing([]) at once (no search
-%   for the missing objects).
+%   Options as task_tree/4 (method `all` excepted), and
+%
+%     - explain(Bool): with `false` a failure is missing([]) at once (no
+%       search for the missing objects; default `true`);
+%     - explain_timeout(S): the explanation's own time budget (default a
+%       quarter of the timeout, at most 1 s; `inf`: none); cut off, the
+%       result is missing(Alternatives, cut_off(S)) with the sets found
+%       by then.
+%
+%   @error domain_error(retrieval_option, Option) for any other option.
+%   @error as task_tree/4.
 
 retrieve_tree(Goal, Kitchen, Options, Result) :-
+    check_options_(retrieve_tree/4, 3, Options),
     time_limited_(Options, retrieve_tree_(Goal, Kitchen, Options, Result)).
 
 retrieve_tree_(Goal, Kitchen, Options, Result) :-
@@ -418,10 +485,14 @@ input_use_(Level, Matcher, Items, A, GKs, Made, K, Uses0, Uses) :-
 %   prepared by their first query.  A later load into the store makes the
 %   kitchen match itself again on its next query.  Options timeout(S)
 %   (default 10) bounds the preparation.  kitchen_drop/1 frees it.
+%
+%   @error domain_error(retrieval_option, Option) for an option other
+%          than level/1, robot/1, human/1 and timeout/1.
+%   @error existence_error(robot_profile, P) for an unknown profile.
 
 kitchen_prepare(Items0, Kitchen, Options) :-
     must_be(list, Items0),
-    must_be(list, Options),
+    check_options_(kitchen_prepare/3, 3, Options),
     maplist(item_, Items0, Items),
     option(level(Level), Options, 3),
     must_be(between(1, 3), Level),
