@@ -8,10 +8,14 @@ loads the FOON files, takes as kitchen every starting object (an object
 no unit outputs) and times, for every object some unit outputs (or N of
 them drawn at random, seed 1), greedy retrieval and optimal retrieval
 with each number of human steps M.  OUT.json holds, per method, the
-wall-clock milliseconds of each goal and how many goals have a tree, and
-the time to load and to build the level index (the first query).  The
-environment variable FOONLOGIC_BENCH_TIMEOUT sets the time limit of each
-query in seconds (default 10); FOONLOGIC_BENCH_FIRST the method of the
+wall-clock and the CPU milliseconds of each goal (ms, cpu_ms) and how
+many goals have a tree, and the time to load and to build the level
+index (the first query).  The environment variable
+FOONLOGIC_BENCH_TIMEOUT sets the time limit of each query in seconds
+(default 10); FOONLOGIC_BENCH_REPEAT the number of runs
+of each query, of which the fastest is kept (default 1: a loaded machine
+only adds to a time, so the least of a few is the least noisy);
+FOONLOGIC_BENCH_FIRST the method of the
 first query (greedy or optimal; default greedy), which has the default
 limit of 10 s and builds the level index.
 */
@@ -29,21 +33,38 @@ output_objects(Goals) :-
     sort(Ns, Goals).
 
 time_ms(Goal, Ms, Found) :-
+    time_ms(Goal, Ms, _, Found).
+
+% time_ms(:Goal, -Ms, -CpuMs, -Found): wall-clock and CPU milliseconds
+time_ms(Goal, Ms, CpuMs, Found) :-
+    statistics(cputime, C0),
     get_time(T0),
     (   catch(Goal, E, (print_message(warning, E), fail)) -> Found = 1 ; Found = 0 ),
     get_time(T1),
-    Ms is (T1 - T0) * 1000.
+    statistics(cputime, C1),
+    Ms is (T1 - T0) * 1000,
+    CpuMs is (C1 - C0) * 1000.
 
-bench_method(Goals, Kitchen, Options0, _{ms: Times, found: F, options: Text}) :-
+bench_method(Goals, Kitchen, Options0, _{ms: Times, cpu_ms: Cpus, found: F, options: Text}) :-
     (   getenv('FOONLOGIC_BENCH_TIMEOUT', TT), atom_number(TT, Timeout)
     ->  Options = [timeout(Timeout)|Options0]
     ;   Options = Options0
     ),
-    findall(T-Fd, ( member(G, Goals),
-                    time_ms(task_tree(G, Kitchen, _, Options), T, Fd) ), Pairs),
-    pairs_keys_values(Pairs, Times, Fs),
+    (   getenv('FOONLOGIC_BENCH_REPEAT', RT), atom_number(RT, Repeat) -> true ; Repeat = 1 ),
+    findall(T-(C-Fd), ( member(G, Goals),
+                        best_of_(Repeat, task_tree(G, Kitchen, _, Options), T, C, Fd) ), Pairs),
+    pairs_keys_values(Pairs, Times, CFs),
+    pairs_keys_values(CFs, Cpus, Fs),
     sum_list(Fs, F),
     format(string(Text), "~q", [Options]).
+
+% best_of_(+N, :Goal, -Ms, -CpuMs, -Found): the least wall-clock and CPU
+% milliseconds of N runs of Goal (the noise of a loaded machine only adds)
+best_of_(N, Goal, Ms, CpuMs, Found) :-
+    findall(M-C-F, ( between(1, N, _), time_ms(Goal, M, C, F) ), Runs),
+    Runs = [_-_-Found|_],
+    aggregate_all(min(M), member(M-_-_, Runs), Ms),
+    aggregate_all(min(C), member(_-C-_, Runs), CpuMs).
 
 sample_goals(all, Goals, Goals) :- !.
 sample_goals(N, Goals, Sample) :-
