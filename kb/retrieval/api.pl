@@ -26,8 +26,7 @@
 :- use_module(matching, [item_/2, item_key_match_/3, goal_keys_/4, kitchen_term_keys_/3]).
 :- use_module(limits, [time_limited_/2, limits_/3]).
 :- use_module(kitchen, [kitchen_new_/2, kitchen_state_/2, kitchen_level_/5]).
-:- use_module(query, [p_graph/2, g_info/2, g_whole/2, p_m/2, p_set_m/3, p_set_graph/3,
-                      p_solvable/1]).
+:- use_module(query, [p_graph/2, g_info/2, set_m_of_p/3, p_solvable/1]).
 :- use_module(graph, [prepare_/4, prepare_/5, goal_keys_fast_/4, whole_graph_/6,
                       known_profile_/1, key_node_/3, unit_keys_/4]).
 :- use_module(bounds, [g_bounds/2]).
@@ -35,7 +34,7 @@
 :- use_module(search, [enumerate_/2]).
 :- use_module(optimal, [optimal_/2, table_/4]).
 :- use_module(greedy, [greedy_/2]).
-:- use_module(missing, [missing_/3]).
+:- use_module(missing, [missing_/3, default_top/1]).
 :- use_module(explain, [explain_/5]).
 :- use_module(options, [check_options_/3]).
 
@@ -266,7 +265,7 @@ success_table_(Goal, Kitchen, Table, Options) :-
     (   K0 == inf
     ->  K = MaxUnits
     ;   K0 == best
-    ->  (   p_set_m(P0, 0, P00), optimal_(P00, tree(T0, _, _))
+    ->  (   set_m_of_p(0, P0, P00), optimal_(P00, tree(T0, _, _))
         ->  length(T0, N0), K is max(N0 - 1, 0)
         ;   K = 0
         )
@@ -333,7 +332,8 @@ missing_items_(Goal, Kitchen, Alternatives, Options) :-
     prepare_(Goal, Kitchen, Options, relevant, P),
     (   p_solvable(P)
     ->  Alternatives = []
-    ;   missing_(P, top([], 0, none), Alternatives)
+    ;   default_top(Top),
+        missing_(P, Top, Alternatives)
     ).
 
 %!  retrieve_tree(+Goal, +Kitchen, +Options, -Result) is det.

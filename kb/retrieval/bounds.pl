@@ -1,6 +1,12 @@
 :- module(foon_retrieval_bounds,
           [ object_bounds_/5,           % +Prod, +Info, +Avail, +Derivable, -Bounds
             g_bounds/2,                 % !Graph, -Bounds
+            lazy_bounds_/5,             % +Prod, +Info, +Avail, +Derivable, -Lazy
+            make_best/2,                % +Fields, -Best
+            best_prob/2,                % +Best, -Probability
+            best_tree/2,                % +Best, -Tree
+            nb_set_prob_of_best/2,      % +Probability, !Best
+            nb_set_tree_of_best/2,      % +Tree, !Best
             bound_ok_/5,                % +Mode, +P, +C0, +Needs, +Outs
             max_rate_/3,                % +Units, +Info, -Rho
             sccs_/3                     % +Vertices, +Succ, -SCCs
@@ -12,7 +18,8 @@
                                assoc_to_list/2]).
 :- use_module(library(pairs), [pairs_values/2]).
 :- use_module(library(ordsets), [ord_disjoint/2, ord_union/3]).
-:- use_module(query, [p_graph/2, g_prod/2, g_info/2, p_avail/2, p_m/2]).
+:- use_module(library(record), [(record)/1, op(_, _, record)]).
+:- use_module(query, [p_graph/2, g_prod/2, g_info/2, g_lazy_bounds/2, p_avail/2, p_m/2]).
 
 /** <module> Retrieval: the bounds of branch and bound (Lemma 3)
 
@@ -248,20 +255,41 @@ max_rate_step_(Info, X, R0, R) :-
 % -------------------------------------------------------------------
 % The bounds of a graph and of a partial choice
 
-% g_bounds(!Graph, -Bounds): the object bounds of Graph (object_bounds_/5),
-% made when first asked and kept in the graph (nb_setarg/3: a graph kept
-% with its kitchen serves many queries)
+% The object bounds of a graph are made when first asked and kept in it
+% (a graph kept with its kitchen serves many queries): its lazy_bounds
+% part (query.pl) is a record lazy(Bounds, Prod, Info, Avail, Derivable),
+% Bounds `none` until made, then set in place (nb_set_bounds_of_lazy/2,
+% nb_setarg/3 underneath: the graph is shared by the queries that keep it).
+:- record lazy(bounds = none, prod, info, avail, derivable).
+
+% lazy_bounds_(+Prod, +Info, +Avail, +Derivable, -Lazy): the bounds of a
+% graph, not made yet
+lazy_bounds_(Prod, Info, Avail, Derivable, Lazy) :-
+    make_lazy([prod(Prod), info(Info), avail(Avail), derivable(Derivable)], Lazy).
+
+% g_bounds(!Graph, -Bounds): the object bounds of Graph (object_bounds_/5)
 g_bounds(G, B) :-
-    arg(5, G, L),
-    (   L = lazy(none, Prod, Info, Avail, Derivable)
-    ->  object_bounds_(Prod, Info, Avail, Derivable, B),
-        nb_setarg(1, L, B)
-    ;   L = lazy(B, _, _, _, _)
+    g_lazy_bounds(G, L),
+    lazy_bounds(L, B0),
+    (   B0 == none
+    ->  lazy_prod(L, Prod),
+        lazy_info(L, Info),
+        lazy_avail(L, Avail),
+        lazy_derivable(L, Derivable),
+        object_bounds_(Prod, Info, Avail, Derivable, B),
+        nb_set_bounds_of_lazy(B, L)
+    ;   B = B0
     ).
+
+% The best tree so far of branch and bound (optimal.pl), the bound to beat
+% (-1.0 before any): best(Probability, Tree), set in place
+% (nb_set_prob_of_best/2, nb_set_tree_of_best/2) because the search finds
+% it in one branch and backtracks into the others, which must see it.
+:- record best(prob = -1.0, tree = none).
 
 bound_ok_(enum, _, _, _, _).
 bound_ok_(bb(Best), P, C0, Needs, Outs) :-
-    arg(1, Best, B),
+    best_prob(Best, B),
     (   B < 0
     ->  true
     ;   p_graph(P, G),

@@ -6,10 +6,11 @@
 :- use_module(library(option), [option/2, option/3]).
 :- use_module(library(error), [must_be/2, domain_error/2]).
 :- use_module(library(time), [call_with_time_limit/3]).
-:- use_module(query, [p_graph/2, g_info/2, g_whole/2, p_m/2, p_set_m/3, p_set_graph/3]).
+:- use_module(query, [p_graph/2, g_info/2, g_whole/2, p_m/2, p_lim/2, p_items/2, p_matcher/2,
+                      p_index/2, p_profiles/2, p_lv/2, set_m_of_p/3, set_graph_of_p/3]).
 :- use_module(graph, [prepare_/5]).
 :- use_module(optimal, [optimal_/2, table_/4]).
-:- use_module(missing, [missing_/3, explain_graph_/6, cut_off_result_/3]).
+:- use_module(missing, [missing_/3, explain_graph_/6, cut_off_result_/3, default_top/1]).
 
 /** <module> Retrieval: why a query has no tree
 
@@ -34,7 +35,7 @@ Loaded through kb/retrieval/api.pl.
 % never an error
 explain_(Goal, Kitchen, Options, P1, Result) :-
     explain_budget_(Options, Budget),
-    Top = top([], 0, none),
+    default_top(Top),
     Run = explain_run_(Goal, Kitchen, Options, P1, Top, Result),
     (   Budget == inf
     ->  call(Run)
@@ -44,10 +45,15 @@ explain_(Goal, Kitchen, Options, P1, Result) :-
     ).
 
 explain_run_(Goal, Kitchen, Options, P1, Top, Result) :-
-    (   P1 = p(_, _, _, _, _, Lim, Items, exact, Index, Robot-Human, LV),
+    (   p_matcher(P1, exact),
+        p_items(P1, Items),
         ground(Items)
-    ->  explain_graph_(LV, Index, Robot, Human, Lim, EG),
-        p_set_graph(P1, EG, P)
+    ->  p_lv(P1, LV),
+        p_index(P1, Index),
+        p_profiles(P1, Robot-Human),
+        p_lim(P1, Lim),
+        explain_graph_(LV, Index, Robot, Human, Lim, EG),
+        set_graph_of_p(EG, P1, P)
     ;   p_graph(P1, G1), ( G1 == none ; g_whole(G1, true) )
     ->  prepare_(Goal, Kitchen, Options, relevant, P)
     ;   P = P1
@@ -69,7 +75,7 @@ explain_budget_(Options, Budget) :-
 why_no_tree_(P, Top, Result) :-
     p_m(P, M),
     (   M > 0,
-        p_set_m(P, 0, P0),
+        set_m_of_p(0, P, P0),
         optimal_(P0, _)
     ->  p_graph(P, G),
         g_info(G, Info),

@@ -22,8 +22,13 @@
                       ix_unit_/4]).
 :- use_module(matching, [item_/2, goal_keys_/4, take_/3]).
 :- use_module(limits, [limits_/3, tick_/1]).
-:- use_module(kitchen, [kitchen_state_/2, kitchen_use_/2, kitchen_level_/5, lv_derivable_/4]).
+:- use_module(kitchen, [kitchen_state_/2, kitchen_use_/2, kitchen_level_/5, lv_derivable_/4,
+                        kstate_items/2, kstate_ground/2, lv_avail/2, lv_graphs/2,
+                        nb_set_graphs_of_lv/2]).
 :- use_module(knuth, [knuth_/6, knuth_/7]).
+:- use_module(query, [make_p/2, p_level/2, p_goal_keys/2, p_lim/2, p_items/2, p_matcher/2,
+                      p_index/2, p_profiles/2, make_g/2]).
+:- use_module(bounds, [lazy_bounds_/5]).
 
 /** <module> Retrieval: preparing a query, the relevant graph and the whole graph
 
@@ -75,8 +80,7 @@ prepare_(Goal, Kitchen, Options, P) :-
 % relevant graph, or takes the whole FOON's cached graph when the kitchen
 % is asked again; relevant always builds the goal's own graph (for the
 % missing-items search); light (greedy, which explores lazily) none
-prepare_(Goal, Kitchen, Options, Mode,
-         p(Level, GoalKeys, Avail, Graph, M, Lim, Items, Matcher, Index, Robot-Human, LV)) :-
+prepare_(Goal, Kitchen, Options, Mode, P) :-
     must_be(list, Options),
     option(level(Level), Options, 3),
     must_be(integer, Level),
@@ -98,30 +102,31 @@ prepare_(Goal, Kitchen, Options, Mode,
     limits_(T, D, Lim),
     kitchen_state_(Kitchen, KS),
     kitchen_use_(KS, Whole),
-    arg(1, KS, Items),
+    kstate_items(KS, Items),
     level_index_(Level, Gen, Index),
     goal_keys_fast_(Level, Index, Goal, GoalKeys),
     kitchen_level_(KS, Level, Gen, Index, LV),
-    arg(2, LV, Avail0),
+    lv_avail(LV, Avail0),
+    % Avail and Graph are bound below, the graph built from P's other parts
+    make_p([level(Level), goal_keys(GoalKeys), avail(Avail), graph(Graph), m(M), lim(Lim),
+            items(Items), matcher(Matcher), index(Index), profiles(Robot-Human), lv(LV)], P),
     (   Mode == light
     ->  Avail = Avail0,
         Graph = none
     ;   Mode == full,
         Matcher == exact,
-        arg(4, KS, true)                % a ground kitchen
+        kstate_ground(KS, true)         % a ground kitchen
     ->  Avail = Avail0,
         (   Whole == true               % a kitchen asked again: the whole FOON once
         ->  whole_graph_(LV, Index, Robot, Human, Lim, Graph)
         ;   relevant_budget_(Index, Budget),
-            build_graph_(gctx(Level, Robot, Human, Matcher, Items, GoalKeys, Lim, Index),
-                         Budget, Avail0, _, Graph0)
+            build_graph_(P, Budget, Avail0, _, Graph0)
         ->  Graph = Graph0
         ;   % the goal's graph spans much of the FOON: the whole one costs
             % little more, and the kitchen's later queries reuse it
             whole_graph_(LV, Index, Robot, Human, Lim, Graph)
         )
-    ;   build_graph_(gctx(Level, Robot, Human, Matcher, Items, GoalKeys, Lim, Index),
-                     inf, Avail0, Avail, Graph)
+    ;   build_graph_(P, inf, Avail0, Avail, Graph)
     ).
 
 % relevant_budget_(+Index, -Budget): the most units a goal's own graph
@@ -163,11 +168,11 @@ whole_graph_(LV, Index, Robot, Human, Lim, Graph) :-
     robot_profile_version(Robot, RV),
     robot_profile_version(Human, HV),
     Key = wk(Robot, RV, Human, HV),
-    arg(5, LV, Graphs),
+    lv_graphs(LV, Graphs),
     (   member(wg(Key0, Graph0), Graphs),
         Key0 == Key
     ->  Graph = Graph0
-    ;   arg(2, LV, Avail),
+    ;   lv_avail(LV, Avail),
         lv_derivable_(LV, Index, Usable, _),
         Index = ix(Units, _, _, _, _),
         findall(U-u(In, Out, R, H),
@@ -191,11 +196,12 @@ whole_graph_(LV, Index, Robot, Human, Lim, Graph) :-
         group_pairs_by_key(KEs, Groups),
         maplist(producer_units_, Groups, ProdPairs),
         list_to_assoc(ProdPairs, Prod),
-        Graph1 = g(Prod, Info, Derivable, Prod,
-                   lazy(none, Prod, Info, Avail, Derivable), true),
+        lazy_bounds_(Prod, Info, Avail, Derivable, Lazy),
+        make_g([prod(Prod), info(Info), derivable(Derivable), all_prod(Prod),
+                lazy_bounds(Lazy), whole(true)], Graph1),
         take_(3, Graphs, Keep),
-        nb_setarg(5, LV, [wg(Key, Graph1)|Keep]),
-        arg(5, LV, [wg(_, Graph)|_])    % the kept copy: its bounds are kept too
+        nb_set_graphs_of_lv([wg(Key, Graph1)|Keep], LV),
+        lv_graphs(LV, [wg(_, Graph)|_]) % the kept copy: its bounds are kept too
     ).
 
 producer_units_(K-Es, K-Us) :-
@@ -206,42 +212,54 @@ known_profile_(P) :-
     must_be(atom, P),
     (   robot_profile(P) -> true ; existence_error(robot_profile, P) ).
 
-% build_graph_(+Ctx, +Budget, +Avail0, -Avail, -Graph): the goal's
-% relevant graph; fails if it would hold more than Budget units (`inf`:
-% no limit)
+% build_graph_(+P, +Budget, +Avail0, -Avail, -Graph): the relevant graph of
+% the goal of the query P (its level, goal keys, profiles, matcher,
+% kitchen items, limits and index; not its graph, which may be unbound);
+% fails if it would hold more than Budget units (`inf`: no limit)
 
-build_graph_(Ctx, Budget, Avail0, Avail, g(Prod, Info, Derivable, AllProd, Bounds, false)) :-
-    Ctx = gctx(_, _, _, _, _, GoalKeys, _, _),
-    empty_assoc(P0),
+build_graph_(P, Budget, Avail0, Avail, Graph) :-
+    p_goal_keys(P, GoalKeys),
+    empty_assoc(Pr0),
     empty_assoc(I0),
-    bfs_(GoalKeys, Ctx, budget(Budget), Avail0, Avail, P0, AllProd, I0, Info0),
-    Ctx = gctx(_, Robot, Human, _, _, _, _, _),
+    bfs_(GoalKeys, P, Budget, Avail0, Avail, Pr0, AllProd, I0, Info0),
+    p_profiles(P, Robot-Human),
     assoc_to_list(Info0, IPs0),         % the rates once the graph is known
     maplist(unit_rates_(Robot, Human), IPs0, IPs),
     list_to_assoc(IPs, Info),
     knuth_(prob, Avail, AllProd, Info, Derivable, _),
     usable_producers_(AllProd, Info, Avail, Derivable, Prod),
-    Bounds = lazy(none, Prod, Info, Avail, Derivable).   % made when needed
+    lazy_bounds_(Prod, Info, Avail, Derivable, Lazy),   % made when needed
+    make_g([prod(Prod), info(Info), derivable(Derivable), all_prod(AllProd),
+            lazy_bounds(Lazy), whole(false)], Graph).
 
-bfs_([], _, _, A, A, P, P, I, I).
-bfs_([K|Ks], Ctx, B, A0, A, P0, P, I0, I) :-
-    (   ( get_assoc(K, A0, _) ; get_assoc(K, P0, _) )
-    ->  bfs_(Ks, Ctx, B, A0, A, P0, P, I0, I)
-    ;   substitute_(Ctx, K, A0, A1)
-    ->  bfs_(Ks, Ctx, B, A1, A, P0, P, I0, I)
-    ;   Ctx = gctx(_, _, _, _, _, _, Lim, Index),
+% bfs_(+Keys, +P, +Budget, +A0, -A, +Pr0, -Pr, +I0, -I): the producers (Pr)
+% and units (I) the keys need, breadth first; Budget, the units the graph
+% may still take (inf: any number), threaded through
+bfs_([], _, _, A, A, Pr, Pr, I, I).
+bfs_([K|Ks], P, B0, A0, A, Pr0, Pr, I0, I) :-
+    (   ( get_assoc(K, A0, _) ; get_assoc(K, Pr0, _) )
+    ->  bfs_(Ks, P, B0, A0, A, Pr0, Pr, I0, I)
+    ;   substitute_(P, K, A0, A1)
+    ->  bfs_(Ks, P, B0, A1, A, Pr0, Pr, I0, I)
+    ;   p_lim(P, Lim),
         tick_(Lim),
+        p_index(P, Index),
         ix_producers_(Index, K, Us),
-        put_assoc(K, P0, Us, P1),
-        foldl(unit_info_(Ctx, B), Us, I0-Ks, I1-Ks1),
-        bfs_(Ks1, Ctx, B, A0, A, P1, P, I1, I)
+        put_assoc(K, Pr0, Us, Pr1),
+        foldl(unit_info_(Index), Us, s(I0, Ks, B0), s(I1, Ks1, B1)),
+        bfs_(Ks1, P, B1, A0, A, Pr1, Pr, I1, I)
     ).
 
-substitute_(gctx(Level, _, _, Matcher, Items, GoalKeys, _, Index), Id, A0, A) :-
+substitute_(P, Id, A0, A) :-
+    p_matcher(P, Matcher),
     Matcher \== exact,
+    p_goal_keys(P, GoalKeys),
     \+ memberchk(Id, GoalKeys),
+    p_index(P, Index),
     ix_key_(Index, Id, K),
+    p_level(P, Level),
     key_node_(Level, K, Needed),
+    p_items(P, Items),
     once(foon_retrieval:kitchen_has(Matcher, Level, Needed, Items, Have, Note)),
     put_assoc(Id, A0, subst(Have, Note), A).
 
@@ -249,12 +267,10 @@ key_node_(3, N, N).
 key_node_(2, L-Ss, node(L, Ss, [])).
 key_node_(1, L, node(L, [], [])) :- atom(L).
 
-unit_info_(Ctx, B, U, I0-Ks0, I-Ks) :-
+unit_info_(Index, U, s(I0, Ks0, B0), s(I, Ks, B)) :-
     (   get_assoc(U, I0, _)
-    ->  I = I0, Ks = Ks0
-    ;   arg(1, B, N0),
-        (   N0 == inf -> true ; N0 > 0, N is N0 - 1, nb_setarg(1, B, N) ),
-        Ctx = gctx(_, _, _, _, _, _, _, Index),
+    ->  I = I0, Ks = Ks0, B = B0
+    ;   (   B0 == inf -> B = inf ; B0 > 0, B is B0 - 1 ),
         ix_unit_(Index, U, In, Out),
         put_assoc(U, I0, u(In, Out), I),
         append(In, Ks0, Ks)

@@ -9,8 +9,9 @@
 :- use_module('../weights', [unit_rate/3, unit_human_rate/3]).
 :- use_module(index, [ix_producers_/3, ix_unit_/4]).
 :- use_module(query, [p_graph/2, p_avail/2, p_lim/2, p_m/2, p_goal_keys/2, p_index/2,
-                      p_profiles/3, p_set_graph/3, p_solvable/1, goal_available_/1]).
-:- use_module(limits, [tick_/1]).
+                      p_profiles/2, p_matcher/2, p_lv/2, set_graph_of_p/3, set_p_fields/3,
+                      make_g/2, p_solvable/1, goal_available_/1]).
+:- use_module(limits, [tick_/1, lim_count/2]).
 :- use_module(kitchen, [lv_derivable_/4]).
 :- use_module(graph, [build_graph_/5]).
 :- use_module(knuth, [in_assoc_/2]).
@@ -43,8 +44,6 @@ Loaded through kb/retrieval/api.pl.
 
 % -------------------------------------------------------------------
 % Greedy retrieval: Algorithm 2 with the fixes of the module docs
-%
-% gq(Queue, Made, Fired, Children, Idle)
 
 greedy_(P, Tree) :-
     (   goal_available_(P)
@@ -54,13 +53,14 @@ greedy_(P, Tree) :-
         greedy_loop_(P, GKs, E, [], Fired0),
         reverse(Fired0, Fired),
         p_index(P, Ix),
-        p_profiles(P, Robot, HumanP),
+        p_profiles(P, Robot-HumanP),
         findall(U-u(In, Out, R, H), ( member(U, Fired),
                                       ix_unit_(Ix, U, In, Out),
                                       unit_rate(Robot, U, R),
                                       unit_human_rate(HumanP, U, H) ), IPairs),
         list_to_assoc(IPairs, Info),
-        p_set_graph(P, g(none, Info, none, none, none, false), P1),
+        make_g([prod(none), info(Info), derivable(none), all_prod(none)], G1),
+        set_graph_of_p(G1, P, P1),
         p_avail(P, A),
         needed_units_(Fired, Info, A, GKs, Needed),
         minimise_(P1, Needed, Units),
@@ -97,7 +97,7 @@ greedy_loop_(P, Queue, Made, Fired0, Links, Idle, Fired) :-
     p_avail(P, A),
     p_lim(P, Lim),
     tick_(Lim),
-    arg(4, Lim, Count),
+    lim_count(Lim, Count),
     (   member(K, GKs), get_assoc(K, Made, _)
     ->  Fired = Fired0
     ;   (   Count =:= 1024 -> greedy_solvable_(P) ; true ),
@@ -134,15 +134,18 @@ greedy_loop_(P, Queue, Made, Fired0, Links, Idle, Fired) :-
 greedy_solvable_(P) :-
     p_graph(P, none),
     !,
-    P = p(Level, GKs, Avail0, _, _, Lim, Items, Matcher, Index, Robot-Human, LV),
-    (   Matcher == exact
-    ->  lv_derivable_(LV, Index, _, Made),
+    p_goal_keys(P, GKs),
+    p_avail(P, Avail0),
+    (   p_matcher(P, exact)
+    ->  p_lv(P, LV),
+        p_index(P, Index),
+        lv_derivable_(LV, Index, _, Made),
         member(K, GKs),
         ( get_assoc(K, Avail0, _) ; ord_memberchk(K, Made) ),
         !
-    ;   build_graph_(gctx(Level, Robot, Human, Matcher, Items, GKs, Lim, Index),
-                     inf, Avail0, Avail, Graph),
-        p_solvable(p(Level, GKs, Avail, Graph, 0, Lim, Items, Matcher, Index, Robot-Human, LV))
+    ;   build_graph_(P, inf, Avail0, Avail, Graph),
+        set_p_fields([avail(Avail), graph(Graph), m(0)], P, P1),
+        p_solvable(P1)
     ).
 greedy_solvable_(P) :-
     p_solvable(P).

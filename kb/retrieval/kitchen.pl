@@ -7,8 +7,14 @@
             kitchen_state_/2,           % +Kitchen, -State
             kitchen_use_/2,             % !State, -Whole
             kitchen_level_/5,           % !State, +Level, +Gen, +Index, -LV
-            lv_derivable_/4             % !LV, +Index, -Usable, -Made
+            lv_derivable_/4,            % !LV, +Index, -Usable, -Made
+            kstate_items/2,             % +State, -Items
+            kstate_ground/2,            % +State, -Ground
+            lv_avail/2,                 % +LV, -Avail
+            lv_graphs/2,                % +LV, -Graphs
+            nb_set_graphs_of_lv/2       % +Graphs, !LV
           ]).
+:- use_module(library(record), [(record)/1, op(_, _, record)]).
 :- use_module(library(apply), [maplist/3, foldl/5]).
 :- use_module(library(lists), [member/2, nth0/3]).
 :- use_module(library(assoc), [list_to_assoc/2]).
@@ -19,38 +25,55 @@
 
 /** <module> Retrieval: kitchens as values
 
-A kitchen state is kitchen(Items, Levels, Uses, Ground): Items the kitchen's
-items in canonical form (item_/2); Levels is levels(LV1, LV2, LV3), the
-argument of a level unbound until the kitchen is matched at it, then
+A kitchen state is a record (library(record))
 
-    lv(Gen, Avail, Unmatched, Derivable, Graphs)
+    kstate(Items, Levels, Uses, Ground)
 
-  Gen:       the level index it was matched against (a load makes a new
-             index, and the kitchen is matched anew)
-  Avail:     assoc key number -> kitchen, the keys the items stand for
-  Unmatched: the positions (from 0) of the items that stand for no
-             FOON object at the level
-  Derivable: none, or d(Usable, Made) of the forward pass
-  Graphs:    [wg(ProfileKey, Graph)], the whole FOON's graphs for it
+  - items: the kitchen's items in canonical form (item_/2);
+  - levels: levels(LV1, LV2, LV3), the argument of a level unbound
+    until the kitchen is matched at it, then an lv record;
+  - uses: `prepared` for a kitchen of kitchen_prepare/3, whose queries
+    all take the whole FOON's graph, or the number of queries asked of it;
+  - ground: true if the items are ground.
 
-Uses is `prepared` for a kitchen of kitchen_prepare/3, whose queries
-all take the whole FOON's graph, or the number of queries asked of it;
-Ground is true if the items are ground.
-The parts are filled in place (nb_setarg/3) as queries need them, so
-that a kitchen is matched, passed over and made into a graph once.
-Prepared kitchens live in global variables, named by their number; a
-plain list is turned into a state once and kept until another list is
-asked (per store), so that many goals asked of one list pay once too.
+A level state is the record
+
+    lv(Gen, Avail, Unmatched, Forward, Graphs)
+
+  - gen: the level index it was matched against (a load makes a new
+    index, and the kitchen is matched anew);
+  - avail: assoc key number -> kitchen, the keys the items stand for;
+  - unmatched: the positions (from 0) of the items that stand for no
+    FOON object at the level;
+  - forward: none, or d(Usable, Made) of the forward pass
+    (lv_derivable_/4);
+  - graphs: [wg(ProfileKey, Graph)], the whole FOON's graphs for it
+    (graph.pl) and its explanation graph (missing.pl).
+
+The parts are filled in place (nb_set_..._of_kstate/2,
+nb_set_..._of_lv/2, nb_setarg/3 on Levels) as queries need them, so
+that a kitchen is matched, passed over and made into a graph once: a
+kitchen is a value that outlives the query.  For the same reason the
+states live in global variables (nb_setval/2), not in the dynamic
+database, whose clauses are copied on every look-up (the parts filled
+in place would be lost, and a whole FOON's graph copied for every
+query): prepared kitchens under a name made from their number, and the
+last plain list asked of each store under the store's name, so that
+many goals asked of one list pay once too.
 
 Loaded through kb/retrieval/api.pl.
 */
+
+:- record kstate(items, levels, uses = 0, ground = true).
+:- record lv(gen, avail, unmatched, forward = none, graphs = []).
 
 % kitchen_new_(+Items, -Kitchen): a new prepared kitchen, foon_kitchen(N),
 % of the canonical Items, matched at no level yet
 kitchen_new_(Items, foon_kitchen(N)) :-
     flag(foon_retrieval_kitchen, N, N + 1),
     kitchen_var_(N, Var),
-    nb_setval(Var, kitchen(Items, levels(_, _, _), prepared, true)).
+    make_kstate([items(Items), levels(levels(_, _, _)), uses(prepared), ground(true)], State),
+    nb_setval(Var, State).
 
 kitchen_var_(N, Var) :-
     atom_concat(foon_prepared_kitchen_, N, Var).
@@ -64,7 +87,7 @@ kitchen_var_(N, Var) :-
 kitchen_unmatched(Kitchen, Level, Items) :-
     kitchen_unmatched_positions(Kitchen, Level, Ps),
     kitchen_state_(Kitchen, State),
-    arg(1, State, All),
+    kstate_items(State, All),
     findall(I, ( member(P, Ps), nth0(P, All, I) ), Items).
 
 %!  kitchen_unmatched_positions(+Kitchen, +Level, -Positions:list) is det.
@@ -76,7 +99,7 @@ kitchen_unmatched_positions(Kitchen, Level, Ps) :-
     kitchen_state_(Kitchen, State),
     level_index_(Level, Gen, Index),
     kitchen_level_(State, Level, Gen, Index, LV),
-    arg(3, LV, Ps).
+    lv_unmatched(LV, Ps).
 
 %!  kitchen_items(+Kitchen, -Items:list) is det.
 %
@@ -84,7 +107,7 @@ kitchen_unmatched_positions(Kitchen, Level, Ps) :-
 
 kitchen_items(Kitchen, Items) :-
     kitchen_state_(Kitchen, State),
-    arg(1, State, Items).
+    kstate_items(State, Items).
 
 %!  kitchen_drop(+Kitchen) is det.
 %
@@ -113,7 +136,7 @@ kitchen_state_(Kitchen, State) :-
     ->  State = State0
     ;   maplist(item_, Kitchen, Items),
         (   ground(Items) -> Ground = true ; Ground = false ),
-        State0 = kitchen(Items, levels(_, _, _), 0, Ground),
+        make_kstate([items(Items), levels(levels(_, _, _)), uses(0), ground(Ground)], State0),
         (   ground(Kitchen)
         ->  nb_setval(Var, lk(Kitchen, State0)),
             nb_getval(Var, lk(_, State))
@@ -125,28 +148,29 @@ kitchen_state_(Kitchen, State) :-
 % true when it takes the whole FOON's graph (a prepared kitchen, or a
 % list asked again)
 kitchen_use_(State, Whole) :-
-    arg(3, State, Uses),
+    kstate_uses(State, Uses),
     (   Uses == prepared
     ->  Whole = true
     ;   U is Uses + 1,
-        nb_setarg(3, State, U),
+        nb_set_uses_of_kstate(U, State),
         (   U >= 2 -> Whole = true ; Whole = false )
     ).
 
 % kitchen_level_(+State, +Level, +Gen, +Index, -LV): the kitchen's level
 % state for the index Gen, matched now if it was not yet (or against an
-% older index)
+% older index); Levels is an array by level (arg/3, nb_setarg/3)
 kitchen_level_(State, Level, Gen, Index, LV) :-
-    arg(2, State, Levels),
+    kstate_levels(State, Levels),
     arg(Level, Levels, LV0),
     (   nonvar(LV0),
-        arg(1, LV0, Gen0),
+        lv_gen(LV0, Gen0),
         Gen0 == Gen
     ->  LV = LV0
-    ;   arg(1, State, Items),
+    ;   kstate_items(State, Items),
         kitchen_match_(Level, Index, Items, Avail, Unmatched),
-        nb_setarg(Level, Levels, lv(Gen, Avail, Unmatched, none, [])),
-        arg(Level, Levels, LV)
+        make_lv([gen(Gen), avail(Avail), unmatched(Unmatched)], LV1),
+        nb_setarg(Level, Levels, LV1),
+        arg(Level, Levels, LV)          % the kept copy
     ).
 
 % kitchen_match_(+Level, +Index, +Items, -Avail, -Unmatched): the keys the
@@ -181,11 +205,11 @@ item_ids_(Level, T, Index, Item, m(P0, Ids, Flag), P0, P) :-
 % fire (ordered); Made: the keys they make that the kitchen lacks
 % (ordered), exactly the derivable keys.  Kept in LV.
 lv_derivable_(LV, Index, Usable, Made) :-
-    arg(4, LV, D),
+    lv_forward(LV, D),
     (   D = d(Usable0, Made0)
     ->  Usable = Usable0, Made = Made0
-    ;   arg(2, LV, Avail),
+    ;   lv_avail(LV, Avail),
         forward_pass_(Index, Avail, Usable, Made),
-        nb_setarg(4, LV, d(Usable, Made))
+        nb_set_forward_of_lv(d(Usable, Made), LV)
     ).
 

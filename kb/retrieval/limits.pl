@@ -3,10 +3,13 @@
             limits_/3,                  % +Timeout, +MaxDepth, -Lim
             tick_/1,                    % !Lim
             reset_deadline_/1,          % !Lim
-            depth_ok_/2                 % +Lim, +Units
+            depth_ok_/2,                % +Lim, +Units
+            lim_count/2,                % +Lim, -Count
+            lim_max_depth/2             % +Lim, -MaxDepth
           ]).
 :- use_module(library(option), [option/3]).
 :- use_module(library(time), [call_with_time_limit/2]).
+:- use_module(library(record), [(record)/1, op(_, _, record)]).
 
 /** <module> Retrieval: the time and depth limits of a query
 
@@ -19,13 +22,24 @@ call_with_time_limit/2 (time_limited_/2), which stops them in any phase;
 the backtracking search of method `all` watches the clock itself
 (tick_/1), and its limit applies to finding each next tree.
 
-A query's limits are one term, lim(Deadline, TimeLimit, MaxDepth, Count),
-made by limits_/3.  Count, the number of search steps so far, is a
-destructive counter (nb_setarg/3): it must count the steps of every
-branch of a backtracking search, which backtracking would otherwise undo,
-and the missing-items search reads it as its step budget.  Loaded through
-kb/retrieval/api.pl.
+A query's limits are one record (library(record)), made by limits_/3:
+
+    lim(Deadline, TimeLimit, MaxDepth, Count)
+
+  - deadline: the time (get_time/1) past which the query stops, or inf;
+  - time_limit: the timeout option, to name in the error;
+  - max_depth: the most units a tree may have, or inf;
+  - count: the number of search steps so far.
+
+Count is a destructive counter (nb_set_count_of_lim/2, nb_setarg/3
+underneath), and so is the deadline that method `all` moves on for each
+next tree: the count must include the steps of every branch of a
+backtracking search, which backtracking would undo in a threaded
+argument, and the missing-items search reads it as its step budget.
+Loaded through kb/retrieval/api.pl.
 */
+
+:- record lim(deadline, time_limit, max_depth, count = 0).
 
 :- meta_predicate time_limited_(+, 0).
 
@@ -47,38 +61,43 @@ time_limited_(Options, Goal) :-
     ;   once(Goal)
     ).
 
-limits_(T, D, lim(Deadline, T, D, 0)) :-
-    (   T == inf -> Deadline = inf ; get_time(Now), Deadline is Now + T ).
+% limits_(+Timeout, +MaxDepth, -Lim): the limits of a query that starts now
+limits_(T, D, Lim) :-
+    (   T == inf -> Deadline = inf ; get_time(Now), Deadline is Now + T ),
+    make_lim([deadline(Deadline), time_limit(T), max_depth(D)], Lim).
 
 % tick_(+Lim): count a search step; check the clock every 256 steps
 
 tick_(Lim) :-
-    arg(4, Lim, C0),
+    lim_count(Lim, C0),
     C is C0 + 1,
-    nb_setarg(4, Lim, C),
+    nb_set_count_of_lim(C, Lim),
     (   C /\ 255 =:= 0
     ->  check_time_(Lim)
     ;   true
     ).
 
 check_time_(Lim) :-
-    arg(1, Lim, Deadline),
+    lim_deadline(Lim, Deadline),
     (   Deadline == inf
     ->  true
     ;   get_time(Now),
         (   Now > Deadline
-        ->  arg(2, Lim, T),
+        ->  lim_time_limit(Lim, T),
             throw(error(query_limit(time, T), context(task_tree/4, _)))
         ;   true
         )
     ).
 
+% reset_deadline_(!Lim): the time limit applies anew from now (method
+% `all`: to finding each next tree)
 reset_deadline_(Lim) :-
-    arg(2, Lim, T),
-    (   T == inf -> true ; get_time(Now), D is Now + T, nb_setarg(1, Lim, D) ).
+    lim_time_limit(Lim, T),
+    (   T == inf -> true ; get_time(Now), D is Now + T, nb_set_deadline_of_lim(D, Lim) ).
 
+% depth_ok_(+Lim, +N): a tree of N units is within the depth limit
 depth_ok_(Lim, N) :-
-    arg(3, Lim, D),
+    lim_max_depth(Lim, D),
     (   D == inf -> true
     ;   N =< D -> true
     ;   throw(error(query_limit(depth, D), context(task_tree/4, _)))

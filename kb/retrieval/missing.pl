@@ -1,8 +1,10 @@
 :- module(foon_retrieval_missing,
           [ missing_/3,                 % +P, !Top, -Alternatives
             explain_graph_/6,           % !LV, +Index, +Robot, +Human, !Lim, -Graph
-            cut_off_result_/3           % +Top, +Budget, -Result
+            cut_off_result_/3,          % +Top, +Budget, -Result
+            default_top/1               % -Top
           ]).
+:- use_module(library(record), [(record)/1, op(_, _, record)]).
 :- use_module(library(apply), [maplist/3, foldl/4, include/3, exclude/3]).
 :- use_module(library(lists), [member/2, append/3, last/2]).
 :- use_module(library(assoc), [empty_assoc/1, put_assoc/4, get_assoc/3, gen_assoc/3,
@@ -16,9 +18,11 @@
 :- use_module(index, [ix_key_/3]).
 :- use_module(matching, [take_/3]).
 :- use_module(bounds, [sccs_/3]).
-:- use_module(query, [p_level/2, p_graph/2, g_info/2, g_all_prod/2, g_whole/2, p_avail/2,
-                      p_lim/2, p_goal_keys/2, p_index/2]).
-:- use_module(limits, [tick_/1]).
+:- use_module(query, [p_level/2, p_graph/2, g_prod/2, g_info/2, g_derivable/2, g_all_prod/2,
+                      g_lazy_bounds/2, g_whole/2, make_g/2, p_avail/2, p_lim/2, p_goal_keys/2,
+                      p_index/2]).
+:- use_module(limits, [tick_/1, lim_count/2]).
+:- use_module(kitchen, [lv_avail/2, lv_graphs/2, nb_set_graphs_of_lv/2]).
 :- use_module(graph, [whole_graph_/6, key_node_/3]).
 :- use_module(knuth, [knuth_/6]).
 :- use_module(search, [select_need_/7, supplied_by_/4, reuse_output_/6, new_producer_/12]).
@@ -50,6 +54,21 @@ Loaded through kb/retrieval/api.pl.
 
 :- create_prolog_flag(foonlogic_missing_max_steps, 400, [type(integer), keep(true)]).
 
+% What the search has found so far, set in place so that a search cut off
+% by its budget (explain.pl) still gives it, and so that branches the
+% search backtracks into see the candidates of the others:
+% top(Kept, Start, Fallback), Kept the candidates kept (best first),
+% Start the step count of the query (limits.pl) when the search began,
+% Fallback a set read off Knuth's pass (or none).
+:- record top(kept = [], start = 0, fallback = none).
+
+% The rounds of relax_/8 of a kitchen's explanation graph, made when a
+% goal needs them and kept with the graph (set in place: the graph is
+% kept with the kitchen): rounds(Done, Next), the rounds made so far, in
+% order, and the missable keys of the next (`none`: no key is left to
+% make missable).
+:- record rounds(done = [], next = none).
+
 % explain_graph_(+LV, +Index, +Robot, +Human, +Lim, -Graph): the graph the
 % missing-items search of every goal of the kitchen shares, built once and
 % kept with the kitchen's whole graphs (whole_graph_/6):
@@ -71,11 +90,11 @@ explain_graph_(LV, Index, Robot, Human, Lim, Graph) :-
     robot_profile_version(Robot, RV),
     robot_profile_version(Human, HV),
     Key = ek(Robot, RV, Human, HV),
-    arg(5, LV, Graphs),
+    lv_graphs(LV, Graphs),
     (   member(wg(Key0, Graph0), Graphs),
         Key0 == Key
     ->  Graph = Graph0
-    ;   arg(2, LV, Avail),
+    ;   lv_avail(LV, Avail),
         Index = ix(Units, IxProd, _, Keys, _),
         findall(U-u(In, Out, R, H),
                 ( gen_assoc(U, Units, u(In, Out)),
@@ -90,26 +109,29 @@ explain_graph_(LV, Index, Robot, Human, Lim, Graph) :-
         list_to_assoc(APairs, AllProd),
         findall(K-1, member(K-[], APairs), Leaves),
         list_to_assoc(Leaves, Missable0),
-        Whole = g(Prod, _, Derivable, _, Bounds, _),
-        Graph1 = g(Prod, Info, Derivable, AllProd, Bounds, explain(rounds([], Missable0))),
-        arg(5, LV, Graphs1),
-        nb_setarg(5, LV, [wg(Key, Graph1)|Graphs1]),
-        arg(5, LV, [wg(_, Graph)|_])
+        g_prod(Whole, Prod),
+        g_derivable(Whole, Derivable),
+        g_lazy_bounds(Whole, Bounds),
+        make_rounds([next(Missable0)], Rounds),
+        make_g([prod(Prod), info(Info), derivable(Derivable), all_prod(AllProd),
+                lazy_bounds(Bounds), whole(explain(Rounds))], Graph1),
+        lv_graphs(LV, Graphs1),
+        nb_set_graphs_of_lv([wg(Key, Graph1)|Graphs1], LV),
+        lv_graphs(LV, [wg(_, Graph)|_])
     ).
 
 % select_round_(+Rounds, +A, +AllProd, +Info, +GKs, -Round): the first
-% round of relax_/8 that makes a goal key, or the last; Rounds is
-% rounds(Done, Next), the rounds made so far, in order, and the missable
-% keys of the next (`none`: no key is left to make missable).  Rounds are
-% made when a goal needs them and kept for the kitchen's later goals.
+% round of relax_/8 that makes a goal key, or the last, of the rounds
+% record Rounds; rounds are made when a goal needs them and kept for the
+% kitchen's later goals.
 select_round_(Rounds, A, AllProd, Info, GKs, Round) :-
-    arg(1, Rounds, Done),
+    rounds_done(Rounds, Done),
     (   member(Round, Done),
         Round = r(_, Relaxed, Derivable, _),
         member(K, GKs),
         ( get_assoc(K, Relaxed, _) ; get_assoc(K, Derivable, _) )
     ->  true
-    ;   arg(2, Rounds, Next),
+    ;   rounds_next(Rounds, Next),
         Next \== none
     ->  next_round_(Rounds, A, AllProd, Info, Next),
         select_round_(Rounds, A, AllProd, Info, GKs, Round)
@@ -126,16 +148,16 @@ next_round_(Rounds, A, AllProd, Info, M0) :-
     ->  Next = none
     ;   foldl([X-V, B0, B]>>put_assoc(X, B0, V, B), New, M0, Next)
     ),
-    arg(1, Rounds, Done),
+    rounds_done(Rounds, Done),
     append(Done, [r(M0, Relaxed0, D0, MProd0)], Done1),
-    nb_setarg(1, Rounds, Done1),
-    nb_setarg(2, Rounds, Next).
+    nb_set_done_of_rounds(Done1, Rounds),
+    nb_set_next_of_rounds(Next, Rounds).
 
 cut_off_result_(Top, Budget, missing(Alts, cut_off(Budget))) :-
-    arg(1, Top, Kept),
+    top_kept(Top, Kept),
     (   Kept \== []
     ->  sort_candidates_(Kept, Alts)
-    ;   arg(3, Top, Fallback),
+    ;   top_fallback(Top, Fallback),
         (   Fallback == none -> Alts = [] ; Alts = [Fallback] )
     ).
 
@@ -144,9 +166,9 @@ cut_off_result_(Top, Budget, missing(Alts, cut_off(Budget))) :-
 %
 % mgen_(+P, +Missable, +Needs, +C0, +S0, +O0, +Miss0, +Top, -C, -Miss)
 
-% missing_(+P, +Top, -Alternatives): Top, top(Kept, Start, Fallback), holds
-% the candidates kept so far (and a set read off Knuth's pass), so that an
-% explanation cut off by its budget still gives what it found
+% missing_(+P, !Top, -Alternatives): Top, a top record (default_top/1),
+% holds the candidates kept so far (and a set read off Knuth's pass), so
+% that an explanation cut off by its budget still gives what it found
 missing_(P, Top, Alternatives) :-
     p_graph(P, G),
     g_all_prod(G, AllProd),
@@ -164,14 +186,14 @@ missing_(P, Top, Alternatives) :-
         missing_producers_(AllProd, Info, Relaxed, Derivable, MProd)
     ),
     (   dp_missing_(P, MProd, Missable, Relaxed, Derivable, Fallback, Cand)
-    ->  nb_setarg(3, Top, Fallback),
-        nb_setarg(1, Top, [Cand])       % the set to beat: the search cuts larger ones
+    ->  nb_set_fallback_of_top(Fallback, Top),
+        nb_set_kept_of_top([Cand], Top) % the set to beat: the search cuts larger ones
     ;   true
     ),
     empty_assoc(E),
     p_lim(P, Lim),
-    arg(4, Lim, Start),
-    nb_setarg(2, Top, Start),
+    lim_count(Lim, Start),
+    nb_set_start_of_top(Start, Top),
     catch(( member(GK, GKs),
             mgen_(P, MProd, Missable, [need(goal, GK)], E, E, o(E, E), E, Top, C, S, Miss),
             keep_candidate_(C, S, Miss, Top),
@@ -180,9 +202,9 @@ missing_(P, Top, Alternatives) :-
           ),
           error(query_limit(_, _), _),
           true),
-    arg(1, Top, Kept),
+    top_kept(Top, Kept),
     (   Kept == [],
-        arg(3, Top, Fallback1),
+        top_fallback(Top, Fallback1),
         Fallback1 \== none
     ->  Alternatives = [Fallback1]     % the search's steps ran out first
     ;   sort_candidates_(Kept, Alternatives)
@@ -316,8 +338,8 @@ mgen_(P, MProd, Missable, Needs0, C0, S0, O0, Miss0, Top, C, S, Miss) :-
     p_avail(P, A),
     p_lim(P, Lim),
     tick_(Lim),
-    arg(4, Lim, Count),
-    arg(2, Top, Start),
+    lim_count(Lim, Count),
+    top_start(Top, Start),
     current_prolog_flag(foonlogic_missing_max_steps, MaxSteps),
     Count - Start < MaxSteps,
     O0 = o(_, Assign),
@@ -359,7 +381,8 @@ miss_node_(P, Cons, Id, Node) :-
 % once a candidate is kept, only candidates missing no more objects than
 % the best one, and no superset of a kept set, are of interest (missing
 % sets only grow along a branch)
-miss_bound_ok_(Miss, top(Kept, _, _)) :-
+miss_bound_ok_(Miss, Top) :-
+    top_kept(Top, Kept),
     (   Kept == []
     ->  true
     ;   Kept = [cand(Best, _, _, _)|_],
@@ -372,7 +395,7 @@ miss_bound_ok_(Miss, top(Kept, _, _)) :-
 keep_candidate_(C, S, Miss, Top) :-
     assoc_to_keys(Miss, Ks),
     length(Ks, N),
-    arg(1, Top, Kept0),
+    top_kept(Top, Kept0),
     (   member(cand(_, Ks0, _, _), Kept0), subset_keys_(Ks0, Ks)
     ->  true                            % an equal or smaller set is kept
     ;   order_(S, Order),
@@ -384,7 +407,7 @@ keep_candidate_(C, S, Miss, Top) :-
         Sorted = [cand(Best, _, _, _)|_],
         include(cand_size_(Best), Sorted, Smallest),
         take_(3, Smallest, Kept),
-        nb_setarg(1, Top, Kept)
+        nb_set_kept_of_top(Kept, Top)
     ).
 
 cand_size_(N, cand(N, _, _, _)).

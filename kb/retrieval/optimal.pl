@@ -9,9 +9,11 @@
                                assoc_to_keys/2]).
 :- use_module(library(pairs), [pairs_values/2]).
 :- use_module(query, [p_graph/2, g_prod/2, g_info/2, g_derivable/2, p_avail/2, p_lim/2,
-                      p_m/2, p_goal_keys/2, p_solvable/1, goal_available_/1, p_set_m/3]).
-:- use_module(limits, [depth_ok_/2]).
+                      p_m/2, p_goal_keys/2, p_solvable/1, goal_available_/1, set_m_of_p/3]).
+:- use_module(limits, [depth_ok_/2, lim_max_depth/2]).
 :- use_module(search, [gen_/9, add_edge_/4]).
+:- use_module(bounds, [make_best/2, best_prob/2, best_tree/2, nb_set_prob_of_best/2,
+                       nb_set_tree_of_best/2]).
 :- use_module(trees, [order_/2, prob_/5, minimal_/2, minimise_/3, fires_/4, made_/4,
                       firing_order_/4, first_key_/4]).
 
@@ -67,7 +69,8 @@ optimal_(P, Tree) :-
     optimal_(P, none, Tree).
 
 % optimal_(+P, +Seed, -Tree): Seed, a task tree or none, is the tree to
-% beat; with none, greedy's tree is (a task tree found fast, often good)
+% beat; with none, a valid set read off Knuth's pass is (dp_seed_/2: found
+% fast, often good)
 optimal_(P, Seed0, Tree) :-
     (   goal_available_(P)
     ->  p_m(P, 0),
@@ -77,7 +80,7 @@ optimal_(P, Seed0, Tree) :-
         empty_assoc(E),
         (   Seed0 == none, dp_seed_(P, seed(Us0))
         ->  p_lim(P, Lim0),
-            (   p_m(P, 0), arg(3, Lim0, inf)
+            (   p_m(P, 0), lim_max_depth(Lim0, inf)
             ->  Seed = seed(Us0, false)  % made minimal only if it is the answer
             ;   minimise_(P, Us0, Us1),
                 length(Us1, GN),
@@ -93,7 +96,7 @@ optimal_(P, Seed0, Tree) :-
             fail
         ;   true
         ),
-        arg(2, Best, Tree0),
+        best_tree(Best, Tree0),
         Tree0 \== none,
         seed_tree_(P, Tree0, Tree)
     ).
@@ -202,9 +205,16 @@ dp_units_([K|Ks], Prod, Info, A, Seen, C0, C) :-
         )
     ).
 
-seed_best_(P, seed(Units, Minimal), best(Prob, seed(Units, Minimal))) :- !,
-    seed_best_(P, tree(Units, _, _), best(Prob, _)).
-seed_best_(P, tree(Units, _, _), best(Prob, tree(Units, Prob, Human))) :-
+% seed_best_(+P, +Seed, -Best): the best record (bounds.pl) the search
+% starts from: the seed's probability and the seed, or -1.0 if the seed is
+% no tree for M human steps
+seed_best_(P, Seed, Best) :-
+    seed_prob_(P, Seed, Prob, Tree),
+    make_best([prob(Prob), tree(Tree)], Best).
+
+seed_prob_(P, seed(Units, Minimal), Prob, seed(Units, Minimal)) :- !,
+    seed_prob_(P, tree(Units, _, _), Prob, _).
+seed_prob_(P, tree(Units, _, _), Prob, tree(Units, Prob, Human)) :-
     Units \== [],
     p_graph(P, G),
     g_info(G, Info),
@@ -215,18 +225,18 @@ seed_best_(P, tree(Units, _, _), best(Prob, tree(Units, Prob, Human))) :-
     p_m(P, M),
     prob_(C, Units, M, Prob, Human),
     !.
-seed_best_(_, _, best(-1.0, none)).
+seed_prob_(_, _, -1.0, none).
 
 improving_leaf_(P, C, S, Best) :-
     order_(S, Order),
     p_m(P, M),
     prob_(C, Order, M, Prob, Human),
-    arg(1, Best, B0),
+    best_prob(Best, B0),
     Prob > B0,
     assoc_to_keys(C, Units),
     minimal_(P, Units),
-    nb_setarg(1, Best, Prob),
-    nb_setarg(2, Best, tree(Order, Prob, Human)).
+    nb_set_prob_of_best(Prob, Best),
+    nb_set_tree_of_best(tree(Order, Prob, Human), Best).
 
 % table_(+P0, +M, +MaxUnits, -Table): the rows M..MaxUnits of a success
 % table (success_table/4), [M-Tree, ...], the optimal tree with each
@@ -238,7 +248,7 @@ table_(P0, M, MaxUnits, Table) :-
 % task tree, usually near the best, so the bound cuts at once
 table_(P0, M, MaxUnits, Seed, Table) :-
     (   M =< MaxUnits,
-        p_set_m(P0, M, P),
+        set_m_of_p(M, P0, P),
         optimal_(P, Seed, Tree)
     ->  Table = [M-Tree|Rest],
         M1 is M + 1,

@@ -1,65 +1,74 @@
 :- module(foon_retrieval_query,
-          [ p_level/2,                  % +P, -Level
+          [ make_p/2,                   % +Fields, -P
+            p_level/2,                  % +P, -Level
             p_goal_keys/2,              % +P, -GoalKeys
             p_avail/2,                  % +P, -Avail
             p_graph/2,                  % +P, -Graph
             p_m/2,                      % +P, -HumanSteps
             p_lim/2,                    % +P, -Lim
+            p_items/2,                  % +P, -Items
+            p_matcher/2,                % +P, -Matcher
             p_index/2,                  % +P, -Index
-            p_profiles/3,               % +P, -Robot, -Human
-            p_set_m/3,                  % +P0, +M, -P
-            p_set_graph/3,              % +P0, +Graph, -P
+            p_profiles/2,               % +P, -(Robot-Human)
+            p_lv/2,                     % +P, -LV
+            set_m_of_p/3,               % +M, +P0, -P
+            set_graph_of_p/3,           % +Graph, +P0, -P
+            set_p_fields/3,             % +Fields, +P0, -P
+            make_g/2,                   % +Fields, -Graph
             g_prod/2,                   % +Graph, -Prod
             g_info/2,                   % +Graph, -Info
             g_derivable/2,              % +Graph, -Derivable
             g_all_prod/2,               % +Graph, -AllProd
+            g_lazy_bounds/2,            % +Graph, -Lazy
             g_whole/2,                  % +Graph, -Whole
             p_solvable/1,               % +P
             goal_available_/1           % +P
           ]).
 :- use_module(library(lists), [member/2]).
 :- use_module(library(assoc), [get_assoc/3]).
+:- use_module(library(record), [(record)/1, op(_, _, record)]).
 
 /** <module> Retrieval: a prepared query and its graph
 
-A query prepared by prepare_/5 (graph.pl) is one term, p/11, and the graph
-it searches another, g/6; this module names their parts, so that the
-search modules (search.pl, optimal.pl, greedy.pl, missing.pl) read them by
-name.  p_solvable/1 and goal_available_/1 say whether a goal key can be
-made at all, or is in the kitchen already.  Loaded through
-kb/retrieval/api.pl.
+A query prepared by prepare_/5 (graph.pl) is one record, p, and the graph
+it searches another, g (library(record)), so that the search modules
+(search.pl, optimal.pl, greedy.pl, missing.pl) read their parts by name;
+the accessors are plain clauses, as fast as arg/3.  p_solvable/1 and
+goal_available_/1 say whether a goal key can be made at all, or is in the
+kitchen already.  Loaded through kb/retrieval/api.pl.
+
+    p(Level, GoalKeys, Avail, Graph, M, Lim, Items, Matcher, Index,
+      Robot-Human, LV)
+
+  - level: the hierarchy level, 1, 2 or 3;
+  - goal_keys: the numbers of the keys the goal matches (index.pl);
+  - avail: assoc Key -> kitchen | subst(Have, Note), the keys the kitchen
+    holds (or a matcher's substitute);
+  - graph: a g record, or `none` (greedy explores without one);
+  - m: the number of human steps;
+  - lim: the query's limits (limits.pl);
+  - items, matcher: the kitchen's items in canonical form, option matcher;
+  - index: the level index of the store (level_index_/3);
+  - profiles: Robot-Human, the profiles;
+  - lv: the kitchen's level state (kitchen.pl).
+
+    g(Prod, Info, Derivable, AllProd, LazyBounds, Whole)
+
+  - prod: assoc Key -> the producers usable in a tree, best first;
+  - info: assoc Unit -> u(InKeys, OutKeys, R, H);
+  - derivable: assoc Key -> value of Knuth's pass (the
+    dynamic-programming estimate), for the derivable keys;
+  - all_prod: assoc Key -> every producer, by unit id (greedy, missing);
+  - lazy_bounds: the object bounds, made when first asked (g_bounds/2 in
+    bounds.pl);
+  - whole: true for the kept graph of the whole FOON (whole_graph_/6),
+    false for a goal's relevant graph, explain(Rounds) for the kitchen's
+    explanation graph (missing.pl).
 */
 
-% The query term, made by prepare_/5 (graph.pl):
-%
-% p(Level, GoalKeys, Avail, Graph, M, Lim, Kitchen, Matcher)
-%   Avail: assoc Key -> kitchen | subst(Have, Note)
-%   Graph: g(Prod, Info, Derivable, AllProd, Bounds, Whole)
-%     Prod:      assoc Key -> producers usable in a tree, best first
-%     AllProd:   assoc Key -> every producer, by unit id (greedy, missing)
-%     Info:      assoc Unit -> u(InKeys, OutKeys, R, H)
-%     Derivable: assoc Key -> Value (dynamic-programming estimate)
-%   Lim: lim(Deadline, TimeLimit, MaxDepth, Count)
-%   Index: the level index of the store (level_index_/3)
-%   Robot-Human: the profiles
-
-p_level(p(L, _, _, _, _, _, _, _, _, _, _), L).
-p_goal_keys(p(_, G, _, _, _, _, _, _, _, _, _), G).
-p_avail(p(_, _, A, _, _, _, _, _, _, _, _), A).
-p_graph(p(_, _, _, G, _, _, _, _, _, _, _), G).
-p_m(p(_, _, _, _, M, _, _, _, _, _, _), M).
-p_lim(p(_, _, _, _, _, L, _, _, _, _, _), L).
-p_index(p(_, _, _, _, _, _, _, _, I, _, _), I).
-p_profiles(p(_, _, _, _, _, _, _, _, _, R-H, _), R, H).
-p_set_m(p(A, B, C, D, _, F, G, H, I, J, K), M, p(A, B, C, D, M, F, G, H, I, J, K)).
-p_set_graph(p(A, B, C, _, E, F, G, H, I, J, K), D, p(A, B, C, D, E, F, G, H, I, J, K)).
-
-%     Whole:     true for the cached graph of the whole FOON (whole_graph_/8)
-g_prod(g(P, _, _, _, _, _), P).
-g_info(g(_, I, _, _, _, _), I).
-g_derivable(g(_, _, D, _, _, _), D).
-g_all_prod(g(_, _, _, A, _, _), A).
-g_whole(g(_, _, _, _, _, W), W).
+:- record p(level, goal_keys, avail, graph, m = 0, lim, items, matcher = exact, index,
+            profiles, lv).
+:- record g(prod, info, derivable, all_prod, lazy_bounds = none, whole = false).
 
 p_solvable(P) :-
     p_goal_keys(P, GKs),
@@ -76,4 +85,3 @@ goal_available_(P) :-
     member(K, GKs),
     get_assoc(K, A, _),
     !.
-

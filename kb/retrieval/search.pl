@@ -89,7 +89,8 @@ Loaded through kb/retrieval/api.pl.
 %   S: assoc Consumer -> Suppliers (reversed), the supplier graph
 %   O: assoc Key -> Units chosen that output Key
 %   N: the number of units chosen
-%   Mode: enum, or bb(Best) with Best = best(Probability, Tree)
+%   Mode: enum, or bb(Best) with Best a best record (bounds.pl): the best
+%   tree so far and its probability
 
 gen_(_, _, [], C, S, _, _, C, S).
 gen_(Mode, P, Needs0, C0, S0, O0, N0, C, S) :-
