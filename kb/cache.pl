@@ -13,6 +13,7 @@
 :- use_module(store).
 :- use_module(output, [with_output_file/3]).
 :- use_module(merge, [load_foon_file/4, foon_files/2, foon_file_sha/2]).
+:- use_module(options, [check_options/3]).
 :- use_module(library(option), [option/3]).
 :- use_module(levels, [foon_stats/2]).
 :- use_module(schema, [foon_level/1]).
@@ -66,15 +67,19 @@ cache_format(2).
 %   `sources` when the files were read; in the latter case a store that
 %   was empty is saved to CacheFile for next time.
 %
-%   Options: `strict(true)` as for load_foon/2 (a cache of files that
-%   gave warnings is then not used: the files are read and the first
-%   warning is raised).  The warnings of loading (load_warning/3) are
-%   kept in the cache.
+%   Options are those of load_foon_file/4: `strict(true)` (a cache of
+%   files that gave warnings is then not used: the files are read and
+%   the first warning is raised).  The warnings of loading
+%   (load_warning/3) are kept in the cache.
 %
 %   @error syntax_error(foon(Reason)) for a malformed file (nothing is
 %          cached then); see load_foon/1.
 %   @error existence_error(source_sink, Path) if a path does not exist.
 %   @error type_error(atom, CacheFile) if CacheFile is not an atom.
+%   @error domain_error(load_foon_cached_option, Option) for an option
+%          not listed.
+
+:- predicate_options(load_foon_cached/4, 4, [pass_to(foon_merge:load_foon_file/4, 4)]).
 
 load_foon_cached(Paths, CacheFile) :-
     load_foon_cached(Paths, CacheFile, _).
@@ -84,7 +89,7 @@ load_foon_cached(Paths, CacheFile, How) :-
 
 load_foon_cached(Paths0, CacheFile, How, Options) :-
     must_be(atom, CacheFile),
-    must_be(list, Options),
+    check_options(load_foon_cached/4, 4, Options),
     option(strict(Strict), Options, false),
     paths_(Paths0, Paths),
     current_store(S),
@@ -152,8 +157,10 @@ foon_cache_key(Paths0, key(Format, Version, Code, Files)) :-
     current_prolog_flag(version, Version),
     findall(F, ( member(P, Paths), foon_files(P, Fs), member(F, Fs) ), Files0),
     maplist(file_stamp_, Files0, Files),
-    findall(Stamp, ( member(M, [foon_reader, foon_json_reader, foon_merge, foon_store,
-                                foon_schema]),
+    findall(Stamp, ( member(M, [foon_reader, foon_reader_limits, foon_reader_text,
+                                foon_reader_dialect, foon_reader_fields, foon_reader_units,
+                                foon_reader_messages, foon_json_reader, foon_merge,
+                                foon_store, foon_schema]),
                      module_property(M, file(MF)),
                      file_stamp_(MF, Stamp) ), Code).
 

@@ -4,7 +4,10 @@
 :- use_module(library(lists), [append/3, nth1/3, member/2]).
 :- use_module(library(apply), [maplist/3, foldl/4]).
 :- use_module(library(http/json), [json_read_dict/3]).
-:- use_module(reader, [foon_limit/2]).
+:- use_module(reader/limits, [foon_limit/2, control_code/1]).
+:- use_module(reader/text, [line_text/4, utf8_decode/2]).
+:- use_module(reader/dialect, [inline_state/6, state_fields/8]).
+:- use_module(reader/messages, [foon_syntax_error/4, clip_text/3]).
 
 /** <module> Reading FOONs in the JSON unit-list format of FOON course tools
 
@@ -91,7 +94,7 @@ chunks_(Bytes, B, Len, Name, [Part|Parts]) :-
     L is E - B,
     sub_string(Bytes, B, L, _, Chunk),
     string_codes(Chunk, Cs),
-    (   foon_reader:utf8_decode_(Cs, Codes)
+    (   utf8_decode(Cs, Codes)
     ->  string_codes(Part, Codes)
     ;   bad_bytes_(Bytes, Name)
     ),
@@ -118,10 +121,10 @@ bad_bytes_(Bytes, Name) :-
     split_string(Bytes, "\n", "", Lines),
     nth1(N, Lines, Line),
     string_codes(Line, Cs),
-    \+ foon_reader:utf8_decode_(Cs, _),
+    \+ utf8_decode(Cs, _),
     !,
-    foon_reader:line_text_(Line, Name, N, _),
-    foon_reader:syntax_(non_text, Name, N, Line).
+    line_text(Line, Name, N, _),
+    foon_syntax_error(non_text, Name, N, Line).
 
 % the list of units
 
@@ -194,7 +197,7 @@ json_error_(E, _) :-
 
 error_(ctx(Name, _, _, Text), Line, Reason) :-
     line_of_(Text, Line, LineText),
-    foon_reader:syntax_(json(Reason), Name, Line, LineText).
+    foon_syntax_error(json(Reason), Name, Line, LineText).
 
 line_of_(Text, Line, LineText) :-
     (   split_string(Text, "\n", "\r", Lines),
@@ -338,11 +341,11 @@ state_(Where, Line, Ctx, Item, Ss0-Is0, Ss-Is) :-
     (   string(Item)
     ->  text_ok_(Item, Where, Line, Ctx),
         Ctx = ctx(Name, _, _, Text),
-        catch(( foon_reader:inline_state_(Item, Label0, Fields, Name, Line, ""),
-                foon_reader:state_fields_(Fields, none, Rel, none, Ingr0, Name, Line, "") ),
+        catch(( inline_state(Item, Label0, Fields, Name, Line, ""),
+                state_fields(Fields, none, Rel, none, Ingr0, Name, Line, "") ),
               error(syntax_error(foon(R)), foon_source(_, _, _)),
               ( line_of_(Text, Line, LineText),       % the line only when it is needed
-                foon_reader:syntax_(R, Name, Line, LineText) )),
+                foon_syntax_error(R, Name, Line, LineText) )),
         label_(Label0, state, Where, Line, Ctx, Label),
         (   Rel == none -> St = Label ; St =.. [Label, Rel] ),
         (   Ingr0 == none -> Ingr = [] ; Ingr = Ingr0 )
@@ -396,12 +399,17 @@ label_(S0, Kind, Where, Line, Ctx, A) :-
 text_ok_(S, Where, Line, Ctx) :-
     string_codes(S, Cs),
     (   member(C, Cs),
-        ( C =:= 9 ; foon_reader:control_(C) ; ( C >= 0xD800, C =< 0xDFFF ) )
+        ( C =:= 9 ; control_code(C) ; ( C >= 0xD800, C =< 0xDFFF ) )
     ->  error_(Ctx, Line, control(Where, C))
     ;   true
     ).
 
-% messages (reader.pl's foon_reason_message/2 asks for json(Reason))
+% messages: the reasons json(Reason) of foon_reason_message/2 (reader/messages.pl)
+
+:- multifile foon_reader_messages:foon_reason/3.
+
+foon_reader_messages:foon_reason(json(R), Format, Args) :-
+    json_reason_(R, Format, Args).
 
 json_reason_(empty, "the file is empty: expected a JSON list of units", []).
 json_reason_(not_unit_list, "expected a JSON list of units, [{\"input_nodes\": [...], \"motion_node\": \"...\", \"output_nodes\": [...]}, ...]", []).
@@ -440,8 +448,8 @@ where_(field(Where, Key), W) :-
 got_(V, G) :-
     (   is_dict(V) -> G = "an object"
     ;   is_list(V) -> G = "a list"
-    ;   string(V) -> foon_reader:clip_(V, 40, V1), format(string(G), "the string \"~w\"", [V1])
-    ;   number(V) -> format(string(G0), "~w", [V]), foon_reader:clip_(G0, 40, G1),
+    ;   string(V) -> clip_text(V, 40, V1), format(string(G), "the string \"~w\"", [V1])
+    ;   number(V) -> format(string(G0), "~w", [V]), clip_text(G0, 40, G1),
                      format(string(G), "the number ~w", [G1])
     ;   V == null -> G = "null"
     ;   V == true -> G = "true"

@@ -21,7 +21,8 @@
 :- use_module(library(crypto), [crypto_file_hash/3]).
 :- use_module(store).
 :- use_module(schema, [node_key/3]).
-:- use_module(reader, [foon_fold/5, foon_file_format/2]).
+:- use_module(reader, [foon_fold/5, foon_file_format/2, foon_limit/2]).
+:- use_module(options, [check_options/3]).
 
 /** <module> Merging FOON files into a universal FOON
 
@@ -79,19 +80,27 @@ label if no other label holds it already, otherwise the next free id.
 %   looks cut off is noted, each with a warning (print_message/2, and
 %   load_warning/3); so is a `*.txt` or `*.json` entry of a folder that
 %   is not a regular file (a FIFO, a device, a broken or looping link).
-%   Options: `strict(true)` makes every such warning an error.
+%   Options are those of load_foon_file/4:
+%
+%     - strict(+Bool)
+%       With `true`, every such warning is an error.  Default `false`.
 %
 %   @error syntax_error(foon(Reason)) with context foon_source(File,
 %          Line, Text) for malformed input.
 %   @error existence_error(source_sink, Path) if Path does not exist;
 %          with context foon_path(Problem) if it is not a file one can
 %          read (foon_path_problem/2).
+%   @error domain_error(load_foon_option, Option) for an option not
+%          listed (check_options/3 of options.pl).
+%   @error type_error(boolean, Value) for `strict(Value)` of another value.
+
+:- predicate_options(load_foon/2, 2, [pass_to(load_foon_file/4, 4)]).
 
 load_foon(Path) :-
     load_foon(Path, []).
 
 load_foon(Path, Options) :-
-    must_be(list, Options),
+    check_options(load_foon/2, 2, Options),
     option(strict(Strict), Options, false),
     must_be(boolean, Strict),
     foon_files(Path, Files, Skipped),
@@ -248,13 +257,14 @@ problem_text_(folder, "it is a folder").
 problem_text_(unreadable, "it cannot be read (no permission)").
 problem_text_(missing, "no such file or folder").
 
-:- multifile foon_reader:reason_/3.
-foon_reader:reason_(skipped_entry(Problem), "not read: ~w", [Text]) :-
+:- multifile foon_reader_messages:foon_reason/3.
+foon_reader_messages:foon_reason(skipped_entry(Problem), "not read: ~w", [Text]) :-
     problem_text_(Problem, Text).
 
 %!  load_foon_file(+File) is det.
 %!  load_foon_file(+File, -NewUnits:integer) is det.
 %!  load_foon_file(+File, -NewUnits:integer, -Status) is det.
+%!  load_foon_file(+File, -NewUnits:integer, -Status, +Options) is det.
 %
 %   Parses File and merges its units into the current store; NewUnits is
 %   how many were not there before.  Status is
@@ -268,9 +278,20 @@ foon_reader:reason_(skipped_entry(Problem), "not read: ~w", [Text]) :-
 %       retracted (Removed of them); units shared with other files keep
 %       the other files' provenance.
 %
+%   Options:
+%
+%     - strict(+Bool)
+%       With `true`, a warning of the reader (a degenerate unit, a file
+%       that looks cut off) is an error, and a file loaded before with
+%       warnings is read again.  Default `false`.
+%
 %   @error syntax_error(foon(Reason)) for malformed input; the store is
 %          left as it was (also when File was loaded before).
 %   @error existence_error(source_sink, File) if File does not exist.
+%   @error domain_error(load_foon_file_option, Option) for an option not
+%          listed.
+
+:- predicate_options(load_foon_file/4, 4, [strict(boolean)]).
 
 load_foon_file(File) :-
     load_foon_file(File, _, _).
@@ -282,7 +303,7 @@ load_foon_file(File, New, Status) :-
     load_foon_file(File, New, Status, []).
 
 load_foon_file(File0, New, Status, Options) :-
-    must_be(list, Options),
+    check_options(load_foon_file/4, 4, Options),
     option(strict(Strict), Options, false),
     must_be(boolean, Strict),
     foon_files(File0, [File]),
@@ -550,7 +571,7 @@ label_id_(S, Kind, Label, Hint) :-
 
 next_free_id_(S, Kind, Id) :-
     (   S:label_next(Kind, Id0) -> true ; Id0 = 0 ),
-    foon_reader:foon_limit(number_digits, D),
+    foon_limit(number_digits, D),
     (   Id0 < 10^D
     ->  Id = Id0
     ;   between(0, inf, Id),

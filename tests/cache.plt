@@ -123,6 +123,14 @@ test(single_path_not_in_list, How == cache) :-
     load_how_([Dir], Cache, sources),
     load_how_(Dir, Cache, How).
 
+test(unknown_option, error(domain_error(load_foon_cached_option, strikt(true)))) :-
+    work_(['orange_juice.txt'], Dir, Cache),
+    in_store([], load_foon_cached([Dir], Cache, _, [strikt(true)])).
+
+test(strict_option, How == sources) :-
+    work_(['orange_juice.txt'], Dir, Cache),
+    in_store([], load_foon_cached([Dir], Cache, How, [strict(true)])).
+
 :- end_tests(load_foon_cached).
 
 :- begin_tests(foon_cache_key).

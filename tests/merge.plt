@@ -7,6 +7,7 @@
 :- use_module(library(process)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(predicate_options)).
 :- use_module(plunit_support).
 
 unit_count_(N) :- aggregate_all(count, unit(_, _), N).
@@ -82,6 +83,43 @@ test(urls_kept, Urls == ['https://example.org/videos/tea.mp4',
     in_store(['extras.txt'], findall(U, source_url(F, U), Urls)).
 
 :- end_tests(load_foon).
+
+:- begin_tests(load_foon_options).
+
+test(strict_is_declared, Os == [strict(boolean)]) :-
+    current_predicate_options(foon_merge:load_foon_file/4, 4, Os).
+
+test(passed_on_to_load_foon_file, nondet) :-
+    current_predicate_option(foon_merge:load_foon/2, 2, strict(true)).
+
+test(unknown_option, [E, N] == [error(domain_error(load_foon_option, stict(true))), 0]) :-
+    fixture('orange_juice.txt', F),
+    in_store([], ( catch(load_foon(F, [stict(true)]), error(E0, _), true),
+                   unit_count_(N) )),
+    E = error(E0).
+
+test(unknown_option_message, Msg == "unknown option colour(red); load_foon/2 takes strict") :-
+    fixture('orange_juice.txt', F),
+    in_store([], catch(load_foon(F, [colour(red)]), error(_, context(_, Msg)), true)).
+
+test(unknown_option_of_load_foon_file,
+     error(domain_error(load_foon_file_option, progress(true)))) :-
+    fixture('orange_juice.txt', F),
+    in_store([], load_foon_file(F, _, _, [strict(false), progress(true)])).
+
+test(bad_value, error(type_error(boolean, maybe))) :-
+    fixture('orange_juice.txt', F),
+    in_store([], load_foon(F, [strict(maybe)])).
+
+test(not_a_list, error(type_error(list, strict(true)))) :-
+    fixture('orange_juice.txt', F),
+    in_store([], load_foon(F, strict(true))).
+
+test(name_value_form, N == 3) :-
+    fixture('orange_juice.txt', F),
+    in_store([], ( load_foon(F, [strict = true]), unit_count_(N) )).
+
+:- end_tests(load_foon_options).
 
 :- begin_tests(merge_duplicates).
 

@@ -319,7 +319,33 @@ test(units_before_the_error_are_seen,
           error(syntax_error(foon(Reason)), _), true),
     nb_getval(fold_seen, Seen).
 
+test(unknown_option, error(domain_error(foon_fold_option, warnings(_)))) :-
+    fixture('orange_juice.txt', P),
+    foon_fold(P, [_, A, A]>>true, 0, _, [warnings(_)]).
+
 :- end_tests(foon_fold).
+
+:- begin_tests(read_foon_options).
+
+test(warnings_and_strict, Ws == []) :-
+    fixture('orange_juice.txt', P),
+    read_foon(P, _, [strict(true), warnings(Ws)]).
+
+test(unknown_option, error(domain_error(read_foon_option, strict_mode(true)))) :-
+    fixture('orange_juice.txt', P),
+    read_foon(P, _, [strict_mode(true)]).
+
+test(stream_unknown_option, error(domain_error(read_foon_stream_option, lines(1)))) :-
+    fixture('orange_juice.txt', P),
+    setup_call_cleanup(open(P, read, In, [encoding(octet)]),
+                       read_foon_stream(In, P, _, [lines(1)]),
+                       close(In)).
+
+test(bad_value, error(type_error(boolean, yes))) :-
+    fixture('orange_juice.txt', P),
+    read_foon(P, _, [strict(yes)]).
+
+:- end_tests(read_foon_options).
 
 :- begin_tests(foon_reason_message).
 
@@ -500,7 +526,7 @@ test(quoted_fields_read_back, all(V-ok == ['/d/a\nb.txt'-ok, 'a\tb'-ok, ' lead'-
     sub_string(T, 0, 1, _, "\""),
     \+ sub_string(T, _, _, _, "\n"),
     \+ sub_string(T, _, _, _, "\t"),
-    foon_reader:field_value_(T, V2),
+    foon_reader_fields:comment_field_value(T, V2),
     ( V2 == V -> true ; throw(mismatch(V, V2)) ).
 
 test(plain_decimal, Ts == ["0.85", "1.0", "0.00001", "0.000123", "0.0"]) :-
