@@ -5,6 +5,7 @@
 :- use_module(writer, [node_dict/2]).
 :- use_module(network).
 :- use_module(taxonomy).
+:- use_module(motion_distance).
 :- use_module(aliases).
 :- use_module(api_args, [arg_atom/2, arg_atoms/2, arg_version/2, arg_option/3]).
 

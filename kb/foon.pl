@@ -42,6 +42,7 @@ It re-exports the modules that each hold one part of the knowledge base:
 :- use_module(generalize_api, []).
 :- reexport(network).
 :- reexport(taxonomy).
+:- reexport(motion_distance).
 :- reexport(aliases).
 :- use_module(analysis_api, []).
 :- reexport(weights).
