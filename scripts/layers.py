@@ -43,12 +43,13 @@ PL_LAYERS = {
     "entry": ("Prolog: the file to load, tools", ["foon", "session", "testing"]),
     "api": ("Prolog: the endpoints Python calls", ["py_api", "retrieval_api", "analysis_api",
                                                    "generalize_api", "api_args"]),
-    "retrieval": ("Prolog: retrieval", ["retrieval", "weights"]),
+    "retrieval": ("Prolog: retrieval", ["retrieval", "weights", "profile_reader"]),
     "generalize": ("Prolog: generalize", ["category", "similarity", "expansion", "substitution",
                                           "degeneralize", "gen_retrieval", "derived"]),
-    "analysis": ("Prolog: analysis", ["network", "taxonomy", "aliases"]),
+    "analysis": ("Prolog: analysis", ["network", "taxonomy", "motion_distance", "aliases"]),
     "core": ("Prolog: reader / store / merge core", ["store", "schema", "reader", "merge",
-                                                     "levels", "writer", "cache", "output"]),
+                                                     "levels", "writer", "cache", "output",
+                                                     "options"]),
 }
 PL_SKIP = ("data", "examples")
 
