@@ -31,25 +31,24 @@ import sys
 from collections import defaultdict
 from pathlib import Path
 
-__all__ = ["layers_dot", "prolog_graph", "python_graph", "main"]
+__all__ = ["layers_dot", "prolog_graph", "python_graph", "upward_edges", "unknown_calls", "main"]
 
 ROOT = Path(__file__).resolve().parents[1]
 DOT_FILE = Path("docs/layers.dot")
 SVG_FILE = Path("docs/img/layers.svg")
 
-# Layers of kb/: a module in a subfolder (kb/core/store.pl) is in that folder's
-# layer; a module still at the top of kb/ is placed by this table.
+# Layers of kb/, top to bottom: a module in a subfolder (kb/core/store.pl) is in
+# that folder's layer (named here, in this order); a module at the top of kb/ is
+# placed by the names listed (only the entry files are there).  A module uses
+# only modules of its own layer or of layers below it (upward_edges/1 checks).
 PL_LAYERS = {
-    "entry": ("Prolog: the file to load, tools", ["foon", "session", "testing"]),
-    "api": ("Prolog: the endpoints Python calls", ["py_api", "retrieval_api", "analysis_api",
-                                                   "generalize_api", "api_args"]),
-    "retrieval": ("Prolog: retrieval", ["weights", "profile_reader"]),
-    "generalize": ("Prolog: generalize", ["category", "similarity", "expansion", "substitution",
-                                          "degeneralize", "gen_retrieval", "derived"]),
-    "analysis": ("Prolog: analysis", ["network", "taxonomy", "motion_distance", "aliases"]),
-    "core": ("Prolog: reader / store / merge core", ["store", "schema", "reader", "merge",
-                                                     "levels", "writer", "cache", "output",
-                                                     "options"]),
+    "entry": ("Prolog: the file to load, the swipl session", ["foon", "session"]),
+    "api": ("Prolog: api/, the endpoints Python calls", []),
+    "execution": ("Prolog: execution/, semantics and teams", []),
+    "generalize": ("Prolog: generalize/, categories, similarity, substitution", []),
+    "retrieval": ("Prolog: retrieval/, task trees", []),
+    "analysis": ("Prolog: analysis/, networks and the motion taxonomy", []),
+    "core": ("Prolog: core/, reader, store, merge, profiles", []),
 }
 PL_SKIP = ("data", "examples")
 
@@ -252,13 +251,14 @@ def layers_dot(root: Path = ROOT) -> str:
     for a, b, kind in sorted(pl_edges):
         if kind != "reexport":                  # those are counted in the label
             out.append(f"  {_id('Prolog', a)} -> {_id('Prolog', b)};")
+    py_api = next((n for n in sorted(modules) if n.rsplit("/", 1)[-1] == "py_api"), None)
     for module, names in sorted(endpoints.items()):
-        if "py_api" in modules and module != "py_api":
-            out.append(f"  {_id('Prolog', module)} -> {_id('Prolog', 'py_api')} "
+        if py_api is not None and module != py_api:
+            out.append(f"  {_id('Prolog', module)} -> {_id('Prolog', py_api)} "
                        f'[style=dotted, label="{len(names)} endpoints"];')
     for box, goals in sorted(solve.items()):
-        if "py_api" in modules:
-            out.append(f"  {_id('Python', box)} -> {_id('Prolog', 'py_api')} "
+        if py_api is not None:
+            out.append(f"  {_id('Python', box)} -> {_id('Prolog', py_api)} "
                        f'[color="#c0392b", penwidth=2, label="{", ".join(sorted(goals))}"];')
     for box, names in sorted(calls.items()):
         per: dict[str, int] = defaultdict(int)
@@ -274,6 +274,19 @@ def layers_dot(root: Path = ROOT) -> str:
 
 def _modules_not_packages(root: Path) -> set[str]:
     return {p.stem for p in (root / "foonlogic").glob("*.py")}
+
+
+def upward_edges(root: Path = ROOT) -> list[tuple[str, str]]:
+    """(from, to) for each ``use_module`` of a Prolog module in a layer above its own.
+
+    Layers are ranked by their order in ``PL_LAYERS``; a module not placed
+    in one is not checked.
+    """
+    modules, edges, _ = prolog_graph(root)
+    rank = {layer: i for i, layer in enumerate(PL_LAYERS)}
+    return sorted((a, b) for a, b, _ in edges
+                  if modules[a] in rank and modules[b] in rank
+                  and rank[modules[b]] < rank[modules[a]])
 
 
 def unknown_calls(root: Path = ROOT) -> list[tuple[str, str]]:
@@ -298,6 +311,8 @@ def main(argv: list[str] | None = None) -> int:
         return 0 if same else 1
     for box, name in unknown_calls(args.root):
         print(f"layers: warning: {box} calls {name!r}, which no endpoint answers", file=sys.stderr)
+    for a, b in upward_edges(args.root):
+        print(f"layers: warning: {a} uses {b}, a module of a layer above its own", file=sys.stderr)
     dot_path.parent.mkdir(parents=True, exist_ok=True)
     dot_path.write_text(text, encoding="utf-8")
     print(f"wrote {DOT_FILE}")

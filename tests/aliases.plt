@@ -1,4 +1,4 @@
-/*  Tests of kb/aliases.pl: the motion alias classes of Table 3.2.
+/*  Tests of kb/analysis/aliases.pl: the motion alias classes of Table 3.2.
     Run: swipl -g run_tests -t halt tests/aliases.plt
 */
 :- use_module('../kb/foon').

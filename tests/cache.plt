@@ -1,4 +1,4 @@
-/*  Tests of kb/cache.pl: the compiled cache gives the same store as
+/*  Tests of kb/core/cache.pl: the compiled cache gives the same store as
     reading the files, and is not used when it is stale.
     Run: swipl -g run_tests -t halt tests/cache.plt
 */

@@ -1,4 +1,4 @@
-/*  Tests of kb/category.pl: membership, the category hierarchy, generalized
+/*  Tests of kb/generalize/category.pl: membership, the category hierarchy, generalized
     nodes and units, compression of a small fixture and its statistics.
     Run: swipl -g run_tests -t halt tests/category.plt
 */

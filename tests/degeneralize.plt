@@ -1,9 +1,9 @@
-/*  Tests of kb/degeneralize.pl: concrete kitchen objects for the category
+/*  Tests of kb/generalize/degeneralize.pl: concrete kitchen objects for the category
     slots of a task tree found in FOON-GEN.
     Run: swipl -g run_tests -t halt tests/degeneralize.plt
 */
 :- use_module('../kb/foon').
-:- use_module('../kb/degeneralize').
+:- use_module('../kb/generalize/degeneralize').
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
 

@@ -1,8 +1,8 @@
-/*  Tests of kb/derived.pl: the identity of unit terms (unit_term_key/2),
+/*  Tests of kb/generalize/derived.pl: the identity of unit terms (unit_term_key/2),
     by which expansion and generalization trace units to their origins.
     Run: swipl -g run_tests -t halt tests/derived.plt
 */
-:- use_module('../kb/derived').
+:- use_module('../kb/generalize/derived').
 :- use_module(library(plunit)).
 
 :- begin_tests(unit_term_key).

@@ -1,4 +1,4 @@
-/*  Tests of kb/expansion.pl: FOON-EXP with the state-validity check.
+/*  Tests of kb/generalize/expansion.pl: FOON-EXP with the state-validity check.
     Run: swipl -g run_tests -t halt tests/expansion.plt
 */
 :- use_module('../kb/foon').

@@ -1,4 +1,4 @@
-/*  Tests of kb/gen_retrieval.pl: retrieval with substitution at query time
+/*  Tests of kb/generalize/gen_retrieval.pl: retrieval with substitution at query time
     (the kitchen_has/6 hook of retrieval.pl) and retrieval on FOON-GEN.
     Run: swipl -g run_tests -t halt tests/gen_retrieval.plt
 */

@@ -1,4 +1,4 @@
-/*  Tests of kb/levels.pl: units and object nodes at the three levels of
+/*  Tests of kb/core/levels.pl: units and object nodes at the three levels of
     hierarchy and the statistics of Table 3.1.
     Run: swipl -g run_tests -t halt tests/levels.plt
 

@@ -1,4 +1,4 @@
-/*  Tests of kb/merge.pl: loading files and folders, Algorithm 1's
+/*  Tests of kb/core/merge.pl: loading files and folders, Algorithm 1's
     duplicate removal, provenance, stable label ids and atomic loading.
     Run: swipl -g run_tests -t halt tests/merge.plt
 */

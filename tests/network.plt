@@ -1,4 +1,4 @@
-/*  Tests of kb/network.pl: the one-mode projection and the frequencies.
+/*  Tests of kb/analysis/network.pl: the one-mode projection and the frequencies.
     Run: swipl -g run_tests -t halt tests/network.plt
 
     tests/fixtures/analysis/salad.txt holds

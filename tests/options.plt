@@ -1,8 +1,8 @@
-/*  Tests of kb/options.pl: option lists checked against their
+/*  Tests of kb/core/options.pl: option lists checked against their
     predicate_options/3 declarations.
     Run: swipl -g run_tests -t halt tests/options.plt
 */
-:- use_module('../kb/options').
+:- use_module('../kb/core/options').
 :- use_module(library(plunit)).
 
 :- predicate_options(opt_demo/2, 2, [size(integer), mode(oneof([a, b]))]).

@@ -1,8 +1,8 @@
-/*  Tests of kb/output.pl: the safe output rules (docs/outputs.md), the
+/*  Tests of kb/core/output.pl: the safe output rules (docs/outputs.md), the
     same table as tests/test_output.py checks for the Python writers.
     Run: swipl -g run_tests -t halt tests/output.plt
 */
-:- use_module('../kb/output').
+:- use_module('../kb/core/output').
 :- use_module(library(plunit)).
 :- use_module(library(filesex), [make_directory_path/1, delete_directory_and_contents/1,
                                  directory_file_path/3, link_file/3]).

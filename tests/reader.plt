@@ -1,4 +1,4 @@
-/*  Tests of kb/reader.pl: both dialects, what is tolerated, every kind of
+/*  Tests of kb/core/reader.pl: both dialects, what is tolerated, every kind of
     malformed line, and the streaming fold.
     Run: swipl -g run_tests -t halt tests/reader.plt
 */

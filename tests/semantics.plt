@@ -3,7 +3,7 @@
 :- use_module(library(lists)).
 :- use_module(plunit_support, [in_store/2]).
 
-/*  Tests of kb/semantics.pl.  Fixture FOONs are in tests/fixtures/semantics/;
+/*  Tests of kb/execution/semantics.pl.  Fixture FOONs are in tests/fixtures/semantics/;
     run with  swipl -g run_tests -t halt tests/semantics.plt
 */
 

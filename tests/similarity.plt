@@ -1,4 +1,4 @@
-/*  Tests of kb/similarity.pl: the rules over cached scores and overrides.
+/*  Tests of kb/generalize/similarity.pl: the rules over cached scores and overrides.
     Run: swipl -g run_tests -t halt tests/similarity.plt
 */
 :- use_module('../kb/foon').

@@ -1,8 +1,8 @@
-/*  Tests of kb/substitution.pl: a kitchen object standing for a needed one.
+/*  Tests of kb/generalize/substitution.pl: a kitchen object standing for a needed one.
     Run: swipl -g run_tests -t halt tests/substitution.plt
 */
 :- use_module('../kb/foon').
-:- use_module('../kb/substitution').
+:- use_module('../kb/generalize/substitution').
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
 

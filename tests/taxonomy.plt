@@ -1,4 +1,4 @@
-/*  Tests of kb/taxonomy.pl: motion codes, decoding and encoding, distances.
+/*  Tests of kb/analysis/taxonomy.pl: motion codes, decoding and encoding, distances.
     Run: swipl -g run_tests -t halt tests/taxonomy.plt
 */
 :- use_module('../kb/foon').

@@ -1,7 +1,7 @@
 :- use_module('../kb/foon').
 :- use_module(library(plunit)).
 
-/*  Tests of kb/team.pl: the most probable tree and assignment for a team. */
+/*  Tests of kb/execution/team.pl: the most probable tree and assignment for a team. */
 
 :- prolog_load_context(directory, Dir),
    asserta(user:team_test_dir(Dir)).

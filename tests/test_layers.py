@@ -34,10 +34,15 @@ def test_committed_picture_is_what_the_code_gives():
 def test_the_real_boundary_is_drawn():
     """Python reaches Prolog through the engine's py_api:solve goals and the endpoints."""
     dot = layers.layers_dot(ROOT)
-    assert 'Python_engine -> Prolog_py_api [color="#c0392b", penwidth=2, label="solve' in dot
-    assert "Python_kb -> Prolog_py_api" in dot        # KnowledgeBase.call("stats", ...)
+    assert 'Python_engine -> Prolog_api__py_api [color="#c0392b", penwidth=2, label="solve' in dot
+    assert "Python_kb -> Prolog_api__py_api" in dot    # KnowledgeBase.call("stats", ...)
     assert "Python_cli -> Python_kb;" in dot
     assert layers.unknown_calls(ROOT) == []
+
+
+def test_no_module_uses_a_layer_above_its_own():
+    """kb/'s layers are stacked: api over execution over generalize over retrieval ... over core."""
+    assert layers.upward_edges(ROOT) == []
 
 
 def _write(root: Path, rel: str, text: str) -> None:

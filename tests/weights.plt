@@ -1,7 +1,7 @@
 :- use_module('../kb/foon').
 :- use_module(library(plunit)).
 
-/*  Tests of kb/weights.pl: robot profiles and the rate of a unit. */
+/*  Tests of kb/core/weights.pl: robot profiles and the rate of a unit. */
 
 :- prolog_load_context(directory, Dir),
    asserta(user:weights_test_dir(Dir)).

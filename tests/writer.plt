@@ -1,4 +1,4 @@
-/*  Tests of kb/writer.pl: the id-dialect writer reads back to the same
+/*  Tests of kb/core/writer.pl: the id-dialect writer reads back to the same
     units at all three levels, extras survive, the JSON export and its
     node and state conversions.
     Run: swipl -g run_tests -t halt tests/writer.plt

@@ -1,5 +1,5 @@
 /*  Object categories for FOON compression (FOON-GEN, section 6.3 of the
-    dissertation).  Facts only; the rules are in kb/category.pl.
+    dissertation).  Facts only; the rules are in kb/generalize/category.pl.
 
     object_category(Label, Category): Label belongs to Category, its most
     specific category.  Each label has at most one category.

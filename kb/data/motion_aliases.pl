@@ -1,6 +1,6 @@
 /*  Motion aliases: Table 3.2 of the dissertation ("super" classes of
     motion verbs taken from FOON, MPII Cooking Activities and
-    EPIC-KITCHENS).  Facts only; the queries are in kb/aliases.pl.
+    EPIC-KITCHENS).  Facts only; the queries are in kb/analysis/aliases.pl.
 
     motion_alias(Alias, Motion): Motion is one of the equivalent motion
     types of alias class Alias, in the table's order.

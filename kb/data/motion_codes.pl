@@ -1,5 +1,5 @@
 /*  Motion codes of the motion taxonomy (chapter 4 of the dissertation).
-    Facts only; the rules are in kb/taxonomy.pl and the layout and every
+    Facts only; the rules are in kb/analysis/taxonomy.pl and the layout and every
     correction are explained in docs/taxonomy.md.
 
     taxon_code(Version, Code, Label): Label is a motion of Table 4.1

@@ -20,8 +20,8 @@
 :- reexport(matching, [kitchen_item_matches/3, goal_nodes/3, nearest_objects/4, node_text/2]).
 :- reexport(kitchen, [kitchen_items/2, kitchen_unmatched/3, kitchen_unmatched_positions/3,
                       kitchen_drop/1]).
-:- use_module('../schema', [unit/2, unit_outputs/2, node_key/3]).
-:- use_module('../weights', [unit_rate/3, unit_human_rate/3]).
+:- use_module('../core/schema', [unit/2, unit_outputs/2, node_key/3]).
+:- use_module('../core/weights', [unit_rate/3, unit_human_rate/3]).
 :- use_module(index, [level_index_/3, ix_key_/3]).
 :- use_module(matching, [item_/2, item_key_match_/3, goal_keys_/4, kitchen_term_keys_/3]).
 :- use_module(limits, [time_limited_/2, limits_/3]).

@@ -15,8 +15,8 @@
 :- use_module(library(pairs), [pairs_values/2, group_pairs_by_key/2]).
 :- use_module(library(option), [option/3]).
 :- use_module(library(error), [must_be/2, domain_error/2, existence_error/2]).
-:- use_module('../schema', [unit_object/6, node_key/3]).
-:- use_module('../weights', [unit_rate/3, unit_human_rate/3, robot_profile/1,
+:- use_module('../core/schema', [unit_object/6, node_key/3]).
+:- use_module('../core/weights', [unit_rate/3, unit_human_rate/3, robot_profile/1,
                              robot_profile_version/2]).
 :- use_module(index, [level_index_/3, ix_has_key_/2, ix_id_/3, ix_key_/3, ix_producers_/3,
                       ix_unit_/4]).

@@ -6,7 +6,7 @@
 :- use_module(library(assoc), [empty_assoc/1, put_assoc/4, get_assoc/3, del_assoc/4,
                                list_to_assoc/2]).
 :- use_module(library(ordsets), [ord_memberchk/2]).
-:- use_module('../weights', [unit_rate/3, unit_human_rate/3]).
+:- use_module('../core/weights', [unit_rate/3, unit_human_rate/3]).
 :- use_module(index, [ix_producers_/3, ix_unit_/4]).
 :- use_module(query, [p_graph/2, p_avail/2, p_lim/2, p_m/2, p_goal_keys/2, p_index/2,
                       p_profiles/3, p_set_graph/3, p_solvable/1, goal_available_/1]).

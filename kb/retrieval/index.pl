@@ -11,9 +11,9 @@
 :- use_module(library(lists), [list_to_set/2]).
 :- use_module(library(assoc), [get_assoc/3, gen_assoc/3, max_assoc/3, list_to_assoc/2,
                                assoc_to_list/2]).
-:- use_module('../store').
-:- use_module('../schema', [unit_object/6, node_key/3]).
-:- use_module('../levels', [level_unit/2]).
+:- use_module('../core/store').
+:- use_module('../core/schema', [unit_object/6, node_key/3]).
+:- use_module('../core/levels', [level_unit/2]).
 
 /** <module> Retrieval: the level index and the forward pass
 

@@ -13,7 +13,7 @@
 :- use_module(library(lists), [member/2, nth0/3]).
 :- use_module(library(assoc), [list_to_assoc/2]).
 :- use_module(library(error), [must_be/2, existence_error/2]).
-:- use_module('../store', [current_store/1]).
+:- use_module('../core/store', [current_store/1]).
 :- use_module(index, [level_index_/3, forward_pass_/4, ix_id_/3]).
 :- use_module(matching, [item_/2, item_keys_/5, object_table_/1]).
 

@@ -16,8 +16,8 @@
 :- use_module(library(assoc), [get_assoc/3, gen_assoc/3, list_to_assoc/2]).
 :- use_module(library(pairs), [pairs_values/2, group_pairs_by_key/2]).
 :- use_module(library(error), [must_be/2, type_error/2]).
-:- use_module('../store').
-:- use_module('../schema', [unit_object/6, node_key/3, state_label/2, state_relative/2]).
+:- use_module('../core/store').
+:- use_module('../core/schema', [unit_object/6, node_key/3, state_label/2, state_relative/2]).
 
 /** <module> Retrieval: goals and kitchen items matched against the FOON
 

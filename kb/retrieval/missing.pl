@@ -11,8 +11,8 @@
 :- use_module(library(pairs), [pairs_keys/2, pairs_values/2]).
 :- use_module(library(ugraphs), [vertices_edges_to_ugraph/3]).
 :- use_module(library(ordsets), [ord_memberchk/2]).
-:- use_module('../schema', [unit_object/6, node_key/3]).
-:- use_module('../weights', [unit_rate/3, unit_human_rate/3, robot_profile_version/2]).
+:- use_module('../core/schema', [unit_object/6, node_key/3]).
+:- use_module('../core/weights', [unit_rate/3, unit_human_rate/3, robot_profile_version/2]).
 :- use_module(index, [ix_key_/3]).
 :- use_module(matching, [take_/3]).
 :- use_module(bounds, [sccs_/3]).

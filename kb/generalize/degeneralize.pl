@@ -5,8 +5,8 @@
 :- use_module(library(lists), [member/2, append/3, subtract/3, last/2, list_to_set/2]).
 :- use_module(library(pairs), [pairs_keys_values/3, pairs_values/2]).
 :- use_module(library(error), [must_be/2, existence_error/2]).
-:- use_module(store).
-:- use_module(schema).
+:- use_module('../core/store').
+:- use_module('../core/schema').
 :- use_module(category, [category/1, object_category/2, generalize_label/2, generalize_node/2,
                          gen_unit_origin/2, gen_source_store/2]).
 

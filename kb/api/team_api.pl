@@ -2,11 +2,11 @@
 :- use_module(library(apply), [maplist/3, maplist/4]).
 :- use_module(library(lists), [member/2]).
 :- use_module(library(aggregate), [aggregate_all/3]).
-:- use_module(weights, [unit_duration/3]).
-:- use_module(retrieval/api, [task_tree_goal/5]).
-:- use_module(writer, [node_dict/2]).
-:- use_module(schema, [unit/2]).
-:- use_module(team).
+:- use_module('../core/weights', [unit_duration/3]).
+:- use_module('../retrieval/api', [task_tree_goal/5]).
+:- use_module('../core/writer', [node_dict/2]).
+:- use_module('../core/schema', [unit/2]).
+:- use_module('../execution/team').
 :- use_module(retrieval_api, [query_args_/4, failure_json_/5, step_json_/3]).
 
 /** <module> py_api endpoints for performers: step durations and teams

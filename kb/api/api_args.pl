@@ -7,7 +7,7 @@
           ]).
 :- use_module(library(apply), [maplist/3]).
 :- use_module(library(error), [must_be/2, domain_error/2]).
-:- use_module(writer, [node_dict/2]).
+:- use_module('../core/writer', [node_dict/2]).
 
 /** <module> Arguments of the py_api endpoints: JSON values to Prolog terms
 

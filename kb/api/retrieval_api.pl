@@ -8,15 +8,15 @@
 :- use_module(library(option), [option/3]).
 :- use_module(library(error), [must_be/2]).
 :- use_module(library(time), [call_with_time_limit/2]).
-:- use_module(store).
+:- use_module('../core/store').
 :- use_module(api_args, [arg_item/2]).
-:- use_module(schema, [unit/2, unit_inputs/2, unit_outputs/2, unit_node/4, object_flag/4,
+:- use_module('../core/schema', [unit/2, unit_inputs/2, unit_outputs/2, unit_node/4, object_flag/4,
                        node_key/3]).
-:- use_module(writer, [node_dict/2]).
-:- use_module(weights).
-:- use_module(retrieval/api).
-:- use_module(retrieval/index, [level_index_/3]).
-:- use_module(semantics, [executable_units/5, steps_probability/5]).
+:- use_module('../core/writer', [node_dict/2]).
+:- use_module('../core/weights').
+:- use_module('../retrieval/api').
+:- use_module('../retrieval/index', [level_index_/3]).
+:- use_module('../execution/semantics', [executable_units/5, steps_probability/5]).
 :- use_module(semantics_api, [kitchen_items_json/3, kitchen_items_labels/3, conflict_json/2]).
 
 /** <module> py_api endpoints for task-tree retrieval and robot profiles

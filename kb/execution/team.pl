@@ -14,9 +14,9 @@
 :- use_module(library(assoc), [empty_assoc/1, put_assoc/4, get_assoc/3, assoc_to_list/2,
                                assoc_to_values/2]).
 :- use_module(library(time), [call_with_time_limit/2]).
-:- use_module(weights, [unit_rate/3, unit_human_rate/3, robot_profile/1,
+:- use_module('../core/weights', [unit_rate/3, unit_human_rate/3, robot_profile/1,
                         robot_profile_best_of/2, robot_profile_entry/2]).
-:- use_module(retrieval/api, [retrieve_tree/4, task_tree/4, success_table/4]).
+:- use_module('../retrieval/api', [retrieve_tree/4, task_tree/4, success_table/4]).
 
 /** <module> Teams of performers: the most probable tree and assignment (section 7.5.3)
 

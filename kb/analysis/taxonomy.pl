@@ -21,7 +21,7 @@
 :- use_module(library(error), [must_be/2, domain_error/2, type_error/2,
                                existence_error/2]).
 :- use_module(library(solution_sequences), [distinct/2]).
-:- use_module(schema, [unit/2]).
+:- use_module('../core/schema', [unit/2]).
 
 /** <module> The motion taxonomy: motion codes and their attributes
 
@@ -65,7 +65,7 @@ qualified taxonomy labels of the same verb ('flip' gives 'flip (hand)',
 mechanics (unit_motion_distance/4 of motion_distance.pl).
 */
 
-:- include('data/motion_codes.pl').
+:- include('../data/motion_codes.pl').
 
 :- discontiguous code_field/4, field_value/4.
 

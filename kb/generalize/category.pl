@@ -19,9 +19,9 @@
 :- use_module(library(apply), [maplist/3, maplist/2]).
 :- use_module(library(lists), [member/2, append/3]).
 :- use_module(library(error), [must_be/2, permission_error/3, existence_error/2, type_error/2]).
-:- use_module(store).
-:- use_module(schema).
-:- use_module(levels, [foon_stats/2]).
+:- use_module('../core/store').
+:- use_module('../core/schema').
+:- use_module('../core/levels', [foon_stats/2]).
 :- use_module(derived, [unit_term/2, map_unit_term/3, commit_terms/2, store_labels/1,
                         unit_term_key/2]).
 
@@ -111,7 +111,7 @@ reset_categories :-
 load_shipped_ :-
     module_property(foon_category, file(Here)),
     file_directory_name(Here, Dir),
-    directory_file_path(Dir, 'data/categories.pl', File),
+    directory_file_path(Dir, '../data/categories.pl', File),
     load_categories(File).
 
 :- initialization(load_shipped_).

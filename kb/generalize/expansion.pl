@@ -14,8 +14,8 @@
 :- use_module(library(option), [option/2, option/3]).
 :- use_module(library(error), [must_be/2, domain_error/2, permission_error/3,
                                existence_error/2]).
-:- use_module(store).
-:- use_module(schema).
+:- use_module('../core/store').
+:- use_module('../core/schema').
 :- use_module(derived, [unit_term/2, map_unit_term/3, commit_terms/2, store_labels/1,
                         label_states/2, unit_term_key/2]).
 :- use_module(similarity, [similar_label/5, similarity_source/1]).

@@ -100,7 +100,7 @@ Reading takes time linear in the size of the file; foon_limit/2 names
 the limits on line length, label length, states and ingredients per
 object and digits of a number.
 
-The work is shared by the modules of `kb/reader/`, one job each:
+The work is shared by the modules of `kb/core/reader/`, one job each:
 
   - `limits.pl`: the limits and the characters FOON text may not hold;
   - `text.pl`: a line's bytes to text (UTF-8, control characters,

@@ -22,9 +22,9 @@
 :- use_module(library(pairs), [pairs_values/2, group_pairs_by_key/2]).
 :- use_module(library(option), [option/2, option/3]).
 :- use_module(library(error), [must_be/2]).
-:- use_module(schema, [unit/2, node_key/3, unit_inputs/2, unit_outputs/2, unit_object/6]).
-:- use_module(weights, [unit_rate/3, unit_human_rate/3]).
-:- use_module(retrieval/api, [kitchen_item_matches/3, node_text/2]).
+:- use_module('../core/schema', [unit/2, node_key/3, unit_inputs/2, unit_outputs/2, unit_object/6]).
+:- use_module('../core/weights', [unit_rate/3, unit_human_rate/3]).
+:- use_module('../retrieval/api', [kitchen_item_matches/3, node_text/2]).
 
 :- create_prolog_flag(foonlogic_order_max_nodes, 5000, [type(integer), keep(true)]).
 

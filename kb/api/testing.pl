@@ -4,7 +4,7 @@
 :- use_module(library(plunit)).
 :- use_module(library(error), [must_be/2, existence_error/2]).
 :- use_module(library(gensym), [gensym/2]).
-:- use_module(store, [store_create/1, store_drop/1, with_store/2]).
+:- use_module('../core/store', [store_create/1, store_drop/1, with_store/2]).
 
 /** <module> Running the plunit tests of a .plt file
 

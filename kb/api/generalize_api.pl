@@ -2,16 +2,16 @@
 :- use_module(library(apply), [maplist/3]).
 :- use_module(library(pairs), [pairs_values/2]).
 :- use_module(library(lists), [member/2, reverse/2, append/3]).
-:- use_module(store).
-:- use_module(schema).
-:- use_module(derived).
-:- use_module(category).
-:- use_module(similarity).
-:- use_module(expansion).
-:- use_module(degeneralize).
-:- use_module(gen_retrieval).
-:- use_module(retrieval/api, [task_tree_steps/3, task_tree/4]).
-:- use_module(writer, [node_dict/2]).
+:- use_module('../core/store').
+:- use_module('../core/schema').
+:- use_module('../generalize/derived').
+:- use_module('../generalize/category').
+:- use_module('../generalize/similarity').
+:- use_module('../generalize/expansion').
+:- use_module('../generalize/degeneralize').
+:- use_module('../generalize/gen_retrieval').
+:- use_module('../retrieval/api', [task_tree_steps/3, task_tree/4]).
+:- use_module('../core/writer', [node_dict/2]).
 :- use_module(api_args, [arg_atom/2, arg_atoms/2, arg_option/3]).
 
 /** <module> py_api endpoints for categories, similarity and expansion

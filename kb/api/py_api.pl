@@ -7,13 +7,13 @@
 :- use_module(library(http/json), [atom_json_dict/3, json_write_dict/3]).
 :- use_module(library(solution_sequences), [limit/2, offset/2]).
 :- use_module(library(apply), [maplist/3]).
-:- use_module(store).
-:- use_module(schema).
-:- use_module(levels).
-:- use_module(merge).
-:- use_module(writer).
-:- use_module(reader, [foon_reason_message/2]).
-:- use_module(cache, [load_foon_cached/3]).
+:- use_module('../core/store').
+:- use_module('../core/schema').
+:- use_module('../core/levels').
+:- use_module('../core/merge').
+:- use_module('../core/writer').
+:- use_module('../core/reader', [foon_reason_message/2]).
+:- use_module('../core/cache', [load_foon_cached/3]).
 :- use_module(testing, [run_test_file/2]).
 
 /** <module> The one door between Python and the knowledge base

@@ -7,11 +7,11 @@
 :- use_module(library(apply), [maplist/3, maplist/4]).
 :- use_module(library(lists), [member/2]).
 :- use_module(library(error), [must_be/2]).
-:- use_module(schema, [unit/2]).
-:- use_module(writer, [node_dict/2]).
+:- use_module('../core/schema', [unit/2]).
+:- use_module('../core/writer', [node_dict/2]).
 :- use_module(api_args, [arg_item/2]).
-:- use_module(semantics).
-:- use_module(weights, [unit_rate/3]).
+:- use_module('../execution/semantics').
+:- use_module('../core/weights', [unit_rate/3]).
 
 /** <module> py_api endpoints for the execution semantics (semantics.pl)
 

@@ -11,8 +11,8 @@
 :- use_module(library(pairs), [pairs_keys_values/3, pairs_values/2]).
 :- use_module(library(error), [must_be/2, domain_error/2]).
 :- use_module(library(solution_sequences), [distinct/2]).
-:- use_module(schema, [unit/2, unit_node/4, foon_level/1, state_label/2]).
-:- use_module(levels, [level_unit/2]).
+:- use_module('../core/schema', [unit/2, unit_node/4, foon_level/1, state_label/2]).
+:- use_module('../core/levels', [level_unit/2]).
 
 /** <module> The data of network analysis: one-mode projection and frequencies
 

@@ -8,8 +8,8 @@
 :- use_module(library(option), [option/2, option/3, select_option/4]).
 :- use_module(library(error), [must_be/2]).
 :- use_module(library(solution_sequences), [limit/2]).
-:- use_module(store).
-:- use_module(retrieval/api, [task_tree/4, tree_substitutions/5]).
+:- use_module('../core/store').
+:- use_module('../retrieval/api', [task_tree/4, tree_substitutions/5]).
 :- use_module(substitution, [substitution_options/2, kitchen_substitute/5]).
 :- use_module(category, [generalize_node/2]).
 :- use_module(degeneralize, [degeneralize/5]).

@@ -10,9 +10,9 @@
 :- use_module(library(lists), [member/2]).
 :- use_module(library(pairs), [pairs_keys_values/3, group_pairs_by_key/2]).
 :- use_module(library(error), [must_be/2]).
-:- use_module(store).
-:- use_module(schema).
-:- use_module(merge, [commit_parsed/3]).
+:- use_module('../core/store').
+:- use_module('../core/schema').
+:- use_module('../core/merge', [commit_parsed/3]).
 
 /** <module> Building derived FOONs in other stores
 

@@ -2,11 +2,11 @@
 :- use_module(library(apply), [maplist/3]).
 :- use_module(library(lists), [member/2, nth0/3]).
 :- use_module(library(assoc), [list_to_assoc/2, get_assoc/3]).
-:- use_module(writer, [node_dict/2]).
-:- use_module(network).
-:- use_module(taxonomy).
-:- use_module(motion_distance).
-:- use_module(aliases).
+:- use_module('../core/writer', [node_dict/2]).
+:- use_module('../analysis/network').
+:- use_module('../analysis/taxonomy').
+:- use_module('../analysis/motion_distance').
+:- use_module('../analysis/aliases').
 :- use_module(api_args, [arg_atom/2, arg_atoms/2, arg_version/2, arg_option/3]).
 
 /** <module> py_api endpoints for network analysis, the taxonomy and aliases

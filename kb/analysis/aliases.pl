@@ -27,7 +27,7 @@ drawn up to show.  A label can be in several classes (`sprinkle` is in
 `place` and `shake`).
 */
 
-:- include('data/motion_aliases.pl').
+:- include('../data/motion_aliases.pl').
 
 %!  motion_alias(?Alias, ?Motion) is nondet.
 %
