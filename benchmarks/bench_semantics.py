@@ -5,7 +5,7 @@ its starting objects (objects no unit outputs), for every object some
 unit outputs as goal:
 
 1. *stalls*: the optimal tree as the search returns it
-   (``executable=False``) and after the post-pass of ``kb/semantics.pl``
+   (``executable=False``) and after the post-pass of ``kb/execution/semantics.pl``
    (the default), each run in the simulator with every step succeeding;
    how many stall ("cannot start"), how many the post-pass reordered,
    repaired or reported as a conflict;

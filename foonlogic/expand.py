@@ -3,7 +3,7 @@
 :func:`expand` copies a knowledge base into a new one and adds, for each
 unit, the units made by replacing one of its labels with a similar label
 (similarity at least ``threshold``).  A substitute is used only in states
-observed for it in the knowledge base (``kb/expansion.pl``: honey is
+observed for it in the knowledge base (``kb/generalize/expansion.pl``: honey is
 never granulated).  :func:`expansion_table` gives the node counts per
 level for several thresholds, like Tables 6.1 and 6.2.
 

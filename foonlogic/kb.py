@@ -1,6 +1,6 @@
 """The knowledge base: a universal FOON held in SWI-Prolog.
 
-A :class:`KnowledgeBase` owns one Prolog store (see ``kb/store.pl``);
+A :class:`KnowledgeBase` owns one Prolog store (see ``kb/core/store.pl``);
 several can live in one process side by side.  Loading, merging,
 statistics and enumeration all run in Prolog; this class turns the
 answers into the values of :mod:`foonlogic.model`.
@@ -285,7 +285,7 @@ class KnowledgeBase:
                     strict: bool = False) -> str:
         """Load ``paths`` through the compiled cache file ``cache``.
 
-        The cache (``kb/cache.pl``) holds the facts that loading ``paths``
+        The cache (``kb/core/cache.pl``) holds the facts that loading ``paths``
         into an empty KB gives, keyed by the files' paths, sizes,
         modification times and content hashes (SHA-1), the code of the
         reader and the SWI-Prolog version.  It is used only when the KB is empty and the key still

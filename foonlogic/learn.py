@@ -24,7 +24,7 @@ rule), so retried and aborted runs count as they are.
 overrides: an attempt counts for its motion and for every object label
 of its unit (inputs and outputs).  Labels that occur in every observed
 unit of a motion tell nothing apart and get no override.  Retrieval
-takes the *lowest* override among a unit's labels (``kb/weights.pl``),
+takes the *lowest* override among a unit's labels (``kb/core/weights.pl``),
 so a label shared by easy and hard units of one motion gets the mixed
 rate of both; the motion's own line is always written.
 

@@ -179,7 +179,7 @@ class Unit:
 
     @classmethod
     def from_json(cls, d: dict) -> Unit:
-        """Read a unit from the JSON schema of ``kb/writer.pl``."""
+        """Read a unit from the JSON schema of ``kb/core/writer.pl``."""
         uses = []
         for role, key in (("input", "inputs"), ("output", "outputs")):
             for pos, obj in enumerate(d[key], start=1):

@@ -4,7 +4,7 @@
 recordings all decide where and how to write with :func:`output_target`
 and (except recordings, which rerun writes itself) write with
 :func:`open_output`.  The Prolog writers follow the same rule in
-``kb/output.pl``; ``docs/outputs.md`` states it for users:
+``kb/core/output.pl``; ``docs/outputs.md`` states it for users:
 
 - ``-`` is standard output (so are ``/dev/stdout`` and ``/dev/fd/1``,
   written through ``sys.stdout`` too);

@@ -1,6 +1,6 @@
 """FOON → PDDL: a STRIPS domain and problem with action costs.
 
-The actions say what the execution semantics of ``kb/semantics.pl``
+The actions say what the execution semantics of ``kb/execution/semantics.pl``
 says (``docs/semantics.md``; their effects come from
 :func:`foonlogic.semantics.unit_effects`), so a plan of a PDDL planner
 executes in the simulator:

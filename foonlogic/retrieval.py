@@ -128,7 +128,7 @@ def retrieve(kb: KnowledgeBase, goal: KitchenItem | str, kitchen: Iterable[Kitch
     ``"fast-downward"`` or ``"pyperplan"``).
 
     With ``executable`` (the default) the tree found goes through the
-    post-pass of ``kb/semantics.pl`` (``docs/semantics.md``): its steps
+    post-pass of ``kb/execution/semantics.pl`` (``docs/semantics.md``): its steps
     come in an order that executes as the kitchen changes
     (``order == "reordered"`` when that differs from the search's), or,
     with ``repair``, with units added that restore a used-up object

@@ -26,7 +26,7 @@ after ``i`` ends"; the pairs of all rules are joined.
 Durations
 ---------
 Per step and performer (:func:`plan_durations`): the performer
-profile's ``duration`` column (``kb/weights.pl``: its override for an
+profile's ``duration`` column (``kb/core/weights.pl``: its override for an
 object of the unit, else its motion's), else the FOON's own times of the
 unit (end minus start of the motion line), else the profile's default
 duration, else :data:`DEFAULT_DURATION` — the same order as success rates.

@@ -1,6 +1,6 @@
 """The execution semantics: what a functional unit does to the kitchen.
 
-The rules live in one place, ``kb/semantics.pl`` (stated in
+The rules live in one place, ``kb/execution/semantics.pl`` (stated in
 ``docs/semantics.md``); this module is their Python face, used by the
 simulator (:mod:`foonlogic.execution.kitchen`) and the PDDL export
 (:mod:`foonlogic.pddl`).  In short, at the tree's hierarchy level: a
@@ -38,7 +38,7 @@ __all__ = ["Effects", "unit_effects", "step_effects", "semantics_kb"]
 
 @dataclass(frozen=True)
 class Effects:
-    """What one step does (``effects/4`` of ``kb/semantics.pl``).
+    """What one step does (``effects/4`` of ``kb/execution/semantics.pl``).
 
     ``needs`` must be present to start it (one per object), ``keeps``
     stay as they are, ``changes`` pairs each changed input with the

@@ -8,7 +8,7 @@ human with a profile (the same format as every profile,
 steps to performers that together maximise the success probability under
 the limits: with no limits every step goes to its best performer; with a
 human budget of M steps it is the M-human-steps rule of section 7.3 over
-several robots.  The search runs in Prolog (``kb/team.pl``, whose module
+several robots.  The search runs in Prolog (``kb/execution/team.pl``, whose module
 documentation states the problem and why each method is exact).
 
 Team files are TOML or JSON::
@@ -151,7 +151,7 @@ class TeamPlan:
 
     ``tree.steps[i].performer`` is a performer's name; ``rates[i]`` maps
     every name to its rate for that step; ``method`` is how the optimum
-    was found (``best``, ``budget`` or ``enumeration``, see ``kb/team.pl``).
+    was found (``best``, ``budget`` or ``enumeration``, see ``kb/execution/team.pl``).
     """
 
     tree: TaskTree

@@ -19,7 +19,7 @@ per motion (``-`` for none), for schedules (:func:`unit_durations`,
 :mod:`foonlogic.schedule`).
 Profiles are registered in a knowledge base's store under a name, and
 several coexist.  The rules that pick a unit's rate are in
-``kb/weights.pl``.
+``kb/core/weights.pl``.
 
 Examples
 --------
@@ -172,7 +172,7 @@ def unit_durations(kb: KnowledgeBase, units: list[int] | tuple[int, ...],
     The profile's ``duration`` column (a header row ``motion<TAB>rate<TAB>duration``;
     overrides, the motion's, then its default), else the FOON's own times of
     the unit (end minus start); ``profile`` None uses the FOON's times only.
-    None where nothing says.  The rules are in ``kb/weights.pl``.
+    None where nothing says.  The rules are in ``kb/core/weights.pl``.
 
     Raises
     ------

@@ -1,4 +1,4 @@
-"""FOON expansion (foonlogic.expand, kb/expansion.pl)."""
+"""FOON expansion (foonlogic.expand, kb/generalize/expansion.pl)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Categories and FOON compression (foonlogic.generalize, kb/category.pl)."""
+"""Categories and FOON compression (foonlogic.generalize, kb/generalize/category.pl)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Safe output (foonlogic/output.py and kb/output.pl, rules in docs/outputs.md).
+"""Safe output (foonlogic/output.py and kb/core/output.pl, rules in docs/outputs.md).
 
 The same table of targets is written by the Python mechanism
 (``open_output``, used by plots, CSV, caches) and by the Prolog writer

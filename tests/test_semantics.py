@@ -1,4 +1,4 @@
-"""The execution semantics (kb/semantics.pl) through retrieval, the simulator and the CLI.
+"""The execution semantics (kb/execution/semantics.pl) through retrieval, the simulator and the CLI.
 
 Fixtures are the FOONs of tests/fixtures/semantics/: the knife conflict
 (orderable), one needing a restoring unit (washing the knife), one that is

@@ -1,4 +1,4 @@
-"""Similarity sources, overrides and the Prolog cache (foonlogic.similarity, kb/similarity.pl)."""
+"""Similarity sources, overrides and the Prolog cache (foonlogic.similarity, kb/generalize/similarity.pl)."""
 
 from __future__ import annotations
 

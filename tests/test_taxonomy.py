@@ -59,7 +59,7 @@ def test_every_code_decodes_and_reencodes_to_itself(table):
 
 
 def test_decode_names_the_fields_in_code_order(table):
-    # one implementation (kb/taxonomy.pl): Python shows Prolog's answer in code order
+    # one implementation (kb/analysis/taxonomy.pl): Python shows Prolog's answer in code order
     for code in table.codes():
         assert list(decode(code)) == ["version"] + [f.name for f in table.layout.fields]
 

@@ -1,4 +1,4 @@
-"""Teams of performers (``foonlogic.team``, ``kb/team.pl``, ``--team`` / repeated ``--robot``).
+"""Teams of performers (``foonlogic.team``, ``kb/execution/team.pl``, ``--team`` / repeated ``--robot``).
 
 The team optimum is checked against an independent enumeration: every
 task tree of a small random FOON by brute force over subsets of its

@@ -5,7 +5,7 @@
 - :mod:`.frequency`: motion, object and state frequencies;
 - :mod:`.plots`: the PNG figures (top objects, top motions).
 
-The graph data come from the Prolog KB (``kb/network.pl``); the numbers
+The graph data come from the Prolog KB (``kb/analysis/network.pl``); the numbers
 are computed here with numpy.
 """
 

@@ -1,7 +1,7 @@
 """How often motions, objects and states occur (section 3.3, Fig. 3.4).
 
 Counts are over the functional units that are distinct at a hierarchy
-level (``kb/network.pl``), so a level-1 count of motions counts level-1
+level (``kb/analysis/network.pl``), so a level-1 count of motions counts level-1
 motion nodes (Table 3.1's column):
 
 - **motions**: units per motion label; the share is of all motion nodes.

@@ -10,7 +10,7 @@ many units give it, and an object never points at itself (at level 1 the
 bowl that goes in and comes out of most units would otherwise get a
 self-loop from each).
 
-The graph comes from Prolog (``projection/3`` of ``kb/network.pl``),
+The graph comes from Prolog (``projection/3`` of ``kb/analysis/network.pl``),
 nodes in Prolog's standard order.
 
 Examples

@@ -7,7 +7,7 @@ FOON paths and the compiled cache
 last two alone (for commands whose FOON paths are positional).  The
 cache is off unless ``--cache DIR`` is given or the environment variable
 ``FOONLOGIC_CACHE_DIR`` names a folder; ``--no-cache`` turns it off
-again.  With a cache folder, loading goes through ``kb/cache.pl``: one
+again.  With a cache folder, loading goes through ``kb/core/cache.pl``: one
 cache file per list of FOON paths, named by a hash of their absolute
 paths, used when it is still valid (same files, sizes, times and
 content) and rewritten otherwise.  The choice is ``args.cache_dir``,

@@ -4,7 +4,7 @@ Two bridges implement one :class:`~foonlogic.engine.base.Engine`:
 janus-swi (the default) and pyswip (the fallback).  Choose one with the
 environment variable ``FOONLOGIC_ENGINE`` (``janus`` or ``pyswip``);
 without it, janus is used when it loads and pyswip otherwise.  Both call
-the same two Prolog predicates of ``kb/py_api.pl`` with JSON text as
+the same two Prolog predicates of ``kb/api/py_api.pl`` with JSON text as
 bound arguments, so they behave exactly alike.
 """
 

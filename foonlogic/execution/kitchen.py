@@ -1,6 +1,6 @@
 """The kitchen while a plan runs: which objects are present, how many, in which states.
 
-The rules are the execution semantics of ``kb/semantics.pl`` (see
+The rules are the execution semantics of ``kb/execution/semantics.pl`` (see
 ``docs/semantics.md`` and :mod:`foonlogic.semantics`), asked through
 its endpoints, so the simulator, retrieval's post-pass and the PDDL
 export agree.  A step may start only when every input is present
@@ -116,7 +116,7 @@ class Kitchen:
 
         ``added`` are the outputs that were not present before, ``removed``
         the inputs that changed into an output and of which none is left.
-        The step's effects are those of ``kb/semantics.pl`` (endpoint
+        The step's effects are those of ``kb/execution/semantics.pl`` (endpoint
         ``state_step``), asked about the objects of the step's kinds
         (no others can change).
 

@@ -1,7 +1,7 @@
 """What the explorer reads from a knowledge base, indexed once per hierarchy level.
 
 :class:`FoonIndex` asks the :class:`~foonlogic.kb.KnowledgeBase` for its
-units at levels 1, 2 and 3 (the JSON schema of ``kb/writer.pl``, as the
+units at levels 1, 2 and 3 (the JSON schema of ``kb/core/writer.pl``, as the
 JSON export writes them) and keeps, per level, every distinct object
 with the units that make it and the units that use it.  Searches and
 neighbourhoods are then answered from memory, without a Prolog query.
@@ -38,7 +38,7 @@ def foon_lines(node: Node) -> list[str]:
     """The object as FOON text writes it: its ``O`` line and ``S`` lines.
 
     Ingredients go on the ``contains`` state if there is one, else on the
-    first state, as ``kb/writer.pl`` writes them.
+    first state, as ``kb/core/writer.pl`` writes them.
     """
     lines = [f"O\t{node.label}"]
     carrier = None

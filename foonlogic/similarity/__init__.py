@@ -14,7 +14,7 @@ Whatever the source, a label is 1 with itself, an override for the pair
 wins, and a label the source does not know scores 0 (:func:`similarity`).
 Expansion and query-time substitution run in Prolog; :func:`cache_pairs`
 computes the scores they need once and stores them as facts
-(``kb/similarity.pl``), so Prolog never calls Python in its inner loop.
+(``kb/generalize/similarity.pl``), so Prolog never calls Python in its inner loop.
 Computed scores are also kept on disk (:mod:`foonlogic.similarity.cache`,
 ``~/.cache/foonlogic/similarity/`` by default), so the next process reads
 them instead of scoring again; ``get_source(name, cache=False)`` turns
@@ -231,7 +231,7 @@ def similarity(a: str, b: str, source: SimilaritySource) -> float:
     """The score of ``a`` and ``b``: 1 for equal labels, an override wins,
     else the source's score, and 0 for what the source does not know.
 
-    Symmetric.  This is the rule ``kb/similarity.pl`` applies to the
+    Symmetric.  This is the rule ``kb/generalize/similarity.pl`` applies to the
     cached scores.
     """
     if a == b:
@@ -321,7 +321,7 @@ def cache_pairs(kb, source: SimilaritySource, labels: Iterable[str],
 
     Scores every pair of ``labels`` (or every ``labels`` × ``others``
     pair) not cached before in this Prolog process, and sends the scores
-    above 0 to ``kb/similarity.pl`` under ``source.name`` (``batch``
+    above 0 to ``kb/generalize/similarity.pl`` under ``source.name`` (``batch``
     scores per call: calls of about 2000 measured faster on both bridges
     than one call of all 33 000 scores of the sample corpus); also
     installs the source's overrides.  The scores come from the source's

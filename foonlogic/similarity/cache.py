@@ -22,7 +22,7 @@ whose fingerprint differs is stale: it is ignored with a warning and
 replaced on the next save.  An unreadable or malformed file is ignored
 the same way.  The user's overrides are *not* in the file: they are
 applied on top of the source's scores when a score is looked up (in
-``kb/similarity.pl`` and :func:`~foonlogic.similarity.similarity`), so
+``kb/generalize/similarity.pl`` and :func:`~foonlogic.similarity.similarity`), so
 editing the overrides file takes effect at once and costs no re-scoring.
 
 Files are written atomically through :func:`foonlogic.output.open_output`

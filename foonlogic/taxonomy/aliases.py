@@ -1,8 +1,8 @@
 """Motion aliases (Table 3.2) and FOON motion labels seen through the taxonomy.
 
-Both come from Prolog: the alias classes from ``kb/aliases.pl``, the
+Both come from Prolog: the alias classes from ``kb/analysis/aliases.pl``, the
 link from a FOON motion label to taxonomy motions from
-``motion_taxon/3`` of ``kb/taxonomy.pl``.
+``motion_taxon/3`` of ``kb/analysis/taxonomy.pl``.
 
 Examples
 --------

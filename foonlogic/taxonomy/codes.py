@@ -3,7 +3,7 @@
 The motion taxonomy (chapter 4 of the dissertation) writes a manipulation
 as a binary *motion code*: version 1 codes (Table 4.1) have 8 bits,
 version 2 codes (Table 4.2) 18.  The tables, the bit layout and the
-meaning of every field's bits live in Prolog (``kb/taxonomy.pl`` and
+meaning of every field's bits live in Prolog (``kb/analysis/taxonomy.pl`` and
 ``kb/data/motion_codes.pl``), and so does the logic: decoding, encoding
 and distances are Prolog's (``decode_motion_code/2``,
 ``encode_motion_code/4``, ``motion_distance/4``), which the functions
@@ -75,7 +75,7 @@ def call_taxonomy(name: str, args: dict | None = None, engine: Engine | None = N
     """Call the taxonomy endpoint ``name``; Prolog's complaints become ``ValueError``.
 
     The taxonomy's predicates say in their error's context what was wrong
-    with a code or an attribute (``kb/taxonomy.pl``); that text is the
+    with a code or an attribute (``kb/analysis/taxonomy.pl``); that text is the
     ``ValueError``'s message.
     """
     try:
@@ -267,7 +267,7 @@ def _taxonomy(version: int, engine: Engine) -> Taxonomy:
 
 
 def load_layout(version: int | str = 2, engine: Engine | None = None) -> Layout:
-    """The bit layout of ``version`` codes, from ``kb/taxonomy.pl`` (cached).
+    """The bit layout of ``version`` codes, from ``kb/analysis/taxonomy.pl`` (cached).
 
     Raises
     ------

@@ -3,7 +3,7 @@
 Two metrics of section 4.4.3.1 of the dissertation: the Hamming distance
 (how many bits differ) and a weighted distance that charges each
 differing bit by what it means.  The weights come from
-``kb/taxonomy.pl`` (``motion_weight/4``), with α = 5 and β = 2:
+``kb/analysis/taxonomy.pl`` (``motion_weight/4``), with α = 5 and β = 2:
 
 ================  ==============  =======  =======  ==========  ========
 attribute class   v2 bits         v1 bits  contact  trajectory  combined
