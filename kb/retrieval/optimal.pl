@@ -9,12 +9,13 @@
 :- use_module(library(lists), [member/2]).
 :- use_module(library(assoc), [empty_assoc/1, put_assoc/4, get_assoc/3, list_to_assoc/2,
                                assoc_to_keys/2, assoc_to_values/2]).
-:- use_module(bounds, [best_product_/3]).
 :- use_module(library(pairs), [pairs_values/2]).
 :- use_module(query, [p_graph/2, g_prod/2, g_info/2, g_derivable/2, p_avail/2, p_lim/2,
-                      p_m/2, p_goal_keys/2, p_solvable/1, goal_available_/1, p_set_m/3]).
-:- use_module(limits, [depth_ok_/2]).
+                      p_m/2, p_goal_keys/2, p_solvable/1, goal_available_/1, set_m_of_p/3]).
+:- use_module(limits, [depth_ok_/2, lim_max_depth/2]).
 :- use_module(search, [gen_/9, add_edge_/4]).
+:- use_module(bounds, [make_best/2, best_prob/2, best_tree/2, best_check/2,
+                       nb_set_prob_of_best/2, nb_set_tree_of_best/2, best_product_/3]).
 :- use_module(trees, [order_/2, prob_/5, minimal_/2, minimise_/3, fires_/4, made_/4,
                       firing_order_/4, first_key_/4]).
 
@@ -116,14 +117,14 @@ optimal_(P, Seed, Tree) :-
     optimal_(P, Seed, none, Tree).
 
 % optimal_(+P, +Seed, +Check, -Tree): Seed, a task tree or none, is the
-% tree to beat; with none, the tree read off Knuth's pass is.  Check is
-% sem(G) for option semantics(G) (none: every tree counts): G gives a
-% tree's value under the execution semantics, call(G, value(Units, M, P,
-% Value)), failing for a tree that does not execute, and call(G,
-% dead(Chosen)) says no tree holding the chosen units executes
-% (executable.pl, search_check/2).  The best tree that executes is
-% returned (Lemma 4), or, when none does, the best tree, whose conflict
-% the caller reports.
+% tree to beat; with none, a valid set read off Knuth's pass is
+% (dp_seed_/2: found fast, often good).  Check is sem(G) for option
+% semantics(G) (none: every tree counts): G gives a tree's value under
+% the execution semantics, call(G, value(Units, M, P, Value)), failing
+% for a tree that does not execute, and call(G, dead(Chosen)) says no
+% tree holding the chosen units executes (executable.pl,
+% search_check/2).  The best tree that executes is returned (Lemma 4),
+% or, when none does, the best tree, whose conflict the caller reports.
 optimal_(P, Seed, Check, Tree) :-
     (   optimal_run_(P, Seed, Check, Tree0)
     ->  Tree = Tree0
@@ -140,7 +141,7 @@ optimal_run_(P, Seed0, Check, Tree) :-
         empty_assoc(E),
         (   Seed0 == none, dp_seed_(P, seed(Us0))
         ->  p_lim(P, Lim0),
-            (   p_m(P, 0), arg(3, Lim0, inf), Check == none
+            (   p_m(P, 0), lim_max_depth(Lim0, inf), Check == none
             ->  Seed = seed(Us0, false)  % made minimal only if it is the answer
             ;   minimise_(P, Us0, Us1),
                 length(Us1, GN),
@@ -156,7 +157,7 @@ optimal_run_(P, Seed0, Check, Tree) :-
             fail
         ;   true
         ),
-        arg(2, Best, Tree0),
+        best_tree(Best, Tree0),
         Tree0 \== none,
         seed_tree_(P, Tree0, Tree)
     ).
@@ -265,26 +266,28 @@ dp_units_([K|Ks], Prod, Info, A, Seen, C0, C) :-
         )
     ).
 
-% seed_best_(+P, +Check, +Seed, -Best): best(Value, Tree, Check), the tree
-% to beat; under a Check its value under the semantics (best(-1.0, none,
-% Check) if it does not execute)
-seed_best_(P, none, Seed, best(Prob, Tree, none)) :- !,
-    seed_best_(P, Seed, best(Prob, Tree)).
+% seed_best_(+P, +Check, +Seed, -Best): the best record (bounds.pl) the
+% search starts from: the seed's probability and the seed, or -1.0 if the
+% seed is no tree for M human steps; under a Check the seed's value under
+% the semantics (-1.0 and no tree if it does not execute)
+seed_best_(P, none, Seed, Best) :- !,
+    seed_prob_(P, Seed, Prob, Tree),
+    make_best([prob(Prob), tree(Tree)], Best).
 seed_best_(P, Check, Seed, Best) :-
-    seed_best_(P, Seed, best(Prob0, T0)),
+    seed_prob_(P, Seed, Prob0, T0),
     (   T0 \== none,
         seed_tree_(P, T0, T),
         T = tree(Order, _, _),
         p_m(P, M),
         Check = sem(G),
         call(G, value(Order, M, Prob0, Value))
-    ->  Best = best(Value, T, Check)
-    ;   Best = best(-1.0, none, Check)
+    ->  make_best([prob(Value), tree(T), check(Check)], Best)
+    ;   make_best([check(Check)], Best)
     ).
 
-seed_best_(P, seed(Units, Minimal), best(Prob, seed(Units, Minimal))) :- !,
-    seed_best_(P, tree(Units, _, _), best(Prob, _)).
-seed_best_(P, tree(Units, _, _), best(Prob, tree(Units, Prob, Human))) :-
+seed_prob_(P, seed(Units, Minimal), Prob, seed(Units, Minimal)) :- !,
+    seed_prob_(P, tree(Units, _, _), Prob, _).
+seed_prob_(P, tree(Units, _, _), Prob, tree(Units, Prob, Human)) :-
     Units \== [],
     p_graph(P, G),
     g_info(G, Info),
@@ -295,7 +298,7 @@ seed_best_(P, tree(Units, _, _), best(Prob, tree(Units, Prob, Human))) :-
     p_m(P, M),
     prob_(C, Units, M, Prob, Human),
     !.
-seed_best_(_, _, best(-1.0, none)).
+seed_prob_(_, _, -1.0, none).
 
 % under a Check a tree counts with its value under the semantics (Lemma
 % 4); a repaired tree's value may exceed its P_M (the M-step rule over
@@ -305,8 +308,8 @@ improving_leaf_(P, C, S, Best) :-
     order_(S, Order),
     p_m(P, M),
     prob_(C, Order, M, Prob, Human),
-    arg(1, Best, B0),
-    arg(3, Best, Check),
+    best_prob(Best, B0),
+    best_check(Best, Check),
     (   Prob > B0
     ->  true
     ;   Check \== none, M > 0,
@@ -322,8 +325,8 @@ improving_leaf_(P, C, S, Best) :-
         call(G, value(Order, M, Prob, Value)),
         Value > B0
     ),
-    nb_setarg(1, Best, Value),
-    nb_setarg(2, Best, tree(Order, Prob, Human)).
+    nb_set_prob_of_best(Value, Best),
+    nb_set_tree_of_best(tree(Order, Prob, Human), Best).
 
 % table_(+P0, +M, +MaxUnits, -Table): the rows M..MaxUnits of a success
 % table (success_table/4), [M-Tree, ...], the optimal tree with each
@@ -340,7 +343,7 @@ table_(P0, Check, M, MaxUnits, Table) :-
 % task tree, usually near the best, so the bound cuts at once
 table_(P0, Check, M, MaxUnits, Seed, Table) :-
     (   M =< MaxUnits,
-        p_set_m(P0, M, P),
+        set_m_of_p(M, P0, P),
         optimal_(P, Seed, Check, Tree)
     ->  Table = [M-Tree|Rest],
         M1 is M + 1,

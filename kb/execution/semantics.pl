@@ -21,8 +21,8 @@
                                assoc_to_values/2, list_to_assoc/2, assoc_to_list/2]).
 :- use_module(library(pairs), [group_pairs_by_key/2]).
 :- use_module(library(error), [must_be/2]).
-:- use_module(schema, [node_key/3, unit_inputs/2, unit_outputs/2]).
-:- use_module(retrieval/matching, [kitchen_item_matches/3, node_text/2]).
+:- use_module('../core/schema', [node_key/3, unit_inputs/2, unit_outputs/2]).
+:- use_module('../retrieval/matching', [kitchen_item_matches/3, node_text/2]).
 
 :- create_prolog_flag(foonlogic_order_max_nodes, 5000, [type(integer), keep(true)]).
 

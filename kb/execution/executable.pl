@@ -13,8 +13,8 @@
 :- use_module(library(pairs), [pairs_values/2]).
 :- use_module(library(option), [option/2, option/3]).
 :- use_module(library(error), [must_be/2]).
-:- use_module(schema, [node_key/3, unit_inputs/2, unit_object/6]).
-:- use_module(weights, [unit_rate/3, unit_human_rate/3]).
+:- use_module('../core/schema', [node_key/3, unit_inputs/2, unit_object/6]).
+:- use_module('../core/weights', [unit_rate/3, unit_human_rate/3]).
 :- use_module(semantics, [unit_effects/3, kitchen_state/4, state_add_items/5,
                           executable_order/6, order_budget/1, order_conflict/5]).
 
