@@ -3,7 +3,7 @@
 On small random FOONs whose objects change state (``a [s0]`` -> ``a [s1]``),
 every task tree is found by the exhaustive enumeration of test_retrieval.py
 and checked by a small simulator written here from the rules of
-docs/semantics.md, independently of kb/semantics.pl: an order of a tree
+docs/semantics.md, independently of kb/execution/: an order of a tree
 executes when each step's inputs are present when it starts, an input that
 reappears among the outputs is kept, one whose label reappears in other
 states is used up (one object of it; none of an unlimited one), every other
@@ -235,7 +235,7 @@ def check_states(state_kb, problem, with_human, repair):
             assert tree.found, tree
             assert sem.run(tree.units)
             assert tree.success_probability == pytest.approx(max(values), rel=1e-9, abs=1e-15)
-            if not repair:                          # independent of kb/semantics.pl entirely
+            if not repair:                          # independent of kb/execution/ entirely
                 best = max(p for t in executable & qualifying
                            if (p := ex.prob(t, m)) is not None)
                 assert tree.success_probability == pytest.approx(best, rel=1e-9, abs=1e-15)
