@@ -19,7 +19,7 @@ from foonlogic.cli import main
 from foonlogic.execution import Kitchen, SimulatedRobot, execute, plan_kitchen
 from foonlogic.model import Node, Step
 from foonlogic.objects_io import Unlimited, object_from_json, parse_objects
-from foonlogic.retrieval import describe_missing, plan_text, retrieve, task_trees
+from foonlogic.retrieval import describe_missing, plan_text, retrieve, success_table, task_trees
 from foonlogic.semantics import step_effects, unit_effects
 from foonlogic.weights import load_profile
 
@@ -157,6 +157,10 @@ def test_optimal_takes_the_best_tree_that_executes(fix_kb, tmp_path, wash, motio
     only = list(task_trees(kb, SALAD, SALAD_KITCHEN, robot=name, repair=False))
     assert [sorted(s.motion for s in t.steps) for t in only] == [["cut", "mix", "tear"]]
     assert len(list(task_trees(kb, SALAD, SALAD_KITCHEN, robot=name, executable=False))) == 2
+    # every row of the success table is the best tree that executes for its human steps
+    table = success_table(kb, SALAD, SALAD_KITCHEN, robot=name, max_human_steps=1)
+    assert table[0].success_probability == pytest.approx(tree.success_probability)
+    assert all(t.found and runs_through(t, SALAD_KITCHEN) for t in table)
 
 
 def test_all_reports_the_conflict_when_no_tree_executes(fix_kb, tmp_path, capsys):
