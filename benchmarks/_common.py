@@ -12,8 +12,15 @@ import shutil
 import subprocess
 from pathlib import Path
 
-__all__ = ["ROOT", "swipl", "swipl_version", "cpu_model", "mem_total", "load_average",
-           "add_random_search_args"]
+__all__ = [
+    "ROOT",
+    "swipl",
+    "swipl_version",
+    "cpu_model",
+    "mem_total",
+    "load_average",
+    "add_random_search_args",
+]
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -59,16 +66,27 @@ def load_average() -> tuple[float, float, float]:
     return nan, nan, nan
 
 
-def add_random_search_args(ap: argparse.ArgumentParser, corpus_help: str,
-                           seed_help: str = "random seed (default: %(default)s)") -> None:
+def add_random_search_args(
+    ap: argparse.ArgumentParser,
+    corpus_help: str,
+    seed_help: str = "random seed (default: %(default)s)",
+) -> None:
     """Add --corpus, --trials, --goals, --kitchen-fraction and --seed to ``ap``."""
-    ap.add_argument("--corpus", default=str(ROOT.parent / "shared" / "foon-sample"),
-                    help=f"{corpus_help} (default: %(default)s)")
-    ap.add_argument("--trials", type=int, default=10,
-                    help="random-search trials (default: %(default)s)")
-    ap.add_argument("--goals", type=int, default=50,
-                    help="random goals per trial (default: %(default)s)")
-    ap.add_argument("--kitchen-fraction", type=float, default=0.5,
-                    help="share of the starting objects in each trial's kitchen "
-                         "(default: %(default)s)")
+    ap.add_argument(
+        "--corpus",
+        default=str(ROOT.parent / "shared" / "foon-sample"),
+        help=f"{corpus_help} (default: %(default)s)",
+    )
+    ap.add_argument(
+        "--trials", type=int, default=10, help="random-search trials (default: %(default)s)"
+    )
+    ap.add_argument(
+        "--goals", type=int, default=50, help="random goals per trial (default: %(default)s)"
+    )
+    ap.add_argument(
+        "--kitchen-fraction",
+        type=float,
+        default=0.5,
+        help="share of the starting objects in each trial's kitchen (default: %(default)s)",
+    )
     ap.add_argument("--seed", type=int, default=0, help=seed_help)

@@ -29,8 +29,13 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from foonlogic.analysis import (centrality, eigenvector_centrality, katz_centrality,  # noqa: E402
-                                projection, spectral_radius)
+from foonlogic.analysis import (  # noqa: E402
+    centrality,
+    eigenvector_centrality,
+    katz_centrality,
+    projection,
+    spectral_radius,
+)
 from foonlogic.kb import KnowledgeBase  # noqa: E402
 
 
@@ -45,8 +50,12 @@ def best(fn, repeat: int) -> tuple[float, object]:
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--foon", nargs="+", default=[str(ROOT.parent / "shared" / "foon-sample")],
-                   help="FOON files or folders (default: ../shared/foon-sample)")
+    p.add_argument(
+        "--foon",
+        nargs="+",
+        default=[str(ROOT.parent / "shared" / "foon-sample")],
+        help="FOON files or folders (default: ../shared/foon-sample)",
+    )
     p.add_argument("--repeat", type=int, default=3, help="runs per measurement (best is kept)")
     args = p.parse_args(argv)
     kb = KnowledgeBase()
@@ -54,8 +63,10 @@ def main(argv: list[str] | None = None) -> int:
     for path in args.foon:
         kb.load(path)
     load = time.perf_counter() - t
-    print(f"# {platform.node()} {platform.processor() or platform.machine()}, "
-          f"{os.cpu_count()} cores, Python {platform.python_version()}, engine {kb.engine.name}")
+    print(
+        f"# {platform.node()} {platform.processor() or platform.machine()}, "
+        f"{os.cpu_count()} cores, Python {platform.python_version()}, engine {kb.engine.name}"
+    )
     print(f"# {len(kb)} units loaded in {load:.2f} s from {', '.join(args.foon)}")
     print("| level | objects | edges | kappa1 | projection | kappa1 | katz | eigen | total |")
     print("|---|---|---|---|---|---|---|---|---|")
@@ -65,9 +76,11 @@ def main(argv: list[str] | None = None) -> int:
         t_katz, _ = best(partial(katz_centrality, g, kappa1=k), args.repeat)
         t_eig, _ = best(partial(eigenvector_centrality, g), args.repeat)
         t_all, _ = best(partial(centrality, kb, level), args.repeat)
-        print(f"| {level} | {len(g.nodes)} | {len(g.edges)} | {k:.3f} | {1000 * t_proj:.0f} ms "
-              f"| {1000 * t_k:.0f} ms | {1000 * t_katz:.0f} ms | {1000 * t_eig:.0f} ms "
-              f"| {1000 * t_all:.0f} ms |")
+        print(
+            f"| {level} | {len(g.nodes)} | {len(g.edges)} | {k:.3f} | {1000 * t_proj:.0f} ms "
+            f"| {1000 * t_k:.0f} ms | {1000 * t_katz:.0f} ms | {1000 * t_eig:.0f} ms "
+            f"| {1000 * t_all:.0f} ms |"
+        )
     kb.close()
     return 0
 

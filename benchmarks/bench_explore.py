@@ -39,8 +39,12 @@ from _common import cpu_model, load_average, mem_total  # noqa: E402
 from explore_support import chromium, running_explorer  # noqa: E402
 
 EX = ROOT / "kb" / "examples"
-TEA = {"goal": json.loads((EX / "weighted" / "tea_goal.json").read_text()),
-       "kitchen_name": "tea_kitchen", "robot": "nao", "human_steps": "auto"}
+TEA = {
+    "goal": json.loads((EX / "weighted" / "tea_goal.json").read_text()),
+    "kitchen_name": "tea_kitchen",
+    "robot": "nao",
+    "human_steps": "auto",
+}
 
 
 def _times(fn, n: int) -> list[float]:
@@ -55,8 +59,11 @@ def _times(fn, n: int) -> list[float]:
 def _row(name: str, ms: list[float], target: float | None) -> str:
     med = statistics.median(ms)
     p90 = sorted(ms)[int(0.9 * (len(ms) - 1))]
-    verdict = "" if target is None else (f"< {target:g} ms met" if med < target
-                                         else f"< {target:g} ms **missed**")
+    verdict = (
+        ""
+        if target is None
+        else (f"< {target:g} ms met" if med < target else f"< {target:g} ms **missed**")
+    )
     return f"| {name} | {len(ms)} | {med:.1f} | {p90:.1f} | {max(ms):.1f} | {verdict} |"
 
 
@@ -71,8 +78,9 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sample", type=Path, default=ROOT.parent / "shared" / "foon-sample")
     ap.add_argument("--pages", type=int, default=10, help="page loads (default: 10)")
-    ap.add_argument("--requests", type=int, default=200,
-                    help="requests per API measurement (default: 200)")
+    ap.add_argument(
+        "--requests", type=int, default=200, help="requests per API measurement (default: 200)"
+    )
     ap.add_argument("--seed", type=int, default=1)
     args = ap.parse_args()
     rng = random.Random(args.seed)
@@ -84,7 +92,7 @@ def main() -> int:
         units = summary["stats"]["3"]["units"]
         with chromium() as ctx:
             loads, events = [], []
-            for i in range(args.pages + 1):            # the first load warms the caches: dropped
+            for i in range(args.pages + 1):  # the first load warms the caches: dropped
                 page = ctx.new_page()
                 t = time.perf_counter()
                 page.goto(server.url)
@@ -105,27 +113,52 @@ def main() -> int:
             def hood(queries=queries, level=level):
                 o = next(queries)
                 obj = {k: o[k] for k in ("label", "states", "ingredients")}
-                _ok(server.get(f"/api/neighbourhood?object={quote(json.dumps(obj))}"
-                               f"&level={level}"))
-            rows.append(_row(f"GET /api/neighbourhood, level {level} "
-                             f"({objs['total']} objects, random)", _times(hood, args.requests),
-                             100))
-        words = [o["label"].split()[0] for o in json.loads(_ok(server.get(
-            "/api/objects?q=&level=1&limit=1000")))["objects"]]
+                _ok(server.get(f"/api/neighbourhood?object={quote(json.dumps(obj))}&level={level}"))
+
+            rows.append(
+                _row(
+                    f"GET /api/neighbourhood, level {level} ({objs['total']} objects, random)",
+                    _times(hood, args.requests),
+                    100,
+                )
+            )
+        words = [
+            o["label"].split()[0]
+            for o in json.loads(_ok(server.get("/api/objects?q=&level=1&limit=1000")))["objects"]
+        ]
         terms = iter([rng.choice(words) for _ in range(args.requests)])
-        rows.append(_row("GET /api/objects?q=WORD (search, level 3)", _times(
-            lambda: _ok(server.get(f"/api/objects?q={quote(next(terms))}&level=3")),
-            args.requests), 100))
+        rows.append(
+            _row(
+                "GET /api/objects?q=WORD (search, level 3)",
+                _times(
+                    lambda: _ok(server.get(f"/api/objects?q={quote(next(terms))}&level=3")),
+                    args.requests,
+                ),
+                100,
+            )
+        )
         n = max(10, args.requests // 4)
-        rows.append(_row("POST /api/retrieve, tea (optimal, nao, M auto, with table)", _times(
-            lambda: _ok(server.post("/api/retrieve", TEA)), n), 100))
+        rows.append(
+            _row(
+                "POST /api/retrieve, tea (optimal, nao, M auto, with table)",
+                _times(lambda: _ok(server.post("/api/retrieve", TEA)), n),
+                100,
+            )
+        )
         no_table = {**TEA, "human_steps": 0, "table": False}
-        rows.append(_row("POST /api/retrieve, tea (optimal, nao, M 0, no table)", _times(
-            lambda: _ok(server.post("/api/retrieve", no_table)), n), 100))
+        rows.append(
+            _row(
+                "POST /api/retrieve, tea (optimal, nao, M 0, no table)",
+                _times(lambda: _ok(server.post("/api/retrieve", no_table)), n),
+                100,
+            )
+        )
     load = load_average()
-    print(f"{time.strftime('%Y-%m-%d')}, {cpu_model()}, {mem_total()}, Python "
-          f"{platform.python_version()}, load average {load[0]:.1f}; "
-          f"{len(summary['sources'])} files, {units} units; server ready after {ready:.1f} s")
+    print(
+        f"{time.strftime('%Y-%m-%d')}, {cpu_model()}, {mem_total()}, Python "
+        f"{platform.python_version()}, load average {load[0]:.1f}; "
+        f"{len(summary['sources'])} files, {units} units; server ready after {ready:.1f} s"
+    )
     print()
     print("| measurement | n | median (ms) | p90 (ms) | max (ms) | target |")
     print("|---|---|---|---|---|---|")

@@ -57,30 +57,61 @@ def _ensure_data() -> dict:
     py = sys.executable
     syn = DATA / "synthetic_2400_label.txt"
     if not syn.exists():
-        subprocess.run([py, str(ROOT / "benchmarks" / "gen_synthetic.py"), "--units", "2400",
-                        "--seed", "1", "--dialect", "label", "--pantry", "1000",
-                        "--vocabulary", str(SAMPLE), "-o", str(syn)], check=True)
-    sets = {"synthetic": (syn, DATA / "kitchen_2400.json", DATA / "goals_2400.json", 350),
-            "sample": (SAMPLE, DATA / "kitchen_sample.json", DATA / "goals_sample.json", 300)}
+        subprocess.run(
+            [
+                py,
+                str(ROOT / "benchmarks" / "gen_synthetic.py"),
+                "--units",
+                "2400",
+                "--seed",
+                "1",
+                "--dialect",
+                "label",
+                "--pantry",
+                "1000",
+                "--vocabulary",
+                str(SAMPLE),
+                "-o",
+                str(syn),
+            ],
+            check=True,
+        )
+    sets = {
+        "synthetic": (syn, DATA / "kitchen_2400.json", DATA / "goals_2400.json", 350),
+        "sample": (SAMPLE, DATA / "kitchen_sample.json", DATA / "goals_sample.json", 300),
+    }
     for foon, kitchen, goals, foreign in sets.values():
         if not kitchen.exists() or not goals.exists():
-            subprocess.run([py, str(ROOT / "benchmarks" / "gen_kitchen.py"), str(foon),
-                            "--foreign", str(foreign), "-o", str(kitchen), "--goals", str(goals)],
-                           check=True)
+            subprocess.run(
+                [
+                    py,
+                    str(ROOT / "benchmarks" / "gen_kitchen.py"),
+                    str(foon),
+                    "--foreign",
+                    str(foreign),
+                    "-o",
+                    str(kitchen),
+                    "--goals",
+                    str(goals),
+                ],
+                check=True,
+            )
     return sets
 
 
 # -- the measures, run in a child process (fresh Prolog) -----------------------------
 
+
 def child(args) -> dict:
     sys.path.insert(0, args.src)
+    import random
+
     from foonlogic.kb import KnowledgeBase
     from foonlogic.objects_io import read_objects
     from foonlogic.retrieval import retrieve
-    import random
 
     out: dict = {}
-    clock = lambda: (time.perf_counter(), time.process_time())      # noqa: E731
+    clock = lambda: (time.perf_counter(), time.process_time())  # noqa: E731
 
     def since(t):
         w, c = clock()
@@ -95,12 +126,13 @@ def child(args) -> dict:
     rng = random.Random(1)
     first = goals[rng.randrange(len(goals))]
     prepared = hasattr(kb, "kitchen")
+
     def first_query(kitchen) -> tuple:
         t = clock()
         try:
             retrieve(kb, first, kitchen, explain=False, timeout=args.timeout)
             return since(t)
-        except Exception as exc:                    # reported, with its time
+        except Exception as exc:  # reported, with its time
             w, c = since(t)
             out["first_error"] = type(exc).__name__
             return w, c
@@ -132,7 +164,7 @@ def child(args) -> dict:
         try:
             tree = retrieve(kb, g, kitchen, timeout=args.timeout)
             cut += bool(getattr(tree, "note", ""))
-        except Exception:                          # the old code's QueryLimitError
+        except Exception:  # the old code's QueryLimitError
             errors += 1
         expl.append(since(t))
     out["explain"], out["cut_off"], out["explain_errors"] = expl, cut, errors
@@ -143,6 +175,7 @@ def child(args) -> dict:
 def bfs_times(kb, items, goals) -> list:
     """The course tools' BFS over the same FOON, per goal (ms), dicts built first."""
     from foonlogic.objects_io import CourseObject
+
     units = kb.units(3)
     producers: dict = {}
     for u in units:
@@ -159,8 +192,10 @@ def bfs_times(kb, items, goals) -> list:
                 plain = tuple(sorted(s.label for s in n.states if s.relative is None))
                 rel = {s.relative for s in n.states if s.relative is not None}
                 cont_ok = (it.container is None and not rel) or it.container in rel
-                states_ok = plain == it.states or (n.ingredients and any(
-                    tuple(x for x in plain if x != y) == it.states for y in plain))
+                states_ok = plain == it.states or (
+                    n.ingredients
+                    and any(tuple(x for x in plain if x != y) == it.states for y in plain)
+                )
                 if cont_ok and states_ok and tuple(sorted(n.ingredients)) == it.ingredients:
                     have.add(n)
         else:
@@ -170,8 +205,10 @@ def bfs_times(kb, items, goals) -> list:
         t0 = time.perf_counter()
         _bfs(g, producers, have)
         times.append((time.perf_counter() - t0) * 1000)
-    course = [(it.label, it.states, it.ingredients, it.container) if isinstance(it, CourseObject)
-              else it for it in items]
+    course = [
+        (it.label, it.states, it.ingredients, it.container) if isinstance(it, CourseObject) else it
+        for it in items
+    ]
     in_kitchen = _CourseKitchen(course)
     for g in goals:
         t0 = time.perf_counter()
@@ -198,9 +235,15 @@ class _CourseKitchen:
                     return True
                 continue
             lab, st, ing, cont = item
-            if lab == label and ing == ingredients and (cont in rel if cont else not rel) \
-                    and (st == plain or (bool(ingredients) and len(st) + 1 == len(plain)
-                                         and set(st) < set(plain))):
+            if (
+                lab == label
+                and ing == ingredients
+                and (cont in rel if cont else not rel)
+                and (
+                    st == plain
+                    or (bool(ingredients) and len(st) + 1 == len(plain) and set(st) < set(plain))
+                )
+            ):
                 return True
         return False
 
@@ -210,6 +253,7 @@ def _bfs(goal, producers, kitchen):
     producer whose inputs are all at hand, else its first producer; the inputs go on
     the queue.  Returns the units, or None when an object has no producer."""
     from collections import deque
+
     queue, seen, tree = deque([goal]), {goal}, []
     while queue:
         obj = queue.popleft()
@@ -228,12 +272,30 @@ def _bfs(goal, producers, kitchen):
     return tree
 
 
-def run_child(src: str, mode: str, foon, kitchen, goals, n: int, explain: int,
-              timeout: float) -> dict:
+def run_child(
+    src: str, mode: str, foon, kitchen, goals, n: int, explain: int, timeout: float
+) -> dict:
     env = dict(os.environ, PYTHONPATH=src)
-    cmd = [sys.executable, __file__, "--child", mode, "--src", src, "--foon", str(foon),
-           "--kitchen", str(kitchen), "--goal-file", str(goals), "--n", str(n),
-           "--explain", str(explain), "--timeout", str(timeout)]
+    cmd = [
+        sys.executable,
+        __file__,
+        "--child",
+        mode,
+        "--src",
+        src,
+        "--foon",
+        str(foon),
+        "--kitchen",
+        str(kitchen),
+        "--goal-file",
+        str(goals),
+        "--n",
+        str(n),
+        "--explain",
+        str(explain),
+        "--timeout",
+        str(timeout),
+    ]
     run = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=7200)
     if run.returncode != 0:
         raise SystemExit(f"child failed: {run.stderr[-3000:]}")
@@ -243,15 +305,32 @@ def run_child(src: str, mode: str, foon, kitchen, goals, n: int, explain: int,
 def run_cli(src: str, foon, kitchen, goals_file: Path, n: int = 111) -> tuple:
     goals = json.loads(goals_file.read_text())
     import random
+
     pick = random.Random(111).sample(goals, min(n, len(goals)))
     tmp = DATA / f"goals_{goals_file.stem}_{n}.json"
     tmp.write_text(json.dumps(pick))
     env = dict(os.environ, PYTHONPATH=src)
     t0, c0 = time.perf_counter(), os.times()
-    run = subprocess.run([sys.executable, "-m", "foonlogic", "retrieve", "--foon", str(foon),
-                          "--goal", str(tmp), "--kitchen", str(kitchen), "--json"],
-                         capture_output=True, text=True, env=env, timeout=3600,
-                         cwd=src)                   # -m puts the working folder first
+    run = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "foonlogic",
+            "retrieve",
+            "--foon",
+            str(foon),
+            "--goal",
+            str(tmp),
+            "--kitchen",
+            str(kitchen),
+            "--json",
+        ],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=3600,
+        cwd=src,
+    )  # -m puts the working folder first
 
     wall = time.perf_counter() - t0
     c1 = os.times()
@@ -267,6 +346,7 @@ def run_cli(src: str, foon, kitchen, goals_file: Path, n: int = 111) -> tuple:
 
 # -- the report -----------------------------------------------------------------------
 
+
 def med_max(xs) -> str:
     if not xs:
         return "-"
@@ -275,18 +355,47 @@ def med_max(xs) -> str:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--datasets", nargs="+", default=["synthetic", "sample"],
-                    choices=["synthetic", "sample"], help="which inputs (default: both)")
-    ap.add_argument("--goals", type=int, default=400, metavar="N",
-                    help="goals sampled for the warm queries (default: %(default)s)")
-    ap.add_argument("--explained", type=int, default=60, metavar="N",
-                    help="goals without a tree explained (default: %(default)s)")
-    ap.add_argument("--before", metavar="SRC", default=None,
-                    help="also measure the foonlogic checkout at SRC (before the change)")
-    ap.add_argument("--before-goals", type=int, default=100, metavar="N",
-                    help="goals for the warm queries of --before (default: %(default)s)")
-    ap.add_argument("--before-explained", type=int, default=8, metavar="N",
-                    help="goals explained with --before (default: %(default)s)")
+    ap.add_argument(
+        "--datasets",
+        nargs="+",
+        default=["synthetic", "sample"],
+        choices=["synthetic", "sample"],
+        help="which inputs (default: both)",
+    )
+    ap.add_argument(
+        "--goals",
+        type=int,
+        default=400,
+        metavar="N",
+        help="goals sampled for the warm queries (default: %(default)s)",
+    )
+    ap.add_argument(
+        "--explained",
+        type=int,
+        default=60,
+        metavar="N",
+        help="goals without a tree explained (default: %(default)s)",
+    )
+    ap.add_argument(
+        "--before",
+        metavar="SRC",
+        default=None,
+        help="also measure the foonlogic checkout at SRC (before the change)",
+    )
+    ap.add_argument(
+        "--before-goals",
+        type=int,
+        default=100,
+        metavar="N",
+        help="goals for the warm queries of --before (default: %(default)s)",
+    )
+    ap.add_argument(
+        "--before-explained",
+        type=int,
+        default=8,
+        metavar="N",
+        help="goals explained with --before (default: %(default)s)",
+    )
     ap.add_argument("--no-cli", action="store_true", help="skip the CLI measure")
     ap.add_argument("--only-cli", action="store_true", help="only the CLI measure")
     ap.add_argument("--child", default=None, help=argparse.SUPPRESS)
@@ -299,26 +408,38 @@ def main() -> int:
     ap.add_argument("--timeout", type=float, default=10.0, help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.child:
-        ns = argparse.Namespace(src=args.src, mode=args.child, foon=args.foon,
-                                kitchen=args.kitchen, goals=args.goals_file, n=args.n,
-                                explain=args.explain, timeout=args.timeout)
+        ns = argparse.Namespace(
+            src=args.src,
+            mode=args.child,
+            foon=args.foon,
+            kitchen=args.kitchen,
+            goals=args.goals_file,
+            n=args.n,
+            explain=args.explain,
+            timeout=args.timeout,
+        )
         print(json.dumps(child(ns)))
         return 0
     sys.path.insert(0, str(ROOT / "benchmarks"))
     from _common import cpu_model, load_average, swipl_version
+
     sets = _ensure_data()
-    print(f"{time.strftime('%Y-%m-%d %H:%M')} UTC, {os.cpu_count()} cores ({cpu_model()}), "
-          f"Python {sys.version.split()[0]}, {swipl_version()}, engine "
-          f"{os.environ.get('FOONLOGIC_ENGINE', 'janus')}, load average "
-          f"{load_average()[0]:.1f} at the start.\n")
+    print(
+        f"{time.strftime('%Y-%m-%d %H:%M')} UTC, {os.cpu_count()} cores ({cpu_model()}), "
+        f"Python {sys.version.split()[0]}, {swipl_version()}, engine "
+        f"{os.environ.get('FOONLOGIC_ENGINE', 'janus')}, load average "
+        f"{load_average()[0]:.1f} at the start.\n"
+    )
     codes = [("after", str(ROOT), args.goals, args.explained)]
     if args.before:
         codes.insert(0, ("before", args.before, args.before_goals, args.before_explained))
-    print("| data | code | units | items (unmatched) | load (ms) | prepare (ms) | first query, "
-          "prepared (ms) | first query, plain list (ms) | warm optimal median / max (ms) | "
-          "trees | BFS, dicts, median / max (ms) | BFS, course kitchen check, median / max (ms) "
-          "| ratio BFS / warm median (dicts / course) | explained median / max "
-          "(ms) | cut off | errors |")
+    print(
+        "| data | code | units | items (unmatched) | load (ms) | prepare (ms) | first query, "
+        "prepared (ms) | first query, plain list (ms) | warm optimal median / max (ms) | "
+        "trees | BFS, dicts, median / max (ms) | BFS, course kitchen check, median / max (ms) "
+        "| ratio BFS / warm median (dicts / course) | explained median / max "
+        "(ms) | cut off | errors |"
+    )
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     cli_rows = []
     for name in args.datasets:
@@ -338,26 +459,34 @@ def main() -> int:
             cratio = statistics.median(course_bfs) / statistics.median(warm)
 
             def first(x):
-                return (f"{x['first_ms'][0]:.0f} (CPU {x['first_ms'][1]:.0f})"
-                        + (f" {x['first_error']}" if "first_error" in x else ""))
-            print(f"| {name} | {label} | {r['units']} | {r['items']} ({r.get('unmatched', '-')}) "
-                  f"| {r['load_ms'][0]:.0f} | "
-                  + (f"{prep[0]:.0f} (CPU {prep[1]:.0f})" if prep else "-")
-                  + f" | {first(r)} | {first(f)} | {med_max(warm)} (CPU median "
-                  f"{statistics.median(warm_cpu):.2f}) | "
-                  f"{r['found']} of {r['sampled']} | {med_max(bfs)} | {med_max(course_bfs)} | "
-                  f"{ratio:.2f} / {cratio:.2f} | "
-                  f"{med_max([w for w, _ in r['explain']])} | {r['cut_off']} of "
-                  f"{len(r['explain'])} | {r['explain_errors']} |")
+                return f"{x['first_ms'][0]:.0f} (CPU {x['first_ms'][1]:.0f})" + (
+                    f" {x['first_error']}" if "first_error" in x else ""
+                )
+
+            print(
+                f"| {name} | {label} | {r['units']} | {r['items']} ({r.get('unmatched', '-')}) "
+                f"| {r['load_ms'][0]:.0f} | "
+                + (f"{prep[0]:.0f} (CPU {prep[1]:.0f})" if prep else "-")
+                + f" | {first(r)} | {first(f)} | {med_max(warm)} (CPU median "
+                f"{statistics.median(warm_cpu):.2f}) | "
+                f"{r['found']} of {r['sampled']} | {med_max(bfs)} | {med_max(course_bfs)} | "
+                f"{ratio:.2f} / {cratio:.2f} | "
+                f"{med_max([w for w, _ in r['explain']])} | {r['cut_off']} of "
+                f"{len(r['explain'])} | {r['explain_errors']} |"
+            )
             if not args.no_cli:
                 cli_rows.append((name, label, *run_cli(src, foon, kitchen, goals)))
     if cli_rows:
-        print("\n| data | code | `foonlogic retrieve`, 111 goals with explanations, one process "
-              "(s, wall / CPU) | exit status | answers | last error line |")
+        print(
+            "\n| data | code | `foonlogic retrieve`, 111 goals with explanations, one process "
+            "(s, wall / CPU) | exit status | answers | last error line |"
+        )
         print("|---|---|---|---|---|---|")
         for name, label, wall, cpu, code, answered, asked, err in cli_rows:
-            print(f"| {name} | {label} | {wall:.1f} / {cpu:.1f} | {code} | {answered} of "
-                  f"{asked} | {err[:80]} |")
+            print(
+                f"| {name} | {label} | {wall:.1f} / {cpu:.1f} | {code} | {answered} of "
+                f"{asked} | {err[:80]} |"
+            )
     return 0
 
 

@@ -73,9 +73,20 @@ def main() -> int:
     with tempfile.TemporaryDirectory() as tmp:
         for _ in range(args.repeat):
             t0, c0 = time.perf_counter(), child_cpu()
-            subprocess.run([sys.executable, "-m", "foonlogic", "learn", str(folder), "-o",
-                            os.path.join(tmp, "learned.tsv"), "--quiet"], check=True,
-                           stdout=subprocess.DEVNULL)
+            subprocess.run(
+                [
+                    sys.executable,
+                    "-m",
+                    "foonlogic",
+                    "learn",
+                    str(folder),
+                    "-o",
+                    os.path.join(tmp, "learned.tsv"),
+                    "--quiet",
+                ],
+                check=True,
+                stdout=subprocess.DEVNULL,
+            )
             cli.append(time.perf_counter() - t0)
             cli_cpu.append(child_cpu() - c0)
             t0, c0 = time.perf_counter(), time.process_time()
@@ -83,16 +94,22 @@ def main() -> int:
             api.append(time.perf_counter() - t0)
             api_cpu.append(time.process_time() - c0)
     attempts = learned.to_json()["attempts"]
-    print(f"{time.strftime('%Y-%m-%d')}, {platform.machine()} {cpu_model()}, {os.cpu_count()} "
-          f"cores, Python {platform.python_version()}, load average "
-          f"{' '.join(f'{x:.1f}' for x in load_average())}")
-    print("| recordings | attempts | foonlogic learn (process): wall (CPU) | learn_profile(): "
-          "wall (CPU) | target |")
+    print(
+        f"{time.strftime('%Y-%m-%d')}, {platform.machine()} {cpu_model()}, {os.cpu_count()} "
+        f"cores, Python {platform.python_version()}, load average "
+        f"{' '.join(f'{x:.1f}' for x in load_average())}"
+    )
+    print(
+        "| recordings | attempts | foonlogic learn (process): wall (CPU) | learn_profile(): "
+        "wall (CPU) | target |"
+    )
     print("|---|---|---|---|---|")
     best_cli = min(cli)
-    print(f"| {len(paths)} | {attempts} | {best_cli:.2f} s ({min(cli_cpu):.2f} s) "
-          f"| {min(api):.2f} s ({min(api_cpu):.2f} s) | < 10 s "
-          f"{'met' if best_cli < 10 else 'MISSED'} (wall) |")
+    print(
+        f"| {len(paths)} | {attempts} | {best_cli:.2f} s ({min(cli_cpu):.2f} s) "
+        f"| {min(api):.2f} s ({min(api_cpu):.2f} s) | < 10 s "
+        f"{'met' if best_cli < 10 else 'MISSED'} (wall) |"
+    )
     return 0
 
 

@@ -59,8 +59,19 @@ def synthetic(units: int, seed: int = 1) -> Path:
     name = f"{units // 1000}k" if units % 1000 == 0 else str(units)
     path = DATA / f"synthetic_{name}.txt"
     if not path.exists():
-        subprocess.run([sys.executable, str(ROOT / "benchmarks" / "gen_synthetic.py"),
-                        "--units", str(units), "--seed", str(seed), "-o", str(path)], check=True)
+        subprocess.run(
+            [
+                sys.executable,
+                str(ROOT / "benchmarks" / "gen_synthetic.py"),
+                "--units",
+                str(units),
+                "--seed",
+                str(seed),
+                "-o",
+                str(path),
+            ],
+            check=True,
+        )
     return path
 
 
@@ -74,8 +85,10 @@ def scenario_paths(name: str) -> list[Path]:
 
 # -- children: one load in a fresh process -----------------------------------
 
+
 def child_python(paths: list[str], cache: str | None) -> dict:
     from foonlogic import KnowledgeBase
+
     t0 = time.perf_counter()
     kb = KnowledgeBase()
     t1 = time.perf_counter()
@@ -95,11 +108,18 @@ def child_python(paths: list[str], cache: str | None) -> dict:
         with tempfile.TemporaryDirectory() as tmp:
             kb.write(Path(tmp) / "universal.txt")
         write = time.perf_counter() - t3
-    return {"start": t1 - t0, "load": t2 - t1, "cpu": cpu, "stats": t3 - t2, "write": write,
-            "how": how,
-            "units": [s.units for s in stats], "objects": [s.object_nodes for s in stats],
-            "rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
-            "engine": kb.engine.name}
+    return {
+        "start": t1 - t0,
+        "load": t2 - t1,
+        "cpu": cpu,
+        "stats": t3 - t2,
+        "write": write,
+        "how": how,
+        "units": [s.units for s in stats],
+        "objects": [s.object_nodes for s in stats],
+        "rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+        "engine": kb.engine.name,
+    }
 
 
 # a plain swipl process: load, compute the figures, report times and the
@@ -113,8 +133,8 @@ _SWIPL_GOAL = (
     "get_time(T2), Load is T1 - T0, Stats is T2 - T1, "
     "pairs_keys_values(UOs, Us, Os), "
     "read_file_to_string('/proc/self/status', St, []), "
-    "( sub_string(St, B, _, _, \"VmHWM:\"), sub_string(St, B, 40, _, H0), "
-    "  split_string(H0, \" \\t\\n\", \" \\t\\n\", [_, KB|_]), number_string(K, KB) "
+    '( sub_string(St, B, _, _, "VmHWM:"), sub_string(St, B, 40, _, H0), '
+    '  split_string(H0, " \\t\\n", " \\t\\n", [_, KB|_]), number_string(K, KB) '
     "-> Rss is K / 1024 ; Rss = null ), "
     "setup_call_cleanup(open(Out, write, W), "
     "  json_write_dict(W, _{load: Load, cpu: Cpu, stats: Stats, units: Us, objects: Os, "
@@ -126,27 +146,48 @@ _SWIPL_GOAL = (
 def run_swipl(paths: list[Path]) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "result.json"
-        subprocess.run([swipl(), "-q", "-g", "use_module(library(http/json))", "-g", _SWIPL_GOAL,
-                        "-t", "halt", str(ROOT / "kb" / "foon.pl"), "--", str(out),
-                        *map(str, paths)], check=True, stdin=subprocess.DEVNULL)
+        subprocess.run(
+            [
+                swipl(),
+                "-q",
+                "-g",
+                "use_module(library(http/json))",
+                "-g",
+                _SWIPL_GOAL,
+                "-t",
+                "halt",
+                str(ROOT / "kb" / "foon.pl"),
+                "--",
+                str(out),
+                *map(str, paths),
+            ],
+            check=True,
+            stdin=subprocess.DEVNULL,
+        )
         return json.loads(out.read_text())
 
 
 def run_python(paths: list[Path], cache: Path | None = None) -> dict:
-    args = [sys.executable, __file__, "--child", json.dumps(
-        {"paths": [str(p) for p in paths], "cache": str(cache) if cache else None})]
-    run = subprocess.run(args, check=True, capture_output=True, text=True,
-                         stdin=subprocess.DEVNULL)
+    args = [
+        sys.executable,
+        __file__,
+        "--child",
+        json.dumps({"paths": [str(p) for p in paths], "cache": str(cache) if cache else None}),
+    ]
+    run = subprocess.run(args, check=True, capture_output=True, text=True, stdin=subprocess.DEVNULL)
     return json.loads(run.stdout.strip().splitlines()[-1])
 
 
 # -- the benchmark -------------------------------------------------------------
 
+
 def machine() -> str:
     load = "/".join(f"{x:.1f}" for x in load_average())
-    return (f"{os.cpu_count()} cores (`nproc`), {cpu_model()}, {mem_total()} RAM, {platform.system()} "
-            f"{platform.release()}, Python {platform.python_version()}, {swipl_version()}; "
-            f"load average at the start {load}")
+    return (
+        f"{os.cpu_count()} cores (`nproc`), {cpu_model()}, {mem_total()} RAM, {platform.system()} "
+        f"{platform.release()}, Python {platform.python_version()}, {swipl_version()}; "
+        f"load average at the start {load}"
+    )
 
 
 def fmt(x: float | None, digits: int = 2) -> str:
@@ -157,20 +198,34 @@ def fmt_load(run: dict | None) -> str:
     """Wall time, with the CPU time in parentheses."""
     if run is None:
         return "–"
-    return f"{run['load']:.2f} ({run['cpu']:.2f})" if run.get("cpu") is not None \
+    return (
+        f"{run['load']:.2f} ({run['cpu']:.2f})"
+        if run.get("cpu") is not None
         else f"{run['load']:.2f}"
+    )
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description="Benchmark loading, merging and cached "
-                                                 "reloading of FOON files.")
-    parser.add_argument("--only", nargs="+", choices=SCENARIOS, default=SCENARIOS,
-                        help="scenarios to run (default: all)")
-    parser.add_argument("--repeat", type=int, default=3,
-                        help="runs per scenario; the median is reported (default 3; the 100k "
-                             "scenarios run once unless --repeat-large is given)")
-    parser.add_argument("--repeat-large", type=int, default=1,
-                        help="runs of the 100k scenarios (default 1)")
+    parser = argparse.ArgumentParser(
+        description="Benchmark loading, merging and cached reloading of FOON files."
+    )
+    parser.add_argument(
+        "--only",
+        nargs="+",
+        choices=SCENARIOS,
+        default=SCENARIOS,
+        help="scenarios to run (default: all)",
+    )
+    parser.add_argument(
+        "--repeat",
+        type=int,
+        default=3,
+        help="runs per scenario; the median is reported (default 3; the 100k "
+        "scenarios run once unless --repeat-large is given)",
+    )
+    parser.add_argument(
+        "--repeat-large", type=int, default=1, help="runs of the 100k scenarios (default 1)"
+    )
     parser.add_argument("--no-swipl", action="store_true", help="skip the plain swipl runs")
     parser.add_argument("--child", help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
@@ -194,8 +249,9 @@ def main(argv: list[str] | None = None) -> int:
                 assert all(r["how"] == "cache" for r in reads), reads
             rows.append(("syn100k: write cache (load + save)", write, None, None))
             read = sorted(reads, key=lambda r: r["load"])[len(reads) // 2]
-            rows.append((f"syn100k: reload from cache ({size:.0f} MB file)", read, None,
-                         TARGETS[name]))
+            rows.append(
+                (f"syn100k: reload from cache ({size:.0f} MB file)", read, None, TARGETS[name])
+            )
             continue
         runs = [run_python(paths) for _ in range(n)]
         run = sorted(runs, key=lambda r: r["load"])[len(runs) // 2]
@@ -207,22 +263,31 @@ def main(argv: list[str] | None = None) -> int:
 
     engine = rows[0][1]["engine"] if rows else "?"
     print(f"### Load and merge ({date.today().isoformat()})\n")
-    print(f"Machine: {header}.  Bridge: {engine}.  `benchmarks/bench_load.py "
-          f"--repeat {args.repeat}`; times are medians in seconds, wall clock with the CPU "
-          "time of the load in parentheses.\n")
-    print("| scenario | units (L1/L2/L3) | object nodes (L1/L2/L3) | load, Python | "
-          "figures, Python | write, Python | peak RSS, Python | load, swipl | peak RSS, swipl "
-          "| target (load) |")
+    print(
+        f"Machine: {header}.  Bridge: {engine}.  `benchmarks/bench_load.py "
+        f"--repeat {args.repeat}`; times are medians in seconds, wall clock with the CPU "
+        "time of the load in parentheses.\n"
+    )
+    print(
+        "| scenario | units (L1/L2/L3) | object nodes (L1/L2/L3) | load, Python | "
+        "figures, Python | write, Python | peak RSS, Python | load, swipl | peak RSS, swipl "
+        "| target (load) |"
+    )
     print("|---|---|---|---|---|---|---|---|---|---|")
     for name, run, sw, target in rows:
         units = "/".join(map(str, run["units"]))
         objects = "/".join(map(str, run["objects"]))
-        ok = "" if target is None else (f"< {target:g} s " + ("met" if run["load"] < target
-                                                             else "**missed**"))
-        print(f"| {name} | {units} | {objects} | {fmt_load(run)} | {fmt(run['stats'])} | "
-              f"{fmt(run.get('write'))} | "
-              f"{fmt(run['rss_mb'], 0)} MB | {fmt_load(sw)} | "
-              f"{fmt(sw['rss_mb'], 0) + ' MB' if sw and sw['rss_mb'] else '–'} | {ok} |")
+        ok = (
+            ""
+            if target is None
+            else (f"< {target:g} s " + ("met" if run["load"] < target else "**missed**"))
+        )
+        print(
+            f"| {name} | {units} | {objects} | {fmt_load(run)} | {fmt(run['stats'])} | "
+            f"{fmt(run.get('write'))} | "
+            f"{fmt(run['rss_mb'], 0)} MB | {fmt_load(sw)} | "
+            f"{fmt(sw['rss_mb'], 0) + ' MB' if sw and sw['rss_mb'] else '–'} | {ok} |"
+        )
     return 0
 
 

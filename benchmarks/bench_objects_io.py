@@ -44,9 +44,16 @@ from foonlogic.objects_io import parse_objects_file  # noqa: E402
 
 
 def _kitchen(n: int) -> str:
-    return json.dumps([{"label": f"object {i}", "states": ["clean", {"label": "in",
-                                                                      "relative": "bowl"}],
-                        "ingredients": ["salt"]} for i in range(n)])
+    return json.dumps(
+        [
+            {
+                "label": f"object {i}",
+                "states": ["clean", {"label": "in", "relative": "bowl"}],
+                "ingredients": ["salt"],
+            }
+            for i in range(n)
+        ]
+    )
 
 
 def cases() -> list[tuple[str, str]]:
@@ -56,8 +63,12 @@ def cases() -> list[tuple[str, str]]:
     for n in (10_000, 40_000, 100_000):
         out.append((f"kitchen {n:,} objects", _kitchen(n)))
     for n in (1_000, 10_000, 40_000):
-        out.append((f"states {n:,} on one object",
-                    json.dumps({"label": "tea", "states": [f"s{i}" for i in range(n)]})))
+        out.append(
+            (
+                f"states {n:,} on one object",
+                json.dumps({"label": "tea", "states": [f"s{i}" for i in range(n)]}),
+            )
+        )
     for n in (10_000, 100_000, 1_000_000):
         out.append((f"nested {n:,} [", "[" * n))
     return out
@@ -81,15 +92,20 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=5, help="runs per case (median)")
     args = parser.parse_args()
     load = ", ".join(f"{x:.1f}" for x in load_average())
-    print(f"{date.today()}, {cpu_model()}, {mem_total()}, Python {platform.python_version()}, "
-          f"load average {load}, --repeat {args.repeat}\n")
+    print(
+        f"{date.today()}, {cpu_model()}, {mem_total()}, Python {platform.python_version()}, "
+        f"load average {load}, --repeat {args.repeat}\n"
+    )
     print("| case | size | time | per MB | outcome |")
     print("|---|---|---|---|---|")
     for name, text in cases():
         seconds, outcome = measure(text, args.repeat)
         mb = len(text.encode()) / 1e6
-        print(f"| {name} | {mb:.2f} MB | {seconds * 1000:.1f} ms | "
-              f"{seconds * 1000 / mb:.1f} ms | {outcome} |", flush=True)
+        print(
+            f"| {name} | {mb:.2f} MB | {seconds * 1000:.1f} ms | "
+            f"{seconds * 1000 / mb:.1f} ms | {outcome} |",
+            flush=True,
+        )
 
 
 if __name__ == "__main__":

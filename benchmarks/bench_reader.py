@@ -35,19 +35,34 @@ from _common import cpu_model, load_average, mem_total, swipl, swipl_version  # 
 
 SAMPLE = Path(os.environ.get("FOONLOGIC_SHARED_DIR", ROOT.parent / "shared")) / "foon-sample"
 
+
 def _read(path: Path) -> tuple[float, float, str]:
     """CPU and wall seconds of read_foon/3 on path, and what it gave."""
-    goal = ("statistics(cputime, C0), get_time(W0), "
-            "catch(( read_foon(F, foon(Us, _), [warnings(_)]), length(Us, N), "
-            "        format(atom(R), '~D units', [N]) ), "
-            "      error(syntax_error(foon(E)), _), "
-            "      ( foon_reason_message(E, M), "
-            "        format(atom(R), 'error: ~w', [M]) )), "
-            "statistics(cputime, C1), get_time(W1), C is C1 - C0, W is W1 - W0, "
-            "format('~6f ~6f ~w~n', [C, W, R])")
-    run = subprocess.run([swipl(), "-q", "-g", f"use_module('{ROOT / 'kb' / 'foon'}')",
-                          "-g", f"F = '{path}', {goal}", "-t", "halt"],
-                         capture_output=True, text=True, timeout=600)
+    goal = (
+        "statistics(cputime, C0), get_time(W0), "
+        "catch(( read_foon(F, foon(Us, _), [warnings(_)]), length(Us, N), "
+        "        format(atom(R), '~D units', [N]) ), "
+        "      error(syntax_error(foon(E)), _), "
+        "      ( foon_reason_message(E, M), "
+        "        format(atom(R), 'error: ~w', [M]) )), "
+        "statistics(cputime, C1), get_time(W1), C is C1 - C0, W is W1 - W0, "
+        "format('~6f ~6f ~w~n', [C, W, R])"
+    )
+    run = subprocess.run(
+        [
+            swipl(),
+            "-q",
+            "-g",
+            f"use_module('{ROOT / 'kb' / 'foon'}')",
+            "-g",
+            f"F = '{path}', {goal}",
+            "-t",
+            "halt",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     if run.returncode != 0:
         raise SystemExit(run.stderr)
     cpu, wall, result = run.stdout.strip().split(" ", 2)
@@ -64,18 +79,26 @@ def _cases(tmp: Path):
     yield "10 MB of tabs on one line", p
     for n in (5_000, 20_000):
         p = tmp / f"states{n}.txt"
-        p.write_text("O1\tx\t0\n" + "".join(f"S{i}\ts{i}\n" for i in range(n))
-                     + "M1\tm\t0:01\t0:02\nO1\ty\t0\n//\n")
+        p.write_text(
+            "O1\tx\t0\n"
+            + "".join(f"S{i}\ts{i}\n" for i in range(n))
+            + "M1\tm\t0:01\t0:02\nO1\ty\t0\n//\n"
+        )
         yield f"{n:,} states on one object", p
     for n in (20_000, 80_000):
         p = tmp / f"spread{n}.txt"
-        p.write_text("".join(
-            f"O{k}\tobject {k}\t0\n" + "".join(f"S{k * 1000 + i}\ts{k * 1000 + i}\n"
-                                             for i in range(1000))
-            + "M1\tm\t0:01\t0:02\nO1\ty\t0\n//\n" for k in range(n // 1000)))
+        p.write_text(
+            "".join(
+                f"O{k}\tobject {k}\t0\n"
+                + "".join(f"S{k * 1000 + i}\ts{k * 1000 + i}\n" for i in range(1000))
+                + "M1\tm\t0:01\t0:02\nO1\ty\t0\n//\n"
+                for k in range(n // 1000)
+            )
+        )
         yield f"{n:,} states, 1,000 to an object", p
     if SAMPLE.is_dir():
         from foonlogic import KnowledgeBase
+
         p = tmp / "sample.json"
         with KnowledgeBase([SAMPLE]) as kb:
             kb.write(p)
@@ -83,9 +106,11 @@ def _cases(tmp: Path):
 
 
 def main() -> None:
-    print(f"### {date.today()}: {cpu_model()}, {os.cpu_count()} cores, {mem_total()}, "
-          f"load {' '.join(f'{x:.1f}' for x in load_average())}, {swipl_version()}, "
-          f"Python {platform.python_version()}")
+    print(
+        f"### {date.today()}: {cpu_model()}, {os.cpu_count()} cores, {mem_total()}, "
+        f"load {' '.join(f'{x:.1f}' for x in load_average())}, {swipl_version()}, "
+        f"Python {platform.python_version()}"
+    )
     print()
     print("| input | size | CPU | wall | result |")
     print("|---|---|---|---|---|")

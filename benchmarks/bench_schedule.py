@@ -35,7 +35,7 @@ def random_plan(rng: random.Random, n: int, performers, width: int = 8):
     made: list[Node] = []
     steps = []
     for i in range(n):
-        pool = kitchen + made[-40:]                 # recipes use recent intermediates
+        pool = kitchen + made[-40:]  # recipes use recent intermediates
         ins = tuple(rng.sample(pool, rng.randint(1, min(3, len(pool)))))
         out = Node(f"thing {i}", (State("made"),))
         steps.append(Step(i + 1, "pour", ins, (out,), 1.0, rng.choice(performers)))
@@ -49,11 +49,15 @@ def main() -> int:
     ap.add_argument("--plans", type=int, default=20)
     ap.add_argument("--small", type=int, default=300, help="small cases for the optimality rate")
     args = ap.parse_args()
-    print(f"{time.strftime('%Y-%m-%d')}, {platform.machine()} {cpu_model()}, {os.cpu_count()} "
-          f"cores, Python {platform.python_version()}, load average "
-          f"{' '.join(f'{x:.1f}' for x in load_average())}")
-    print("| performers | assignment | steps | median CPU time | max CPU time "
-          "| makespan / lower bound (median, max) | target |")
+    print(
+        f"{time.strftime('%Y-%m-%d')}, {platform.machine()} {cpu_model()}, {os.cpu_count()} "
+        f"cores, Python {platform.python_version()}, load average "
+        f"{' '.join(f'{x:.1f}' for x in load_average())}"
+    )
+    print(
+        "| performers | assignment | steps | median CPU time | max CPU time "
+        "| makespan / lower bound (median, max) | target |"
+    )
     print("|---|---|---|---|---|---|---|")
     for k in (2, 4, 8):
         names = [f"p{j}" for j in range(k)]
@@ -65,22 +69,26 @@ def main() -> int:
                 table = [float(rng.randint(1, 30)) for _ in range(args.steps)]
                 speed = {p: 1.0 + 0.25 * j for j, p in enumerate(names)}
                 t0 = time.process_time()
-                s = schedule(tree, kitchen=kitchen,
-                             durations=lambda i, st, p, table=table, speed=speed:
-                                 table[i] * speed[p],
-                             performers=names if mode == "free" else None)
+                s = schedule(
+                    tree,
+                    kitchen=kitchen,
+                    durations=lambda i, st, p, table=table, speed=speed: table[i] * speed[p],
+                    performers=names if mode == "free" else None,
+                )
                 times.append(time.process_time() - t0)
                 ratios.append(s.makespan / s.lower_bound)
             med = statistics.median(times) * 1000
-            print(f"| {k} | {mode} | {args.steps} | {med:.1f} ms | {max(times) * 1000:.1f} ms | "
-                  f"{statistics.median(ratios):.3f}, {max(ratios):.3f} | < 100 ms "
-                  f"{'met' if med < 100 else 'MISSED'} |")
+            print(
+                f"| {k} | {mode} | {args.steps} | {med:.1f} ms | {max(times) * 1000:.1f} ms | "
+                f"{statistics.median(ratios):.3f}, {max(ratios):.3f} | < 100 ms "
+                f"{'met' if med < 100 else 'MISSED'} |"
+            )
     same = 0
     worst = 1.0
     for seed in range(args.small):
         rng = random.Random(10_000 + seed)
         n = rng.randint(2, 8)
-        names = ["r1", "r2", "h"][:rng.randint(1, 3)]
+        names = ["r1", "r2", "h"][: rng.randint(1, 3)]
         tree, kitchen = random_plan(rng, n, names, width=3)
         el = {i + 1: tuple(rng.sample(names, rng.randint(1, len(names)))) for i in range(n)}
         table = {(i, p): float(rng.randint(1, 9)) for i in range(n) for p in names}
@@ -89,8 +97,10 @@ def main() -> int:
         heur = schedule(tree, kitchen=kitchen, durations=d, performers=el, exact_max=0)
         same += heur.makespan <= exact.makespan + 1e-9
         worst = max(worst, heur.makespan / exact.makespan)
-    print(f"small cases (2-8 steps, 1-3 performers): list scheduling optimal in {same} of "
-          f"{args.small}; worst makespan / optimum {worst:.3f}")
+    print(
+        f"small cases (2-8 steps, 1-3 performers): list scheduling optimal in {same} of "
+        f"{args.small}; worst makespan / optimum {worst:.3f}"
+    )
     return 0
 
 

@@ -43,8 +43,10 @@ from foonlogic.weights import load_profile  # noqa: E402
 
 
 def machine() -> str:
-    return (f"{date.today().isoformat()}, {cpu_model()}, {mem_total()} RAM, Python "
-            f"{platform.python_version()}, {swipl_version()}")
+    return (
+        f"{date.today().isoformat()}, {cpu_model()}, {mem_total()} RAM, Python "
+        f"{platform.python_version()}, {swipl_version()}"
+    )
 
 
 def stalls(tree, kitchen) -> bool:
@@ -56,12 +58,13 @@ def stalls(tree, kitchen) -> bool:
 def section_stalls(kb, kitchen, goals) -> None:
     print("## Plans that execute (`benchmarks/bench_semantics.py --sections stalls`)\n")
     print(machine() + ".\n")
-    print(f"Merged sample corpus: {len(kb)} units, kitchen of all {len(kitchen)} starting "
-          f"objects, every one of the {len(goals)} objects some unit outputs as goal, optimal "
-          "retrieval, no profile; each tree run in the simulator with every step succeeding.\n")
+    print(
+        f"Merged sample corpus: {len(kb)} units, kitchen of all {len(kitchen)} starting "
+        f"objects, every one of the {len(goals)} objects some unit outputs as goal, optimal "
+        "retrieval, no profile; each tree run in the simulator with every step succeeding.\n"
+    )
     before = {"trees": 0, "stall": 0}
-    after = {"trees": 0, "stall": 0, "as_found": 0, "reordered": 0, "repaired": 0,
-             "conflict": 0}
+    after = {"trees": 0, "stall": 0, "as_found": 0, "reordered": 0, "repaired": 0, "conflict": 0}
     ms = []
     for g in goals:
         t0 = retrieve(kb, g, kitchen, executable=False)
@@ -77,32 +80,43 @@ def section_stalls(kb, kitchen, goals) -> None:
             after["trees"] += 1
             after[t1.order] += 1
             after["stall"] += stalls(t1, kitchen)
-    print("| retrieval | trees returned | stall in the simulator | as found | reordered | "
-          "repaired | reported as conflict |")
+    print(
+        "| retrieval | trees returned | stall in the simulator | as found | reordered | "
+        "repaired | reported as conflict |"
+    )
     print("|---|---|---|---|---|---|---|")
     print(f"| before (search only) | {before['trees']} | {before['stall']} | | | | |")
-    print(f"| after (post-pass) | {after['trees']} | {after['stall']} | {after['as_found']} | "
-          f"{after['reordered']} | {after['repaired']} | {after['conflict']} |")
-    print(f"\nOptimal retrieval with the post-pass through Python: median "
-          f"{statistics.median(ms):.1f} ms, p95 {sorted(ms)[int(0.95 * (len(ms) - 1))]:.1f} ms, "
-          f"max {max(ms):.1f} ms per goal.\n")
+    print(
+        f"| after (post-pass) | {after['trees']} | {after['stall']} | {after['as_found']} | "
+        f"{after['reordered']} | {after['repaired']} | {after['conflict']} |"
+    )
+    print(
+        f"\nOptimal retrieval with the post-pass through Python: median "
+        f"{statistics.median(ms):.1f} ms, p95 {sorted(ms)[int(0.95 * (len(ms) - 1))]:.1f} ms, "
+        f"max {max(ms):.1f} ms per goal.\n"
+    )
 
 
 def section_planners(kb, kitchen, goals) -> None:
-    print("## Optimal retrieval vs PDDL planners (`benchmarks/bench_semantics.py --sections "
-          "planners`)\n")
+    print(
+        "## Optimal retrieval vs PDDL planners (`benchmarks/bench_semantics.py --sections "
+        "planners`)\n"
+    )
     print(machine() + ".\n")
     load_profile(kb, "nao")
-    print(f"Merged sample corpus, kitchen of all {len(kitchen)} starting objects, "
-          f"{len(goals)} goals (objects some unit outputs), NAO profile; the planners through "
-          "unified-planning on the goal's PDDL task (`foonlogic.pddl`), time including "
-          "writing and reading the PDDL; 10 s per goal.\n")
+    print(
+        f"Merged sample corpus, kitchen of all {len(kitchen)} starting objects, "
+        f"{len(goals)} goals (objects some unit outputs), NAO profile; the planners through "
+        "unified-planning on the goal's PDDL task (`foonlogic.pddl`), time including "
+        "writing and reading the PDDL; 10 s per goal.\n"
+    )
     rows = {}
     per_goal: dict[str, list] = {}
-    for name, kwargs in (("optimal (post-pass)", {"method": "optimal"}),
-                         ("Fast Downward (optimal)", {"method": "planner",
-                                                      "planner": "fast-downward"}),
-                         ("pyperplan", {"method": "planner", "planner": "pyperplan"})):
+    for name, kwargs in (
+        ("optimal (post-pass)", {"method": "optimal"}),
+        ("Fast Downward (optimal)", {"method": "planner", "planner": "fast-downward"}),
+        ("pyperplan", {"method": "planner", "planner": "pyperplan"}),
+    ):
         times, lengths, probs, solved, errors = [], [], [], 0, 0
         per_goal[name] = found_p = []
         for g in goals:
@@ -121,46 +135,58 @@ def section_planners(kb, kitchen, goals) -> None:
                 lengths.append(len(tree.steps))
                 probs.append(tree.success_probability)
         rows[name] = (times, lengths, probs, solved, errors)
-    print("| method | solved | median time (ms) | p95 | max | median length | mean length | "
-          "mean probability |")
+    print(
+        "| method | solved | median time (ms) | p95 | max | median length | mean length | "
+        "mean probability |"
+    )
     print("|---|---|---|---|---|---|---|---|")
     for name, (times, lengths, probs, solved, errors) in rows.items():
         st = sorted(times)
-        print(f"| {name} | {solved} of {len(goals)} ({100 * solved / len(goals):.0f}%)"
-              + (f", {errors} errors" if errors else "") +
-              f" | {statistics.median(st):.0f} | {st[int(0.95 * (len(st) - 1))]:.0f} | "
-              f"{st[-1]:.0f} | {statistics.median(lengths) if lengths else 0:g} | "
-              f"{statistics.mean(lengths) if lengths else 0:.1f} | "
-              f"{statistics.mean(probs) if probs else 0:.4f} |")
+        print(
+            f"| {name} | {solved} of {len(goals)} ({100 * solved / len(goals):.0f}%)"
+            + (f", {errors} errors" if errors else "")
+            + f" | {statistics.median(st):.0f} | {st[int(0.95 * (len(st) - 1))]:.0f} | "
+            f"{st[-1]:.0f} | {statistics.median(lengths) if lengths else 0:g} | "
+            f"{statistics.mean(lengths) if lengths else 0:.1f} | "
+            f"{statistics.mean(probs) if probs else 0:.4f} |"
+        )
     opt, fd = per_goal["optimal (post-pass)"], per_goal["Fast Downward (optimal)"]
     both = [(a, b) for a, b in zip(opt, fd) if a is not None and b is not None]
     same = sum(abs(a - b) <= 1e-9 * max(1.0, b) for a, b in both)
     better = sum(b > a + 1e-9 for a, b in both)
     only_fd = sum(a is None and b is not None for a, b in zip(opt, fd))
     only_opt = sum(a is not None and b is None for a, b in zip(opt, fd))
-    print(f"\nGoals both solve: {len(both)}; the same probability: {same}; Fast Downward's plan "
-          f"more probable: {better}. Solved by Fast Downward only: {only_fd}; by optimal "
-          f"retrieval only: {only_opt}.\n")
+    print(
+        f"\nGoals both solve: {len(both)}; the same probability: {same}; Fast Downward's plan "
+        f"more probable: {better}. Solved by Fast Downward only: {only_fd}; by optimal "
+        f"retrieval only: {only_opt}.\n"
+    )
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--sections", nargs="+", choices=("stalls", "planners"),
-                    default=["stalls", "planners"])
+    ap.add_argument(
+        "--sections", nargs="+", choices=("stalls", "planners"), default=["stalls", "planners"]
+    )
     ap.add_argument("--corpus", type=Path, default=ROOT.parent.parent / "shared" / "foon-sample")
     ap.add_argument("--goals", type=int, default=None, help="only the first N goals")
-    ap.add_argument("--every", type=int, default=1, metavar="N",
-                    help="planners: every Nth goal only (default: 1, every goal)")
+    ap.add_argument(
+        "--every",
+        type=int,
+        default=1,
+        metavar="N",
+        help="planners: every Nth goal only (default: 1, every goal)",
+    )
     args = ap.parse_args()
     corpus = args.corpus if args.corpus.exists() else Path("/work/shared/foon-sample")
     kb = KnowledgeBase([corpus])
     kitchen, goals = starting_pool(kb), goal_pool(kb)
     if args.goals:
-        goals = goals[:args.goals]
+        goals = goals[: args.goals]
     if "stalls" in args.sections:
         section_stalls(kb, kitchen, goals)
     if "planners" in args.sections:
-        section_planners(kb, kitchen, goals[::args.every])
+        section_planners(kb, kitchen, goals[:: args.every])
 
 
 if __name__ == "__main__":

@@ -66,7 +66,7 @@ def child(mode: str, corpus: str, folder: str | None) -> dict:
         src.disk_cache = ScoreCache(folder, src.cache_name, src.fingerprint())
     t = time.perf_counter()
     if mode == "cold":
-        _ = src._wn                               # open WordNet on its own, to time it
+        _ = src._wn  # open WordNet on its own, to time it
         out["open_s"] = time.perf_counter() - t
     t0 = time.perf_counter()
     scores = src.scores(pairs)
@@ -74,7 +74,7 @@ def child(mode: str, corpus: str, folder: str | None) -> dict:
     triples = [[a, b, round(s, 6)] for (a, b), s in scores.items() if s]
     t0 = time.perf_counter()
     for lo in range(0, len(triples), 2000):
-        kb.call("similarity_add", source="bench", triples=triples[lo:lo + 2000])
+        kb.call("similarity_add", source="bench", triples=triples[lo : lo + 2000])
     out["push_s"] = time.perf_counter() - t0
     out["total_s"] = time.perf_counter() - t
     out["computed"] = src.computed
@@ -94,19 +94,32 @@ def run_child(mode: str, corpus: str, folder: str | None) -> dict:
 def run_expand(corpus: str, out: str, *options: str) -> float:
     exe = Path(sys.executable).with_name("foonlogic")
     t = time.perf_counter()
-    subprocess.run([str(exe), "expand", corpus, "-o", out, "--threshold", "0.9", *options],
-                   check=True, capture_output=True)
+    subprocess.run(
+        [str(exe), "expand", corpus, "-o", out, "--threshold", "0.9", *options],
+        check=True,
+        capture_output=True,
+    )
     return time.perf_counter() - t
 
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--corpus", default=str(SAMPLE),
-                    help="directory of FOON files merged into the KB (default: %(default)s)")
-    ap.add_argument("--repeat", type=int, default=3,
-                    help="runs of each scenario, best reported (default: %(default)s)")
-    ap.add_argument("--nltk", action="store_true",
-                    help="also time NLTK's own wup_similarity on the same pairs (about 45 s)")
+    ap.add_argument(
+        "--corpus",
+        default=str(SAMPLE),
+        help="directory of FOON files merged into the KB (default: %(default)s)",
+    )
+    ap.add_argument(
+        "--repeat",
+        type=int,
+        default=3,
+        help="runs of each scenario, best reported (default: %(default)s)",
+    )
+    ap.add_argument(
+        "--nltk",
+        action="store_true",
+        help="also time NLTK's own wup_similarity on the same pairs (about 45 s)",
+    )
     ap.add_argument("--child", default=None, help=argparse.SUPPRESS)
     ap.add_argument("--folder", default=None, help=argparse.SUPPRESS)
     args = ap.parse_args()
@@ -115,9 +128,11 @@ def main() -> int:
         return 0
 
     engine = os.environ.get("FOONLOGIC_ENGINE", "janus")
-    print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
-          f"Python {platform.python_version()}, engine {engine}, "
-          f"load average {os.getloadavg()[0]:.1f}; {date.today().isoformat()}")
+    print(
+        f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
+        f"Python {platform.python_version()}, engine {engine}, "
+        f"load average {os.getloadavg()[0]:.1f}; {date.today().isoformat()}"
+    )
     rows = []
     tmp = tempfile.mkdtemp(prefix="bench-similarity-")
     try:
@@ -131,24 +146,37 @@ def main() -> int:
                 r = run_child(mode, args.corpus, f)
                 if mode not in best or r["total_s"] < best[mode]["total_s"]:
                     best[mode] = r
-        rows += [("no disk cache", best["cold"]), ("first run (writes the cache)", best["first"]),
-                 ("cached run", best["cached"])]
+        rows += [
+            ("no disk cache", best["cold"]),
+            ("first run (writes the cache)", best["first"]),
+            ("cached run", best["cached"]),
+        ]
         print(f"\n{rows[-1][1]['pairs']} label pairs\n")
-        print("| run | open WordNet (s) | score (s) | to Prolog (s) | total (s) | pairs computed | "
-              "WordNet opened |")
+        print(
+            "| run | open WordNet (s) | score (s) | to Prolog (s) | total (s) | pairs computed | "
+            "WordNet opened |"
+        )
         print("|---|---|---|---|---|---|---|")
         for name, r in rows:
+
             def f(key, r=r):
                 return f"{r[key]:.2f}" if key in r else "-"
-            print(f"| {name} | {f('open_s')} | {f('score_s')} | {f('push_s')} | {f('total_s')} | "
-                  f"{r.get('computed', r['pairs'])} | {r.get('wordnet_opened', True)} |")
+
+            print(
+                f"| {name} | {f('open_s')} | {f('score_s')} | {f('push_s')} | {f('total_s')} | "
+                f"{r.get('computed', r['pairs'])} | {r.get('wordnet_opened', True)} |"
+            )
         out = os.path.join(tmp, "exp.txt")
         folder = os.path.join(tmp, "expand-cache")
-        cold = min(run_expand(args.corpus, out, "--no-similarity-cache")
-                   for _ in range(max(1, args.repeat)))
-        run_expand(args.corpus, out, "--similarity-cache", folder)          # fills the cache
-        warm = min(run_expand(args.corpus, out, "--similarity-cache", folder)
-                   for _ in range(max(1, args.repeat)))
+        cold = min(
+            run_expand(args.corpus, out, "--no-similarity-cache")
+            for _ in range(max(1, args.repeat))
+        )
+        run_expand(args.corpus, out, "--similarity-cache", folder)  # fills the cache
+        warm = min(
+            run_expand(args.corpus, out, "--similarity-cache", folder)
+            for _ in range(max(1, args.repeat))
+        )
         print("\n| `foonlogic expand CORPUS -o OUT --threshold 0.9` | wall time (s) |")
         print("|---|---|")
         print(f"| `--no-similarity-cache` | {cold:.1f} |")

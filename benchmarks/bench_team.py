@@ -55,25 +55,33 @@ def main() -> int:
     profiles = []
     for k in (1, 2):
         path = tmp / f"robot{k}.tsv"
-        path.write_text("".join(f"{m}\t{rng.choice([0.01, 0.5, 0.7, 0.8, 0.9, 0.95])}\n"
-                                for m in motions))
+        path.write_text(
+            "".join(f"{m}\t{rng.choice([0.01, 0.5, 0.7, 0.8, 0.9, 0.95])}\n" for m in motions)
+        )
         profiles.append(str(path))
-    robots = (Performer("nao", profile="nao"), Performer("arm", profile=profiles[0]),
-              Performer("mobile", profile=profiles[1]))
+    robots = (
+        Performer("nao", profile="nao"),
+        Performer("arm", profile=profiles[0]),
+        Performer("mobile", profile=profiles[1]),
+    )
     teams = {
         "no limits": Team(robots + (Performer("human", "human"),)),
         "human budget 2": Team(robots + (Performer("human", "human", max_steps=2),)),
     }
-    print(f"{time.strftime('%Y-%m-%d')}, {platform.machine()} {cpu_model()}, {os.cpu_count()} "
-          f"cores, Python {platform.python_version()}, load average "
-          f"{' '.join(f'{x:.1f}' for x in load_average())}; {len(units)} units, "
-          f"{len(kitchen)} kitchen objects, {len(goals)} goals")
-    print("| limits | method(s) | found | median wall | median CPU | p95 wall | max wall | "
-          "target (median < 10 ms) |")
+    print(
+        f"{time.strftime('%Y-%m-%d')}, {platform.machine()} {cpu_model()}, {os.cpu_count()} "
+        f"cores, Python {platform.python_version()}, load average "
+        f"{' '.join(f'{x:.1f}' for x in load_average())}; {len(units)} units, "
+        f"{len(kitchen)} kitchen objects, {len(goals)} goals"
+    )
+    print(
+        "| limits | method(s) | found | median wall | median CPU | p95 wall | max wall | "
+        "target (median < 10 ms) |"
+    )
     print("|---|---|---|---|---|---|---|---|")
     for label, team in teams.items():
         members = register_team(kb, team)
-        for g in goals:                                   # warm: indexes, kitchen, graphs
+        for g in goals:  # warm: indexes, kitchen, graphs
             try:
                 team_retrieve(kb, g, kitchen, team, members=members)
             except QueryLimitError:
@@ -96,10 +104,12 @@ def main() -> int:
         xs = sorted(wall)
         p95 = xs[max(0, int(round(0.95 * len(xs))) - 1)]
         med = statistics.median(wall)
-        print(f"| {label} | {', '.join(sorted(methods))} | {found}/{len(wall)}"
-              + (f" ({timeouts} over the 10 s limit)" if timeouts else "")
-              + f" | {med:.2f} ms | {statistics.median(cpu):.2f} ms | {p95:.1f} ms | "
-              f"{xs[-1]:.0f} ms | {'met' if med < 10 else 'MISSED'} |")
+        print(
+            f"| {label} | {', '.join(sorted(methods))} | {found}/{len(wall)}"
+            + (f" ({timeouts} over the 10 s limit)" if timeouts else "")
+            + f" | {med:.2f} ms | {statistics.median(cpu):.2f} ms | {p95:.1f} ms | "
+            f"{xs[-1]:.0f} ms | {'met' if med < 10 else 'MISSED'} |"
+        )
     kb.close()
     return 0
 

@@ -39,16 +39,66 @@ __all__ = ["course_form", "make_kitchen", "main"]
 
 # kitchen things and foods no FOON of the sample names
 FOREIGN_LABELS = [
-    "colander", "zester", "mandoline", "ladle rest", "pastry brush", "rolling mat",
-    "thermometer", "oven mitt", "trivet", "salad spinner", "garlic press", "egg timer",
-    "kitchen scale", "piping bag", "sieve stand", "bread bin", "apron", "dish rack",
-    "sponge", "tea towel", "jam jar", "spice rack", "pepper mill", "ice tray", "funnel",
-    "skewer", "mortar", "pestle", "cheese grater", "meat mallet", "kitchen shears",
-    "cookie cutter", "muffin tin", "loaf pan", "wok lid", "steamer basket", "tongs rest",
-    "quinoa", "kohlrabi", "star anise", "sumac", "tahini", "miso paste", "yuzu", "okra",
+    "colander",
+    "zester",
+    "mandoline",
+    "ladle rest",
+    "pastry brush",
+    "rolling mat",
+    "thermometer",
+    "oven mitt",
+    "trivet",
+    "salad spinner",
+    "garlic press",
+    "egg timer",
+    "kitchen scale",
+    "piping bag",
+    "sieve stand",
+    "bread bin",
+    "apron",
+    "dish rack",
+    "sponge",
+    "tea towel",
+    "jam jar",
+    "spice rack",
+    "pepper mill",
+    "ice tray",
+    "funnel",
+    "skewer",
+    "mortar",
+    "pestle",
+    "cheese grater",
+    "meat mallet",
+    "kitchen shears",
+    "cookie cutter",
+    "muffin tin",
+    "loaf pan",
+    "wok lid",
+    "steamer basket",
+    "tongs rest",
+    "quinoa",
+    "kohlrabi",
+    "star anise",
+    "sumac",
+    "tahini",
+    "miso paste",
+    "yuzu",
+    "okra",
 ]
-FOREIGN_STATES = ["whole", "clean", "dry", "empty", "closed", "stored", "unopened", "cold",
-                  "folded", "in drawer", "on shelf", "wrapped"]
+FOREIGN_STATES = [
+    "whole",
+    "clean",
+    "dry",
+    "empty",
+    "closed",
+    "stored",
+    "unopened",
+    "cold",
+    "folded",
+    "in drawer",
+    "on shelf",
+    "wrapped",
+]
 
 
 def course_form(node: Node) -> dict:
@@ -62,13 +112,17 @@ def course_form(node: Node) -> dict:
     if node.ingredients and "contains" in plain:
         plain.remove("contains")
     related = [s.relative for s in node.states if s.relative is not None]
-    return {"label": node.label.lower(), "states": sorted(set(plain)),
-            "ingredients": sorted(set(node.ingredients)),
-            "container": related[-1] if related else None}
+    return {
+        "label": node.label.lower(),
+        "states": sorted(set(plain)),
+        "ingredients": sorted(set(node.ingredients)),
+        "container": related[-1] if related else None,
+    }
 
 
-def make_kitchen(kb: KnowledgeBase, starting: int | None, foreign: int,
-                 seed: int) -> tuple[list[dict], list[dict]]:
+def make_kitchen(
+    kb: KnowledgeBase, starting: int | None, foreign: int, seed: int
+) -> tuple[list[dict], list[dict]]:
     """The kitchen's items (course form) and the goals (every output, canonical form)."""
     units = kb.units(3)
     outs = {n for u in units for n in u.outputs}
@@ -91,8 +145,12 @@ def make_kitchen(kb: KnowledgeBase, starting: int | None, foreign: int,
     added = 0
     while added < foreign:
         label = pool[int(rng.integers(len(pool)))]
-        states = sorted({FOREIGN_STATES[int(i)] for i in
-                         rng.choice(len(FOREIGN_STATES), int(rng.integers(1, 3)), replace=False)})
+        states = sorted(
+            {
+                FOREIGN_STATES[int(i)]
+                for i in rng.choice(len(FOREIGN_STATES), int(rng.integers(1, 3)), replace=False)
+            }
+        )
         d = {"label": label, "states": states, "ingredients": [], "container": None}
         key = json.dumps(d, sort_keys=True)
         if key in seen or key in known:
@@ -107,14 +165,33 @@ def make_kitchen(kb: KnowledgeBase, starting: int | None, foreign: int,
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("foon", nargs="+", help="FOON files or folders (merged)")
-    ap.add_argument("-o", "--output", required=True, metavar="KITCHEN.json",
-                    help="the kitchen file to write (- for stdout)")
-    ap.add_argument("--starting", type=int, default=None, metavar="N",
-                    help="take N starting objects drawn at random (default: every one)")
-    ap.add_argument("--foreign", type=int, default=300, metavar="N",
-                    help="objects the FOON does not hold (default: %(default)s)")
-    ap.add_argument("--goals", metavar="GOALS.json", default=None,
-                    help="also write every object some unit outputs, as goals")
+    ap.add_argument(
+        "-o",
+        "--output",
+        required=True,
+        metavar="KITCHEN.json",
+        help="the kitchen file to write (- for stdout)",
+    )
+    ap.add_argument(
+        "--starting",
+        type=int,
+        default=None,
+        metavar="N",
+        help="take N starting objects drawn at random (default: every one)",
+    )
+    ap.add_argument(
+        "--foreign",
+        type=int,
+        default=300,
+        metavar="N",
+        help="objects the FOON does not hold (default: %(default)s)",
+    )
+    ap.add_argument(
+        "--goals",
+        metavar="GOALS.json",
+        default=None,
+        help="also write every object some unit outputs, as goals",
+    )
     ap.add_argument("--seed", type=int, default=1, help="random seed (default: %(default)s)")
     args = ap.parse_args(argv)
     with KnowledgeBase(args.foon) as kb:
@@ -126,9 +203,12 @@ def main(argv: list[str] | None = None) -> int:
         Path(args.output).write_text(text, encoding="utf-8")
     if args.goals:
         Path(args.goals).write_text(json.dumps(goals, indent=1) + "\n", encoding="utf-8")
-    print(f"{args.output}: {len(items)} items ({len(items) - args.foreign} starting objects, "
-          f"{args.foreign} not in the FOON)"
-          + (f"; {args.goals}: {len(goals)} goals" if args.goals else ""), file=sys.stderr)
+    print(
+        f"{args.output}: {len(items)} items ({len(items) - args.foreign} starting objects, "
+        f"{args.foreign} not in the FOON)"
+        + (f"; {args.goals}: {len(goals)} goals" if args.goals else ""),
+        file=sys.stderr,
+    )
     return 0
 
 

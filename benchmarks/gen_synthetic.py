@@ -40,13 +40,53 @@ ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_CORPORA = [ROOT.parent / "shared" / "foon-sample", ROOT / "kb" / "examples"]
 
 _FALLBACK = {
-    "objects": ["bowl", "knife", "cutting board", "onion", "tomato", "pan", "spoon", "salt",
-                "egg", "milk", "butter", "plate", "cup", "water", "pot", "garlic"],
-    "states": ["whole", "chopped", "sliced", "empty", "mixed", "hot", "clean", "raw",
-               "cooked", "melted", "peeled", "diced"],
+    "objects": [
+        "bowl",
+        "knife",
+        "cutting board",
+        "onion",
+        "tomato",
+        "pan",
+        "spoon",
+        "salt",
+        "egg",
+        "milk",
+        "butter",
+        "plate",
+        "cup",
+        "water",
+        "pot",
+        "garlic",
+    ],
+    "states": [
+        "whole",
+        "chopped",
+        "sliced",
+        "empty",
+        "mixed",
+        "hot",
+        "clean",
+        "raw",
+        "cooked",
+        "melted",
+        "peeled",
+        "diced",
+    ],
     "relations": ["in", "on", "with"],
-    "motions": ["pick-and-place", "pour", "chop", "slice", "stir", "mix", "boil", "fry",
-                "sprinkle", "scoop", "crack", "whisk"],
+    "motions": [
+        "pick-and-place",
+        "pour",
+        "chop",
+        "slice",
+        "stir",
+        "mix",
+        "boil",
+        "fry",
+        "sprinkle",
+        "scoop",
+        "crack",
+        "whisk",
+    ],
 }
 
 
@@ -102,8 +142,9 @@ def read_vocabulary(paths: list[Path]) -> Vocabulary:
                 relations.add(label)
             elif "{" not in rest:
                 states.add(label)
-    return Vocabulary(sorted(objects), sorted(states), sorted(relations),
-                      sorted(m for m in motions if m)).complete()
+    return Vocabulary(
+        sorted(objects), sorted(states), sorted(relations), sorted(m for m in motions if m)
+    ).complete()
 
 
 # An object as written: label, states (label, related or None), ingredients.
@@ -142,8 +183,14 @@ class _Writer:
                 line += f"\t[{rel}]"
             w(line + "\n")
 
-    def unit(self, inputs: list[Obj], motion: str, outputs: list[Obj], times: tuple[str, str],
-             active: int) -> None:
+    def unit(
+        self,
+        inputs: list[Obj],
+        motion: str,
+        outputs: list[Obj],
+        times: tuple[str, str],
+        active: int,
+    ) -> None:
         for i, o in enumerate(inputs):
             self.obj(o, 1 if i == active else 0)
         if self.labels_only:
@@ -159,11 +206,20 @@ def _level3_key(motion: str, inputs: list[Obj], outputs: list[Obj]) -> tuple:
     def node(o: Obj) -> tuple:
         states = sorted({(rel is not None, s, rel or "") for s, rel in o[1]})
         return (o[0], tuple(states), tuple(sorted(set(o[2]))))
+
     return (motion, tuple(sorted(map(node, inputs))), tuple(sorted(map(node, outputs))))
 
 
-def generate(out, units: int, seed: int, vocab: Vocabulary, recipe_length: tuple[int, int] = (8, 30),
-             progress=None, dialect: str = "id", pantry: int | None = None) -> int:
+def generate(
+    out,
+    units: int,
+    seed: int,
+    vocab: Vocabulary,
+    recipe_length: tuple[int, int] = (8, 30),
+    progress=None,
+    dialect: str = "id",
+    pantry: int | None = None,
+) -> int:
     """Write ``units`` distinct units to the text stream ``out``; return how many.
 
     Parameters
@@ -187,11 +243,20 @@ def generate(out, units: int, seed: int, vocab: Vocabulary, recipe_length: tuple
     rng = np.random.default_rng(seed)
     w = _Writer(out, dialect)
     seen: set = set()
-    objects, states, relations, motions = vocab.objects, vocab.states, vocab.relations, vocab.motions
+    objects, states, relations, motions = (
+        vocab.objects,
+        vocab.states,
+        vocab.relations,
+        vocab.motions,
+    )
+
     # a Zipf-like preference for some labels, as in real recipes
     def pick(words: list[str]) -> str:
-        i = int(min(rng.zipf(1.3) - 1, len(words) - 1)) if rng.random() < 0.6 \
+        i = (
+            int(min(rng.zipf(1.3) - 1, len(words) - 1))
+            if rng.random() < 0.6
             else int(rng.integers(len(words)))
+        )
         return words[i]
 
     def new_obj(container: str | None = None) -> Obj:
@@ -236,7 +301,9 @@ def generate(out, units: int, seed: int, vocab: Vocabulary, recipe_length: tuple
             if written >= units:
                 break
             n_in = int(rng.integers(1, 5))
-            inputs = carried[: max(1, n_in - 1)] + [fresh() for _ in range(max(0, n_in - len(carried)))]
+            inputs = carried[: max(1, n_in - 1)] + [
+                fresh() for _ in range(max(0, n_in - len(carried)))
+            ]
             motion = pick(motions)
             main = evolve(inputs[0])
             outputs = [main] + [evolve(o) for o in inputs[1:] if rng.random() < 0.3]
@@ -263,40 +330,75 @@ def generate(out, units: int, seed: int, vocab: Vocabulary, recipe_length: tuple
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
         description="Make a synthetic universal FOON (id dialect) of N distinct units, with "
-                    "labels drawn from real FOON files and recipe-like chains of units.")
-    parser.add_argument("--units", type=int, required=True, metavar="N",
-                        help="number of distinct functional units to write")
-    parser.add_argument("--seed", type=int, default=1, metavar="S",
-                        help="random seed (default 1); the same seed gives the same file")
-    parser.add_argument("-o", "--output", required=True, metavar="PATH",
-                        help="the file to write (its folder is made if needed)")
-    parser.add_argument("--vocabulary", nargs="+", metavar="PATH", default=None,
-                        help="FOON files or folders whose labels are used (default: "
-                             "../shared/foon-sample if present, plus kb/examples)")
-    parser.add_argument("--dialect", choices=("id", "label"), default="id",
-                        help="id: FOON-111's O<id>/S<id>/M<id> lines (default); label: the "
-                             "label-only dialect of FOON course material (no ids or flags, "
-                             "times as <start,end>)")
-    parser.add_argument("--pantry", type=int, default=None, metavar="K",
-                        help="draw the objects that enter recipes from a fixed pool of K "
-                             "objects, so that recipes share starting objects as real ones do "
-                             "(default: every one made anew)")
+        "labels drawn from real FOON files and recipe-like chains of units."
+    )
+    parser.add_argument(
+        "--units",
+        type=int,
+        required=True,
+        metavar="N",
+        help="number of distinct functional units to write",
+    )
+    parser.add_argument(
+        "--seed",
+        type=int,
+        default=1,
+        metavar="S",
+        help="random seed (default 1); the same seed gives the same file",
+    )
+    parser.add_argument(
+        "-o",
+        "--output",
+        required=True,
+        metavar="PATH",
+        help="the file to write (its folder is made if needed)",
+    )
+    parser.add_argument(
+        "--vocabulary",
+        nargs="+",
+        metavar="PATH",
+        default=None,
+        help="FOON files or folders whose labels are used (default: "
+        "../shared/foon-sample if present, plus kb/examples)",
+    )
+    parser.add_argument(
+        "--dialect",
+        choices=("id", "label"),
+        default="id",
+        help="id: FOON-111's O<id>/S<id>/M<id> lines (default); label: the "
+        "label-only dialect of FOON course material (no ids or flags, "
+        "times as <start,end>)",
+    )
+    parser.add_argument(
+        "--pantry",
+        type=int,
+        default=None,
+        metavar="K",
+        help="draw the objects that enter recipes from a fixed pool of K "
+        "objects, so that recipes share starting objects as real ones do "
+        "(default: every one made anew)",
+    )
     args = parser.parse_args(argv)
     if args.units < 1:
         parser.error("--units must be at least 1")
-    vocab = read_vocabulary([Path(p) for p in args.vocabulary] if args.vocabulary
-                            else [p for p in DEFAULT_CORPORA if p.exists()])
+    vocab = read_vocabulary(
+        [Path(p) for p in args.vocabulary]
+        if args.vocabulary
+        else [p for p in DEFAULT_CORPORA if p.exists()]
+    )
     out_path = Path(args.output)
     out_path.parent.mkdir(parents=True, exist_ok=True)
     tmp = out_path.with_name(f".{out_path.name}.tmp")
     with tmp.open("w", encoding="utf-8", newline="\n") as out:
         out.write(f"# Synthetic universal FOON: {args.units} units, seed {args.seed}\n")
         out.write("# Source:\tsynthetic://gen_synthetic.py\n//\n")
-        n = generate(out, args.units, args.seed, vocab, dialect=args.dialect,
-                     pantry=args.pantry)
+        n = generate(out, args.units, args.seed, vocab, dialect=args.dialect, pantry=args.pantry)
     tmp.replace(out_path)
-    print(f"wrote {out_path}: {n} units ({len(vocab.objects)} object, {len(vocab.states)} state, "
-          f"{len(vocab.motions)} motion labels)", file=sys.stderr)
+    print(
+        f"wrote {out_path}: {n} units ({len(vocab.objects)} object, {len(vocab.states)} state, "
+        f"{len(vocab.motions)} motion labels)",
+        file=sys.stderr,
+    )
     return 0
 
 

@@ -10,7 +10,18 @@ from .errors import FoonError, FoonPathError, FoonSyntaxError, UnknownLabelError
 from .kb import KnowledgeBase
 from .model import Node, State, Stats, Step, TaskTree, Unit
 
-__all__ = ["KnowledgeBase", "Node", "State", "Unit", "Stats", "Step", "TaskTree",
-           "FoonError", "FoonSyntaxError", "FoonPathError", "UnknownLabelError"]
+__all__ = [
+    "KnowledgeBase",
+    "Node",
+    "State",
+    "Unit",
+    "Stats",
+    "Step",
+    "TaskTree",
+    "FoonError",
+    "FoonSyntaxError",
+    "FoonPathError",
+    "UnknownLabelError",
+]
 
 __version__ = "0.1.0"

@@ -24,15 +24,22 @@ from __future__ import annotations
 
 import logging
 import time
-from dataclasses import dataclass
 from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
 
 from .kb import KnowledgeBase
 from .model import Stats
 from .similarity import SimilaritySource, cache_pairs, get_source
 
-__all__ = ["ExpansionResult", "ExpansionRow", "Substitution", "expand", "expansion_table",
-           "expansion_origins", "vocabulary_of"]
+__all__ = [
+    "ExpansionResult",
+    "ExpansionRow",
+    "Substitution",
+    "expand",
+    "expansion_table",
+    "expansion_origins",
+    "vocabulary_of",
+]
 
 log = logging.getLogger(__name__)
 
@@ -51,8 +58,12 @@ class Substitution:
         return f"used {self.used} for {self.original} ({why})"
 
     def to_json(self) -> dict:
-        return {"original": self.original, "used": self.used, "score": self.score,
-                "category": self.category}
+        return {
+            "original": self.original,
+            "used": self.used,
+            "score": self.score,
+            "category": self.category,
+        }
 
 
 @dataclass(frozen=True)
@@ -80,9 +91,15 @@ class ExpansionRow:
     seconds: float
 
     def to_json(self) -> dict:
-        return {"threshold": self.threshold, "level": self.level,
-                "object_nodes": self.object_nodes, "motion_nodes": self.motion_nodes,
-                "total_nodes": self.total_nodes, "units": self.units, "seconds": self.seconds}
+        return {
+            "threshold": self.threshold,
+            "level": self.level,
+            "object_nodes": self.object_nodes,
+            "motion_nodes": self.motion_nodes,
+            "total_nodes": self.total_nodes,
+            "units": self.units,
+            "seconds": self.seconds,
+        }
 
 
 def _source(source: str | SimilaritySource) -> SimilaritySource:
@@ -97,10 +114,18 @@ def vocabulary_of(kb: KnowledgeBase, extra: Iterable[str] = ()) -> list[str]:
     return sorted(labels)
 
 
-def expand(kb: KnowledgeBase, threshold: float, source: str | SimilaritySource = "wordnet", *,
-           vocabulary: Iterable[str] = (), unseen: str = "allow", combine: bool = False,
-           target: KnowledgeBase | None = None, progress: Callable[[int], None] | None = None,
-           batch: int = 25) -> ExpansionResult:
+def expand(
+    kb: KnowledgeBase,
+    threshold: float,
+    source: str | SimilaritySource = "wordnet",
+    *,
+    vocabulary: Iterable[str] = (),
+    unseen: str = "allow",
+    combine: bool = False,
+    target: KnowledgeBase | None = None,
+    progress: Callable[[int], None] | None = None,
+    batch: int = 25,
+) -> ExpansionResult:
     """Expand ``kb`` into a new knowledge base (FOON-EXP).
 
     Parameters
@@ -153,8 +178,17 @@ def expand(kb: KnowledgeBase, threshold: float, source: str | SimilaritySource =
     vocab = vocabulary_of(kb, extra)
     cache_pairs(kb, src, kb.call("store_labels"), vocab)
     out = target if target is not None else KnowledgeBase(engine=kb.engine)
-    n = int(kb.call("expansion_begin", target=out.store, threshold=float(threshold),
-                    source=src.name, vocabulary=extra, unseen=unseen, combine=bool(combine)))
+    n = int(
+        kb.call(
+            "expansion_begin",
+            target=out.store,
+            threshold=float(threshold),
+            source=src.name,
+            vocabulary=extra,
+            unseen=unseen,
+            combine=bool(combine),
+        )
+    )
     new = 0
     try:
         for lo in range(0, n, max(1, batch)):
@@ -178,10 +212,14 @@ def expansion_origins(exp: KnowledgeBase) -> dict[int, tuple[int, tuple[Substitu
     return out
 
 
-def expansion_table(kb: KnowledgeBase, thresholds: Sequence[float],
-                    source: str | SimilaritySource = "wordnet", *,
-                    progress: Callable[[int], None] | None = None,
-                    **options) -> list[ExpansionRow]:
+def expansion_table(
+    kb: KnowledgeBase,
+    thresholds: Sequence[float],
+    source: str | SimilaritySource = "wordnet",
+    *,
+    progress: Callable[[int], None] | None = None,
+    **options,
+) -> list[ExpansionRow]:
     """Node counts per level of the expansions of ``kb`` at each threshold (Tables 6.1/6.2).
 
     Each expansion is made, counted and dropped in turn; ``progress`` is
@@ -194,8 +232,17 @@ def expansion_table(kb: KnowledgeBase, thresholds: Sequence[float],
         try:
             for level in (1, 2, 3):
                 s: Stats = result.kb.stats(level)
-                rows.append(ExpansionRow(float(t), level, s.object_nodes, s.motion_nodes,
-                                         s.total_nodes, s.units, result.seconds))
+                rows.append(
+                    ExpansionRow(
+                        float(t),
+                        level,
+                        s.object_nodes,
+                        s.motion_nodes,
+                        s.total_nodes,
+                        s.units,
+                        result.seconds,
+                    )
+                )
         finally:
             result.kb.close()
     return rows

@@ -37,9 +37,9 @@ import csv
 import logging
 import os
 import time
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from collections.abc import Callable, Sequence
 
 import numpy as np
 
@@ -50,8 +50,16 @@ from .model import Node
 from .output import open_output
 from .similarity import SimilaritySource, cache_pairs, get_source
 
-__all__ = ["METHODS", "GoalRow", "TrialResult", "RandomSearchResult", "starting_pool",
-           "goal_pool", "random_search", "plot_successes"]
+__all__ = [
+    "METHODS",
+    "GoalRow",
+    "TrialResult",
+    "RandomSearchResult",
+    "starting_pool",
+    "goal_pool",
+    "random_search",
+    "plot_successes",
+]
 
 log = logging.getLogger(__name__)
 
@@ -82,9 +90,15 @@ class GoalRow:
     limit: bool = False
 
     def to_json(self) -> dict:
-        return {"trial": self.trial, "method": self.method, "goal": self.goal,
-                "found": self.found, "ms": round(self.ms, 3), "units": self.units,
-                "limit": self.limit}
+        return {
+            "trial": self.trial,
+            "method": self.method,
+            "goal": self.goal,
+            "found": self.found,
+            "ms": round(self.ms, 3),
+            "units": self.units,
+            "limit": self.limit,
+        }
 
 
 @dataclass(frozen=True)
@@ -129,7 +143,9 @@ class RandomSearchResult:
         """Table 6.5 as text: successes out of the goals, per trial."""
         n = max((t.trial for t in self.trials), default=0)
         goals = self.config.get("goals", "?")
-        head = f"{'FOON':<6}" + "".join(f"{'#' + str(i):>6}" for i in range(1, n + 1)) + f"{'mean':>8}"
+        head = (
+            f"{'FOON':<6}" + "".join(f"{'#' + str(i):>6}" for i in range(1, n + 1)) + f"{'mean':>8}"
+        )
         lines = [f"successes out of {goals} goals per trial", head]
         for m in self.methods:
             s = self.successes(m)
@@ -145,9 +161,12 @@ class RandomSearchResult:
                 w.writerow(r.to_json())
 
     def to_json(self) -> dict:
-        return {"config": self.config, "sizes": self.sizes,
-                "trials": [t.__dict__ for t in self.trials],
-                "mean_ms": {m: self.mean_ms(m) for m in self.methods}}
+        return {
+            "config": self.config,
+            "sizes": self.sizes,
+            "trials": [t.__dict__ for t in self.trials],
+            "mean_ms": {m: self.mean_ms(m) for m in self.methods},
+        }
 
 
 def starting_pool(kb: KnowledgeBase) -> list[Node]:
@@ -169,13 +188,22 @@ def _retrieve(kb: KnowledgeBase, mode: str, goal: Node, kitchen: list[dict], ext
     return kb.call("experiment_retrieve", mode=mode, goal=goal.to_json(), kitchen=kitchen, **extra)
 
 
-def random_search(kb: KnowledgeBase, *, trials: int = 10, goals: int = 50,
-                  kitchen_fraction: float = 0.5, seed: int = 0,
-                  methods: Sequence[str] = METHODS, threshold: float = 0.9,
-                  source: str | SimilaritySource = "wordnet", retrieval: str = "greedy",
-                  timeout: float = 10.0, exp: KnowledgeBase | None = None,
-                  gen: KnowledgeBase | None = None,
-                  progress: Callable[[int], None] | None = None) -> RandomSearchResult:
+def random_search(
+    kb: KnowledgeBase,
+    *,
+    trials: int = 10,
+    goals: int = 50,
+    kitchen_fraction: float = 0.5,
+    seed: int = 0,
+    methods: Sequence[str] = METHODS,
+    threshold: float = 0.9,
+    source: str | SimilaritySource = "wordnet",
+    retrieval: str = "greedy",
+    timeout: float = 10.0,
+    exp: KnowledgeBase | None = None,
+    gen: KnowledgeBase | None = None,
+    progress: Callable[[int], None] | None = None,
+) -> RandomSearchResult:
     """Run the random-search experiment on ``kb``.
 
     Parameters
@@ -240,8 +268,12 @@ def random_search(kb: KnowledgeBase, *, trials: int = 10, goals: int = 50,
         if gen is not None:
             sizes["GEN"] = len(gen)
         if "SUB" in methods:
-            cache_pairs(kb, src, kb.call("store_labels"),
-                        {n.label for n in pool} | {i for n in pool for i in n.ingredients})
+            cache_pairs(
+                kb,
+                src,
+                kb.call("store_labels"),
+                {n.label for n in pool} | {i for n in pool for i in n.ingredients},
+            )
         base = {"method": retrieval, "timeout": float(timeout), "level": 3}
         sub = dict(base, threshold=float(threshold), source=src.name, category=False)
         rows: list[GoalRow] = []
@@ -254,22 +286,43 @@ def random_search(kb: KnowledgeBase, *, trials: int = 10, goals: int = 50,
             kitchen = [pool[i].to_json() for i in sorted(kitchen_idx)]
             chosen = [targets[i] for i in goal_idx]
             for method in methods:
-                store, mode, extra = {"REG": (kb, "reg", base), "EXP": (exp, "reg", base),
-                                      "GEN": (gen, "gen", base), "SUB": (kb, "sub", sub)}[method]
+                store, mode, extra = {
+                    "REG": (kb, "reg", base),
+                    "EXP": (exp, "reg", base),
+                    "GEN": (gen, "gen", base),
+                    "SUB": (kb, "sub", sub),
+                }[method]
                 found, times = 0, []
-                assert store is not None        # made above for each method asked for
+                assert store is not None  # made above for each method asked for
                 for g in chosen:
                     r = _retrieve(store, mode, g, kitchen, extra)
-                    rows.append(GoalRow(trial, method, str(g), bool(r["found"]), float(r["ms"]),
-                                        int(r["units"]), bool(r["limit"])))
+                    rows.append(
+                        GoalRow(
+                            trial,
+                            method,
+                            str(g),
+                            bool(r["found"]),
+                            float(r["ms"]),
+                            int(r["units"]),
+                            bool(r["limit"]),
+                        )
+                    )
                     found += bool(r["found"])
                     times.append(float(r["ms"]))
                     if progress is not None:
                         progress(1)
                 results.append(TrialResult(trial, method, found, k, float(np.mean(times))))
-        config = {"trials": trials, "goals": k, "kitchen_fraction": kitchen_fraction,
-                  "kitchen_size": n_kitchen, "seed": seed, "threshold": threshold,
-                  "source": src.name, "retrieval": retrieval, "timeout": timeout}
+        config = {
+            "trials": trials,
+            "goals": k,
+            "kitchen_fraction": kitchen_fraction,
+            "kitchen_size": n_kitchen,
+            "seed": seed,
+            "threshold": threshold,
+            "source": src.name,
+            "retrieval": retrieval,
+            "timeout": timeout,
+        }
         return RandomSearchResult(tuple(results), tuple(rows), methods, config, sizes)
     finally:
         for k_ in own:
@@ -279,20 +332,26 @@ def random_search(kb: KnowledgeBase, *, trials: int = 10, goals: int = 50,
 def plot_successes(result: RandomSearchResult, path: os.PathLike | str) -> None:
     """Save a bar chart of the successes per trial and method (Table 6.5) as a PNG."""
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.ticker import MaxNLocator
+
     n = max(t.trial for t in result.trials)
     x = np.arange(1, n + 1)
     width = 0.8 / len(result.methods)
     fig, ax = plt.subplots(figsize=(max(6, n * 0.8), 4))
     for i, m in enumerate(result.methods):
-        ax.bar(x + (i - (len(result.methods) - 1) / 2) * width, result.successes(m), width,
-               label=f"{m} ({result.mean_ms(m):.1f} ms)")
+        ax.bar(
+            x + (i - (len(result.methods) - 1) / 2) * width,
+            result.successes(m),
+            width,
+            label=f"{m} ({result.mean_ms(m):.1f} ms)",
+        )
     ax.set_xticks(x)
     ax.set_ylim(0, max(1, int(result.config.get("goals") or 1)))
     locator = ax.yaxis.get_major_locator()
-    if isinstance(locator, MaxNLocator):    # the default AutoLocator is one
+    if isinstance(locator, MaxNLocator):  # the default AutoLocator is one
         locator.set_params(integer=True)
     ax.set_xlabel("trial")
     ax.set_ylabel(f"goals solved (of {result.config.get('goals')})")
@@ -300,6 +359,9 @@ def plot_successes(result: RandomSearchResult, path: os.PathLike | str) -> None:
     ax.legend()
     fig.tight_layout()
     with open_output(path, "wb") as f:
-        fig.savefig(f, format=Path(str(path)).suffix.lower().lstrip(".") or "png",  # the extension
-                    dpi=120)
+        fig.savefig(
+            f,
+            format=Path(str(path)).suffix.lower().lstrip(".") or "png",  # the extension
+            dpi=120,
+        )
     plt.close(fig)

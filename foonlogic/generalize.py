@@ -26,16 +26,28 @@ from __future__ import annotations
 
 import logging
 import os
-from dataclasses import dataclass
 from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
 from typing import Any
 
 from .kb import KnowledgeBase
 from .model import Node, State, Stats, Step, node_from_any
 
-__all__ = ["CompressionStats", "Fill", "Degeneralized", "generalize", "compression_stats",
-           "category_of", "categories", "category_parents", "uncategorised", "load_categories",
-           "generalize_node", "degeneralize", "degeneralizations"]
+__all__ = [
+    "CompressionStats",
+    "Fill",
+    "Degeneralized",
+    "generalize",
+    "compression_stats",
+    "category_of",
+    "categories",
+    "category_parents",
+    "uncategorised",
+    "load_categories",
+    "generalize_node",
+    "degeneralize",
+    "degeneralizations",
+]
 
 log = logging.getLogger(__name__)
 
@@ -53,8 +65,10 @@ class CompressionStats:
 
     def to_json(self) -> dict:
         return {
-            "levels": {str(r.level): {"regular": r.to_json(), "general": g.to_json()}
-                       for r, g in zip(self.regular, self.general, strict=True)},
+            "levels": {
+                str(r.level): {"regular": r.to_json(), "general": g.to_json()}
+                for r, g in zip(self.regular, self.general, strict=True)
+            },
             "regular_labels": self.regular_labels,
             "general_labels": self.general_labels,
             "categories_used": self.categories_used,
@@ -82,6 +96,7 @@ def category_parents(kb: KnowledgeBase) -> dict[str, list[str]]:
 def category_of(kb: KnowledgeBase, label: str) -> str | None:
     """The category of ``label``, or None if it has none."""
     from .engine.base import NoSolution
+
     try:
         return kb.call("label_category", label=label)
     except NoSolution:
@@ -110,10 +125,13 @@ def load_categories(kb: KnowledgeBase, path: os.PathLike | str) -> None:
 
 def generalize_node(node: Node, cats: dict[str, str]) -> Node:
     """``node`` with its label, ingredients and related objects replaced by categories."""
+
     def g(label: str) -> str:
         return cats.get(label, label)
-    states = tuple(State(s.label, g(s.relative)) if s.relative is not None else s
-                   for s in node.states)
+
+    states = tuple(
+        State(s.label, g(s.relative)) if s.relative is not None else s for s in node.states
+    )
     return Node(g(node.label), states, tuple(g(i) for i in node.ingredients))
 
 
@@ -134,12 +152,24 @@ def compression_stats(regular: KnowledgeBase, general: KnowledgeBase) -> Compres
     """Compare a regular FOON with its generalization at every level."""
     d = regular.call("compression_stats", regular=regular.store, general=general.store)
     levels = d["levels"]
-    reg = (_stats(levels["1"]["regular"]), _stats(levels["2"]["regular"]),
-           _stats(levels["3"]["regular"]))
-    gen = (_stats(levels["1"]["general"]), _stats(levels["2"]["general"]),
-           _stats(levels["3"]["general"]))
-    return CompressionStats(reg, gen, d["regular_labels"], d["general_labels"],
-                            d["categories_used"], tuple(d["uncategorised"]))
+    reg = (
+        _stats(levels["1"]["regular"]),
+        _stats(levels["2"]["regular"]),
+        _stats(levels["3"]["regular"]),
+    )
+    gen = (
+        _stats(levels["1"]["general"]),
+        _stats(levels["2"]["general"]),
+        _stats(levels["3"]["general"]),
+    )
+    return CompressionStats(
+        reg,
+        gen,
+        d["regular_labels"],
+        d["general_labels"],
+        d["categories_used"],
+        tuple(d["uncategorised"]),
+    )
 
 
 @dataclass(frozen=True)
@@ -170,21 +200,35 @@ class Degeneralized:
     steps: tuple[Step, ...]
 
     def to_json(self) -> dict:
-        return {"fills": [f.to_json() for f in self.fills],
-                "steps": [s.to_json() for s in self.steps]}
+        return {
+            "fills": [f.to_json() for f in self.fills],
+            "steps": [s.to_json() for s in self.steps],
+        }
 
 
 def _degeneralized(d: dict, rates: dict[int, float]) -> Degeneralized:
     fills = tuple(Fill(Node.from_json(f["slot"]), f["label"], f["how"]) for f in d["fills"])
-    steps = tuple(Step(s["unit"], s["motion"], tuple(Node.from_json(n) for n in s["inputs"]),
-                       tuple(Node.from_json(n) for n in s["outputs"]), rates.get(s["unit"], 1.0))
-                  for s in d["steps"])
+    steps = tuple(
+        Step(
+            s["unit"],
+            s["motion"],
+            tuple(Node.from_json(n) for n in s["inputs"]),
+            tuple(Node.from_json(n) for n in s["outputs"]),
+            rates.get(s["unit"], 1.0),
+        )
+        for s in d["steps"]
+    )
     return Degeneralized(fills, steps)
 
 
-def degeneralizations(gen: KnowledgeBase, units: Iterable[int], goal, kitchen: Iterable,
-                      limit: int = 10, rates: dict[int, float] | None = None
-                      ) -> Iterator[Degeneralized]:
+def degeneralizations(
+    gen: KnowledgeBase,
+    units: Iterable[int],
+    goal,
+    kitchen: Iterable,
+    limit: int = 10,
+    rates: dict[int, float] | None = None,
+) -> Iterator[Degeneralized]:
     """Yield the ways to fill the category slots of a generalized tree.
 
     Parameters
@@ -206,14 +250,21 @@ def degeneralizations(gen: KnowledgeBase, units: Iterable[int], goal, kitchen: I
         None at all if some slot the kitchen must fill has no kitchen
         object of its category in the needed states: the tree is refused.
     """
-    args: dict[str, Any] = {"units": [int(u) for u in units],
-                            "goal": node_from_any(goal).to_json(),
-                            "kitchen": [node_from_any(k).to_json() for k in kitchen]}
+    args: dict[str, Any] = {
+        "units": [int(u) for u in units],
+        "goal": node_from_any(goal).to_json(),
+        "kitchen": [node_from_any(k).to_json() for k in kitchen],
+    }
     for d in gen.call_all("degeneralize", limit=limit, **args):
         yield _degeneralized(d, rates or {})
 
 
-def degeneralize(gen: KnowledgeBase, units: Iterable[int], goal, kitchen: Iterable,
-                 rates: dict[int, float] | None = None) -> Degeneralized | None:
+def degeneralize(
+    gen: KnowledgeBase,
+    units: Iterable[int],
+    goal,
+    kitchen: Iterable,
+    rates: dict[int, float] | None = None,
+) -> Degeneralized | None:
     """The first filling of a generalized tree (see :func:`degeneralizations`), or None."""
     return next(iter(degeneralizations(gen, units, goal, kitchen, limit=1, rates=rates)), None)

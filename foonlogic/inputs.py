@@ -43,18 +43,34 @@ from __future__ import annotations
 import difflib
 import json
 import os
-from dataclasses import dataclass
 from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
 
 from .errors import FoonError, shorten
 from .kb import EXAMPLES, KnowledgeBase  # noqa: F401 - EXAMPLES for the doctest
 from .model import Node
-from .objects_io import (CourseObject, KitchenItem, NoSuchObjectsFile, ObjectsError, Unlimited,
-                         ObjectsFile, check_label, load_objects)
+from .objects_io import (
+    CourseObject,
+    KitchenItem,
+    NoSuchObjectsFile,
+    ObjectsError,
+    ObjectsFile,
+    Unlimited,
+    check_label,
+    load_objects,
+)
 from .retrieval import goal_nodes
 
-__all__ = ["AmbiguousGoalError", "UnmatchedItem", "read_goal_arg", "read_kitchen_arg",
-           "resolve_goal", "resolve_goals", "unmatched_kitchen", "NEAREST_FOR"]
+__all__ = [
+    "AmbiguousGoalError",
+    "UnmatchedItem",
+    "read_goal_arg",
+    "read_kitchen_arg",
+    "resolve_goal",
+    "resolve_goals",
+    "unmatched_kitchen",
+    "NEAREST_FOR",
+]
 
 NEAREST_FOR = 20
 """For how many unmatched kitchen items :func:`unmatched_kitchen` looks up the nearest
@@ -82,12 +98,15 @@ class AmbiguousGoalError(FoonError):
         shown = ", ".join(str(n) for n in self.candidates[:10])
         if len(self.candidates) > 10:
             shown += f", and {len(self.candidates) - 10} more"
-        example = json.dumps({k: v for k, v in self.candidates[0].to_json().items() if v},
-                             ensure_ascii=False)
+        example = json.dumps(
+            {k: v for k, v in self.candidates[0].to_json().items() if v}, ensure_ascii=False
+        )
         how = f"--goal '{example}'" if where is None else example
         prefix = f"{where}: " if where else ""
-        super().__init__(f"{prefix}goal {shorten(label)!r} names {len(self.candidates)} FOON "
-                         f"objects ({shorten(shown)}); give its states, e.g. {shorten(how)}")
+        super().__init__(
+            f"{prefix}goal {shorten(label)!r} names {len(self.candidates)} FOON "
+            f"objects ({shorten(shown)}); give its states, e.g. {shorten(how)}"
+        )
 
 
 @dataclass(frozen=True)
@@ -139,8 +158,7 @@ def read_goal_arg(text: str) -> ObjectsFile:
     try:
         goals = load_objects(text)
     except NoSuchObjectsFile:
-        if os.sep in text or (os.altsep and os.altsep in text) \
-                or text.endswith((".json", ".txt")):
+        if os.sep in text or (os.altsep and os.altsep in text) or text.endswith((".json", ".txt")):
             raise ObjectsError(f"no such goal file: {shorten(text)}") from None
         label = check_label(text.strip(), "--goal")
         return ObjectsFile("--goal", (Node(label),), is_list=False, label_only=frozenset({0}))
@@ -165,8 +183,14 @@ def read_kitchen_arg(text: str) -> ObjectsFile:
         raise ObjectsError(f"--kitchen: {exc}") from None
 
 
-def resolve_goal(kb: KnowledgeBase, goal: KitchenItem, *, level: int = 3,
-                 label_only: bool = False, where: str | None = None) -> KitchenItem:
+def resolve_goal(
+    kb: KnowledgeBase,
+    goal: KitchenItem,
+    *,
+    level: int = 3,
+    label_only: bool = False,
+    where: str | None = None,
+) -> KitchenItem:
     """``goal`` as retrieval takes it, checked against the FOON.
 
     A ``label_only`` node (at levels 2 and 3) becomes the one FOON object
@@ -190,13 +214,21 @@ def resolve_goal(kb: KnowledgeBase, goal: KitchenItem, *, level: int = 3,
 
 def resolve_goals(kb: KnowledgeBase, goals: ObjectsFile, *, level: int = 3) -> list[KitchenItem]:
     """Every goal of ``goals`` resolved with :func:`resolve_goal` (the first error stops)."""
-    return [resolve_goal(kb, g, level=level, label_only=i in goals.label_only,
-                         where=None if goals.name == "--goal" else goals.where(i))
-            for i, g in enumerate(goals.items)]
+    return [
+        resolve_goal(
+            kb,
+            g,
+            level=level,
+            label_only=i in goals.label_only,
+            where=None if goals.name == "--goal" else goals.where(i),
+        )
+        for i, g in enumerate(goals.items)
+    ]
 
 
-def unmatched_kitchen(kb: KnowledgeBase, kitchen: Iterable[KitchenItem | str], *,
-                      nearest_for: int = NEAREST_FOR) -> list[UnmatchedItem]:
+def unmatched_kitchen(
+    kb: KnowledgeBase, kitchen: Iterable[KitchenItem | str], *, nearest_for: int = NEAREST_FOR
+) -> list[UnmatchedItem]:
     """The kitchen items whose label no FOON object has, with the nearest labels.
 
     A node's label must be a FOON label exactly; a course-form object's
@@ -222,7 +254,9 @@ def unmatched_kitchen(kb: KnowledgeBase, kitchen: Iterable[KitchenItem | str], *
             continue
         near: tuple[str, ...] = ()
         if len(out) < nearest_for:
-            near = tuple(by_lower.get(label.lower())
-                         or difflib.get_close_matches(label, labels, n=5, cutoff=0.5))
+            near = tuple(
+                by_lower.get(label.lower())
+                or difflib.get_close_matches(label, labels, n=5, cutoff=0.5)
+            )
         out.append(UnmatchedItem(i, label, near))
     return out

@@ -26,21 +26,28 @@ import logging
 import os
 import re
 import stat
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
-from collections.abc import Iterable, Iterator
 
 from .engine import get_engine
 from .engine.base import Engine, NoSolution
 from .errors import FoonError, FoonPathError, PrologError
-from .model import Node, Stats, State, Unit
+from .model import Node, State, Stats, Unit
 
 if TYPE_CHECKING:
     from .kitchen import Kitchen
 
-__all__ = ["KnowledgeBase", "LoadReport", "LoadFailure", "LoadWarning", "FileLoad", "EXAMPLES",
-           "default_kb_paths"]
+__all__ = [
+    "KnowledgeBase",
+    "LoadReport",
+    "LoadFailure",
+    "LoadWarning",
+    "FileLoad",
+    "EXAMPLES",
+    "default_kb_paths",
+]
 
 log = logging.getLogger(__name__)
 
@@ -97,8 +104,12 @@ class LoadWarning:
     @classmethod
     def from_json(cls, d: dict) -> LoadWarning:
         line = d.get("line")
-        return cls(str(d["path"]), int(line) if line else None, str(d["message"]),
-                   str(d.get("code", "")).startswith(("skipped(", "json(skipped(")))
+        return cls(
+            str(d["path"]),
+            int(line) if line else None,
+            str(d["message"]),
+            str(d.get("code", "")).startswith(("skipped(", "json(skipped(")),
+        )
 
 
 @dataclass(frozen=True)
@@ -173,8 +184,14 @@ class KnowledgeBase:
     generalized_from: KnowledgeBase | None = None
     """For a FOON-GEN (:func:`~foonlogic.generalize.generalize`): the FOON it was made from."""
 
-    def __init__(self, paths: Iterable[os.PathLike | str] = (), *, store: str | None = None,
-                 engine: Engine | None = None, strict: bool = False):
+    def __init__(
+        self,
+        paths: Iterable[os.PathLike | str] = (),
+        *,
+        store: str | None = None,
+        engine: Engine | None = None,
+        strict: bool = False,
+    ):
         self.engine = engine or get_engine()
         self.store = store or f"foonlogic_kb_{os.getpid()}_{next(_counter)}"
         self._entry_warnings: list[LoadWarning] = []
@@ -218,8 +235,10 @@ class KnowledgeBase:
         for entry in reply["skipped"]:
             message = _special_file_text(entry["path"]) or str(entry["message"])
             if strict:
-                raise FoonPathError(str(entry["path"]), f"cannot read {entry['path']}: "
-                                    f"{message.removeprefix('not read: ')}")
+                raise FoonPathError(
+                    str(entry["path"]),
+                    f"cannot read {entry['path']}: {message.removeprefix('not read: ')}",
+                )
             warning = LoadWarning(str(entry["path"]), None, message)
             if warning not in self._entry_warnings:
                 self._entry_warnings.append(warning)
@@ -233,11 +252,17 @@ class KnowledgeBase:
         entries that are not regular files; a file's warnings go when it
         is reloaded.
         """
-        return list(self._entry_warnings) + [LoadWarning.from_json(d)
-                                             for d in self.call("warnings")]
+        return list(self._entry_warnings) + [
+            LoadWarning.from_json(d) for d in self.call("warnings")
+        ]
 
-    def load(self, path: os.PathLike | str, *, cache: os.PathLike | str | None = None,
-             strict: bool = False) -> int:
+    def load(
+        self,
+        path: os.PathLike | str,
+        *,
+        cache: os.PathLike | str | None = None,
+        strict: bool = False,
+    ) -> int:
         """Load a FOON file, or every FOON file of a folder, and merge it in.
 
         Each file is atomic: a file that fails adds nothing, and the files
@@ -281,8 +306,9 @@ class KnowledgeBase:
             return len(self) - before
         return sum(self.load_file(f, strict=strict) for f in self.files(path, strict=strict))
 
-    def load_cached(self, paths: Iterable[os.PathLike | str], cache: os.PathLike | str, *,
-                    strict: bool = False) -> str:
+    def load_cached(
+        self, paths: Iterable[os.PathLike | str], cache: os.PathLike | str, *, strict: bool = False
+    ) -> str:
         """Load ``paths`` through the compiled cache file ``cache``.
 
         The cache (``kb/cache.pl``) holds the facts that loading ``paths``
@@ -308,9 +334,13 @@ class KnowledgeBase:
         paths = list(paths)
         empty = len(self) == 0
         for p in paths:
-            self.files(p, strict=strict)            # notes folder entries it cannot read
-        reply = self.call("load_cached", paths=[str(Path(p).absolute()) for p in paths],
-                          cache=str(Path(cache).absolute()), strict=bool(strict))
+            self.files(p, strict=strict)  # notes folder entries it cannot read
+        reply = self.call(
+            "load_cached",
+            paths=[str(Path(p).absolute()) for p in paths],
+            cache=str(Path(cache).absolute()),
+            strict=bool(strict),
+        )
         if empty:
             for warning in self.warnings():
                 if warning not in self._entry_warnings:
@@ -353,20 +383,35 @@ class KnowledgeBase:
         except FoonPathError as exc:
             raise _precise_path_error(exc) from None
         warnings = tuple(LoadWarning.from_json(d) for d in reply.get("warnings") or ())
-        load = FileLoad(str(reply["path"]), str(reply["status"]), int(reply["new_units"]),
-                        int(reply["removed_units"]), warnings)
+        load = FileLoad(
+            str(reply["path"]),
+            str(reply["status"]),
+            int(reply["new_units"]),
+            int(reply["removed_units"]),
+            warnings,
+        )
         if load.status != "unchanged":
             for warning in warnings:
                 log.warning("%s", warning)
         if load.status == "unchanged":
             log.info("%s: unchanged since it was loaded, 0 new units", load.path)
         elif load.status == "reloaded":
-            log.info("%s: changed since it was loaded, reloaded: %d new units, %d removed",
-                     load.path, load.new_units, load.removed_units)
+            log.info(
+                "%s: changed since it was loaded, reloaded: %d new units, %d removed",
+                load.path,
+                load.new_units,
+                load.removed_units,
+            )
         return load
 
-    def load_many(self, paths: Iterable[os.PathLike | str], keep_going: bool = False,
-                  progress=None, *, strict: bool = False) -> LoadReport:
+    def load_many(
+        self,
+        paths: Iterable[os.PathLike | str],
+        keep_going: bool = False,
+        progress=None,
+        *,
+        strict: bool = False,
+    ) -> LoadReport:
         """Load several files and folders, in order.
 
         With ``keep_going`` every bad file is recorded in the report's
@@ -396,8 +441,15 @@ class KnowledgeBase:
                     progress(f)
         return report
 
-    def kitchen(self, items: Iterable, *, level: int = 3, robot: str | None = None,
-                human: str | None = None, timeout: float | None = 10.0) -> Kitchen:
+    def kitchen(
+        self,
+        items: Iterable,
+        *,
+        level: int = 3,
+        robot: str | None = None,
+        human: str | None = None,
+        timeout: float | None = 10.0,
+    ) -> Kitchen:
         """A kitchen prepared once for retrieval in this KB.
 
         The items (nodes, course-form objects, their JSON dicts or labels)
@@ -409,6 +461,7 @@ class KnowledgeBase:
         no FOON object.
         """
         from .kitchen import Kitchen
+
         return Kitchen(self, items, level=level, robot=robot, human=human, timeout=timeout)
 
     def clear(self) -> None:
@@ -478,7 +531,7 @@ class KnowledgeBase:
             self.call(endpoint, path=str(absolute))
         except (FoonPathError, PrologError) as exc:
             if isinstance(exc, PrologError) and exc.type == "io_error":
-                found = re.search(r"\(([^()]*)\)\s*$", str(exc))     # the system's reason
+                found = re.search(r"\(([^()]*)\)\s*$", str(exc))  # the system's reason
                 reason = found.group(1) if found else "input/output error"
                 raise FoonPathError(str(path), f"cannot write {path}: {reason}") from None
             if isinstance(exc, PrologError) and exc.type not in ("existence", "permission"):
@@ -525,8 +578,13 @@ class KnowledgeBase:
         """The distinct object nodes at ``level``, as nodes cut to that level."""
         out = []
         for d in self.call("objects", level=_level(level)):
-            out.append(Node(d["label"], tuple(State.from_json(s) for s in d.get("states", ())),
-                            tuple(d.get("ingredients", ()))))
+            out.append(
+                Node(
+                    d["label"],
+                    tuple(State.from_json(s) for s in d.get("states", ())),
+                    tuple(d.get("ingredients", ())),
+                )
+            )
         return out
 
     def sources(self) -> list[dict]:
@@ -538,8 +596,12 @@ class KnowledgeBase:
         yield from self.units(level)
 
 
-_SPECIAL = ((stat.S_ISFIFO, "a FIFO (named pipe)"), (stat.S_ISCHR, "a character device"),
-            (stat.S_ISBLK, "a block device"), (stat.S_ISSOCK, "a socket"))
+_SPECIAL = (
+    (stat.S_ISFIFO, "a FIFO (named pipe)"),
+    (stat.S_ISCHR, "a character device"),
+    (stat.S_ISBLK, "a block device"),
+    (stat.S_ISSOCK, "a socket"),
+)
 
 
 def _special_file_text(path: str) -> str | None:

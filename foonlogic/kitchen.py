@@ -35,8 +35,8 @@ from __future__ import annotations
 
 import threading
 import weakref
-from typing import TYPE_CHECKING, Any
 from collections.abc import Iterable, Iterator
+from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     from .kb import KnowledgeBase
@@ -94,17 +94,31 @@ class Kitchen:
         For an unknown profile.
     """
 
-    def __init__(self, kb: KnowledgeBase, items: Iterable[Any], *, level: int = 3,
-                 robot: str | None = None, human: str | None = None,
-                 timeout: float | None = 10.0) -> None:
+    def __init__(
+        self,
+        kb: KnowledgeBase,
+        items: Iterable[Any],
+        *,
+        level: int = 3,
+        robot: str | None = None,
+        human: str | None = None,
+        timeout: float | None = 10.0,
+    ) -> None:
         from .retrieval import _item_json
+
         if level not in (1, 2, 3):
             raise ValueError(f"hierarchy level must be 1, 2 or 3, not {level!r}")
         self.items: tuple = tuple(items)
         self.level = level
         _drop_pending(kb)
-        reply = kb.call("kitchen_prepare", kitchen=[_item_json(i) for i in self.items],
-                        level=level, robot=robot, human=human, timeout=timeout)
+        reply = kb.call(
+            "kitchen_prepare",
+            kitchen=[_item_json(i) for i in self.items],
+            level=level,
+            robot=robot,
+            human=human,
+            timeout=timeout,
+        )
         self.id: str = str(reply["id"])
         self._kb = weakref.ref(kb)
         self._unmatched = {level: tuple(self.items[i] for i in reply["unmatched"])}
@@ -142,7 +156,7 @@ class Kitchen:
         if kb is not None and getattr(kb, "store", None) is not None:
             try:
                 kb.call("kitchen_drop", ids=[self.id])
-            except Exception:                   # the store is gone: nothing to drop
+            except Exception:  # the store is gone: nothing to drop
                 pass
 
     def _live_kb(self) -> KnowledgeBase:

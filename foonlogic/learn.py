@@ -43,9 +43,9 @@ from __future__ import annotations
 import logging
 import math
 import os
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 
 from .errors import FoonError, FoonPathError
 from .model import Node, Step, TaskTree
@@ -53,8 +53,18 @@ from .output import open_output
 from .recordings import AttemptLog, RecordingError, read_attempts
 from .weights import Profile
 
-__all__ = ["BY", "RateEstimate", "LearnedProfile", "LearnError", "recording_files",
-           "count_attempts", "learn_profile", "simulate_runs", "max_error", "DEFAULT_PRIOR_WEIGHT"]
+__all__ = [
+    "BY",
+    "RateEstimate",
+    "LearnedProfile",
+    "LearnError",
+    "recording_files",
+    "count_attempts",
+    "learn_profile",
+    "simulate_runs",
+    "max_error",
+    "DEFAULT_PRIOR_WEIGHT",
+]
 
 log = logging.getLogger(__name__)
 
@@ -115,10 +125,16 @@ class RateEstimate:
 
     def to_json(self) -> dict:
         lo, hi = self.interval()
-        return {"motion": self.motion, "object": self.object, "successes": self.successes,
-                "failures": self.failures, "attempts": self.attempts,
-                "prior": {"alpha": self.prior_alpha, "beta": self.prior_beta},
-                "rate": self.rate, "ci90": [lo, hi]}
+        return {
+            "motion": self.motion,
+            "object": self.object,
+            "successes": self.successes,
+            "failures": self.failures,
+            "attempts": self.attempts,
+            "prior": {"alpha": self.prior_alpha, "beta": self.prior_beta},
+            "rate": self.rate,
+            "ci90": [lo, hi],
+        }
 
 
 @dataclass(frozen=True)
@@ -169,12 +185,17 @@ class LearnedProfile:
 
     def to_tsv(self) -> str:
         """The profile file (``docs/formats.md``): loadable with ``--robot``."""
-        lines = [f"# learned by foonlogic learn from {len(self.recordings)} recording(s): "
-                 f"{self.performer}'s attempts, by {self.by}",
-                 "# rate = posterior mean of Beta(prior + successes, prior + failures)"
-                 + (f"; prior {self.prior} worth {self.prior_weight:g} trials" if self.prior
-                    else "; prior Beta(1, 1)"),
-                 "# each rate follows a comment: successes/attempts, 90% credible interval"]
+        lines = [
+            f"# learned by foonlogic learn from {len(self.recordings)} recording(s): "
+            f"{self.performer}'s attempts, by {self.by}",
+            "# rate = posterior mean of Beta(prior + successes, prior + failures)"
+            + (
+                f"; prior {self.prior} worth {self.prior_weight:g} trials"
+                if self.prior
+                else "; prior Beta(1, 1)"
+            ),
+            "# each rate follows a comment: successes/attempts, 90% credible interval",
+        ]
         for e in self.estimates:
             lo, hi = e.interval()
             key = e.motion if e.object is None else f"{e.motion}\t{e.object}"
@@ -196,12 +217,17 @@ class LearnedProfile:
             out.write(self.to_tsv())
 
     def to_json(self) -> dict:
-        return {"performer": self.performer, "by": self.by, "prior": self.prior,
-                "prior_weight": self.prior_weight, "default": self.default,
-                "recordings": len(self.recordings),
-                "attempts": sum(e.attempts for e in self.estimates if e.object is None),
-                "skipped": [{"path": p, "reason": r} for p, r in self.skipped],
-                "rates": [e.to_json() for e in self.estimates]}
+        return {
+            "performer": self.performer,
+            "by": self.by,
+            "prior": self.prior,
+            "prior_weight": self.prior_weight,
+            "default": self.default,
+            "recordings": len(self.recordings),
+            "attempts": sum(e.attempts for e in self.estimates if e.object is None),
+            "skipped": [{"path": p, "reason": r} for p, r in self.skipped],
+            "rates": [e.to_json() for e in self.estimates],
+        }
 
 
 def recording_files(paths: Iterable[os.PathLike | str]) -> list[Path]:
@@ -234,8 +260,9 @@ def _step_labels(step: Step) -> list[str]:
     return list(seen)
 
 
-def count_attempts(logs: Iterable[AttemptLog], *, by: str = "motion",
-                   performer: str = "robot") -> dict[Key, list[int]]:
+def count_attempts(
+    logs: Iterable[AttemptLog], *, by: str = "motion", performer: str = "robot"
+) -> dict[Key, list[int]]:
     """Successes and failures of ``performer`` per key, over ``logs``.
 
     Keys are ``(motion, None)`` and, with ``by="motion+object"``, also
@@ -246,7 +273,7 @@ def count_attempts(logs: Iterable[AttemptLog], *, by: str = "motion",
     if by not in BY:
         raise ValueError(f"by is one of {', '.join(BY)}, not {by!r}")
     counts: dict[Key, list[int]] = {}
-    label_units: dict[str, dict[str, set]] = {}     # motion -> label -> units seen with it
+    label_units: dict[str, dict[str, set]] = {}  # motion -> label -> units seen with it
     motion_units: dict[str, set] = {}
     for entry in logs:
         for a in entry.attempts:
@@ -270,14 +297,16 @@ def count_attempts(logs: Iterable[AttemptLog], *, by: str = "motion",
     return counts
 
 
-def _prior_of(prior: Profile | None, weight: float, motion: str,
-              label: str | None) -> tuple[float, float]:
+def _prior_of(
+    prior: Profile | None, weight: float, motion: str, label: str | None
+) -> tuple[float, float]:
     if prior is None:
         return 1.0, 1.0
     rate = None
     if label is not None:
-        rate = next((e.rate for e in prior.entries if e.motion == motion and e.object == label),
-                    None)
+        rate = next(
+            (e.rate for e in prior.entries if e.motion == motion and e.object == label), None
+        )
     if rate is None:
         rate = prior.rate(motion)
     if rate is None:
@@ -287,10 +316,16 @@ def _prior_of(prior: Profile | None, weight: float, motion: str,
     return weight * rate, weight * (1.0 - rate)
 
 
-def learn_profile(recordings: Iterable[os.PathLike | str | AttemptLog], *,
-                  prior: Profile | None = None, prior_weight: float = DEFAULT_PRIOR_WEIGHT,
-                  by: str = "motion", performer: str = "robot", strict: bool = False,
-                  progress: Callable[[], None] | None = None) -> LearnedProfile:
+def learn_profile(
+    recordings: Iterable[os.PathLike | str | AttemptLog],
+    *,
+    prior: Profile | None = None,
+    prior_weight: float = DEFAULT_PRIOR_WEIGHT,
+    by: str = "motion",
+    performer: str = "robot",
+    strict: bool = False,
+    progress: Callable[[], None] | None = None,
+) -> LearnedProfile:
     """Learn a profile of ``performer``'s success rates from run recordings.
 
     Parameters
@@ -325,7 +360,9 @@ def learn_profile(recordings: Iterable[os.PathLike | str | AttemptLog], *,
     if by not in BY:
         raise ValueError(f"by is one of {', '.join(BY)}, not {by!r}")
     if not prior_weight > 0:
-        raise ValueError(f"the prior's weight is a number of trials more than 0, not {prior_weight!r}")
+        raise ValueError(
+            f"the prior's weight is a number of trials more than 0, not {prior_weight!r}"
+        )
     read: list[str] = []
     skipped: list[tuple[str, str]] = []
 
@@ -356,15 +393,29 @@ def learn_profile(recordings: Iterable[os.PathLike | str | AttemptLog], *,
         s, f = counts.get((motion, label), (0, 0))
         a, b = _prior_of(prior, prior_weight, motion, label)
         estimates.append(RateEstimate(motion, label, s, f, a, b))
-    return LearnedProfile(tuple(estimates), prior.default if prior is not None else None,
-                          performer, by, tuple(read), tuple(skipped),
-                          prior.name if prior is not None else None, float(prior_weight))
+    return LearnedProfile(
+        tuple(estimates),
+        prior.default if prior is not None else None,
+        performer,
+        by,
+        tuple(read),
+        tuple(skipped),
+        prior.name if prior is not None else None,
+        float(prior_weight),
+    )
 
 
-def simulate_runs(trees: Sequence[TaskTree], kitchen: Iterable[Node],
-                  true_rate: Mapping[int, float] | Callable[[Step], float], runs: int,
-                  folder: os.PathLike | str, *, seed: int = 0, retries: int = 20,
-                  policy: str = "retry") -> list[Path]:
+def simulate_runs(
+    trees: Sequence[TaskTree],
+    kitchen: Iterable[Node],
+    true_rate: Mapping[int, float] | Callable[[Step], float],
+    runs: int,
+    folder: os.PathLike | str,
+    *,
+    seed: int = 0,
+    retries: int = 20,
+    policy: str = "retry",
+) -> list[Path]:
     """Execute ``runs`` simulated runs whose robot succeeds at hidden true rates; record each.
 
     Run ``i`` executes ``trees[i % len(trees)]`` (round robin, so that
@@ -392,10 +443,14 @@ def simulate_runs(trees: Sequence[TaskTree], kitchen: Iterable[Node],
     for i in range(runs):
         path = folder / f"run-{i:05d}.rrd"
         with file_recording(path) as rec:
-            execute(trees[i % len(trees)], kitchen,
-                    robot=SimulatedRobot(seed + i, rates=true_rate),
-                    policy=make_policy(policy, retries), recording=rec,
-                    properties={"robot": "simulated", "seed": seed + i})
+            execute(
+                trees[i % len(trees)],
+                kitchen,
+                robot=SimulatedRobot(seed + i, rates=true_rate),
+                policy=make_policy(policy, retries),
+                recording=rec,
+                properties={"robot": "simulated", "seed": seed + i},
+            )
         out.append(path)
     return out
 

@@ -183,8 +183,16 @@ class Unit:
         uses = []
         for role, key in (("input", "inputs"), ("output", "outputs")):
             for pos, obj in enumerate(d[key], start=1):
-                uses.append(ObjectUse(role, pos, Node.from_json(obj), obj.get("active"),
-                                      bool(obj.get("goal")), obj.get("recipe_category")))
+                uses.append(
+                    ObjectUse(
+                        role,
+                        pos,
+                        Node.from_json(obj),
+                        obj.get("active"),
+                        bool(obj.get("goal")),
+                        obj.get("recipe_category"),
+                    )
+                )
         time = d.get("time")
         return cls(
             id=d["id"],
@@ -211,8 +219,12 @@ class Stats:
     units: int
 
     def to_json(self) -> dict:
-        return {"object_nodes": self.object_nodes, "motion_nodes": self.motion_nodes,
-                "total_nodes": self.total_nodes, "units": self.units}
+        return {
+            "object_nodes": self.object_nodes,
+            "motion_nodes": self.motion_nodes,
+            "total_nodes": self.total_nodes,
+            "units": self.units,
+        }
 
 
 @dataclass(frozen=True)
@@ -310,12 +322,17 @@ class TaskTree:
         ``units`` is the same list without the unit ids, the name of this
         release's predecessor, kept for one release (deprecated).
         """
-        steps = [{"unit": s.unit, "motion": s.motion,
-                  "inputs": [n.to_json() for n in s.inputs],
-                  "outputs": [n.to_json() for n in s.outputs],
-                  "success_rate": s.success_rate,
-                  "performer": s.performer}
-                 for s in self.steps]
+        steps = [
+            {
+                "unit": s.unit,
+                "motion": s.motion,
+                "inputs": [n.to_json() for n in s.inputs],
+                "outputs": [n.to_json() for n in s.outputs],
+                "success_rate": s.success_rate,
+                "performer": s.performer,
+            }
+            for s in self.steps
+        ]
         return {
             "found": self.found,
             "goal": self.goal.to_json(),
@@ -325,9 +342,11 @@ class TaskTree:
             "human_steps": self.human_steps,
             "missing": [n.to_json() for n in self.missing],
             **({"note": self.note} if self.note else {}),
-            **({"order": self.order, "restoring_units": list(self.restoring_units)}
-               if self.order else {}),
+            **(
+                {"order": self.order, "restoring_units": list(self.restoring_units)}
+                if self.order
+                else {}
+            ),
             **({"reason": self.reason, "conflict": self.conflict} if self.conflict else {}),
             **({"planner": self.planner} if self.planner else {}),
         }
-

@@ -60,11 +60,26 @@ from typing import Any
 from .errors import QUOTE_LIMIT, FoonError, FoonSyntaxError, shorten
 from .model import Node, State
 
-__all__ = ["CourseObject", "Unlimited", "KitchenItem", "ObjectsFile", "object_from_json",
-           "object_to_json",
-           "parse_objects", "parse_objects_file", "load_objects", "read_objects", "read_goals",
-           "check_label", "ObjectsError", "NoSuchObjectsFile", "MAX_FILE_BYTES",
-           "MAX_LABEL_LENGTH", "MAX_STATES", "MAX_JSON_DEPTH"]
+__all__ = [
+    "CourseObject",
+    "Unlimited",
+    "KitchenItem",
+    "ObjectsFile",
+    "object_from_json",
+    "object_to_json",
+    "parse_objects",
+    "parse_objects_file",
+    "load_objects",
+    "read_objects",
+    "read_goals",
+    "check_label",
+    "ObjectsError",
+    "NoSuchObjectsFile",
+    "MAX_FILE_BYTES",
+    "MAX_LABEL_LENGTH",
+    "MAX_STATES",
+    "MAX_JSON_DEPTH",
+]
 
 MAX_FILE_BYTES = 64 * 1024 * 1024
 """The largest goal or kitchen file read (64 MiB: a kitchen of 100,000 objects is about 10)."""
@@ -84,8 +99,9 @@ _COURSE_KEYS = ("label", "states", "ingredients", "container", "unlimited")
 _STATE_KEYS = ("label", "relative")
 # C0 and C1 controls, DEL, and the bidirectional-text controls (which reorder what a
 # terminal shows: U+202E makes "gnp.exe" look like "exe.png"), and lone surrogates.
-_BAD_CHARACTER = re.compile("[\x00-\x1f\x7f-\x9f\u061c\u200e\u200f\u202a-\u202e"
-                            "\u2066-\u2069\ud800-\udfff]")
+_BAD_CHARACTER = re.compile(
+    "[\x00-\x1f\x7f-\x9f\u061c\u200e\u200f\u202a-\u202e\u2066-\u2069\ud800-\udfff]"
+)
 _INLINE_FOON = re.compile(r"\s*O\d*\t")
 
 
@@ -120,8 +136,12 @@ class CourseObject:
 
     def to_json(self) -> dict:
         """The course JSON form, ``container`` included (null when None)."""
-        return {"label": self.label, "states": list(self.states),
-                "ingredients": list(self.ingredients), "container": self.container}
+        return {
+            "label": self.label,
+            "states": list(self.states),
+            "ingredients": list(self.ingredients),
+            "container": self.container,
+        }
 
     @classmethod
     def from_json(cls, value: Any) -> CourseObject:
@@ -133,7 +153,7 @@ class CourseObject:
             If ``value`` breaks a rule of the form (see the module's notes).
         """
         item, _ = _checked_item(value, "object", course=True)
-        if isinstance(item, Unlimited):         # the flag is the kitchen's, not the object's
+        if isinstance(item, Unlimited):  # the flag is the kitchen's, not the object's
             item = item.item
         assert isinstance(item, CourseObject)
         return item
@@ -259,11 +279,15 @@ def parse_objects(text: str, name: str = "<objects>") -> list[KitchenItem]:
 
 def parse_objects_file(text: str, name: str = "<objects>") -> ObjectsFile:
     """Like :func:`parse_objects`, keeping the file's name and shape (:class:`ObjectsFile`)."""
-    text = text.removeprefix("\ufeff")         # a byte order mark is no part of the text
+    text = text.removeprefix("\ufeff")  # a byte order mark is no part of the text
     stripped = text.lstrip()
     if not stripped:
-        raise FoonSyntaxError(name, 1, "", "the file is empty: expected JSON objects or "
-                                           "FOON-text object blocks (O and S lines)")
+        raise FoonSyntaxError(
+            name,
+            1,
+            "",
+            "the file is empty: expected JSON objects or FOON-text object blocks (O and S lines)",
+        )
     if stripped.startswith(("{", "[")):
         value = _load_json(text, name)
         if isinstance(value, list):
@@ -271,8 +295,9 @@ def parse_objects_file(text: str, name: str = "<objects>") -> ObjectsFile:
         elif isinstance(value, dict):
             values, is_list = [value], False
         else:
-            raise ObjectsError(f"{name}: expected an object or a list of objects, not "
-                               f"{_what(value)}")
+            raise ObjectsError(
+                f"{name}: expected an object or a list of objects, not {_what(value)}"
+            )
         items, label_only = [], set()
         for i, v in enumerate(values):
             item, bare = _checked_item(v, f"{name}: item {i + 1}")
@@ -296,20 +321,26 @@ def check_label(text: Any, where: str) -> str:
     if not text.strip():
         raise ObjectsError(f"{where}: expected a label, not an empty string")
     if len(text) > MAX_LABEL_LENGTH:
-        raise ObjectsError(f"{where}: a label of {len(text):,} characters is longer than the "
-                           f"{MAX_LABEL_LENGTH:,} a label may have ({_what(text)})")
+        raise ObjectsError(
+            f"{where}: a label of {len(text):,} characters is longer than the "
+            f"{MAX_LABEL_LENGTH:,} a label may have ({_what(text)})"
+        )
     bad = _BAD_CHARACTER.search(text)
     if bad:
         char = bad.group()
         if "\ud800" <= char <= "\udfff":
             what = "a lone surrogate (a JSON \\u escape of half a character pair)"
-        elif char in "\u061c\u200e\u200f" or "\u202a" <= char <= "\u202e" \
-                or "\u2066" <= char <= "\u2069":
+        elif (
+            char in "\u061c\u200e\u200f"
+            or "\u202a" <= char <= "\u202e"
+            or "\u2066" <= char <= "\u2069"
+        ):
             what = "a bidirectional-text control"
         else:
             what = "a control character"
-        raise ObjectsError(f"{where}: {what} U+{ord(char):04X} at character {bad.start() + 1} "
-                           f"of {_what(text)}")
+        raise ObjectsError(
+            f"{where}: {what} U+{ord(char):04X} at character {bad.start() + 1} of {_what(text)}"
+        )
     return text
 
 
@@ -341,8 +372,13 @@ def _pairs(pairs: list[tuple[str, Any]]) -> dict:
 
 def _load_json(text: str, name: str) -> Any:
     try:
-        return json.loads(text, parse_int=_Number, parse_float=_Number, parse_constant=_Number,
-                          object_pairs_hook=_pairs)
+        return json.loads(
+            text,
+            parse_int=_Number,
+            parse_float=_Number,
+            parse_constant=_Number,
+            object_pairs_hook=_pairs,
+        )
     except json.JSONDecodeError as exc:
         raise _json_error(name, text, exc) from None
     except RecursionError:
@@ -364,11 +400,15 @@ def _depth_error(name: str, text: str) -> FoonSyntaxError:
     n = text.count("\n", 0, at) + 1
     start = text.rfind("\n", 0, at) + 1
     end = text.find("\n", at)
-    line = text[start:end if end >= 0 else len(text)]
-    return FoonSyntaxError(name, n, shorten(line),
-                           f"JSON nested more than {MAX_JSON_DEPTH} deep (a goal or kitchen "
-                           "file nests 4 deep: a list of objects, their states, a state "
-                           "with a relative object)")
+    line = text[start : end if end >= 0 else len(text)]
+    return FoonSyntaxError(
+        name,
+        n,
+        shorten(line),
+        f"JSON nested more than {MAX_JSON_DEPTH} deep (a goal or kitchen "
+        "file nests 4 deep: a list of objects, their states, a state "
+        "with a relative object)",
+    )
 
 
 def _what(value: Any) -> str:
@@ -398,15 +438,20 @@ def _quoted(text: str, limit: int = 60) -> str:
 
 def _key_error(key: str, known: tuple[str, ...], where: str, what: str) -> ObjectsError:
     near = difflib.get_close_matches(key, known, n=1, cutoff=0.6)
-    hint = f" (did you mean \"{near[0]}\"?)" if near else ""
-    return ObjectsError(f"{where}: unknown key {_quoted(key)}{hint}; {what} has the keys "
-                        f"{', '.join(known)}")
+    hint = f' (did you mean "{near[0]}"?)' if near else ""
+    return ObjectsError(
+        f"{where}: unknown key {_quoted(key)}{hint}; {what} has the keys {', '.join(known)}"
+    )
 
 
 def _is_label(text: Any) -> bool:
     """Whether ``text`` passes :func:`check_label` (the fast path: no message is made)."""
-    return (isinstance(text, str) and 0 < len(text) <= MAX_LABEL_LENGTH and not text.isspace()
-            and _BAD_CHARACTER.search(text) is None)
+    return (
+        isinstance(text, str)
+        and 0 < len(text) <= MAX_LABEL_LENGTH
+        and not text.isspace()
+        and _BAD_CHARACTER.search(text) is None
+    )
 
 
 def _labels(values: list, where: str, what: str) -> list[str]:
@@ -417,8 +462,7 @@ def _labels(values: list, where: str, what: str) -> list[str]:
     return values
 
 
-def _checked_item(value: Any, where: str, course: bool | None = None
-                  ) -> tuple[KitchenItem, bool]:
+def _checked_item(value: Any, where: str, course: bool | None = None) -> tuple[KitchenItem, bool]:
     """The object ``value`` stands for, and whether it gave its label alone.
 
     ``course`` None: the course form when ``value`` has a ``container`` key.
@@ -426,16 +470,17 @@ def _checked_item(value: Any, where: str, course: bool | None = None
     100,000 objects).
     """
     if not isinstance(value, dict):
-        raise ObjectsError(f"{where}: expected an object such as "
-                           f'{{"label": "bowl", "states": ["empty"]}}, not {_what(value)}')
+        raise ObjectsError(
+            f"{where}: expected an object such as "
+            f'{{"label": "bowl", "states": ["empty"]}}, not {_what(value)}'
+        )
     if course is None:
         course = "container" in value
     known = _COURSE_KEYS if course else _CANONICAL_KEYS
     for key in value:
         if key not in known:
             check_label(key, f"{where}: a key")
-            raise _key_error(key, known, where, "a course-form object" if course
-                             else "an object")
+            raise _key_error(key, known, where, "a course-form object" if course else "an object")
     if isinstance(value, _Repeated):
         raise ObjectsError(f"{where}: {value.repeated}: the key is given twice")
     if "label" not in value:
@@ -444,8 +489,11 @@ def _checked_item(value: Any, where: str, course: bool | None = None
     if not _is_label(label):
         check_label(label, f"{where}: label")
     states = _entries(value.get("states"), where, "states", "state")
-    ingredients = _labels(_entries(value.get("ingredients"), where, "ingredients", "ingredient"),
-                          f"{where}: ingredients", "ingredient")
+    ingredients = _labels(
+        _entries(value.get("ingredients"), where, "ingredients", "ingredient"),
+        f"{where}: ingredients",
+        "ingredient",
+    )
     bare = "states" not in value and "ingredients" not in value and "container" not in value
     unlimited = value.get("unlimited", False)
     if not isinstance(unlimited, bool):
@@ -458,8 +506,9 @@ def _checked_item(value: Any, where: str, course: bool | None = None
             check_label(container, f"{where}: container")
         item = CourseObject(label, tuple(plain), tuple(ingredients), container)
     else:
-        item = Node(label, tuple(_state(x, where, i) for i, x in enumerate(states)),
-                    tuple(ingredients))
+        item = Node(
+            label, tuple(_state(x, where, i) for i, x in enumerate(states)), tuple(ingredients)
+        )
     return (Unlimited(item) if unlimited else item), bare
 
 
@@ -470,11 +519,15 @@ def _entries(value: Any, where: str, key: str, what: str) -> list:
     if isinstance(value, str):
         return [value]
     if not isinstance(value, list):
-        raise ObjectsError(f"{where}: {key}: expected a list of {what}s (or one {what} as a "
-                           f"string), not {_what(value)}")
+        raise ObjectsError(
+            f"{where}: {key}: expected a list of {what}s (or one {what} as a "
+            f"string), not {_what(value)}"
+        )
     if len(value) > MAX_STATES:
-        raise ObjectsError(f"{where}: {key}: {len(value):,} {what}s are more than the "
-                           f"{MAX_STATES:,} an object may have")
+        raise ObjectsError(
+            f"{where}: {key}: {len(value):,} {what}s are more than the "
+            f"{MAX_STATES:,} an object may have"
+        )
     return value
 
 
@@ -493,16 +546,22 @@ def _state(value: Any, item: str, index: int) -> State:
         if isinstance(value, _Repeated):
             raise ObjectsError(f"{where}: {value.repeated}: the key is given twice")
         if "label" not in value:
-            raise ObjectsError(f"{where}: label: missing (a state object is "
-                               '{"label": "in", "relative": "bowl"})')
-        label = check_label(value["label"], f"{where}: label") \
-            if not _is_label(value["label"]) else value["label"]
+            raise ObjectsError(
+                f'{where}: label: missing (a state object is {{"label": "in", "relative": "bowl"}})'
+            )
+        label = (
+            check_label(value["label"], f"{where}: label")
+            if not _is_label(value["label"])
+            else value["label"]
+        )
         rel = value.get("relative")
         if rel is not None and not _is_label(rel):
             check_label(rel, f"{where}: relative")
         return State(label, rel)
-    raise ObjectsError(f"{where}: expected a string or an object "
-                       f'{{"label": "in", "relative": "bowl"}}, not {_what(value)}')
+    raise ObjectsError(
+        f"{where}: expected a string or an object "
+        f'{{"label": "in", "relative": "bowl"}}, not {_what(value)}'
+    )
 
 
 def _json_error(name: str, text: str, exc: json.JSONDecodeError) -> FoonSyntaxError:
@@ -519,12 +578,17 @@ def _json_error(name: str, text: str, exc: json.JSONDecodeError) -> FoonSyntaxEr
         n = exc.lineno
         line = lines[n - 1].rstrip("\r") if n <= len(lines) else ""
         where = f" (column {exc.colno})" if len(line) > QUOTE_LIMIT else ""
-        return FoonSyntaxError(name, n, _around(line, exc.colno),
-                               f"not valid JSON: {exc.msg}{where}")
+        return FoonSyntaxError(
+            name, n, _around(line, exc.colno), f"not valid JSON: {exc.msg}{where}"
+        )
     n = max(i for i, line in enumerate(lines, start=1) if line.strip())
     line = lines[n - 1].rstrip("\r")
-    return FoonSyntaxError(name, n, _around(line, len(line)),
-                           f"not valid JSON: {exc.msg} (the file ends before the JSON does)")
+    return FoonSyntaxError(
+        name,
+        n,
+        _around(line, len(line)),
+        f"not valid JSON: {exc.msg} (the file ends before the JSON does)",
+    )
 
 
 def _around(line: str, column: int) -> str:
@@ -613,8 +677,9 @@ def _looks_inline(text: str) -> bool:
 
 def _read_bounded(path: Path) -> bytes:
     """The bytes of ``path``, refused past :data:`MAX_FILE_BYTES` (read no further)."""
-    too_big = ObjectsError(f"{path}: more than a goal or kitchen file may hold "
-                           f"({MAX_FILE_BYTES // 2**20} MiB)")
+    too_big = ObjectsError(
+        f"{path}: more than a goal or kitchen file may hold ({MAX_FILE_BYTES // 2**20} MiB)"
+    )
     try:
         if path.is_file() and path.stat().st_size > MAX_FILE_BYTES:
             raise too_big
@@ -633,9 +698,13 @@ def _decoded(raw: bytes, name: str) -> str:
     except UnicodeDecodeError as exc:
         n = raw.count(b"\n", 0, exc.start) + 1
         line = raw.split(b"\n")[n - 1].rstrip(b"\r").decode("utf-8", errors="replace")
-        raise FoonSyntaxError(name, n, shorten(line),
-                              f"not UTF-8 text (byte 0x{raw[exc.start]:02x} at offset "
-                              f"{exc.start}); save the file as UTF-8") from None
+        raise FoonSyntaxError(
+            name,
+            n,
+            shorten(line),
+            f"not UTF-8 text (byte 0x{raw[exc.start]:02x} at offset "
+            f"{exc.start}); save the file as UTF-8",
+        ) from None
 
 
 def _parse_blocks(text: str, name: str) -> tuple[list[Node], set[int]]:
@@ -667,40 +736,55 @@ def _parse_blocks(text: str, name: str) -> tuple[list[Node], set[int]]:
         kind = fields[0][:1]
         if kind not in ("O", "S") or not (fields[0][1:] == "" or fields[0][1:].isdigit()):
             if kind == "M":
-                raise FoonSyntaxError(name, n, shorten(line), "an object file holds O and S "
-                                                              "lines only, not motions")
-            raise FoonSyntaxError(name, n, shorten(line),
-                                  "expected an object line (O) or a state line (S)")
+                raise FoonSyntaxError(
+                    name, n, shorten(line), "an object file holds O and S lines only, not motions"
+                )
+            raise FoonSyntaxError(
+                name, n, shorten(line), "expected an object line (O) or a state line (S)"
+            )
         if len(fields) < 2 or not fields[1]:
-            raise FoonSyntaxError(name, n, shorten(line),
-                                  f"a {kind} line needs a label after its tab")
+            raise FoonSyntaxError(
+                name, n, shorten(line), f"a {kind} line needs a label after its tab"
+            )
         if kind == "O":
             close()
             current = [label(fields[1], n, line, "the object's label"), [], []]
             continue
         if current is None:
-            raise FoonSyntaxError(name, n, shorten(line),
-                                  "a state line (S) must follow an object line (O)")
+            raise FoonSyntaxError(
+                name, n, shorten(line), "a state line (S) must follow an object line (O)"
+            )
         related = None
         for extra in fields[2:]:
             if not extra:
                 continue
             if extra.startswith("{") and extra.endswith("}"):
-                current[2].extend(label(p.strip(), n, line, "an ingredient")
-                                  for p in extra[1:-1].split(",") if p.strip())
+                current[2].extend(
+                    label(p.strip(), n, line, "an ingredient")
+                    for p in extra[1:-1].split(",")
+                    if p.strip()
+                )
             elif extra.startswith("[") and extra.endswith("]"):
                 related = extra[1:-1].strip() or None
                 if related is not None:
                     related = label(related, n, line, "the related object")
             else:
-                raise FoonSyntaxError(name, n, shorten(line),
-                                      "expected {ingredients} or [related object] after the "
-                                      f"state label, not '{shorten(extra)}'")
+                raise FoonSyntaxError(
+                    name,
+                    n,
+                    shorten(line),
+                    "expected {ingredients} or [related object] after the "
+                    f"state label, not '{shorten(extra)}'",
+                )
         current[1].append(State(label(fields[1], n, line, "the state's label"), related))
         if len(current[1]) > MAX_STATES or len(current[2]) > MAX_STATES:
-            raise FoonSyntaxError(name, n, shorten(line),
-                                  f"the object has more than {MAX_STATES:,} states or "
-                                  "ingredients, the most one may have")
+            raise FoonSyntaxError(
+                name,
+                n,
+                shorten(line),
+                f"the object has more than {MAX_STATES:,} states or "
+                "ingredients, the most one may have",
+            )
     close()
     if not objects:
         raise ObjectsError(f"{name}: no objects found")

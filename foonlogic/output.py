@@ -47,15 +47,25 @@ import os
 import re
 import stat
 import sys
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import IO, TextIO
-from collections.abc import Iterator
 
 from .errors import FoonPathError
 
-__all__ = ["STDOUT_NAMES", "OutputError", "OutputTarget", "output_target", "open_output", "temp_path",
-           "clean_stale_temps", "is_stdout", "stdout_stream", "reserve_stdout"]
+__all__ = [
+    "STDOUT_NAMES",
+    "OutputError",
+    "OutputTarget",
+    "output_target",
+    "open_output",
+    "temp_path",
+    "clean_stale_temps",
+    "is_stdout",
+    "stdout_stream",
+    "reserve_stdout",
+]
 
 
 class OutputError(FoonPathError):
@@ -151,28 +161,30 @@ def output_target(path: os.PathLike | str) -> OutputTarget:
     if _is_descriptor(p):
         return OutputTarget("direct", p, given)
     try:
-        st = os.stat(p)                     # follows links, /dev/stdout's /proc magic too
+        st = os.stat(p)  # follows links, /dev/stdout's /proc magic too
     except FileNotFoundError:
         if p.is_symlink():
-            raise OutputError(given, "it is a symbolic link to nothing "
-                              f"({os.readlink(given)})") from None
+            raise OutputError(
+                given, f"it is a symbolic link to nothing ({os.readlink(given)})"
+            ) from None
         if not p.parent.is_dir():
             raise OutputError(given, f"no such folder {p.parent}") from None
         return OutputTarget("new", p, given)
     except OSError as exc:
         if p.is_symlink():
-            raise OutputError(given, f"it is a symbolic link that cannot be followed "
-                              f"({exc.strerror or exc})") from None
+            raise OutputError(
+                given, f"it is a symbolic link that cannot be followed ({exc.strerror or exc})"
+            ) from None
         raise OutputError(given, exc.strerror or str(exc)) from None
     if stat.S_ISREG(st.st_mode) and p.is_symlink():
-        p = Path(os.path.realpath(p))       # replace the file the link points to, not the link
+        p = Path(os.path.realpath(p))  # replace the file the link points to, not the link
     if stat.S_ISDIR(st.st_mode):
         raise OutputError(given, "it is a folder")
     if stat.S_ISREG(st.st_mode):
         return OutputTarget("replace", p, given)
     if stat.S_ISSOCK(st.st_mode):
         raise OutputError(given, "it is a socket")
-    return OutputTarget("direct", p, given)          # character or block device, FIFO
+    return OutputTarget("direct", p, given)  # character or block device, FIFO
 
 
 _DESCRIPTOR = re.compile(r"^/(?:dev/(?:stdout|stderr|fd/\d+)|proc/(?:self|\d+)/fd/\d+)$")
@@ -186,7 +198,7 @@ def _is_descriptor(path: Path) -> bool:
     never renamed over, whatever the descriptor points to.
     """
     p = str(path.absolute())
-    for _ in range(40):                     # as the kernel's limit of links followed
+    for _ in range(40):  # as the kernel's limit of links followed
         if _DESCRIPTOR.match(p):
             return True
         try:
@@ -231,7 +243,7 @@ def clean_stale_temps(path: os.PathLike | str) -> list[Path]:
         name = entry.name
         if not (name.startswith(prefix) and name.endswith(".tmp")):
             continue
-        digits = name[len(prefix):-len(".tmp")]
+        digits = name[len(prefix) : -len(".tmp")]
         if not digits.isdigit() or not digits.isascii():
             continue
         pid = int(digits)
@@ -250,7 +262,7 @@ def _keep_mode_and_owner(original: os.stat_result, tmp: Path) -> None:
     if hasattr(os, "chown"):
         try:
             os.chown(tmp, original.st_uid, original.st_gid)
-        except PermissionError:     # only root may give a file away; the group may still fit
+        except PermissionError:  # only root may give a file away; the group may still fit
             with contextlib.suppress(OSError):
                 os.chown(tmp, -1, original.st_gid)
         except OSError:
@@ -258,8 +270,13 @@ def _keep_mode_and_owner(original: os.stat_result, tmp: Path) -> None:
 
 
 @contextlib.contextmanager
-def open_output(path: os.PathLike | str, mode: str = "w", *, encoding: str | None = "utf-8",
-                newline: str | None = None) -> Iterator[IO]:
+def open_output(
+    path: os.PathLike | str,
+    mode: str = "w",
+    *,
+    encoding: str | None = "utf-8",
+    newline: str | None = None,
+) -> Iterator[IO]:
     """Open ``path`` to write, following the module's rules; a ``with`` block.
 
     Parameters
@@ -314,7 +331,7 @@ def open_output(path: os.PathLike | str, mode: str = "w", *, encoding: str | Non
     tmp = temp_path(target.path)
     try:
         with contextlib.suppress(FileNotFoundError):
-            tmp.unlink()                    # ours, from an earlier write that was cut short
+            tmp.unlink()  # ours, from an earlier write that was cut short
         fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
     except OSError as exc:
         raise OutputError(target.given, exc.strerror or str(exc)) from None

@@ -38,9 +38,10 @@ from __future__ import annotations
 import math
 import os
 import re
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Iterable
+from typing import TYPE_CHECKING, Any
 
 from .model import Node
 from .semantics import Effects, unit_effects
@@ -130,9 +131,17 @@ def _relevant(effects: list[Effects], goals: list[Node], level: int) -> list[Eff
     return [e for e in effects if e.unit in chosen]
 
 
-def pddl_task(kb: "KnowledgeBase", goal: Any = None, kitchen: Iterable[Any] | None = None, *,
-              level: int = 3, robot: str | None = None, unlimited: Iterable[str] = (),
-              relevant_only: bool = True, scale: int = COST_SCALE) -> PddlTask:
+def pddl_task(
+    kb: KnowledgeBase,
+    goal: Any = None,
+    kitchen: Iterable[Any] | None = None,
+    *,
+    level: int = 3,
+    robot: str | None = None,
+    unlimited: Iterable[str] = (),
+    relevant_only: bool = True,
+    scale: int = COST_SCALE,
+) -> PddlTask:
     """The PDDL domain (and, with a goal and a kitchen, the problem) of ``kb``'s FOON.
 
     Parameters
@@ -163,28 +172,34 @@ def pddl_task(kb: "KnowledgeBase", goal: Any = None, kitchen: Iterable[Any] | No
         If only one of ``goal`` and ``kitchen`` is given.
     """
     from .retrieval import _item_json, goal_nodes
+
     if (goal is None) != (kitchen is None):
-        raise ValueError("a PDDL problem needs both a goal and a kitchen (or neither, for the "
-                         "domain alone)")
+        raise ValueError(
+            "a PDDL problem needs both a goal and a kitchen (or neither, for the domain alone)"
+        )
     effects = unit_effects(kb, None, level=level, robot=robot)
     goals = goal_nodes(kb, goal, level=level) if goal is not None else []
     if goal is not None and relevant_only:
         effects = _relevant(effects, goals, level)
     effects = [e for e in effects if e.rate is None or e.rate > 0]
     names = _Names(level)
-    things: list[tuple[str, str, str]] = []           # (name, type, form)
+    things: list[tuple[str, str, str]] = []  # (name, type, form)
     unlimited_keys: set = set()
     if kitchen is not None:
         payload = [_item_json(i) for i in kitchen]
         needs = [n.to_json() for e in effects for n in e.needs]
-        labels = {n.label for e in effects for n in (*e.needs, *e.adds)} | \
-                 {g.label for g in goals}
-        entered = kb.call("kitchen_nodes", level=level, kitchen=payload, needs=needs,
-                          unlimited=sorted({u.lower() for u in unlimited}))
+        labels = {n.label for e in effects for n in (*e.needs, *e.adds)} | {g.label for g in goals}
+        entered = kb.call(
+            "kitchen_nodes",
+            level=level,
+            kitchen=payload,
+            needs=needs,
+            unlimited=sorted({u.lower() for u in unlimited}),
+        )
         for d in entered:
             node = Node.from_json(d["object"])
             if node.label not in labels:
-                continue                       # plays no part in any action
+                continue  # plays no part in any action
             if d["unlimited"]:
                 unlimited_keys.add(node.key(level))
             things.append((names.thing(node.label), names.type(node.label), names.form(node)))
@@ -197,43 +212,61 @@ def pddl_task(kb: "KnowledgeBase", goal: Any = None, kitchen: Iterable[Any] | No
     for i, g in enumerate(goals, start=1):
         name = f"reach-goal-{i}"
         goal_actions.append(name)
-        goal_blocks.append(f"  (:action {name}\n    :parameters (?x - {names.type(g.label)})\n"
-                           f"    :precondition (in-form ?x {names.form(g)})\n"
-                           f"    :effect (goal-reached))")
+        goal_blocks.append(
+            f"  (:action {name}\n    :parameters (?x - {names.type(g.label)})\n"
+            f"    :precondition (in-form ?x {names.form(g)})\n"
+            f"    :effect (goal-reached))"
+        )
     form_lines = [f"  ;; {name}: {node}" for name, node in names.forms.values()]
     type_decl = " ".join(sorted(set(names.types.values())))
     const_decl = " ".join(f"{n} - {t}" for n, t in constants)
     form_decl = " ".join(name for name, _ in names.forms.values())
-    domain = "\n".join([
-        "(define (domain foon)",
-        "  (:requirements :strips :typing :action-costs)",
-        f"  (:types {type_decl} - thing thing form)" if type_decl else "  (:types thing form)",
-        "  (:constants" + (f" {const_decl}" if const_decl else "") +
-        (f" {form_decl} - form" if form_decl else "") + ")",
-        *form_lines,
-        "  (:predicates (in-form ?x - thing ?f - form) (goal-reached))",
-        "  (:functions (total-cost) - number)",
-        *blocks,
-        *goal_blocks,
-        ")", ""])
+    domain = "\n".join(
+        [
+            "(define (domain foon)",
+            "  (:requirements :strips :typing :action-costs)",
+            f"  (:types {type_decl} - thing thing form)" if type_decl else "  (:types thing form)",
+            "  (:constants"
+            + (f" {const_decl}" if const_decl else "")
+            + (f" {form_decl} - form" if form_decl else "")
+            + ")",
+            *form_lines,
+            "  (:predicates (in-form ?x - thing ?f - form) (goal-reached))",
+            "  (:functions (total-cost) - number)",
+            *blocks,
+            *goal_blocks,
+            ")",
+            "",
+        ]
+    )
     problem = None
     if goal is not None:
         objs = " ".join(f"{n} - {t}" for n, t, _ in things)
         init = " ".join(f"(in-form {n} {f})" for n, _, f in things)
-        problem = "\n".join([
-            "(define (problem foon-goal)",
-            "  (:domain foon)",
-            f"  (:objects {objs})" if objs else "  (:objects)",
-            f"  (:init {init} (= (total-cost) 0))",
-            "  (:goal (goal-reached))",
-            "  (:metric minimize (total-cost)))", ""])
-    return PddlTask(domain, problem, actions, frozenset(goal_actions),
-                    tuple(e.unit for e in effects),
-                    {name: str(node) for name, node in names.forms.values()})
+        problem = "\n".join(
+            [
+                "(define (problem foon-goal)",
+                "  (:domain foon)",
+                f"  (:objects {objs})" if objs else "  (:objects)",
+                f"  (:init {init} (= (total-cost) 0))",
+                "  (:goal (goal-reached))",
+                "  (:metric minimize (total-cost)))",
+                "",
+            ]
+        )
+    return PddlTask(
+        domain,
+        problem,
+        actions,
+        frozenset(goal_actions),
+        tuple(e.unit for e in effects),
+        {name: str(node) for name, node in names.forms.values()},
+    )
 
 
-def _action(e: Effects, names: _Names, unlimited_keys: set, actions: dict,
-            constants: list, scale: int) -> str:
+def _action(
+    e: Effects, names: _Names, unlimited_keys: set, actions: dict, constants: list, scale: int
+) -> str:
     level = names.level
     name = f"u{e.unit}-{_slug(e.motion or 'unit')}"
     actions[name] = e.unit
@@ -247,7 +280,7 @@ def _action(e: Effects, names: _Names, unlimited_keys: set, actions: dict,
     targets = set()
     for src, dst in e.changes:
         if src.key(level) in unlimited_keys:
-            continue                           # it stays; dst is a new thing below
+            continue  # it stays; dst is a new thing below
         v = var[src.key(level)]
         targets.add(dst.key(level))
         eff.append(f"(not (in-form {v} {names.form(src)}))")
@@ -261,11 +294,13 @@ def _action(e: Effects, names: _Names, unlimited_keys: set, actions: dict,
     rate = 1.0 if e.rate is None else e.rate
     cost = max(0, round(-math.log(rate) * scale)) if rate < 1 else 0
     eff.append(f"(increase (total-cost) {cost})")
-    lines = [f"  ;; unit {e.unit} ({e.motion}), success rate {rate:g}",
-             f"  (:action {name}",
-             f"    :parameters ({' '.join(params)})",
-             f"    :precondition (and {' '.join(pre)})" if pre else "    :precondition (and)",
-             f"    :effect (and {' '.join(eff)}))"]
+    lines = [
+        f"  ;; unit {e.unit} ({e.motion}), success rate {rate:g}",
+        f"  (:action {name}",
+        f"    :parameters ({' '.join(params)})",
+        f"    :precondition (and {' '.join(pre)})" if pre else "    :precondition (and)",
+        f"    :effect (and {' '.join(eff)}))",
+    ]
     return "\n".join(lines)
 
 

@@ -34,7 +34,8 @@ Examples
 from __future__ import annotations
 
 import logging
-from typing import TYPE_CHECKING, Any, Iterable
+from collections.abc import Iterable
+from typing import TYPE_CHECKING, Any
 
 from .errors import FoonError
 from .model import TaskTree
@@ -55,8 +56,9 @@ class PlannerError(FoonError):
     """A planner is not installed, failed, or gave a plan the validator rejects."""
 
 
-def solve_task(task: PddlTask, planner: str = "fast-downward",
-               timeout: float | None = None) -> tuple[list[int] | None, str]:
+def solve_task(
+    task: PddlTask, planner: str = "fast-downward", timeout: float | None = None
+) -> tuple[list[int] | None, str]:
     """Solve a :class:`~foonlogic.pddl.PddlTask`; return its units in order and the status.
 
     The units are None when the planner found no plan (the status says
@@ -76,7 +78,7 @@ def solve_task(task: PddlTask, planner: str = "fast-downward",
         from unified_planning.engines import PlanGenerationResultStatus as Status
         from unified_planning.engines import ValidationResultStatus
         from unified_planning.io import PDDLReader
-    except ImportError as exc:                  # pragma: no cover - an install problem
+    except ImportError as exc:  # pragma: no cover - an install problem
         raise PlannerError(f"unified-planning is not installed: {exc}") from exc
     up.get_environment().credits_stream = None
     problem = PDDLReader().parse_problem_string(task.domain, task.problem)
@@ -88,18 +90,24 @@ def solve_task(task: PddlTask, planner: str = "fast-downward",
         if steps is None:
             return None, status
         from unified_planning.plans import ActionInstance, SequentialPlan
-        found = SequentialPlan([ActionInstance(problem.action(name),
-                                               [problem.object(o) for o in objs])
-                                for name, objs in steps])
+
+        found = SequentialPlan(
+            [
+                ActionInstance(problem.action(name), [problem.object(o) for o in objs])
+                for name, objs in steps
+            ]
+        )
     else:
         try:
             with up.OneshotPlanner(name=PLANNERS[planner]) as engine:
                 result = engine.solve(solve_problem, timeout=timeout)
-        except Exception as exc:                # the engines raise many kinds
+        except Exception as exc:  # the engines raise many kinds
             raise PlannerError(f"{planner} failed: {exc}") from exc
         status = result.status.name
-        if result.status not in (Status.SOLVED_SATISFICING, Status.SOLVED_OPTIMALLY) \
-                or result.plan is None:
+        if (
+            result.status not in (Status.SOLVED_SATISFICING, Status.SOLVED_OPTIMALLY)
+            or result.plan is None
+        ):
             return None, status
         found = result.plan
     with up.PlanValidator(problem_kind=problem.kind) as validator:
@@ -114,47 +122,59 @@ def solve_task(task: PddlTask, planner: str = "fast-downward",
     return units, status
 
 
-PYPERPLAN_MEMORY = 2 * 1024 ** 3
+PYPERPLAN_MEMORY = 2 * 1024**3
 """The address space pyperplan's child process may use (bytes)."""
 
 
 def _pyperplan_child(domain: str, problem_text: str, memory: int, conn) -> None:
     import resource
     import warnings
+
     resource.setrlimit(resource.RLIMIT_AS, (memory, memory))
     try:
         import unified_planning.shortcuts as up
         from unified_planning.io import PDDLReader
+
         up.get_environment().credits_stream = None
         problem = PDDLReader().parse_problem_string(domain, problem_text)
-        problem.clear_quality_metrics()        # pyperplan supports no action costs
+        problem.clear_quality_metrics()  # pyperplan supports no action costs
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             with up.OneshotPlanner(name="pyperplan") as engine:
                 result = engine.solve(problem)
-        steps = None if result.plan is None else [
-            (ai.action.name, [str(p) for p in ai.actual_parameters]) for ai in result.plan.actions]
+        steps = (
+            None
+            if result.plan is None
+            else [
+                (ai.action.name, [str(p) for p in ai.actual_parameters])
+                for ai in result.plan.actions
+            ]
+        )
         conn.send((result.status.name, steps))
     except MemoryError:
         conn.send(("MEMORY", None))
-    except Exception as exc:                    # noqa: BLE001 - reported to the parent
+    except Exception as exc:  # noqa: BLE001 - reported to the parent
         conn.send(("ERROR: " + str(exc), None))
 
 
 def _bounded_pyperplan(task: PddlTask, timeout: float | None):
     """Run pyperplan in a child process, bounded in time and memory: (status, steps)."""
     import multiprocessing as mp
+
     ctx = mp.get_context("spawn")
     ours, theirs = ctx.Pipe(duplex=False)
-    child = ctx.Process(target=_pyperplan_child,
-                        args=(task.domain, task.problem, PYPERPLAN_MEMORY, theirs), daemon=True)
+    child = ctx.Process(
+        target=_pyperplan_child,
+        args=(task.domain, task.problem, PYPERPLAN_MEMORY, theirs),
+        daemon=True,
+    )
     child.start()
     try:
         if not ours.poll(timeout if timeout is not None else None):
             return "TIMEOUT", None
         status, steps = ours.recv()
     except EOFError:
-        return "MEMORY", None                  # killed before it could answer
+        return "MEMORY", None  # killed before it could answer
     finally:
         if child.is_alive():
             child.kill()
@@ -166,10 +186,19 @@ def _bounded_pyperplan(task: PddlTask, timeout: float | None):
     return status, steps
 
 
-def plan(kb: "KnowledgeBase", goal: Any, kitchen: Iterable[Any], *,
-         planner: str = "fast-downward", level: int = 3, robot: str | None = None,
-         human: str | None = None, human_steps: int = 0, unlimited: Iterable[str] = (),
-         timeout: float | None = 10.0) -> TaskTree:
+def plan(
+    kb: KnowledgeBase,
+    goal: Any,
+    kitchen: Iterable[Any],
+    *,
+    planner: str = "fast-downward",
+    level: int = 3,
+    robot: str | None = None,
+    human: str | None = None,
+    human_steps: int = 0,
+    unlimited: Iterable[str] = (),
+    timeout: float | None = 10.0,
+) -> TaskTree:
     """The plan of a PDDL planner for ``goal`` from ``kitchen``, as a task tree.
 
     Parameters are those of :func:`foonlogic.retrieval.retrieve`;
@@ -187,15 +216,23 @@ def plan(kb: "KnowledgeBase", goal: Any, kitchen: Iterable[Any], *,
     from dataclasses import replace
 
     from .retrieval import _call, _query_args, _tree
+
     kitchen = list(kitchen)
     task = pddl_task(kb, goal, kitchen, level=level, robot=robot, unlimited=unlimited)
     units, status = solve_task(task, planner, timeout)
     args = _query_args(goal, kitchen, level, robot, human, human_steps, timeout, "planner")
     if units is None:
         base = _tree(_call(kb, "units_tree", {**args, "units": [], "human_steps": 0}))
-        return TaskTree(base.goal, found=False, level=level, method="planner",
-                        reason="no_plan", planner=planner, conflict=f"{planner}: {status}",
-                        human_steps=human_steps)
+        return TaskTree(
+            base.goal,
+            found=False,
+            level=level,
+            method="planner",
+            reason="no_plan",
+            planner=planner,
+            conflict=f"{planner}: {status}",
+            human_steps=human_steps,
+        )
     args["units"] = units
     tree = _tree(_call(kb, "units_tree", args))
     return replace(tree, planner=planner, method="planner")

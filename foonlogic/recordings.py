@@ -46,9 +46,19 @@ from .execution.policy import Decision
 from .execution.runner import AttemptRecord, ExecutionReport, LeftStep, StepRecord, made_by
 from .model import Node, Step, TaskTree
 
-__all__ = ["Recording", "RecordingError", "RecordingExistsError", "read_recording", "read_report",
-           "new_log_path", "claim_log_path", "LIST_PROPERTIES", "NO_END", "AttemptLog",
-           "read_attempts"]
+__all__ = [
+    "Recording",
+    "RecordingError",
+    "RecordingExistsError",
+    "read_recording",
+    "read_report",
+    "new_log_path",
+    "claim_log_path",
+    "LIST_PROPERTIES",
+    "NO_END",
+    "AttemptLog",
+    "read_attempts",
+]
 
 LIST_PROPERTIES = frozenset({"sources"})
 """Recording properties that are lists even when they hold one value."""
@@ -143,8 +153,12 @@ def _rows(reader, store=None, content=None) -> dict[str, list[dict]]:
             if kind == "index":
                 if pa.types.is_timestamp(col.type) or pa.types.is_duration(col.type):
                     col = col.cast(pa.int64())
-                columns.append(("@" + meta.get(b"rerun:index_name", fld.name.encode()).decode(),
-                                col.to_pylist()))
+                columns.append(
+                    (
+                        "@" + meta.get(b"rerun:index_name", fld.name.encode()).decode(),
+                        col.to_pylist(),
+                    )
+                )
             elif kind == "data":
                 name = meta.get(b"rerun:component", fld.name.encode()).decode()
                 columns.append((name, col.to_pylist()))
@@ -237,8 +251,16 @@ def read_recording(path: os.PathLike | str) -> Recording:
     steps = tuple(_step(json.loads(s)) for s in _many(plan, "steps"))
     goal = Node.from_json(json.loads(_one(plan, "goal")))
     level = int(_one(plan, "level", 3))
-    tree = TaskTree(goal, steps, float(_one(plan, "success_probability", 0.0)),
-                    int(_one(plan, "human_steps", 0)), True, (), level, _one(plan, "method", "optimal"))
+    tree = TaskTree(
+        goal,
+        steps,
+        float(_one(plan, "success_probability", 0.0)),
+        int(_one(plan, "human_steps", 0)),
+        True,
+        (),
+        level,
+        _one(plan, "method", "optimal"),
+    )
     kitchen = nodes(_many(plan, "kitchen"))
 
     properties = _properties(rows)
@@ -247,13 +269,29 @@ def read_recording(path: os.PathLike | str) -> Recording:
     graph_nodes = tuple(_many(graph, "GraphNodes:node_ids"))
     graph_edges = tuple((e["first"], e["second"]) for e in _many(graph, "GraphEdges:edges"))
 
-    attempt_rows = sorted(_ordered(rows.get("/execution/attempts", [])), key=lambda r: _one(r, "seq", 0))
-    attempts = tuple(AttemptRecord(int(_one(r, "step")), _one(r, "performer"), int(_one(r, "attempt")),
-                                   _one(r, "outcome")) for r in attempt_rows)
-    decision_rows = sorted(_ordered(rows.get("/execution/decisions", [])), key=lambda r: _one(r, "seq", 0))
-    decisions = tuple(Decision(_one(r, "action"), _one(r, "reason", ""), _one(r, "to"),
-                               int(_one(r, "step")), _one(r, "performer", ""), int(_one(r, "attempt", 0)))
-                      for r in decision_rows)
+    attempt_rows = sorted(
+        _ordered(rows.get("/execution/attempts", [])), key=lambda r: _one(r, "seq", 0)
+    )
+    attempts = tuple(
+        AttemptRecord(
+            int(_one(r, "step")), _one(r, "performer"), int(_one(r, "attempt")), _one(r, "outcome")
+        )
+        for r in attempt_rows
+    )
+    decision_rows = sorted(
+        _ordered(rows.get("/execution/decisions", [])), key=lambda r: _one(r, "seq", 0)
+    )
+    decisions = tuple(
+        Decision(
+            _one(r, "action"),
+            _one(r, "reason", ""),
+            _one(r, "to"),
+            int(_one(r, "step")),
+            _one(r, "performer", ""),
+            int(_one(r, "attempt", 0)),
+        )
+        for r in decision_rows
+    )
 
     records = _step_records(steps, attempts)
     result_rows = _ordered(rows.get("/execution/result", []))
@@ -269,29 +307,73 @@ def read_recording(path: os.PathLike | str) -> Recording:
         if notes and notes[0] == NO_END:
             reason += " (the process was killed)"
         done = {r.step for r in records if r.outcome == "done"}
-        left = tuple(LeftStep(i, s.unit, s.motion, s.performer, "not reached")
-                     for i, s in enumerate(steps, start=1) if i not in done)
-    report = ExecutionReport(goal=goal, status=status, reason=reason, steps=records,
-                             decisions=decisions, made=made_by(steps, records, kitchen, level),
-                             left=left, human_steps=tree.human_steps, goal_made=goal_made,
-                             recording=str(path))
-    inventories = tuple(_one(r, "TextDocument:text", "") for r in _ordered(rows.get("/kitchen/inventory", [])))
+        left = tuple(
+            LeftStep(i, s.unit, s.motion, s.performer, "not reached")
+            for i, s in enumerate(steps, start=1)
+            if i not in done
+        )
+    report = ExecutionReport(
+        goal=goal,
+        status=status,
+        reason=reason,
+        steps=records,
+        decisions=decisions,
+        made=made_by(steps, records, kitchen, level),
+        left=left,
+        human_steps=tree.human_steps,
+        goal_made=goal_made,
+        recording=str(path),
+    )
+    inventories = tuple(
+        _one(r, "TextDocument:text", "") for r in _ordered(rows.get("/kitchen/inventory", []))
+    )
     log = tuple(_one(r, "TextLog:text", "") for r in _ordered(rows.get("/log", [])))
-    views = tuple(sorted(
-        (_one(r, "ViewBlueprint:class_identifier"), _one(r, "ViewBlueprint:display_name", ""),
-         _one(r, "ViewBlueprint:space_origin", ""))
-        for entity, entity_rows in blueprint.items() if entity.startswith("/view/")
-        for r in entity_rows if "ViewBlueprint:class_identifier" in r))
-    timeline = next((_one(r, "TimePanelBlueprint:timeline") for r in blueprint.get("/time_panel", [])
-                     if "TimePanelBlueprint:timeline" in r), None)
+    views = tuple(
+        sorted(
+            (
+                _one(r, "ViewBlueprint:class_identifier"),
+                _one(r, "ViewBlueprint:display_name", ""),
+                _one(r, "ViewBlueprint:space_origin", ""),
+            )
+            for entity, entity_rows in blueprint.items()
+            if entity.startswith("/view/")
+            for r in entity_rows
+            if "ViewBlueprint:class_identifier" in r
+        )
+    )
+    timeline = next(
+        (
+            _one(r, "TimePanelBlueprint:timeline")
+            for r in blueprint.get("/time_panel", [])
+            if "TimePanelBlueprint:timeline" in r
+        ),
+        None,
+    )
     store = stores[0]
-    return Recording(str(path), store.application_id, store.recording_id, properties, tree, kitchen,
-                     graph_nodes, graph_edges, attempts, report, bool(blueprint), inventories, log,
-                     views, timeline, notes)
+    return Recording(
+        str(path),
+        store.application_id,
+        store.recording_id,
+        properties,
+        tree,
+        kitchen,
+        graph_nodes,
+        graph_edges,
+        attempts,
+        report,
+        bool(blueprint),
+        inventories,
+        log,
+        views,
+        timeline,
+        notes,
+    )
 
 
-NO_END = ("the file has no end: the process writing it was killed (SIGKILL, a crash, a power "
-          "cut); it holds every step recorded up to then")
+NO_END = (
+    "the file has no end: the process writing it was killed (SIGKILL, a crash, a power "
+    "cut); it holds every step recorded up to then"
+)
 """The note of a recording without rerun's footer."""
 
 
@@ -367,17 +449,25 @@ def read_attempts(path: os.PathLike | str) -> AttemptLog:
         raise RecordingError(f"{path}: not a foonlogic run recording (it has no plan)")
     try:
         steps = tuple(_step(json.loads(s)) for s in _many(plan, "steps"))
-        attempt_rows = sorted(_ordered(rows.get("/execution/attempts", [])),
-                              key=lambda r: _one(r, "seq", 0))
-        attempts = tuple(AttemptRecord(int(_one(r, "step")), _one(r, "performer"),
-                                       int(_one(r, "attempt")), _one(r, "outcome"))
-                         for r in attempt_rows)
+        attempt_rows = sorted(
+            _ordered(rows.get("/execution/attempts", [])), key=lambda r: _one(r, "seq", 0)
+        )
+        attempts = tuple(
+            AttemptRecord(
+                int(_one(r, "step")),
+                _one(r, "performer"),
+                int(_one(r, "attempt")),
+                _one(r, "outcome"),
+            )
+            for r in attempt_rows
+        )
     except (KeyError, TypeError, ValueError) as exc:
         raise RecordingError(f"{path}: a damaged plan or attempt row ({exc})") from exc
     for a in attempts:
         if not 1 <= a.step <= len(steps):
-            raise RecordingError(f"{path}: an attempt at step {a.step}, but the plan has "
-                                 f"{len(steps)} step(s)")
+            raise RecordingError(
+                f"{path}: an attempt at step {a.step}, but the plan has {len(steps)} step(s)"
+            )
     properties = _properties(rows)
     return AttemptLog(str(path), properties, steps, attempts)
 
@@ -389,16 +479,28 @@ def read_report(path: os.PathLike | str) -> ExecutionReport:
 
 def _step(d: dict) -> Step:
     known = {f.name for f in fields(Step)}
-    extra = {k: v for k, v in d.items() if k in known and k not in (
-        "unit", "motion", "inputs", "outputs", "success_rate", "performer")}
+    extra = {
+        k: v
+        for k, v in d.items()
+        if k in known
+        and k not in ("unit", "motion", "inputs", "outputs", "success_rate", "performer")
+    }
     if "active" in extra:
         extra["active"] = tuple(Node.from_json(n) for n in extra["active"])
-    return Step(int(d["unit"]), d["motion"], tuple(Node.from_json(n) for n in d["inputs"]),
-                tuple(Node.from_json(n) for n in d["outputs"]), float(d["success_rate"]),
-                d.get("performer", "robot"), **extra)
+    return Step(
+        int(d["unit"]),
+        d["motion"],
+        tuple(Node.from_json(n) for n in d["inputs"]),
+        tuple(Node.from_json(n) for n in d["outputs"]),
+        float(d["success_rate"]),
+        d.get("performer", "robot"),
+        **extra,
+    )
 
 
-def _step_records(steps: tuple[Step, ...], attempts: tuple[AttemptRecord, ...]) -> tuple[StepRecord, ...]:
+def _step_records(
+    steps: tuple[Step, ...], attempts: tuple[AttemptRecord, ...]
+) -> tuple[StepRecord, ...]:
     order: list[int] = []
     tries: dict[int, list[AttemptRecord]] = {}
     for a in attempts:
@@ -410,8 +512,18 @@ def _step_records(steps: tuple[Step, ...], attempts: tuple[AttemptRecord, ...]) 
     for i in order:
         step = steps[i - 1]
         last = tries[i][-1]
-        out.append(StepRecord(i, step.unit, step.motion, step.performer, last.performer,
-                              len(tries[i]), last.outcome, tuple(tries[i])))
+        out.append(
+            StepRecord(
+                i,
+                step.unit,
+                step.motion,
+                step.performer,
+                last.performer,
+                len(tries[i]),
+                last.outcome,
+                tuple(tries[i]),
+            )
+        )
     return tuple(out)
 
 
@@ -440,12 +552,16 @@ def claim_log_path(path: os.PathLike | str) -> tuple[Path, bool]:
 
     target = output_target(path)
     if target.kind == "stdout":
-        raise FoonPathError(str(path), "a recording to standard output is written by the run "
-                                       "itself (foonlogic execute --stdout)")
+        raise FoonPathError(
+            str(path),
+            "a recording to standard output is written by the run "
+            "itself (foonlogic execute --stdout)",
+        )
     if target.kind == "direct":
         return Path(path), False
-    exists = RecordingExistsError(f"{path} exists; a recording never overwrites a file "
-                                  "(give another --log path)")
+    exists = RecordingExistsError(
+        f"{path} exists; a recording never overwrites a file (give another --log path)"
+    )
     if target.kind == "replace":
         raise exists
     try:
@@ -457,8 +573,9 @@ def claim_log_path(path: os.PathLike | str) -> tuple[Path, bool]:
     return Path(path), True
 
 
-def new_log_path(goal: Node | str, folder: os.PathLike | str = "logs", *,
-                 now: datetime | None = None) -> Path:
+def new_log_path(
+    goal: Node | str, folder: os.PathLike | str = "logs", *, now: datetime | None = None
+) -> Path:
     """A fresh path ``<folder>/<goal>-<UTC timestamp>.rrd``, reserved on disk.
 
     The file is created empty (exclusively, so two runs never share one);

@@ -38,8 +38,8 @@ import hashlib
 import json
 import logging
 import weakref
-from typing import Any
 from collections.abc import Iterable, Iterator, Sequence
+from typing import Any
 
 from .engine.base import NoSolution
 from .errors import FoonError, PrologError, UnknownLabelError
@@ -48,8 +48,17 @@ from .kitchen import Kitchen
 from .model import Node, Step, TaskTree
 from .objects_io import CourseObject, KitchenItem, Unlimited, object_to_json
 
-__all__ = ["task_trees", "retrieve", "success_table", "choose_human_steps",
-           "missing_items", "describe_missing", "plan_text", "goal_nodes", "METHODS"]
+__all__ = [
+    "task_trees",
+    "retrieve",
+    "success_table",
+    "choose_human_steps",
+    "missing_items",
+    "describe_missing",
+    "plan_text",
+    "goal_nodes",
+    "METHODS",
+]
 
 log = logging.getLogger(__name__)
 
@@ -57,10 +66,18 @@ METHODS = ("optimal", "greedy", "planner")
 """The methods of :func:`retrieve`; :func:`task_trees` gives every tree."""
 
 
-def task_trees(kb: KnowledgeBase, goal: KitchenItem | str, kitchen: Iterable[KitchenItem | str], *,
-               level: int = 3, robot: str | None = None, human_steps: int = 0,
-               human: str | None = None, limit: int | None = None,
-               timeout: float | None = 10.0) -> Iterator[TaskTree]:
+def task_trees(
+    kb: KnowledgeBase,
+    goal: KitchenItem | str,
+    kitchen: Iterable[KitchenItem | str],
+    *,
+    level: int = 3,
+    robot: str | None = None,
+    human_steps: int = 0,
+    human: str | None = None,
+    limit: int | None = None,
+    timeout: float | None = 10.0,
+) -> Iterator[TaskTree]:
     """Yield every task tree that makes ``goal`` from ``kitchen``.
 
     Each tree is a set of units (a unit that makes two needed objects is
@@ -111,14 +128,27 @@ def task_trees(kb: KnowledgeBase, goal: KitchenItem | str, kitchen: Iterable[Kit
         page = min(page * 2, 1024)
 
 
-def retrieve(kb: KnowledgeBase, goal: KitchenItem | str, kitchen: Iterable[KitchenItem | str], *,
-             method: str = "optimal", level: int = 3, robot: str | None = None,
-             human_steps: int | str = 0, human: str | None = None,
-             timeout: float | None = 10.0, epsilon: float = 0.2, target: float = 0.5,
-             max_human_steps: int | None = None, explain: bool = True,
-             explain_timeout: float | str | None = "auto",
-             executable: bool = True, repair: bool = True, unlimited: Iterable[str] = (),
-             planner: str = "fast-downward") -> TaskTree:
+def retrieve(
+    kb: KnowledgeBase,
+    goal: KitchenItem | str,
+    kitchen: Iterable[KitchenItem | str],
+    *,
+    method: str = "optimal",
+    level: int = 3,
+    robot: str | None = None,
+    human_steps: int | str = 0,
+    human: str | None = None,
+    timeout: float | None = 10.0,
+    epsilon: float = 0.2,
+    target: float = 0.5,
+    max_human_steps: int | None = None,
+    explain: bool = True,
+    explain_timeout: float | str | None = "auto",
+    executable: bool = True,
+    repair: bool = True,
+    unlimited: Iterable[str] = (),
+    planner: str = "fast-downward",
+) -> TaskTree:
     """The task tree that makes ``goal`` from ``kitchen``, or why there is none.
 
     ``method="optimal"`` gives a tree of the highest success probability
@@ -168,60 +198,120 @@ def retrieve(kb: KnowledgeBase, goal: KitchenItem | str, kitchen: Iterable[Kitch
         For an unknown method or a bad ``human_steps``.
     """
     if method not in METHODS:
-        raise ValueError(f"method must be one of {', '.join(METHODS)} (task_trees() gives every "
-                         f"tree), not {method!r}")
+        raise ValueError(
+            f"method must be one of {', '.join(METHODS)} (task_trees() gives every "
+            f"tree), not {method!r}"
+        )
     if not isinstance(kitchen, Kitchen):
         kitchen = list(kitchen)
-    post = {"executable": bool(executable), "repair": bool(repair),
-            "unlimited": sorted({str(u).lower() for u in unlimited})}
+    post = {
+        "executable": bool(executable),
+        "repair": bool(repair),
+        "unlimited": sorted({str(u).lower() for u in unlimited}),
+    }
     if human_steps == "auto":
         if method == "optimal":
-            table = success_table(kb, goal, kitchen, level=level, robot=robot, human=human,
-                                  timeout=timeout,
-                                  max_human_steps=("best" if max_human_steps is None
-                                                   else max_human_steps),
-                                  executable=executable, repair=repair, unlimited=unlimited)
+            table = success_table(
+                kb,
+                goal,
+                kitchen,
+                level=level,
+                robot=robot,
+                human=human,
+                timeout=timeout,
+                max_human_steps=("best" if max_human_steps is None else max_human_steps),
+                executable=executable,
+                repair=repair,
+                unlimited=unlimited,
+            )
             found = [t for t in table if t.found]
             if not found:
-                return retrieve(kb, goal, kitchen, level=level, robot=robot, human=human,
-                                timeout=timeout, executable=executable, repair=repair,
-                                unlimited=unlimited)
-            return table[choose_human_steps(table, epsilon=epsilon, target=target,
-                                            max_steps=max_human_steps)]
-        again = dict(method=method, level=level, robot=robot, human=human, timeout=timeout,
-                     executable=executable, repair=repair, unlimited=unlimited, planner=planner)
+                return retrieve(
+                    kb,
+                    goal,
+                    kitchen,
+                    level=level,
+                    robot=robot,
+                    human=human,
+                    timeout=timeout,
+                    executable=executable,
+                    repair=repair,
+                    unlimited=unlimited,
+                )
+            return table[
+                choose_human_steps(table, epsilon=epsilon, target=target, max_steps=max_human_steps)
+            ]
+        again = dict(
+            method=method,
+            level=level,
+            robot=robot,
+            human=human,
+            timeout=timeout,
+            executable=executable,
+            repair=repair,
+            unlimited=unlimited,
+            planner=planner,
+        )
         tree = retrieve(kb, goal, kitchen, **again)
         if not tree.found:
             return tree
-        table = [retrieve(kb, goal, kitchen, human_steps=m, **again)
-                 for m in range(max(len(tree.steps), 1))]
-        return table[choose_human_steps(table, epsilon=epsilon, target=target,
-                                        max_steps=max_human_steps)]
+        table = [
+            retrieve(kb, goal, kitchen, human_steps=m, **again)
+            for m in range(max(len(tree.steps), 1))
+        ]
+        return table[
+            choose_human_steps(table, epsilon=epsilon, target=target, max_steps=max_human_steps)
+        ]
     if not isinstance(human_steps, int) or isinstance(human_steps, bool) or human_steps < 0:
         raise ValueError(f"human_steps must be a number >= 0 or 'auto', not {human_steps!r}")
     if method == "planner":
         from .planning import plan
-        return plan(kb, goal, kitchen, planner=planner, level=level, robot=robot, human=human,
-                    human_steps=human_steps, unlimited=unlimited, timeout=timeout)
+
+        return plan(
+            kb,
+            goal,
+            kitchen,
+            planner=planner,
+            level=level,
+            robot=robot,
+            human=human,
+            human_steps=human_steps,
+            unlimited=unlimited,
+            timeout=timeout,
+        )
     args = _query_args(goal, kitchen, level, robot, human, human_steps, timeout, method)
     args["explain"] = bool(explain)
     if explain_timeout is None:
         args["explain_timeout"] = "inf"
     elif explain_timeout != "auto":
-        if isinstance(explain_timeout, bool) or not isinstance(explain_timeout, (int, float)) \
-                or not explain_timeout > 0:
-            raise ValueError(f"explain_timeout must be a positive number of seconds, None or "
-                             f"'auto', not {explain_timeout!r}")
+        if (
+            isinstance(explain_timeout, bool)
+            or not isinstance(explain_timeout, (int, float))
+            or not explain_timeout > 0
+        ):
+            raise ValueError(
+                f"explain_timeout must be a positive number of seconds, None or "
+                f"'auto', not {explain_timeout!r}"
+            )
         args["explain_timeout"] = float(explain_timeout)
     args.update(post)
     return _tree(_call(kb, "retrieve", args))
 
 
-def success_table(kb: KnowledgeBase, goal: KitchenItem | str, kitchen: Iterable[KitchenItem | str],
-                  *, robot: str | None = None, level: int = 3, human: str | None = None,
-                  timeout: float | None = 10.0,
-                  max_human_steps: int | str | None = None, executable: bool = True,
-                  repair: bool = True, unlimited: Iterable[str] = ()) -> list[TaskTree]:
+def success_table(
+    kb: KnowledgeBase,
+    goal: KitchenItem | str,
+    kitchen: Iterable[KitchenItem | str],
+    *,
+    robot: str | None = None,
+    level: int = 3,
+    human: str | None = None,
+    timeout: float | None = 10.0,
+    max_human_steps: int | str | None = None,
+    executable: bool = True,
+    repair: bool = True,
+    unlimited: Iterable[str] = (),
+) -> list[TaskTree]:
     """The optimal tree for every number of human steps (Fig. 7.5).
 
     Entry ``M`` is the best tree with ``M`` human steps; the list stops
@@ -235,18 +325,28 @@ def success_table(kb: KnowledgeBase, goal: KitchenItem | str, kitchen: Iterable[
     """
     args = _query_args(goal, kitchen, level, robot, human, 0, timeout, "optimal")
     if max_human_steps is not None:
-        if max_human_steps != "best" and (not isinstance(max_human_steps, int)
-                                          or max_human_steps < 0):
-            raise ValueError(f"max_human_steps must be a number >= 0 or 'best', "
-                             f"not {max_human_steps!r}")
+        if max_human_steps != "best" and (
+            not isinstance(max_human_steps, int) or max_human_steps < 0
+        ):
+            raise ValueError(
+                f"max_human_steps must be a number >= 0 or 'best', not {max_human_steps!r}"
+            )
         args["max_human_steps"] = max_human_steps
-    args.update(executable=bool(executable), repair=bool(repair),
-                unlimited=sorted({str(u).lower() for u in unlimited}))
+    args.update(
+        executable=bool(executable),
+        repair=bool(repair),
+        unlimited=sorted({str(u).lower() for u in unlimited}),
+    )
     return [_tree(d) for d in _call(kb, "success_table", args)]
 
 
-def choose_human_steps(table: Sequence[TaskTree], *, epsilon: float = 0.2, target: float = 0.5,
-                       max_steps: int | None = None) -> int:
+def choose_human_steps(
+    table: Sequence[TaskTree],
+    *,
+    epsilon: float = 0.2,
+    target: float = 0.5,
+    max_steps: int | None = None,
+) -> int:
     """The number of human steps to ask for, from a :func:`success_table`.
 
     Section 7.3 asks for the ``M`` whose success rate "does not
@@ -279,8 +379,11 @@ def choose_human_steps(table: Sequence[TaskTree], *, epsilon: float = 0.2, targe
     >>> choose_human_steps(table), choose_human_steps(table, epsilon=0.1)
     (1, 2)
     """
-    probs = [(m, t.success_probability) for m, t in enumerate(table)
-             if max_steps is None or m <= max_steps]
+    probs = [
+        (m, t.success_probability)
+        for m, t in enumerate(table)
+        if max_steps is None or m <= max_steps
+    ]
     if not probs:
         raise ValueError("the success table is empty: there is no task tree")
     for m, p in probs:
@@ -290,8 +393,14 @@ def choose_human_steps(table: Sequence[TaskTree], *, epsilon: float = 0.2, targe
     return min(m for m, p in probs if p == best)
 
 
-def missing_items(kb: KnowledgeBase, goal: KitchenItem | str, kitchen: Iterable[KitchenItem | str],
-                  *, level: int = 3, timeout: float | None = 10.0) -> list[tuple[Node, ...]]:
+def missing_items(
+    kb: KnowledgeBase,
+    goal: KitchenItem | str,
+    kitchen: Iterable[KitchenItem | str],
+    *,
+    level: int = 3,
+    timeout: float | None = 10.0,
+) -> list[tuple[Node, ...]]:
     """Sets of objects the kitchen lacks for the goal, best first; ``[]`` if none lack.
 
     Adding every object of any one set makes a task tree possible.  The
@@ -334,11 +443,15 @@ def describe_missing(tree: TaskTree, who: str = "the robot") -> str:
     if tree.reason == "no_plan":
         return f"{tree.planner or 'the planner'} found no plan ({tree.conflict})"
     if tree.reason == "conflict":
-        return (f"the task tree found does not execute as the kitchen changes: {tree.conflict}"
-                " (no order of its steps, nor a unit that restores the object, avoids it)")
+        return (
+            f"the task tree found does not execute as the kitchen changes: {tree.conflict}"
+            " (no order of its steps, nor a unit that restores the object, avoids it)"
+        )
     if tree.reason == "human_steps":
-        return (f"no task tree for {tree.goal} has more than {tree.human_steps} steps; "
-                f"the human can take at most N-1 of a tree's N steps")
+        return (
+            f"no task tree for {tree.goal} has more than {tree.human_steps} steps; "
+            f"the human can take at most N-1 of a tree's N steps"
+        )
     alts = tree.missing_alternatives or ((tree.missing,) if tree.missing else ())
     note = f" ({tree.note})" if tree.note else ""
     if not alts:
@@ -354,27 +467,35 @@ def plan_text(tree: TaskTree) -> str:
     if not tree.found:
         return f"no task tree for {tree.goal}: {describe_missing(tree)}"
     method = f"planner {tree.planner}" if tree.planner else tree.method
-    lines = [f"task tree for {tree.goal} ({method}, level {tree.level}): "
-             f"{len(tree.steps)} step(s), success probability {_percent(tree.success_probability)}"
-             + (f", {tree.human_steps} by the human" if tree.human_steps else "")]
+    lines = [
+        f"task tree for {tree.goal} ({method}, level {tree.level}): "
+        f"{len(tree.steps)} step(s), success probability {_percent(tree.success_probability)}"
+        + (f", {tree.human_steps} by the human" if tree.human_steps else "")
+    ]
     if not tree.steps:
         lines.append("  the kitchen already holds it")
     for i, s in enumerate(tree.steps, start=1):
         ins = ", ".join(str(n) for n in s.inputs)
         outs = ", ".join(str(n) for n in s.outputs)
-        lines.append(f"  {i:>2}. [{s.performer:<5} {_percent(s.success_rate):>7}] {s.motion}: "
-                     f"{ins} -> {outs}")
+        lines.append(
+            f"  {i:>2}. [{s.performer:<5} {_percent(s.success_rate):>7}] {s.motion}: "
+            f"{ins} -> {outs}"
+        )
     for needed, have, note in tree.substitutions:
         lines.append(f"  used {have} for {needed} ({note})")
     if tree.order == "reordered":
         lines.append("  (steps reordered so that each finds its objects as the kitchen changes)")
     elif tree.order == "repaired":
-        lines.append("  (units added to restore used-up objects: "
-                     + ", ".join(str(u) for u in tree.restoring_units) + ")")
+        lines.append(
+            "  (units added to restore used-up objects: "
+            + ", ".join(str(u) for u in tree.restoring_units)
+            + ")"
+        )
     return "\n".join(lines)
 
 
 # -- internals ---------------------------------------------------------------
+
 
 def _percent(p: float) -> str:
     return f"{100 * p:.4g}%"
@@ -389,9 +510,16 @@ def _query_args(goal, kitchen, level, robot, human, human_steps, timeout, method
         raise ValueError(f"hierarchy level must be 1, 2 or 3, not {level!r}")
     if timeout is not None and not timeout > 0:
         raise ValueError(f"timeout must be a positive number of seconds or None, not {timeout!r}")
-    return {"goal": _item_json(goal), "kitchen": _Kitchen(kitchen),
-            "level": int(level), "robot": robot, "human": human,
-            "human_steps": int(human_steps), "timeout": timeout, "method": method}
+    return {
+        "goal": _item_json(goal),
+        "kitchen": _Kitchen(kitchen),
+        "level": int(level),
+        "robot": robot,
+        "human": human,
+        "human_steps": int(human_steps),
+        "timeout": timeout,
+        "method": method,
+    }
 
 
 class _Kitchen:
@@ -408,7 +536,7 @@ class _Kitchen:
         try:
             self.key = tuple(self.items)
             hash(self.key)
-        except TypeError:                       # dicts: no identity shortcut
+        except TypeError:  # dicts: no identity shortcut
             self.key = None
 
     def json(self) -> list:
@@ -422,9 +550,11 @@ def _item_json(item: Any) -> dict:
         return object_to_json(item)
     if isinstance(item, dict):
         from .objects_io import object_from_json
+
         return object_from_json(item).to_json()
-    raise TypeError(f"a goal or kitchen item is a Node, a CourseObject, a dict or a label, "
-                    f"not {item!r}")
+    raise TypeError(
+        f"a goal or kitchen item is a Node, a CourseObject, a dict or a label, not {item!r}"
+    )
 
 
 # Kitchens go to Prolog once per knowledge base: kitchen_put keeps them
@@ -442,7 +572,7 @@ def _with_kitchen_id(kb: KnowledgeBase, args: dict) -> dict:
         del out["kitchen"]
         out["kitchen_id"] = kitchen.prepared.id
         return out
-    if len(kitchen.items) < 8:                 # small kitchens travel as they are
+    if len(kitchen.items) < 8:  # small kitchens travel as they are
         out["kitchen"] = kitchen.json()
         return out
     digests = _DIGESTS.setdefault(kb, {})
@@ -473,7 +603,7 @@ def _retrying(kb: KnowledgeBase, args: dict, run):
             return run(_with_kitchen_id(kb, args))
         except PrologError as exc:
             if exc.type == "existence" and exc.data.get("kind") == "kitchen_id":
-                _forget_kitchens(kb)           # the store lost it: send it again
+                _forget_kitchens(kb)  # the store lost it: send it again
                 args["kitchen"].prepared = None
                 return run(_with_kitchen_id(kb, args))
             raise
@@ -497,9 +627,13 @@ def _better_error(kb: KnowledgeBase, args: dict, exc: FoonError) -> FoonError:
             return UnknownLabelError(near["text"], tuple(near["nearest"]), kind="goal")
         except (FoonError, NoSolution):
             return exc
-    if isinstance(exc, PrologError) and exc.type == "existence" \
-            and exc.data.get("kind") == "robot_profile":
+    if (
+        isinstance(exc, PrologError)
+        and exc.type == "existence"
+        and exc.data.get("kind") == "robot_profile"
+    ):
         from .weights import profiles
+
         name = str(exc.data.get("what", ""))
         return UnknownLabelError(name, tuple(p.name for p in profiles(kb)), kind="robot profile")
     return exc
@@ -511,8 +645,13 @@ _NODES: dict = {}
 def _node(d: dict) -> Node:
     """``Node.from_json``, remembered: a warm query's tree holds the same nodes again."""
     try:
-        key = (d["label"], tuple(s if isinstance(s, str) else (s["label"], s.get("relative"))
-                                 for s in d["states"]), tuple(d["ingredients"]))
+        key = (
+            d["label"],
+            tuple(
+                s if isinstance(s, str) else (s["label"], s.get("relative")) for s in d["states"]
+            ),
+            tuple(d["ingredients"]),
+        )
         node = _NODES.get(key)
     except (KeyError, TypeError):
         return Node.from_json(d)
@@ -524,15 +663,28 @@ def _node(d: dict) -> Node:
 
 
 def _tree(d: dict) -> TaskTree:
-    steps = tuple(Step(s["unit"], s["motion"], tuple(_node(n) for n in s["inputs"]),
-                       tuple(_node(n) for n in s["outputs"]), float(s["success_rate"]),
-                       s["performer"], float(s["robot_rate"]),
-                       tuple(_node(n) for n in s.get("active") or ()),
-                       None if s.get("human_rate") is None else float(s["human_rate"]))
-                  for s in d["units"])
-    subs = tuple((_node(u["needed"]),
-                  _node(u["have"]) if isinstance(u["have"], dict) else Node(str(u["have"])),
-                  u["note"]) for u in d.get("substitutions") or ())
+    steps = tuple(
+        Step(
+            s["unit"],
+            s["motion"],
+            tuple(_node(n) for n in s["inputs"]),
+            tuple(_node(n) for n in s["outputs"]),
+            float(s["success_rate"]),
+            s["performer"],
+            float(s["robot_rate"]),
+            tuple(_node(n) for n in s.get("active") or ()),
+            None if s.get("human_rate") is None else float(s["human_rate"]),
+        )
+        for s in d["units"]
+    )
+    subs = tuple(
+        (
+            _node(u["needed"]),
+            _node(u["have"]) if isinstance(u["have"], dict) else Node(str(u["have"])),
+            u["note"],
+        )
+        for u in d.get("substitutions") or ()
+    )
     return TaskTree(
         goal=_node(d["goal"]),
         steps=steps,
@@ -542,8 +694,9 @@ def _tree(d: dict) -> TaskTree:
         missing=tuple(_node(n) for n in d.get("missing") or ()),
         level=int(d.get("level", 3)),
         method=str(d.get("method", "optimal")),
-        missing_alternatives=tuple(tuple(_node(n) for n in alt)
-                                   for alt in d.get("missing_alternatives") or ()),
+        missing_alternatives=tuple(
+            tuple(_node(n) for n in alt) for alt in d.get("missing_alternatives") or ()
+        ),
         reason=str(d.get("reason") or ""),
         substitutions=subs,
         note=str(d.get("note") or ""),

@@ -77,20 +77,31 @@ from __future__ import annotations
 import heapq
 import math
 import os
-from pathlib import Path
 from bisect import bisect_right
-from dataclasses import dataclass
-from typing import TYPE_CHECKING
 from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
 
 from .model import Node, Step, TaskTree
 
 if TYPE_CHECKING:
     from .kb import KnowledgeBase
 
-__all__ = ["Slot", "Schedule", "DependencyRule", "DEPENDENCY_RULES", "DEFAULT_DURATION",
-           "passes_object", "dependencies", "schedule", "plan_durations", "critical_path",
-           "plot_schedule", "EXACT_MAX"]
+__all__ = [
+    "Slot",
+    "Schedule",
+    "DependencyRule",
+    "DEPENDENCY_RULES",
+    "DEFAULT_DURATION",
+    "passes_object",
+    "dependencies",
+    "schedule",
+    "plan_durations",
+    "critical_path",
+    "plot_schedule",
+    "EXACT_MAX",
+]
 
 DEFAULT_DURATION = 10.0
 """Seconds a step takes when neither a profile nor the FOON says."""
@@ -103,8 +114,9 @@ DependencyRule = Callable[[Sequence[Step], Sequence[Node], int], Iterable[tuple[
 0-based step indices, ``j`` to start after ``i`` ends."""
 
 
-def passes_object(steps: Sequence[Step], kitchen: Sequence[Node], level: int = 3) \
-        -> set[tuple[int, int]]:
+def passes_object(
+    steps: Sequence[Step], kitchen: Sequence[Node], level: int = 3
+) -> set[tuple[int, int]]:
     """The default rule: ``(i, j)`` when an object passes from step ``i`` to step ``j``.
 
     An input of ``j`` that the kitchen did not hold at the start is
@@ -137,8 +149,13 @@ DEPENDENCY_RULES: list[DependencyRule] = [passes_object]
 (the state-change rule of the execution semantics plugs in here)."""
 
 
-def dependencies(steps: Sequence[Step], kitchen: Iterable[Node] = (), level: int = 3, *,
-                 rules: Sequence[DependencyRule] | None = None) -> set[tuple[int, int]]:
+def dependencies(
+    steps: Sequence[Step],
+    kitchen: Iterable[Node] = (),
+    level: int = 3,
+    *,
+    rules: Sequence[DependencyRule] | None = None,
+) -> set[tuple[int, int]]:
     """The pairs ``(i, j)`` (0-based, ``i`` before ``j`` in the plan) of all ``rules``.
 
     Raises
@@ -150,12 +167,14 @@ def dependencies(steps: Sequence[Step], kitchen: Iterable[Node] = (), level: int
     """
     kitchen = list(kitchen)
     out: set[tuple[int, int]] = set()
-    for rule in (DEPENDENCY_RULES if rules is None else rules):
+    for rule in DEPENDENCY_RULES if rules is None else rules:
         for i, j in rule(steps, kitchen, level):
             if not (0 <= i < j < len(steps)):
-                raise ValueError(f"dependency rule {getattr(rule, '__name__', rule)!r} gave "
-                                 f"({i}, {j}): a dependency is (i, j) with i < j, two steps "
-                                 f"of the plan's {len(steps)}")
+                raise ValueError(
+                    f"dependency rule {getattr(rule, '__name__', rule)!r} gave "
+                    f"({i}, {j}): a dependency is (i, j) with i < j, two steps "
+                    f"of the plan's {len(steps)}"
+                )
             out.add((int(i), int(j)))
     return out
 
@@ -172,8 +191,14 @@ class Slot:
     end: float
 
     def to_json(self) -> dict:
-        return {"step": self.step, "unit": self.unit, "motion": self.motion,
-                "performer": self.performer, "start": self.start, "end": self.end}
+        return {
+            "step": self.step,
+            "unit": self.unit,
+            "motion": self.motion,
+            "performer": self.performer,
+            "start": self.start,
+            "end": self.end,
+        }
 
 
 @dataclass(frozen=True)
@@ -216,29 +241,47 @@ class Schedule:
 
     def lane(self, performer: str) -> tuple[Slot, ...]:
         """The slots of ``performer``, by start time."""
-        return tuple(sorted((s for s in self.slots if s.performer == performer),
-                            key=lambda s: (s.start, s.step)))
+        return tuple(
+            sorted(
+                (s for s in self.slots if s.performer == performer), key=lambda s: (s.start, s.step)
+            )
+        )
 
     def to_json(self) -> dict:
-        return {"makespan": self.makespan, "critical_path": self.critical_path,
-                "lower_bound": self.lower_bound, "sequential": self.sequential,
-                "method": self.method, "optimal": self.optimal,
-                "performers": list(self.performers),
-                "dependencies": [list(p) for p in self.dependencies],
-                "steps": [s.to_json() for s in self.slots]}
+        return {
+            "makespan": self.makespan,
+            "critical_path": self.critical_path,
+            "lower_bound": self.lower_bound,
+            "sequential": self.sequential,
+            "method": self.method,
+            "optimal": self.optimal,
+            "performers": list(self.performers),
+            "dependencies": [list(p) for p in self.dependencies],
+            "steps": [s.to_json() for s in self.slots],
+        }
 
     def text(self) -> str:
         """The schedule as a table, as ``foonlogic schedule`` prints it."""
-        how = ("exhaustive search: optimal" if self.method == "exact" and self.optimal else
-               "list scheduling: " + ("optimal (meets the lower bound)" if self.optimal else
-                                      f"heuristic, at most {_pct_over(self)} above the lower bound"))
-        lines = [f"schedule: {len(self.slots)} step(s) on {len(self.performers)} performer(s), "
-                 f"makespan {_num(self.makespan)} s (critical path {_num(self.critical_path)} s, "
-                 f"one after another {_num(self.sequential)} s; {how})",
-                 f"  {'step':>4}  {'performer':<12} {'start':>8} {'end':>8}  motion"]
+        how = (
+            "exhaustive search: optimal"
+            if self.method == "exact" and self.optimal
+            else "list scheduling: "
+            + (
+                "optimal (meets the lower bound)"
+                if self.optimal
+                else f"heuristic, at most {_pct_over(self)} above the lower bound"
+            )
+        )
+        lines = [
+            f"schedule: {len(self.slots)} step(s) on {len(self.performers)} performer(s), "
+            f"makespan {_num(self.makespan)} s (critical path {_num(self.critical_path)} s, "
+            f"one after another {_num(self.sequential)} s; {how})",
+            f"  {'step':>4}  {'performer':<12} {'start':>8} {'end':>8}  motion",
+        ]
         for s in sorted(self.slots, key=lambda s: (s.start, s.step)):
-            lines.append(f"  {s.step:>4}  {s.performer:<12} {_num(s.start):>8} {_num(s.end):>8}"
-                         f"  {s.motion}")
+            lines.append(
+                f"  {s.step:>4}  {s.performer:<12} {_num(s.start):>8} {_num(s.end):>8}  {s.motion}"
+            )
         return "\n".join(lines)
 
 
@@ -254,6 +297,7 @@ def _pct_over(s: Schedule) -> str:
 
 # -- durations ----------------------------------------------------------------
 
+
 def _duration_fn(durations, steps: Sequence[Step]) -> Callable[[int, str], float]:
     if durations is None:
         return lambda i, p: DEFAULT_DURATION
@@ -265,9 +309,13 @@ def _duration_fn(durations, steps: Sequence[Step]) -> Callable[[int, str], float
     return lambda i, p: float(durations(i, steps[i], p))
 
 
-def plan_durations(kb: KnowledgeBase, tree: TaskTree,
-                   profiles: Mapping[str, str | None] | None = None, *,
-                   default: float = DEFAULT_DURATION) -> Callable[[int, Step, str], float]:
+def plan_durations(
+    kb: KnowledgeBase,
+    tree: TaskTree,
+    profiles: Mapping[str, str | None] | None = None,
+    *,
+    default: float = DEFAULT_DURATION,
+) -> Callable[[int, Step, str], float]:
     """Durations of ``tree``'s steps per performer, from profiles and the FOON's times.
 
     ``profiles`` maps each performer to its profile's name (None: the
@@ -296,10 +344,12 @@ def plan_durations(kb: KnowledgeBase, tree: TaskTree,
     def duration(i: int, step: Step, performer: str) -> float:
         d = of(profiles.get(performer))[i]
         return default if d is None else d
+
     return duration
 
 
 # -- the scheduler ----------------------------------------------------------------
+
 
 def critical_path(n: int, deps: Iterable[tuple[int, int]], duration: Sequence[float]) -> float:
     """The longest path through the dependency graph, a step weighing its duration."""
@@ -307,7 +357,7 @@ def critical_path(n: int, deps: Iterable[tuple[int, int]], duration: Sequence[fl
     for i, j in deps:
         succ[i].append(j)
     tail = [0.0] * n
-    for i in range(n - 1, -1, -1):                 # dependencies point forward
+    for i in range(n - 1, -1, -1):  # dependencies point forward
         tail[i] = duration[i] + max((tail[j] for j in succ[i]), default=0.0)
     return max(tail, default=0.0)
 
@@ -359,7 +409,7 @@ def _list_schedule(n, preds, succ, eligible, dur, tail):
             cand = (s + d, s, rank, p, k)
             if best is None or cand < best:
                 best = cand
-        assert best is not None                 # eligible[i] is never empty (see schedule)
+        assert best is not None  # eligible[i] is never empty (see schedule)
         f, s, _, p, k = best
         lanes.put(p, k, s, f)
         start[i], end[i], who[i] = s, f, p
@@ -381,11 +431,12 @@ def _exact_schedule(n, preds, succ, eligible, dur, mindur, tail, best, node_limi
     def bound(span: float) -> float:
         head = [0.0] * n
         lb = span
-        for i in range(n):                          # plan order is a topological order
+        for i in range(n):  # plan order is a topological order
             if done[i]:
                 continue
-            head[i] = max((end[p] if done[p] else head[p] + mindur[p] for p in preds[i]),
-                          default=0.0)
+            head[i] = max(
+                (end[p] if done[p] else head[p] + mindur[p] for p in preds[i]), default=0.0
+            )
             lb = max(lb, head[i] + tail[i])
         return lb
 
@@ -400,8 +451,7 @@ def _exact_schedule(n, preds, succ, eligible, dur, mindur, tail, best, node_limi
             return
         if bound(span) >= state["best"][0] - 1e-12:
             return
-        ready = sorted((i for i in range(n) if not done[i] and not left[i]),
-                       key=lambda i: -tail[i])
+        ready = sorted((i for i in range(n) if not done[i] and not left[i]), key=lambda i: -tail[i])
         for i in ready:
             est = max((end[p] for p in preds[i]), default=0.0)
             for p in eligible[i]:
@@ -423,10 +473,17 @@ def _exact_schedule(n, preds, succ, eligible, dur, mindur, tail, best, node_limi
     return state["best"], state["complete"]
 
 
-def schedule(tree: TaskTree | Sequence[Step], *, kitchen: Iterable[Node] = (),
-             durations=None, performers: Mapping[int, Sequence[str]] | Sequence[str] | None = None,
-             rules: Sequence[DependencyRule] | None = None, level: int | None = None,
-             exact_max: int = EXACT_MAX, node_limit: int = 200_000) -> Schedule:
+def schedule(
+    tree: TaskTree | Sequence[Step],
+    *,
+    kitchen: Iterable[Node] = (),
+    durations=None,
+    performers: Mapping[int, Sequence[str]] | Sequence[str] | None = None,
+    rules: Sequence[DependencyRule] | None = None,
+    level: int | None = None,
+    exact_max: int = EXACT_MAX,
+    node_limit: int = 200_000,
+) -> Schedule:
     """Schedule the steps of ``tree`` on performers, steps without dependencies in parallel.
 
     Parameters
@@ -486,8 +543,10 @@ def schedule(tree: TaskTree | Sequence[Step], *, kitchen: Iterable[Node] = (),
         for p in eligible[i]:
             d = fn(i, p)
             if not (d >= 0 and math.isfinite(d)):
-                raise ValueError(f"step {i + 1} ({steps[i].motion}) by {p}: a duration is a "
-                                 f"finite number of seconds, 0 or more, not {d!r}")
+                raise ValueError(
+                    f"step {i + 1} ({steps[i].motion}) by {p}: a duration is a "
+                    f"finite number of seconds, 0 or more, not {d!r}"
+                )
             row[p] = float(d)
         dur.append(row)
     deps = dependencies(steps, kitchen, level, rules=rules)
@@ -512,16 +571,28 @@ def schedule(tree: TaskTree | Sequence[Step], *, kitchen: Iterable[Node] = (),
     method, optimal = "list", span <= lower + 1e-9
     if n <= exact_max and not optimal:
         (span, (start, end, who)), complete = _exact_schedule(
-            n, preds, succ, eligible, dur, mindur, tail, (span, (start, end, who)), node_limit)
+            n, preds, succ, eligible, dur, mindur, tail, (span, (start, end, who)), node_limit
+        )
         method, optimal = "exact", complete or span <= lower + 1e-9
     names = tuple(dict.fromkeys(p for ps in eligible for p in ps))
-    slots = tuple(Slot(i + 1, steps[i].unit, steps[i].motion, who[i], start[i], end[i])
-                  for i in range(n))
-    return Schedule(slots, span, cp, lower, tuple((i + 1, j + 1) for i, j in sorted(deps)),
-                    names, method, optimal, sum(dur[i][who[i]] for i in range(n)))
+    slots = tuple(
+        Slot(i + 1, steps[i].unit, steps[i].motion, who[i], start[i], end[i]) for i in range(n)
+    )
+    return Schedule(
+        slots,
+        span,
+        cp,
+        lower,
+        tuple((i + 1, j + 1) for i, j in sorted(deps)),
+        names,
+        method,
+        optimal,
+        sum(dur[i][who[i]] for i in range(n)),
+    )
 
 
 # -- the Gantt chart ----------------------------------------------------------------
+
 
 def plot_schedule(s: Schedule, path: os.PathLike | str, *, title: str = "") -> None:
     """Draw ``s`` as a Gantt chart (the format of ``path``'s extension, as every ``--plot``;
@@ -536,26 +607,43 @@ def plot_schedule(s: Schedule, path: os.PathLike | str, *, title: str = "") -> N
         If the file cannot be written.
     """
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-
 
     lanes = list(s.performers)
     colours = plt.get_cmap("tab10")
     height = max(2.2, 0.7 * len(lanes) + 1.4)
-    fig, ax = plt.subplots(figsize=(max(6.0, min(16.0, 0.35 * len(s.slots) + 5)), height),
-                           dpi=120)
+    fig, ax = plt.subplots(figsize=(max(6.0, min(16.0, 0.35 * len(s.slots) + 5)), height), dpi=120)
     for row, p in enumerate(lanes):
         for slot in s.lane(p):
             width = max(slot.end - slot.start, 1e-9)
-            ax.broken_barh([(slot.start, width)], (row - 0.38, 0.76),
-                           facecolors=colours(row % 10), edgecolors="white", linewidth=1)
+            ax.broken_barh(
+                [(slot.start, width)],
+                (row - 0.38, 0.76),
+                facecolors=colours(row % 10),
+                edgecolors="white",
+                linewidth=1,
+            )
             if len(s.slots) <= 60:
-                ax.text(slot.start + width / 2, row, f"{slot.step} {slot.motion}", ha="center",
-                        va="center", fontsize=7, color="white", clip_on=True)
+                ax.text(
+                    slot.start + width / 2,
+                    row,
+                    f"{slot.step} {slot.motion}",
+                    ha="center",
+                    va="center",
+                    fontsize=7,
+                    color="white",
+                    clip_on=True,
+                )
     if s.critical_path > 0:
-        ax.axvline(s.critical_path, color="black", ls="--", lw=1,
-                   label=f"critical path {_num(s.critical_path)} s")
+        ax.axvline(
+            s.critical_path,
+            color="black",
+            ls="--",
+            lw=1,
+            label=f"critical path {_num(s.critical_path)} s",
+        )
         ax.legend(loc="upper right", fontsize=7)
     ax.set_yticks(range(len(lanes)))
     ax.set_yticklabels(lanes)
@@ -563,9 +651,13 @@ def plot_schedule(s: Schedule, path: os.PathLike | str, *, title: str = "") -> N
     ax.invert_yaxis()
     ax.set_xlim(0, max(s.makespan, 1e-9) * 1.02)
     ax.set_xlabel("time (s)")
-    ax.set_title((title + ": " if title else "") +
-                 f"makespan {_num(s.makespan)} s ({s.method}"
-                 + (", optimal" if s.optimal else "") + ")", fontsize=9)
+    ax.set_title(
+        (title + ": " if title else "")
+        + f"makespan {_num(s.makespan)} s ({s.method}"
+        + (", optimal" if s.optimal else "")
+        + ")",
+        fontsize=9,
+    )
     fig.tight_layout()
     try:
         from .output import open_output

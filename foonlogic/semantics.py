@@ -25,8 +25,9 @@ Examples
 from __future__ import annotations
 
 import threading
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Iterable, Sequence
+from typing import TYPE_CHECKING, Any
 
 from .model import Node
 
@@ -54,12 +55,16 @@ class Effects:
     rate: float | None = None
 
     @classmethod
-    def from_json(cls, d: dict) -> "Effects":
-        return cls(tuple(map(Node.from_json, d["needs"])), tuple(map(Node.from_json, d["keeps"])),
-                   tuple((Node.from_json(c["from"]), Node.from_json(c["to"]))
-                         for c in d["changes"]),
-                   tuple(map(Node.from_json, d["adds"])), d.get("unit"), d.get("motion"),
-                   None if d.get("rate") is None else float(d["rate"]))
+    def from_json(cls, d: dict) -> Effects:
+        return cls(
+            tuple(map(Node.from_json, d["needs"])),
+            tuple(map(Node.from_json, d["keeps"])),
+            tuple((Node.from_json(c["from"]), Node.from_json(c["to"])) for c in d["changes"]),
+            tuple(map(Node.from_json, d["adds"])),
+            d.get("unit"),
+            d.get("motion"),
+            None if d.get("rate") is None else float(d["rate"]),
+        )
 
     @property
     def uses_up(self) -> tuple[Node, ...]:
@@ -68,10 +73,10 @@ class Effects:
 
 
 _LOCK = threading.Lock()
-_KB: "KnowledgeBase | None" = None
+_KB: KnowledgeBase | None = None
 
 
-def semantics_kb() -> "KnowledgeBase":
+def semantics_kb() -> KnowledgeBase:
     """An empty knowledge base of this process for questions that need no FOON.
 
     The simulator asks it what a step does when no retrieval KB is at
@@ -81,12 +86,18 @@ def semantics_kb() -> "KnowledgeBase":
     with _LOCK:
         if _KB is None:
             from .kb import KnowledgeBase
+
             _KB = KnowledgeBase(store="foonlogic_semantics")
         return _KB
 
 
-def unit_effects(kb: "KnowledgeBase", units: Iterable[int] | None = None, *,
-                 level: int = 3, robot: str | None = None) -> list[Effects]:
+def unit_effects(
+    kb: KnowledgeBase,
+    units: Iterable[int] | None = None,
+    *,
+    level: int = 3,
+    robot: str | None = None,
+) -> list[Effects]:
     """The effects of FOON units (all units with ``units=None``), in order.
 
     Each comes with the unit's motion and its success rate under the
@@ -101,15 +112,24 @@ def unit_effects(kb: "KnowledgeBase", units: Iterable[int] | None = None, *,
     (1, True)
     >>> juice.close()
     """
-    args: dict[str, Any] = {"level": int(level), "robot": robot,
-                            "units": None if units is None else [int(u) for u in units]}
+    args: dict[str, Any] = {
+        "level": int(level),
+        "robot": robot,
+        "units": None if units is None else [int(u) for u in units],
+    }
     return [Effects.from_json(d) for d in kb.call("unit_effects", **args)]
 
 
-def step_effects(steps: Sequence[tuple[Sequence[Node], Sequence[Node]]], *, level: int = 3,
-                 kb: "KnowledgeBase | None" = None) -> list[Effects]:
+def step_effects(
+    steps: Sequence[tuple[Sequence[Node], Sequence[Node]]],
+    *,
+    level: int = 3,
+    kb: KnowledgeBase | None = None,
+) -> list[Effects]:
     """The effects of steps given as ``(inputs, outputs)`` pairs."""
     kb = kb or semantics_kb()
-    payload = [{"inputs": [n.to_json() for n in ins], "outputs": [n.to_json() for n in outs]}
-               for ins, outs in steps]
+    payload = [
+        {"inputs": [n.to_json() for n in ins], "outputs": [n.to_json() for n in outs]}
+        for ins, outs in steps
+    ]
     return [Effects.from_json(d) for d in kb.call("step_effects", level=int(level), steps=payload)]

@@ -43,16 +43,33 @@ import subprocess
 import sys
 import threading
 import time
-from pathlib import Path
 from collections.abc import Callable
+from pathlib import Path
 from urllib.parse import quote
 
 from .errors import FoonError
 
-__all__ = ["DEFAULT_BIND", "ServeError", "bind_address", "listen_port", "url_host", "http_url",
-           "grpc_url", "web_viewer_url", "viewer_command", "serve_command", "rerun_binary",
-           "die_with_parent", "start_web_viewer", "stop_process", "serve_recording",
-           "signals_as_interrupt", "Stopped", "DEFAULT_VIEWER_URL", "viewer_listens"]
+__all__ = [
+    "DEFAULT_BIND",
+    "ServeError",
+    "bind_address",
+    "listen_port",
+    "url_host",
+    "http_url",
+    "grpc_url",
+    "web_viewer_url",
+    "viewer_command",
+    "serve_command",
+    "rerun_binary",
+    "die_with_parent",
+    "start_web_viewer",
+    "stop_process",
+    "serve_recording",
+    "signals_as_interrupt",
+    "Stopped",
+    "DEFAULT_VIEWER_URL",
+    "viewer_listens",
+]
 
 DEFAULT_BIND = "127.0.0.1"
 """The address every foonlogic server listens on unless told otherwise (this machine only)."""
@@ -95,8 +112,10 @@ def bind_address(text: str) -> str:
     try:
         return str(ipaddress.ip_address(text.strip().strip("[]")))
     except ValueError:
-        raise ServeError(f"not an IP address to listen on: {text!r} (give e.g. 127.0.0.1, or "
-                         "0.0.0.0 for every interface)") from None
+        raise ServeError(
+            f"not an IP address to listen on: {text!r} (give e.g. 127.0.0.1, or "
+            "0.0.0.0 for every interface)"
+        ) from None
 
 
 def listen_port(bind: str, port: int, what: str = "port") -> int:
@@ -121,8 +140,10 @@ def listen_port(bind: str, port: int, what: str = "port") -> int:
         reason = exc.strerror or str(exc)
         if port == 0:
             raise ServeError(f"cannot listen on {bind} ({reason})") from None
-        raise ServeError(f"cannot listen on {bind} port {port} ({reason}); give another "
-                         f"{what}, or 0 for a free one") from None
+        raise ServeError(
+            f"cannot listen on {bind} port {port} ({reason}); give another "
+            f"{what}, or 0 for a free one"
+        ) from None
 
 
 def url_host(bind: str) -> str:
@@ -183,8 +204,14 @@ def viewer_command(path: os.PathLike | str, web: bool = False) -> list[str]:
     return [*base, *(["--web-viewer"] if web else []), str(path)]
 
 
-def serve_command(path: os.PathLike | str, port: int, web_port: int,
-                  bind: str = DEFAULT_BIND, *, direct: bool = False) -> list[str]:
+def serve_command(
+    path: os.PathLike | str,
+    port: int,
+    web_port: int,
+    bind: str = DEFAULT_BIND,
+    *,
+    direct: bool = False,
+) -> list[str]:
     """The command that serves ``path`` over gRPC on ``port`` and the web viewer on ``web_port``.
 
     It opens no viewer and no browser (``rerun --serve-web``).  With
@@ -194,8 +221,17 @@ def serve_command(path: os.PathLike | str, port: int, web_port: int,
     """
     binary = rerun_binary() if direct else None
     base = [binary] if binary else viewer_command(path)[:-1]
-    return [*base, "--serve-web", "--bind", bind, "--port", str(port),
-            "--web-viewer-port", str(web_port), str(path)]
+    return [
+        *base,
+        "--serve-web",
+        "--bind",
+        bind,
+        "--port",
+        str(port),
+        "--web-viewer-port",
+        str(web_port),
+        str(path),
+    ]
 
 
 def rerun_binary() -> str | None:
@@ -227,9 +263,10 @@ def die_with_parent() -> Callable[[], None] | None:
     parent = os.getpid()
 
     def preexec() -> None:
-        prctl(1, int(signal.SIGKILL), 0, 0, 0)          # PR_SET_PDEATHSIG
-        if os.getppid() != parent:                      # the parent died before the call
+        prctl(1, int(signal.SIGKILL), 0, 0, 0)  # PR_SET_PDEATHSIG
+        if os.getppid() != parent:  # the parent died before the call
             os._exit(1)
+
     return preexec
 
 
@@ -237,12 +274,17 @@ def _spawn(command: list[str]) -> subprocess.Popen:
     """``command`` in a process group of its own that dies with this process."""
     env = {**os.environ, "RUST_LOG": os.environ.get("RUST_LOG", "warn")}
     try:
-        return subprocess.Popen(command, stdin=subprocess.DEVNULL, env=env,
-                                start_new_session=hasattr(os, "killpg"),
-                                preexec_fn=die_with_parent())
+        return subprocess.Popen(
+            command,
+            stdin=subprocess.DEVNULL,
+            env=env,
+            start_new_session=hasattr(os, "killpg"),
+            preexec_fn=die_with_parent(),
+        )
     except (OSError, subprocess.SubprocessError) as exc:
-        raise ServeError(f"cannot start rerun ({exc}); try: "
-                         f"{' '.join(shlex.quote(c) for c in command)}") from None
+        raise ServeError(
+            f"cannot start rerun ({exc}); try: {' '.join(shlex.quote(c) for c in command)}"
+        ) from None
 
 
 def stop_process(proc: subprocess.Popen, timeout: float = 10.0) -> None:
@@ -261,7 +303,7 @@ def stop_process(proc: subprocess.Popen, timeout: float = 10.0) -> None:
             proc.wait(timeout=timeout)
         except subprocess.TimeoutExpired:
             pass
-    send(signal.SIGKILL if group else signal.SIGTERM)    # what is left of the group
+    send(signal.SIGKILL if group else signal.SIGTERM)  # what is left of the group
     proc.wait()
 
 
@@ -279,8 +321,7 @@ def start_web_viewer(grpc: str, bind: str, web_port: int) -> subprocess.Popen:
     """
     binary = rerun_binary()
     base = [binary] if binary else viewer_command("")[:-1]
-    return _spawn([*base, "--serve-web", "--bind", bind, "--web-viewer-port", str(web_port),
-                   grpc])
+    return _spawn([*base, "--serve-web", "--bind", bind, "--web-viewer-port", str(web_port), grpc])
 
 
 class signals_as_interrupt:
@@ -314,12 +355,19 @@ class signals_as_interrupt:
 
     def __exit__(self, *exc) -> None:
         for sig, handler in self._previous.items():
-            signal.signal(sig, handler)           # type: ignore[arg-type]
+            signal.signal(sig, handler)  # type: ignore[arg-type]
         self._previous.clear()
 
 
-def serve_recording(path: os.PathLike | str, *, bind: str = DEFAULT_BIND, port: int = 9876,
-                    web_port: int = 9090, out=None, wait_for_ports: float = 0.0) -> int:
+def serve_recording(
+    path: os.PathLike | str,
+    *,
+    bind: str = DEFAULT_BIND,
+    port: int = 9876,
+    web_port: int = 9090,
+    out=None,
+    wait_for_ports: float = 0.0,
+) -> int:
     """Serve the recording ``path`` (gRPC and the web viewer) until Ctrl-C, SIGTERM or SIGHUP.
 
     The ports are checked first (0: a free one); the addresses are printed
@@ -362,16 +410,20 @@ def serve_recording(path: os.PathLike | str, *, bind: str = DEFAULT_BIND, port: 
     with signals_as_interrupt():
         proc = _spawn(serve_command(path, port, web_port, bind, direct=True))
         try:
-            print(f"serving {path} (Ctrl-C or SIGTERM stops)\n"
-                  f"  web viewer: {web_viewer_url(bind, web_port, grpc)}\n"
-                  f"  gRPC:       {grpc}   (rerun --connect {grpc})", file=out, flush=True)
+            print(
+                f"serving {path} (Ctrl-C or SIGTERM stops)\n"
+                f"  web viewer: {web_viewer_url(bind, web_port, grpc)}\n"
+                f"  gRPC:       {grpc}   (rerun --connect {grpc})",
+                file=out,
+                flush=True,
+            )
             status = proc.wait()
         except KeyboardInterrupt:
             stop_process(proc)
             print("stopped serving", file=sys.stderr)
             return 0
         finally:
-            if proc.poll() is None:     # any other exception: never leave the server behind
+            if proc.poll() is None:  # any other exception: never leave the server behind
                 stop_process(proc, timeout=0)
     if status != 0:
         raise ServeError(f"the rerun server stopped with exit status {status}")

@@ -33,8 +33,8 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from collections.abc import Iterable
+from dataclasses import dataclass
 
 from .expand import Substitution
 from .generalize import Fill, generalize
@@ -91,30 +91,60 @@ class GeneralizedTree:
 
 
 def _steps(rows: list[dict]) -> tuple[Step, ...]:
-    return tuple(Step(r["unit"], r["motion"], tuple(Node.from_json(n) for n in r["inputs"]),
-                      tuple(Node.from_json(n) for n in r["outputs"]),
-                      float(r["success_rate"]), r.get("performer", "robot"))
-                 for r in rows)
+    return tuple(
+        Step(
+            r["unit"],
+            r["motion"],
+            tuple(Node.from_json(n) for n in r["inputs"]),
+            tuple(Node.from_json(n) for n in r["outputs"]),
+            float(r["success_rate"]),
+            r.get("performer", "robot"),
+        )
+        for r in rows
+    )
 
 
 def _tree(goal: Node, reply: dict, method: str, level: int) -> TaskTree:
     if not reply.get("found"):
         return TaskTree(goal, found=False, level=level, method=method)
     steps = _steps(reply["steps"])
-    return TaskTree(goal, steps, float(reply["probability"]), len(reply.get("human") or ()),
-                    True, (), level, method)
+    return TaskTree(
+        goal,
+        steps,
+        float(reply["probability"]),
+        len(reply.get("human") or ()),
+        True,
+        (),
+        level,
+        method,
+    )
 
 
 def _args(goal, kitchen, method, level, timeout, robot) -> dict:
-    return {"goal": node_from_any(goal).to_json(),
-            "kitchen": [node_from_any(k).to_json() for k in kitchen],
-            "method": method, "level": int(level), "timeout": float(timeout), "robot": robot}
+    return {
+        "goal": node_from_any(goal).to_json(),
+        "kitchen": [node_from_any(k).to_json() for k in kitchen],
+        "method": method,
+        "level": int(level),
+        "timeout": float(timeout),
+        "robot": robot,
+    }
 
 
-def retrieve_substituted(kb: KnowledgeBase, goal, kitchen: Iterable, *, threshold: float = 0.9,
-                         source: str | SimilaritySource = "wordnet", category: bool = False,
-                         similarity: bool = True, method: str = "optimal", level: int = 3,
-                         robot: str | None = None, timeout: float = 10.0) -> SubstitutedTree:
+def retrieve_substituted(
+    kb: KnowledgeBase,
+    goal,
+    kitchen: Iterable,
+    *,
+    threshold: float = 0.9,
+    source: str | SimilaritySource = "wordnet",
+    category: bool = False,
+    similarity: bool = True,
+    method: str = "optimal",
+    level: int = 3,
+    robot: str | None = None,
+    timeout: float = 10.0,
+) -> SubstitutedTree:
     """A task tree in which kitchen objects may stand for the needed objects the kitchen lacks.
 
     Parameters
@@ -146,22 +176,39 @@ def retrieve_substituted(kb: KnowledgeBase, goal, kitchen: Iterable, *, threshol
     kitchen = [node_from_any(k) for k in kitchen]
     src = get_source(source) if isinstance(source, str) else source
     if similarity:
-        labels = {k.label for k in kitchen} | {i for k in kitchen for i in k.ingredients} | {
-            s.relative for k in kitchen for s in k.states if s.relative}
+        labels = (
+            {k.label for k in kitchen}
+            | {i for k in kitchen for i in k.ingredients}
+            | {s.relative for k in kitchen for s in k.states if s.relative}
+        )
         cache_pairs(kb, src, kb.call("store_labels"), labels)
     args = _args(goal, kitchen, method, level, timeout, robot)
-    args.update(threshold=float(threshold), source=src.name, category=bool(category),
-                similarity=bool(similarity))
+    args.update(
+        threshold=float(threshold),
+        source=src.name,
+        category=bool(category),
+        similarity=bool(similarity),
+    )
     reply = kb.call("retrieve_substitute", **args)
-    subs = tuple(Substitution(s["original"], s["used"], s["score"], s["category"])
-                 for s in reply.get("substitutions", ()))
+    subs = tuple(
+        Substitution(s["original"], s["used"], s["score"], s["category"])
+        for s in reply.get("substitutions", ())
+    )
     return SubstitutedTree(_tree(goal, reply, method, level), subs)
 
 
-def retrieve_generalized(kb: KnowledgeBase, goal, kitchen: Iterable, *,
-                         gen: KnowledgeBase | None = None, method: str = "optimal", level: int = 3,
-                         robot: str | None = None, max_trees: int = 50,
-                         timeout: float = 10.0) -> GeneralizedTree:
+def retrieve_generalized(
+    kb: KnowledgeBase,
+    goal,
+    kitchen: Iterable,
+    *,
+    gen: KnowledgeBase | None = None,
+    method: str = "optimal",
+    level: int = 3,
+    robot: str | None = None,
+    max_trees: int = 50,
+    timeout: float = 10.0,
+) -> GeneralizedTree:
     """A task tree found in FOON-GEN and filled with the kitchen's objects.
 
     Parameters
@@ -198,7 +245,7 @@ def retrieve_generalized(kb: KnowledgeBase, goal, kitchen: Iterable, *,
     finally:
         if own:
             g.close()
-    fills = tuple(Fill(Node.from_json(f["slot"]), f["label"], f["how"])
-                  for f in reply.get("fills", ()))
-    return GeneralizedTree(_tree(goal, reply, method, level), fills,
-                           tuple(reply.get("units", ())))
+    fills = tuple(
+        Fill(Node.from_json(f["slot"]), f["label"], f["how"]) for f in reply.get("fills", ())
+    )
+    return GeneralizedTree(_tree(goal, reply, method, level), fills, tuple(reply.get("units", ())))

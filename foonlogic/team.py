@@ -49,17 +49,26 @@ import json
 import os
 import re
 import sys
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from collections.abc import Iterable, Sequence
 
 from .errors import FoonError, FoonPathError, FoonSyntaxError
 from .kb import EXAMPLES, KnowledgeBase  # noqa: F401 (EXAMPLES: doctest)
 from .model import Node, State, TaskTree  # noqa: F401 (Node, State: doctest)
 from .objects_io import KitchenItem, read_objects  # noqa: F401 (read_objects: doctest)
 
-__all__ = ["KINDS", "Performer", "Team", "TeamPlan", "TeamError", "read_team", "simple_team",
-           "register_team", "team_retrieve"]
+__all__ = [
+    "KINDS",
+    "Performer",
+    "Team",
+    "TeamPlan",
+    "TeamError",
+    "read_team",
+    "simple_team",
+    "register_team",
+    "team_retrieve",
+]
 
 KINDS = ("robot", "human")
 """The kinds of performer."""
@@ -87,26 +96,42 @@ class Performer:
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not _NAME.match(self.name):
-            raise TeamError(f"a performer's name is a non-empty text of at most 64 characters "
-                            f"not starting with a space, not {self.name!r}")
+            raise TeamError(
+                f"a performer's name is a non-empty text of at most 64 characters "
+                f"not starting with a space, not {self.name!r}"
+            )
         if self.kind not in KINDS:
             raise TeamError(f"performer {self.name!r}: kind is robot or human, not {self.kind!r}")
-        if self.max_steps is not None and (not isinstance(self.max_steps, int)
-                                           or isinstance(self.max_steps, bool)
-                                           or self.max_steps < 0):
-            raise TeamError(f"performer {self.name!r}: max_steps is a whole number, 0 or more, "
-                            f"not {self.max_steps!r}")
+        if self.max_steps is not None and (
+            not isinstance(self.max_steps, int)
+            or isinstance(self.max_steps, bool)
+            or self.max_steps < 0
+        ):
+            raise TeamError(
+                f"performer {self.name!r}: max_steps is a whole number, 0 or more, "
+                f"not {self.max_steps!r}"
+            )
         if self.profile is not None and not isinstance(self.profile, str):
-            raise TeamError(f"performer {self.name!r}: profile is a file or a bundled profile's "
-                            f"name, not {self.profile!r}")
+            raise TeamError(
+                f"performer {self.name!r}: profile is a file or a bundled profile's "
+                f"name, not {self.profile!r}"
+            )
 
     def to_json(self) -> dict:
-        return {"name": self.name, "kind": self.kind, "profile": self.profile,
-                "max_steps": self.max_steps}
+        return {
+            "name": self.name,
+            "kind": self.kind,
+            "profile": self.profile,
+            "max_steps": self.max_steps,
+        }
 
     def describe(self) -> str:
-        bits = [self.kind, f"profile {Path(self.profile).name}" if self.profile else
-                ("FOON weights" if self.kind == "robot" else "rate 1.0")]
+        bits = [
+            self.kind,
+            f"profile {Path(self.profile).name}"
+            if self.profile
+            else ("FOON weights" if self.kind == "robot" else "rate 1.0"),
+        ]
         if self.max_steps is not None:
             bits.append(f"at most {self.max_steps} step(s)")
         return f"{self.name} ({', '.join(bits)})"
@@ -214,34 +239,41 @@ def read_team(path: os.PathLike | str) -> Team:
         try:
             data = json.loads(text)
         except json.JSONDecodeError as exc:
-            raise FoonSyntaxError(str(path), exc.lineno, _line(text, exc.lineno),
-                                  f"not valid JSON: {exc.msg}") from None
+            raise FoonSyntaxError(
+                str(path), exc.lineno, _line(text, exc.lineno), f"not valid JSON: {exc.msg}"
+            ) from None
         rows = data.get("performers", data.get("performer")) if isinstance(data, dict) else data
     else:
         if sys.version_info >= (3, 11):
             import tomllib
-        else:                                   # Python 3.10: the same parser, as a package
+        else:  # Python 3.10: the same parser, as a package
             import tomli as tomllib
         try:
             data = tomllib.loads(text)
         except tomllib.TOMLDecodeError as exc:
             m = re.search(r"line (\d+)", str(exc))
             line = int(m.group(1)) if m else 1
-            raise FoonSyntaxError(str(path), line, _line(text, line),
-                                  f"not valid TOML: {exc}") from None
+            raise FoonSyntaxError(
+                str(path), line, _line(text, line), f"not valid TOML: {exc}"
+            ) from None
         rows = data.get("performer", data.get("performers"))
     if not isinstance(rows, list) or not rows:
-        raise TeamError(f"{path}: a team file lists performers ([[performer]] tables in TOML, "
-                        f"\"performers\": [...] in JSON)")
+        raise TeamError(
+            f"{path}: a team file lists performers ([[performer]] tables in TOML, "
+            f'"performers": [...] in JSON)'
+        )
     performers = []
     for i, row in enumerate(rows, start=1):
         if not isinstance(row, dict):
-            raise TeamError(f"{path}: performer {i} is not a table of name, kind, profile, "
-                            f"max_steps")
+            raise TeamError(
+                f"{path}: performer {i} is not a table of name, kind, profile, max_steps"
+            )
         unknown = sorted(set(row) - {"name", "kind", "profile", "max_steps"})
         if unknown:
-            raise TeamError(f"{path}: performer {i}: unknown key(s) {', '.join(unknown)} "
-                            f"(known: name, kind, profile, max_steps)")
+            raise TeamError(
+                f"{path}: performer {i}: unknown key(s) {', '.join(unknown)} "
+                f"(known: name, kind, profile, max_steps)"
+            )
         if "name" not in row:
             raise TeamError(f"{path}: performer {i} has no name")
         profile = row.get("profile")
@@ -250,8 +282,9 @@ def read_team(path: os.PathLike | str) -> Team:
             if local.is_file() or os.sep in profile or profile.endswith(".tsv"):
                 profile = str(local)
         try:
-            performers.append(Performer(row["name"], row.get("kind", "robot"), profile,
-                                        row.get("max_steps")))
+            performers.append(
+                Performer(row["name"], row.get("kind", "robot"), profile, row.get("max_steps"))
+            )
         except TeamError as exc:
             raise TeamError(f"{path}: {exc}") from None
     try:
@@ -265,8 +298,9 @@ def _line(text: str, n: int) -> str:
     return lines[n - 1] if 0 < n <= len(lines) else ""
 
 
-def simple_team(robots: Sequence[str], human: str | None = None,
-                human_steps: int | None = None) -> Team:
+def simple_team(
+    robots: Sequence[str], human: str | None = None, human_steps: int | None = None
+) -> Team:
     """The team of ``--robot A --robot B --human H --human-steps M``.
 
     Robots are named by their profiles' file names (``nao``, ``arm``;
@@ -294,14 +328,20 @@ def register_team(kb: KnowledgeBase, team: Team) -> list[dict]:
     out = []
     for p in team.performers:
         profile = load_profile(kb, p.profile, name=f"team:{p.name}") if p.profile else None
-        out.append({"name": p.name, "kind": p.kind, "profile": profile,
-                    "max_steps": p.max_steps})
+        out.append({"name": p.name, "kind": p.kind, "profile": profile, "max_steps": p.max_steps})
     return out
 
 
-def team_retrieve(kb: KnowledgeBase, goal: KitchenItem | str,
-                  kitchen: Iterable[KitchenItem | str], team: Team, *, level: int = 3,
-                  timeout: float | None = 10.0, members: list[dict] | None = None) -> TeamPlan:
+def team_retrieve(
+    kb: KnowledgeBase,
+    goal: KitchenItem | str,
+    kitchen: Iterable[KitchenItem | str],
+    team: Team,
+    *,
+    level: int = 3,
+    timeout: float | None = 10.0,
+    members: list[dict] | None = None,
+) -> TeamPlan:
     """The most probable task tree and assignment of its steps to ``team``'s performers.
 
     Parameters
@@ -342,6 +382,7 @@ def team_retrieve(kb: KnowledgeBase, goal: KitchenItem | str,
     args["team"] = members
     reply = rt._call(kb, "team_tree", args)
     tree = rt._tree(reply)
-    rates = tuple({str(k): float(v) for k, v in (s.get("rates") or {}).items()}
-                  for s in reply["units"])
+    rates = tuple(
+        {str(k): float(v) for k, v in (s.get("rates") or {}).items()} for s in reply["units"]
+    )
     return TeamPlan(tree, team, rates, reply.get("team_method"), str(reply.get("reason") or ""))

@@ -41,8 +41,17 @@ from .engine.base import NoSolution
 from .errors import FoonPathError, FoonSyntaxError, PrologError, UnknownLabelError
 from .kb import EXAMPLES, KnowledgeBase
 
-__all__ = ["Profile", "ProfileEntry", "load_profile", "profiles", "drop_profile",
-           "unit_rate", "unit_durations", "profile_path", "ROBOTS"]
+__all__ = [
+    "Profile",
+    "ProfileEntry",
+    "load_profile",
+    "profiles",
+    "drop_profile",
+    "unit_rate",
+    "unit_durations",
+    "profile_path",
+    "ROBOTS",
+]
 
 ROBOTS = EXAMPLES / "robots"
 """The folder of the robot profiles that ship with foonlogic (``nao.tsv``)."""
@@ -97,9 +106,10 @@ def profile_path(name_or_path: os.PathLike | str) -> Path:
     if bundled.is_file():
         return bundled
     known = ", ".join(sorted(p.stem for p in ROBOTS.glob("*.tsv")))
-    raise FoonPathError(str(name_or_path),
-                        f"no such profile file or bundled profile: {name_or_path} "
-                        f"(bundled: {known})")
+    raise FoonPathError(
+        str(name_or_path),
+        f"no such profile file or bundled profile: {name_or_path} (bundled: {known})",
+    )
 
 
 def load_profile(kb: KnowledgeBase, path: os.PathLike | str, name: str | None = None) -> str:
@@ -131,8 +141,9 @@ def profiles(kb: KnowledgeBase) -> list[Profile]:
     """The profiles registered in ``kb``, in the order they were loaded."""
     out = []
     for p in kb.call("profiles"):
-        entries = tuple(ProfileEntry(e["motion"], e["object"], float(e["rate"]))
-                        for e in p["entries"])
+        entries = tuple(
+            ProfileEntry(e["motion"], e["object"], float(e["rate"])) for e in p["entries"]
+        )
         out.append(Profile(p["name"], p["source"], entries))
     return out
 
@@ -142,8 +153,9 @@ def drop_profile(kb: KnowledgeBase, name: str) -> None:
     kb.call("drop_profile", profile=str(name))
 
 
-def unit_rate(kb: KnowledgeBase, unit: int, robot: str | None = None,
-              human: str | None = None) -> tuple[float, float]:
+def unit_rate(
+    kb: KnowledgeBase, unit: int, robot: str | None = None, human: str | None = None
+) -> tuple[float, float]:
     """The robot's and the human's success rate for ``unit``.
 
     ``robot`` None uses the FOON's weighted motion lines (else 1.0);
@@ -165,8 +177,9 @@ def unit_rate(kb: KnowledgeBase, unit: int, robot: str | None = None,
     return float(reply["rate"]), float(reply["human_rate"])
 
 
-def unit_durations(kb: KnowledgeBase, units: list[int] | tuple[int, ...],
-                   profile: str | None = None) -> list[float | None]:
+def unit_durations(
+    kb: KnowledgeBase, units: list[int] | tuple[int, ...], profile: str | None = None
+) -> list[float | None]:
     """How long the performer of ``profile`` takes for each unit, in seconds.
 
     The profile's ``duration`` column (a header row ``motion<TAB>rate<TAB>duration``;

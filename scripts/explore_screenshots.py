@@ -25,18 +25,43 @@ EX = ROOT / "kb" / "examples"
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--sample", type=Path, default=ROOT.parent / "shared" / "foon-sample",
-                    help="the FOON-111 sample folder (default: ../shared/foon-sample)")
-    ap.add_argument("-o", "--out", type=Path, default=ROOT / "docs" / "img",
-                    help="where the PNG files go (default: docs/img)")
+    ap.add_argument(
+        "--sample",
+        type=Path,
+        default=ROOT.parent / "shared" / "foon-sample",
+        help="the FOON-111 sample folder (default: ../shared/foon-sample)",
+    )
+    ap.add_argument(
+        "-o",
+        "--out",
+        type=Path,
+        default=ROOT / "docs" / "img",
+        help="where the PNG files go (default: docs/img)",
+    )
     args = ap.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
     logs = Path(tempfile.mkdtemp(prefix="explore-logs-"))
-    subprocess.run([sys.executable, "-m", "foonlogic", "run", "--seed", "3", "--log",
-                    str(logs / "tea-2026-12-17T22-00-00Z.rrd")], check=True, cwd=ROOT,
-                   stdout=subprocess.DEVNULL)
-    with running_explorer("--foon", str(EX), str(EX / "weighted"), str(args.sample),
-                          "--logs", str(logs)) as server, chromium() as ctx:
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "foonlogic",
+            "run",
+            "--seed",
+            "3",
+            "--log",
+            str(logs / "tea-2026-12-17T22-00-00Z.rrd"),
+        ],
+        check=True,
+        cwd=ROOT,
+        stdout=subprocess.DEVNULL,
+    )
+    with (
+        running_explorer(
+            "--foon", str(EX), str(EX / "weighted"), str(args.sample), "--logs", str(logs)
+        ) as server,
+        chromium() as ctx,
+    ):
         page = ctx.new_page()
         page.goto(server.url)
         page.wait_for_selector("body[data-ready='1']")

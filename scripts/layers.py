@@ -41,34 +41,63 @@ SVG_FILE = Path("docs/img/layers.svg")
 # layer; a module still at the top of kb/ is placed by this table.
 PL_LAYERS = {
     "entry": ("Prolog: the file to load, tools", ["foon", "session", "testing"]),
-    "api": ("Prolog: the endpoints Python calls", ["py_api", "retrieval_api", "analysis_api",
-                                                   "generalize_api", "api_args"]),
+    "api": (
+        "Prolog: the endpoints Python calls",
+        ["py_api", "retrieval_api", "analysis_api", "generalize_api", "api_args"],
+    ),
     "retrieval": ("Prolog: retrieval", ["retrieval", "weights"]),
-    "generalize": ("Prolog: generalize", ["category", "similarity", "expansion", "substitution",
-                                          "degeneralize", "gen_retrieval", "derived"]),
+    "generalize": (
+        "Prolog: generalize",
+        [
+            "category",
+            "similarity",
+            "expansion",
+            "substitution",
+            "degeneralize",
+            "gen_retrieval",
+            "derived",
+        ],
+    ),
     "analysis": ("Prolog: analysis", ["network", "taxonomy", "aliases"]),
-    "core": ("Prolog: reader / store / merge core", ["store", "schema", "reader", "merge",
-                                                     "levels", "writer", "cache", "output"]),
+    "core": (
+        "Prolog: reader / store / merge core",
+        ["store", "schema", "reader", "merge", "levels", "writer", "cache", "output"],
+    ),
 }
 PL_SKIP = ("data", "examples")
 
 # Groups of foonlogic/: a subpackage is one box, named by its folder.
 PY_LAYERS = {
     "front": ("Python: command line and explorer", ["cli", "explore", "__main__"]),
-    "execution": ("Python: execution, recordings, serving", ["execution", "recordings", "viz",
-                                                             "serving"]),
-    "wrappers": ("Python: wrappers of the KB's features", ["retrieval", "weights", "generalize",
-                                                           "substitution", "expand", "experiment",
-                                                           "analysis", "taxonomy",
-                                                           "similarity"]),
-    "kb": ("Python: knowledge base, data model, files", ["__init__", "kb", "model", "errors",
-                                                         "objects_io", "inputs", "output"]),
+    "execution": (
+        "Python: execution, recordings, serving",
+        ["execution", "recordings", "viz", "serving"],
+    ),
+    "wrappers": (
+        "Python: wrappers of the KB's features",
+        [
+            "retrieval",
+            "weights",
+            "generalize",
+            "substitution",
+            "expand",
+            "experiment",
+            "analysis",
+            "taxonomy",
+            "similarity",
+        ],
+    ),
+    "kb": (
+        "Python: knowledge base, data model, files",
+        ["__init__", "kb", "model", "errors", "objects_io", "inputs", "output"],
+    ),
     "engine": ("Python: the bridge (janus or pyswip)", ["engine"]),
 }
 OTHER = ("other", "not yet placed in a layer (scripts/layers.py)")
 
-_DIRECTIVE = re.compile(r"^:-\s*(use_module|reexport|ensure_loaded)\(\s*([^,()\]]+(?:\([^()]*\))?)",
-                        re.MULTILINE)
+_DIRECTIVE = re.compile(
+    r"^:-\s*(use_module|reexport|ensure_loaded)\(\s*([^,()\]]+(?:\([^()]*\))?)", re.MULTILINE
+)
 _ENDPOINT = re.compile(r"^(?:py_api:)?endpoint\(\s*([a-z][A-Za-z0-9_]*)\s*,", re.MULTILINE)
 _SOLVE = re.compile(r"py_api:(solve\w*)")
 
@@ -115,7 +144,7 @@ def _resolve_pl(spec: str, path: Path, kb: Path, by_path: dict[Path, str]) -> st
     if m:
         if m.group(1) == "library":
             return None
-        bases, spec = [kb], m.group(2)          # an alias of our own: search from kb/
+        bases, spec = [kb], m.group(2)  # an alias of our own: search from kb/
     else:
         bases = [path.parent, kb]
     rel = spec.strip().strip("'\"").replace(" ", "")
@@ -136,8 +165,9 @@ def _py_node(dotted: str) -> str | None:
     return parts[1]
 
 
-def python_graph(root: Path) -> tuple[dict[str, str], set[tuple[str, str]], dict[str, set],
-                                      dict[str, set]]:
+def python_graph(
+    root: Path,
+) -> tuple[dict[str, str], set[tuple[str, str]], dict[str, set], dict[str, set]]:
     """The Python boxes of ``root/foonlogic``: {box: layer}, import edges, calls, solve goals.
 
     calls maps a box to the endpoint names its code passes to
@@ -165,13 +195,20 @@ def python_graph(root: Path) -> tuple[dict[str, str], set[tuple[str, str]], dict
                 other = _py_node(target)
                 if other is not None and other != box:
                     imports.add((box, other))
-            if (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
-                    and node.func.attr in ("call", "call_all")):
+            if (
+                isinstance(node, ast.Call)
+                and isinstance(node.func, ast.Attribute)
+                and node.func.attr in ("call", "call_all")
+            ):
                 for arg in node.args[:2]:
                     if isinstance(arg, ast.Constant) and isinstance(arg.value, str):
                         calls[box].add(arg.value)
-    return boxes, imports, {k: v for k, v in calls.items() if v}, {k: v for k, v in solve.items()
-                                                                  if v}
+    return (
+        boxes,
+        imports,
+        {k: v for k, v in calls.items() if v},
+        {k: v for k, v in solve.items() if v},
+    )
 
 
 def _dotted(root: Path, path: Path) -> str:
@@ -188,7 +225,7 @@ def _imported(node: ast.AST, dotted: str, is_pkg: bool, known: set[str]) -> list
         return []
     if node.level:
         base = dotted.split(".") if is_pkg else dotted.split(".")[:-1]
-        base = base[:len(base) - (node.level - 1)]
+        base = base[: len(base) - (node.level - 1)]
         module = ".".join(base + ([node.module] if node.module else []))
     else:
         module = node.module or ""
@@ -208,63 +245,87 @@ def layers_dot(root: Path = ROOT) -> str:
     for module, names in endpoints.items():
         for n in names:
             owner[n].append(module)
-    out = ["// Written by scripts/layers.py from the code: do not edit, run `make layers`.",
-           "digraph foonlogic_layers {",
-           '  graph [rankdir=TB, fontname="DejaVu Sans", fontsize=11, newrank=true, '
-           'nodesep=0.15, ranksep=0.5];',
-           '  node [shape=box, style="rounded,filled", fontname="DejaVu Sans", fontsize=10, '
-           'height=0.3];',
-           '  edge [color="#777777", arrowsize=0.6];']
+    out = [
+        "// Written by scripts/layers.py from the code: do not edit, run `make layers`.",
+        "digraph foonlogic_layers {",
+        '  graph [rankdir=TB, fontname="DejaVu Sans", fontsize=11, newrank=true, '
+        "nodesep=0.15, ranksep=0.5];",
+        '  node [shape=box, style="rounded,filled", fontname="DejaVu Sans", fontsize=10, '
+        "height=0.3];",
+        '  edge [color="#777777", arrowsize=0.6];',
+    ]
 
     def cluster(side: str, table: dict, members: dict[str, str], colour: str, label) -> None:
         layers = list(table) + ([OTHER[0]] if OTHER[0] in members.values() else [])
         layers += sorted({v for v in members.values() if v not in layers})
-        out.append(f'  subgraph cluster_{side} {{ label="{side}"; fontsize=13; '
-                   'style="rounded"; color="#bbbbbb";')
+        out.append(
+            f'  subgraph cluster_{side} {{ label="{side}"; fontsize=13; '
+            'style="rounded"; color="#bbbbbb";'
+        )
         for layer in layers:
             names = sorted(n for n, v in members.items() if v == layer)
             if not names:
                 continue
-            title = table[layer][0] if layer in table else (
-                OTHER[1] if layer == OTHER[0] else f"{side}: {layer}/")
-            out.append(f'    subgraph {_id("cluster_" + side, layer)} {{ '
-                       f'label="{title}"; style="rounded,filled"; fillcolor="{colour}"; '
-                       'color="#999999";')
+            title = (
+                table[layer][0]
+                if layer in table
+                else (OTHER[1] if layer == OTHER[0] else f"{side}: {layer}/")
+            )
+            out.append(
+                f"    subgraph {_id('cluster_' + side, layer)} {{ "
+                f'label="{title}"; style="rounded,filled"; fillcolor="{colour}"; '
+                'color="#999999";'
+            )
             for n in names:
                 out.append(f'      {_id(side, n)} [label="{label(n)}", fillcolor="white"];')
             out.append("    }")
         out.append("  }")
 
-    cluster("Python", PY_LAYERS, boxes, "#e8f0fb",
-            lambda n: n + ".py" if n in _modules_not_packages(root) else n + "/")
+    cluster(
+        "Python",
+        PY_LAYERS,
+        boxes,
+        "#e8f0fb",
+        lambda n: n + ".py" if n in _modules_not_packages(root) else n + "/",
+    )
     reexports: dict[str, int] = defaultdict(int)
     for a, _, kind in pl_edges:
         if kind == "reexport":
             reexports[a] += 1
-    cluster("Prolog", PL_LAYERS, modules, "#fbf0e6",
-            lambda n: n + ".pl" + (f"\\n(re-exports {reexports[n]} modules)" if n in reexports
-                                   else ""))
+    cluster(
+        "Prolog",
+        PL_LAYERS,
+        modules,
+        "#fbf0e6",
+        lambda n: n + ".pl" + (f"\\n(re-exports {reexports[n]} modules)" if n in reexports else ""),
+    )
     for a, b in sorted(imports):
         out.append(f"  {_id('Python', a)} -> {_id('Python', b)};")
     for a, b, kind in sorted(pl_edges):
-        if kind != "reexport":                  # those are counted in the label
+        if kind != "reexport":  # those are counted in the label
             out.append(f"  {_id('Prolog', a)} -> {_id('Prolog', b)};")
     for module, names in sorted(endpoints.items()):
         if "py_api" in modules and module != "py_api":
-            out.append(f"  {_id('Prolog', module)} -> {_id('Prolog', 'py_api')} "
-                       f'[style=dotted, label="{len(names)} endpoints"];')
+            out.append(
+                f"  {_id('Prolog', module)} -> {_id('Prolog', 'py_api')} "
+                f'[style=dotted, label="{len(names)} endpoints"];'
+            )
     for box, goals in sorted(solve.items()):
         if "py_api" in modules:
-            out.append(f"  {_id('Python', box)} -> {_id('Prolog', 'py_api')} "
-                       f'[color="#c0392b", penwidth=2, label="{", ".join(sorted(goals))}"];')
+            out.append(
+                f"  {_id('Python', box)} -> {_id('Prolog', 'py_api')} "
+                f'[color="#c0392b", penwidth=2, label="{", ".join(sorted(goals))}"];'
+            )
     for box, names in sorted(calls.items()):
         per: dict[str, int] = defaultdict(int)
         for n in names:
             for module in owner.get(n, []):
                 per[module] += 1
         for module, k in sorted(per.items()):
-            out.append(f"  {_id('Python', box)} -> {_id('Prolog', module)} "
-                       f'[color="#c0392b", style=dashed, label="{k}"];')
+            out.append(
+                f"  {_id('Python', box)} -> {_id('Prolog', module)} "
+                f'[color="#c0392b", style=dashed, label="{k}"];'
+            )
     out.append("}")
     return "\n".join(out) + "\n"
 
@@ -284,8 +345,11 @@ def unknown_calls(root: Path = ROOT) -> list[tuple[str, str]]:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--root", type=Path, default=ROOT, help="the checkout (default: this one)")
-    ap.add_argument("--check", action="store_true",
-                    help="write nothing; exit 1 if docs/layers.dot is not what the code gives")
+    ap.add_argument(
+        "--check",
+        action="store_true",
+        help="write nothing; exit 1 if docs/layers.dot is not what the code gives",
+    )
     args = ap.parse_args(argv)
     text = layers_dot(args.root)
     dot_path = args.root / DOT_FILE

@@ -50,8 +50,9 @@ def main() -> int:
         want = retrieve(kb, goal, kitchen, robot=hidden).units
         curves = []
         for seed in range(args.seeds):
-            paths = simulate_runs(trees, kitchen, true, max(args.runs), Path(tmp) / f"s{seed}",
-                                  seed=10_000 * seed)
+            paths = simulate_runs(
+                trees, kitchen, true, max(args.runs), Path(tmp) / f"s{seed}", seed=10_000 * seed
+            )
             row = []
             for n in args.runs:
                 learned = learn_profile(paths[:n])
@@ -60,20 +61,30 @@ def main() -> int:
                 name = load_profile(kb, out)
                 same = retrieve(kb, goal, kitchen, robot=name).units == want
                 row.append(max_error(learned, HIDDEN))
-                print(f"seed {seed}  N {n:>4}  attempts "
-                      f"{learned.to_json()['attempts']:>5}  max error {row[-1]:.3f}  "
-                      f"plans the hidden profile's tree: {same}")
+                print(
+                    f"seed {seed}  N {n:>4}  attempts "
+                    f"{learned.to_json()['attempts']:>5}  max error {row[-1]:.3f}  "
+                    f"plans the hidden profile's tree: {same}"
+                )
             curves.append(row)
     kb.close()
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     import numpy as np
 
     fig, ax = plt.subplots(figsize=(5.2, 3.4), dpi=120)
     for i, row in enumerate(curves):
-        ax.plot(args.runs, row, color="tab:blue", alpha=0.35, marker="o", ms=3,
-                label="one seed" if i == 0 else None)
+        ax.plot(
+            args.runs,
+            row,
+            color="tab:blue",
+            alpha=0.35,
+            marker="o",
+            ms=3,
+            label="one seed" if i == 0 else None,
+        )
     mean = np.mean(curves, axis=0)
     ax.plot(args.runs, mean, color="tab:blue", lw=2, label="mean over seeds")
     ref = mean[0] * np.sqrt(args.runs[0] / np.asarray(args.runs, float))

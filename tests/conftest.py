@@ -60,9 +60,15 @@ def _rerun_analytics_off() -> None:
     if rerun is None:
         return
     # CI=1 in this one command keeps the command itself from collecting.
-    subprocess.run([rerun, "analytics", "disable"], env={**os.environ, "CI": "1"},
-                   stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
-                   stderr=subprocess.DEVNULL, timeout=60, check=False)
+    subprocess.run(
+        [rerun, "analytics", "disable"],
+        env={**os.environ, "CI": "1"},
+        stdin=subprocess.DEVNULL,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        timeout=60,
+        check=False,
+    )
 
 
 def _similarity_cache_private() -> None:
@@ -127,6 +133,7 @@ def fixtures_dir() -> Path:
 
 def _examples_or_fixtures() -> list[Path]:
     from foonlogic.kb import EXAMPLES
+
     if any(EXAMPLES.glob("*.txt")):
         return [EXAMPLES]
     return sorted(FIXTURES.glob("*.txt"))  # until kb/examples/ holds files
@@ -139,6 +146,7 @@ def kb():
     Read-only: tests that load, merge or clear use :func:`fresh_kb`.
     """
     from foonlogic import KnowledgeBase
+
     base = KnowledgeBase(_examples_or_fixtures())
     yield base
     base.close()
@@ -148,6 +156,7 @@ def kb():
 def fresh_kb():
     """An empty knowledge base of its own for one test, dropped afterwards."""
     from foonlogic import KnowledgeBase
+
     base = KnowledgeBase()
     yield base
     base.close()
@@ -158,6 +167,7 @@ def _doctest_names(request, doctest_namespace):
     """``kb`` and ``EXAMPLES`` for the doctests of foonlogic/ (only those ask)."""
     if isinstance(request.node, pytest.DoctestItem):
         from foonlogic.kb import EXAMPLES
+
         doctest_namespace["EXAMPLES"] = EXAMPLES
         doctest_namespace["kb"] = request.getfixturevalue("kb")
 
@@ -175,6 +185,7 @@ def fix_kb():
         if name not in kbs:
             kbs[name] = KnowledgeBase([folder / f"{name}.txt"])
         return kbs[name]
+
     yield get
     for kb in kbs.values():
         kb.close()

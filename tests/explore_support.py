@@ -30,9 +30,16 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 CHROMIUM = os.environ.get("FOONLOGIC_CHROMIUM", "/usr/bin/chromium")
-CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-                  "--disable-component-update", "--disable-sync", "--no-first-run",
-                  "--disable-quic"]
+CHROMIUM_FLAGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+    "--disable-quic",
+]
 
 
 @dataclass
@@ -50,12 +57,20 @@ class Running:
 
     def post(self, path: str, body, headers: dict | None = None):
         data = body if isinstance(body, bytes) else json.dumps(body).encode()
-        return request(self.url + path.lstrip("/"), data=data,
-                       headers={"Content-Type": "application/json", **(headers or {})})
+        return request(
+            self.url + path.lstrip("/"),
+            data=data,
+            headers={"Content-Type": "application/json", **(headers or {})},
+        )
 
 
-def request(url: str, data: bytes | None = None, headers: dict | None = None,
-            method: str | None = None, timeout: float = 60):
+def request(
+    url: str,
+    data: bytes | None = None,
+    headers: dict | None = None,
+    method: str | None = None,
+    timeout: float = 60,
+):
     """``(status, content type, body bytes)`` of one HTTP request (errors too)."""
     req = urllib.request.Request(url, data=data, headers=headers or {}, method=method)
     try:
@@ -71,10 +86,15 @@ def running_explorer(*args: str, start_timeout: float = 240):
     err = Path(tempfile.mkstemp(prefix="explore-stderr-", suffix=".log")[1])
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     with open(err, "w") as err_file:
-        proc = subprocess.Popen([sys.executable, "-m", "foonlogic", "explore", "--port", "0",
-                                 "--quiet", *args], stdin=subprocess.DEVNULL,
-                                stdout=subprocess.PIPE, stderr=err_file, text=True, env=env,
-                                cwd=ROOT)
+        proc = subprocess.Popen(
+            [sys.executable, "-m", "foonlogic", "explore", "--port", "0", "--quiet", *args],
+            stdin=subprocess.DEVNULL,
+            stdout=subprocess.PIPE,
+            stderr=err_file,
+            text=True,
+            env=env,
+            cwd=ROOT,
+        )
     lines: queue.Queue = queue.Queue()
     running = None
     reader = threading.Thread(target=lambda: [lines.put(x) for x in proc.stdout], daemon=True)
@@ -83,12 +103,13 @@ def running_explorer(*args: str, start_timeout: float = 240):
         try:
             first = lines.get(timeout=start_timeout)
         except queue.Empty:
-            raise AssertionError(f"explore printed no URL in {start_timeout} s: "
-                                 f"{err.read_text()}") from None
+            raise AssertionError(
+                f"explore printed no URL in {start_timeout} s: {err.read_text()}"
+            ) from None
         assert first.startswith("foonlogic explore: http://127.0.0.1:"), first
         url = first.split()[2]
         deadline = time.monotonic() + start_timeout
-        while True:                       # bounded: the server is loading the FOON
+        while True:  # bounded: the server is loading the FOON
             try:
                 status, _, _ = request(url + "api/summary", timeout=start_timeout)
                 if status == 200:
@@ -129,9 +150,11 @@ def chromium_missing() -> bool:
 
 def needs_chromium():
     """A mark: browser tests skip only outside CI when Chromium is missing (CI must run them)."""
-    return pytest.mark.skipif(chromium_missing() and not os.environ.get("CI"),
-                              reason="Debian's chromium or the playwright package is missing "
-                                     "(scripts/setup.sh installs both)")
+    return pytest.mark.skipif(
+        chromium_missing() and not os.environ.get("CI"),
+        reason="Debian's chromium or the playwright package is missing "
+        "(scripts/setup.sh installs both)",
+    )
 
 
 @contextlib.contextmanager
@@ -143,10 +166,16 @@ def chromium(**context_options):
     try:
         with sync_playwright() as pw:
             ctx = pw.chromium.launch_persistent_context(
-                profile, executable_path=CHROMIUM if os.access(CHROMIUM, os.X_OK)
-                else shutil.which("chromium"), headless=True, args=CHROMIUM_FLAGS,
-                accept_downloads=True, viewport={"width": 1400, "height": 900},
-                **context_options)
+                profile,
+                executable_path=CHROMIUM
+                if os.access(CHROMIUM, os.X_OK)
+                else shutil.which("chromium"),
+                headless=True,
+                args=CHROMIUM_FLAGS,
+                accept_downloads=True,
+                viewport={"width": 1400, "height": 900},
+                **context_options,
+            )
             try:
                 yield ctx
             finally:

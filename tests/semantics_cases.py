@@ -14,11 +14,21 @@ def n(label: str, *states: str) -> Node:
 
 
 SANDWICH = n("sandwich", "assembled")
-KNIFE_KITCHEN = [n("tomato", "whole"), n("knife", "clean"), n("butter", "soft"),
-                 n("bread", "plain"), n("plate", "empty")]
+KNIFE_KITCHEN = [
+    n("tomato", "whole"),
+    n("knife", "clean"),
+    n("butter", "soft"),
+    n("bread", "plain"),
+    n("plate", "empty"),
+]
 SALAD = n("salad", "mixed")
-SALAD_KITCHEN = [n("tomato", "whole"), n("onion", "whole"), n("knife", "clean"),
-                 n("bowl", "empty"), n("sink", "on")]
+SALAD_KITCHEN = [
+    n("tomato", "whole"),
+    n("onion", "whole"),
+    n("knife", "clean"),
+    n("bowl", "empty"),
+    n("sink", "on"),
+]
 NOODLES = n("noodles", "cooked")
 WATER = n("water", "in faucet")
 NOODLE_KITCHEN = [n("pot", "empty"), n("kettle", "empty"), n("noodles", "dry")]

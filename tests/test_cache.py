@@ -23,8 +23,14 @@ def corpus(tmp_path, fixtures_dir):
 
 
 def _view(kb: KnowledgeBase):
-    return ([kb.stats(level) for level in (1, 2, 3)], kb.units(1), kb.units(3), kb.objects(2),
-            kb.sources(), kb.unit_classes(1))
+    return (
+        [kb.stats(level) for level in (1, 2, 3)],
+        kb.units(1),
+        kb.units(3),
+        kb.objects(2),
+        kb.sources(),
+        kb.unit_classes(1),
+    )
 
 
 def test_cache_gives_the_same_kb(corpus, tmp_path):
@@ -71,7 +77,7 @@ def test_cache_into_a_loaded_kb_reads_the_files(corpus, tmp_path, fixtures_dir):
         kb.load_cached([corpus], cache)
     with KnowledgeBase([fixtures_dir / "levels_b.txt"]) as kb:
         assert kb.load_cached([corpus], cache) == "sources"
-        assert len(kb) == 11 + 3 - 1        # levels_b shares one unit with levels_a
+        assert len(kb) == 11 + 3 - 1  # levels_b shares one unit with levels_a
 
 
 def test_bad_file_writes_no_cache(corpus, tmp_path):

@@ -18,7 +18,9 @@ BAD = [
 ]
 
 
-@pytest.mark.parametrize("argv,message", BAD, ids=lambda v: " ".join(v) if isinstance(v, list) else v)
+@pytest.mark.parametrize(
+    "argv,message", BAD, ids=lambda v: " ".join(v) if isinstance(v, list) else v
+)
 def test_bad_option_value_is_a_usage_error(argv, message, capsys):
     with pytest.raises(SystemExit) as exit_info:
         main(argv)
@@ -45,4 +47,6 @@ def test_every_command_and_option_has_help():
         assert sub.description or sub.format_usage(), path
         for action in sub._actions:
             if action.option_strings and action.dest != "help":
-                assert action.help, f"foonlogic {' '.join(path)} {action.option_strings[0]} has no help"
+                assert action.help, (
+                    f"foonlogic {' '.join(path)} {action.option_strings[0]} has no help"
+                )

@@ -42,7 +42,7 @@ def _figures(paths) -> dict:
 
 
 def test_stats_with_cache(capsys, tmp_path, corpus):
-    cache_dir = tmp_path / "cache" / "deeper"          # made when missing
+    cache_dir = tmp_path / "cache" / "deeper"  # made when missing
     code, out, err = _run(capsys, "stats", corpus, "--json", "--cache", cache_dir)
     assert code == 0 and err == ""
     [cache] = list(cache_dir.iterdir())
@@ -98,7 +98,7 @@ def test_keep_going_with_cache_reports_bad_files(capsys, tmp_path, corpus):
     data = json.loads(out)
     assert data["files"] == 2 and [e["line"] for e in data["errors"]] == [3]
     assert f"{corpus / 'b_bad.txt'}:3:" in err
-    assert list(cache_dir.iterdir()) == []                # nothing cached from a bad corpus
+    assert list(cache_dir.iterdir()) == []  # nothing cached from a bad corpus
 
 
 def test_bad_file_with_cache_without_keep_going(capsys, tmp_path, corpus):
@@ -113,14 +113,16 @@ def test_unusable_cache_folder(capsys, tmp_path, corpus):
     blocker.write_text("not a folder")
     code, _, err = _run(capsys, "stats", corpus, "--cache", blocker / "sub")
     assert code == 1
-    assert err.startswith("foonlogic: error: cannot use the cache folder") and "Traceback" not in err
+    assert (
+        err.startswith("foonlogic: error: cannot use the cache folder") and "Traceback" not in err
+    )
 
 
 @pytest.mark.parametrize("order", ["cache_first", "foon_first"])
 def test_foon_option_carries_the_cache(tmp_path, corpus, order):
     argv = ["analyze", "motions", "--json"]
     opts = (["--cache", str(tmp_path / "c")], ["--foon", str(corpus)])
-    for opt in (opts if order == "cache_first" else opts[::-1]):
+    for opt in opts if order == "cache_first" else opts[::-1]:
         argv += opt
     args = build_parser().parse_args(argv)
     assert list(args.foon) == [str(corpus)]
@@ -129,7 +131,9 @@ def test_foon_option_carries_the_cache(tmp_path, corpus, order):
 
 def test_foon_command_uses_the_cache(capsys, tmp_path, corpus):
     cache_dir = tmp_path / "c"
-    code, out, _ = _run(capsys, "analyze", "motions", "--foon", corpus, "--json", "--cache", cache_dir)
+    code, out, _ = _run(
+        capsys, "analyze", "motions", "--foon", corpus, "--json", "--cache", cache_dir
+    )
     assert code == 0
     assert cache_file(cache_dir, [corpus]).exists()
     code, out2, _ = _run(capsys, "analyze", "motions", "--foon", corpus, "--json", "--no-cache")
@@ -140,8 +144,9 @@ def test_open_kb_through_the_cache(tmp_path, corpus):
     kb = open_kb([str(corpus)], tmp_path / "c")
     try:
         assert cache_file(tmp_path / "c", [corpus]).exists()
-        assert [kb.stats(level).to_json() for level in (1, 2, 3)] == \
-            [_figures([corpus])[str(level)] for level in (1, 2, 3)]
+        assert [kb.stats(level).to_json() for level in (1, 2, 3)] == [
+            _figures([corpus])[str(level)] for level in (1, 2, 3)
+        ]
     finally:
         kb.close()
 
@@ -154,13 +159,14 @@ def test_every_command_with_foon_has_the_cache_options():
     def walk(p):
         nonlocal seen
         opts = {o for a in p._actions for o in a.option_strings}
-        if "--foon" in opts and not p.prog.endswith(" prolog"):   # swipl loads, never a cache
+        if "--foon" in opts and not p.prog.endswith(" prolog"):  # swipl loads, never a cache
             seen += 1
             assert {"--cache", "--no-cache"} <= opts, p.prog
         for a in p._actions:
             if a.dest == "command" or a.__class__.__name__ == "_SubParsersAction":
                 for child in a.choices.values():
                     walk(child)
+
     for child in sub.choices.values():
         walk(child)
     assert seen > 0

@@ -17,7 +17,7 @@ from foonlogic.kb import EXAMPLES
 
 ROOT = Path(__file__).resolve().parents[1]
 FOONLOGIC = ROOT / ".venv" / "bin" / "foonlogic"
-BAD = "O\tonion\nS\twhole\nM\tchop\nO\tonion\nM\tdice\nO\tx\n//\n"     # two motions, line 5
+BAD = "O\tonion\nS\twhole\nM\tchop\nO\tonion\nM\tdice\nO\tx\n//\n"  # two motions, line 5
 
 
 @pytest.fixture
@@ -60,16 +60,23 @@ def test_stats_default_is_the_examples(capsys):
     code, out, _ = _run(capsys, "stats", "--json")
     assert code == 0
     data = json.loads(out)
-    assert data["files"] == len(list(EXAMPLES.glob("*.txt"))) + len(list(EXAMPLES.glob("weighted/*.txt")))
+    assert data["files"] == len(list(EXAMPLES.glob("*.txt"))) + len(
+        list(EXAMPLES.glob("weighted/*.txt"))
+    )
     assert data["levels"] == _figures([EXAMPLES, EXAMPLES / "weighted"])
 
 
 def test_stats_table(capsys, fixtures_dir):
-    code, out, _ = _run(capsys, "stats", fixtures_dir / "levels_a.txt", fixtures_dir / "levels_b.txt")
+    code, out, _ = _run(
+        capsys, "stats", fixtures_dir / "levels_a.txt", fixtures_dir / "levels_b.txt"
+    )
     assert code == 0
     rows = {line.split()[0]: line.split()[1:] for line in out.splitlines()[2:]}
-    assert rows == {"1": ["4", "4", "8", "4"], "2": ["7", "5", "12", "5"],
-                    "3": ["9", "6", "15", "6"]}
+    assert rows == {
+        "1": ["4", "4", "8", "4"],
+        "2": ["7", "5", "12", "5"],
+        "3": ["9", "6", "15", "6"],
+    }
 
 
 def test_stats_stops_at_first_bad_file(capsys, corpus):
@@ -77,8 +84,10 @@ def test_stats_stops_at_first_bad_file(capsys, corpus):
     assert code == 1
     assert out == ""
     lines = err.splitlines()
-    assert lines[0] == (f"foonlogic: error: {corpus / 'b_bad.txt'}:5: a second motion line in one "
-                        "unit (the unit's motion is 'chop'); end the unit with // first")
+    assert lines[0] == (
+        f"foonlogic: error: {corpus / 'b_bad.txt'}:5: a second motion line in one "
+        "unit (the unit's motion is 'chop'); end the unit with // first"
+    )
     assert lines[1].strip() == "M\tdice"
     assert "Traceback" not in err
 
@@ -89,8 +98,10 @@ def test_stats_keep_going(capsys, corpus):
     data = json.loads(out)
     assert data["files"] == 2
     assert data["levels"] == _figures([corpus / "a.txt", corpus / "c.txt"])
-    assert [(Path(e["path"]).name, e["line"]) for e in data["errors"]] == [("b_bad.txt", 5),
-                                                                           ("missing.txt", None)]
+    assert [(Path(e["path"]).name, e["line"]) for e in data["errors"]] == [
+        ("b_bad.txt", 5),
+        ("missing.txt", None),
+    ]
     assert "second motion line" in data["errors"][0]["message"]
     assert "Traceback" not in err
     # every error is on stderr too, one line each, file:line: reason
@@ -101,7 +112,9 @@ def test_stats_keep_going(capsys, corpus):
 
 
 def test_stats_keep_going_all_good(capsys, fixtures_dir):
-    code, out, _ = _run(capsys, "stats", fixtures_dir / "orange_juice.txt", "--keep-going", "--json")
+    code, out, _ = _run(
+        capsys, "stats", fixtures_dir / "orange_juice.txt", "--keep-going", "--json"
+    )
     assert code == 0 and json.loads(out)["errors"] == []
 
 
@@ -141,8 +154,9 @@ def test_merge_writes_universal_foon(capsys, tmp_path, fixtures_dir):
 
 def test_merge_json_export(capsys, tmp_path, fixtures_dir):
     out_file, json_file = tmp_path / "u.txt", tmp_path / "u.json"
-    code, _, _ = _run(capsys, "merge", fixtures_dir / "orange_juice.txt", "-o", out_file,
-                      "--json", json_file)
+    code, _, _ = _run(
+        capsys, "merge", fixtures_dir / "orange_juice.txt", "-o", out_file, "--json", json_file
+    )
     assert code == 0
     data = json.loads(json_file.read_text())
     assert len(data["units"]) == 3 and data["format"] == "foonlogic-units"
@@ -154,7 +168,7 @@ def test_failed_merge_leaves_no_output(capsys, tmp_path, corpus):
     code, out, err = _run(capsys, "merge", corpus, "-o", out_file)
     assert code == 1
     assert not out_file.exists()
-    assert list(out_file.parent.iterdir()) == []          # no temporary file either
+    assert list(out_file.parent.iterdir()) == []  # no temporary file either
     assert "b_bad.txt:5" in err and "Traceback" not in err
 
 
@@ -179,9 +193,17 @@ def test_merge_into_missing_folder_fails_before_loading(capsys, tmp_path, fixtur
     out = tmp_path / "out.txt"
     bad = str(tmp_path / "no" / "such" / "out.txt")
     outputs = {"-o": str(out), "--json": str(tmp_path / "out.json"), option: bad}
-    with pytest.raises(SystemExit) as info:       # a usage error: nothing is loaded or written
-        main(["merge", str(fixtures_dir / "orange_juice.txt"),
-              "-o", outputs["-o"], "--json", outputs["--json"]])
+    with pytest.raises(SystemExit) as info:  # a usage error: nothing is loaded or written
+        main(
+            [
+                "merge",
+                str(fixtures_dir / "orange_juice.txt"),
+                "-o",
+                outputs["-o"],
+                "--json",
+                outputs["--json"],
+            ]
+        )
     assert info.value.code == 2
     err = capsys.readouterr().err
     assert f"no such folder for {bad}" in err and "Traceback" not in err
@@ -202,8 +224,14 @@ def test_cache_option_on_a_file(capsys, tmp_path, fixtures_dir):
     assert err.strip() == f"foonlogic: error: cannot use the cache folder {afile}: not a folder"
 
 
-@pytest.mark.parametrize("argv", [["stats", "{bad}"], ["merge", "{bad}", "-o", "{out}"],
-                                  ["stats", "{bad}", "--keep-going", "--json"]])
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["stats", "{bad}"],
+        ["merge", "{bad}", "-o", "{out}"],
+        ["stats", "{bad}", "--keep-going", "--json"],
+    ],
+)
 def test_no_traceback_in_a_real_process(tmp_path, argv):
     bad = tmp_path / "bad.txt"
     bad.write_bytes(b"O\tbo\xffwl\nM\tmix\nO\tbowl\n//\n")
@@ -211,7 +239,7 @@ def test_no_traceback_in_a_real_process(tmp_path, argv):
     run = subprocess.run([str(FOONLOGIC), *args], capture_output=True, text=True, timeout=120)
     assert run.returncode == 1
     assert "Traceback" not in run.stderr
-    if "--json" in argv:      # with --keep-going the errors are part of the JSON too
+    if "--json" in argv:  # with --keep-going the errors are part of the JSON too
         [error] = json.loads(run.stdout)["errors"]
         assert (error["path"], error["line"]) == (str(bad), 1)
         assert "not UTF-8 text" in error["message"]

@@ -47,14 +47,25 @@ def test_damaged_file_is_one_error(tmp_path, capsys, command, option, damage):
     bad.write_bytes(content)
     files = {"--goal": GOAL, "--kitchen": KITCHEN, option: bad}
     extra = ["--seed", "1", "--log", tmp_path / "run.rrd"] if command == "execute" else []
-    code, out, err = _run(capsys, [command, "--foon", FOON, "--goal", files["--goal"],
-                                   "--kitchen", files["--kitchen"], *extra])
+    code, out, err = _run(
+        capsys,
+        [
+            command,
+            "--foon",
+            FOON,
+            "--goal",
+            files["--goal"],
+            "--kitchen",
+            files["--kitchen"],
+            *extra,
+        ],
+    )
     assert code == 1
     lines = err.splitlines()
     assert lines[0].startswith(f"foonlogic: error: {bad}:{line}: {reason}"), err
     assert len(lines) <= 2 and "Traceback" not in err
     if damage in ("empty", "whitespace"):
-        assert len(lines) == 1                   # no empty line shown
+        assert len(lines) == 1  # no empty line shown
     assert out == ""
 
 
@@ -62,7 +73,7 @@ def test_cut_off_json_names_its_last_line():
     with pytest.raises(FoonSyntaxError, match="ends before the JSON does") as info:
         parse_objects('[{"label": "tea",\n "states": ["hot"]}\n\n', "g.json")
     assert (info.value.line, info.value.text) == (2, ' "states": ["hot"]}')
-    with pytest.raises(FoonSyntaxError) as info:     # an error inside the text keeps its line
+    with pytest.raises(FoonSyntaxError) as info:  # an error inside the text keeps its line
         parse_objects('[{"label": "tea",\n ]\n', "g.json")
     assert info.value.line == 2 and "ends before" not in info.value.reason
 
@@ -77,8 +88,9 @@ def test_byte_order_mark_is_read_like_plain_utf8(tmp_path, capsys):
     assert read_objects(kitchen) == read_objects(KITCHEN)
     answers = []
     for goal, kit in ((GOAL, KITCHEN), (marked, kitchen)):
-        code, out, err = _run(capsys, ["retrieve", "--foon", FOON, "--goal", goal,
-                                       "--kitchen", kit, "--json"])
+        code, out, err = _run(
+            capsys, ["retrieve", "--foon", FOON, "--goal", goal, "--kitchen", kit, "--json"]
+        )
         assert code == 0, err
         answers.append(json.loads(out))
     assert answers[0] == answers[1] and answers[0]["found"]
@@ -94,8 +106,10 @@ def test_foon_text_blocks_with_byte_order_mark(tmp_path):
 BREAKS_A_RULE = {
     "numeric states": ('[{"label": "tea", "states": 5}]', ": item 1: states: expected a list"),
     "deep": ("[" * 5000, ":1: JSON nested more than 100 deep"),
-    "huge number": ('{"label": ' + "1" * 5000 + "}", ": item 1: label: expected a string, not "
-                                                    "a number of 5,000 characters"),
+    "huge number": (
+        '{"label": ' + "1" * 5000 + "}",
+        ": item 1: label: expected a string, not a number of 5,000 characters",
+    ),
     "unknown key": ('[{"label": "tea", "ingredient": []}]', ': item 1: unknown key "ingredient"'),
 }
 
@@ -109,8 +123,19 @@ def test_file_breaking_a_rule_is_one_error(tmp_path, capsys, command, option, ca
     bad.write_text(content)
     files = {"--goal": GOAL, "--kitchen": KITCHEN, option: bad}
     extra = ["--seed", "1", "--log", tmp_path / "run.rrd"] if command == "execute" else []
-    code, out, err = _run(capsys, [command, "--foon", FOON, "--goal", files["--goal"],
-                                   "--kitchen", files["--kitchen"], *extra])
+    code, out, err = _run(
+        capsys,
+        [
+            command,
+            "--foon",
+            FOON,
+            "--goal",
+            files["--goal"],
+            "--kitchen",
+            files["--kitchen"],
+            *extra,
+        ],
+    )
     assert code == 1 and out == ""
     assert err.startswith(f"foonlogic: error: {bad}{says}"), err
     assert len(err.splitlines()) <= 2 and len(err) < 600
@@ -120,12 +145,12 @@ def test_file_breaking_a_rule_is_one_error(tmp_path, capsys, command, option, ca
 def test_syntax_error_on_a_long_line_quotes_around_it(tmp_path, capsys):
     bad = tmp_path / "goal.json"
     bad.write_text('[{"label": "' + "tea" * 400_000 + '" "states": []}]')
-    code, out, err = _run(capsys, ["retrieve", "--foon", FOON, "--goal", bad,
-                                   "--kitchen", KITCHEN])
+    code, out, err = _run(capsys, ["retrieve", "--foon", FOON, "--goal", bad, "--kitchen", KITCHEN])
     assert code == 1 and out == ""
     first, shown = err.splitlines()
-    assert first == (f"foonlogic: error: {bad}:1: not valid JSON: Expecting ',' delimiter "
-                     "(column 1200015)")
+    assert first == (
+        f"foonlogic: error: {bad}:1: not valid JSON: Expecting ',' delimiter (column 1200015)"
+    )
     assert shown.startswith("    …") and shown.endswith('" "states": []}]')
     assert len(shown) < 220
 
@@ -134,20 +159,23 @@ def test_kitchen_from_a_pipe_and_a_folder_refused(tmp_path, capsys):
     import os
     import threading
 
-    fifo = tmp_path / "kitchen.fifo"          # what --kitchen <(...) passes: /dev/fd/N
+    fifo = tmp_path / "kitchen.fifo"  # what --kitchen <(...) passes: /dev/fd/N
     os.mkfifo(fifo)
 
     def feed() -> None:
         with open(fifo, "wb") as f:
             f.write(KITCHEN.read_bytes())
+
     writer = threading.Thread(target=feed, daemon=True)
     writer.start()
-    code, out, err = _run(capsys, ["retrieve", "--foon", FOON, "--goal", GOAL,
-                                   "--kitchen", fifo, "--json"])
+    code, out, err = _run(
+        capsys, ["retrieve", "--foon", FOON, "--goal", GOAL, "--kitchen", fifo, "--json"]
+    )
     writer.join(timeout=10)
     assert code == 0, err
     assert json.loads(out)["found"] is True
-    code, out, err = _run(capsys, ["retrieve", "--foon", FOON, "--goal", GOAL,
-                                   "--kitchen", tmp_path])
+    code, out, err = _run(
+        capsys, ["retrieve", "--foon", FOON, "--goal", GOAL, "--kitchen", tmp_path]
+    )
     assert code == 1 and out == ""
     assert err == f"foonlogic: error: {tmp_path} is a folder, not a goal or kitchen file\n"

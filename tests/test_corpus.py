@@ -32,10 +32,11 @@ PINNED = {1: (218, 522), 2: (798, 545), 3: (1169, 548)}
 
 # -- an independent reader and Algorithm 1 ----------------------------------
 
+
 @dataclass(frozen=True)
 class Obj:
     label: str
-    states: frozenset            # of (label, related or None)
+    states: frozenset  # of (label, related or None)
     ingredients: frozenset
 
     def key(self, level: int):
@@ -54,8 +55,11 @@ class FU:
 
     def key(self, level: int):
         """Algorithm 1's identity: the motion and the multisets of object keys."""
-        return (self.motion, multiset(o.key(level) for o in self.inputs),
-                multiset(o.key(level) for o in self.outputs))
+        return (
+            self.motion,
+            multiset(o.key(level) for o in self.inputs),
+            multiset(o.key(level) for o in self.outputs),
+        )
 
 
 def multiset(items) -> frozenset:
@@ -73,7 +77,8 @@ def read_units(path: Path) -> tuple[list[FU], list[str]]:
         if obj is not None:
             label, states, ingredients = obj
             (outputs if motion is not None else inputs).append(
-                Obj(label, frozenset(states), frozenset(ingredients)))
+                Obj(label, frozenset(states), frozenset(ingredients))
+            )
         obj = None
 
     for raw in path.read_bytes().decode("utf-8").splitlines():
@@ -143,8 +148,10 @@ def figures(universal: list[FU]) -> dict:
 
 # -- the same seen through foonlogic ----------------------------------------
 
+
 def unit_key(unit, level: int):
     """The key of :meth:`FU.key` for a :class:`foonlogic.model.Unit`."""
+
     def node_key(n):
         if level == 1:
             return n.label
@@ -153,8 +160,11 @@ def unit_key(unit, level: int):
             return (n.label, states)
         return (n.label, states, frozenset(n.ingredients))
 
-    return (unit.motion, multiset(map(node_key, unit.inputs)),
-            multiset(map(node_key, unit.outputs)))
+    return (
+        unit.motion,
+        multiset(map(node_key, unit.inputs)),
+        multiset(map(node_key, unit.outputs)),
+    )
 
 
 def kb_unit_keys(kb: KnowledgeBase, level: int) -> Counter:
@@ -164,12 +174,12 @@ def kb_unit_keys(kb: KnowledgeBase, level: int) -> Counter:
 
 # -- tests -------------------------------------------------------------------
 
+
 def test_sample_corpus_is_complete(sample_dir):
     assert len(list(sample_dir.glob("*.txt"))) == 28
 
 
-@pytest.mark.parametrize("path", SAMPLE_FILES or [None],
-                         ids=lambda p: p.name if p else "missing")
+@pytest.mark.parametrize("path", SAMPLE_FILES or [None], ids=lambda p: p.name if p else "missing")
 def test_every_sample_file_loads(sample_dir, fresh_kb, path):
     units, urls = read_units(path)
     distinct = {fu.key(3) for fu in units}
@@ -189,8 +199,10 @@ def sample_kb(sample_dir):
 def test_merged_figures(sample_kb, sample_dir):
     universal, _ = algorithm_1(sorted(sample_dir.glob("*.txt")))
     expected = figures(universal)
-    got = {level: (sample_kb.stats(level).object_nodes, sample_kb.stats(level).units)
-           for level in (1, 2, 3)}
+    got = {
+        level: (sample_kb.stats(level).object_nodes, sample_kb.stats(level).units)
+        for level in (1, 2, 3)
+    }
     assert got == expected
     assert got == PINNED
 

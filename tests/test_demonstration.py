@@ -14,13 +14,18 @@ import numpy as np
 import pytest
 
 from foonlogic.cli import main
-from foonlogic.taxonomy.demonstration import (estimate_prismatic, estimate_recurrence,
-                                              estimate_revolute, estimate_trajectory,
-                                              rotation_matrices, rotation_vectors,
-                                              velocity_axis_angles)
+from foonlogic.taxonomy.demonstration import (
+    estimate_prismatic,
+    estimate_recurrence,
+    estimate_revolute,
+    estimate_trajectory,
+    rotation_matrices,
+    rotation_vectors,
+    velocity_axis_angles,
+)
 
-POS_NOISE = 0.001                 # 1 mm
-ROT_NOISE = np.radians(0.3)       # 0.3 degrees
+POS_NOISE = 0.001  # 1 mm
+ROT_NOISE = np.radians(0.3)  # 0.3 degrees
 
 
 @pytest.fixture
@@ -29,6 +34,7 @@ def rng():
 
 
 # -- generators ------------------------------------------------------------------
+
 
 def quat(axis, angle) -> np.ndarray:
     """Unit quaternions (w, x, y, z) for rotations by ``angle`` (array) about ``axis``."""
@@ -41,8 +47,12 @@ def qmul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Hamilton products of quaternion rows."""
     w1, x1, y1, z1 = a.T
     w2, x2, y2, z2 = b.T
-    return np.c_[w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
-                 w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2]
+    return np.c_[
+        w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+        w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+        w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+        w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
+    ]
 
 
 def noisy_quats(rng, q: np.ndarray) -> np.ndarray:
@@ -76,7 +86,9 @@ def chopping(rng, strokes=6, per_stroke=50, height=0.06):
     """A knife going straight up and down."""
     t = np.linspace(0, 2 * np.pi * strokes, strokes * per_stroke)
     z = 0.82 + height * (1 - np.cos(t)) / 2
-    pos = np.c_[np.full_like(t, 0.5), np.full_like(t, 0.0), z] + rng.normal(0, POS_NOISE, (len(t), 3))
+    pos = np.c_[np.full_like(t, 0.5), np.full_like(t, 0.0), z] + rng.normal(
+        0, POS_NOISE, (len(t), 3)
+    )
     ori = noisy_quats(rng, np.tile(quat([0, 0, 1], 0.3)[0], (len(t), 1)))
     return pos, ori
 
@@ -91,24 +103,30 @@ def loosening_screw(rng, turns=3, frames=600):
 
 def pouring(rng):
     """A cup tilted about its x axis to 100 degrees, held, and set upright again."""
-    tilt = np.r_[np.zeros(40), np.linspace(0, np.radians(100), 80), np.full(120, np.radians(100)),
-                 np.linspace(np.radians(100), 0, 80), np.zeros(40)]
+    tilt = np.r_[
+        np.zeros(40),
+        np.linspace(0, np.radians(100), 80),
+        np.full(120, np.radians(100)),
+        np.linspace(np.radians(100), 0, 80),
+        np.zeros(40),
+    ]
     ori = noisy_quats(rng, quat([1, 0, 0], tilt))
     return still(rng, len(tilt)), ori
 
 
 # -- the four motions of the issue ----------------------------------------------------
 
+
 def test_stirring_is_2d_prismatic_and_cyclical(rng):
     pos, ori, plane = stirring(rng)
     p = estimate_prismatic(pos)
     assert p.dof == 2
-    assert sum(p.explained_variance[:2]) > 0.99          # Fig. 4.4: ~99%
+    assert sum(p.explained_variance[:2]) > 0.99  # Fig. 4.4: ~99%
     assert p.velocity_consistent
     normal = np.cross(plane[:, 0], plane[:, 1])
-    assert abs(np.dot(p.axes[2], normal)) > 0.99         # the third PC is the plane's normal
+    assert abs(np.dot(p.axes[2], normal)) > 0.99  # the third PC is the plane's normal
     angles = velocity_axis_angles(pos, p.axes, step=5)
-    assert abs(np.median(angles[:, 2]) - 90) < 10        # velocity normal to PC 3 (Fig. 4.4b)
+    assert abs(np.median(angles[:, 2]) - 90) < 10  # velocity normal to PC 3 (Fig. 4.4b)
     est = estimate_trajectory(pos, ori)
     assert est.recurrence.cyclical and est.recurrence.period == pytest.approx(80, abs=3)
     assert est.revolute.dof == 0
@@ -120,13 +138,13 @@ def test_chopping_is_1d_prismatic_vertical_and_cyclical(rng):
     pos, ori = chopping(rng)
     est = estimate_trajectory(pos, ori)
     assert est.prismatic.dof == 1
-    assert abs(est.prismatic.axes[0][2]) > 0.99          # along z
+    assert abs(est.prismatic.axes[0][2]) > 0.99  # along z
     assert est.prismatic.velocity_consistent
     assert est.recurrence.cyclical and est.recurrence.period == pytest.approx(50, abs=3)
     assert est.revolute.dof == 0
     assert est.bits() == "10100"
     near = {n.label: n.distance for n in est.nearest(top=None)}
-    assert near["chop"] == 1                             # Table 4.2 codes chop acyclical
+    assert near["chop"] == 1  # Table 4.2 codes chop acyclical
 
 
 def test_loosening_a_screw_is_1d_revolute_about_y(rng):
@@ -136,8 +154,8 @@ def test_loosening_a_screw_is_1d_revolute_about_y(rng):
     r = est.revolute
     assert (r.dof, r.axes) == (1, ("y",))
     assert r.rotation_share[1] > 0.95
-    assert r.axis_cosine[1] > 0.9 > max(r.axis_cosine[0], r.axis_cosine[2])   # Fig. 4.5b
-    assert r.rotation_degrees[1] == pytest.approx(3 * 360, rel=0.05)            # Fig. 4.5a
+    assert r.axis_cosine[1] > 0.9 > max(r.axis_cosine[0], r.axis_cosine[2])  # Fig. 4.5b
+    assert r.rotation_degrees[1] == pytest.approx(3 * 360, rel=0.05)  # Fig. 4.5a
     assert est.recurrence.cyclical
     assert est.bits() == "10001"
     exact = {n.label for n in est.nearest(top=None) if n.distance == 0}
@@ -159,9 +177,10 @@ def test_pouring_rotates_without_prismatic_motion(rng):
 
 # -- the estimators one by one --------------------------------------------------------
 
+
 def test_variance_threshold_is_configurable(rng):
     t = np.linspace(0, 1, 400)
-    line = np.c_[0.3 * t, 0.01 * np.sin(12 * np.pi * t), np.zeros_like(t)]   # a wobbly line
+    line = np.c_[0.3 * t, 0.01 * np.sin(12 * np.pi * t), np.zeros_like(t)]  # a wobbly line
     line += rng.normal(0, 0.0005, line.shape)
     assert estimate_prismatic(line).dof == 1
     assert estimate_prismatic(line, variance=0.999).dof == 2
@@ -171,7 +190,7 @@ def test_variance_threshold_is_configurable(rng):
 
 def test_a_still_tool_has_no_prismatic_dof(rng):
     assert estimate_prismatic(still(rng, 300)).dof == 0
-    assert estimate_prismatic(still(rng, 300), min_extent=0.0).dof >= 2     # noise alone
+    assert estimate_prismatic(still(rng, 300), min_extent=0.0).dof >= 2  # noise alone
 
 
 def test_tumbling_is_3d_revolute(rng):
@@ -181,7 +200,9 @@ def test_tumbling_is_3d_revolute(rng):
     phase = rng.uniform(0, 2 * np.pi, 3)
     rv = np.radians(50) * np.sin(2 * np.pi * np.outer(t, [1.0, 1.3, 1.7]) + phase)
     angle = np.linalg.norm(rv, axis=1)
-    q = np.c_[np.cos(angle / 2), np.sin(angle / 2)[:, None] * rv / np.maximum(angle, 1e-12)[:, None]]
+    q = np.c_[
+        np.cos(angle / 2), np.sin(angle / 2)[:, None] * rv / np.maximum(angle, 1e-12)[:, None]
+    ]
     r = estimate_revolute(noisy_quats(rng, q))
     assert r.dof == 3 and r.axes == ("x", "y", "z")
 
@@ -196,13 +217,19 @@ def test_quaternion_orders_and_matrices_agree(rng):
 
 def test_tool_axes_rename_the_rotation(rng):
     _, ori = loosening_screw(rng, frames=200)
-    swap = np.array([[0, 1, 0], [1, 0, 0], [0, 0, 1]], float)     # tool x is body y
+    swap = np.array([[0, 1, 0], [1, 0, 0], [0, 0, 1]], float)  # tool x is body y
     assert estimate_revolute(ori, tool_axes=swap).axes == ("x",)
 
 
 def test_rotation_vectors():
-    r = rotation_matrices(np.r_[quat([1, 0, 0], np.pi / 2), quat([0, 1, 0], np.pi),
-                                quat([0, 0, 1], 1e-9), quat([1, 1, 1], 2.0)])
+    r = rotation_matrices(
+        np.r_[
+            quat([1, 0, 0], np.pi / 2),
+            quat([0, 1, 0], np.pi),
+            quat([0, 0, 1], 1e-9),
+            quat([1, 1, 1], 2.0),
+        ]
+    )
     v = rotation_vectors(r)
     assert v[0] == pytest.approx([np.pi / 2, 0, 0])
     assert np.abs(v[1]) == pytest.approx([0, np.pi, 0])
@@ -215,12 +242,12 @@ def test_recurrence(rng):
     sine = np.sin(2 * np.pi * t / 120) + rng.normal(0, 0.05, t.shape)
     rec = estimate_recurrence(sine)
     assert rec.cyclical and rec.period == pytest.approx(120, abs=3)
-    assert not estimate_recurrence(t.astype(float)).cyclical            # a ramp
-    bump = np.exp(-((t - 300) / 60.0) ** 2)
-    assert not estimate_recurrence(bump).cyclical                       # once only
-    assert not estimate_recurrence(rng.normal(size=600)).cyclical       # noise
+    assert not estimate_recurrence(t.astype(float)).cyclical  # a ramp
+    bump = np.exp(-(((t - 300) / 60.0) ** 2))
+    assert not estimate_recurrence(bump).cyclical  # once only
+    assert not estimate_recurrence(rng.normal(size=600)).cyclical  # noise
     one_cycle = np.sin(2 * np.pi * t / 600)
-    assert not estimate_recurrence(one_cycle).cyclical                  # needs two cycles
+    assert not estimate_recurrence(one_cycle).cyclical  # needs two cycles
     with pytest.raises(ValueError):
         estimate_recurrence([1.0, 2.0])
 
@@ -252,12 +279,22 @@ def test_bad_input():
 
 # -- the command line ----------------------------------------------------------------
 
+
 def test_cli_estimate(rng, tmp_path, capsys):
     pos, ori = loosening_screw(rng)
     np.save(tmp_path / "pos.npy", pos)
     np.savetxt(tmp_path / "ori.csv", ori, delimiter=",")
-    rc = main(["motion", "estimate", "--positions", str(tmp_path / "pos.npy"),
-               "--orientations", str(tmp_path / "ori.csv"), "--json"])
+    rc = main(
+        [
+            "motion",
+            "estimate",
+            "--positions",
+            str(tmp_path / "pos.npy"),
+            "--orientations",
+            str(tmp_path / "ori.csv"),
+            "--json",
+        ]
+    )
     out, _ = capsys.readouterr()
     d = json.loads(out)
     assert rc == 0 and d["bits"] == "10001" and d["revolute"]["axes"] == ["y"]

@@ -36,13 +36,16 @@ def test_both_bridges_see_the_same_facts(bridges, fixtures_dir):
         janus.call(store, "load_file", {"path": str(fixtures_dir / "orange_juice.txt")})
         pyswip.call(store, "load_file", {"path": str(fixtures_dir / "extras.txt")})
         for level in (1, 2, 3):
-            assert janus.call(store, "stats", {"level": level}) == \
-                pyswip.call(store, "stats", {"level": level})
-            assert janus.call(store, "units", {"level": level}) == \
-                pyswip.call(store, "units", {"level": level})
+            assert janus.call(store, "stats", {"level": level}) == pyswip.call(
+                store, "stats", {"level": level}
+            )
+            assert janus.call(store, "units", {"level": level}) == pyswip.call(
+                store, "units", {"level": level}
+            )
         assert janus.call(store, "unit_count") == pyswip.call(store, "unit_count") == 6
-        assert janus.call_all(store, "objects", {"level": 1}) == \
-            pyswip.call_all(store, "objects", {"level": 1})
+        assert janus.call_all(store, "objects", {"level": 1}) == pyswip.call_all(
+            store, "objects", {"level": 1}
+        )
     finally:
         janus.call(store, "drop_store")
 

@@ -16,15 +16,20 @@ import pytest
 
 from foonlogic.cli import build_parser, main
 from foonlogic.cli.execute import EXIT_ABORTED, EXIT_NO_TREE, viewer_listens
-from foonlogic.execution import (AbortPolicy, HandOverPolicy, InteractiveHuman, SimulatedRobot,
-                                 execute)
+from foonlogic.execution import (
+    AbortPolicy,
+    HandOverPolicy,
+    InteractiveHuman,
+    SimulatedRobot,
+    execute,
+)
 from foonlogic.kb import EXAMPLES
 from foonlogic.recordings import read_recording
 from foonlogic.viz.rerun import file_recording
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from toy_plans import KITCHEN, Scripted, juice_tree  # noqa: E402
 from test_recording import rrd_verify  # noqa: E402
+from toy_plans import KITCHEN, Scripted, juice_tree  # noqa: E402
 
 COMMANDS = ("execute", "run", "replay", "log")
 
@@ -34,9 +39,14 @@ def recorded(tmp_path):
     """A finished toy run with one hand-over, recorded: (report, path)."""
     path = tmp_path / "toy.rrd"
     with file_recording(path) as rec:
-        report = execute(juice_tree(rates=(0.0, 1.0, 1.0, 1.0)), KITCHEN, robot=SimulatedRobot(2),
-                         policy=HandOverPolicy(1), recording=rec,
-                         properties={"sources": ["toy.txt"], "robot": "toy-arm", "seed": 2})
+        report = execute(
+            juice_tree(rates=(0.0, 1.0, 1.0, 1.0)),
+            KITCHEN,
+            robot=SimulatedRobot(2),
+            policy=HandOverPolicy(1),
+            recording=rec,
+            properties={"sources": ["toy.txt"], "robot": "toy-arm", "seed": 2},
+        )
     return report, path
 
 
@@ -75,9 +85,12 @@ def test_log_summary_table(recorded, capsys):
     out = capsys.readouterr().out
     lines = out.splitlines()
     assert "robot: toy-arm" in lines and "sources: toy.txt" in lines and "seed: 2" in lines
-    header = next(i for i, line in enumerate(lines) if line.split() == [
-        "step", "motion", "performer", "attempts", "outcome"])
-    rows = [line.split() for line in lines[header + 1:header + 1 + len(report.steps)]]
+    header = next(
+        i
+        for i, line in enumerate(lines)
+        if line.split() == ["step", "motion", "performer", "attempts", "outcome"]
+    )
+    rows = [line.split() for line in lines[header + 1 : header + 1 + len(report.steps)]]
     assert rows[0] == ["1", "cut", "human", "(for", "robot)", "3", "done"]
     assert [r[1] for r in rows] == [s.motion for s in report.steps]
     assert "step 1: robot attempt 2 failed -> handover to the human" in out
@@ -87,8 +100,13 @@ def test_log_summary_table(recorded, capsys):
 def test_log_summary_of_an_aborted_run(tmp_path, capsys):
     path = tmp_path / "aborted.rrd"
     with file_recording(path) as rec:
-        execute(juice_tree(), KITCHEN, robot=Scripted(["done", "failed"]), policy=AbortPolicy(),
-                recording=rec)
+        execute(
+            juice_tree(),
+            KITCHEN,
+            robot=Scripted(["done", "failed"]),
+            policy=AbortPolicy(),
+            recording=rec,
+        )
     assert main(["log", "summary", str(path)]) == 0
     out = capsys.readouterr().out
     assert "aborted: robot failed pour; the policy is to abort" in out
@@ -96,11 +114,14 @@ def test_log_summary_of_an_aborted_run(tmp_path, capsys):
     assert "made: orange [halved]; squeezer [contains] {orange juice}" in out
 
 
-@pytest.mark.parametrize("argv, message", [
-    (["log", "summary", "missing.rrd"], "no such recording: missing.rrd"),
-    (["replay", "missing.rrd"], "no such recording: missing.rrd"),
-    (["replay", "missing.rrd", "--serve"], "no such recording: missing.rrd"),
-])
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["log", "summary", "missing.rrd"], "no such recording: missing.rrd"),
+        (["replay", "missing.rrd"], "no such recording: missing.rrd"),
+        (["replay", "missing.rrd", "--serve"], "no such recording: missing.rrd"),
+    ],
+)
 def test_missing_file_is_one_line_error(tmp_path, monkeypatch, capsys, argv, message):
     monkeypatch.chdir(tmp_path)
     assert main(argv) == 1
@@ -116,15 +137,20 @@ def test_log_summary_of_a_file_that_is_not_a_recording(tmp_path, capsys):
     assert err.startswith("foonlogic: error: ") and "junk.rrd" in err and err.count("\n") == 1
 
 
-@pytest.mark.parametrize("options", [[], ["--print-command"], ["--serve"], ["--web"],
-                                     ["--serve", "--print-command"]])
-@pytest.mark.parametrize("content, message", [
-    (b"hello, I am text\n", "not a rerun recording (.rrd)"),
-    (b"", "an empty file"),
-    (b"RRF1\x00\x00\x00\x00", "older rerun format"),
-])
-def test_replay_refuses_a_file_that_is_not_a_recording(tmp_path, monkeypatch, capsys, options,
-                                                       content, message):
+@pytest.mark.parametrize(
+    "options", [[], ["--print-command"], ["--serve"], ["--web"], ["--serve", "--print-command"]]
+)
+@pytest.mark.parametrize(
+    "content, message",
+    [
+        (b"hello, I am text\n", "not a rerun recording (.rrd)"),
+        (b"", "an empty file"),
+        (b"RRF1\x00\x00\x00\x00", "older rerun format"),
+    ],
+)
+def test_replay_refuses_a_file_that_is_not_a_recording(
+    tmp_path, monkeypatch, capsys, options, content, message
+):
     import subprocess
 
     started = []
@@ -136,8 +162,10 @@ def test_replay_refuses_a_file_that_is_not_a_recording(tmp_path, monkeypatch, ca
     captured = capsys.readouterr()
     assert captured.out == "" and started == []
     assert captured.err == f"foonlogic: error: {junk}: {message}\n" or (
-        captured.err.startswith(f"foonlogic: error: {junk}: ") and message in captured.err
-        and captured.err.count("\n") == 1), captured.err
+        captured.err.startswith(f"foonlogic: error: {junk}: ")
+        and message in captured.err
+        and captured.err.count("\n") == 1
+    ), captured.err
 
 
 def test_replay_without_display_prints_how(recorded, monkeypatch, capsys):
@@ -203,17 +231,19 @@ def _running(pid: int) -> bool:
         stat = Path(f"/proc/{pid}/stat").read_text()
     except OSError:
         return False
-    return stat[stat.rindex(")") + 2:][:1] != "Z"
+    return stat[stat.rindex(")") + 2 :][:1] != "Z"
 
 
 def _refused(port: int) -> bool:
     import socket
+
     with socket.socket() as sock:
         return sock.connect_ex(("127.0.0.1", port)) != 0
 
 
 def _until(check, seconds: float, what: str):
     import time
+
     end = time.monotonic() + seconds
     while True:
         value = check()
@@ -226,8 +256,9 @@ def _until(check, seconds: float, what: str):
 
 def _headless_env() -> dict:
     import os
+
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
-    env["BROWSER"] = "false"                      # were a browser asked for, it would fail
+    env["BROWSER"] = "false"  # were a browser asked for, it would fail
     return env
 
 
@@ -250,10 +281,25 @@ def serving():
 
     def start(path):
         server = subprocess.Popen(
-            [sys.executable, "-c", "import sys; from foonlogic.cli import main; sys.exit(main())",
-             "replay", str(path), "--serve", "--port", "0", "--web-port", "0"],
-            stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-            env=_headless_env(), start_new_session=True)
+            [
+                sys.executable,
+                "-c",
+                "import sys; from foonlogic.cli import main; sys.exit(main())",
+                "replay",
+                str(path),
+                "--serve",
+                "--port",
+                "0",
+                "--web-port",
+                "0",
+            ],
+            stdin=subprocess.DEVNULL,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+            env=_headless_env(),
+            start_new_session=True,
+        )
         spawned: dict[int, list[str]] = {}
         started.append((server, spawned))
         head = "".join(server.stdout.readline() for _ in range(3))
@@ -299,9 +345,10 @@ def test_replay_serve_headless(recorded, tmp_path, serving):
     import subprocess
     import warnings
 
+    from test_recording import RERUN  # noqa: E402
+
     from foonlogic.errors import FoonPathError
     from foonlogic.recordings import RecordingError
-    from test_recording import RERUN  # noqa: E402
 
     report, path = recorded
     env = _headless_env()
@@ -313,29 +360,39 @@ def test_replay_serve_headless(recorded, tmp_path, serving):
         assert not any("--web-viewer" in cmd for cmd in spawned.values())
         # a client saves what the server streams: the same run comes back
         saved = tmp_path / "served.rrd"
-        client = subprocess.Popen([RERUN, "--bind", "127.0.0.1", "--port", "0", "--save",
-                                   str(saved), grpc_url], stdin=subprocess.DEVNULL,
-                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
+        client = subprocess.Popen(
+            [RERUN, "--bind", "127.0.0.1", "--port", "0", "--save", str(saved), grpc_url],
+            stdin=subprocess.DEVNULL,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+            env=env,
+        )
 
         def same_run():
-            with warnings.catch_warnings():       # a streamed file has no footer: rerun warns
+            with warnings.catch_warnings():  # a streamed file has no footer: rerun warns
                 warnings.simplefilter("ignore")
                 try:
                     back = read_recording(saved).report
-                except (FoonPathError, RecordingError):     # not (all) there yet
+                except (FoonPathError, RecordingError):  # not (all) there yet
                     return False
             return (back.status, back.steps, back.decisions) == (
-                report.status, report.steps, report.decisions)
+                report.status,
+                report.steps,
+                report.decisions,
+            )
 
         _until(same_run, 60, "the served recording reaches a client")
         client.send_signal(signal.SIGINT)
         client.wait(timeout=30)
-        server.send_signal(signal.SIGINT)            # Ctrl-C
+        server.send_signal(signal.SIGINT)  # Ctrl-C
         assert server.wait(timeout=30) == 0
         assert "stopped serving" in server.stderr.read()
         assert _refused(grpc_port) and _refused(web_port)
-        _until(lambda: not any(_running(pid) for pid in spawned), 30,
-               "every process of the server has ended")
+        _until(
+            lambda: not any(_running(pid) for pid in spawned),
+            30,
+            "every process of the server has ended",
+        )
     finally:
         if client is not None and client.poll() is None:
             client.kill()
@@ -354,8 +411,11 @@ def test_replay_serve_stops_its_server_on_sigterm_and_sighup(recorded, serving, 
     server.send_signal(getattr(signal, signame))
     assert server.wait(timeout=30) == 0
     assert "stopped serving" in server.stderr.read()
-    _until(lambda: not any(_running(pid) for pid in spawned), 30,
-           "every process of the server has ended")
+    _until(
+        lambda: not any(_running(pid) for pid in spawned),
+        30,
+        "every process of the server has ended",
+    )
     assert _refused(grpc_port) and _refused(web_port)
 
 
@@ -370,17 +430,25 @@ def test_replay_serve_server_dies_with_a_killed_foonlogic(recorded, serving):
     assert spawned
     server.send_signal(signal.SIGKILL)
     assert server.wait(timeout=30) == -signal.SIGKILL
-    _until(lambda: not any(_running(pid) for pid in spawned), 30,
-           "every process of the server has ended")
+    _until(
+        lambda: not any(_running(pid) for pid in spawned),
+        30,
+        "every process of the server has ended",
+    )
     _until(lambda: _refused(grpc_port) and _refused(web_port), 30, "the ports are closed")
 
 
 # -- execute and run (retrieval on the embedded examples) ------------------------------
 
 WEIGHTED = EXAMPLES / "weighted"
-POTATO = ["--foon", str(WEIGHTED / "mashed_potato_fig7_3.txt"),
-          "--goal", str(WEIGHTED / "mashed_potato_goal.json"),
-          "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json")]
+POTATO = [
+    "--foon",
+    str(WEIGHTED / "mashed_potato_fig7_3.txt"),
+    "--goal",
+    str(WEIGHTED / "mashed_potato_goal.json"),
+    "--kitchen",
+    str(WEIGHTED / "mashed_potato_kitchen.json"),
+]
 
 
 @pytest.fixture
@@ -406,14 +474,14 @@ def test_run_main_job(workdir, capsys):
     assert (props["robot"], props["seed"], props["human_steps_asked"]) == ("nao", 0, "auto")
     assert str(EXAMPLES) in props["sources"]
     m = back.tree.human_steps
-    assert m == props["human_steps"] >= 1                  # NAO needs help with the tea
+    assert m == props["human_steps"] >= 1  # NAO needs help with the tea
     assert sum(s.performer == "human" for s in back.tree.steps) == m
     handed = sum(s.handed_over for s in back.report.steps)
     assert sum(s.performer == "human" for s in back.report.steps) == m + handed
     # what it printed: the plan, the step table, the outcome, the recording
     assert f"task tree for {back.tree.goal}" in out
     assert f"{m} by the human" in out
-    table = out[out.index("step  motion"):]
+    table = out[out.index("step  motion") :]
     for s in back.report.steps:
         assert f"{s.step}  {s.motion}" in table
     assert f"recording: logs/{path.name}" in out
@@ -431,8 +499,23 @@ def test_run_twice_same_seed_same_outcome_new_file(workdir, capsys):
 
 
 def test_execute_json_is_what_log_summary_reads(workdir, capsys):
-    status = main(["execute", *POTATO, "--robot", "nao", "--human-steps", "1", "--seed", "5",
-                   "--on-failure", "retry", "--retries", "20", "--json"])
+    status = main(
+        [
+            "execute",
+            *POTATO,
+            "--robot",
+            "nao",
+            "--human-steps",
+            "1",
+            "--seed",
+            "5",
+            "--on-failure",
+            "retry",
+            "--retries",
+            "20",
+            "--json",
+        ]
+    )
     printed = json.loads(capsys.readouterr().out)
     assert status == 0 and printed["status"] == "done"
     assert [s["motion"] for s in printed["steps"]] == ["wash", "boil", "mash"]
@@ -448,23 +531,39 @@ def test_execute_json_is_what_log_summary_reads(workdir, capsys):
 def clumsy(workdir) -> Path:
     """A robot profile under which every motion of the potato FOON fails."""
     path = workdir / "clumsy.tsv"
-    path.write_text("# a robot that fails everything\n"
-                    + "".join(f"{m}\t0\n" for m in ("wash", "peel", "boil", "mash")))
+    path.write_text(
+        "# a robot that fails everything\n"
+        + "".join(f"{m}\t0\n" for m in ("wash", "peel", "boil", "mash"))
+    )
     return path
 
 
 def test_execute_abort_reports_what_is_left(workdir, clumsy, capsys):
     log = workdir / "clumsy.rrd"
-    status = main(["execute", *POTATO, "--robot", str(clumsy), "--seed", "1",
-                   "--on-failure", "abort", "--log", str(log)])
+    status = main(
+        [
+            "execute",
+            *POTATO,
+            "--robot",
+            str(clumsy),
+            "--seed",
+            "1",
+            "--on-failure",
+            "abort",
+            "--log",
+            str(log),
+        ]
+    )
     out = capsys.readouterr().out
     assert status == EXIT_ABORTED
     assert rrd_verify(log).returncode == 0
     back = read_recording(log)
     plan = back.tree.steps
     assert f"aborted: robot failed {plan[0].motion}; the policy is to abort" in out
-    left = "; ".join(f"{i}. {s.motion} (robot, {'failed' if i == 1 else 'not reached'})"
-                     for i, s in enumerate(plan, start=1))
+    left = "; ".join(
+        f"{i}. {s.motion} (robot, {'failed' if i == 1 else 'not reached'})"
+        for i, s in enumerate(plan, start=1)
+    )
     assert f"left: {left}" in out
     assert "made: nothing" in out
     assert f"recording: {log}" in out
@@ -472,12 +571,26 @@ def test_execute_abort_reports_what_is_left(workdir, clumsy, capsys):
 
 
 def test_execute_hands_over_to_the_human(workdir, clumsy, capsys):
-    status = main(["execute", *POTATO, "--robot", str(clumsy), "--seed", "1", "--retries", "0",
-                   "--on-failure", "human", "--json"])
+    status = main(
+        [
+            "execute",
+            *POTATO,
+            "--robot",
+            str(clumsy),
+            "--seed",
+            "1",
+            "--retries",
+            "0",
+            "--on-failure",
+            "human",
+            "--json",
+        ]
+    )
     printed = json.loads(capsys.readouterr().out)
     assert status == 0
     assert [(s["performer"], s["planned_performer"], s["attempts"]) for s in printed["steps"]] == [
-        ("human", "robot", 2)] * 3
+        ("human", "robot", 2)
+    ] * 3
     assert [d["action"] for d in printed["decisions"]] == ["handover"] * 3
 
 
@@ -490,25 +603,41 @@ def clumsy_human(workdir) -> Path:
 
 
 def test_execute_human_profile_sets_the_scripted_humans_rates(workdir, clumsy_human, capsys):
-    argv = [*POTATO, "--robot", "nao", "--human", str(clumsy_human), "--human-steps", "1",
-            "--seed", "1", "--on-failure", "retry", "--retries", "30", "--json"]
+    argv = [
+        *POTATO,
+        "--robot",
+        "nao",
+        "--human",
+        str(clumsy_human),
+        "--human-steps",
+        "1",
+        "--seed",
+        "1",
+        "--on-failure",
+        "retry",
+        "--retries",
+        "30",
+        "--json",
+    ]
     runs = []
     for _ in range(2):
         assert main(["execute", *argv]) == 0
         runs.append(json.loads(capsys.readouterr().out))
-    assert {**runs[0], "recording": None} == {**runs[1], "recording": None}   # seeded
+    assert {**runs[0], "recording": None} == {**runs[1], "recording": None}  # seeded
     back = read_recording(runs[0]["recording"])
     [planned] = [s for s in back.tree.steps if s.performer == "human"]
-    assert planned.success_rate == planned.human_rate == 0.2     # the profile's rate, planned
+    assert planned.success_rate == planned.human_rate == 0.2  # the profile's rate, planned
     assert back.properties["human"] == str(clumsy_human)
     human = [a for a in back.attempts if a.performer == "human"]
-    assert len(human) > 1                                          # failed, then retried
+    assert len(human) > 1  # failed, then retried
     assert [a.outcome for a in human] == ["failed"] * (len(human) - 1) + ["done"]
     step = next(s for s in back.report.steps if s.performer == "human")
-    assert step.attempts == len(human) and back.report == read_recording(
-        runs[1]["recording"]).report
-    assert [(d.step, d.performer, d.action) for d in back.report.decisions
-            if d.performer == "human"] == [(step.step, "human", "retry")] * (len(human) - 1)
+    assert (
+        step.attempts == len(human) and back.report == read_recording(runs[1]["recording"]).report
+    )
+    assert [
+        (d.step, d.performer, d.action) for d in back.report.decisions if d.performer == "human"
+    ] == [(step.step, "human", "retry")] * (len(human) - 1)
     assert main(["log", "summary", runs[0]["recording"]]) == 0
     out = capsys.readouterr().out
     assert f"step {step.step}: human attempt 1 failed -> retry" in out
@@ -531,8 +660,21 @@ def test_execute_never_overwrites_a_log(workdir, capsys):
 def test_execute_interactive_through_the_prompt(workdir, capsys, monkeypatch):
     # the robot never fails (rates 1); the human does the mash: a bad answer, a failure, then done
     monkeypatch.setattr(sys, "stdin", io.StringIO("maybe\nfailed\ndone\n"))
-    status = main(["execute", *POTATO, "--human-steps", "1", "--seed", "2", "--interactive",
-                   "--on-failure", "retry", "--retries", "1"])
+    status = main(
+        [
+            "execute",
+            *POTATO,
+            "--human-steps",
+            "1",
+            "--seed",
+            "2",
+            "--interactive",
+            "--on-failure",
+            "retry",
+            "--retries",
+            "1",
+        ]
+    )
     out = capsys.readouterr().out
     assert status == 0
     assert out.count("Please do step 3 of 3: mash") == 2
@@ -540,7 +682,12 @@ def test_execute_interactive_through_the_prompt(workdir, capsys, monkeypatch):
     assert out.count(InteractiveHuman.prompt) == 3
     [path] = _recordings(workdir)
     mash = read_recording(path).report.steps[-1]
-    assert (mash.motion, mash.performer, mash.attempts, mash.outcome) == ("mash", "human", 2, "done")
+    assert (mash.motion, mash.performer, mash.attempts, mash.outcome) == (
+        "mash",
+        "human",
+        2,
+        "done",
+    )
 
 
 def test_execute_interactive_input_closed(workdir, capsys, monkeypatch):
@@ -575,26 +722,77 @@ def test_ctrl_c_mid_plan_leaves_a_valid_recording(workdir, capsys, monkeypatch):
     assert [s.outcome for s in back.steps][-1] == "interrupted"
 
 
-@pytest.mark.parametrize("argv, message", [
-    (["--goal", "cake", "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json")], "unknown goal"),
-    (["--goal", str(WEIGHTED / "mashed_potato_goal.json"), "--kitchen", "nowhere.json"],
-     "--kitchen: no such file: nowhere.json"),
-    (["--goal", str(WEIGHTED / "mashed_potato_goal.json"),
-      "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json"), "--robot", "r2d2"],
-     "no such profile file or bundled profile: r2d2"),
-    (["--goal", str(WEIGHTED / "mashed_potato_goal.json"),
-      "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json"), "--stdout", "--json"],
-     "--stdout and --json both write to standard output"),
-    (["--goal", str(WEIGHTED / "mashed_potato_goal.json"),
-      "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json"), "--connect", "--url",
-      "http://127.0.0.1:9876"], "--url: not a rerun address: http://127.0.0.1:9876"),
-    (["--goal", str(WEIGHTED / "mashed_potato_goal.json"),
-      "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json"), "--human", "nao",
-      "--human-rate", "0.5"], "give --human PROFILE or --human-rate R, not both"),
-    (["--goal", str(WEIGHTED / "mashed_potato_goal.json"),
-      "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json"), "--human", "butler"],
-     "no such profile file or bundled profile: butler"),
-])
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (
+            ["--goal", "cake", "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json")],
+            "unknown goal",
+        ),
+        (
+            ["--goal", str(WEIGHTED / "mashed_potato_goal.json"), "--kitchen", "nowhere.json"],
+            "--kitchen: no such file: nowhere.json",
+        ),
+        (
+            [
+                "--goal",
+                str(WEIGHTED / "mashed_potato_goal.json"),
+                "--kitchen",
+                str(WEIGHTED / "mashed_potato_kitchen.json"),
+                "--robot",
+                "r2d2",
+            ],
+            "no such profile file or bundled profile: r2d2",
+        ),
+        (
+            [
+                "--goal",
+                str(WEIGHTED / "mashed_potato_goal.json"),
+                "--kitchen",
+                str(WEIGHTED / "mashed_potato_kitchen.json"),
+                "--stdout",
+                "--json",
+            ],
+            "--stdout and --json both write to standard output",
+        ),
+        (
+            [
+                "--goal",
+                str(WEIGHTED / "mashed_potato_goal.json"),
+                "--kitchen",
+                str(WEIGHTED / "mashed_potato_kitchen.json"),
+                "--connect",
+                "--url",
+                "http://127.0.0.1:9876",
+            ],
+            "--url: not a rerun address: http://127.0.0.1:9876",
+        ),
+        (
+            [
+                "--goal",
+                str(WEIGHTED / "mashed_potato_goal.json"),
+                "--kitchen",
+                str(WEIGHTED / "mashed_potato_kitchen.json"),
+                "--human",
+                "nao",
+                "--human-rate",
+                "0.5",
+            ],
+            "give --human PROFILE or --human-rate R, not both",
+        ),
+        (
+            [
+                "--goal",
+                str(WEIGHTED / "mashed_potato_goal.json"),
+                "--kitchen",
+                str(WEIGHTED / "mashed_potato_kitchen.json"),
+                "--human",
+                "butler",
+            ],
+            "no such profile file or bundled profile: butler",
+        ),
+    ],
+)
 def test_execute_user_errors_are_one_line(workdir, capsys, argv, message):
     assert main(["execute", "--foon", str(WEIGHTED / "mashed_potato_fig7_3.txt"), *argv]) == 1
     captured = capsys.readouterr()
@@ -610,8 +808,9 @@ def test_execute_no_task_tree_is_exit_status_2(workdir, capsys):
     assert main(argv) == EXIT_NO_TREE == 2
     captured = capsys.readouterr()
     assert captured.out == "" and captured.err.count("\n") == 1
-    assert captured.err.startswith("foonlogic: error: no task tree for potato [mashed]: "
-                                   "the robot would need: ")
+    assert captured.err.startswith(
+        "foonlogic: error: no task tree for potato [mashed]: the robot would need: "
+    )
     assert _recordings(workdir) == [] and not (workdir / "logs").exists()
 
 
@@ -620,9 +819,14 @@ def test_help_lists_every_exit_status(command, capsys):
     with pytest.raises(SystemExit):
         main([command, "--help"])
     text = " ".join(capsys.readouterr().out.split())
-    epilog = text[text.index("Exit status:"):]
-    for status, meaning in [(0, "every step was done"), (EXIT_ABORTED, "aborted"),
-                            (EXIT_NO_TREE, "no task tree"), (1, "other error"), (130, "Ctrl-C")]:
+    epilog = text[text.index("Exit status:") :]
+    for status, meaning in [
+        (0, "every step was done"),
+        (EXIT_ABORTED, "aborted"),
+        (EXIT_NO_TREE, "no task tree"),
+        (1, "other error"),
+        (130, "Ctrl-C"),
+    ]:
         assert f"{status} when" in epilog or f"{status} on" in epilog, (status, epilog)
         assert meaning in epilog
 
@@ -641,10 +845,13 @@ def test_run_stdout_streams_the_recording_and_prints_on_stderr(workdir, capsysbi
     assert (status == 0) == (read_recording(path).report.status == "done")
 
 
-@pytest.mark.parametrize("extra, message", [
-    (["--json"], "--stdout and --json both write to standard output; give one"),
-    ([], "--stdout writes the binary recording to standard output: pipe it"),
-])
+@pytest.mark.parametrize(
+    "extra, message",
+    [
+        (["--json"], "--stdout and --json both write to standard output; give one"),
+        ([], "--stdout writes the binary recording to standard output: pipe it"),
+    ],
+)
 def test_run_stdout_refused_before_any_output(workdir, capsys, monkeypatch, extra, message):
     monkeypatch.setattr(sys.stdout, "isatty", lambda: True)
     assert main(["run", "--stdout", *extra]) == 1
@@ -657,6 +864,7 @@ def test_run_stdout_refused_before_any_output(workdir, capsys, monkeypatch, extr
 
 def _free_port() -> int:
     import socket
+
     with socket.socket() as sock:
         sock.bind(("127.0.0.1", 0))
         return sock.getsockname()[1]
@@ -664,6 +872,7 @@ def _free_port() -> int:
 
 def test_viewer_listens_probes_the_address():
     import socket
+
     with socket.socket() as sock:
         sock.bind(("127.0.0.1", 0))
         sock.listen()
@@ -683,8 +892,10 @@ def test_run_connect_with_no_viewer_warns_and_records_the_file(workdir, capsys, 
     status = main(["run", "--connect", "--url", url])
     captured = capsys.readouterr()
     warnings = [line for line in captured.err.splitlines() if "warning" in line]
-    assert warnings == [f"foonlogic: warning: no viewer is listening at {url} (start one with "
-                        "`rerun`); the run is recorded to the file only"]
+    assert warnings == [
+        f"foonlogic: warning: no viewer is listening at {url} (start one with "
+        "`rerun`); the run is recorded to the file only"
+    ]
     assert status in (0, EXIT_ABORTED)
     [path] = _recordings(workdir)
     assert rrd_verify(path).returncode == 0
@@ -703,16 +914,32 @@ O\tjuice
 S\tfresh
 //
 """
-JUICE_KITCHEN = ('[{"label": "orange", "states": ["whole"]}, '
-                 '{"label": "squeezer", "states": ["clean"]}]')
+JUICE_KITCHEN = (
+    '[{"label": "orange", "states": ["whole"]}, {"label": "squeezer", "states": ["clean"]}]'
+)
 
 
 def test_execute_bare_label_goal_is_the_one_object_of_that_label(workdir, capsys):
     foon = workdir / "juice.txt"
     foon.write_text(JUICE_FOON)
     for goal in ("juice", '{"label": "juice"}'):
-        assert main(["execute", "--foon", str(foon), "--goal", goal, "--kitchen", JUICE_KITCHEN,
-                     "--seed", "1", "--json"]) == 0
+        assert (
+            main(
+                [
+                    "execute",
+                    "--foon",
+                    str(foon),
+                    "--goal",
+                    goal,
+                    "--kitchen",
+                    JUICE_KITCHEN,
+                    "--seed",
+                    "1",
+                    "--json",
+                ]
+            )
+            == 0
+        )
         printed = json.loads(capsys.readouterr().out)
         assert [s["motion"] for s in printed["steps"]] == ["squeeze"]
         back = read_recording(printed["recording"])
@@ -723,13 +950,26 @@ def test_execute_ambiguous_bare_label_lists_the_objects(workdir, capsys):
     from foonlogic.retrieval import goal_nodes
 
     foon = WEIGHTED / "mashed_potato_fig7_3.txt"
-    assert main(["execute", "--foon", str(foon), "--goal", "potato",
-                 "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json")]) == 1
+    assert (
+        main(
+            [
+                "execute",
+                "--foon",
+                str(foon),
+                "--goal",
+                "potato",
+                "--kitchen",
+                str(WEIGHTED / "mashed_potato_kitchen.json"),
+            ]
+        )
+        == 1
+    )
     captured = capsys.readouterr()
     assert captured.out == "" and captured.err.count("\n") == 1
     err = captured.err
     assert err.startswith("foonlogic: error: goal 'potato' names ")
     from foonlogic.kb import KnowledgeBase
+
     fresh = KnowledgeBase()
     fresh.load_many([foon])
     nodes = goal_nodes(fresh, "potato", level=1)
@@ -743,8 +983,17 @@ def test_execute_goal_file_without_objects_says_so(workdir, capsys, name):
     # an existing file with no object in it is not "no such goal file", nor a label
     goal = workdir / name
     goal.write_text("// nothing but a comment\n" if name != "goal.json" else "[]")
-    code = main(["execute", "--foon", str(WEIGHTED / "mashed_potato_fig7_3.txt"),
-                 "--goal", str(goal), "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json")])
+    code = main(
+        [
+            "execute",
+            "--foon",
+            str(WEIGHTED / "mashed_potato_fig7_3.txt"),
+            "--goal",
+            str(goal),
+            "--kitchen",
+            str(WEIGHTED / "mashed_potato_kitchen.json"),
+        ]
+    )
     err = capsys.readouterr().err
     assert code == 1 and err.count("\n") == 1
     assert str(goal) in err and "no such goal file" not in err and "unknown goal" not in err

@@ -14,19 +14,46 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from foonlogic.execution import (AbortPolicy, ExecutionError, HandOverPolicy, InteractionClosed,
-                                 InteractiveHuman, Instruction, Kitchen, RetryPolicy,
-                                 ScriptedHuman, SimulatedRobot, execute, human_rate, leaf_inputs,
-                                 make_policy, plan_kitchen)
+from foonlogic.execution import (
+    AbortPolicy,
+    ExecutionError,
+    HandOverPolicy,
+    Instruction,
+    InteractionClosed,
+    InteractiveHuman,
+    Kitchen,
+    RetryPolicy,
+    ScriptedHuman,
+    SimulatedRobot,
+    execute,
+    human_rate,
+    leaf_inputs,
+    make_policy,
+    plan_kitchen,
+)
 from foonlogic.model import Node, State, Step, TaskTree
 from foonlogic.objects_io import CourseObject
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from toy_plans import (GLASS_FULL, HALVED, JUICE_IN, KITCHEN, KNIFE, SQUEEZER, SUGAR, SWEET,  # noqa: E402
-                       WHOLE, GLASS, Scripted, juice_tree, node, summary)
-
+from toy_plans import (  # noqa: E402
+    GLASS,
+    GLASS_FULL,
+    HALVED,
+    JUICE_IN,
+    KITCHEN,
+    KNIFE,
+    SQUEEZER,
+    SUGAR,
+    SWEET,
+    WHOLE,
+    Scripted,
+    juice_tree,
+    node,
+    summary,
+)
 
 # -- executors ----------------------------------------------------------------
+
 
 def test_simulated_robot_same_seed_same_outcomes():
     step = Step(1, "pour", (WHOLE,), (HALVED,), 0.5)
@@ -35,7 +62,7 @@ def test_simulated_robot_same_seed_same_outcomes():
     a = [robot1.perform(ins) for _ in range(50)]
     b = [robot2.perform(ins) for _ in range(50)]
     assert a == b
-    assert 10 < a.count("done") < 40          # a fair coin, not a constant
+    assert 10 < a.count("done") < 40  # a fair coin, not a constant
 
 
 def test_simulated_robot_follows_the_rate():
@@ -73,6 +100,7 @@ def test_instruction_names_motion_and_objects_before_and_after():
 
 # -- interactive human --------------------------------------------------------
 
+
 def _ask(answers: str):
     step = Step(12, "squeeze", (HALVED, SQUEEZER), (JUICE_IN,), 0.5, "human")
     out = io.StringIO()
@@ -80,9 +108,15 @@ def _ask(answers: str):
     return human, Instruction(step, 2, 4, "human", 1), out
 
 
-@pytest.mark.parametrize("answers, outcome", [
-    ("done\n", "done"), ("  F \n", "failed"), ("skip\n", "skipped"), ("S\n", "skipped"),
-])
+@pytest.mark.parametrize(
+    "answers, outcome",
+    [
+        ("done\n", "done"),
+        ("  F \n", "failed"),
+        ("skip\n", "skipped"),
+        ("S\n", "skipped"),
+    ],
+)
 def test_interactive_human_answers(answers, outcome):
     human, ins, out = _ask(answers)
     assert human.perform(ins) == outcome
@@ -100,9 +134,12 @@ def test_interactive_human_asks_again_after_invalid_answers():
 
 
 def test_interactive_human_not_at_a_terminal_gets_three_tries():
-    human, ins, out = _ask("maybe\n\nfinished\ndone\n")      # done comes too late
-    with pytest.raises(InteractionClosed, match=r"step 2 \(squeeze\) after 3 tries \(the input "
-                                                r"is not a terminal\)"):
+    human, ins, out = _ask("maybe\n\nfinished\ndone\n")  # done comes too late
+    with pytest.raises(
+        InteractionClosed,
+        match=r"step 2 \(squeeze\) after 3 tries \(the input "
+        r"is not a terminal\)",
+    ):
         human.perform(ins)
     assert out.getvalue().count(InteractiveHuman.prompt) == 3
 
@@ -122,10 +159,10 @@ def test_interactive_human_at_a_terminal_gets_more_tries():
 
 
 def test_interactive_human_reads_a_long_line_in_bounded_pieces():
-    human, ins, out = _ask("x" * 10_000_000)                 # no line end at all
+    human, ins, out = _ask("x" * 10_000_000)  # no line end at all
     with pytest.raises(InteractionClosed, match="after 3 tries"):
         human.perform(ins)
-    assert len(out.getvalue()) < 5_000                      # each refusal quotes a little
+    assert len(out.getvalue()) < 5_000  # each refusal quotes a little
 
 
 def test_interactive_human_end_of_input():
@@ -138,8 +175,9 @@ def test_interactive_run_through_its_prompt():
     tree = juice_tree(rates=(1.0, 1.0, 1.0, 1.0))
     out = io.StringIO()
     human = InteractiveHuman(io.StringIO("no idea\nfailed\ndone\n"), out)
-    report = execute(tree, KITCHEN, robot=SimulatedRobot(0), human=human,
-                     policy=make_policy("human", retries=1))
+    report = execute(
+        tree, KITCHEN, robot=SimulatedRobot(0), human=human, policy=make_policy("human", retries=1)
+    )
     assert report.status == "done"
     squeeze = report.steps[1]
     assert (squeeze.performer, squeeze.attempts, squeeze.outcome) == ("human", 2, "done")
@@ -148,6 +186,7 @@ def test_interactive_run_through_its_prompt():
 
 
 # -- kitchen --------------------------------------------------------------------
+
 
 def test_kitchen_replaces_changed_inputs_and_keeps_tools():
     k = Kitchen(KITCHEN)
@@ -164,11 +203,16 @@ def test_kitchen_compares_at_the_tree_level():
 
 # -- the runner -----------------------------------------------------------------
 
+
 def test_all_done_updates_the_kitchen_and_makes_the_goal():
     report = execute(juice_tree(rates=(1, 1, 1, 1)), KITCHEN, robot=SimulatedRobot(0))
     assert report.status == "done" and report.reason == "" and report.goal_made
-    assert summary(report) == [(1, "cut", "robot", 1, "done"), (2, "squeeze", "human", 1, "done"),
-                               (3, "pour", "robot", 1, "done"), (4, "mix", "robot", 1, "done")]
+    assert summary(report) == [
+        (1, "cut", "robot", 1, "done"),
+        (2, "squeeze", "human", 1, "done"),
+        (3, "pour", "robot", 1, "done"),
+        (4, "mix", "robot", 1, "done"),
+    ]
     # the squeezer is emptied again by pouring: it comes back, as made by step 3
     assert report.made == (HALVED, JUICE_IN, SQUEEZER, GLASS_FULL, SWEET)
     assert report.left == ()
@@ -178,15 +222,34 @@ def test_all_done_updates_the_kitchen_and_makes_the_goal():
 @pytest.mark.parametrize("seed", [0, 1, 7, 2024])
 def test_same_seed_same_run(seed):
     def run():
-        return execute(juice_tree(), KITCHEN, robot=SimulatedRobot(seed),
-                       policy=make_policy("retry", retries=4)).to_json()
+        return execute(
+            juice_tree(),
+            KITCHEN,
+            robot=SimulatedRobot(seed),
+            policy=make_policy("retry", retries=4),
+        ).to_json()
+
     assert run() == run()
 
 
 def test_seed_matters():
-    runs = {tuple(map(tuple, (s.values() for s in execute(
-        juice_tree(), KITCHEN, robot=SimulatedRobot(seed), policy=make_policy("retry", 6)
-    ).to_json()["steps"]))) for seed in range(12)}
+    runs = {
+        tuple(
+            map(
+                tuple,
+                (
+                    s.values()
+                    for s in execute(
+                        juice_tree(),
+                        KITCHEN,
+                        robot=SimulatedRobot(seed),
+                        policy=make_policy("retry", 6),
+                    ).to_json()["steps"]
+                ),
+            )
+        )
+        for seed in range(12)
+    }
     assert len(runs) > 1
 
 
@@ -207,7 +270,10 @@ def test_blocked_step_is_never_started():
     assert "step 2 (squeeze) cannot start: not in the kitchen: squeezer [empty]" == report.reason
     assert [i.step.motion for i in robot.seen] == ["cut"]
     assert [(s.step, s.motion, s.why) for s in report.left] == [
-        (2, "squeeze", "blocked"), (3, "pour", "blocked"), (4, "mix", "blocked")]
+        (2, "squeeze", "blocked"),
+        (3, "pour", "blocked"),
+        (4, "mix", "blocked"),
+    ]
     assert report.made == (HALVED,) and not report.goal_made
 
 
@@ -216,7 +282,10 @@ def test_retry_then_succeed():
     report = execute(juice_tree(), KITCHEN, robot=robot, policy=RetryPolicy(2))
     assert report.status == "done"
     assert summary(report)[0] == (1, "cut", "robot", 3, "done")
-    assert [(d.step, d.attempt, d.action) for d in report.decisions] == [(1, 1, "retry"), (1, 2, "retry")]
+    assert [(d.step, d.attempt, d.action) for d in report.decisions] == [
+        (1, 1, "retry"),
+        (1, 2, "retry"),
+    ]
 
 
 def test_retries_used_up_abort():
@@ -225,30 +294,50 @@ def test_retries_used_up_abort():
     assert report.status == "aborted"
     assert report.reason == "robot failed cut after 3 attempts"
     assert [d.action for d in report.decisions] == ["retry", "retry", "abort"]
-    assert [(s.step, s.why) for s in report.left] == [(1, "failed"), (2, "not reached"),
-                                                       (3, "not reached"), (4, "not reached")]
+    assert [(s.step, s.why) for s in report.left] == [
+        (1, "failed"),
+        (2, "not reached"),
+        (3, "not reached"),
+        (4, "not reached"),
+    ]
     assert report.made == ()
 
 
 def test_hand_over_to_the_human():
-    tree = juice_tree(rates=(0.0, 1.0, 1.0, 1.0))     # the robot cannot cut at all
+    tree = juice_tree(rates=(0.0, 1.0, 1.0, 1.0))  # the robot cannot cut at all
     report = execute(tree, KITCHEN, robot=SimulatedRobot(5), policy=HandOverPolicy(retries=1))
     assert report.status == "done"
     cut = report.steps[0]
-    assert (cut.planned_performer, cut.performer, cut.attempts, cut.outcome) == ("robot", "human", 3, "done")
+    assert (cut.planned_performer, cut.performer, cut.attempts, cut.outcome) == (
+        "robot",
+        "human",
+        3,
+        "done",
+    )
     assert cut.handed_over
     assert [(t.performer, t.attempt, t.outcome) for t in cut.tries] == [
-        ("robot", 1, "failed"), ("robot", 2, "failed"), ("human", 1, "done")]
+        ("robot", 1, "failed"),
+        ("robot", 2, "failed"),
+        ("human", 1, "done"),
+    ]
     assert [(d.action, d.to) for d in report.decisions] == [("retry", None), ("handover", "human")]
     assert report.performed_by == {"human": 2, "robot": 2}
 
 
 def test_hand_over_and_the_human_fails_too():
     tree = juice_tree(rates=(0.0, 1.0, 1.0, 1.0))
-    report = execute(tree, KITCHEN, robot=SimulatedRobot(5), human=ScriptedHuman(0.0),
-                     policy=HandOverPolicy(retries=0))
+    report = execute(
+        tree,
+        KITCHEN,
+        robot=SimulatedRobot(5),
+        human=ScriptedHuman(0.0),
+        policy=HandOverPolicy(retries=0),
+    )
     assert report.status == "aborted"
-    assert [(d.performer, d.action) for d in report.decisions] == [("robot", "handover"), ("human", "abort")]
+    assert [(d.performer, d.action) for d in report.decisions] == [
+        ("robot", "handover"),
+        ("human", "abort"),
+    ]
     assert report.left[0].performer == "human" and report.left[0].why == "failed"
 
 
@@ -256,10 +345,16 @@ def test_abort_reports_what_was_made_and_what_is_left():
     robot = Scripted(["done", "failed"])
     report = execute(juice_tree(), KITCHEN, robot=robot, policy=AbortPolicy())
     assert report.status == "aborted"
-    assert summary(report) == [(1, "cut", "robot", 1, "done"), (2, "squeeze", "human", 1, "done"),
-                               (3, "pour", "robot", 1, "failed")]
+    assert summary(report) == [
+        (1, "cut", "robot", 1, "done"),
+        (2, "squeeze", "human", 1, "done"),
+        (3, "pour", "robot", 1, "failed"),
+    ]
     assert report.made == (HALVED, JUICE_IN)
-    assert [(s.step, s.motion, s.why) for s in report.left] == [(3, "pour", "failed"), (4, "mix", "not reached")]
+    assert [(s.step, s.motion, s.why) for s in report.left] == [
+        (3, "pour", "failed"),
+        (4, "mix", "not reached"),
+    ]
     assert not report.goal_made
 
 
@@ -268,8 +363,12 @@ def test_skipped_step_blocks_what_needs_it():
     report = execute(juice_tree(rates=(1, 1, 1, 1)), KITCHEN, robot=Scripted([]), human=human)
     assert report.status == "aborted"
     assert summary(report)[-1] == (2, "squeeze", "human", 1, "skipped")
-    assert report.decisions == ()                 # a skip asks no policy
-    assert [(s.step, s.why) for s in report.left] == [(2, "skipped"), (3, "blocked"), (4, "blocked")]
+    assert report.decisions == ()  # a skip asks no policy
+    assert [(s.step, s.why) for s in report.left] == [
+        (2, "skipped"),
+        (3, "blocked"),
+        (4, "blocked"),
+    ]
 
 
 @pytest.mark.parametrize("exc", [RuntimeError("arm fault"), KeyboardInterrupt()])
@@ -298,6 +397,7 @@ def test_bad_executor_answer():
 
 # -- policies ------------------------------------------------------------------
 
+
 def test_make_policy():
     assert make_policy("retry", 3) == RetryPolicy(3)
     assert make_policy("human", 0) == HandOverPolicy(0)
@@ -310,12 +410,13 @@ def test_make_policy():
 
 # -- the kitchen a retrieved plan runs in ----------------------------------------------
 
+
 def test_leaf_inputs_are_what_the_kitchen_must_hold():
     assert leaf_inputs(juice_tree()) == (WHOLE, KNIFE, SQUEEZER, GLASS, SUGAR)
 
 
 def test_plan_kitchen_takes_matched_items_in_the_foons_words():
-    course = CourseObject("squeezer", ("empty",), (), None)          # course form, same object
+    course = CourseObject("squeezer", ("empty",), (), None)  # course form, same object
     extra = node("spoon", "clean")
     kitchen = plan_kitchen(juice_tree(), [WHOLE, KNIFE, course, GLASS, SUGAR, extra, "towel"])
     assert kitchen == (WHOLE, KNIFE, SQUEEZER, GLASS, SUGAR, extra, Node("towel"))
@@ -325,6 +426,7 @@ def test_plan_kitchen_takes_matched_items_in_the_foons_words():
 
 def test_retrieved_steps_carry_their_active_objects(kb):
     from foonlogic.retrieval import retrieve
+
     goal = Node("orange", (State("halved"), State("on", "cutting board")))
     board = Node("cutting board", (State("contains"), State("on", "surface")), ("orange",))
     whole = Node("orange", (State("whole"), State("on", "cutting board")))
@@ -338,12 +440,17 @@ def test_retrieved_steps_carry_their_active_objects(kb):
     assert cut.active == (whole, knife, goal)
     assert Instruction(cut, 1, 1, "robot", 1).active == ("knife", "orange")
     assert cut.to_json()["active"] == [n.to_json() for n in cut.active]
-    assert set(cut.to_json()) >= set(tree.to_json()["units"][0])   # a superset of retrieve --json
-    tea = retrieve(kb, Node("tea", (State("sweetened"), State("in", "tea cup"))),
-                   [Node("spoon", (State("clean"),)),
-                    Node("tea cup", (State("contains"),), ("sugar", "tea")),
-                    Node("tea", (State("unsweetened"), State("in", "tea cup")))])
-    assert tea.found and all(s.active == () for s in tea.steps)   # the label-only dialect
+    assert set(cut.to_json()) >= set(tree.to_json()["units"][0])  # a superset of retrieve --json
+    tea = retrieve(
+        kb,
+        Node("tea", (State("sweetened"), State("in", "tea cup"))),
+        [
+            Node("spoon", (State("clean"),)),
+            Node("tea cup", (State("contains"),), ("sugar", "tea")),
+            Node("tea", (State("unsweetened"), State("in", "tea cup"))),
+        ],
+    )
+    assert tea.found and all(s.active == () for s in tea.steps)  # the label-only dialect
 
 
 def test_the_performer_is_told_what_moves():
@@ -359,9 +466,10 @@ def test_the_performer_is_told_what_moves():
 
 # -- the human's rates from the plan --------------------------------------------
 
+
 def test_human_rate_comes_from_the_plan():
     assert human_rate(Step(1, "cut", (), (), 0.2, "human")) == 0.2
-    assert human_rate(Step(1, "cut", (), (), 0.9, "robot")) == 1.0     # no human rate known
+    assert human_rate(Step(1, "cut", (), (), 0.9, "robot")) == 1.0  # no human rate known
     assert human_rate(Step(1, "cut", (), (), 0.9, "robot", human_rate=0.3)) == 0.3
     assert human_rate(Step(1, "cut", (), (), 0.2, "human", human_rate=0.2)) == 0.2
 
@@ -379,24 +487,37 @@ def test_scripted_human_following_the_plan_is_seeded_and_uses_each_steps_rate():
     assert outcomes(5, low) != outcomes(6, low)
     assert outcomes(5, low).count("done") / 400 == pytest.approx(0.3, abs=0.07)
     assert set(outcomes(5, sure)) == {"done"}
-    assert set(outcomes(5, handed)) == {"failed"}        # a hand-over uses the human's rate
+    assert set(outcomes(5, handed)) == {"failed"}  # a hand-over uses the human's rate
     human = ScriptedHuman(None)
-    assert (human.probability(low), human.probability(sure), human.probability(handed)) == \
-        (0.3, 1.0, 0.0)
-    assert ScriptedHuman().probability(low) == 1.0        # the default still always succeeds
+    assert (human.probability(low), human.probability(sure), human.probability(handed)) == (
+        0.3,
+        1.0,
+        0.0,
+    )
+    assert ScriptedHuman().probability(low) == 1.0  # the default still always succeeds
 
 
 def test_a_clumsy_human_step_is_retried_in_a_seeded_run():
-    tree = juice_tree(rates=(1.0, 0.25, 1.0, 1.0))        # squeeze is the human's, at 0.25
-    runs = [execute(tree, KITCHEN, robot=SimulatedRobot(0), human=ScriptedHuman(None, 4),
-                    policy=RetryPolicy(30)) for _ in range(2)]
+    tree = juice_tree(rates=(1.0, 0.25, 1.0, 1.0))  # squeeze is the human's, at 0.25
+    runs = [
+        execute(
+            tree,
+            KITCHEN,
+            robot=SimulatedRobot(0),
+            human=ScriptedHuman(None, 4),
+            policy=RetryPolicy(30),
+        )
+        for _ in range(2)
+    ]
     assert runs[0] == runs[1]
     squeeze = runs[0].steps[1]
     assert (squeeze.motion, squeeze.performer, squeeze.outcome) == ("squeeze", "human", "done")
     assert squeeze.attempts > 1
     assert [t.outcome for t in squeeze.tries] == ["failed"] * (squeeze.attempts - 1) + ["done"]
-    assert [(d.step, d.performer, d.action) for d in runs[0].decisions] == \
-        [(2, "human", "retry")] * (squeeze.attempts - 1)
-    always = execute(tree, KITCHEN, robot=SimulatedRobot(0), human=ScriptedHuman(),
-                     policy=RetryPolicy(30))
+    assert [(d.step, d.performer, d.action) for d in runs[0].decisions] == [
+        (2, "human", "retry")
+    ] * (squeeze.attempts - 1)
+    always = execute(
+        tree, KITCHEN, robot=SimulatedRobot(0), human=ScriptedHuman(), policy=RetryPolicy(30)
+    )
     assert always.steps[1].attempts == 1

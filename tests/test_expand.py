@@ -14,8 +14,13 @@ from foonlogic.similarity.overrides import Overrides
 
 FIXTURES = Path(__file__).parent / "fixtures" / "generalize"
 
-SCORES = {("kale", "lettuce"): 0.86, ("kale", "spinach"): 0.8, ("honey", "sugar"): 0.9,
-          ("tomato", "cucumber"): 0.9, ("bowl", "pot"): 0.78}
+SCORES = {
+    ("kale", "lettuce"): 0.86,
+    ("kale", "spinach"): 0.8,
+    ("honey", "sugar"): 0.9,
+    ("tomato", "cucumber"): 0.9,
+    ("bowl", "pot"): 0.78,
+}
 
 
 @pytest.fixture
@@ -48,8 +53,11 @@ def test_kale_to_lettuce(kale_salad, source):
         assert result.new_units == 3
         assert len(result.kb) == 6
         assert "lettuce" in _labels(result.kb)
-        chop = [u for u in result.kb.units() if u.motion == "chop"
-                and any(n.label == "lettuce" for n in u.inputs)]
+        chop = [
+            u
+            for u in result.kb.units()
+            if u.motion == "chop" and any(n.label == "lettuce" for n in u.inputs)
+        ]
         assert len(chop) == 1
         lettuce = next(n for n in chop[0].inputs if n.label == "lettuce")
         assert lettuce.states == (State("whole"), State("on", "cutting board"))
@@ -75,7 +83,7 @@ def test_invalid_states_not_created(sweets, source):
     try:
         nodes = [n for u in result.kb.units() for n in u.inputs + u.outputs]
         honey_states = {s.label for n in nodes if n.label == "honey" for s in n.states}
-        assert "granulated" not in honey_states          # honey is never granulated
+        assert "granulated" not in honey_states  # honey is never granulated
         assert any(n.label == "sugar" and State("in", "jar") in n.states for n in nodes)
     finally:
         result.kb.close()
@@ -98,12 +106,21 @@ def test_table_and_progress(kale_salad, source):
     seen = []
     rows = expansion_table(kale_salad, [0.9, 0.8], source, progress=seen.append, batch=2)
     assert sum(seen) == 2 * len(kale_salad)
-    assert [(r.threshold, r.level) for r in rows] == [(0.9, 1), (0.9, 2), (0.9, 3),
-                                                      (0.8, 1), (0.8, 2), (0.8, 3)]
+    assert [(r.threshold, r.level) for r in rows] == [
+        (0.9, 1),
+        (0.9, 2),
+        (0.9, 3),
+        (0.8, 1),
+        (0.8, 2),
+        (0.8, 3),
+    ]
     by = {(r.threshold, r.level): r for r in rows}
     for level in (1, 2, 3):
         assert by[(0.8, level)].total_nodes > by[(0.9, level)].total_nodes
-        assert by[(0.9, level)].total_nodes == by[(0.9, level)].object_nodes + by[(0.9, level)].motion_nodes
+        assert (
+            by[(0.9, level)].total_nodes
+            == by[(0.9, level)].object_nodes + by[(0.9, level)].motion_nodes
+        )
 
 
 def test_bad_arguments(kale_salad, source):

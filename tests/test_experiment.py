@@ -30,13 +30,14 @@ def test_pools(kb):
     pool, goals = starting_pool(kb), goal_pool(kb)
     made = {n for u in kb.units() for n in u.outputs}
     assert pool and goals
-    assert not set(pool) & made                       # nothing in the pool is made by a unit
+    assert not set(pool) & made  # nothing in the pool is made by a unit
     assert set(goals) == made
 
 
 def test_runs_end_to_end(kb, source, tmp_path):
-    res = random_search(kb, trials=3, goals=4, seed=7, kitchen_fraction=0.8, source=source,
-                        threshold=0.85)
+    res = random_search(
+        kb, trials=3, goals=4, seed=7, kitchen_fraction=0.8, source=source, threshold=0.85
+    )
     assert res.methods == METHODS
     assert [(t.trial, t.method) for t in res.trials] == [(i, m) for i in (1, 2, 3) for m in METHODS]
     assert len(res.rows) == 3 * 4 * len(METHODS)
@@ -67,17 +68,24 @@ def test_seeded(kb, source):
 
 
 def test_full_kitchen_solves_more(kb, source):
-    small = random_search(kb, trials=2, goals=5, seed=1, kitchen_fraction=0.2, methods=("REG",),
-                          source=source)
-    full = random_search(kb, trials=2, goals=5, seed=1, kitchen_fraction=1.0, methods=("REG",),
-                         source=source)
+    small = random_search(
+        kb, trials=2, goals=5, seed=1, kitchen_fraction=0.2, methods=("REG",), source=source
+    )
+    full = random_search(
+        kb, trials=2, goals=5, seed=1, kitchen_fraction=1.0, methods=("REG",), source=source
+    )
     assert sum(full.successes("REG")) >= sum(small.successes("REG"))
     assert sum(full.successes("REG")) > 0
 
 
-@pytest.mark.parametrize("kwargs, match", [({"methods": ("REG", "FOO")}, "unknown method"),
-                                           ({"kitchen_fraction": 0}, "kitchen_fraction"),
-                                           ({"trials": 0}, "at least 1")])
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        ({"methods": ("REG", "FOO")}, "unknown method"),
+        ({"kitchen_fraction": 0}, "kitchen_fraction"),
+        ({"trials": 0}, "at least 1"),
+    ],
+)
 def test_bad_arguments(kb, source, kwargs, match):
     with pytest.raises(ValueError, match=match):
         random_search(kb, source=source, **kwargs)

@@ -23,24 +23,40 @@ from foonlogic.kb import EXAMPLES, KnowledgeBase
 from foonlogic.model import Node, State
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from explore_support import (ROOT, chromium, needs_chromium, request,  # noqa: E402
-                             running_explorer)
+from explore_support import ROOT, chromium, needs_chromium, request, running_explorer  # noqa: E402
 
 WEIGHTED = EXAMPLES / "weighted"
 INJECTION = ROOT / "tests" / "fixtures" / "explore" / "injection.txt"
 SCRIPT_LABEL = "<script>window.__pwned=1</script>"
 TEA_GOAL = json.loads((WEIGHTED / "tea_goal.json").read_text())
-WHIPPED = {"label": "whipped cream", "states": [{"label": "in", "relative": "bowl"}],
-           "ingredients": []}
+WHIPPED = {
+    "label": "whipped cream",
+    "states": [{"label": "in", "relative": "bowl"}],
+    "ingredients": [],
+}
 
 
 @pytest.fixture(scope="module")
 def logs(tmp_path_factory):
     """A logs folder with one run recording of the tea, made by ``foonlogic run``."""
     folder = tmp_path_factory.mktemp("logs")
-    proc = subprocess.run([sys.executable, "-m", "foonlogic", "run", "--seed", "3", "--log",
-                           str(folder / "tea-run.rrd")], capture_output=True, text=True,
-                          timeout=300, stdin=subprocess.DEVNULL, cwd=ROOT)
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "foonlogic",
+            "run",
+            "--seed",
+            "3",
+            "--log",
+            str(folder / "tea-run.rrd"),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        stdin=subprocess.DEVNULL,
+        cwd=ROOT,
+    )
     assert proc.returncode == 0, proc.stderr
     return folder
 
@@ -54,7 +70,7 @@ def foons(sample_dir):
 def server(foons, logs):
     with running_explorer("--foon", *foons, "--logs", str(logs)) as running:
         yield running
-    assert running.exit_status == 0                       # SIGTERM: a clean stop
+    assert running.exit_status == 0  # SIGTERM: a clean stop
     assert "stopped (SIGTERM)" in running.last_output
 
 
@@ -65,6 +81,7 @@ def _json(answer):
 
 
 # -- the API -------------------------------------------------------------------------------
+
 
 def test_summary_lists_sources_kitchens_and_robots(server):
     status, d = _json(server.get("/api/summary"))
@@ -80,7 +97,7 @@ def test_search_is_by_label_best_first(server):
     status, d = _json(server.get("/api/objects?q=whipped%20cream&level=3"))
     assert status == 200 and d["total"] >= 2
     first = d["objects"][0]
-    assert first["label"] == "whipped cream"                    # exact label before 'bowl [...]'
+    assert first["label"] == "whipped cream"  # exact label before 'bowl [...]'
     assert first["foon"][0] == "O\twhipped cream"
     status, d1 = _json(server.get("/api/objects?q=whipped%20cream&level=1"))
     assert [o["text"] for o in d1["objects"]][:1] == ["whipped cream"]
@@ -110,8 +127,9 @@ def _expected_neighbourhood(foons, obj: Node, level: int) -> tuple[int, int, int
 def test_neighbourhood_matches_the_knowledge_base(server, foons, level):
     node = Node("whipped cream", (State("in", "bowl"),))
     made, used, _, count = _expected_neighbourhood(foons, node, level)
-    status, d = _json(server.get(f"/api/neighbourhood?object={quote(json.dumps(WHIPPED))}"
-                                 f"&level={level}"))
+    status, d = _json(
+        server.get(f"/api/neighbourhood?object={quote(json.dumps(WHIPPED))}&level={level}")
+    )
     assert status == 200
     assert (len(d["made_by"]), len(d["used_by"]), len(d["graph"]["nodes"])) == (made, used, count)
     status, d2 = _json(server.post("/api/neighbourhood", {"object": WHIPPED, "level": level}))
@@ -125,8 +143,10 @@ def test_neighbourhood_limit_keeps_the_totals(server):
     assert status == 200 and full["used_by_total"] > 2
     assert (len(cut["made_by"]), len(cut["used_by"])) == (min(2, full["made_by_total"]), 2)
     assert cut["used_by"] == full["used_by"][:2]
-    assert (cut["made_by_total"], cut["used_by_total"]) == (full["made_by_total"],
-                                                            full["used_by_total"])
+    assert (cut["made_by_total"], cut["used_by_total"]) == (
+        full["made_by_total"],
+        full["used_by_total"],
+    )
 
 
 def test_unit_has_provenance_with_urls(server):
@@ -140,30 +160,45 @@ def test_unit_has_provenance_with_urls(server):
 
 
 def _cli_json(*args) -> dict:
-    proc = subprocess.run([sys.executable, "-m", "foonlogic", *args, "--json"],
-                          capture_output=True, text=True, timeout=300, cwd=ROOT,
-                          stdin=subprocess.DEVNULL)
+    proc = subprocess.run(
+        [sys.executable, "-m", "foonlogic", *args, "--json"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=ROOT,
+        stdin=subprocess.DEVNULL,
+    )
     assert proc.returncode in (0, 2), proc.stderr
     return json.loads(proc.stdout)
 
 
 def test_retrieve_has_the_shape_and_answer_of_the_cli(server, foons):
-    body = {"goal": TEA_GOAL, "kitchen_name": "tea_kitchen", "robot": "nao",
-            "human_steps": "auto"}
+    body = {"goal": TEA_GOAL, "kitchen_name": "tea_kitchen", "robot": "nao", "human_steps": "auto"}
     status, d = _json(server.post("/api/retrieve", body))
     assert status == 200
-    cli = _cli_json("retrieve", "--foon", *foons, "--goal", str(WEIGHTED / "tea_goal.json"),
-                    "--kitchen", str(WEIGHTED / "tea_kitchen.json"), "--robot", "nao",
-                    "--human-steps", "auto")
-    assert set(cli) <= set(d)                               # the CLI's keys, and more
+    cli = _cli_json(
+        "retrieve",
+        "--foon",
+        *foons,
+        "--goal",
+        str(WEIGHTED / "tea_goal.json"),
+        "--kitchen",
+        str(WEIGHTED / "tea_kitchen.json"),
+        "--robot",
+        "nao",
+        "--human-steps",
+        "auto",
+    )
+    assert set(cli) <= set(d)  # the CLI's keys, and more
     assert d["success_probability"] == pytest.approx(cli["success_probability"])
     assert [u["motion"] for u in d["steps"]] == [u["motion"] for u in cli["steps"]]
     assert len(d["steps"]) == 8 and d["human_steps"] == cli["human_steps"]
-    assert all(isinstance(s["unit"], int) for s in d["steps"])   # steps carry their unit id
+    assert all(isinstance(s["unit"], int) for s in d["steps"])  # steps carry their unit id
     assert [r["human_steps"] for r in d["table"]] == list(range(len(d["table"])))
     assert all(isinstance(r["steps"], list) for r in d["table"])  # rows are task trees
     assert d["table"][d["human_steps"]]["success_probability"] == pytest.approx(
-        d["success_probability"])
+        d["success_probability"]
+    )
 
 
 def test_retrieve_as_dot_and_svg(server):
@@ -176,8 +211,9 @@ def test_retrieve_as_dot_and_svg(server):
 
 
 def test_no_tree_says_what_is_missing(server):
-    status, d = _json(server.post("/api/retrieve", {"goal": TEA_GOAL,
-                                                    "kitchen_name": "mashed_potato_kitchen"}))
+    status, d = _json(
+        server.post("/api/retrieve", {"goal": TEA_GOAL, "kitchen_name": "mashed_potato_kitchen"})
+    )
     assert status == 200 and d["found"] is False
     assert d["explanation"].startswith("the robot would need: ")
     assert d["missing_alternatives"] and d["steps"] == []
@@ -185,8 +221,9 @@ def test_no_tree_says_what_is_missing(server):
 
 def test_uploaded_kitchen_text(server):
     kitchen = (WEIGHTED / "tea_kitchen.json").read_text()
-    status, d = _json(server.post("/api/retrieve", {"goal": TEA_GOAL, "kitchen": kitchen,
-                                                    "robot": "nao"}))
+    status, d = _json(
+        server.post("/api/retrieve", {"goal": TEA_GOAL, "kitchen": kitchen, "robot": "nao"})
+    )
     assert status == 200 and d["found"] and len(d["steps"]) == 8
 
 
@@ -195,32 +232,82 @@ MALFORMED = [
     ("POST", "/api/retrieve", b"[1, 2]", 400, "must be a JSON object"),
     ("POST", "/api/retrieve", b"", 400, "needs a JSON object body"),
     ("POST", "/api/retrieve", b"\xff\xfe", 400, "not UTF-8"),
-    ("POST", "/api/retrieve", json.dumps({"kitchen_name": "tea_kitchen"}).encode(), 400,
-     "give the 'goal'"),
+    (
+        "POST",
+        "/api/retrieve",
+        json.dumps({"kitchen_name": "tea_kitchen"}).encode(),
+        400,
+        "give the 'goal'",
+    ),
     ("POST", "/api/retrieve", json.dumps({"goal": TEA_GOAL}).encode(), 400, "give a 'kitchen'"),
     ("POST", "/api/retrieve", json.dumps({"goal": 5, "kitchen": []}).encode(), 400, "'goal'"),
-    ("POST", "/api/retrieve", json.dumps({"goal": TEA_GOAL, "kitchen": [{"states": []}]}).encode(),
-     400, "kitchen object 1"),
-    ("POST", "/api/retrieve", json.dumps({"goal": TEA_GOAL, "kitchen": "O\n"}).encode(), 400,
-     "the kitchen"),
-    ("POST", "/api/retrieve", json.dumps({"goal": TEA_GOAL, "kitchen_name": "nope"}).encode(),
-     404, "no kitchen"),
-    ("POST", "/api/retrieve", json.dumps({"goal": TEA_GOAL, "kitchen": [], "robot": "r2d2"})
-     .encode(), 404, "no robot profile"),
-    ("POST", "/api/retrieve", json.dumps({"goal": TEA_GOAL, "kitchen": [], "level": 7}).encode(),
-     400, "'level'"),
-    ("POST", "/api/retrieve", json.dumps({"goal": TEA_GOAL, "kitchen": [], "human_steps": -1})
-     .encode(), 400, "'human_steps'"),
-    ("POST", "/api/retrieve", json.dumps({"goal": TEA_GOAL, "kitchen": [], "metod": "x"})
-     .encode(), 400, "unknown field(s) 'metod'"),
-    ("POST", "/api/retrieve", json.dumps({"goal": {"label": "unicorn"}, "kitchen": []}).encode(),
-     404, "unicorn"),
+    (
+        "POST",
+        "/api/retrieve",
+        json.dumps({"goal": TEA_GOAL, "kitchen": [{"states": []}]}).encode(),
+        400,
+        "kitchen object 1",
+    ),
+    (
+        "POST",
+        "/api/retrieve",
+        json.dumps({"goal": TEA_GOAL, "kitchen": "O\n"}).encode(),
+        400,
+        "the kitchen",
+    ),
+    (
+        "POST",
+        "/api/retrieve",
+        json.dumps({"goal": TEA_GOAL, "kitchen_name": "nope"}).encode(),
+        404,
+        "no kitchen",
+    ),
+    (
+        "POST",
+        "/api/retrieve",
+        json.dumps({"goal": TEA_GOAL, "kitchen": [], "robot": "r2d2"}).encode(),
+        404,
+        "no robot profile",
+    ),
+    (
+        "POST",
+        "/api/retrieve",
+        json.dumps({"goal": TEA_GOAL, "kitchen": [], "level": 7}).encode(),
+        400,
+        "'level'",
+    ),
+    (
+        "POST",
+        "/api/retrieve",
+        json.dumps({"goal": TEA_GOAL, "kitchen": [], "human_steps": -1}).encode(),
+        400,
+        "'human_steps'",
+    ),
+    (
+        "POST",
+        "/api/retrieve",
+        json.dumps({"goal": TEA_GOAL, "kitchen": [], "metod": "x"}).encode(),
+        400,
+        "unknown field(s) 'metod'",
+    ),
+    (
+        "POST",
+        "/api/retrieve",
+        json.dumps({"goal": {"label": "unicorn"}, "kitchen": []}).encode(),
+        404,
+        "unicorn",
+    ),
     ("POST", "/api/retrieve?format=pdf", b"{}", 400, "'format'"),
     ("GET", "/api/neighbourhood", None, 400, "give the 'object'"),
     ("GET", "/api/neighbourhood?object=%7Bbad", None, 400, "not valid JSON"),
     ("GET", "/api/neighbourhood?object=" + quote('{"label": "unicorn"}'), None, 404, "no object"),
-    ("GET", "/api/neighbourhood?level=x&object=" + quote(json.dumps(WHIPPED)), None, 400,
-     "'level'"),
+    (
+        "GET",
+        "/api/neighbourhood?level=x&object=" + quote(json.dumps(WHIPPED)),
+        None,
+        400,
+        "'level'",
+    ),
     ("GET", "/api/objects?limit=0", None, 400, "'limit'"),
     ("GET", "/api/units/abc", None, 400, "whole number"),
     ("GET", "/api/units/999999", None, 404, "no unit"),
@@ -232,11 +319,18 @@ MALFORMED = [
 ]
 
 
-@pytest.mark.parametrize("method, path, body, status, message", MALFORMED,
-                         ids=[f"{m} {p[:40]} {s}" for m, p, _, s, _ in MALFORMED])
+@pytest.mark.parametrize(
+    "method, path, body, status, message",
+    MALFORMED,
+    ids=[f"{m} {p[:40]} {s}" for m, p, _, s, _ in MALFORMED],
+)
 def test_malformed_requests_get_a_json_error(server, method, path, body, status, message):
-    got, ctype, raw = request(server.url + path.lstrip("/"), data=body, method=method,
-                              headers={"Content-Type": "application/json"} if body else {})
+    got, ctype, raw = request(
+        server.url + path.lstrip("/"),
+        data=body,
+        method=method,
+        headers={"Content-Type": "application/json"} if body else {},
+    )
     assert got == status, raw[:300]
     assert "application/json" in ctype
     d = json.loads(raw)
@@ -254,9 +348,14 @@ def test_too_large_body_is_refused(server):
     where = urlsplit(server.url)
     size = 3 * 1024 * 1024
     with socket.create_connection((where.hostname, where.port), timeout=60) as sock:
-        sock.sendall((f"POST /api/retrieve HTTP/1.1\r\nHost: {where.netloc}\r\n"
-                      f"Content-Type: application/json\r\nContent-Length: {size}\r\n"
-                      "Connection: close\r\n\r\n").encode() + b" " * 1024)
+        sock.sendall(
+            (
+                f"POST /api/retrieve HTTP/1.1\r\nHost: {where.netloc}\r\n"
+                f"Content-Type: application/json\r\nContent-Length: {size}\r\n"
+                "Connection: close\r\n\r\n"
+            ).encode()
+            + b" " * 1024
+        )
         answer = b""
         while b"\r\n\r\n" not in answer or not answer.rstrip().endswith(b"}"):
             chunk = sock.recv(65536)
@@ -283,13 +382,20 @@ def test_recordings_are_listed_and_read_back(server):
 
 def test_busy_port_is_one_clear_error(server):
     port = server.url.rsplit(":", 1)[1].strip("/")
-    proc = subprocess.run([sys.executable, "-m", "foonlogic", "explore", "--port", port],
-                          capture_output=True, text=True, timeout=300, cwd=ROOT,
-                          stdin=subprocess.DEVNULL)
+    proc = subprocess.run(
+        [sys.executable, "-m", "foonlogic", "explore", "--port", port],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=ROOT,
+        stdin=subprocess.DEVNULL,
+    )
     assert proc.returncode == 1
-    assert proc.stderr.strip() == (f"foonlogic: error: port {port} on 127.0.0.1 is in use by "
-                                   "another program; choose another with --port N, or --port 0 "
-                                   "for a free one")
+    assert proc.stderr.strip() == (
+        f"foonlogic: error: port {port} on 127.0.0.1 is in use by "
+        "another program; choose another with --port N, or --port 0 "
+        "for a free one"
+    )
 
 
 def test_ctrl_c_stops_cleanly():
@@ -301,6 +407,7 @@ def test_ctrl_c_stops_cleanly():
 
 
 # -- the page in Chromium ---------------------------------------------------------------------
+
 
 @pytest.fixture(scope="module")
 def browser():
@@ -324,12 +431,16 @@ def page(browser, server):
 
 def _search(page, text: str):
     page.fill("#search", text)
-    page.wait_for_function("t => [...document.querySelectorAll('#results li')]"
-                           ".some(li => li.innerText.includes(t))", arg=text, timeout=60_000)
+    page.wait_for_function(
+        "t => [...document.querySelectorAll('#results li')].some(li => li.innerText.includes(t))",
+        arg=text,
+        timeout=60_000,
+    )
 
 
-def _pick_goal_and_retrieve(page, goal_text: str, kitchen: str, robot: str = "",
-                            human_steps: str = "auto"):
+def _pick_goal_and_retrieve(
+    page, goal_text: str, kitchen: str, robot: str = "", human_steps: str = "auto"
+):
     page.click("#tab-tree")
     page.fill("#goal-search", goal_text.split(" [")[0])
     page.click(f"#goal-results li[data-text='{goal_text}']", timeout=60_000)
@@ -346,8 +457,9 @@ def test_page_loads_without_console_errors_and_fetches_nothing_outside(page, ser
     page.wait_for_timeout(300)
     assert page.errors == []
     # the page, its script, its style and its API, all from the server; nothing else
-    assert page.requests and all(u.startswith(server.url) or u.startswith("data:")
-                                 for u in page.requests), page.requests
+    assert page.requests and all(
+        u.startswith(server.url) or u.startswith("data:") for u in page.requests
+    ), page.requests
     assert any(u.endswith("/static/vendor/cytoscape.min.js") for u in page.requests)
 
 
@@ -364,9 +476,12 @@ def test_search_finds_whipped_cream_and_its_neighbourhood(page, foons):
         if level != 3:
             page.check(f"input[name=level][value='{level}']")
         # the graph is drawn after the answer arrives: wait for the counts (or time out)
-        page.wait_for_function("([n, m]) => window.explorer.cy.nodes().length === n && "
-                               "window.explorer.cy.nodes('.motion').length === m",
-                               arg=[count, units], timeout=60_000)
+        page.wait_for_function(
+            "([n, m]) => window.explorer.cy.nodes().length === n && "
+            "window.explorer.cy.nodes('.motion').length === m",
+            arg=[count, units],
+            timeout=60_000,
+        )
         assert page.evaluate("window.explorer.cy.nodes().length") == count
         assert page.evaluate("window.explorer.cy.nodes('.motion').length") == units
         assert f"{count} nodes" in page.inner_text("#graph-info")
@@ -387,15 +502,26 @@ def test_unit_details_show_provenance_links(page):
 def test_tea_tree_shows_8_steps_and_the_cli_probability(page, foons):
     _pick_goal_and_retrieve(page, "tea [sweetened, in [tea cup]]", "tea_kitchen", "nao")
     page.wait_for_selector("#step-count", timeout=60_000)
-    cli = _cli_json("retrieve", "--foon", *foons, "--goal", str(WEIGHTED / "tea_goal.json"),
-                    "--kitchen", str(WEIGHTED / "tea_kitchen.json"), "--robot", "nao",
-                    "--human-steps", "auto")
+    cli = _cli_json(
+        "retrieve",
+        "--foon",
+        *foons,
+        "--goal",
+        str(WEIGHTED / "tea_goal.json"),
+        "--kitchen",
+        str(WEIGHTED / "tea_kitchen.json"),
+        "--robot",
+        "nao",
+        "--human-steps",
+        "auto",
+    )
     assert page.inner_text("#step-count") == "8 step(s)"
     assert page.locator("#steps li").count() == 8
     assert page.inner_text("#probability") == f"{100 * cli['success_probability']:.4g}%"
     assert page.evaluate("window.explorer.treeCy.nodes('.motion').length") == 8
-    performers = page.evaluate("window.explorer.treeCy.nodes('.motion').map(n => "
-                               "n.hasClass('human') ? 'human' : 'robot')")
+    performers = page.evaluate(
+        "window.explorer.treeCy.nodes('.motion').map(n => n.hasClass('human') ? 'human' : 'robot')"
+    )
     assert performers.count("human") == cli["human_steps"]
     rows = page.locator("#table tbody tr")
     assert rows.count() >= cli["human_steps"] + 1
@@ -405,15 +531,31 @@ def test_tea_tree_shows_8_steps_and_the_cli_probability(page, foons):
 
 @needs_chromium()
 def test_goal_without_tree_shows_the_missing_items(page, foons):
-    _pick_goal_and_retrieve(page, "tea [sweetened, in [tea cup]]", "mashed_potato_kitchen",
-                            human_steps="0")
+    _pick_goal_and_retrieve(
+        page, "tea [sweetened, in [tea cup]]", "mashed_potato_kitchen", human_steps="0"
+    )
     page.wait_for_selector("#missing.shown", timeout=60_000)
-    cli = subprocess.run([sys.executable, "-m", "foonlogic", "retrieve", "--foon", *foons,
-                          "--goal", str(WEIGHTED / "tea_goal.json"), "--kitchen",
-                          str(WEIGHTED / "mashed_potato_kitchen.json")], capture_output=True,
-                         text=True, timeout=300, cwd=ROOT, stdin=subprocess.DEVNULL)
+    cli = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "foonlogic",
+            "retrieve",
+            "--foon",
+            *foons,
+            "--goal",
+            str(WEIGHTED / "tea_goal.json"),
+            "--kitchen",
+            str(WEIGHTED / "mashed_potato_kitchen.json"),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=ROOT,
+        stdin=subprocess.DEVNULL,
+    )
     assert cli.returncode == 2
-    because = cli.stdout.split(": ", 1)[1].strip()       # "the robot would need: ..."
+    because = cli.stdout.split(": ", 1)[1].strip()  # "the robot would need: ..."
     assert page.inner_text("#missing div") == because
     assert page.locator("#missing-items li").count() >= 1
     assert "No task tree" in page.inner_text("#tree-summary")
@@ -431,10 +573,12 @@ def test_labels_with_quotes_and_script_are_text(page):
     assert SCRIPT_LABEL in unit and '"quoted" <img src=x onerror=window.__pwned=2>' in unit
     assert 'spoon "x" </div>' in unit
     assert page.evaluate("window.__pwned") is None
-    assert page.locator("script").count() == 2 and page.locator("#results img, #unit img").count() == 0
+    assert (
+        page.locator("script").count() == 2 and page.locator("#results img, #unit img").count() == 0
+    )
     hrefs = page.eval_on_selector_all("#unit a", "as => as.map(a => a.getAttribute('href'))")
-    assert hrefs == ["https://example.org/video?id=1&t=2"]      # javascript: is no link
-    assert "javascript:window.__pwned=3" in unit                 # but shown as text
+    assert hrefs == ["https://example.org/video?id=1&t=2"]  # javascript: is no link
+    assert "javascript:window.__pwned=3" in unit  # but shown as text
     assert page.errors == []
 
 
@@ -467,10 +611,13 @@ def test_recordings_tab_shows_steps_and_outcomes(page):
     assert "foonlogic replay" in page.inner_text("#run")
 
 
-@pytest.mark.parametrize("content, message", [
-    (None, "no such kitchen file"),
-    ('{"label": ', "not valid JSON"),
-])
+@pytest.mark.parametrize(
+    "content, message",
+    [
+        (None, "no such kitchen file"),
+        ('{"label": ', "not valid JSON"),
+    ],
+)
 def test_bad_kitchen_option_fails_before_serving(tmp_path, capsys, content, message):
     from foonlogic.cli import main
 
@@ -479,7 +626,7 @@ def test_bad_kitchen_option_fails_before_serving(tmp_path, capsys, content, mess
         path.write_text(content)
     assert main(["explore", "--kitchen", str(path), "--port", "0"]) == 1
     out, err = capsys.readouterr()
-    assert message in err and out == ""                 # no URL: nothing was served
+    assert message in err and out == ""  # no URL: nothing was served
 
 
 def test_bad_port_is_a_usage_error(capsys):

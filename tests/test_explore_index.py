@@ -16,13 +16,18 @@ def index():
     kb.close()
 
 
-@pytest.mark.parametrize("node, lines", [
-    (Node("spoon", (State("clean"),)), ["O\tspoon", "S\tclean"]),
-    (Node("cup", (State("contains"), State("on", "tray")), ("tea", "sugar")),
-     ["O\tcup", "S\tcontains\t{sugar,tea}", "S\ton\t[tray]"]),
-    (Node("cup", (State("hot"),), ("tea",)), ["O\tcup", "S\thot\t{tea}"]),
-    (Node("cup", (), ("tea",)), ["O\tcup", "S\tcontains\t{tea}"]),
-])
+@pytest.mark.parametrize(
+    "node, lines",
+    [
+        (Node("spoon", (State("clean"),)), ["O\tspoon", "S\tclean"]),
+        (
+            Node("cup", (State("contains"), State("on", "tray")), ("tea", "sugar")),
+            ["O\tcup", "S\tcontains\t{sugar,tea}", "S\ton\t[tray]"],
+        ),
+        (Node("cup", (State("hot"),), ("tea",)), ["O\tcup", "S\thot\t{tea}"]),
+        (Node("cup", (), ("tea",)), ["O\tcup", "S\tcontains\t{tea}"]),
+    ],
+)
 def test_foon_lines_put_ingredients_where_the_writer_does(node, lines):
     assert foon_lines(node) == lines
 
@@ -60,4 +65,4 @@ def test_neighbourhood_graph_is_bipartite(index):
 def test_unit_lookup(index):
     some = next(iter(index.all_units))
     assert index.unit(some)["id"] == some
-    assert index.unit(10 ** 9) is None
+    assert index.unit(10**9) is None

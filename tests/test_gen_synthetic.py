@@ -14,8 +14,22 @@ GEN = ROOT / "benchmarks" / "gen_synthetic.py"
 
 
 def _gen(out: Path, units: int, seed: int, *extra: str) -> None:
-    subprocess.run([sys.executable, str(GEN), "--units", str(units), "--seed", str(seed),
-                    "-o", str(out), *extra], check=True, capture_output=True, timeout=120)
+    subprocess.run(
+        [
+            sys.executable,
+            str(GEN),
+            "--units",
+            str(units),
+            "--seed",
+            str(seed),
+            "-o",
+            str(out),
+            *extra,
+        ],
+        check=True,
+        capture_output=True,
+        timeout=120,
+    )
 
 
 def test_exactly_n_units_and_chains(tmp_path, fixtures_dir):
@@ -26,10 +40,10 @@ def test_exactly_n_units_and_chains(tmp_path, fixtures_dir):
         units = kb.units(3)
         made = {n for u in units for n in u.outputs}
         used = {n for u in units for n in u.inputs}
-        assert len(made & used) > 100          # intermediate objects link units
+        assert len(made & used) > 100  # intermediate objects link units
         labels = {n.label for n in kb.objects(1)}
     with KnowledgeBase([fixtures_dir]) as source:
-        assert labels <= {n.label for n in source.objects(1)}   # labels come from the vocabulary
+        assert labels <= {n.label for n in source.objects(1)}  # labels come from the vocabulary
 
 
 def test_deterministic_per_seed(tmp_path, fixtures_dir):
@@ -41,7 +55,11 @@ def test_deterministic_per_seed(tmp_path, fixtures_dir):
 
 
 def test_bad_unit_count(tmp_path):
-    run = subprocess.run([sys.executable, str(GEN), "--units", "0", "-o", str(tmp_path / "x.txt")],
-                         capture_output=True, text=True, timeout=60)
+    run = subprocess.run(
+        [sys.executable, str(GEN), "--units", "0", "-o", str(tmp_path / "x.txt")],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
     assert run.returncode == 2 and "--units must be at least 1" in run.stderr
     assert not (tmp_path / "x.txt").exists()

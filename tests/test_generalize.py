@@ -6,8 +6,15 @@ from pathlib import Path
 
 import pytest
 
-from foonlogic.generalize import (categories, category_of, category_parents, compression_stats,
-                                  generalize, generalize_node, uncategorised)
+from foonlogic.generalize import (
+    categories,
+    category_of,
+    category_parents,
+    compression_stats,
+    generalize,
+    generalize_node,
+    uncategorised,
+)
 from foonlogic.kb import EXAMPLES, KnowledgeBase
 from foonlogic.model import Node, State
 
@@ -41,21 +48,25 @@ def test_one_category_per_label_and_parents():
     assert cats["carrot"] == "root vegetables"
     assert "vegetables" in parents["leafy vegetables"]
     assert "vegetables" in parents["root vegetables"]
-    assert not set(cats) & set(cats.values())        # no category is also a label
+    assert not set(cats) & set(cats.values())  # no category is also a label
 
 
 def test_category_of_unknown():
     with KnowledgeBase() as kb:
         assert category_of(kb, "zorblax") is None
         assert set(kb.call("label_in_categories", label="lettuce")) == {
-            "leafy vegetables", "vegetables", "produce", "foods"}
+            "leafy vegetables",
+            "vegetables",
+            "produce",
+            "foods",
+        }
 
 
 def test_compression_merges_units(greens):
     gen = generalize(greens)
     try:
-        assert len(greens) == 5                      # the regular KB is unchanged
-        assert len(gen) == 4                         # chop lettuce and chop kale become one
+        assert len(greens) == 5  # the regular KB is unchanged
+        assert len(gen) == 4  # chop lettuce and chop kale become one
         chop = [u for u in gen.units() if u.motion == "chop"]
         assert len(chop) == 1
         assert {n.label for n in chop[0].inputs} == {"cutlery", "leafy vegetables"}
@@ -96,16 +107,18 @@ def test_generalize_sample_corpus(foon_sample_dir):
 
 # -- degeneralization -------------------------------------------------------
 
-from foonlogic.generalize import degeneralize, degeneralizations  # noqa: E402
+from foonlogic.generalize import degeneralizations, degeneralize  # noqa: E402
 
 SALAD = Node("salad", (State("mixed"), State("in", "bowl")))
 
 
 def _salad_kitchen(veg: str) -> list[Node]:
-    return [Node(veg, (State("whole"), State("on", "cutting board"))),
-            Node("knife", (State("clean"),)),
-            Node("bowl", (State("contains"),), ("tomato", "cucumber")),
-            Node("spoon", (State("clean"),))]
+    return [
+        Node(veg, (State("whole"), State("on", "cutting board"))),
+        Node("knife", (State("clean"),)),
+        Node("bowl", (State("contains"),), ("tomato", "cucumber")),
+        Node("spoon", (State("clean"),)),
+    ]
 
 
 @pytest.fixture
@@ -128,7 +141,7 @@ def test_degeneralize_fills_with_kitchen_objects(salad_gen):
     leafy = [f for f in d.fills if f.slot.label == "leafy vegetables"]
     assert {f.label for f in leafy} == {"lettuce"}
     assert any(f.how == "goal" and f.label == "salad" for f in d.fills)
-    assert d.steps[0].inputs[1] == kitchen[0]               # kitchen objects enter as they are
+    assert d.steps[0].inputs[1] == kitchen[0]  # kitchen objects enter as they are
     assert d.steps[-1].outputs[-1] == SALAD
     assert "lettuce" in d.steps[1].outputs[0].ingredients
 
@@ -140,7 +153,11 @@ def test_degeneralize_refuses_what_it_cannot_fill(salad_gen):
 
 def test_degeneralize_alternatives(salad_gen):
     gen, units = salad_gen
-    kitchen = _salad_kitchen("lettuce") + [Node("kale", (State("whole"), State("on", "cutting board")))]
-    got = {next(f.label for f in d.fills if f.slot.label == "leafy vegetables")
-           for d in degeneralizations(gen, units, SALAD, kitchen)}
+    kitchen = _salad_kitchen("lettuce") + [
+        Node("kale", (State("whole"), State("on", "cutting board")))
+    ]
+    got = {
+        next(f.label for f in d.fills if f.slot.label == "leafy vegetables")
+        for d in degeneralizations(gen, units, SALAD, kitchen)
+    }
     assert got == {"kale", "lettuce"}

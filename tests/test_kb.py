@@ -19,7 +19,9 @@ def levels_kb(fixtures_dir):
 
 def test_session_kb_holds_the_examples(kb, fixtures_dir):
     files = {Path(s["path"]).name for s in kb.sources()}
-    expected = {p.name for p in EXAMPLES.glob("*.txt")} or {p.name for p in fixtures_dir.glob("*.txt")}
+    expected = {p.name for p in EXAMPLES.glob("*.txt")} or {
+        p.name for p in fixtures_dir.glob("*.txt")
+    }
     assert files == expected
     assert len(kb) == kb.stats(3).units > 0
 
@@ -90,17 +92,22 @@ def test_clear(fresh_kb, fixtures_dir):
 
 def test_one_path_as_it_is(fixtures_dir):
     # a str is a path, not an iterable of one-letter paths
-    with KnowledgeBase(str(fixtures_dir / "orange_juice.txt")) as one, \
-            KnowledgeBase([fixtures_dir / "orange_juice.txt"]) as listed:
+    with (
+        KnowledgeBase(str(fixtures_dir / "orange_juice.txt")) as one,
+        KnowledgeBase([fixtures_dir / "orange_juice.txt"]) as listed,
+    ):
         assert one.stats(3) == listed.stats(3) and one.stats(3).units > 0
 
 
 @pytest.mark.parametrize("method", ["write", "write_json"])
 def test_write_errors_name_the_path(tmp_path, fixtures_dir, method):
     from foonlogic.errors import FoonPathError
+
     with KnowledgeBase(fixtures_dir / "orange_juice.txt") as kb:
-        for target, reason in [(tmp_path / "no" / "x.txt", "no such folder"),
-                               (tmp_path, "it is a folder")]:
+        for target, reason in [
+            (tmp_path / "no" / "x.txt", "no such folder"),
+            (tmp_path, "it is a folder"),
+        ]:
             with pytest.raises(FoonPathError, match=f"cannot write {target}: {reason}"):
                 getattr(kb, method)(target)
-    assert list(tmp_path.iterdir()) == []          # no temporary file left behind
+    assert list(tmp_path.iterdir()) == []  # no temporary file left behind

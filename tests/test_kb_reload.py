@@ -71,7 +71,7 @@ def test_provenance_survives_write_and_read(sample_dir, tmp_path):
         before = _provenance(merged)
         urls = {s["path"]: s["urls"] for s in merged.sources()}
         merged.write(universal)
-    assert any(len(pairs) > 1 for pairs in before.values())     # the corpus shares units
+    assert any(len(pairs) > 1 for pairs in before.values())  # the corpus shares units
     with KnowledgeBase([universal]) as back:
         assert _provenance(back) == before
         again = tmp_path / "again.txt"

@@ -42,9 +42,22 @@ ENV = {**os.environ, "PYTHONPATH": str(ROOT)}
 def synthetic(tmp_path_factory) -> Path:
     """A FOON of 2,000 units (big enough that writing it takes a moment)."""
     path = tmp_path_factory.mktemp("synthetic") / "synthetic.txt"
-    subprocess.run([sys.executable, str(ROOT / "benchmarks" / "gen_synthetic.py"), "--units",
-                    "2000", "--seed", "7", "-o", str(path)], check=True, capture_output=True,
-                   env=ENV, timeout=300)
+    subprocess.run(
+        [
+            sys.executable,
+            str(ROOT / "benchmarks" / "gen_synthetic.py"),
+            "--units",
+            "2000",
+            "--seed",
+            "7",
+            "-o",
+            str(path),
+        ],
+        check=True,
+        capture_output=True,
+        env=ENV,
+        timeout=300,
+    )
     return path
 
 
@@ -57,13 +70,23 @@ def merged(synthetic, tmp_path_factory) -> str:
 
 
 def _popen(*argv, **kw) -> subprocess.Popen:
-    return subprocess.Popen([sys.executable, "-m", "foonlogic", *argv], env=ENV,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, **kw)
+    return subprocess.Popen(
+        [sys.executable, "-m", "foonlogic", *argv],
+        env=ENV,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        **kw,
+    )
 
 
 def _run(*argv) -> subprocess.CompletedProcess:
-    run = subprocess.run([sys.executable, "-m", "foonlogic", *argv], env=ENV,
-                         capture_output=True, text=True, timeout=600)
+    run = subprocess.run(
+        [sys.executable, "-m", "foonlogic", *argv],
+        env=ENV,
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     assert run.returncode == 0, run.stderr
     return run
 
@@ -96,7 +119,7 @@ def _check_status(signame: str, status: int, err: str) -> None:
     signum = int(getattr(signal, signame))
     if signame == "SIGKILL":
         assert status == -signum
-    else:                                   # handled: a clean end, one line
+    else:  # handled: a clean end, one line
         assert status == 128 + signum, err
         assert f"stopped by {signame}" in err and "Traceback" not in err
 
@@ -112,7 +135,7 @@ def test_signal_during_merge_output(tmp_path, synthetic, merged, signame):
     assert out.read_text(encoding="utf-8") in ("the old universal FOON\n", merged)  # never half
     if signame != "SIGKILL":
         assert _temps(tmp_path) == []
-    _run("merge", str(synthetic), "-o", str(out))          # the next run
+    _run("merge", str(synthetic), "-o", str(out))  # the next run
     assert out.read_text(encoding="utf-8") == merged
     assert _temps(tmp_path) == []
 
@@ -129,12 +152,12 @@ def test_signal_while_writing_the_cache(tmp_path, synthetic, signame):
     _check_status(signame, status, err)
     if signame != "SIGKILL":
         assert _temps(cache) == []
-    for entry in cache.iterdir():           # a cache file there is whole: it loads
+    for entry in cache.iterdir():  # a cache file there is whole: it loads
         if entry.suffix == ".cache":
             with KnowledgeBase() as kb:
                 assert kb.load_cached([synthetic], entry) == "cache"
                 assert len(kb) == 2000
-    _run("stats", str(synthetic), "--cache", str(cache))   # the next run
+    _run("stats", str(synthetic), "--cache", str(cache))  # the next run
     assert _temps(cache) == []
     [made] = [p for p in cache.iterdir() if p.suffix == ".cache"]
     with KnowledgeBase() as kb:
@@ -144,14 +167,29 @@ def test_signal_while_writing_the_cache(tmp_path, synthetic, signame):
 def _interactive_run(log: Path) -> tuple[subprocess.Popen, bytearray]:
     """``execute --interactive`` of the 3-step mashed potato, M = 2: the robot washes, then
     the run waits for the human's answer on step 2; its stdout collects in the buffer."""
-    proc = _popen("execute", "--foon", str(WEIGHTED), "--goal", str(WEIGHTED / "mashed_potato_goal.json"),
-                  "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json"), "--human-steps", "2",
-                  "--interactive", "--seed", "1", "--log", str(log), stdin=subprocess.PIPE)
+    proc = _popen(
+        "execute",
+        "--foon",
+        str(WEIGHTED),
+        "--goal",
+        str(WEIGHTED / "mashed_potato_goal.json"),
+        "--kitchen",
+        str(WEIGHTED / "mashed_potato_kitchen.json"),
+        "--human-steps",
+        "2",
+        "--interactive",
+        "--seed",
+        "1",
+        "--log",
+        str(log),
+        stdin=subprocess.PIPE,
+    )
     seen = bytearray()
 
     def pump() -> None:
         while chunk := proc.stdout.read1(4096):
             seen.extend(chunk)
+
     threading.Thread(target=pump, daemon=True).start()
     return proc, seen
 
@@ -160,10 +198,11 @@ def _interactive_run(log: Path) -> tuple[subprocess.Popen, bytearray]:
 def test_signal_at_an_interactive_prompt_leaves_a_readable_recording(tmp_path, signame):
     log = tmp_path / "run.rrd"
     proc, seen = _interactive_run(log)
-    status, err = _signal_when(proc, lambda: b"done / failed / skip" in seen, signame,
-                               "the prompt of step 2")
+    status, err = _signal_when(
+        proc, lambda: b"done / failed / skip" in seen, signame, "the prompt of step 2"
+    )
     _check_status(signame, status, err)
-    rec = read_recording(log)               # readable, plan and first step included
+    rec = read_recording(log)  # readable, plan and first step included
     assert [(s.step, s.motion, s.outcome) for s in rec.report.steps][:1] == [(1, "wash", "done")]
     assert rec.tree.steps and len(rec.tree.steps) == 3
     if signame == "SIGKILL":
@@ -173,7 +212,7 @@ def test_signal_at_an_interactive_prompt_leaves_a_readable_recording(tmp_path, s
         assert f"note: {NO_END}" in summary.stdout and "incomplete" in summary.stdout
         assert "RerunWarning" not in summary.stderr and "site-packages" not in summary.stderr
     else:
-        assert rrd_verify(log).returncode == 0               # complete, footer and all
+        assert rrd_verify(log).returncode == 0  # complete, footer and all
         assert rec.report.status == "interrupted" and rec.notes == ()
         assert rec.report.reason == f"stopped by {signame}"
         assert [s.outcome for s in rec.report.steps] == ["done", "interrupted"]
@@ -183,12 +222,23 @@ def test_signal_at_an_interactive_prompt_leaves_a_readable_recording(tmp_path, s
 
 def test_two_runs_on_one_log_never_both_write_it(tmp_path):
     log = tmp_path / "same.rrd"
-    argv = ["execute", "--foon", str(WEIGHTED), "--goal", str(WEIGHTED / "mashed_potato_goal.json"),
-            "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json"), "--seed", "2", "--log",
-            str(log)]
+    argv = [
+        "execute",
+        "--foon",
+        str(WEIGHTED),
+        "--goal",
+        str(WEIGHTED / "mashed_potato_goal.json"),
+        "--kitchen",
+        str(WEIGHTED / "mashed_potato_kitchen.json"),
+        "--seed",
+        "2",
+        "--log",
+        str(log),
+    ]
     runs = [_popen(*argv) for _ in range(2)]
-    results = [(p.wait(timeout=600), p.stdout.read().decode(), p.stderr.read().decode())
-               for p in runs]
+    results = [
+        (p.wait(timeout=600), p.stdout.read().decode(), p.stderr.read().decode()) for p in runs
+    ]
     statuses = sorted(r[0] for r in results)
     assert statuses == [0, 1], results
     [(_, out, _)] = [r for r in results if r[0] == 0]

@@ -28,14 +28,15 @@ def test_committed_picture_is_what_the_code_gives():
     committed = (ROOT / "docs" / "layers.dot").read_text(encoding="utf-8")
     assert committed == layers.layers_dot(ROOT), (
         "docs/layers.dot is out of date: run `make layers` (python scripts/layers.py) and "
-        "commit docs/layers.dot and docs/img/layers.svg")
+        "commit docs/layers.dot and docs/img/layers.svg"
+    )
 
 
 def test_the_real_boundary_is_drawn():
     """Python reaches Prolog through the engine's py_api:solve goals and the endpoints."""
     dot = layers.layers_dot(ROOT)
     assert 'Python_engine -> Prolog_py_api [color="#c0392b", penwidth=2, label="solve' in dot
-    assert "Python_kb -> Prolog_py_api" in dot        # KnowledgeBase.call("stats", ...)
+    assert "Python_kb -> Prolog_py_api" in dot  # KnowledgeBase.call("stats", ...)
     assert "Python_cli -> Python_kb;" in dot
     assert layers.unknown_calls(ROOT) == []
 
@@ -49,43 +50,66 @@ def _write(root: Path, rel: str, text: str) -> None:
 @pytest.fixture
 def tree(tmp_path: Path) -> Path:
     """A small checkout with kb/ in layer folders and a foonlogic package."""
-    _write(tmp_path, "kb/foon.pl", """\
+    _write(
+        tmp_path,
+        "kb/foon.pl",
+        """\
         :- module(foon, []).
         :- reexport(core/store).
         :- reexport('core/schema').
         :- use_module(api/py_api, []).
         :- use_module(library(lists)).
-        """)
+        """,
+    )
     _write(tmp_path, "kb/core/store.pl", ":- module(foon_store, [with_store/2]).\n")
-    _write(tmp_path, "kb/core/schema.pl", """\
+    _write(
+        tmp_path,
+        "kb/core/schema.pl",
+        """\
         :- module(foon_schema, [unit/2]).
         :- use_module(store, [with_store/2]).
-        """)
-    _write(tmp_path, "kb/api/py_api.pl", """\
+        """,
+    )
+    _write(
+        tmp_path,
+        "kb/api/py_api.pl",
+        """\
         :- module(py_api, [solve/4]).
         :- use_module('../core/schema').
         endpoint(stats, _, 1).
         endpoint(stats, _, 2).
-        """)
-    _write(tmp_path, "kb/retrieval.pl", """\
+        """,
+    )
+    _write(
+        tmp_path,
+        "kb/retrieval.pl",
+        """\
         :- module(foon_retrieval, []).
         :- use_module(core/schema,
                       [unit/2]).
         py_api:endpoint(task_tree, _, []).
-        """)
+        """,
+    )
     _write(tmp_path, "kb/data/codes.pl", ":- use_module(core/store).\n")
     _write(tmp_path, "foonlogic/__init__.py", "from .kb import KnowledgeBase\n")
-    _write(tmp_path, "foonlogic/kb.py", """\
+    _write(
+        tmp_path,
+        "foonlogic/kb.py",
+        """\
         from .engine import solve
 
 
         class KnowledgeBase:
             def stats(self):
                 return self.call("stats")
-        """)
+        """,
+    )
     _write(tmp_path, "foonlogic/engine/__init__.py", 'GOAL = "py_api:solve(S, N, A, R)"\n')
     _write(tmp_path, "foonlogic/cli/__init__.py", "")
-    _write(tmp_path, "foonlogic/cli/main.py", """\
+    _write(
+        tmp_path,
+        "foonlogic/cli/main.py",
+        """\
         from .. import kb as _kb
         from ..kb import KnowledgeBase
 
@@ -94,19 +118,28 @@ def tree(tmp_path: Path) -> Path:
             from foonlogic.engine import solve
             kb.call_all("task_tree", limit=3)
             return kb.call("no_such_endpoint")
-        """)
+        """,
+    )
     return tmp_path
 
 
 def test_prolog_modules_layers_and_imports(tree):
     modules, edges, endpoints = layers.prolog_graph(tree)
-    assert modules == {"foon": "entry", "core/store": "core", "core/schema": "core",
-                       "api/py_api": "api", "retrieval": "retrieval"}      # kb/data/ left out
-    assert edges == {("foon", "core/store", "reexport"), ("foon", "core/schema", "reexport"),
-                     ("foon", "api/py_api", "use_module"),
-                     ("core/schema", "core/store", "use_module"),
-                     ("api/py_api", "core/schema", "use_module"),
-                     ("retrieval", "core/schema", "use_module")}
+    assert modules == {
+        "foon": "entry",
+        "core/store": "core",
+        "core/schema": "core",
+        "api/py_api": "api",
+        "retrieval": "retrieval",
+    }  # kb/data/ left out
+    assert edges == {
+        ("foon", "core/store", "reexport"),
+        ("foon", "core/schema", "reexport"),
+        ("foon", "api/py_api", "use_module"),
+        ("core/schema", "core/store", "use_module"),
+        ("api/py_api", "core/schema", "use_module"),
+        ("retrieval", "core/schema", "use_module"),
+    }
     assert endpoints == {"api/py_api": {"stats"}, "retrieval": {"task_tree"}}
 
 
@@ -120,7 +153,7 @@ def test_python_boxes_imports_and_calls(tree):
 
 
 def test_check_and_write(tree, capsys):
-    assert layers.main(["--root", str(tree), "--check"]) == 1       # no docs/layers.dot yet
+    assert layers.main(["--root", str(tree), "--check"]) == 1  # no docs/layers.dot yet
     rc = layers.main(["--root", str(tree)])
     err = capsys.readouterr().err
     assert "cli calls 'no_such_endpoint', which no endpoint answers" in err

@@ -16,13 +16,19 @@ import pytest
 
 from foonlogic import KnowledgeBase
 from foonlogic.cli import main
+from foonlogic.execution import AttemptRecord
 from foonlogic.kb import EXAMPLES
-from foonlogic.learn import (RateEstimate, count_attempts, learn_profile, max_error,
-                             recording_files, simulate_runs)
+from foonlogic.learn import (
+    RateEstimate,
+    count_attempts,
+    learn_profile,
+    max_error,
+    recording_files,
+    simulate_runs,
+)
 from foonlogic.model import Node, State, Step, TaskTree
 from foonlogic.objects_io import read_objects
 from foonlogic.recordings import AttemptLog, read_attempts
-from foonlogic.execution import AttemptRecord
 from foonlogic.retrieval import retrieve, task_trees
 from foonlogic.weights import load_profile, profiles
 
@@ -35,7 +41,7 @@ def _chain(spec: dict[str, int]) -> tuple[TaskTree, list[Node]]:
     """A toy tree: a chain of steps, ``spec[m]`` of them with motion ``m``, interleaved."""
     motions = [m for m, n in spec.items() for _ in range(n)]
     motions = motions[0::3] + motions[1::3] + motions[2::3]
-    node = lambda i: Node("dough", (State(f"stage {i}"),))     # noqa: E731
+    node = lambda i: Node("dough", (State(f"stage {i}"),))  # noqa: E731
     steps = tuple(Step(i + 1, m, (node(i),), (node(i + 1),), 0.5) for i, m in enumerate(motions))
     return TaskTree(node(len(motions)), steps, 0.5 ** len(steps)), [node(0)]
 
@@ -46,6 +52,7 @@ def test_posterior_is_beta_with_the_prior_as_pseudo_counts():
     lo, hi = e.interval()
     assert lo < e.rate < hi
     from scipy.stats import beta
+
     assert beta.cdf(lo, 12.5, 2.5) == pytest.approx(0.05)
     assert beta.cdf(hi, 12.5, 2.5) == pytest.approx(0.95)
     # more evidence, narrower interval
@@ -56,13 +63,23 @@ def test_posterior_is_beta_with_the_prior_as_pseudo_counts():
 
 def test_counts_only_the_performers_done_and_failed_attempts():
     tree, _ = _chain({"pour": 1, "stir": 1})
-    log = AttemptLog("x.rrd", {}, tree.steps, (
-        AttemptRecord(1, "robot", 1, "failed"), AttemptRecord(1, "robot", 2, "done"),
-        AttemptRecord(2, "robot", 1, "failed"), AttemptRecord(2, "human", 1, "done"),
-        AttemptRecord(2, "robot", 1, "skipped")))
+    log = AttemptLog(
+        "x.rrd",
+        {},
+        tree.steps,
+        (
+            AttemptRecord(1, "robot", 1, "failed"),
+            AttemptRecord(1, "robot", 2, "done"),
+            AttemptRecord(2, "robot", 1, "failed"),
+            AttemptRecord(2, "human", 1, "done"),
+            AttemptRecord(2, "robot", 1, "skipped"),
+        ),
+    )
     by_motion = {k[0]: v for k, v in count_attempts([log]).items()}
     assert by_motion == {"pour": [1, 1], "stir": [0, 1]}
-    assert {k[0]: v for k, v in count_attempts([log], performer="human").items()} == {"stir": [1, 0]}
+    assert {k[0]: v for k, v in count_attempts([log], performer="human").items()} == {
+        "stir": [1, 0]
+    }
 
 
 def test_recordings_read_back_their_attempts(tmp_path):
@@ -84,9 +101,10 @@ def test_recovers_rates_within_005_from_500_attempts_per_motion(tmp_path):
     tree, kitchen = _chain({"pour": 9, "stir": 6, "cut": 3})
     rates = {s.unit: truth[s.motion] for s in tree.steps}
     paths: list = []
-    for batch in range(20):                    # bounded: at most 20 batches of 10 runs
-        paths += simulate_runs([tree], kitchen, rates, 10, tmp_path / str(batch),
-                               seed=1000 * batch, retries=100)
+    for batch in range(20):  # bounded: at most 20 batches of 10 runs
+        paths += simulate_runs(
+            [tree], kitchen, rates, 10, tmp_path / str(batch), seed=1000 * batch, retries=100
+        )
         learned = learn_profile(paths)
         if min(learned.estimate(m).attempts for m in truth) >= 500:
             break
@@ -112,13 +130,16 @@ def _hidden_profile(kb, tmp_path) -> str:
 
 
 @pytest.mark.slow
-def test_the_loop_error_shrinks_and_the_learned_profile_plans_as_the_hidden_one(potato_kb, tmp_path):
+def test_the_loop_error_shrinks_and_the_learned_profile_plans_as_the_hidden_one(
+    potato_kb, tmp_path
+):
     kb = potato_kb
     kitchen = read_objects(WEIGHTED / "mashed_potato_kitchen.json")
     hidden = _hidden_profile(kb, tmp_path)
     trees = list(task_trees(kb, POTATO, kitchen))
     assert len(trees) == 2
     from foonlogic.weights import unit_rate
+
     true = {s.unit: unit_rate(kb, s.unit, hidden)[0] for t in trees for s in t.steps}
     paths = simulate_runs(trees, kitchen, true, 80, tmp_path / "runs", seed=11)
     errors = {n: max_error(learn_profile(paths[:n]), HIDDEN) for n in (4, 20, 80)}
@@ -138,23 +159,31 @@ def test_motion_object_overrides_tell_units_apart(potato_kb, tmp_path):
     kb = potato_kb
     kitchen = read_objects(WEIGHTED / "mashed_potato_kitchen.json")
     trees = list(task_trees(kb, POTATO, kitchen))
+
     # mashing with the fork is hard, with the masher easy
     def true(step):
         if step.motion == "mash":
             return 0.2 if any(n.label == "fork" for n in step.inputs) else 0.9
         return 0.8
+
     paths = simulate_runs(trees, kitchen, true, 30, tmp_path, seed=5)
     learned = learn_profile(paths, by="motion+object")
-    assert learned.estimate("mash", "potato") is None           # in every mash unit: no override
+    assert learned.estimate("mash", "potato") is None  # in every mash unit: no override
     assert learned.estimate("mash", "fork").rate < 0.4
     assert learned.estimate("mash", "masher").rate > 0.7
-    assert 0.3 < learned.estimate("mash").rate < 0.8            # the motion line mixes both
+    assert 0.3 < learned.estimate("mash").rate < 0.8  # the motion line mixes both
     out = tmp_path / "p.tsv"
     learned.write(out)
     name = load_profile(kb, out)
-    rates = {s.unit: s.success_rate for t in task_trees(kb, POTATO, kitchen, robot=name)
-             for s in t.steps if s.motion == "mash"}
-    expected = sorted([learned.estimate("mash", "fork").rate, learned.estimate("mash", "masher").rate])
+    rates = {
+        s.unit: s.success_rate
+        for t in task_trees(kb, POTATO, kitchen, robot=name)
+        for s in t.steps
+        if s.motion == "mash"
+    }
+    expected = sorted(
+        [learned.estimate("mash", "fork").rate, learned.estimate("mash", "masher").rate]
+    )
     assert sorted(rates.values()) == pytest.approx(expected, abs=1e-4)
 
 
@@ -170,8 +199,8 @@ def test_a_prior_counts_as_pseudo_trials_and_keeps_untouched_entries(tmp_path):
     learned = learn_profile(paths, prior=nao, prior_weight=10)
     pour, stir = learned.estimate("pour"), learned.estimate("stir")
     assert (pour.successes, pour.failures, stir.successes, stir.failures) == (1, 0, 0, 4)
-    assert pour.rate == pytest.approx((9 + 1) / (10 + 1))       # nao: pour 0.9
-    assert stir.rate == pytest.approx((9.5 + 0) / (10 + 4))     # nao: stir 0.95
+    assert pour.rate == pytest.approx((9 + 1) / (10 + 1))  # nao: pour 0.9
+    assert stir.rate == pytest.approx((9.5 + 0) / (10 + 4))  # nao: stir 0.95
     assert learned.estimate("cut").rate == pytest.approx(0.01)  # untouched: the prior's
     assert learned.estimate("pour", "kettle").rate == pytest.approx(0.01)
     assert learned.default == 0.5
@@ -196,7 +225,8 @@ def test_cli_learn_writes_a_profile_and_json(tmp_path, capsys):
     try:
         assert load_profile(kb, out) == "learned"
         assert {e.motion: e.rate for e in profiles(kb)[0].entries} == {
-            m: pytest.approx(r["rate"], abs=1e-4) for m, r in rates.items()}
+            m: pytest.approx(r["rate"], abs=1e-4) for m, r in rates.items()
+        }
     finally:
         kb.close()
     # --strict: the junk file is an error and nothing is written
@@ -212,13 +242,25 @@ def test_cli_learn_bad_input(tmp_path, capsys):
     assert main(["learn", str(tmp_path / "empty"), "-o", str(tmp_path / "x.tsv")]) == 1
     assert "no *.rrd" in capsys.readouterr().err
     with pytest.raises(SystemExit):
-        main(["learn", str(tmp_path), "-o", str(tmp_path / "empty")])     # a folder as output
+        main(["learn", str(tmp_path), "-o", str(tmp_path / "empty")])  # a folder as output
     assert "is a folder" in capsys.readouterr().err
 
 
 def test_learn_help_names_every_option():
-    out = subprocess.run([sys.executable, "-m", "foonlogic", "learn", "--help"],
-                         capture_output=True, text=True, check=True).stdout
-    for option in ("--prior", "--prior-weight", "--by", "--performer", "--strict", "--json",
-                   "-o", "--quiet"):
+    out = subprocess.run(
+        [sys.executable, "-m", "foonlogic", "learn", "--help"],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout
+    for option in (
+        "--prior",
+        "--prior-weight",
+        "--by",
+        "--performer",
+        "--strict",
+        "--json",
+        "-o",
+        "--quiet",
+    ):
         assert option in out

@@ -30,7 +30,7 @@ def test_stats_plot(tmp_path, capsys, suffix):
         assert "<svg" in text
         for level in ("level 1", "level 2", "level 3"):
             assert level in text
-    assert [p.name for p in tmp_path.iterdir()] == [out_file.name]      # no temporary left
+    assert [p.name for p in tmp_path.iterdir()] == [out_file.name]  # no temporary left
 
 
 def test_stats_plot_refuses_other_formats(tmp_path, capsys):
@@ -50,8 +50,10 @@ def test_stats_plot_bad_folder_fails_before_loading(tmp_path, capsys):
 
 def test_expand_table_plot(tmp_path, capsys):
     out_file = tmp_path / "exp.svg"
-    code, out, err = _run(capsys, ["expand", EXAMPLES, "--source", "overrides", "--table", "0.95",
-                                   "0.9", "--plot", out_file])
+    code, out, err = _run(
+        capsys,
+        ["expand", EXAMPLES, "--source", "overrides", "--table", "0.95", "0.9", "--plot", out_file],
+    )
     assert code == 0, err
     assert "FOON-EXP" in out and f"wrote {out_file}" in err
     svg = out_file.read_text()
@@ -59,7 +61,8 @@ def test_expand_table_plot(tmp_path, capsys):
 
 
 def test_expand_plot_needs_table(tmp_path, capsys):
-    code, out, err = _run(capsys, ["expand", EXAMPLES, "-o", tmp_path / "e.txt",
-                                   "--plot", tmp_path / "p.png"])
+    code, out, err = _run(
+        capsys, ["expand", EXAMPLES, "-o", tmp_path / "e.txt", "--plot", tmp_path / "p.png"]
+    )
     assert code == 1 and "--plot draws the --table" in err
     assert not (tmp_path / "e.txt").exists()

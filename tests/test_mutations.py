@@ -24,9 +24,13 @@ FIXTURES = Path(__file__).resolve().parent / "fixtures" / "core"
 QUIRKS = Path(__file__).resolve().parent / "fixtures" / "quirks"
 SAMPLE = Path(__file__).resolve().parents[2] / "shared" / "foon-sample"
 BASE = FIXTURES / "orange_juice.txt"
-SOURCES = (sorted(FIXTURES.glob("*.txt")) + sorted(EXAMPLES.glob("*.txt"))
-           + sorted(QUIRKS.glob("*.txt")) + sorted(QUIRKS.glob("*.json"))
-           + sorted(SAMPLE.glob("*.txt")))
+SOURCES = (
+    sorted(FIXTURES.glob("*.txt"))
+    + sorted(EXAMPLES.glob("*.txt"))
+    + sorted(QUIRKS.glob("*.txt"))
+    + sorted(QUIRKS.glob("*.json"))
+    + sorted(SAMPLE.glob("*.txt"))
+)
 BRACKETS = b"{}[]<>"
 
 
@@ -37,21 +41,51 @@ def _lines(data: bytes) -> list[bytes]:
 @st.composite
 def mutation(draw, data: bytes) -> bytes:
     lines = _lines(data)
-    kind = draw(st.sampled_from(["delete", "duplicate", "swap", "junk", "bracket",
-                                 "truncate", "tab", "several", "long", "cr", "special"]))
+    kind = draw(
+        st.sampled_from(
+            [
+                "delete",
+                "duplicate",
+                "swap",
+                "junk",
+                "bracket",
+                "truncate",
+                "tab",
+                "several",
+                "long",
+                "cr",
+                "special",
+            ]
+        )
+    )
     n = len(lines)
     i = draw(st.integers(0, n - 1))
     if kind == "delete":
-        lines = lines[:i] + lines[i + 1:]
+        lines = lines[:i] + lines[i + 1 :]
     elif kind == "duplicate":
-        lines = lines[:i + 1] + lines[i:]
+        lines = lines[: i + 1] + lines[i:]
     elif kind == "swap":
         j = draw(st.integers(0, n - 1))
         lines[i], lines[j] = lines[j], lines[i]
     elif kind == "junk":
-        junk = draw(st.binary(min_size=1, max_size=6)
-                    | st.sampled_from([b"\x00", b"\xff\xfe", b"\r", b"\t\t", b"//", b"#",
-                                       b"\xc3", b"\xe2\x82", b"O", b"S\t", b"M\tx"]))
+        junk = draw(
+            st.binary(min_size=1, max_size=6)
+            | st.sampled_from(
+                [
+                    b"\x00",
+                    b"\xff\xfe",
+                    b"\r",
+                    b"\t\t",
+                    b"//",
+                    b"#",
+                    b"\xc3",
+                    b"\xe2\x82",
+                    b"O",
+                    b"S\t",
+                    b"M\tx",
+                ]
+            )
+        )
         pos = draw(st.integers(0, len(data)))
         return data[:pos] + junk + data[pos:]
     elif kind == "bracket":
@@ -59,9 +93,9 @@ def mutation(draw, data: bytes) -> bytes:
         if spots:
             k = draw(st.sampled_from(spots))
             new = draw(st.sampled_from(list(BRACKETS) + [9, 32, 44]))
-            return data[:k] + bytes([new]) + data[k + 1:]
+            return data[:k] + bytes([new]) + data[k + 1 :]
     elif kind == "truncate":
-        return data[:draw(st.integers(0, len(data)))]
+        return data[: draw(st.integers(0, len(data)))]
     elif kind == "tab":
         lines[i] = lines[i].replace(b"\t", b" ", 1)
     elif kind == "long":
@@ -71,9 +105,30 @@ def mutation(draw, data: bytes) -> bytes:
     elif kind == "cr":
         return data.replace(b"\n", draw(st.sampled_from([b"\r", b"\r\n", b"\n\r"])))
     elif kind == "special":
-        junk = draw(st.sampled_from(["\u202e", "\u2066", "\u200f", "\ufeff", "\u00a0", "\u0085",
-                                     "<<a,b>>", "<a-b,c>", "\t<Assumed>", " [x]", "{a,b}",
-                                     "\t0b1", "\t1r2", "\t\u0661", "*", "!", "\"", "\\u0000"]))
+        junk = draw(
+            st.sampled_from(
+                [
+                    "\u202e",
+                    "\u2066",
+                    "\u200f",
+                    "\ufeff",
+                    "\u00a0",
+                    "\u0085",
+                    "<<a,b>>",
+                    "<a-b,c>",
+                    "\t<Assumed>",
+                    " [x]",
+                    "{a,b}",
+                    "\t0b1",
+                    "\t1r2",
+                    "\t\u0661",
+                    "*",
+                    "!",
+                    '"',
+                    "\\u0000",
+                ]
+            )
+        )
         pos = draw(st.integers(0, len(data)))
         return data[:pos] + junk.encode() + data[pos:]
     elif kind == "several":
@@ -90,8 +145,12 @@ def mutated_file(draw) -> tuple[str, bytes]:
 
 
 def _state(kb: KnowledgeBase):
-    return ([kb.stats(level) for level in (1, 2, 3)], len(kb), kb.sources(),
-            [u.id for u in kb.units(3)])
+    return (
+        [kb.stats(level) for level in (1, 2, 3)],
+        len(kb),
+        kb.sources(),
+        [u.id for u in kb.units(3)],
+    )
 
 
 def test_sources_include_real_files():
@@ -100,8 +159,12 @@ def test_sources_include_real_files():
 
 
 @seed(20261217)
-@settings(max_examples=300, deadline=None, database=None,
-          suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@settings(
+    max_examples=300,
+    deadline=None,
+    database=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
+)
 @given(mutated_file())
 def test_mutated_file_loads_or_raises_foon_syntax_error(case):
     suffix, data = case

@@ -22,8 +22,7 @@ import pytest
 
 from foonlogic import FoonPathError, KnowledgeBase
 from foonlogic.kb import EXAMPLES
-from foonlogic.output import (OutputError, clean_stale_temps, open_output, output_target,
-                              temp_path)
+from foonlogic.output import OutputError, clean_stale_temps, open_output, output_target, temp_path
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -42,6 +41,7 @@ def _python_write(path, text: str) -> None:
 def _prolog_write(kb):
     def write(path, _text: str) -> None:
         kb.write(path)
+
     return write
 
 
@@ -125,7 +125,7 @@ def test_dev_null_stays_a_device(writer):
 def test_device_node_made_with_mknod_stays_a_device(tmp_path, writer):
     write, text = writer
     node = tmp_path / "null"
-    os.mknod(node, 0o666 | stat.S_IFCHR, os.makedev(1, 3))      # as /dev/null
+    os.mknod(node, 0o666 | stat.S_IFCHR, os.makedev(1, 3))  # as /dev/null
     write(node, text)
     assert stat.S_ISCHR(os.lstat(node).st_mode)
     assert _names(tmp_path) == ["null"]
@@ -142,14 +142,18 @@ def test_full_device_is_a_clear_error(writer):
 
 def test_stale_temp_of_a_dead_process_removed(tmp_path, writer):
     write, text = writer
-    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
-                          capture_output=True, text=True, check=True)
+    dead = subprocess.run(
+        [sys.executable, "-c", "import os; print(os.getpid())"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     pid = int(dead.stdout)
     stale = temp_path(tmp_path / "out.txt", pid)
     stale.write_text("half a fi")
-    live = temp_path(tmp_path / "out.txt", 1)          # init runs: kept
+    live = temp_path(tmp_path / "out.txt", 1)  # init runs: kept
     live.write_text("in progress")
-    other = tmp_path / f".other.txt.{pid}.tmp"          # another file's: kept
+    other = tmp_path / f".other.txt.{pid}.tmp"  # another file's: kept
     other.write_text("x")
     write(tmp_path / "out.txt", text)
     assert _names(tmp_path) == sorted([live.name, other.name, "out.txt"])
@@ -189,10 +193,17 @@ def test_clean_stale_temps_keeps_this_process(tmp_path):
 
 # -- through the command line --------------------------------------------------------
 
+
 def _foonlogic(*argv, **kw) -> subprocess.CompletedProcess:
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
-    return subprocess.run([sys.executable, "-m", "foonlogic", *argv], capture_output=True,
-                          text=True, env=env, timeout=300, **kw)
+    return subprocess.run(
+        [sys.executable, "-m", "foonlogic", *argv],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=300,
+        **kw,
+    )
 
 
 def test_merge_dash_and_dev_stdout_write_to_stdout(tmp_path, kb):
@@ -200,11 +211,16 @@ def test_merge_dash_and_dev_stdout_write_to_stdout(tmp_path, kb):
     for target in ("-", "/dev/stdout"):
         out = tmp_path / "redirected.txt"
         with open(out, "w") as f:
-            run = subprocess.run([sys.executable, "-m", "foonlogic", "merge", str(EXAMPLES), "-o",
-                                  target], stdout=f, stderr=subprocess.PIPE, text=True,
-                                 env={**os.environ, "PYTHONPATH": str(ROOT)}, timeout=300)
+            run = subprocess.run(
+                [sys.executable, "-m", "foonlogic", "merge", str(EXAMPLES), "-o", target],
+                stdout=f,
+                stderr=subprocess.PIPE,
+                text=True,
+                env={**os.environ, "PYTHONPATH": str(ROOT)},
+                timeout=300,
+            )
         assert run.returncode == 0, run.stderr
-        assert out.read_text(encoding="utf-8") == expected      # the FOON alone, whole
+        assert out.read_text(encoding="utf-8") == expected  # the FOON alone, whole
         assert "wrote standard output" in run.stderr
         assert not (tmp_path / "-").exists() and sorted(os.listdir(tmp_path)) == ["redirected.txt"]
 
@@ -214,16 +230,33 @@ def test_merge_refuses_a_dangling_link_before_loading(tmp_path):
     link.symlink_to(tmp_path / "gone.txt")
     run = _foonlogic("merge", str(EXAMPLES), "-o", str(link))
     assert run.returncode == 2 and "symbolic link to nothing" in run.stderr
-    assert "Traceback" not in run.stderr and link.is_symlink() and not (tmp_path / "gone.txt").exists()
+    assert (
+        "Traceback" not in run.stderr and link.is_symlink() and not (tmp_path / "gone.txt").exists()
+    )
 
 
 def test_plan_plot_dash_is_a_png_on_stdout(tmp_path):
     weighted = EXAMPLES / "weighted"
-    run = subprocess.run([sys.executable, "-m", "foonlogic", "plan", "--foon", str(weighted),
-                          "--goal", str(weighted / "tea_goal.json"), "--kitchen",
-                          str(weighted / "tea_kitchen.json"), "--plot", "-"],
-                         capture_output=True, env={**os.environ, "PYTHONPATH": str(ROOT)},
-                         timeout=300, cwd=tmp_path)
+    run = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "foonlogic",
+            "plan",
+            "--foon",
+            str(weighted),
+            "--goal",
+            str(weighted / "tea_goal.json"),
+            "--kitchen",
+            str(weighted / "tea_kitchen.json"),
+            "--plot",
+            "-",
+        ],
+        capture_output=True,
+        env={**os.environ, "PYTHONPATH": str(ROOT)},
+        timeout=300,
+        cwd=tmp_path,
+    )
     assert run.returncode == 0, run.stderr
     assert run.stdout.startswith(b"\x89PNG\r\n\x1a\n")
     assert b"success table" in run.stderr and os.listdir(tmp_path) == []
@@ -239,15 +272,23 @@ def test_owner_kept_as_root(tmp_path, writer):
     write, text = writer
     target = tmp_path / "theirs.txt"
     target.write_text("old\n")
-    os.chown(target, 65534, 65534)                      # nobody
+    os.chown(target, 65534, 65534)  # nobody
     write(target, text)
     st = target.stat()
     assert (st.st_uid, st.st_gid) == (65534, 65534) and target.read_text(encoding="utf-8") == text
 
 
 WEIGHTED = EXAMPLES / "weighted"
-POTATO = ["--foon", str(WEIGHTED), "--goal", str(WEIGHTED / "mashed_potato_goal.json"),
-          "--kitchen", str(WEIGHTED / "mashed_potato_kitchen.json"), "--seed", "1"]
+POTATO = [
+    "--foon",
+    str(WEIGHTED),
+    "--goal",
+    str(WEIGHTED / "mashed_potato_goal.json"),
+    "--kitchen",
+    str(WEIGHTED / "mashed_potato_kitchen.json"),
+    "--seed",
+    "1",
+]
 
 
 def test_execute_log_targets(tmp_path):
@@ -261,9 +302,15 @@ def test_execute_log_targets(tmp_path):
     assert run.returncode == 1 and "symbolic link to nothing" in run.stderr
     assert not (tmp_path / "gone.rrd").exists()
     with open(tmp_path / "piped.rrd", "wb") as f:
-        run = subprocess.run([sys.executable, "-m", "foonlogic", "execute", *POTATO, "--log", "-"],
-                             stdout=f, stderr=subprocess.PIPE, text=True, cwd=tmp_path,
-                             env={**os.environ, "PYTHONPATH": str(ROOT)}, timeout=300)
+        run = subprocess.run(
+            [sys.executable, "-m", "foonlogic", "execute", *POTATO, "--log", "-"],
+            stdout=f,
+            stderr=subprocess.PIPE,
+            text=True,
+            cwd=tmp_path,
+            env={**os.environ, "PYTHONPATH": str(ROOT)},
+            timeout=300,
+        )
     assert run.returncode == 0, run.stderr
     assert (tmp_path / "piped.rrd").read_bytes()[:4] == b"RRF2" and "recording: logs/" in run.stderr
     assert not (tmp_path / "-").exists()

@@ -25,8 +25,20 @@ from foonlogic.retrieval import plan_text, retrieve
 from foonlogic.weights import load_profile
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from semantics_cases import (BATTER, BATTER_KITCHEN, BOWL, FIX, KNIFE_KITCHEN,  # noqa: E402
-                             NOODLE_KITCHEN, NOODLES, SALAD, SALAD_KITCHEN, SANDWICH, WATER, n)
+from semantics_cases import (  # noqa: E402
+    BATTER,
+    BATTER_KITCHEN,
+    BOWL,
+    FIX,
+    KNIFE_KITCHEN,
+    NOODLE_KITCHEN,
+    NOODLES,
+    SALAD,
+    SALAD_KITCHEN,
+    SANDWICH,
+    WATER,
+    n,
+)
 
 pddl = pytest.importorskip("pddl")
 
@@ -40,8 +52,6 @@ def _quiet_pyperplan():
         yield
 
 
-
-
 def parse(task, tmp_path):
     """The task's files, parsed by the ``pddl`` package."""
     paths = write_pddl(task, tmp_path)
@@ -52,11 +62,16 @@ def parse(task, tmp_path):
 
 # -- the files ----------------------------------------------------------------------
 
+
 def test_files_parse_with_an_independent_parser(fix_kb, tmp_path):
     kb = fix_kb("knife")
     domain, problem = parse(pddl_task(kb, SANDWICH, KNIFE_KITCHEN), tmp_path)
-    assert {a.name for a in domain.actions} == {"u1-cut", "u2-spread", "u3-assemble",
-                                                "reach-goal-1"}
+    assert {a.name for a in domain.actions} == {
+        "u1-cut",
+        "u2-spread",
+        "u3-assemble",
+        "reach-goal-1",
+    }
     req = {str(r) for r in domain.requirements}
     assert {":strips", ":typing", ":action-costs"} <= req
     assert {o.name for o in problem.objects} == {"tomato", "knife", "butter", "bread", "plate"}
@@ -73,8 +88,7 @@ def test_changed_input_moves_to_its_output_form(fix_kb):
 
 
 def test_distinct_things_for_two_bowls(fix_kb, tmp_path):
-    _, problem = parse(pddl_task(fix_kb("bowls"), BATTER, [BOWL, BOWL, *BATTER_KITCHEN]),
-                       tmp_path)
+    _, problem = parse(pddl_task(fix_kb("bowls"), BATTER, [BOWL, BOWL, *BATTER_KITCHEN]), tmp_path)
     bowls = sorted(o.name for o in problem.objects if o.name.startswith("bowl"))
     assert bowls == ["bowl", "bowl-2"]
 
@@ -118,12 +132,24 @@ def test_unlimited_input_stays(fix_kb):
 
 # -- the command ----------------------------------------------------------------------
 
+
 def test_cli_writes_both_files(tmp_path, capsys):
     kitchen = tmp_path / "k.json"
     kitchen.write_text(json.dumps([o.to_json() for o in KNIFE_KITCHEN]))
     out = tmp_path / "out"
-    status = main(["pddl", "--foon", str(FIX / "knife.txt"), "--goal",
-                   json.dumps(SANDWICH.to_json()), "--kitchen", str(kitchen), "-o", str(out)])
+    status = main(
+        [
+            "pddl",
+            "--foon",
+            str(FIX / "knife.txt"),
+            "--goal",
+            json.dumps(SANDWICH.to_json()),
+            "--kitchen",
+            str(kitchen),
+            "-o",
+            str(out),
+        ]
+    )
     assert status == 0 and "3 action(s)" in capsys.readouterr().out
     assert pddl.parse_domain(out / "domain.pddl") and pddl.parse_problem(out / "problem.pddl")
     assert main(["pddl", "--foon", str(FIX / "knife.txt"), "-o", str(tmp_path / "dom")]) == 0
@@ -132,8 +158,10 @@ def test_cli_writes_both_files(tmp_path, capsys):
 
 
 def test_cli_errors(tmp_path, capsys):
-    assert main(["pddl", "--foon", str(FIX / "knife.txt"), "--goal", "sandwich", "-o",
-                 str(tmp_path)]) == 1
+    assert (
+        main(["pddl", "--foon", str(FIX / "knife.txt"), "--goal", "sandwich", "-o", str(tmp_path)])
+        == 1
+    )
     assert "--goal and --kitchen go together" in capsys.readouterr().err
     afile = tmp_path / "file"
     afile.write_text("x")
@@ -144,12 +172,15 @@ def test_cli_errors(tmp_path, capsys):
 
 # -- planners ----------------------------------------------------------------------------
 
+
 @pytest.mark.parametrize("planner", PLANNERS)
 def test_planner_plans_execute(fix_kb, planner):
-    cases = [("knife", SANDWICH, KNIFE_KITCHEN, {}),
-             ("restore", SALAD, SALAD_KITCHEN, {}),
-             ("unlimited", NOODLES, [Unlimited(WATER), *NOODLE_KITCHEN], {}),
-             ("bowls", BATTER, [BOWL, BOWL, *BATTER_KITCHEN], {})]
+    cases = [
+        ("knife", SANDWICH, KNIFE_KITCHEN, {}),
+        ("restore", SALAD, SALAD_KITCHEN, {}),
+        ("unlimited", NOODLES, [Unlimited(WATER), *NOODLE_KITCHEN], {}),
+        ("bowls", BATTER, [BOWL, BOWL, *BATTER_KITCHEN], {}),
+    ]
     for name, goal, kitchen, extra in cases:
         tree = retrieve(fix_kb(name), goal, kitchen, method="planner", planner=planner)
         assert tree.found and tree.method == "planner" and tree.planner == planner, name
@@ -163,11 +194,11 @@ def test_planner_plans_execute(fix_kb, planner):
 
 @pytest.mark.parametrize("planner", PLANNERS)
 def test_planner_reports_no_plan(fix_kb, planner):
-    tree = retrieve(fix_kb("impossible"), SALAD, SALAD_KITCHEN, method="planner",
-                    planner=planner)
+    tree = retrieve(fix_kb("impossible"), SALAD, SALAD_KITCHEN, method="planner", planner=planner)
     assert not tree.found and tree.reason == "no_plan" and tree.planner == planner
-    one_bowl = retrieve(fix_kb("bowls"), BATTER, [BOWL, *BATTER_KITCHEN], method="planner",
-                        planner=planner)
+    one_bowl = retrieve(
+        fix_kb("bowls"), BATTER, [BOWL, *BATTER_KITCHEN], method="planner", planner=planner
+    )
     assert not one_bowl.found
 
 
@@ -204,12 +235,35 @@ def test_unknown_planner(fix_kb):
 def test_cli_retrieve_and_execute_with_a_planner(tmp_path, capsys):
     kitchen = tmp_path / "k.json"
     kitchen.write_text(json.dumps([o.to_json() for o in SALAD_KITCHEN]))
-    args = ["--foon", str(FIX / "restore.txt"), "--goal", json.dumps(SALAD.to_json()),
-            "--kitchen", str(kitchen), "--method", "planner", "--planner", "pyperplan"]
+    args = [
+        "--foon",
+        str(FIX / "restore.txt"),
+        "--goal",
+        json.dumps(SALAD.to_json()),
+        "--kitchen",
+        str(kitchen),
+        "--method",
+        "planner",
+        "--planner",
+        "pyperplan",
+    ]
     assert main(["retrieve", *args, "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["planner"] == "pyperplan"
-    assert main(["execute", *args, "--seed", "1", "--log", str(tmp_path / "run.rrd"),
-                 "--headless", "--json"]) == 0
+    assert (
+        main(
+            [
+                "execute",
+                *args,
+                "--seed",
+                "1",
+                "--log",
+                str(tmp_path / "run.rrd"),
+                "--headless",
+                "--json",
+            ]
+        )
+        == 0
+    )
     assert json.loads(capsys.readouterr().out)["status"] == "done"
 
 

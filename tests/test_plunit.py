@@ -28,7 +28,8 @@ def test_plunit(kb, path):
     assert summary["total"] > 0, f"{path.name} defines no test"
     assert summary["failed"] == 0 and summary["timeout"] == 0, (
         f"{summary['failed']} failed, {summary['timeout']} timed out in {path.name} "
-        "(plunit's report is on stderr above)")
+        "(plunit's report is on stderr above)"
+    )
     assert summary["passed"] > 0
 
 

@@ -25,11 +25,25 @@ def test_there_are_example_queries():
 
 @pytest.mark.parametrize("path", QUERY_FILES, ids=lambda p: p.name)
 def test_query_file_answers(path):
-    goal = ("query_check:check_query_file(F, Failures), "
-            "forall(member(X, Failures), (print(X), nl)), "
-            "(Failures == [] -> halt(0) ; halt(1))")
+    goal = (
+        "query_check:check_query_file(F, Failures), "
+        "forall(member(X, Failures), (print(X), nl)), "
+        "(Failures == [] -> halt(0) ; halt(1))"
+    )
     run = subprocess.run(
-        [_swipl(), "-q", "-g", "current_prolog_flag(argv, [F|_]), " + goal, "-t", "halt(2)",
-         str(ROOT / "queries" / "check.pl"), "--", str(path)],
-        capture_output=True, text=True, timeout=300)
+        [
+            _swipl(),
+            "-q",
+            "-g",
+            "current_prolog_flag(argv, [F|_]), " + goal,
+            "-t",
+            "halt(2)",
+            str(ROOT / "queries" / "check.pl"),
+            "--",
+            str(path),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert run.returncode == 0, f"answers differ in {path.name}:\n{run.stdout}\n{run.stderr}"

@@ -31,12 +31,18 @@ def _counts(kb: KnowledgeBase) -> list:
 
 
 def _keys(kb: KnowledgeBase, level: int) -> Counter:
-    return Counter((u.motion, frozenset(Counter(n.key(level) for n in u.inputs).items()),
-                    frozenset(Counter(n.key(level) for n in u.outputs).items()))
-                   for u in kb.units(level))
+    return Counter(
+        (
+            u.motion,
+            frozenset(Counter(n.key(level) for n in u.inputs).items()),
+            frozenset(Counter(n.key(level) for n in u.outputs).items()),
+        )
+        for u in kb.units(level)
+    )
 
 
 # -- the variants of FOON-111 and of course FOONs ---------------------------
+
 
 def test_quirks_load_and_degenerate_units_are_skipped(fresh_kb, caplog):
     fresh_kb.load(QUIRKS_TXT)
@@ -54,7 +60,11 @@ def test_quirks_load_and_degenerate_units_are_skipped(fresh_kb, caplog):
     assert egg in turn_on.inputs and egg in turn_on.outputs  # both spellings, one state
     assert Node("stove", (State("off"),)) in turn_on.inputs  # 'S<TAB>off<TAB>'
     assert [by_motion[m].time for m in ("turn on", "melt", "chop", "fry")] == [
-        ("Assumed", "Assumed"), ("0:34", "0:36"), ("0:26", "0:39"), ("1:10", "1:11")]
+        ("Assumed", "Assumed"),
+        ("0:34", "0:36"),
+        ("0:26", "0:39"),
+        ("1:10", "1:11"),
+    ]
 
 
 def test_intervals_are_kept_and_written_back(fresh_kb, tmp_path):
@@ -107,6 +117,7 @@ def test_bare_cr_line_ends_are_read(fresh_kb, tmp_path):
 
 # -- the JSON unit list ---------------------------------------------------
 
+
 def test_course_json_units(fresh_kb):
     assert fresh_kb.load(COURSE_JSON) == 2
     [warning] = fresh_kb.warnings()
@@ -129,8 +140,10 @@ def test_json_detected_by_content(fresh_kb, tmp_path):
 
 def test_json_schema_error_names_unit_and_key(fresh_kb, tmp_path):
     bad = tmp_path / "bad.json"
-    bad.write_text('[\n{"input_nodes": [{"label": "a"}], "motion_node": "m",\n'
-                   ' "output_nodes": [{"label": "b", "states": 5}]}\n]\n')
+    bad.write_text(
+        '[\n{"input_nodes": [{"label": "a"}], "motion_node": "m",\n'
+        ' "output_nodes": [{"label": "b", "states": 5}]}\n]\n'
+    )
     with pytest.raises(FoonSyntaxError) as info:
         fresh_kb.load(bad)
     assert info.value.line == 2
@@ -164,8 +177,10 @@ def test_merge_writes_json_unit_list(tmp_path, capsys):
     out = tmp_path / "merged.json"
     assert main(["merge", str(CORE / "orange_juice.txt"), str(COURSE_JSON), "-o", str(out)]) == 0
     assert "wrote" in capsys.readouterr().out
-    with KnowledgeBase([out]) as back, \
-            KnowledgeBase([CORE / "orange_juice.txt", COURSE_JSON]) as original:
+    with (
+        KnowledgeBase([out]) as back,
+        KnowledgeBase([CORE / "orange_juice.txt", COURSE_JSON]) as original,
+    ):
         assert _counts(back) == _counts(original)
 
 
@@ -179,6 +194,7 @@ def test_folder_means_txt_and_foon_json_files(fresh_kb, tmp_path):
 
 
 # -- files the reader cannot read ----------------------------------------
+
 
 @pytest.fixture
 def odd_folder(tmp_path):
@@ -209,10 +225,16 @@ def test_strict_folder_entry_is_an_error(fresh_kb, odd_folder):
     assert len(fresh_kb) == 0
 
 
-@pytest.mark.parametrize("kind, words", [("fifo", "FIFO"), ("device", "character device"),
-                                         ("loop", "leads back to itself"),
-                                         ("dangling", "does not exist"),
-                                         ("missing", "no such file or folder")])
+@pytest.mark.parametrize(
+    "kind, words",
+    [
+        ("fifo", "FIFO"),
+        ("device", "character device"),
+        ("loop", "leads back to itself"),
+        ("dangling", "does not exist"),
+        ("missing", "no such file or folder"),
+    ],
+)
 def test_path_messages(fresh_kb, tmp_path, kind, words):
     path = tmp_path / "x.txt"
     if kind == "fifo":
@@ -232,6 +254,7 @@ def test_path_messages(fresh_kb, tmp_path, kind, words):
 
 # -- the command line ------------------------------------------------------
 
+
 def test_stats_warnings_on_stderr_and_in_json(capsys):
     assert main(["stats", str(QUIRKS_TXT)]) == 0
     out, err = capsys.readouterr()
@@ -241,8 +264,10 @@ def test_stats_warnings_on_stderr_and_in_json(capsys):
     assert lines[1].startswith(f"foonlogic: warning: {QUIRKS_TXT}:10: unit skipped")
     assert main(["stats", "--json", str(QUIRKS_TXT)]) == 0
     data = json.loads(capsys.readouterr().out)
-    assert [(Path(w["path"]), w["line"]) for w in data["warnings"]] == [(QUIRKS_TXT, 3),
-                                                                       (QUIRKS_TXT, 10)]
+    assert [(Path(w["path"]), w["line"]) for w in data["warnings"]] == [
+        (QUIRKS_TXT, 3),
+        (QUIRKS_TXT, 10),
+    ]
     assert all(set(w) == {"path", "line", "message"} for w in data["warnings"])
     assert data["skipped_units"] == 2 and data["levels"]["3"]["units"] == 4
 
@@ -270,8 +295,9 @@ def test_every_loading_command_has_strict():
     seen = 0
     for name, p in sub.choices.items():
         options = {o for a in p._actions for o in a.option_strings}
-        nested = [a for a in p._actions if getattr(a, "choices", None) and
-                  isinstance(a.choices, dict)]
+        nested = [
+            a for a in p._actions if getattr(a, "choices", None) and isinstance(a.choices, dict)
+        ]
         parsers = [p] if not nested else list(nested[0].choices.values())
         for q in parsers:
             options = {o for a in q._actions for o in a.option_strings}
@@ -285,9 +311,17 @@ def test_every_loading_command_has_strict():
 
 def test_prolog_strict(tmp_path):
     exe = str(ROOT / ".venv" / "bin" / "foonlogic")
-    run = subprocess.run([exe, "prolog", "--strict", str(QUIRKS_TXT), "--", "-g", "halt"],
-                         capture_output=True, text=True, timeout=120)
+    run = subprocess.run(
+        [exe, "prolog", "--strict", str(QUIRKS_TXT), "--", "-g", "halt"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert run.returncode == 1 and "without output objects" in run.stderr
-    run = subprocess.run([exe, "prolog", str(QUIRKS_TXT), "--", "-g", "halt"],
-                         capture_output=True, text=True, timeout=120)
+    run = subprocess.run(
+        [exe, "prolog", str(QUIRKS_TXT), "--", "-g", "halt"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert run.returncode == 0 and "unit skipped" in run.stderr

@@ -19,17 +19,19 @@ import pytest
 
 from foonlogic import FoonSyntaxError, KnowledgeBase
 
-LINES = 40          # several long lines, so that the times are well above the clock's grain
+LINES = 40  # several long lines, so that the times are well above the clock's grain
 
 
 def _trailing_tabs(n: int) -> str:
-    return "".join(f"O\tx{i}" + "\t" * n + "\nM\tm\t" + "\t" * n + "\nO\ty\n//\n"
-                   for i in range(LINES))
+    return "".join(
+        f"O\tx{i}" + "\t" * n + "\nM\tm\t" + "\t" * n + "\nO\ty\n//\n" for i in range(LINES)
+    )
 
 
 def _inner_tabs(n: int) -> str:
-    return "".join(f"O\tx{i}" + "\t" * n + "1\nM\tm\nO\ty\t" + "\t" * n + "0\n//\n"
-                   for i in range(LINES))
+    return "".join(
+        f"O\tx{i}" + "\t" * n + "1\nM\tm\nO\ty\t" + "\t" * n + "0\n//\n" for i in range(LINES)
+    )
 
 
 def _states(n: int) -> str:
@@ -52,8 +54,9 @@ def _cpu_to_load(path: Path) -> float:
     return best
 
 
-@pytest.mark.parametrize("make", [_trailing_tabs, _inner_tabs, _states],
-                         ids=["trailing_tabs", "inner_tabs", "states"])
+@pytest.mark.parametrize(
+    "make", [_trailing_tabs, _inner_tabs, _states], ids=["trailing_tabs", "inner_tabs", "states"]
+)
 def test_reading_time_grows_linearly(tmp_path, make):
     small, big = tmp_path / "small.txt", tmp_path / "big.txt"
     small.write_text(make(10_000))

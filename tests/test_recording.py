@@ -18,11 +18,17 @@ import pytest
 import rerun as rr
 
 from foonlogic.errors import FoonPathError
-from foonlogic.execution import (AbortPolicy, HandOverPolicy, RetryPolicy, SimulatedRobot,
-                                 execute, make_policy)
+from foonlogic.execution import (
+    AbortPolicy,
+    HandOverPolicy,
+    RetryPolicy,
+    SimulatedRobot,
+    execute,
+    make_policy,
+)
 from foonlogic.model import TaskTree
 from foonlogic.recordings import RecordingError, new_log_path, read_recording, read_report
-from foonlogic.viz.rerun import (APPLICATION_ID, file_recording, motion_node_id, object_node_id)
+from foonlogic.viz.rerun import APPLICATION_ID, file_recording, motion_node_id, object_node_id
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from toy_plans import KITCHEN, KNIFE, SWEET, Scripted, juice_tree  # noqa: E402
@@ -32,8 +38,13 @@ RERUN = shutil.which("rerun", path=str(Path(sys.executable).parent)) or shutil.w
 
 def rrd_verify(path: Path) -> subprocess.CompletedProcess:
     assert RERUN, "the rerun executable comes with rerun-sdk"
-    return subprocess.run([RERUN, "rrd", "verify", str(path)], capture_output=True, text=True,
-                          stdin=subprocess.DEVNULL, timeout=120)
+    return subprocess.run(
+        [RERUN, "rrd", "verify", str(path)],
+        capture_output=True,
+        text=True,
+        stdin=subprocess.DEVNULL,
+        timeout=120,
+    )
 
 
 def fixed_clock():
@@ -44,8 +55,9 @@ def fixed_clock():
 def run_recorded(path: Path, tree: TaskTree | None = None, **kwargs):
     kwargs.setdefault("robot", SimulatedRobot(3))
     kwargs.setdefault("clock", fixed_clock())
-    kwargs.setdefault("properties", {"sources": ["kb/examples/juice.txt"], "robot": "toy-arm",
-                                     "seed": 3})
+    kwargs.setdefault(
+        "properties", {"sources": ["kb/examples/juice.txt"], "robot": "toy-arm", "seed": 3}
+    )
     with file_recording(path, name="test run") as rec:
         return execute(tree or juice_tree(), KITCHEN, recording=rec, **kwargs)
 
@@ -61,7 +73,9 @@ def test_read_back_matches_the_execution(tmp_path):
     assert back.application_id == APPLICATION_ID
     assert back.report == report
     assert table(back.report) == table(report)
-    assert [t for s in back.report.steps for t in s.tries] == [t for s in report.steps for t in s.tries]
+    assert [t for s in back.report.steps for t in s.tries] == [
+        t for s in report.steps for t in s.tries
+    ]
     assert back.to_json() == {**report.to_json(), "recording": str(path)}
     assert rrd_verify(path).returncode == 0
 
@@ -122,12 +136,15 @@ def test_blueprint_and_logs_are_in_the_file(tmp_path):
     back = read_recording(path)
     assert back.has_blueprint and back.timeline == "step"
     assert set(back.views) == {
-        ("Graph", "Task tree", "tree"), ("2D", "Kitchen", "kitchen/space"),
+        ("Graph", "Task tree", "tree"),
+        ("2D", "Kitchen", "kitchen/space"),
         ("TextLog", "Steps and decisions", "log"),
         ("TimeSeries", "Success probability", "metrics/probability"),
         ("TimeSeries", "Attempts", "metrics/attempts"),
-        ("TextDocument", "Inventory", "kitchen/inventory"), ("TextDocument", "Result", "summary"),
-        ("Dataframe", "Attempts table", "execution")}
+        ("TextDocument", "Inventory", "kitchen/inventory"),
+        ("TextDocument", "Result", "summary"),
+        ("Dataframe", "Attempts table", "execution"),
+    }
     assert back.log[0].startswith("plan for glass [mixed]")
     assert back.log[-1] == "run done"
     assert sum("starts attempt" in line for line in back.log) == len(report.steps)
@@ -154,15 +171,18 @@ def test_retry_then_succeed_is_logged(tmp_path):
     back = read_recording(path)
     assert back.report.status == "done"
     assert table(back.report)[0] == (1, "cut", "robot", 2, "done")
-    assert [(d.step, d.action, d.reason) for d in back.report.decisions] == [(1, "retry", "retry 1 of 1")]
+    assert [(d.step, d.action, d.reason) for d in back.report.decisions] == [
+        (1, "retry", "retry 1 of 1")
+    ]
     assert any(line.startswith("policy: step 1 (cut): retry") for line in back.log)
     assert back.report == report
 
 
 def test_handover_is_logged(tmp_path):
     path = tmp_path / "run.rrd"
-    report = run_recorded(path, juice_tree(rates=(0.0, 1.0, 1.0, 1.0)),
-                          policy=HandOverPolicy(retries=0))
+    report = run_recorded(
+        path, juice_tree(rates=(0.0, 1.0, 1.0, 1.0)), policy=HandOverPolicy(retries=0)
+    )
     back = read_report(path)
     assert back == report
     cut = back.steps[0]
@@ -179,13 +199,17 @@ def test_abort_leaves_a_valid_recording_and_what_is_left(tmp_path):
     assert rrd_verify(path).returncode == 0
     back = read_report(path)
     assert back.status == "aborted" and back.reason == report.reason
-    assert [(s.step, s.motion, s.why) for s in back.left] == [(3, "pour", "failed"), (4, "mix", "not reached")]
+    assert [(s.step, s.motion, s.why) for s in back.left] == [
+        (3, "pour", "failed"),
+        (4, "mix", "not reached"),
+    ]
     assert back.made == report.made and len(back.made) == 2
     assert back.left == report.left
 
 
-@pytest.mark.parametrize("exc", [RuntimeError("arm fault"), KeyboardInterrupt()],
-                         ids=["exception", "ctrl-c"])
+@pytest.mark.parametrize(
+    "exc", [RuntimeError("arm fault"), KeyboardInterrupt()], ids=["exception", "ctrl-c"]
+)
 def test_interrupted_run_leaves_a_valid_recording(tmp_path, exc):
     path = tmp_path / "run.rrd"
     with pytest.raises(type(exc)):
@@ -194,20 +218,29 @@ def test_interrupted_run_leaves_a_valid_recording(tmp_path, exc):
     assert result.returncode == 0, result.stderr
     back = read_report(path)
     assert back.status == "interrupted"
-    assert back.reason == ("RuntimeError: arm fault" if isinstance(exc, RuntimeError) else "interrupted by the user (Ctrl-C)")
-    assert table(back) == [(1, "cut", "robot", 1, "done"), (2, "squeeze", "human", 1, "done"),
-                           (3, "pour", "robot", 1, "interrupted")]
+    assert back.reason == (
+        "RuntimeError: arm fault"
+        if isinstance(exc, RuntimeError)
+        else "interrupted by the user (Ctrl-C)"
+    )
+    assert table(back) == [
+        (1, "cut", "robot", 1, "done"),
+        (2, "squeeze", "human", 1, "done"),
+        (3, "pour", "robot", 1, "interrupted"),
+    ]
     assert [(s.step, s.why) for s in back.left] == [(3, "interrupted"), (4, "not reached")]
 
 
 def test_recording_cut_short_reads_as_incomplete(tmp_path):
     from foonlogic.execution.kitchen import Kitchen
     from foonlogic.viz.rerun import RunRecorder
+
     tree = juice_tree()
     path = tmp_path / "cut.rrd"
     with file_recording(path) as rec:
-        RunRecorder(rec, tree, clock=fixed_clock()).begin(Kitchen(KITCHEN), {"goal": "x"},
-                                                          [0.5] * 4)
+        RunRecorder(rec, tree, clock=fixed_clock()).begin(
+            Kitchen(KITCHEN), {"goal": "x"}, [0.5] * 4
+        )
     back = read_report(path)
     assert back.status == "incomplete" and back.steps == ()
     assert [s.step for s in back.left] == [1, 2, 3, 4]
@@ -234,8 +267,10 @@ def test_new_log_path_never_overwrites(tmp_path):
     assert first.name == "glass-20260504T030201Z.rrd"
     assert second.name == "glass-20260504T030201Z-2.rrd"
     assert first.exists() and second.exists()
-    assert new_log_path("orange juice / fresh?", tmp_path, now=now).name == \
-        "orange_juice_fresh-20260504T030201Z.rrd"
+    assert (
+        new_log_path("orange juice / fresh?", tmp_path, now=now).name
+        == "orange_juice_fresh-20260504T030201Z.rrd"
+    )
 
 
 def test_a_failing_recording_does_not_hide_the_error(tmp_path, monkeypatch):
@@ -256,6 +291,7 @@ def test_a_failing_recording_does_not_hide_the_error(tmp_path, monkeypatch):
 def _colors_at(path: Path, entity: str, step: int) -> list[tuple[int, int, int]]:
     """The Points2D colours logged at ``entity`` on ``step``, read with rerun's RrdReader."""
     from rerun.chunk import RrdReader
+
     out = []
     for chunk in RrdReader(path).stream():
         if chunk.entity_path != entity:
@@ -266,32 +302,40 @@ def _colors_at(path: Path, entity: str, step: int) -> list[tuple[int, int, int]]
             continue
         steps = batch.column(names.index("step")).to_pylist()
         colors = batch.column(names.index("Points2D:colors")).to_pylist()
-        out += [tuple((c >> s) & 255 for s in (24, 16, 8)) for t, cs in zip(steps, colors, strict=True)
-                if t == step for c in cs]
+        out += [
+            tuple((c >> s) & 255 for s in (24, 16, 8))
+            for t, cs in zip(steps, colors, strict=True)
+            if t == step
+            for c in cs
+        ]
     return out
 
 
 def test_spatial_view_highlights_active_and_passive_objects(tmp_path):
     from foonlogic.viz.rerun import COLORS
+
     path = tmp_path / "run.rrd"
     tree = juice_tree(rates=(1.0, 1.0, 1.0, 1.0))
     cut, *rest = tree.steps
-    tree = replace(tree, steps=(replace(cut, active=(KNIFE,)), *rest))   # the knife moves
+    tree = replace(tree, steps=(replace(cut, active=(KNIFE,)), *rest))  # the knife moves
     run_recorded(path, tree)
-    assert read_recording(path).tree.steps == tree.steps      # the plan keeps what moves
+    assert read_recording(path).tree.steps == tree.steps  # the plan keeps what moves
     entity = lambda label: str(rr.new_entity_path(["kitchen", "space", "objects", label]))  # noqa: E731
     assert COLORS["active"] in _colors_at(path, entity("knife"), 1)
     assert COLORS["passive"] in _colors_at(path, entity("orange"), 1)
     assert COLORS["active"] not in _colors_at(path, entity("glass"), 1)
-    assert COLORS["made"] in _colors_at(path, entity("glass"), 4)   # the mix makes the goal
+    assert COLORS["made"] in _colors_at(path, entity("glass"), 4)  # the mix makes the goal
 
 
 def test_failed_human_attempts_at_the_plans_rate_are_recorded(tmp_path):
     from foonlogic.execution import ScriptedHuman
-    tree = juice_tree(rates=(1.0, 0.25, 1.0, 1.0))          # the human squeezes at 0.25
+
+    tree = juice_tree(rates=(1.0, 0.25, 1.0, 1.0))  # the human squeezes at 0.25
     squeeze = tree.steps[1]
-    tree = replace(tree, steps=(tree.steps[0], replace(squeeze, human_rate=0.25,
-                                                       robot_rate=0.9), *tree.steps[2:]))
+    tree = replace(
+        tree,
+        steps=(tree.steps[0], replace(squeeze, human_rate=0.25, robot_rate=0.9), *tree.steps[2:]),
+    )
     path = tmp_path / "run.rrd"
     report = run_recorded(path, tree, human=ScriptedHuman(None, 4), policy=RetryPolicy(30))
     back = read_recording(path)
@@ -300,5 +344,7 @@ def test_failed_human_attempts_at_the_plans_rate_are_recorded(tmp_path):
     assert len(human) > 1 and human[-1] == (2, "done")
     assert set(human[:-1]) == {(2, "failed")}
     assert [d.action for d in back.report.decisions] == ["retry"] * (len(human) - 1)
-    assert sum("human attempt" in line and "squeeze failed" in line for line in back.log) == \
-        len(human) - 1
+    assert (
+        sum("human attempt" in line and "squeeze failed" in line for line in back.log)
+        == len(human) - 1
+    )

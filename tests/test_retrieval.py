@@ -25,8 +25,15 @@ from foonlogic.errors import FoonSyntaxError, QueryLimitError, UnknownLabelError
 from foonlogic.kb import EXAMPLES, KnowledgeBase
 from foonlogic.model import Node, State, TaskTree
 from foonlogic.objects_io import CourseObject, ObjectsError, parse_objects, read_goals, read_objects
-from foonlogic.retrieval import (choose_human_steps, describe_missing, goal_nodes, missing_items,
-                                 retrieve, success_table, task_trees)
+from foonlogic.retrieval import (
+    choose_human_steps,
+    describe_missing,
+    goal_nodes,
+    missing_items,
+    retrieve,
+    success_table,
+    task_trees,
+)
 from foonlogic.weights import load_profile, profiles, unit_rate
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -35,6 +42,7 @@ FIXTURES = ROOT / "tests" / "fixtures" / "retrieval"
 
 
 # -- fixtures -----------------------------------------------------------------
+
 
 @pytest.fixture(scope="module")
 def weighted_kb():
@@ -59,25 +67,31 @@ def fresh_kb():
 
 
 def mash():
-    return (read_objects(WEIGHTED / "mashed_potato_goal.json")[0],
-            read_objects(WEIGHTED / "mashed_potato_kitchen.json"))
+    return (
+        read_objects(WEIGHTED / "mashed_potato_goal.json")[0],
+        read_objects(WEIGHTED / "mashed_potato_kitchen.json"),
+    )
 
 
 def tea():
     return read_objects(WEIGHTED / "tea_goal.json")[0], read_objects(WEIGHTED / "tea_kitchen.json")
 
 
-OJ_KITCHEN = [Node("orange", (State("whole"),)), Node("colander", (State("empty"),)),
-              Node("faucet", (State("off"),)),
-              Node("cutting board", (State("empty"), State("on", "surface"))),
-              Node("knife", (State("clean"),)),
-              Node("squeezer", (State("clean"), State("on", "surface"))),
-              Node("drinking glass", (State("empty"),))]
+OJ_KITCHEN = [
+    Node("orange", (State("whole"),)),
+    Node("colander", (State("empty"),)),
+    Node("faucet", (State("off"),)),
+    Node("cutting board", (State("empty"), State("on", "surface"))),
+    Node("knife", (State("clean"),)),
+    Node("squeezer", (State("clean"), State("on", "surface"))),
+    Node("drinking glass", (State("empty"),)),
+]
 OJ = Node("orange juice", (State("in", "cup"),))
 HALVED = Node("orange", (State("halved"), State("on", "cutting board")))
 
 
 # -- the independent checker ----------------------------------------------------
+
 
 def replay(tree: TaskTree, kitchen, level: int = 3) -> bool:
     """The tree's steps run in order from the kitchen and make its goal."""
@@ -142,6 +156,7 @@ class Exhaustive:
 
 # -- the dissertation's numbers -------------------------------------------------------
 
+
 def test_fig7_3_table(weighted_kb):
     goal, kitchen = mash()
     table = success_table(weighted_kb, goal, kitchen)
@@ -149,7 +164,7 @@ def test_fig7_3_table(weighted_kb):
     assert [t.success_probability for t in table] == pytest.approx([0.285, 0.8075, 0.95])
     motions = [[s.motion for s in t.steps] for t in table]
     assert motions[0] == ["wash", "peel", "mash"]
-    assert motions[1] == ["wash", "boil", "mash"]          # the preferred tree changes
+    assert motions[1] == ["wash", "boil", "mash"]  # the preferred tree changes
     assert [s.performer for s in table[1].steps] == ["robot", "robot", "human"]
     assert table[1].steps[2].robot_rate == pytest.approx(0.01)
     assert table[1].steps[2].success_rate == 1.0
@@ -159,9 +174,9 @@ def test_fig7_3_both_trees_and_choice(weighted_kb):
     goal, kitchen = mash()
     trees = list(task_trees(weighted_kb, goal, kitchen))
     assert sorted(t.success_probability for t in trees) == pytest.approx([0.008075, 0.285])
-    assert sorted(t.success_probability
-                  for t in task_trees(weighted_kb, goal, kitchen, human_steps=1)) \
-        == pytest.approx([0.7125, 0.8075])
+    assert sorted(
+        t.success_probability for t in task_trees(weighted_kb, goal, kitchen, human_steps=1)
+    ) == pytest.approx([0.7125, 0.8075])
     table = success_table(weighted_kb, goal, kitchen)
     assert choose_human_steps(table) == 1
     assert retrieve(weighted_kb, goal, kitchen, human_steps="auto").human_steps == 1
@@ -185,8 +200,9 @@ def test_stove_or_electric_kettle(weighted_kb):
     tree = retrieve(weighted_kb, goal, no_heat)
     assert not tree.found and tree.reason == "missing"
     assert {alt[0].label for alt in tree.missing_alternatives} == {"stove", "electric kettle"}
-    assert describe_missing(tree) == ("the robot would need: an electric kettle [empty] "
-                                      "or a stove [off]")
+    assert describe_missing(tree) == (
+        "the robot would need: an electric kettle [empty] or a stove [off]"
+    )
     assert missing_items(weighted_kb, goal, no_heat) == list(tree.missing_alternatives)
     with_kettle = no_heat + [Node("electric kettle", (State("empty"),))]
     made = retrieve(weighted_kb, goal, with_kettle)
@@ -203,11 +219,17 @@ def test_too_many_human_steps(weighted_kb):
 
 # -- methods, levels, forms ------------------------------------------------------
 
+
 def test_orange_halved_figs_5_1_and_5_2(examples_kb):
     for method in ("optimal", "greedy"):
         tree = retrieve(examples_kb, HALVED, OJ_KITCHEN, method=method)
-        assert [s.motion for s in tree.steps] == ["turn on", "pick-and-place", "wash",
-                                                    "pick-and-place", "cut"]
+        assert [s.motion for s in tree.steps] == [
+            "turn on",
+            "pick-and-place",
+            "wash",
+            "pick-and-place",
+            "cut",
+        ]
         assert tree.goal == HALVED and tree.success_probability == 1.0
         assert replay(tree, OJ_KITCHEN)
 
@@ -227,16 +249,19 @@ def test_nao_profile_auto(examples_kb):
     tree = retrieve(examples_kb, OJ, OJ_KITCHEN, robot="nao", human_steps="auto")
     assert tree.human_steps == m and replay(tree, OJ_KITCHEN)
     humans = {s.motion for s in tree.steps if s.performer == "human"}
-    assert {"cut", "turn on"} <= humans                # NAO's 1% motions go first
+    assert {"cut", "turn on"} <= humans  # NAO's 1% motions go first
     pour = next(s for s in tree.steps if s.motion == "pour")
-    assert pour.robot_rate == pytest.approx(0.85)      # the squeezer override
+    assert pour.robot_rate == pytest.approx(0.85)  # the squeezer override
 
 
 def test_level_two_ignores_ingredients(fresh_kb):
     fresh_kb.load(FIXTURES / "levels.txt")
     goal = Node("egg mixture", (State("whisked"), State("in", "bowl")))
-    kitchen = [Node("bowl", (State("contains"),), ("egg", "milk")),
-               Node("salt", (State("granulated"),)), Node("whisk", (State("clean"),))]
+    kitchen = [
+        Node("bowl", (State("contains"),), ("egg", "milk")),
+        Node("salt", (State("granulated"),)),
+        Node("whisk", (State("clean"),)),
+    ]
     assert not retrieve(fresh_kb, goal, kitchen).found
     two = retrieve(fresh_kb, goal, kitchen, level=2)
     assert [s.motion for s in two.steps] == ["whisk"] and replay(two, kitchen, level=2)
@@ -245,12 +270,13 @@ def test_level_two_ignores_ingredients(fresh_kb):
 
 
 def test_course_form_kitchen(examples_kb, tmp_path):
-    course = [{"label": "orange", "states": ["whole"], "ingredients": [], "container": None},
-              {"label": "colander", "states": ["empty"], "ingredients": [], "container": None},
-              {"label": "faucet", "states": ["off"], "ingredients": [], "container": None},
-              {"label": "cutting board", "states": ["empty"], "ingredients": [],
-               "container": "surface"},
-              {"label": "Knife", "states": ["clean"], "ingredients": [], "container": None}]
+    course = [
+        {"label": "orange", "states": ["whole"], "ingredients": [], "container": None},
+        {"label": "colander", "states": ["empty"], "ingredients": [], "container": None},
+        {"label": "faucet", "states": ["off"], "ingredients": [], "container": None},
+        {"label": "cutting board", "states": ["empty"], "ingredients": [], "container": "surface"},
+        {"label": "Knife", "states": ["clean"], "ingredients": [], "container": None},
+    ]
     path = tmp_path / "kitchen.json"
     path.write_text(json.dumps(course))
     kitchen = read_objects(path)
@@ -263,7 +289,7 @@ def test_course_form_kitchen(examples_kb, tmp_path):
 
 def test_labels_with_quotes(fresh_kb):
     fresh_kb.load(FIXTURES / "quotes.txt")
-    bowl = "bowl's \"best\" )."
+    bowl = 'bowl\'s "best" ).'
     goal = Node(bowl, (State("contains"),), ("egg",))
     tree = retrieve(fresh_kb, goal, [Node(bowl, (State("empty"),)), Node("egg", (State("whole"),))])
     assert [s.motion for s in tree.steps] == ["crack"] and tree.goal.label == bowl
@@ -322,17 +348,40 @@ def test_bad_arguments(examples_kb):
 
 def test_json_shape(examples_kb):
     d = retrieve(examples_kb, OJ, OJ_KITCHEN, robot="nao", human_steps=2).to_json()
-    assert set(d) == {"found", "goal", "steps", "units", "success_probability", "human_steps",
-                      "missing", "order", "restoring_units"}     # the post-pass's two keys
+    assert set(d) == {
+        "found",
+        "goal",
+        "steps",
+        "units",
+        "success_probability",
+        "human_steps",
+        "missing",
+        "order",
+        "restoring_units",
+    }  # the post-pass's two keys
     assert d["order"] in ("as_found", "reordered") and d["restoring_units"] == []
     plain = retrieve(examples_kb, OJ, OJ_KITCHEN, robot="nao", executable=False).to_json()
-    assert set(plain) == {"found", "goal", "steps", "units", "success_probability",
-                          "human_steps", "missing"}
-    assert set(d["steps"][0]) == {"unit", "motion", "inputs", "outputs", "success_rate",
-                                  "performer"}
+    assert set(plain) == {
+        "found",
+        "goal",
+        "steps",
+        "units",
+        "success_probability",
+        "human_steps",
+        "missing",
+    }
+    assert set(d["steps"][0]) == {
+        "unit",
+        "motion",
+        "inputs",
+        "outputs",
+        "success_rate",
+        "performer",
+    }
     assert sum(u["performer"] == "human" for u in d["steps"]) == d["human_steps"] == 2
     assert math.prod(u["success_rate"] for u in d["steps"]) == pytest.approx(
-        d["success_probability"])
+        d["success_probability"]
+    )
     # "units", the old name of "steps" (without the unit ids), is kept for one release
     assert d["units"] == [{k: v for k, v in u.items() if k != "unit"} for u in d["steps"]]
 
@@ -340,10 +389,11 @@ def test_json_shape(examples_kb):
 def test_choose_human_steps_rule():
     def table(*ps):
         return [TaskTree(Node("g"), success_probability=p) for p in ps]
-    assert choose_human_steps(table(0.6, 0.65, 0.9)) == 0      # 0.15 a step: not worth it
-    assert choose_human_steps(table(0.6, 0.65, 0.9), epsilon=0.1) == 2   # not fooled by 0.65
+
+    assert choose_human_steps(table(0.6, 0.65, 0.9)) == 0  # 0.15 a step: not worth it
+    assert choose_human_steps(table(0.6, 0.65, 0.9), epsilon=0.1) == 2  # not fooled by 0.65
     assert choose_human_steps(table(0.6, 0.61, 0.62)) == 0
-    assert choose_human_steps(table(0.1, 0.2, 0.3)) == 2       # never likely: the best
+    assert choose_human_steps(table(0.1, 0.2, 0.3)) == 2  # never likely: the best
     assert choose_human_steps(table(0.1, 0.9, 0.95), max_steps=0) == 0
     assert choose_human_steps(table(0.55, 0.9), target=0.8) == 1
 
@@ -362,8 +412,9 @@ def random_problem(draw, max_units=8, max_nodes=7):
     for i in range(n_units):
         ins = draw(st.lists(st.sampled_from(nodes), min_size=1, max_size=3, unique=True))
         outs = draw(st.lists(st.sampled_from(nodes), min_size=1, max_size=2, unique=True))
-        units.append((f"m{i}", ins, outs, draw(st.sampled_from(RATES)),
-                      draw(st.sampled_from(RATES[1:]))))
+        units.append(
+            (f"m{i}", ins, outs, draw(st.sampled_from(RATES)), draw(st.sampled_from(RATES[1:])))
+        )
     kitchen = draw(st.lists(st.sampled_from(nodes), max_size=4, unique=True))
     outputs = sorted({o for _, _, outs, _, _ in units for o in outs})
     goal = draw(st.sampled_from(outputs))
@@ -402,8 +453,11 @@ def test_exact_on_random_foons(random_kb, problem, with_human):
     check_exact(random_kb, problem, with_human)
 
 
-@settings(max_examples=max(EXAMPLES_N // 4, 10), deadline=None,
-          suppress_health_check=[HealthCheck.too_slow])
+@settings(
+    max_examples=max(EXAMPLES_N // 4, 10),
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow],
+)
 @given(problem=random_problem(max_units=12, max_nodes=8), with_human=st.booleans())
 def test_exact_on_larger_random_foons(random_kb, problem, with_human):
     check_exact(random_kb, problem, with_human)
@@ -433,7 +487,7 @@ def check_exact(random_kb, problem, with_human):
 
     got = list(task_trees(kb, goal, kitchen, human=human, timeout=None))
     assert {frozenset(t.units) for t in got} == expected
-    assert len(got) == len(expected)                           # each tree once
+    assert len(got) == len(expected)  # each tree once
     assert all(replay(t, kitchen) for t in got)
 
     for m in range(4):
@@ -445,8 +499,9 @@ def check_exact(random_kb, problem, with_human):
         assert tree.found and replay(tree, kitchen)
         assert frozenset(tree.units) in expected
         assert tree.success_probability == pytest.approx(best, rel=1e-9, abs=1e-15)
-        assert tree.success_probability == pytest.approx(ex.prob(frozenset(tree.units), m),
-                                                         rel=1e-9, abs=1e-15)
+        assert tree.success_probability == pytest.approx(
+            ex.prob(frozenset(tree.units), m), rel=1e-9, abs=1e-15
+        )
         assert sum(s.performer == "human" for s in tree.steps) == m
 
     greedy = retrieve(kb, goal, kitchen, method="greedy", human=human, timeout=None)
@@ -464,11 +519,16 @@ def check_exact(random_kb, problem, with_human):
 
 # -- objects_io --------------------------------------------------------------------
 
+
 def test_object_blocks_both_dialects():
-    objs = parse_objects("O12\torange\t1\nS3\twhole\nS65\tin\t[colander]\n//\n"
-                         "# a comment\nO\tbowl\nS\tcontains\t{egg, salt}\n")
-    assert objs == [Node("orange", (State("whole"), State("in", "colander"))),
-                    Node("bowl", (State("contains"),), ("egg", "salt"))]
+    objs = parse_objects(
+        "O12\torange\t1\nS3\twhole\nS65\tin\t[colander]\n//\n"
+        "# a comment\nO\tbowl\nS\tcontains\t{egg, salt}\n"
+    )
+    assert objs == [
+        Node("orange", (State("whole"), State("in", "colander"))),
+        Node("bowl", (State("contains"),), ("egg", "salt")),
+    ]
 
 
 def test_object_block_errors():
@@ -496,6 +556,7 @@ def test_read_goals_list_or_one(tmp_path):
 
 # -- profiles ---------------------------------------------------------------------
 
+
 def test_profiles(fresh_kb, tmp_path):
     fresh_kb.load(FIXTURES / "greedy.txt")
     assert load_profile(fresh_kb, "nao") == "nao"
@@ -505,16 +566,18 @@ def test_profiles(fresh_kb, tmp_path):
     assert [p.name for p in profiles(fresh_kb)] == ["nao", "fast"]
     grill = next(u.id for u in fresh_kb.units() if u.motion == "grill")
     toast = next(u.id for u in fresh_kb.units() if u.motion == "toast")
-    assert unit_rate(fresh_kb, grill) == (0.5, 1.0)           # the FOON's weighted line
+    assert unit_rate(fresh_kb, grill) == (0.5, 1.0)  # the FOON's weighted line
     assert unit_rate(fresh_kb, grill, robot="fast") == (0.99, 1.0)
     assert unit_rate(fresh_kb, toast, robot="fast", human="fast") == (0.2, 0.2)
-    assert unit_rate(fresh_kb, grill, robot="nao") == (0.5, 1.0)   # NAO: FOON weight first
-    kitchen = [Node("bread", (State("sliced"),)), Node("grill", (State("on"),)),
-               Node("toaster", (State("on"),))]
+    assert unit_rate(fresh_kb, grill, robot="nao") == (0.5, 1.0)  # NAO: FOON weight first
+    kitchen = [
+        Node("bread", (State("sliced"),)),
+        Node("grill", (State("on"),)),
+        Node("toaster", (State("on"),)),
+    ]
     toasted = Node("bread", (State("toasted"),))
     assert [s.motion for s in retrieve(fresh_kb, toasted, kitchen).steps] == ["toast"]
-    assert [s.motion for s in retrieve(fresh_kb, toasted, kitchen, robot="fast").steps] \
-        == ["grill"]
+    assert [s.motion for s in retrieve(fresh_kb, toasted, kitchen, robot="fast").steps] == ["grill"]
     bad = tmp_path / "bad.tsv"
     bad.write_text("grill\t0.9\ntoast\tfast\n")
     with pytest.raises(FoonSyntaxError, match="success rate") as info:
@@ -523,6 +586,7 @@ def test_profiles(fresh_kb, tmp_path):
 
 
 # -- the command line ---------------------------------------------------------------
+
 
 @dataclass
 class Run:
@@ -536,23 +600,43 @@ def cli(capsys):
     def run(*args) -> Run:
         try:
             code = main(list(map(str, args)))
-        except SystemExit as exc:              # argparse: --help, bad options
+        except SystemExit as exc:  # argparse: --help, bad options
             code = int(exc.code or 0)
         out, err = capsys.readouterr()
         return Run(code, out, err)
+
     return run
 
 
 def test_cli_retrieve_json_list(cli, tmp_path):
     goals = tmp_path / "goals.json"
-    goals.write_text(json.dumps([json.loads((WEIGHTED / "tea_goal.json").read_text()),
-                                 json.loads((WEIGHTED / "mashed_potato_goal.json").read_text())]))
+    goals.write_text(
+        json.dumps(
+            [
+                json.loads((WEIGHTED / "tea_goal.json").read_text()),
+                json.loads((WEIGHTED / "mashed_potato_goal.json").read_text()),
+            ]
+        )
+    )
     kitchen = tmp_path / "kitchen.json"
-    kitchen.write_text(json.dumps(json.loads((WEIGHTED / "tea_kitchen.json").read_text())
-                                  + json.loads((WEIGHTED / "mashed_potato_kitchen.json")
-                                               .read_text())))
-    run = cli("retrieve", "--foon", WEIGHTED, "--goal", goals, "--kitchen", kitchen,
-               "--human-steps", "auto", "--json")
+    kitchen.write_text(
+        json.dumps(
+            json.loads((WEIGHTED / "tea_kitchen.json").read_text())
+            + json.loads((WEIGHTED / "mashed_potato_kitchen.json").read_text())
+        )
+    )
+    run = cli(
+        "retrieve",
+        "--foon",
+        WEIGHTED,
+        "--goal",
+        goals,
+        "--kitchen",
+        kitchen,
+        "--human-steps",
+        "auto",
+        "--json",
+    )
     assert run.returncode == 0, run.stderr
     out = json.loads(run.stdout)["goals"]
     assert [r["goal"]["label"] for r in out] == ["tea", "potato"]
@@ -561,9 +645,15 @@ def test_cli_retrieve_json_list(cli, tmp_path):
 
 
 def test_cli_unknown_goal(cli, tmp_path):
-    run = cli("retrieve", "--foon", WEIGHTED, "--goal",
-               '{"label": "mashed potatos", "states": [], "ingredients": []}',
-               "--kitchen", WEIGHTED / "tea_kitchen.json")
+    run = cli(
+        "retrieve",
+        "--foon",
+        WEIGHTED,
+        "--goal",
+        '{"label": "mashed potatos", "states": [], "ingredients": []}',
+        "--kitchen",
+        WEIGHTED / "tea_kitchen.json",
+    )
     assert run.returncode == 1 and run.stdout == ""
     assert "unknown goal 'mashed potatos'" in run.stderr and "potato" in run.stderr
     assert "Traceback" not in run.stderr
@@ -572,33 +662,81 @@ def test_cli_unknown_goal(cli, tmp_path):
 def test_cli_no_tree_and_readable(cli, tmp_path):
     kitchen = tmp_path / "k.txt"
     kitchen.write_text("O\twater\nS\tin\t[bottle]\nO\tkettle\nS\tempty\n")
-    run = cli("retrieve", "--foon", WEIGHTED, "--goal", WEIGHTED / "tea_goal.json",
-               "--kitchen", kitchen)
+    run = cli(
+        "retrieve", "--foon", WEIGHTED, "--goal", WEIGHTED / "tea_goal.json", "--kitchen", kitchen
+    )
     assert run.returncode == 2
     assert "no task tree for tea" in run.stdout and "would need" in run.stdout
-    run = cli("retrieve", "--foon", WEIGHTED, "--goal", WEIGHTED / "mashed_potato_goal.json",
-               "--kitchen", WEIGHTED / "mashed_potato_kitchen.json", "--method", "all")
+    run = cli(
+        "retrieve",
+        "--foon",
+        WEIGHTED,
+        "--goal",
+        WEIGHTED / "mashed_potato_goal.json",
+        "--kitchen",
+        WEIGHTED / "mashed_potato_kitchen.json",
+        "--method",
+        "all",
+    )
     assert run.returncode == 0 and "2 task tree(s)" in run.stdout
 
 
 def test_cli_plan_and_plot(cli, tmp_path):
     png = tmp_path / "table.png"
-    run = cli("plan", "--foon", WEIGHTED, "--goal", WEIGHTED / "mashed_potato_goal.json",
-               "--kitchen", WEIGHTED / "mashed_potato_kitchen.json", "--plot", png)
+    run = cli(
+        "plan",
+        "--foon",
+        WEIGHTED,
+        "--goal",
+        WEIGHTED / "mashed_potato_goal.json",
+        "--kitchen",
+        WEIGHTED / "mashed_potato_kitchen.json",
+        "--plot",
+        png,
+    )
     assert run.returncode == 0, run.stderr
     assert "28.5%" in run.stdout and "80.75%" in run.stdout and "<- chosen" in run.stdout
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    run = cli("plan", "--foon", WEIGHTED, "--goal", WEIGHTED / "tea_goal.json",
-               "--kitchen", WEIGHTED / "tea_kitchen.json", "--human-steps", "auto", "--json")
+    run = cli(
+        "plan",
+        "--foon",
+        WEIGHTED,
+        "--goal",
+        WEIGHTED / "tea_goal.json",
+        "--kitchen",
+        WEIGHTED / "tea_kitchen.json",
+        "--human-steps",
+        "auto",
+        "--json",
+    )
     out = json.loads(run.stdout)
     assert out["chosen"] == 4 and len(out["table"]) == 8
     assert out["table"][0]["success_probability"] == pytest.approx(6.859e-9)
     assert out["plan"]["success_probability"] == pytest.approx(0.6859)
-    run = cli("plan", "--foon", WEIGHTED, "--goal", WEIGHTED / "tea_goal.json",
-               "--kitchen", WEIGHTED / "tea_kitchen.json", "--human-steps", "2", "--json")
+    run = cli(
+        "plan",
+        "--foon",
+        WEIGHTED,
+        "--goal",
+        WEIGHTED / "tea_goal.json",
+        "--kitchen",
+        WEIGHTED / "tea_kitchen.json",
+        "--human-steps",
+        "2",
+        "--json",
+    )
     assert json.loads(run.stdout)["chosen"] == 2
-    run = cli("plan", "--foon", WEIGHTED, "--goal", WEIGHTED / "tea_goal.json",
-               "--kitchen", WEIGHTED / "tea_kitchen.json", "--human-steps", "8")
+    run = cli(
+        "plan",
+        "--foon",
+        WEIGHTED,
+        "--goal",
+        WEIGHTED / "tea_goal.json",
+        "--kitchen",
+        WEIGHTED / "tea_kitchen.json",
+        "--human-steps",
+        "8",
+    )
     assert run.returncode == 1 and "at most 8 steps" in run.stderr
 
 

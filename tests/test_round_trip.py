@@ -26,14 +26,18 @@ from foonlogic import FoonSyntaxError, KnowledgeBase
 
 BIDI = set("\u061c\u200e\u200f\u202a\u202b\u202c\u202d\u202e\u2066\u2067\u2068\u2069")
 
-label = (st.text(st.characters(blacklist_categories=("Cc", "Cs"),
-                               blacklist_characters="\t\n\r{}[],\u0085"),
-                 min_size=1, max_size=10)
-         .map(lambda s: "".join(c for c in s if c not in BIDI).strip(" "))
-         .filter(bool))
+label = (
+    st.text(
+        st.characters(blacklist_categories=("Cc", "Cs"), blacklist_characters="\t\n\r{}[],\u0085"),
+        min_size=1,
+        max_size=10,
+    )
+    .map(lambda s: "".join(c for c in s if c not in BIDI).strip(" "))
+    .filter(bool)
+)
 time_token = st.text("0123456789:ABCdeAssumed", min_size=1, max_size=6)
-number = st.integers(0, 10 ** 18 - 1).map(str)       # recipe categories
-ident = st.one_of(st.integers(0, 50), st.integers(10 ** 18 - 3, 10 ** 18 - 1)).map(str)
+number = st.integers(0, 10**18 - 1).map(str)  # recipe categories
+ident = st.one_of(st.integers(0, 50), st.integers(10**18 - 3, 10**18 - 1)).map(str)
 
 
 @st.composite
@@ -75,14 +79,21 @@ def motion_line(draw, ids: bool) -> str:
     name = draw(label) + draw(st.sampled_from(["", "*"]))
     form = draw(st.sampled_from(["none", "plain", "angle", "assumed", "one", "intervals"]))
     t = lambda: draw(time_token)  # noqa: E731
-    time = {"none": "", "plain": f"\t{t()}\t{t()}", "angle": f"\t<{t()},{t()}>",
-            "assumed": "\t<Assumed>", "one": f"\t<{t()}-{t()}>",
-            "intervals": "\t<" + ",".join(f"{t()}-{t()}" for _ in range(draw(st.integers(2, 4))))
-                         + ">"}[form]
+    time = {
+        "none": "",
+        "plain": f"\t{t()}\t{t()}",
+        "angle": f"\t<{t()},{t()}>",
+        "assumed": "\t<Assumed>",
+        "one": f"\t<{t()}-{t()}>",
+        "intervals": "\t<" + ",".join(f"{t()}-{t()}" for _ in range(draw(st.integers(2, 4)))) + ">",
+    }[form]
     weight = ""
     if form != "none" and draw(st.booleans()):
-        rate = draw(st.sampled_from(["1", "0", "0.5", "0.85", "1.0", ".25", "0.00001", "0.000123",
-                                     "0.1234567890123"]))
+        rate = draw(
+            st.sampled_from(
+                ["1", "0", "0.5", "0.85", "1.0", ".25", "0.00001", "0.000123", "0.1234567890123"]
+            )
+        )
         weight = f"\t{draw(label)}\t{rate}"
     return f"{head}\t{name}{time}{weight}"
 
@@ -128,8 +139,12 @@ def _write(kb: KnowledgeBase, path: Path) -> str:
 
 
 @seed(11)
-@settings(max_examples=120, deadline=None, database=None,
-          suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@settings(
+    max_examples=120,
+    deadline=None,
+    database=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
+)
 @given(foon_text())
 def test_read_write_read_is_the_identity(text):
     with tempfile.TemporaryDirectory() as tmp:
@@ -139,7 +154,7 @@ def test_read_write_read_is_the_identity(text):
             try:
                 first.load(source)
             except FoonSyntaxError:
-                return                      # not accepted: nothing to write back
+                return  # not accepted: nothing to write back
             text1 = _write(first, Path(tmp) / "one.txt")
             with KnowledgeBase([Path(tmp) / "one.txt"]) as second:
                 assert _essence(second) == _essence(first)

@@ -24,10 +24,20 @@ from foonlogic.semantics import step_effects, unit_effects
 from foonlogic.weights import load_profile
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from semantics_cases import (BATTER, BATTER_KITCHEN, BOWL, FIX, KNIFE_KITCHEN,  # noqa: E402
-                             NOODLE_KITCHEN, NOODLES, SALAD, SALAD_KITCHEN, SANDWICH, WATER, n)
-
-
+from semantics_cases import (  # noqa: E402
+    BATTER,
+    BATTER_KITCHEN,
+    BOWL,
+    FIX,
+    KNIFE_KITCHEN,
+    NOODLE_KITCHEN,
+    NOODLES,
+    SALAD,
+    SALAD_KITCHEN,
+    SANDWICH,
+    WATER,
+    n,
+)
 
 
 def runs_through(tree, kitchen) -> bool:
@@ -42,12 +52,21 @@ def unit_of(kb, motion: str, output: Node) -> int:
 
 # -- the rules -----------------------------------------------------------------------
 
+
 def test_effects_keep_change_and_add():
-    e = step_effects([((n("tomato", "whole"), n("knife", "clean"), Node("cutting board")),
-                       (n("tomato", "sliced"), n("knife", "dirty"), Node("cutting board")))])[0]
+    e = step_effects(
+        [
+            (
+                (n("tomato", "whole"), n("knife", "clean"), Node("cutting board")),
+                (n("tomato", "sliced"), n("knife", "dirty"), Node("cutting board")),
+            )
+        ]
+    )[0]
     assert e.keeps == (Node("cutting board"),)
-    assert e.changes == ((n("tomato", "whole"), n("tomato", "sliced")),
-                         (n("knife", "clean"), n("knife", "dirty")))
+    assert e.changes == (
+        (n("tomato", "whole"), n("tomato", "sliced")),
+        (n("knife", "clean"), n("knife", "dirty")),
+    )
     assert e.adds == (n("tomato", "sliced"), n("knife", "dirty"))
 
 
@@ -61,20 +80,23 @@ def test_unit_effects_come_with_motion_and_rate(fix_kb):
 
 # -- the simulator's kitchen ------------------------------------------------------------
 
+
 def test_kitchen_two_bowls_are_two_objects():
     k = Kitchen([BOWL, BOWL, n("egg", "whole"), n("flour", "dry")])
     assert k.count(BOWL) == 2
     k.apply(Step(1, "crack", (n("egg", "whole"), BOWL), (n("bowl", "egg inside"),), 1.0))
     assert k.count(BOWL) == 1 and k.has(n("bowl", "egg inside"))
-    added, removed = k.apply(Step(2, "pour", (n("flour", "dry"), BOWL),
-                                  (n("bowl", "flour inside"),), 1.0))
+    added, removed = k.apply(
+        Step(2, "pour", (n("flour", "dry"), BOWL), (n("bowl", "flour inside"),), 1.0)
+    )
     assert removed == (BOWL,) and not k.has(BOWL)
 
 
 def test_kitchen_unlimited_item_never_runs_out():
     k = Kitchen([Unlimited(WATER), n("pot", "empty")])
-    fill = Step(1, "fill", (WATER, n("pot", "empty")), (n("water", "in pot"), n("pot", "full")),
-                1.0)
+    fill = Step(
+        1, "fill", (WATER, n("pot", "empty")), (n("water", "in pot"), n("pot", "full")), 1.0
+    )
     added, removed = k.apply(fill)
     assert removed == (n("pot", "empty"),)
     assert k.has(WATER) and k.count(WATER) is None
@@ -83,13 +105,17 @@ def test_kitchen_unlimited_item_never_runs_out():
 def test_kitchen_refuses_a_step_whose_input_is_missing():
     with pytest.raises(ValueError, match="cannot start: not in the kitchen: knife"):
         Kitchen([n("tomato", "whole")]).apply(
-            Step(1, "cut", (n("tomato", "whole"), n("knife", "clean")),
-                 (n("tomato", "sliced"),), 1.0))
+            Step(
+                1, "cut", (n("tomato", "whole"), n("knife", "clean")), (n("tomato", "sliced"),), 1.0
+            )
+        )
 
 
 def test_unlimited_in_kitchen_files():
-    (water, bowl) = parse_objects('[{"label": "water", "states": ["in faucet"], '
-                                  '"unlimited": true}, {"label": "bowl", "unlimited": false}]')
+    (water, bowl) = parse_objects(
+        '[{"label": "water", "states": ["in faucet"], '
+        '"unlimited": true}, {"label": "bowl", "unlimited": false}]'
+    )
     assert water == Unlimited(WATER) and bowl == Node("bowl")
     assert water.to_json()["unlimited"] is True
     with pytest.raises(ValueError, match='unlimited: expected true or false, not the string "yes"'):
@@ -97,6 +123,7 @@ def test_unlimited_in_kitchen_files():
 
 
 # -- retrieval's post-pass ---------------------------------------------------------------
+
 
 def test_knife_conflict_is_ordered(fix_kb):
     kb = fix_kb("knife")
@@ -146,8 +173,10 @@ def test_unlimited_items(fix_kb):
     kb = fix_kb("unlimited")
     limited = retrieve(kb, NOODLES, [WATER, *NOODLE_KITCHEN])
     assert not limited.found and limited.reason == "conflict"
-    for kitchen, extra in (([Unlimited(WATER), *NOODLE_KITCHEN], {}),
-                           ([WATER, *NOODLE_KITCHEN], {"unlimited": ["water"]})):
+    for kitchen, extra in (
+        ([Unlimited(WATER), *NOODLE_KITCHEN], {}),
+        ([WATER, *NOODLE_KITCHEN], {"unlimited": ["water"]}),
+    ):
         tree = retrieve(kb, NOODLES, kitchen, **extra)
         assert tree.found, tree
         report = execute(tree, plan_kitchen(tree, kitchen, **extra), robot=SimulatedRobot(0))
@@ -175,6 +204,7 @@ def test_large_kitchens_keep_their_flags(fix_kb):
 
 # -- the command line -----------------------------------------------------------------------
 
+
 def _file(tmp_path, name, objs) -> str:
     path = tmp_path / name
     path.write_text(json.dumps([o.to_json() for o in objs]))
@@ -184,19 +214,37 @@ def _file(tmp_path, name, objs) -> str:
 def test_cli_reports_the_conflict(tmp_path, capsys):
     kitchen = _file(tmp_path, "k.json", SALAD_KITCHEN)
     goal = json.dumps(SALAD.to_json())
-    status = main(["retrieve", "--foon", str(FIX / "impossible.txt"), "--goal", goal,
-                   "--kitchen", kitchen])
+    status = main(
+        ["retrieve", "--foon", str(FIX / "impossible.txt"), "--goal", goal, "--kitchen", kitchen]
+    )
     out = capsys.readouterr().out
     assert status == 2 and "step 2 (unit" in out and "changes into knife [dirty]" in out
-    status = main(["retrieve", "--foon", str(FIX / "impossible.txt"), "--goal", goal,
-                   "--kitchen", kitchen, "--search-order"])
+    status = main(
+        [
+            "retrieve",
+            "--foon",
+            str(FIX / "impossible.txt"),
+            "--goal",
+            goal,
+            "--kitchen",
+            kitchen,
+            "--search-order",
+        ]
+    )
     assert status == 0 and "3 step(s)" in capsys.readouterr().out
 
 
 def test_cli_unlimited_label(tmp_path, capsys):
     kitchen = _file(tmp_path, "k.json", [WATER, *NOODLE_KITCHEN])
-    args = ["retrieve", "--foon", str(FIX / "unlimited.txt"), "--goal",
-            json.dumps(NOODLES.to_json()), "--kitchen", kitchen]
+    args = [
+        "retrieve",
+        "--foon",
+        str(FIX / "unlimited.txt"),
+        "--goal",
+        json.dumps(NOODLES.to_json()),
+        "--kitchen",
+        kitchen,
+    ]
     assert main(args) == 2
     capsys.readouterr()
     assert main([*args, "--unlimited", "water"]) == 0
@@ -205,17 +253,38 @@ def test_cli_unlimited_label(tmp_path, capsys):
 
 def test_cli_execute_a_repaired_plan(tmp_path, capsys):
     kitchen = _file(tmp_path, "k.json", SALAD_KITCHEN)
-    status = main(["execute", "--foon", str(FIX / "restore.txt"), "--goal",
-                   json.dumps(SALAD.to_json()), "--kitchen", kitchen, "--human-rate", "1",
-                   "--seed", "1", "--log", str(tmp_path / "run.rrd"), "--headless", "--json"])
+    status = main(
+        [
+            "execute",
+            "--foon",
+            str(FIX / "restore.txt"),
+            "--goal",
+            json.dumps(SALAD.to_json()),
+            "--kitchen",
+            kitchen,
+            "--human-rate",
+            "1",
+            "--seed",
+            "1",
+            "--log",
+            str(tmp_path / "run.rrd"),
+            "--headless",
+            "--json",
+        ]
+    )
     out = capsys.readouterr().out
     assert status == 0, out
     report = json.loads(out)
-    assert report["status"] == "done" and [s["motion"] for s in report["steps"]] == \
-        ["cut", "wash", "cut", "mix"]
+    assert report["status"] == "done" and [s["motion"] for s in report["steps"]] == [
+        "cut",
+        "wash",
+        "cut",
+        "mix",
+    ]
 
 
 # -- the sample corpus ---------------------------------------------------------------------
+
 
 def test_sample_corpus_trees_execute(sample_dir):
     """Every tree retrieve returns on the merged corpus runs without a stall.
@@ -225,6 +294,7 @@ def test_sample_corpus_trees_execute(sample_dir):
     them all), with every step succeeding.
     """
     from foonlogic.experiment import goal_pool, starting_pool
+
     kb = KnowledgeBase([sample_dir])
     try:
         kitchen, goals = starting_pool(kb), goal_pool(kb)[::16]

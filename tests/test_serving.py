@@ -22,8 +22,14 @@ import pytest
 
 from foonlogic.kb import EXAMPLES
 from foonlogic.recordings import read_recording
-from foonlogic.serving import (ServeError, bind_address, grpc_url, listen_port, url_host,
-                               web_viewer_url)
+from foonlogic.serving import (
+    ServeError,
+    bind_address,
+    grpc_url,
+    listen_port,
+    url_host,
+    web_viewer_url,
+)
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from test_recording import rrd_verify  # noqa: E402
@@ -44,7 +50,7 @@ def _listening(port: int) -> set[str]:
     for line in Path("/proc/net/tcp").read_text().splitlines()[1:]:
         fields = line.split()
         address, hex_port = fields[1].split(":")
-        if fields[3] == "0A" and int(hex_port, 16) == port:          # LISTEN
+        if fields[3] == "0A" and int(hex_port, 16) == port:  # LISTEN
             found.add(socket.inet_ntoa(bytes.fromhex(address)[::-1]))
     return found
 
@@ -65,7 +71,7 @@ def _other_addresses() -> list[str]:
         pass
     with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as sock:
         try:
-            sock.connect(("192.0.2.1", 9))          # no packet is sent: only the route is chosen
+            sock.connect(("192.0.2.1", 9))  # no packet is sent: only the route is chosen
             out.add(sock.getsockname()[0])
         except OSError:
             pass
@@ -76,7 +82,8 @@ def test_helpers():
     assert bind_address("localhost") == "127.0.0.1" and bind_address("0.0.0.0") == "0.0.0.0"
     assert url_host("::") == "[::1]" and grpc_url("0.0.0.0", 5) == "rerun+http://127.0.0.1:5/proxy"
     assert web_viewer_url("127.0.0.1", 9, "rerun+http://127.0.0.1:5/proxy") == (
-        "http://127.0.0.1:9/?url=rerun%2Bhttp%3A%2F%2F127.0.0.1%3A5%2Fproxy")
+        "http://127.0.0.1:9/?url=rerun%2Bhttp%3A%2F%2F127.0.0.1%3A5%2Fproxy"
+    )
     with pytest.raises(ServeError, match="not an IP address"):
         bind_address("example.org")
 
@@ -86,8 +93,11 @@ def test_listen_port_on_a_busy_port_is_a_serve_error():
         busy.bind(("127.0.0.1", 0))
         busy.listen()
         port = busy.getsockname()[1]
-        with pytest.raises(ServeError, match=f"cannot listen on 127.0.0.1 port {port} .*give "
-                                             "another --port, or 0 for a free one"):
+        with pytest.raises(
+            ServeError,
+            match=f"cannot listen on 127.0.0.1 port {port} .*give "
+            "another --port, or 0 for a free one",
+        ):
             listen_port("127.0.0.1", port, "--port")
     assert listen_port("127.0.0.1", 0) > 0
 
@@ -96,21 +106,47 @@ def test_listen_port_on_a_busy_port_is_a_serve_error():
 def test_execute_serve_binds_localhost_prints_urls_at_once_and_stops_on_sigterm(tmp_path):
     log = tmp_path / "live.rrd"
     proc = subprocess.Popen(
-        [sys.executable, "-m", "foonlogic", "execute", "--foon", str(WEIGHTED), "--goal",
-         str(WEIGHTED / "mashed_potato_goal.json"), "--kitchen",
-         str(WEIGHTED / "mashed_potato_kitchen.json"), "--human-steps", "2", "--interactive",
-         "--seed", "1", "--serve", "--port", "0", "--web-port", "0", "--log", str(log)],
-        stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=_env(),
-        cwd=tmp_path, start_new_session=True)
+        [
+            sys.executable,
+            "-m",
+            "foonlogic",
+            "execute",
+            "--foon",
+            str(WEIGHTED),
+            "--goal",
+            str(WEIGHTED / "mashed_potato_goal.json"),
+            "--kitchen",
+            str(WEIGHTED / "mashed_potato_kitchen.json"),
+            "--human-steps",
+            "2",
+            "--interactive",
+            "--seed",
+            "1",
+            "--serve",
+            "--port",
+            "0",
+            "--web-port",
+            "0",
+            "--log",
+            str(log),
+        ],
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        env=_env(),
+        cwd=tmp_path,
+        start_new_session=True,
+    )
     seen = bytearray()
 
     def pump() -> None:
         while chunk := proc.stdout.read1(4096):
             seen.extend(chunk)
+
     threading.Thread(target=pump, daemon=True).start()
     try:
         deadline = time.monotonic() + 300
-        while b"done / failed / skip" not in seen:      # waits for the human at step 2
+        while b"done / failed / skip" not in seen:  # waits for the human at step 2
             assert proc.poll() is None, proc.stderr.read().decode()
             assert time.monotonic() < deadline, bytes(seen)
             time.sleep(0.05)
@@ -121,7 +157,7 @@ def test_execute_serve_binds_localhost_prints_urls_at_once_and_stops_on_sigterm(
         # printed before the first step, not at the end
         assert text.index("serving the run live") < text.index("Please do step 2")
         for port in (int(web.group(1)), int(grpc.group(1))):
-            for _ in range(100):                        # the web viewer takes a moment
+            for _ in range(100):  # the web viewer takes a moment
                 if _listening(port):
                     break
                 time.sleep(0.1)
@@ -152,19 +188,31 @@ def test_run_serve_on_a_busy_port_is_one_line_and_records_nothing(tmp_path):
         busy.bind(("127.0.0.1", 0))
         busy.listen()
         port = busy.getsockname()[1]
-        run = subprocess.run([sys.executable, "-m", "foonlogic", "run", "--serve", "--port",
-                              str(port)], capture_output=True, text=True, env=_env(),
-                             cwd=tmp_path, timeout=300, stdin=subprocess.DEVNULL)
+        run = subprocess.run(
+            [sys.executable, "-m", "foonlogic", "run", "--serve", "--port", str(port)],
+            capture_output=True,
+            text=True,
+            env=_env(),
+            cwd=tmp_path,
+            timeout=300,
+            stdin=subprocess.DEVNULL,
+        )
     assert run.returncode == 1
     assert run.stderr.strip().splitlines() == [
         f"foonlogic: error: cannot listen on 127.0.0.1 port {port} (Address already in use); "
-        "give another --port, or 0 for a free one"]
+        "give another --port, or 0 for a free one"
+    ]
     assert not (tmp_path / "logs").exists() or not list((tmp_path / "logs").iterdir())
 
 
 @pytest.mark.parametrize("command", [["run"], ["replay", "x.rrd"]])
 def test_bind_must_be_an_ip_address(command, tmp_path):
-    run = subprocess.run([sys.executable, "-m", "foonlogic", *command, "--serve", "--bind",
-                          "example.org"], capture_output=True, text=True, env=_env(),
-                         cwd=tmp_path, timeout=300)
+    run = subprocess.run(
+        [sys.executable, "-m", "foonlogic", *command, "--serve", "--bind", "example.org"],
+        capture_output=True,
+        text=True,
+        env=_env(),
+        cwd=tmp_path,
+        timeout=300,
+    )
     assert run.returncode == 2 and "not an IP address to listen on: 'example.org'" in run.stderr

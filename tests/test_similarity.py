@@ -8,12 +8,24 @@ import os
 import pytest
 
 from foonlogic.kb import KnowledgeBase
-from foonlogic.similarity import (SimilarityDataError, cache_pairs, get_source, label_forms,
-                                  most_similar, similarity)
+from foonlogic.similarity import (
+    SimilarityDataError,
+    cache_pairs,
+    get_source,
+    label_forms,
+    most_similar,
+    similarity,
+)
 from foonlogic.similarity.overrides import Overrides, OverridesError, load_overrides
 
-PAIRS = [("kale", "lettuce"), ("onion", "scallion"), ("knife", "scissors"),
-         ("kale", "scissors"), ("honey", "sugar"), ("bowl", "pot")]
+PAIRS = [
+    ("kale", "lettuce"),
+    ("onion", "scallion"),
+    ("knife", "scissors"),
+    ("kale", "scissors"),
+    ("honey", "sugar"),
+    ("bowl", "pot"),
+]
 
 
 def _in_ci() -> bool:
@@ -54,10 +66,11 @@ def overrides():
 
 # -- the rules, on every source ---------------------------------------------
 
+
 @pytest.mark.parametrize("name", ["wordnet", "glove", "overrides"])
 def test_rules_hold_for_every_source(name, overrides):
     if name != "overrides":
-        _source_or_skip(name)           # skip (or fail in CI) without its data
+        _source_or_skip(name)  # skip (or fail in CI) without its data
     src = get_source(name, overrides=overrides)
     for a, b in PAIRS + [("kale", "zorblax")]:
         assert similarity(a, b, src) == similarity(b, a, src)
@@ -67,7 +80,7 @@ def test_rules_hold_for_every_source(name, overrides):
     assert similarity("kale", "zorblax", src) == 0.0
     assert similarity("qwxzy", "zorblax", src) == 0.0
     assert similarity("flour", "corn starch", src) == 0.8
-    assert similarity("lettuce", "kale", src) == 0.3     # the override wins
+    assert similarity("lettuce", "kale", src) == 0.3  # the override wins
 
 
 def test_overrides_file(tmp_path):
@@ -81,8 +94,10 @@ def test_overrides_file(tmp_path):
     assert ov.labels() == {"corn starch", "flour", "protein powder", "milk"}
 
 
-@pytest.mark.parametrize("text, match", [("a\tb\n", ":1: expected"), ("a\tb\t2\n", "between 0 and 1"),
-                                         ("a\tb\tmuch\n", "expected")])
+@pytest.mark.parametrize(
+    "text, match",
+    [("a\tb\n", ":1: expected"), ("a\tb\t2\n", "between 0 and 1"), ("a\tb\tmuch\n", "expected")],
+)
 def test_overrides_file_errors(text, match):
     with pytest.raises(OverridesError, match=match):
         Overrides.from_text(text)
@@ -110,13 +125,17 @@ def test_most_similar_order(overrides):
 
 # -- the Prolog cache ------------------------------------------------------
 
+
 def test_cache_matches_python(kb, overrides):
-    src = get_source("overrides", overrides=Overrides({("kale", "lettuce"): 0.86,
-                                                       ("onion", "scallion"): 0.94}))
+    src = get_source(
+        "overrides", overrides=Overrides({("kale", "lettuce"): 0.86, ("onion", "scallion"): 0.94})
+    )
     labels = ["kale", "lettuce", "onion", "scallion", "zorblax"]
     cache_pairs(kb, src, labels)
     for a, b in itertools.product(labels, repeat=2):
-        assert kb.call("similarity", source=src.name, a=a, b=b) == pytest.approx(similarity(a, b, src))
+        assert kb.call("similarity", source=src.name, a=a, b=b) == pytest.approx(
+            similarity(a, b, src)
+        )
     got = kb.call("similar_labels", source=src.name, label="kale", threshold=0.5)
     assert got == [["lettuce", 0.86]]
 
@@ -127,14 +146,20 @@ def test_cache_scores_wordnet_into_prolog(kb, wordnet):
     assert n <= 6
     for a, b in itertools.combinations(labels, 2):
         assert kb.call("similarity", source="wordnet", a=b, b=a) == pytest.approx(
-            similarity(a, b, wordnet), abs=1e-6)
-    assert cache_pairs(kb, wordnet, labels) == 0          # nothing new to score
+            similarity(a, b, wordnet), abs=1e-6
+        )
+    assert cache_pairs(kb, wordnet, labels) == 0  # nothing new to score
 
 
 # -- WordNet on real pairs ----------------------------------------------------
 
-@pytest.mark.parametrize("a, b", [("kale", "lettuce"), ("onion", "scallion"), ("knife", "scissors")])
-@pytest.mark.parametrize("control", [("kale", "scissors"), ("onion", "knife"), ("lettuce", "scissors")])
+
+@pytest.mark.parametrize(
+    "a, b", [("kale", "lettuce"), ("onion", "scallion"), ("knife", "scissors")]
+)
+@pytest.mark.parametrize(
+    "control", [("kale", "scissors"), ("onion", "knife"), ("lettuce", "scissors")]
+)
 def test_wordnet_similar_above_controls(wordnet, a, b, control):
     assert similarity(a, b, wordnet) > similarity(*control, wordnet) + 0.2
 
@@ -145,8 +170,8 @@ def test_wordnet_ignores_slang_senses(wordnet):
 
 
 def test_wordnet_label_forms(wordnet):
-    assert wordnet.knows("muffin pan")          # head noun 'pan'
-    assert wordnet.knows("cutting board")       # cutting_board
+    assert wordnet.knows("muffin pan")  # head noun 'pan'
+    assert wordnet.knows("cutting board")  # cutting_board
     assert not wordnet.knows("zorblax")
     assert wordnet.score("zorblax", "kale") is None
 
@@ -156,6 +181,7 @@ def test_wordnet_lexnames_restrict_senses(wordnet):
 
 
 # -- GloVe ------------------------------------------------------------------
+
 
 def test_glove_pairs(glove):
     assert similarity("kale", "lettuce", glove) > similarity("kale", "scissors", glove)

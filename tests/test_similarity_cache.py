@@ -15,14 +15,34 @@ import pytest
 from foonlogic import similarity as sim
 from foonlogic.cli import main
 from foonlogic.kb import EXAMPLES, KnowledgeBase
-from foonlogic.similarity import (SimilarityDataError, cache_pairs, get_source, most_similar,
-                                  similarity)
+from foonlogic.similarity import (
+    SimilarityDataError,
+    cache_pairs,
+    get_source,
+    most_similar,
+    similarity,
+)
 from foonlogic.similarity.cache import FORMAT, ScoreCache, default_cache_dir
 from foonlogic.similarity.overrides import Overrides
 
 T_NAME = "t_wordnet_cache"
-LABELS = ["kale", "lettuce", "spinach", "onion", "scallion", "knife", "scissors", "bowl", "pot",
-          "honey", "sugar", "cutting board", "muffin pan", "corn starch", "zorblax"]
+LABELS = [
+    "kale",
+    "lettuce",
+    "spinach",
+    "onion",
+    "scallion",
+    "knife",
+    "scissors",
+    "bowl",
+    "pot",
+    "honey",
+    "sugar",
+    "cutting board",
+    "muffin pan",
+    "corn starch",
+    "zorblax",
+]
 PAIRS = list(itertools.combinations(LABELS, 2))
 
 
@@ -40,6 +60,7 @@ def _need(exc: Exception):
 def fresh_wordnet():
     """A new WordNetSource each call, as a new process would have: its own memory, no disk cache."""
     from foonlogic.similarity.wordnet import WordNetSource
+
     try:
         WordNetSource()
     except SimilarityDataError as exc:
@@ -49,12 +70,13 @@ def fresh_wordnet():
 
 def _with_cache(src, folder, name=None):
     if name is not None:
-        src.name = name      # its own Prolog facts, apart from the session's "wordnet" ones
+        src.name = name  # its own Prolog facts, apart from the session's "wordnet" ones
     src.disk_cache = ScoreCache(folder, src.cache_name, src.fingerprint())
     return src
 
 
 # -- the cache file ------------------------------------------------------------
+
 
 def test_round_trip_and_symmetry(tmp_path):
     c = ScoreCache(tmp_path, "toy", {"scorer": 1})
@@ -85,10 +107,11 @@ def test_stale_fingerprint_ignored_with_warning(tmp_path, caplog):
     assert found == {} and missing == [("kale", "lettuce")]
     assert "stale" in caplog.text
     new.add({("kale", "lettuce"): 0.5})
-    new.save()                                         # replaced, now made for B
+    new.save()  # replaced, now made for B
     assert json.loads((tmp_path / "toy.json").read_text())["fingerprint"] == {"data": "B"}
     assert ScoreCache(tmp_path, "toy", {"data": "B"}).lookup([("kale", "lettuce")])[0] == {
-        ("kale", "lettuce"): 0.5}
+        ("kale", "lettuce"): 0.5
+    }
 
 
 def _filled(tmp_path, n=200):
@@ -98,8 +121,9 @@ def _filled(tmp_path, n=200):
     return tmp_path / "toy.json"
 
 
-@pytest.mark.parametrize("damage", ["truncate", "garbage", "empty", "bad score", "bad index",
-                                    "other format"])
+@pytest.mark.parametrize(
+    "damage", ["truncate", "garbage", "empty", "bad score", "bad index", "other format"]
+)
 def test_damaged_file_ignored_and_rebuilt(tmp_path, caplog, damage):
     path = _filled(tmp_path)
     text = path.read_text()
@@ -114,7 +138,7 @@ def test_damaged_file_ignored_and_rebuilt(tmp_path, caplog, damage):
         data["pairs"][3][2] = 7.5
         path.write_text(json.dumps(data))
     elif damage == "bad index":
-        data["pairs"][3][0] = 10 ** 6
+        data["pairs"][3][0] = 10**6
         path.write_text(json.dumps(data))
     else:
         data["format"] = "something-else/9"
@@ -138,18 +162,18 @@ def test_unwritable_folder_warns_and_goes_on(tmp_path, caplog):
     with caplog.at_level(logging.WARNING, logger="foonlogic.similarity.cache"):
         assert not c.save()
     assert "cannot write" in caplog.text
-    assert c.lookup([("kale", "lettuce")])[0] == {("kale", "lettuce"): 0.86}   # still in memory
+    assert c.lookup([("kale", "lettuce")])[0] == {("kale", "lettuce"): 0.86}  # still in memory
 
 
 def test_writers_merge_their_pairs(tmp_path):
     one = ScoreCache(tmp_path, "toy", {"scorer": 1})
     two = ScoreCache(tmp_path, "toy", {"scorer": 1})
     one.lookup([])
-    two.lookup([])                                     # both read the (absent) file first
+    two.lookup([])  # both read the (absent) file first
     one.add({("a", "b"): 0.1})
     two.add({("c", "d"): 0.2})
     one.save()
-    two.save()                                         # sees one's file changed: keeps its pair
+    two.save()  # sees one's file changed: keeps its pair
     found, missing = ScoreCache(tmp_path, "toy", {"scorer": 1}).lookup([("a", "b"), ("c", "d")])
     assert found == {("a", "b"): 0.1, ("c", "d"): 0.2} and missing == []
 
@@ -166,26 +190,32 @@ for r in range(15):
 
 
 def test_concurrent_writers_never_leave_half_a_file(tmp_path):
-    procs = [subprocess.Popen([sys.executable, "-c", WRITER, str(tmp_path), str(w)])
-             for w in range(3)]
+    procs = [
+        subprocess.Popen([sys.executable, "-c", WRITER, str(tmp_path), str(w)]) for w in range(3)
+    ]
     reads = 0
     while any(p.poll() is None for p in procs):
         path = tmp_path / "toy.json"
         if path.exists():
-            data = json.loads(path.read_text())       # never half-written
+            data = json.loads(path.read_text())  # never half-written
             assert data["format"] == FORMAT
             reads += 1
     assert [p.wait() for p in procs] == [0, 0, 0]
-    want = {(f"w{w}", f"r{r}-{i}"): (w * 1000 + r * 10 + i) / 10 ** 5
-            for w in range(3) for r in range(15) for i in range(50)}
+    want = {
+        (f"w{w}", f"r{r}-{i}"): (w * 1000 + r * 10 + i) / 10**5
+        for w in range(3)
+        for r in range(15)
+        for i in range(50)
+    }
     found, missing = ScoreCache(tmp_path, "toy", {"scorer": 1}).lookup(want)
-    assert missing == []                               # the lock: no writer lost a save
-    assert found == want                               # and no score is mixed up
-    assert not list(tmp_path.glob(".*.tmp"))           # no temporary file left behind
+    assert missing == []  # the lock: no writer lost a save
+    assert found == want  # and no score is mixed up
+    assert not list(tmp_path.glob(".*.tmp"))  # no temporary file left behind
     assert reads > 0
 
 
 # -- where the cache lives ------------------------------------------------------
+
 
 def test_default_folder(monkeypatch, tmp_path):
     monkeypatch.setenv("FOONLOGIC_SIMILARITY_CACHE", str(tmp_path / "mine"))
@@ -204,14 +234,18 @@ def test_default_folder(monkeypatch, tmp_path):
 def test_get_source_cache_argument(fresh_wordnet, tmp_path, monkeypatch):
     monkeypatch.setenv("FOONLOGIC_SIMILARITY_CACHE", str(tmp_path / "env"))
     assert get_source("wordnet").disk_cache.path == tmp_path / "env" / "wordnet.json"
-    assert get_source("wordnet", cache=tmp_path / "x").disk_cache.path == tmp_path / "x" / "wordnet.json"
+    assert (
+        get_source("wordnet", cache=tmp_path / "x").disk_cache.path
+        == tmp_path / "x" / "wordnet.json"
+    )
     assert get_source("wordnet", cache=False).disk_cache is None
-    assert get_source("overrides").disk_cache is None            # nothing to keep
+    assert get_source("overrides").disk_cache is None  # nothing to keep
     monkeypatch.setenv("FOONLOGIC_SIMILARITY_CACHE", "off")
     assert get_source("wordnet").disk_cache is None
 
 
 # -- WordNet: a second run reads the cache ---------------------------------------
+
 
 def test_second_run_reads_scores_without_computing(fresh_wordnet, tmp_path):
     first = _with_cache(fresh_wordnet(), tmp_path)
@@ -220,10 +254,10 @@ def test_second_run_reads_scores_without_computing(fresh_wordnet, tmp_path):
     assert (tmp_path / "wordnet.json").is_file()
     second = _with_cache(fresh_wordnet(), tmp_path)
     again = second.scores(PAIRS)
-    assert again == got                                # the same numbers, exactly
-    assert second.computed == 0                        # and none computed
+    assert again == got  # the same numbers, exactly
+    assert second.computed == 0  # and none computed
     assert second.disk_cache.hits == len(PAIRS)
-    assert second._wn_reader is None                   # WordNet itself was never opened
+    assert second._wn_reader is None  # WordNet itself was never opened
     uncached = fresh_wordnet()
     assert {p: uncached.score(*p) for p in PAIRS} == got
 
@@ -247,7 +281,8 @@ def test_cache_pairs_into_prolog_from_the_disk_cache(fresh_wordnet, tmp_path):
             assert src.computed == 0
             for a, b in itertools.combinations(labels, 2):
                 assert kb.call("similarity", source=T_NAME, a=a, b=b) == pytest.approx(
-                    similarity(a, b, src), abs=1e-6)
+                    similarity(a, b, src), abs=1e-6
+                )
             assert kb.call("similarity_count", source=T_NAME) > 0
         finally:
             kb.call("similarity_clear", source=T_NAME)
@@ -273,7 +308,7 @@ def test_changed_overrides_apply_to_cached_scores(fresh_wordnet, tmp_path):
             assert kb.call("similarity", source=T_NAME, a="lettuce", b="kale") == 0.1
             assert kb.call("similarity", source=T_NAME, a="kale", b="zorblax") == 0.99
         finally:
-            sim.push_overrides(kb, get_source("wordnet").overrides)   # the session's again
+            sim.push_overrides(kb, get_source("wordnet").overrides)  # the session's again
             kb.call("similarity_clear", source=T_NAME)
             sim._PUSHED.pop((id(kb.engine), T_NAME), None)
 
@@ -285,11 +320,12 @@ def test_other_senses_other_file(fresh_wordnet, tmp_path):
     assert food.fingerprint() != default.fingerprint()
     food.scores(PAIRS[:10])
     default.scores(PAIRS[:10])
-    assert default.computed == 10                      # not read from the food-only file
+    assert default.computed == 10  # not read from the food-only file
 
 
 def test_changed_wordnet_data_is_another_fingerprint(fresh_wordnet, tmp_path):
     from foonlogic.similarity.wordnet import wordnet_data_dir, wordnet_fingerprint
+
     src_dir = wordnet_data_dir() / "corpora" / "wordnet"
     copy = tmp_path / "nltk" / "corpora" / "wordnet"
     copy.mkdir(parents=True)
@@ -306,9 +342,36 @@ def test_changed_wordnet_data_is_another_fingerprint(fresh_wordnet, tmp_path):
 
 # -- the fast scorer is NLTK's Wu-Palmer -------------------------------------------
 
-KITCHEN = ["apple", "banana", "bread", "butter", "carrot", "cheese", "chicken", "egg", "flour",
-           "garlic", "lemon", "milk", "oil", "pepper", "potato", "rice", "salt", "tomato",
-           "cup", "fork", "glass", "ladle", "oven", "pan", "plate", "spoon", "whisk", "blender"]
+KITCHEN = [
+    "apple",
+    "banana",
+    "bread",
+    "butter",
+    "carrot",
+    "cheese",
+    "chicken",
+    "egg",
+    "flour",
+    "garlic",
+    "lemon",
+    "milk",
+    "oil",
+    "pepper",
+    "potato",
+    "rice",
+    "salt",
+    "tomato",
+    "cup",
+    "fork",
+    "glass",
+    "ladle",
+    "oven",
+    "pan",
+    "plate",
+    "spoon",
+    "whisk",
+    "blender",
+]
 
 
 def test_fast_wup_equals_nltk(fresh_wordnet):
@@ -323,15 +386,23 @@ def test_label_scores_equal_nltk_best_sense_pair(fresh_wordnet):
     src = fresh_wordnet()
     for a, b in PAIRS:
         sa, sb = src.synsets(a), src.synsets(b)
-        want = None if not sa or not sb else min(1.0, max(
-            [0.0] + [s for x in sa for y in sb if (s := x.wup_similarity(y)) is not None]))
+        want = (
+            None
+            if not sa or not sb
+            else min(
+                1.0,
+                max([0.0] + [s for x in sa for y in sb if (s := x.wup_similarity(y)) is not None]),
+            )
+        )
         assert src.score(a, b) == want, (a, b)
 
 
 # -- GloVe --------------------------------------------------------------------------
 
+
 def test_glove_cached_scores(tmp_path):
     from foonlogic.similarity.glove import GloveSource
+
     try:
         first = _with_cache(GloveSource(), tmp_path)
     except SimilarityDataError as exc:
@@ -345,9 +416,20 @@ def test_glove_cached_scores(tmp_path):
 
 # -- the commands --------------------------------------------------------------------
 
+
 def _expand(tmp_path, out, *options):
-    return main(["expand", str(EXAMPLES), "-o", str(tmp_path / out), "--threshold", "0.9",
-                 "--json", *options])
+    return main(
+        [
+            "expand",
+            str(EXAMPLES),
+            "-o",
+            str(tmp_path / out),
+            "--threshold",
+            "0.9",
+            "--json",
+            *options,
+        ]
+    )
 
 
 def test_expand_cache_options(fresh_wordnet, tmp_path, capsys):
@@ -373,7 +455,7 @@ def test_no_cache_option_writes_nothing(fresh_wordnet, tmp_path, monkeypatch, ca
 
 
 def test_cache_options_exclusive_and_checked(tmp_path, capsys):
-    with pytest.raises(SystemExit):           # an argparse usage error
+    with pytest.raises(SystemExit):  # an argparse usage error
         main(["similar", "kale", "--similarity-cache", str(tmp_path), "--no-similarity-cache"])
     assert "not allowed with" in capsys.readouterr().err
     afile = tmp_path / "f"
@@ -388,9 +470,23 @@ def test_damaged_cache_is_one_warning_line_on_stderr(fresh_wordnet, tmp_path, ca
     assert main(["similar", "kale", "--top", "3", "--json", "--similarity-cache", str(folder)]) == 0
     first = json.loads(capsys.readouterr().out)
     (folder / "wordnet.json").write_text("{ not json")
-    run = subprocess.run([sys.executable, "-m", "foonlogic", "similar", "kale", "--top", "3",
-                          "--json", "--similarity-cache", str(folder)],
-                         capture_output=True, text=True, timeout=300)
+    run = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "foonlogic",
+            "similar",
+            "kale",
+            "--top",
+            "3",
+            "--json",
+            "--similarity-cache",
+            str(folder),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert run.returncode == 0, run.stderr
     assert json.loads(run.stdout) == first
     warnings = [line for line in run.stderr.splitlines() if "corrupt" in line]
@@ -402,17 +498,19 @@ def test_knows_from_the_cache_without_opening_wordnet(fresh_wordnet, tmp_path):
     _with_cache(fresh_wordnet(), tmp_path).scores(PAIRS)
     src = _with_cache(fresh_wordnet(), tmp_path)
     assert src.knows("kale") and src.knows("cutting board")
-    assert not src.knows("zorblax")                    # only None scores, with known labels
-    assert src._wn_reader is None                      # answered from the cache alone
-    assert src.disk_cache.knows("saffron") is None     # in no cached pair: the cache cannot tell
+    assert not src.knows("zorblax")  # only None scores, with known labels
+    assert src._wn_reader is None  # answered from the cache alone
+    assert src.disk_cache.knows("saffron") is None  # in no cached pair: the cache cannot tell
     assert src.knows("saffron") and src._wn_reader is not None
     uncached = fresh_wordnet()
     assert [uncached.knows(x) for x in LABELS] == [src.knows(x) for x in LABELS]
 
 
-def test_cached_similar_text_output_does_not_open_wordnet(fresh_wordnet, tmp_path, monkeypatch,
-                                                          capsys):
+def test_cached_similar_text_output_does_not_open_wordnet(
+    fresh_wordnet, tmp_path, monkeypatch, capsys
+):
     import foonlogic.similarity.wordnet as wordnet
+
     folder = tmp_path / "simcache"
     runs = {}
     for opened in (True, False):
@@ -420,8 +518,10 @@ def test_cached_similar_text_output_does_not_open_wordnet(fresh_wordnet, tmp_pat
         monkeypatch.setattr(sim, "_SOURCE_CACHE", {})
         monkeypatch.setattr(sim, "_DISK_CACHES", {})
         if not opened:
+
             def refuse():
                 raise AssertionError("a cached 'similar' opened WordNet")
+
             monkeypatch.setattr(wordnet, "_wordnet", refuse)
         for label in ("kale", "zorblax"):
             assert main(["similar", label, "--top", "3", "--similarity-cache", str(folder)]) == 0

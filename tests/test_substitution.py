@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-
 import pytest
 
 from foonlogic.expand import expand
@@ -14,15 +13,23 @@ from foonlogic.similarity import get_source
 from foonlogic.similarity.overrides import Overrides
 from foonlogic.substitution import retrieve_generalized, retrieve_substituted
 
-SCORES = {("kale", "lettuce"): 0.86, ("kale", "spinach"): 0.8, ("kale", "carrot"): 0.5,
-          ("bowl", "pot"): 0.88}
+SCORES = {
+    ("kale", "lettuce"): 0.86,
+    ("kale", "spinach"): 0.8,
+    ("kale", "carrot"): 0.5,
+    ("bowl", "pot"): 0.88,
+}
 SALAD = Node("salad", (State("mixed"), State("in", "bowl")))
 ON_BOARD = (State("whole"), State("on", "cutting board"))
 
 
 def kitchen(veg: str, container: str = "bowl") -> list[Node]:
-    return [Node(veg, ON_BOARD), Node("knife", (State("clean"),)), Node("spoon", (State("clean"),)),
-            Node(container, (State("contains"),), ("tomato", "cucumber"))]
+    return [
+        Node(veg, ON_BOARD),
+        Node("knife", (State("clean"),)),
+        Node("spoon", (State("clean"),)),
+        Node(container, (State("contains"),), ("tomato", "cucumber")),
+    ]
 
 
 @pytest.fixture
@@ -43,13 +50,15 @@ def test_regular_foon_cannot(salad_kb):
 
 
 def test_reports_substitutions(salad_kb, source):
-    answer = retrieve_substituted(salad_kb, SALAD, kitchen("lettuce"), threshold=0.85, source=source)
+    answer = retrieve_substituted(
+        salad_kb, SALAD, kitchen("lettuce"), threshold=0.85, source=source
+    )
     assert answer.found
     assert [str(s) for s in answer.substitutions] == ["used lettuce for kale (0.86)"]
-    assert answer.tree.steps[0].inputs[1].label == "lettuce"      # the steps name what is used
+    assert answer.tree.steps[0].inputs[1].label == "lettuce"  # the steps name what is used
     assert "lettuce" in answer.tree.steps[1].outputs[0].ingredients
     assert answer.to_json()["notes"] == ["used lettuce for kale (0.86)"]
-    assert len(salad_kb) == 3                                       # no blow-up of the KB
+    assert len(salad_kb) == 3  # no blow-up of the KB
 
 
 def test_no_substitution_needed(salad_kb, source):
@@ -58,18 +67,29 @@ def test_no_substitution_needed(salad_kb, source):
 
 
 def test_same_category(salad_kb, source):
-    answer = retrieve_substituted(salad_kb, SALAD, kitchen("escarole"), threshold=0.85,
-                                  source=source, category=True)
+    answer = retrieve_substituted(
+        salad_kb, SALAD, kitchen("escarole"), threshold=0.85, source=source, category=True
+    )
     assert answer.found
-    assert [str(s) for s in answer.substitutions] == ["used escarole for kale (same category: leafy vegetables)"]
-    assert not retrieve_substituted(salad_kb, SALAD, kitchen("escarole"), threshold=0.85,
-                                    source=source).found
+    assert [str(s) for s in answer.substitutions] == [
+        "used escarole for kale (same category: leafy vegetables)"
+    ]
+    assert not retrieve_substituted(
+        salad_kb, SALAD, kitchen("escarole"), threshold=0.85, source=source
+    ).found
 
 
-@pytest.mark.parametrize("veg, container, threshold", [
-    ("lettuce", "bowl", 0.85), ("spinach", "bowl", 0.85), ("spinach", "bowl", 0.75),
-    ("carrot", "bowl", 0.85), ("kale", "bowl", 0.95), ("lettuce", "bowl", 0.9),
-])
+@pytest.mark.parametrize(
+    "veg, container, threshold",
+    [
+        ("lettuce", "bowl", 0.85),
+        ("spinach", "bowl", 0.85),
+        ("spinach", "bowl", 0.75),
+        ("carrot", "bowl", 0.85),
+        ("kale", "bowl", 0.95),
+        ("lettuce", "bowl", 0.9),
+    ],
+)
 def test_same_solvability_as_expansion(salad_kb, source, veg, container, threshold):
     k = kitchen(veg, container)
     exp = expand(salad_kb, threshold, source, vocabulary=[n.label for n in k]).kb
@@ -77,8 +97,9 @@ def test_same_solvability_as_expansion(salad_kb, source, veg, container, thresho
         by_expansion = retrieve(exp, SALAD, k).found
     finally:
         exp.close()
-    by_substitution = retrieve_substituted(salad_kb, SALAD, k, threshold=threshold,
-                                           source=source).found
+    by_substitution = retrieve_substituted(
+        salad_kb, SALAD, k, threshold=threshold, source=source
+    ).found
     assert by_substitution == by_expansion
 
 
@@ -104,8 +125,10 @@ def test_generalized_rejects_wrong_member():
     # fruit, but the goal is a halved orange, which no kitchen object fills
     with KnowledgeBase([EXAMPLES / "orange_juice_squeezing.txt"]) as kb:
         halved = Node("orange", (State("halved"), State("on", "cutting board")))
-        base = [Node("knife", (State("clean"),)),
-                Node("cutting board", (State("contains"), State("on", "surface")), ("orange",))]
+        base = [
+            Node("knife", (State("clean"),)),
+            Node("cutting board", (State("contains"), State("on", "surface")), ("orange",)),
+        ]
         for fruit, ok in (("orange", True), ("lemon", False)):
             k = base + [Node(fruit, (State("whole"), State("on", "cutting board")))]
             assert retrieve_generalized(kb, halved, k).found is ok

@@ -42,8 +42,12 @@ def _rates(kb, team: Team, unit: int) -> dict[str, float]:
     out = {}
     for p in team.performers:
         name = load_profile(kb, p.profile, name=f"check:{p.name}") if p.profile else None
-        robot, human = unit_rate(kb, unit, robot=name if p.kind == "robot" else None,
-                                 human=name if p.kind == "human" else None)
+        robot, human = unit_rate(
+            kb,
+            unit,
+            robot=name if p.kind == "robot" else None,
+            human=name if p.kind == "human" else None,
+        )
         out[p.name] = robot if p.kind == "robot" else human
     return out
 
@@ -86,6 +90,7 @@ def check_plan(kb, plan, team, goal, kitchen, expected: float) -> None:
 
 # -- the dissertation's examples -------------------------------------------------------
 
+
 @pytest.fixture
 def weighted_kb():
     kb = KnowledgeBase([WEIGHTED])
@@ -119,8 +124,10 @@ def test_two_complementary_robots_each_step_to_the_better_one(weighted_kb, tmp_p
         product *= max(independent.values())
     assert plan.tree.success_probability == pytest.approx(product)
     # the optimum over every tree: no tree's product of per-step maxima is higher
-    best = max(math.prod(max(_rates(kb, team, s.unit).values()) for s in t.steps)
-               for t in task_trees(kb, goal, kitchen))
+    best = max(
+        math.prod(max(_rates(kb, team, s.unit).values()) for s in t.steps)
+        for t in task_trees(kb, goal, kitchen)
+    )
     assert plan.tree.success_probability == pytest.approx(best)
     # and it beats each robot alone
     for name in (a, b):
@@ -140,11 +147,16 @@ def test_a_human_budget_over_several_robots_is_the_m_human_rule(weighted_kb, tmp
         assert team.performers[-1] == Performer("human", "human", None, m)
         plan = team_retrieve(kb, goal, kitchen, team)
         assert plan.method == "budget"
-        expected = max(best_assignment([s.unit for s in t.steps],
-                                       {s.unit: _rates(kb, team, s.unit) for s in t.steps}, team)
-                       for t in trees)
+        expected = max(
+            best_assignment(
+                [s.unit for s in t.steps], {s.unit: _rates(kb, team, s.unit) for s in t.steps}, team
+            )
+            for t in trees
+        )
         check_plan(kb, plan, team, goal, kitchen, expected)
-        assert sum(1 for s in plan.tree.steps if s.performer == "human") == min(m, len(plan.tree.steps) - 1)
+        assert sum(1 for s in plan.tree.steps if s.performer == "human") == min(
+            m, len(plan.tree.steps) - 1
+        )
     # the same as retrieval's rule with the robots' best rates: M=4 on the tea of Fig. 7.2
     nao_alone = retrieve(kb, goal, kitchen, robot=load_profile(kb, "nao"), human_steps=4)
     team = simple_team(["nao"], human_steps=4)
@@ -162,9 +174,12 @@ def test_limits_on_robots_and_infeasible_limits(weighted_kb, tmp_path):
     plan = team_retrieve(kb, goal, kitchen, team)
     assert plan.method == "enumeration"
     trees = list(task_trees(kb, goal, kitchen))
-    expected = max(best_assignment([s.unit for s in t.steps],
-                                   {s.unit: _rates(kb, team, s.unit) for s in t.steps}, team)
-                   for t in trees)
+    expected = max(
+        best_assignment(
+            [s.unit for s in t.steps], {s.unit: _rates(kb, team, s.unit) for s in t.steps}, team
+        )
+        for t in trees
+    )
     check_plan(kb, plan, team, goal, kitchen, expected)
     tight = Team((Performer("a", profile=a, max_steps=1), Performer("b", profile=b, max_steps=1)))
     none = team_retrieve(kb, goal, kitchen, tight)
@@ -196,7 +211,7 @@ def random_team_problem(draw):
         kind = "human" if j == n_perf - 1 and draw(st.booleans()) else "robot"
         rates = {f"m{i}": draw(st.sampled_from(RATES)) for i in range(n_units)}
         if kind == "human" and draw(st.booleans()):
-            rates = None                                   # a human without profile: 1.0
+            rates = None  # a human without profile: 1.0
         limit = draw(st.one_of(st.none(), st.integers(0, 3)))
         perf.append((f"p{j}", kind, rates, limit))
     return units, kitchen, goal, perf
@@ -228,6 +243,7 @@ def _all_trees(units, kitchen, goal) -> set[frozenset]:
                     left.discard(u)
                     changed = True
         return not left and goal.key(3) in have
+
     if goal.key(3) in have0:
         return {frozenset()}
     out = set()
@@ -246,8 +262,11 @@ def random_kb(tmp_path_factory):
     kb.close()
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow,
-                                                                 HealthCheck.function_scoped_fixture])
+@settings(
+    max_examples=60,
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
+)
 @given(problem=random_team_problem())
 def test_team_optimum_equals_enumeration_on_random_foons(random_kb, problem):
     kb, folder = random_kb
@@ -260,13 +279,15 @@ def test_team_optimum_equals_enumeration_on_random_foons(random_kb, problem):
         profile = _profile(folder, name, rates) if rates is not None else None
         performers.append(Performer(name, kind, profile, limit))
     team = Team(tuple(performers))
-    node = lambda p: Node(p[0], (State(p[1]),))           # noqa: E731
+    node = lambda p: Node(p[0], (State(p[1]),))  # noqa: E731
     kitchen = [node(p) for p in kitchen_pairs]
     goal = node(goal_pair)
     units = {u.id: u for u in kb.units(3)}
     by_name = {name: r for name, _, r, _ in perf}
-    rates = {u: {p.name: (by_name[p.name] or {}).get(units[u].motion, 1.0) for p in performers}
-             for u in units}
+    rates = {
+        u: {p.name: (by_name[p.name] or {}).get(units[u].motion, 1.0) for p in performers}
+        for u in units
+    }
     trees = _all_trees(units, kitchen, goal)
     values = [best_assignment(sorted(t), rates, team) for t in trees]
     feasible = [v for v in values if v >= 0]
@@ -285,11 +306,14 @@ def test_team_optimum_equals_enumeration_on_random_foons(random_kb, problem):
 
 # -- team files and the command line --------------------------------------------------
 
+
 def test_team_files_toml_and_json(tmp_path):
     (tmp_path / "arm.tsv").write_text("pour\t0.9\n")
-    (tmp_path / "t.toml").write_text('[[performer]]\nname = "arm"\nprofile = "arm.tsv"\n'
-                                     '[[performer]]\nname = "nao"\nprofile = "nao"\n'
-                                     '[[performer]]\nname = "alice"\nkind = "human"\nmax_steps = 2\n')
+    (tmp_path / "t.toml").write_text(
+        '[[performer]]\nname = "arm"\nprofile = "arm.tsv"\n'
+        '[[performer]]\nname = "nao"\nprofile = "nao"\n'
+        '[[performer]]\nname = "alice"\nkind = "human"\nmax_steps = 2\n'
+    )
     team = read_team(tmp_path / "t.toml")
     assert team.names == ("arm", "nao", "alice")
     assert team.performers[0].profile == str(tmp_path / "arm.tsv")
@@ -315,8 +339,15 @@ def test_team_files_toml_and_json(tmp_path):
 
 
 def _cli(*args):
-    return ["--foon", str(WEIGHTED), "--goal", str(WEIGHTED / "tea_goal.json"),
-            "--kitchen", str(WEIGHTED / "tea_kitchen.json"), *args]
+    return [
+        "--foon",
+        str(WEIGHTED),
+        "--goal",
+        str(WEIGHTED / "tea_goal.json"),
+        "--kitchen",
+        str(WEIGHTED / "tea_kitchen.json"),
+        *args,
+    ]
 
 
 def test_cli_retrieve_and_plan_with_a_team(tmp_path, capsys):
@@ -328,16 +359,20 @@ def test_cli_retrieve_and_plan_with_a_team(tmp_path, capsys):
     assert {s["performer"] for s in data["steps"]} <= {"robot_a", "robot_b"}
     assert all(s["rates"][s["performer"]] == max(s["rates"].values()) for s in data["steps"])
     team = tmp_path / "team.toml"
-    team.write_text(f'[[performer]]\nname = "a"\nprofile = "{a}"\n'
-                    f'[[performer]]\nname = "b"\nprofile = "{b}"\n'
-                    '[[performer]]\nname = "helper"\nkind = "human"\nmax_steps = 3\n')
+    team.write_text(
+        f'[[performer]]\nname = "a"\nprofile = "{a}"\n'
+        f'[[performer]]\nname = "b"\nprofile = "{b}"\n'
+        '[[performer]]\nname = "helper"\nkind = "human"\nmax_steps = 3\n'
+    )
     assert main(["retrieve", *_cli("--team", str(team))]) == 0
     out = capsys.readouterr().out
     assert "helper (human, rate 1.0, at most 3 step(s))" in out and "[helper" in out
-    assert main(["plan", *_cli("--team", str(team), "--json", "--plot", str(tmp_path / "t.png"))]) == 0
+    assert (
+        main(["plan", *_cli("--team", str(team), "--json", "--plot", str(tmp_path / "t.png"))]) == 0
+    )
     data = json.loads(capsys.readouterr().out)
     probs = [r["success_probability"] for r in data["table"]]
-    assert len(probs) == 4 and probs == sorted(probs)            # budgets 0..3, never worse
+    assert len(probs) == 4 and probs == sorted(probs)  # budgets 0..3, never worse
     assert (tmp_path / "t.png").stat().st_size > 0
     assert main(["retrieve", *_cli("--team", str(team), "--robot", "nao")]) == 1
     assert "not with --robot" in capsys.readouterr().err
@@ -347,8 +382,26 @@ def test_cli_execute_and_schedule_with_a_team(tmp_path, capsys):
     motions = ["pick-and-place", "pour", "turn on", "steep", "stir"]
     a, b = _complementary(tmp_path, motions)
     log = tmp_path / "run.rrd"
-    code = main(["execute", *_cli("--robot", a, "--robot", b, "--human-steps", "2", "--seed", "4",
-                                  "--log", str(log), "--on-failure", "human", "--json")])
+    code = main(
+        [
+            "execute",
+            *_cli(
+                "--robot",
+                a,
+                "--robot",
+                b,
+                "--human-steps",
+                "2",
+                "--seed",
+                "4",
+                "--log",
+                str(log),
+                "--on-failure",
+                "human",
+                "--json",
+            ),
+        ]
+    )
     assert code in (0, 3)
     report = json.loads(capsys.readouterr().out)
     back = read_recording(log)
@@ -356,10 +409,13 @@ def test_cli_execute_and_schedule_with_a_team(tmp_path, capsys):
     assert planned <= {"robot_a", "robot_b", "human"} and len(planned) >= 2
     assert sum(1 for s in back.tree.steps if s.performer == "human") == 2
     assert {a.performer for a in back.attempts} <= planned
-    assert [s["planned_performer"] for s in report["steps"]] == \
-        [back.tree.steps[s["step"] - 1].performer for s in report["steps"]]
+    assert [s["planned_performer"] for s in report["steps"]] == [
+        back.tree.steps[s["step"] - 1].performer for s in report["steps"]
+    ]
     assert json.loads(back.properties["team"])[0]["name"] == "robot_a"
-    assert main(["schedule", *_cli("--robot", a, "--robot", b, "--human-steps", "2", "--json")]) == 0
+    assert (
+        main(["schedule", *_cli("--robot", a, "--robot", b, "--human-steps", "2", "--json")]) == 0
+    )
     data = json.loads(capsys.readouterr().out)
     lanes = {s["performer"] for s in data["schedule"]["steps"]}
     assert lanes == {s["performer"] for s in data["plan"]["steps"]}

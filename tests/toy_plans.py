@@ -9,8 +9,22 @@ from __future__ import annotations
 from foonlogic.execution import Instruction
 from foonlogic.model import Node, State, Step, TaskTree
 
-__all__ = ["node", "juice_tree", "summary", "Scripted", "KITCHEN", "WHOLE", "HALVED", "KNIFE",
-           "SQUEEZER", "JUICE_IN", "GLASS", "GLASS_FULL", "SUGAR", "SWEET"]
+__all__ = [
+    "node",
+    "juice_tree",
+    "summary",
+    "Scripted",
+    "KITCHEN",
+    "WHOLE",
+    "HALVED",
+    "KNIFE",
+    "SQUEEZER",
+    "JUICE_IN",
+    "GLASS",
+    "GLASS_FULL",
+    "SUGAR",
+    "SWEET",
+]
 
 
 def node(label: str, *states: str, ingredients: tuple[str, ...] = ()) -> Node:
@@ -30,7 +44,9 @@ SWEET = node("glass", "mixed", ingredients=("orange juice", "sugar"))
 KITCHEN = (WHOLE, KNIFE, SQUEEZER, GLASS, SUGAR)
 
 
-def juice_tree(rates=(0.6, 0.5, 0.7, 0.4), performers=("robot", "human", "robot", "robot")) -> TaskTree:
+def juice_tree(
+    rates=(0.6, 0.5, 0.7, 0.4), performers=("robot", "human", "robot", "robot")
+) -> TaskTree:
     """Cut, squeeze, pour, mix: four steps, one for the human by default."""
     steps = (
         Step(11, "cut", (WHOLE, KNIFE), (HALVED, KNIFE), rates[0], performers[0]),

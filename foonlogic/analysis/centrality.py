@@ -50,6 +50,7 @@ True
 from __future__ import annotations
 
 from dataclasses import dataclass
+
 import numpy as np
 
 from ..kb import KnowledgeBase
@@ -111,8 +112,9 @@ def _matvec(src: np.ndarray, dst: np.ndarray, x: np.ndarray, n: int) -> np.ndarr
     return np.bincount(src, weights=x[dst], minlength=n)
 
 
-def _perron(src: np.ndarray, dst: np.ndarray, n: int, tol: float = 1e-12,
-            max_iter: int = 100_000) -> tuple[float, np.ndarray]:
+def _perron(
+    src: np.ndarray, dst: np.ndarray, n: int, tol: float = 1e-12, max_iter: int = 100_000
+) -> tuple[float, np.ndarray]:
     """Spectral radius and Perron vector of a strongly connected graph's Aᵀ.
 
     Dense eigen-decomposition up to DENSE_LIMIT nodes; beyond, power
@@ -217,8 +219,9 @@ def spectral_radius(g: Projection) -> float:
     return best
 
 
-def katz_alpha(g: Projection, fraction: float = KATZ_FRACTION, *,
-               kappa1: float | None = None) -> float:
+def katz_alpha(
+    g: Projection, fraction: float = KATZ_FRACTION, *, kappa1: float | None = None
+) -> float:
     """The default Katz factor α = ``fraction``/max(κ₁, 1).
 
     Raises
@@ -236,13 +239,21 @@ def _check_alpha(alpha: float, kappa1: float) -> None:
     if not alpha > 0:
         raise ValueError(f"the Katz factor α must be positive, not {alpha}")
     if kappa1 > 0 and alpha * kappa1 >= 1 - 1e-12:
-        raise ValueError(f"the Katz factor α = {alpha} is not below 1/κ₁ = {1 / kappa1:.6g} "
-                         f"(κ₁ = {kappa1:.6g}, the largest eigenvalue): the series diverges")
+        raise ValueError(
+            f"the Katz factor α = {alpha} is not below 1/κ₁ = {1 / kappa1:.6g} "
+            f"(κ₁ = {kappa1:.6g}, the largest eigenvalue): the series diverges"
+        )
 
 
-def katz_centrality(g: Projection, alpha: float | None = None, beta: float = 1.0, *,
-                    kappa1: float | None = None, tol: float = 1e-13,
-                    max_iter: int = 1_000_000) -> np.ndarray:
+def katz_centrality(
+    g: Projection,
+    alpha: float | None = None,
+    beta: float = 1.0,
+    *,
+    kappa1: float | None = None,
+    tol: float = 1e-13,
+    max_iter: int = 1_000_000,
+) -> np.ndarray:
     """Katz centrality ``x = β (I − α Aᵀ)⁻¹ · 1`` of every node.
 
     Parameters
@@ -282,8 +293,10 @@ def katz_centrality(g: Projection, alpha: float | None = None, beta: float = 1.0
         x += term
         if np.max(np.abs(term)) <= tol * np.max(np.abs(x)):
             return x
-    raise ValueError(f"Katz centrality did not converge in {max_iter} steps "
-                     f"(α κ₁ = {a * k:.6g} is too close to 1)")
+    raise ValueError(
+        f"Katz centrality did not converge in {max_iter} steps "
+        f"(α κ₁ = {a * k:.6g} is too close to 1)"
+    )
 
 
 def eigenvector_status(g: Projection) -> str | None:
@@ -296,9 +309,11 @@ def eigenvector_status(g: Projection) -> str | None:
     comps = strongly_connected_components(g)
     if len(comps) > 1:
         big = max(len(c) for c in comps)
-        return (f"the projection is not strongly connected ({len(comps)} strongly connected "
-                f"components, the largest has {big} of {n} objects): the principal "
-                f"eigenvector is zero or not unique outside one component")
+        return (
+            f"the projection is not strongly connected ({len(comps)} strongly connected "
+            f"components, the largest has {big} of {n} objects): the principal "
+            f"eigenvector is zero or not unique outside one component"
+        )
     return None
 
 
@@ -334,9 +349,14 @@ class ObjectCentrality:
     def to_json(self) -> dict:
         """``{"label", "states", "ingredients", "degree", "katz", "eigenvector"}``."""
         d = self.node.to_json()
-        return {"label": d["label"], "states": d["states"], "ingredients": d["ingredients"],
-                "degree": self.degree, "katz": round(self.katz, 6),
-                "eigenvector": None if self.eigenvector is None else round(self.eigenvector, 6)}
+        return {
+            "label": d["label"],
+            "states": d["states"],
+            "ingredients": d["ingredients"],
+            "degree": self.degree,
+            "katz": round(self.katz, 6),
+            "eigenvector": None if self.eigenvector is None else round(self.eigenvector, 6),
+        }
 
 
 @dataclass(frozen=True)
@@ -387,14 +407,19 @@ def _sort_key(by: str):
         raise ValueError(f"rank by one of {', '.join(SORT_KEYS)}, not {by!r}")
 
     def key(r: ObjectCentrality):
-        main = {"katz": r.katz, "degree": r.degree,
-                "eigenvector": r.eigenvector if r.eigenvector is not None else 0.0}[by]
+        main = {
+            "katz": r.katz,
+            "degree": r.degree,
+            "eigenvector": r.eigenvector if r.eigenvector is not None else 0.0,
+        }[by]
         return (-main, -r.degree, -r.katz, str(r.node))
+
     return key
 
 
-def centrality_of(g: Projection, *, alpha: float | None = None,
-                  fraction: float = KATZ_FRACTION, by: str = "katz") -> CentralityReport:
+def centrality_of(
+    g: Projection, *, alpha: float | None = None, fraction: float = KATZ_FRACTION, by: str = "katz"
+) -> CentralityReport:
     """Degree, Katz and eigenvector centrality of every object of ``g``.
 
     Parameters
@@ -418,15 +443,24 @@ def centrality_of(g: Projection, *, alpha: float | None = None,
     katz = katz_centrality(g, a, kappa1=k)
     eig = eigenvector_centrality(g)
     outd, ind = out_degree(g), in_degree(g)
-    rows = [ObjectCentrality(node, int(outd[i]), int(ind[i]), float(katz[i]),
-                             None if eig is None else float(eig[i]))
-            for i, node in enumerate(g.nodes)]
+    rows = [
+        ObjectCentrality(
+            node, int(outd[i]), int(ind[i]), float(katz[i]), None if eig is None else float(eig[i])
+        )
+        for i, node in enumerate(g.nodes)
+    ]
     rows.sort(key=key)
     return CentralityReport(g.level, a, k, eigenvector_status(g), by, tuple(rows), len(g.edges))
 
 
-def centrality(kb: KnowledgeBase, level: int = 1, *, alpha: float | None = None,
-               fraction: float = KATZ_FRACTION, by: str = "katz") -> CentralityReport:
+def centrality(
+    kb: KnowledgeBase,
+    level: int = 1,
+    *,
+    alpha: float | None = None,
+    fraction: float = KATZ_FRACTION,
+    by: str = "katz",
+) -> CentralityReport:
     """Object centrality of ``kb``'s one-mode projection at hierarchy ``level``.
 
     See :func:`centrality_of`; the graph comes from the Prolog KB.

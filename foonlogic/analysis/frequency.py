@@ -26,8 +26,15 @@ from dataclasses import dataclass
 from ..kb import KnowledgeBase, _level
 from ..model import Node
 
-__all__ = ["MotionCount", "ObjectCount", "StateCount", "Frequency", "motion_frequency",
-           "object_frequency", "state_frequency"]
+__all__ = [
+    "MotionCount",
+    "ObjectCount",
+    "StateCount",
+    "Frequency",
+    "motion_frequency",
+    "object_frequency",
+    "state_frequency",
+]
 
 
 @dataclass(frozen=True)
@@ -56,9 +63,15 @@ class ObjectCount:
     def to_json(self) -> dict:
         """``{"label", "states", "ingredients", "count", "inputs", "outputs", "share"}``."""
         d = self.node.to_json()
-        return {"label": d["label"], "states": d["states"], "ingredients": d["ingredients"],
-                "count": self.count, "inputs": self.inputs, "outputs": self.outputs,
-                "share": round(self.share, 6)}
+        return {
+            "label": d["label"],
+            "states": d["states"],
+            "ingredients": d["ingredients"],
+            "count": self.count,
+            "inputs": self.inputs,
+            "outputs": self.outputs,
+            "share": round(self.share, 6),
+        }
 
 
 @dataclass(frozen=True)
@@ -121,9 +134,11 @@ def motion_frequency(kb: KnowledgeBase, level: int = 1, top: int | None = None) 
         For a level other than 1, 2 and 3, or a negative ``top``.
     """
     d = kb.call("motion_counts", level=_level(level))
-    rows = [MotionCount(r["motion"], int(r["count"]), _share(int(r["count"]), d["total"]))
-            for r in d["motions"]]
-    return Frequency(level, int(d["total"]), len(rows), tuple(rows[:_top(top)]))
+    rows = [
+        MotionCount(r["motion"], int(r["count"]), _share(int(r["count"]), d["total"]))
+        for r in d["motions"]
+    ]
+    return Frequency(level, int(d["total"]), len(rows), tuple(rows[: _top(top)]))
 
 
 def object_frequency(kb: KnowledgeBase, level: int = 1, top: int | None = None) -> Frequency:
@@ -135,10 +150,17 @@ def object_frequency(kb: KnowledgeBase, level: int = 1, top: int | None = None) 
         For a level other than 1, 2 and 3, or a negative ``top``.
     """
     d = kb.call("object_counts", level=_level(level))
-    rows = [ObjectCount(Node.from_json(r).at_level(level), int(r["units"]), int(r["inputs"]),
-                        int(r["outputs"]), _share(int(r["units"]), d["units"]))
-            for r in d["objects"]]
-    return Frequency(level, int(d["units"]), len(rows), tuple(rows[:_top(top)]))
+    rows = [
+        ObjectCount(
+            Node.from_json(r).at_level(level),
+            int(r["units"]),
+            int(r["inputs"]),
+            int(r["outputs"]),
+            _share(int(r["units"]), d["units"]),
+        )
+        for r in d["objects"]
+    ]
+    return Frequency(level, int(d["units"]), len(rows), tuple(rows[: _top(top)]))
 
 
 def state_frequency(kb: KnowledgeBase, level: int = 1, top: int | None = None) -> Frequency:
@@ -150,9 +172,11 @@ def state_frequency(kb: KnowledgeBase, level: int = 1, top: int | None = None) -
         For a level other than 1, 2 and 3, or a negative ``top``.
     """
     d = kb.call("state_counts", level=_level(level))
-    rows = [StateCount(r["state"], int(r["count"]), _share(int(r["count"]), d["occurrences"]))
-            for r in d["states"]]
-    return Frequency(level, int(d["occurrences"]), len(rows), tuple(rows[:_top(top)]))
+    rows = [
+        StateCount(r["state"], int(r["count"]), _share(int(r["count"]), d["occurrences"]))
+        for r in d["states"]
+    ]
+    return Frequency(level, int(d["occurrences"]), len(rows), tuple(rows[: _top(top)]))
 
 
 def _top(top: int | None) -> int | None:

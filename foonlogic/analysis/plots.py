@@ -17,24 +17,45 @@ The plots use matplotlib's object API (no pyplot, no display needed).
 
 from __future__ import annotations
 
-from pathlib import Path
 from collections.abc import Callable, Mapping, Sequence
+from pathlib import Path
 
 from ..output import open_output
-
 from .centrality import CentralityReport, ObjectCentrality
 from .frequency import Frequency, MotionCount, ObjectCount, StateCount
 
-__all__ = ["Categories", "load_category_file", "category_colour", "plot_centrality",
-           "plot_frequency"]
+__all__ = [
+    "Categories",
+    "load_category_file",
+    "category_colour",
+    "plot_centrality",
+    "plot_frequency",
+]
 
 Categories = Mapping[str, str] | Callable[[str], "str | None"] | None
 
 _NAMED = (
     (("container", "bowl", "pan", "pot", "dish", "cookware"), "#1f3a93"),
     (("utensil", "tool", "cutlery"), "#c0392b"),
-    (("ingredient", "food", "produce", "spice", "seasoning", "vegetable", "fruit", "herb",
-      "condiment", "cheese", "dairy", "meat", "grain", "sauce"), "#d4a017"),
+    (
+        (
+            "ingredient",
+            "food",
+            "produce",
+            "spice",
+            "seasoning",
+            "vegetable",
+            "fruit",
+            "herb",
+            "condiment",
+            "cheese",
+            "dairy",
+            "meat",
+            "grain",
+            "sauce",
+        ),
+        "#d4a017",
+    ),
     (("appliance",), "#2e8b57"),
 )
 _OTHER = ("#8e44ad", "#16a085", "#d35400", "#2c3e50", "#7f8c8d", "#e84393", "#6ab04c")
@@ -89,11 +110,18 @@ def category_colour(category: str | None, others: dict[str, str] | None = None) 
 
 
 def _short(text: str, n: int = 42) -> str:
-    return text if len(text) <= n else text[:n - 1] + "…"
+    return text if len(text) <= n else text[: n - 1] + "…"
 
 
-def _bars(ax, labels: Sequence[str], values: Sequence[float], colours: Sequence[str],
-          title: str, xlabel: str, fmt: str) -> None:
+def _bars(
+    ax,
+    labels: Sequence[str],
+    values: Sequence[float],
+    colours: Sequence[str],
+    title: str,
+    xlabel: str,
+    fmt: str,
+) -> None:
     y = list(range(len(labels)))[::-1]
     ax.barh(y, values, color=colours, edgecolor="none")
     ax.set_yticks(y)
@@ -107,8 +135,14 @@ def _bars(ax, labels: Sequence[str], values: Sequence[float], colours: Sequence[
     ax.spines[["top", "right"]].set_visible(False)
 
 
-def plot_centrality(report: CentralityReport, path: str | Path, *, top: int = 20,
-                    categories: Categories = None, title: str | None = None) -> Path:
+def plot_centrality(
+    report: CentralityReport,
+    path: str | Path,
+    *,
+    top: int = 20,
+    categories: Categories = None,
+    title: str | None = None,
+) -> Path:
     """Save the top ``top`` objects by degree and by Katz centrality as a PNG.
 
     Parameters
@@ -129,8 +163,10 @@ def plot_centrality(report: CentralityReport, path: str | Path, *, top: int = 20
     fig = Figure(figsize=(13, max(4.5, 0.32 * top + 1.8)), dpi=110)
     axes = fig.subplots(1, 2)
     used: dict[str, str] = {}
-    panels = (("degree", "Degree centrality (out-degree)", "out-degree", "d"),
-              ("katz", f"Katz centrality (α = {report.alpha:.3g})", "Katz centrality", ".2f"))
+    panels = (
+        ("degree", "Degree centrality (out-degree)", "out-degree", "d"),
+        ("katz", f"Katz centrality (α = {report.alpha:.3g})", "Katz centrality", ".2f"),
+    )
     for ax, (key, heading, xlabel, fmt) in zip(axes, panels, strict=True):
         rows: Sequence[ObjectCentrality] = report.ranked(key)[:top]
         cats = [lookup(r.node.label) for r in rows]
@@ -144,19 +180,27 @@ def plot_centrality(report: CentralityReport, path: str | Path, *, top: int = 20
     if categories is not None and used:
         ncol = min(6, len(used))
         nrows = -(-len(used) // ncol)
-        fig.legend(handles=[Patch(color=c, label=k) for k, c in sorted(used.items())],
-                   loc="lower center", ncol=ncol, fontsize=8.5, frameon=False)
+        fig.legend(
+            handles=[Patch(color=c, label=k) for k, c in sorted(used.items())],
+            loc="lower center",
+            ncol=ncol,
+            fontsize=8.5,
+            frameon=False,
+        )
         fig.tight_layout(rect=(0, 0.01 + 0.021 * nrows * 13 / fig.get_figheight(), 1, 0.97))
     else:
         fig.tight_layout(rect=(0, 0, 1, 0.97))
     path = Path(path)
     with open_output(path, "wb") as f:
-        fig.savefig(f, format=path.suffix.lower().lstrip(".") or "png")  # the format is the extension
+        fig.savefig(
+            f, format=path.suffix.lower().lstrip(".") or "png"
+        )  # the format is the extension
     return path
 
 
-def plot_frequency(freq: Frequency, path: str | Path, *, top: int = 20,
-                   title: str | None = None) -> Path:
+def plot_frequency(
+    freq: Frequency, path: str | Path, *, top: int = 20, title: str | None = None
+) -> Path:
     """Save the ``top`` most frequent motions, objects or states of ``freq`` as a PNG.
 
     Bars show counts and are labelled with their share of the total.
@@ -184,16 +228,20 @@ def plot_frequency(freq: Frequency, path: str | Path, *, top: int = 20,
     ax.set_yticklabels([_short(t) for t in labels], fontsize=9)
     peak = max(counts) if counts else 1
     for yi, r in zip(y, rows, strict=True):
-        ax.text(r.count + peak * 0.01, yi, f"{r.count} ({100 * r.share:.1f}%)", va="center",
-                fontsize=8)
+        ax.text(
+            r.count + peak * 0.01, yi, f"{r.count} ({100 * r.share:.1f}%)", va="center", fontsize=8
+        )
     ax.set_xlim(0, peak * 1.25)
     ax.set_xlabel(xlabel)
     ax.spines[["top", "right"]].set_visible(False)
     cover = f"; {100 * freq.covered:.0f}% of all motion nodes" if what == "motions" else ""
-    ax.set_title(title or f"{len(rows)} most frequent {what} at level {freq.level}{cover}",
-                 fontsize=11)
+    ax.set_title(
+        title or f"{len(rows)} most frequent {what} at level {freq.level}{cover}", fontsize=11
+    )
     fig.tight_layout()
     path = Path(path)
     with open_output(path, "wb") as f:
-        fig.savefig(f, format=path.suffix.lower().lstrip(".") or "png")  # the format is the extension
+        fig.savefig(
+            f, format=path.suffix.lower().lstrip(".") or "png"
+        )  # the format is the extension
     return path

@@ -22,8 +22,8 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from collections.abc import Iterable
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -61,7 +61,9 @@ class Projection:
                 raise ValueError(f"the projection has no self-loops, but got ({i}, {j})")
 
     @classmethod
-    def from_edges(cls, nodes: Iterable, edges: Iterable[tuple], level: int | None = None) -> Projection:
+    def from_edges(
+        cls, nodes: Iterable, edges: Iterable[tuple], level: int | None = None
+    ) -> Projection:
         """A projection from nodes (Nodes, labels or JSON dicts) and edges between them.
 
         Edges name nodes by index or by the same value as in ``nodes``;

@@ -57,13 +57,17 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="foonlogic",
         description="A logical knowledge base for robot task planning built on FOON "
-                    "(the functional object-oriented network).",
+        "(the functional object-oriented network).",
         epilog="Commands that read FOON files and are given none use the bundled examples "
-               "(kb/examples/ and kb/examples/weighted/). Progress bars go to stderr, only on "
-               "a terminal; -q/--quiet turns them off. Conventions: docs/cli.md.",
+        "(kb/examples/ and kb/examples/weighted/). Progress bars go to stderr, only on "
+        "a terminal; -q/--quiet turns them off. Conventions: docs/cli.md.",
     )
-    parser.add_argument("--version", action="version", version=version_text(),
-                        help="print the version of foonlogic and exit")
+    parser.add_argument(
+        "--version",
+        action="version",
+        version=version_text(),
+        help="print the version of foonlogic and exit",
+    )
     parser.add_argument("-q", "--quiet", action="store_true", default=False, help=_QUIET_HELP)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
@@ -72,8 +76,9 @@ def build_parser() -> argparse.ArgumentParser:
     for command in _leaf_parsers(parser):
         if command is not parser and "--quiet" not in command._option_string_actions:
             # SUPPRESS: a command's default must not undo `foonlogic --quiet COMMAND`
-            command.add_argument("-q", "--quiet", action="store_true", default=argparse.SUPPRESS,
-                                 help=_QUIET_HELP)
+            command.add_argument(
+                "-q", "--quiet", action="store_true", default=argparse.SUPPRESS, help=_QUIET_HELP
+            )
     return parser
 
 
@@ -91,8 +96,7 @@ class _StderrHandler(logging.Handler):
 
     def emit(self, record: logging.LogRecord) -> None:
         try:
-            print(f"foonlogic: {record.levelname.lower()}: {record.getMessage()}",
-                  file=sys.stderr)
+            print(f"foonlogic: {record.levelname.lower()}: {record.getMessage()}", file=sys.stderr)
         except Exception:  # noqa: BLE001 - logging must never raise
             self.handleError(record)
 
@@ -115,19 +119,30 @@ def _complete(parser: argparse.ArgumentParser) -> None:
     except ImportError:
         return
     argcomplete.autocomplete(parser)
-OUTPUT_OPTIONS = {"output": "-o", "export": "--export", "json": "--json", "csv": "--csv",
-                  "plot": "--plot"}
+
+
+OUTPUT_OPTIONS = {
+    "output": "-o",
+    "export": "--export",
+    "json": "--json",
+    "csv": "--csv",
+    "plot": "--plot",
+}
 """The options (by dest) that name a file to write; ``-`` writes it to standard output."""
 
 
 def _stdout_outputs(args) -> list[str]:
     """The output options of ``args`` given as ``-``; a CommandError if two compete for stdout."""
+
     def given(value) -> list:
         return list(value) if isinstance(value, (list, tuple)) else [value]
 
-    taken = [flag for dest, flag in OUTPUT_OPTIONS.items()
-             for value in given(getattr(args, dest, None))
-             if isinstance(value, (str, os.PathLike)) and is_stdout(value)]
+    taken = [
+        flag
+        for dest, flag in OUTPUT_OPTIONS.items()
+        for value in given(getattr(args, dest, None))
+        if isinstance(value, (str, os.PathLike)) and is_stdout(value)
+    ]
     if len(taken) > 1:
         raise CommandError(f"{' and '.join(taken)} all name standard output; give one")
     if taken and getattr(args, "json", None) is True:
@@ -142,7 +157,7 @@ def main(argv: list[str] | None = None) -> int:
     passthrough: list[str] = []
     if argv[:1] == ["prolog"] and "--" in argv:
         cut = argv.index("--")
-        argv, passthrough = argv[:cut], argv[cut + 1:]
+        argv, passthrough = argv[:cut], argv[cut + 1 :]
     parser = build_parser()
     _complete(parser)
     args = parser.parse_args(argv)
@@ -153,7 +168,7 @@ def main(argv: list[str] | None = None) -> int:
         # removed, recordings closed, servers stopped (see foonlogic.serving)
         with signals_as_interrupt(), contextlib.ExitStack() as stack:
             if _stdout_outputs(args):
-                stack.enter_context(reserve_stdout())   # the file owns stdout; messages: stderr
+                stack.enter_context(reserve_stdout())  # the file owns stdout; messages: stderr
             return int(args.func(args) or 0)
     except (FoonError, CommandError) as exc:
         report_error(exc)

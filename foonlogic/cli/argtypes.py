@@ -18,8 +18,17 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-__all__ = ["whole_number", "unit_interval", "positive_number", "fraction", "human_steps",
-           "output_file", "bind_address", "plot_file", "PLOT_FORMATS"]
+__all__ = [
+    "whole_number",
+    "unit_interval",
+    "positive_number",
+    "fraction",
+    "human_steps",
+    "output_file",
+    "bind_address",
+    "plot_file",
+    "PLOT_FORMATS",
+]
 
 from ..viz.level_plots import PLOT_FORMATS
 
@@ -72,7 +81,8 @@ def human_steps(text: str) -> int | str:
         return whole_number(text)
     except argparse.ArgumentTypeError:
         raise argparse.ArgumentTypeError(
-            f"M is a number of steps (0 or more) or 'auto', not {text!r}") from None
+            f"M is a number of steps (0 or more) or 'auto', not {text!r}"
+        ) from None
 
 
 def output_file(text: str) -> Path:
@@ -91,7 +101,7 @@ def output_file(text: str) -> Path:
         if exc.reason == "it is a folder":
             message = f"{text} is a folder, not a file to write"
         elif exc.reason.startswith("no such folder "):
-            message = f"no such folder for {text}: {exc.reason[len('no such folder '):]}"
+            message = f"no such folder for {text}: {exc.reason[len('no such folder ') :]}"
         else:
             message = str(exc)
         raise argparse.ArgumentTypeError(message) from None
@@ -100,7 +110,8 @@ def output_file(text: str) -> Path:
 
 def bind_address(text: str) -> str:
     """An IP address to listen on (``localhost`` is ``127.0.0.1``); see :mod:`foonlogic.serving`."""
-    from ..serving import ServeError, bind_address as check
+    from ..serving import ServeError
+    from ..serving import bind_address as check
 
     try:
         return check(text)
@@ -129,6 +140,7 @@ def plot_file(text: str) -> Path:
         return path
     if path.suffix.lower().lstrip(".") not in PLOT_FORMATS:
         names = ", ".join("." + f for f in PLOT_FORMATS[:-1]) + " or ." + PLOT_FORMATS[-1]
-        raise argparse.ArgumentTypeError(f"the format of a plot is its extension: give {text} "
-                                         f"a name ending in {names}")
+        raise argparse.ArgumentTypeError(
+            f"the format of a plot is its extension: give {text} a name ending in {names}"
+        )
     return path

@@ -32,30 +32,53 @@ import hashlib
 import json
 import os
 import sys
+from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
-from collections.abc import Iterable
 
 from ..errors import FoonSyntaxError, QueryLimitError
 from ..kb import KnowledgeBase, default_kb_paths
 from ..objects_io import ObjectsFile
 from .progress import LoadProgress
 
-__all__ = ["CommandError", "report_error", "add_foon_option", "add_cache_options",
-           "add_strict_option", "open_kb", "print_json", "foon_paths", "add_foon_paths",
-           "given_paths", "default_cache_dir", "cache_file", "ready_cache_dir", "load_cached",
-           "load_files", "check_kitchen", "warn_deprecated", "add_deprecated_alias",
-           "GOAL_HELP", "CACHE_ENV", "MAX_WARNINGS", "DEFAULT_KB_HELP"]
+__all__ = [
+    "CommandError",
+    "report_error",
+    "add_foon_option",
+    "add_cache_options",
+    "add_strict_option",
+    "open_kb",
+    "print_json",
+    "foon_paths",
+    "add_foon_paths",
+    "given_paths",
+    "default_cache_dir",
+    "cache_file",
+    "ready_cache_dir",
+    "load_cached",
+    "load_files",
+    "check_kitchen",
+    "warn_deprecated",
+    "add_deprecated_alias",
+    "GOAL_HELP",
+    "CACHE_ENV",
+    "MAX_WARNINGS",
+    "DEFAULT_KB_HELP",
+]
 
-DEFAULT_KB_HELP = ("default: the bundled examples, every FOON file of kb/examples/ and "
-                   "kb/examples/weighted/ (the same knowledge base for every command)")
+DEFAULT_KB_HELP = (
+    "default: the bundled examples, every FOON file of kb/examples/ and "
+    "kb/examples/weighted/ (the same knowledge base for every command)"
+)
 """How every ``--help`` states the default knowledge base."""
 
-GOAL_HELP = ("the object to make: a JSON or FOON-text file, the same inline, or a bare label "
-             "such as 'fork'; a goal given by its label alone stands for the one FOON object "
-             "of that label (at --level 1, for any of them); when the FOON has several, the "
-             "error lists them: give the states, e.g. '{\"label\": \"potato\", "
-             "\"states\": [\"mashed\"]}'")
+GOAL_HELP = (
+    "the object to make: a JSON or FOON-text file, the same inline, or a bare label "
+    "such as 'fork'; a goal given by its label alone stands for the one FOON object "
+    "of that label (at --level 1, for any of them); when the FOON has several, the "
+    'error lists them: give the states, e.g. \'{"label": "potato", '
+    '"states": ["mashed"]}\''
+)
 """The help of ``--goal``, the same for every command that takes one (:mod:`foonlogic.inputs`)."""
 
 MAX_WARNINGS = 20
@@ -73,7 +96,7 @@ def report_error(exc: BaseException) -> None:
     """Print ``exc`` for a user: ``foonlogic: error: ...`` on stderr."""
     if isinstance(exc, FoonSyntaxError):
         print(f"foonlogic: error: {exc.path}:{exc.line}: {exc.reason}", file=sys.stderr)
-        if exc.text.strip():                # an empty file has no line to show
+        if exc.text.strip():  # an empty file has no line to show
             print(f"    {exc.text}", file=sys.stderr)
     elif isinstance(exc, QueryLimitError) and exc.limit == "time":
         print(f"foonlogic: error: {exc}; give more time with --timeout SECONDS", file=sys.stderr)
@@ -83,15 +106,18 @@ def report_error(exc: BaseException) -> None:
 
 def warn_deprecated(old: str, new: str) -> None:
     """Say on stderr that ``old`` still works in this release only; ``new`` replaces it."""
-    print(f"foonlogic: warning: {old} is deprecated and goes away in the next release; "
-          f"use {new}", file=sys.stderr)
+    print(
+        f"foonlogic: warning: {old} is deprecated and goes away in the next release; use {new}",
+        file=sys.stderr,
+    )
 
 
 class _DeprecatedStore(argparse.Action):
     """Stores like ``store`` (or ``store_const``) and warns that the option is deprecated."""
 
-    def __init__(self, option_strings, dest, replacement: str = "", const=None, nargs=None,
-                 **kwargs):
+    def __init__(
+        self, option_strings, dest, replacement: str = "", const=None, nargs=None, **kwargs
+    ):
         self.replacement = replacement
         if const is not None:
             nargs = 0
@@ -107,8 +133,15 @@ def add_deprecated_alias(parser, flag: str, dest: str, replacement: str, **kwarg
 
     Giving it prints one warning naming ``replacement``.
     """
-    parser.add_argument(flag, dest=dest, action=_DeprecatedStore, replacement=replacement,
-                        help=argparse.SUPPRESS, default=argparse.SUPPRESS, **kwargs)
+    parser.add_argument(
+        flag,
+        dest=dest,
+        action=_DeprecatedStore,
+        replacement=replacement,
+        help=argparse.SUPPRESS,
+        default=argparse.SUPPRESS,
+        **kwargs,
+    )
 
 
 def default_cache_dir() -> Path | None:
@@ -119,23 +152,37 @@ def default_cache_dir() -> Path | None:
 
 def add_strict_option(parser: argparse.ArgumentParser) -> None:
     """Add ``--strict`` (result in ``args.strict``): loading warnings become errors."""
-    parser.add_argument("--strict", action="store_true", dest="strict",
-                        help="treat warnings about the input as errors (exit status 1): what "
-                             "loading would warn about and go past (a unit without a motion line "
-                             "or without outputs, a file cut off, a folder entry that is not a "
-                             "regular file), and kitchen items that match no FOON object")
+    parser.add_argument(
+        "--strict",
+        action="store_true",
+        dest="strict",
+        help="treat warnings about the input as errors (exit status 1): what "
+        "loading would warn about and go past (a unit without a motion line "
+        "or without outputs, a file cut off, a folder entry that is not a "
+        "regular file), and kitchen items that match no FOON object",
+    )
 
 
 def add_cache_options(parser: argparse.ArgumentParser) -> None:
     """The loading options: ``--cache DIR``, ``--no-cache`` (``args.cache_dir``), ``--strict``."""
     group = parser.add_mutually_exclusive_group()
-    group.add_argument("--cache", metavar="DIR", type=Path, dest="cache_dir",
-                       default=default_cache_dir(),
-                       help="load through a compiled cache kept in DIR (made if missing): a "
-                            "valid cache reloads a large FOON about ten times faster; stale "
-                            "caches are rewritten (default: $" + CACHE_ENV + ", else no cache)")
-    group.add_argument("--no-cache", action="store_const", const=None, dest="cache_dir",
-                       help="read the FOON text even if $" + CACHE_ENV + " names a cache folder")
+    group.add_argument(
+        "--cache",
+        metavar="DIR",
+        type=Path,
+        dest="cache_dir",
+        default=default_cache_dir(),
+        help="load through a compiled cache kept in DIR (made if missing): a "
+        "valid cache reloads a large FOON about ten times faster; stale "
+        "caches are rewritten (default: $" + CACHE_ENV + ", else no cache)",
+    )
+    group.add_argument(
+        "--no-cache",
+        action="store_const",
+        const=None,
+        dest="cache_dir",
+        help="read the FOON text even if $" + CACHE_ENV + " names a cache folder",
+    )
     add_strict_option(parser)
 
 
@@ -147,13 +194,21 @@ def add_foon_paths(parser: argparse.ArgumentParser, *, required: bool = False) -
     and ``--foon`` works too, as on every command that reads FOON files.
     :func:`given_paths` joins the two.
     """
-    parser.add_argument("paths", nargs="*", metavar="PATH",
-                        help="FOON files or folders (text or the JSON unit list; a folder means "
-                             "its *.txt and *.json FOON files); "
-                             + ("at least one" if required else DEFAULT_KB_HELP))
-    parser.add_argument("--foon", nargs="+", metavar="PATH", default=None,
-                        help="more FOON files or folders, the same as PATH arguments (every "
-                             "command that reads FOON files takes --foon; default: none more)")
+    parser.add_argument(
+        "paths",
+        nargs="*",
+        metavar="PATH",
+        help="FOON files or folders (text or the JSON unit list; a folder means "
+        "its *.txt and *.json FOON files); " + ("at least one" if required else DEFAULT_KB_HELP),
+    )
+    parser.add_argument(
+        "--foon",
+        nargs="+",
+        metavar="PATH",
+        default=None,
+        help="more FOON files or folders, the same as PATH arguments (every "
+        "command that reads FOON files takes --foon; default: none more)",
+    )
     add_cache_options(parser)
 
 
@@ -165,9 +220,14 @@ def given_paths(args: argparse.Namespace) -> list[str] | None:
 
 def add_foon_option(parser: argparse.ArgumentParser) -> None:
     """Add ``--foon PATH...`` (default: the default knowledge base) and the cache options."""
-    parser.add_argument("--foon", nargs="+", metavar="PATH", default=None,
-                        help="FOON files or folders (text or the JSON unit list; a folder means "
-                             "its *.txt and *.json FOON files); " + DEFAULT_KB_HELP)
+    parser.add_argument(
+        "--foon",
+        nargs="+",
+        metavar="PATH",
+        default=None,
+        help="FOON files or folders (text or the JSON unit list; a folder means "
+        "its *.txt and *.json FOON files); " + DEFAULT_KB_HELP,
+    )
     add_cache_options(parser)
 
 
@@ -201,14 +261,16 @@ def ready_cache_dir(cache_dir: Path) -> Path:
     return Path(cache_dir)
 
 
-def load_cached(kb: KnowledgeBase, paths: list[Path], cache_dir: Path,
-                strict: bool = False) -> None:
+def load_cached(
+    kb: KnowledgeBase, paths: list[Path], cache_dir: Path, strict: bool = False
+) -> None:
     """Load ``paths`` into the empty ``kb`` through the cache file for them in ``cache_dir``."""
     kb.load_cached(paths, cache_file(ready_cache_dir(Path(cache_dir)), paths), strict=strict)
 
 
-def open_kb(paths: Iterable[str] | None, cache_dir: Path | None = None,
-            strict: bool = False) -> KnowledgeBase:
+def open_kb(
+    paths: Iterable[str] | None, cache_dir: Path | None = None, strict: bool = False
+) -> KnowledgeBase:
     """A knowledge base loaded from ``paths`` (or the default one: every bundled example).
 
     ``cache_dir`` is the compiled cache folder (``args.cache_dir``);
@@ -223,8 +285,9 @@ def open_kb(paths: Iterable[str] | None, cache_dir: Path | None = None,
     return kb
 
 
-def load_files(kb: KnowledgeBase, files: list[Path], keep_going: bool = False,
-               strict: bool = False):
+def load_files(
+    kb: KnowledgeBase, files: list[Path], keep_going: bool = False, strict: bool = False
+):
     """``kb.load_many(files)`` with the loading bar (bytes read; see :mod:`.progress`)."""
     with LoadProgress(files) as bar:
         return kb.load_many(files, keep_going=keep_going, progress=bar.step, strict=strict)
@@ -265,10 +328,14 @@ def check_kitchen(args: argparse.Namespace, kb: KnowledgeBase, kitchen: ObjectsF
         print(f"foonlogic: {kind}: {u.message(kitchen.name)}", file=sys.stderr)
     if len(unmatched) > MAX_WARNINGS:
         more = len(unmatched) - MAX_WARNINGS
-        print(f"foonlogic: {kind}: {kitchen.name}: {more} more item(s) match no FOON object"
-              + ("" if strict else " (all listed in --json output as unmatched_kitchen)"),
-              file=sys.stderr)
+        print(
+            f"foonlogic: {kind}: {kitchen.name}: {more} more item(s) match no FOON object"
+            + ("" if strict else " (all listed in --json output as unmatched_kitchen)"),
+            file=sys.stderr,
+        )
     if strict and unmatched:
-        raise CommandError(f"{kitchen.name}: {len(unmatched)} item(s) match no FOON object "
-                           "(--strict; without it they are warnings)")
+        raise CommandError(
+            f"{kitchen.name}: {len(unmatched)} item(s) match no FOON object "
+            "(--strict; without it they are warnings)"
+        )
     return [u.to_json() for u in unmatched]

@@ -18,14 +18,16 @@ SHELLS = ("bash", "zsh", "fish")
 
 def register(sub) -> None:
     p = sub.add_parser(
-        "completion", help="print the shell code that completes foonlogic's commands and options",
+        "completion",
+        help="print the shell code that completes foonlogic's commands and options",
         description="Print the code that makes SHELL complete foonlogic's commands, options, "
-                    "choices and file names. Load it in the current shell with "
-                    "`source <(foonlogic completion bash)` (or zsh), or for every new shell "
-                    "with `foonlogic completion bash >> ~/.bashrc`; fish: "
-                    "`foonlogic completion fish > ~/.config/fish/completions/foonlogic.fish`.",
+        "choices and file names. Load it in the current shell with "
+        "`source <(foonlogic completion bash)` (or zsh), or for every new shell "
+        "with `foonlogic completion bash >> ~/.bashrc`; fish: "
+        "`foonlogic completion fish > ~/.config/fish/completions/foonlogic.fish`.",
         epilog="The code calls `foonlogic` by name, so foonlogic must be on PATH "
-               "(e.g. after `source .venv/bin/activate`).")
+        "(e.g. after `source .venv/bin/activate`).",
+    )
     p.add_argument("shell", choices=SHELLS, metavar="SHELL", help="bash, zsh or fish")
     p.set_defaults(func=cmd_completion)
 
@@ -41,8 +43,9 @@ def completion_script(shell: str) -> str:
     try:
         import argcomplete
     except ImportError:
-        raise CommandError("shell completion needs the argcomplete package "
-                           "(pip install argcomplete)") from None
+        raise CommandError(
+            "shell completion needs the argcomplete package (pip install argcomplete)"
+        ) from None
     return argcomplete.shellcode(["foonlogic"], shell=shell)
 
 

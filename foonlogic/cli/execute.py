@@ -20,21 +20,57 @@ import uuid
 from pathlib import Path
 from typing import Any
 
+from ..execution import (
+    POLICIES,
+    ExecutionReport,
+    Executor,
+    InteractionClosed,
+    InteractiveHuman,
+    ScriptedHuman,
+    SimulatedRobot,
+    execute,
+    make_policy,
+)
 from ..kb import EXAMPLES, default_kb_paths
-from ..execution import (POLICIES, ExecutionReport, Executor, InteractionClosed,
-                         InteractiveHuman, ScriptedHuman, SimulatedRobot, execute, make_policy)
 from ..model import TaskTree
-from ..serving import (DEFAULT_BIND, DEFAULT_VIEWER_URL, ServeError, grpc_url, listen_port,
-                       serve_command, serve_recording, start_web_viewer, stop_process,
-                       viewer_command, viewer_listens, web_viewer_url)
+from ..serving import (
+    DEFAULT_BIND,
+    DEFAULT_VIEWER_URL,
+    ServeError,
+    grpc_url,
+    listen_port,
+    serve_command,
+    serve_recording,
+    start_web_viewer,
+    stop_process,
+    viewer_command,
+    viewer_listens,
+    web_viewer_url,
+)
 from .argtypes import bind_address, human_steps, unit_interval, whole_number
-from .common import (DEFAULT_KB_HELP, GOAL_HELP, CommandError, add_foon_option, check_kitchen,
-                     foon_paths, open_kb, print_json)
+from .common import (
+    DEFAULT_KB_HELP,
+    GOAL_HELP,
+    CommandError,
+    add_foon_option,
+    check_kitchen,
+    foon_paths,
+    open_kb,
+    print_json,
+)
 from .progress import progress_bar
 from .teams import RobotAction, add_team_options, plan_team_text, team_from_args, team_plan
 
-__all__ = ["register", "EXIT_ABORTED", "EXIT_NO_TREE", "RRD_MAGIC", "MAIN_JOB", "print_steps", "viewer_command",
-           "serve_command"]
+__all__ = [
+    "register",
+    "EXIT_ABORTED",
+    "EXIT_NO_TREE",
+    "RRD_MAGIC",
+    "MAIN_JOB",
+    "print_steps",
+    "viewer_command",
+    "serve_command",
+]
 
 EXIT_ABORTED = 3
 """Exit status of ``execute`` and ``run`` when the run was aborted (0 when done)."""
@@ -45,11 +81,13 @@ EXIT_NO_TREE = 2
 RRD_MAGIC = b"RRF2"
 """The first bytes of a recording file of the rerun format this SDK reads."""
 
-_EXIT_STATUS = (f"Exit status: 0 when every step was done; {EXIT_ABORTED} when the run was "
-                f"aborted (the output says what was made and what is left); {EXIT_NO_TREE} when "
-                "the goal has no task tree from this kitchen (the error says what the kitchen "
-                "lacks; nothing is run or recorded); 1 on any other error (a one-line message "
-                "on stderr); 130 on Ctrl-C. The recording is complete whenever a run started.")
+_EXIT_STATUS = (
+    f"Exit status: 0 when every step was done; {EXIT_ABORTED} when the run was "
+    f"aborted (the output says what was made and what is left); {EXIT_NO_TREE} when "
+    "the goal has no task tree from this kitchen (the error says what the kitchen "
+    "lacks; nothing is run or recorded); 1 on any other error (a one-line message "
+    "on stderr); 130 on Ctrl-C. The recording is complete whenever a run started."
+)
 
 LOG_FOLDER = Path("logs")
 """Where recordings go by default (relative to the current directory)."""
@@ -66,178 +104,308 @@ the sweetened tea of Figs. 7.1/7.2 from its example kitchen, for the bundled NAO
 
 # -- parsers ---------------------------------------------------------------------
 
+
 def _add_run_options(p: argparse.ArgumentParser, *, main_job: bool) -> None:
     import rerun as rr
 
-    p.add_argument("--seed", type=whole_number, default=None, metavar="S",
-                   help="seed of the simulated robot's (and scripted human's) random draws; "
-                        "the same seed gives the same run (default: a fresh seed, printed and "
-                        "recorded)" + ("; the main job uses 0" if main_job else ""))
-    p.add_argument("--retries", type=whole_number, default=1, metavar="N",
-                   help="how many more times a performer tries a failed step (default: 1)")
-    p.add_argument("--on-failure", choices=POLICIES, default="human",
-                   help="after the retries: 'retry' aborts, 'human' hands the step to the "
-                        "human, 'abort' aborts at the first failure without retrying "
-                        "(default: human)")
-    p.add_argument("--human-rate", type=unit_interval, default=None, metavar="R",
-                   help="success rate of the scripted human at every step, from 0 to 1 "
-                        "(default: 1, as in the dissertation" +
-                        ("" if main_job else "; with --human, the profile's rate of each step") +
-                        ")")
-    p.add_argument("--interactive", action="store_true",
-                   help="ask a person at this terminal to do the human's steps "
-                        "(answers: done / failed / skip; another answer is asked again, up to "
-                        f"{InteractiveHuman.TERMINAL_TRIES} times at a terminal and "
-                        f"{InteractiveHuman.PIPE_TRIES} when the input is not one, then the run "
-                        "stops with an error, as when the input ends)")
-    p.add_argument("--log", dest="log", default=None, metavar="PATH",
-                   help="where to write the recording (rerun's --save is the same option; "
-                        "giving both with different paths is an error); created exclusively: "
-                        "an existing file is never overwritten, and of two runs given the same "
-                        "path the second is refused; a device or FIFO is written directly; "
-                        "'-' is --stdout (default: logs/<goal>-<UTC timestamp>.rrd)")
-    p.add_argument("--json", action="store_true",
-                   help='print the outcome as JSON: {"status", "steps": [{"motion", "performer", '
-                        '"attempts", "outcome", ...}], "recording", "left", ...}')
+    p.add_argument(
+        "--seed",
+        type=whole_number,
+        default=None,
+        metavar="S",
+        help="seed of the simulated robot's (and scripted human's) random draws; "
+        "the same seed gives the same run (default: a fresh seed, printed and "
+        "recorded)" + ("; the main job uses 0" if main_job else ""),
+    )
+    p.add_argument(
+        "--retries",
+        type=whole_number,
+        default=1,
+        metavar="N",
+        help="how many more times a performer tries a failed step (default: 1)",
+    )
+    p.add_argument(
+        "--on-failure",
+        choices=POLICIES,
+        default="human",
+        help="after the retries: 'retry' aborts, 'human' hands the step to the "
+        "human, 'abort' aborts at the first failure without retrying "
+        "(default: human)",
+    )
+    p.add_argument(
+        "--human-rate",
+        type=unit_interval,
+        default=None,
+        metavar="R",
+        help="success rate of the scripted human at every step, from 0 to 1 "
+        "(default: 1, as in the dissertation"
+        + ("" if main_job else "; with --human, the profile's rate of each step")
+        + ")",
+    )
+    p.add_argument(
+        "--interactive",
+        action="store_true",
+        help="ask a person at this terminal to do the human's steps "
+        "(answers: done / failed / skip; another answer is asked again, up to "
+        f"{InteractiveHuman.TERMINAL_TRIES} times at a terminal and "
+        f"{InteractiveHuman.PIPE_TRIES} when the input is not one, then the run "
+        "stops with an error, as when the input ends)",
+    )
+    p.add_argument(
+        "--log",
+        dest="log",
+        default=None,
+        metavar="PATH",
+        help="where to write the recording (rerun's --save is the same option; "
+        "giving both with different paths is an error); created exclusively: "
+        "an existing file is never overwritten, and of two runs given the same "
+        "path the second is refused; a device or FIFO is written directly; "
+        "'-' is --stdout (default: logs/<goal>-<UTC timestamp>.rrd)",
+    )
+    p.add_argument(
+        "--json",
+        action="store_true",
+        help='print the outcome as JSON: {"status", "steps": [{"motion", "performer", '
+        '"attempts", "outcome", ...}], "recording", "left", ...}',
+    )
     group = p.add_argument_group("rerun options (the recording file is always written too)")
     # --headless, --connect, --serve, --url, --save, --stdout (typed for a parser; a group
     # has the add_argument it calls)
     rr.script_add_args(group)  # type: ignore[arg-type]
     helps = {
         "--stdout": "also write the recording to standard output when the run ends, to pipe "
-                    "into a viewer (`| rerun -`) or a file; the plan, the step table and "
-                    "prompts then go to stderr (not with --json, and stdout must not be a "
-                    "terminal)",
+        "into a viewer (`| rerun -`) or a file; the plan, the step table and "
+        "prompts then go to stderr (not with --json, and stdout must not be a "
+        "terminal)",
         "--connect": "also stream the run live to a rerun viewer at --url (started with "
-                     "`rerun`); warns and records to the file only when nothing listens there",
+        "`rerun`); warns and records to the file only when nothing listens there",
         "--url": "--connect: the viewer's address (default: rerun+http://127.0.0.1:9876/proxy)",
         "--headless": "open no viewer (the default here: only the file is written)",
         "--save": "the same as --log PATH",
     }
-    helps["--serve"] = ("serve the run live while it goes on: a gRPC server (--port) and the "
-                        "web viewer (--web-port) on --bind, their addresses printed before the "
-                        "first step; when the run ends, the finished recording is served on the "
-                        "same addresses until Ctrl-C, SIGTERM or SIGHUP (no browser is opened)")
+    helps["--serve"] = (
+        "serve the run live while it goes on: a gRPC server (--port) and the "
+        "web viewer (--web-port) on --bind, their addresses printed before the "
+        "first step; when the run ends, the finished recording is served on the "
+        "same addresses until Ctrl-C, SIGTERM or SIGHUP (no browser is opened)"
+    )
     for action in group._group_actions:
         if action.option_strings and action.option_strings[0] in helps:
             action.help = helps[action.option_strings[0]]
-    group.add_argument("--bind", type=bind_address, default=DEFAULT_BIND, metavar="ADDRESS",
-                       help="--serve: the address to listen on (default: 127.0.0.1, this "
-                            "machine only; 0.0.0.0 for every interface)")
-    group.add_argument("--port", type=_port, default=9876, metavar="N",
-                       help="--serve: the gRPC port (default: 9876; 0: a free one)")
-    group.add_argument("--web-port", type=_port, default=9090, metavar="N",
-                       help="--serve: the web viewer's HTTP port (default: 9090; 0: a free one)")
+    group.add_argument(
+        "--bind",
+        type=bind_address,
+        default=DEFAULT_BIND,
+        metavar="ADDRESS",
+        help="--serve: the address to listen on (default: 127.0.0.1, this "
+        "machine only; 0.0.0.0 for every interface)",
+    )
+    group.add_argument(
+        "--port",
+        type=_port,
+        default=9876,
+        metavar="N",
+        help="--serve: the gRPC port (default: 9876; 0: a free one)",
+    )
+    group.add_argument(
+        "--web-port",
+        type=_port,
+        default=9090,
+        metavar="N",
+        help="--serve: the web viewer's HTTP port (default: 9090; 0: a free one)",
+    )
 
 
 def register(sub) -> None:
     p = sub.add_parser(
-        "execute", help="plan a task tree and execute it with a robot and a human, recorded",
+        "execute",
+        help="plan a task tree and execute it with a robot and a human, recorded",
         description="Retrieve a task tree for GOAL from what the kitchen holds, then execute it "
-                    "step by step: the robot's steps by a simulated robot (each succeeds with "
-                    "its success rate, drawn from a seeded generator), the human's steps by a "
-                    "scripted human or, with --interactive, by you. A failed step is retried, "
-                    "handed to the human or ends the run, as --on-failure says. Every run is "
-                    "written to a rerun recording (see `foonlogic replay` and "
-                    "`foonlogic log summary`).",
-        epilog=_EXIT_STATUS)
+        "step by step: the robot's steps by a simulated robot (each succeeds with "
+        "its success rate, drawn from a seeded generator), the human's steps by a "
+        "scripted human or, with --interactive, by you. A failed step is retried, "
+        "handed to the human or ends the run, as --on-failure says. Every run is "
+        "written to a rerun recording (see `foonlogic replay` and "
+        "`foonlogic log summary`).",
+        epilog=_EXIT_STATUS,
+    )
     add_foon_option(p)
     p.add_argument("--goal", required=True, metavar="GOAL", help=GOAL_HELP + " (one goal)")
-    p.add_argument("--kitchen", required=True, metavar="KITCHEN",
-                   help="what the kitchen holds: a JSON file (a list of objects, canonical or "
-                        "course form) or FOON-text object blocks, or the same inline")
-    p.add_argument("--robot", default=None, metavar="PROFILE", action=RobotAction,
-                   help="robot profile: a file of motion success rates, or a bundled profile's "
-                        "name such as 'nao' (default: the rates in the FOON, else 1); repeat "
-                        "it for a team of robots, each simulated with its own rates")
+    p.add_argument(
+        "--kitchen",
+        required=True,
+        metavar="KITCHEN",
+        help="what the kitchen holds: a JSON file (a list of objects, canonical or "
+        "course form) or FOON-text object blocks, or the same inline",
+    )
+    p.add_argument(
+        "--robot",
+        default=None,
+        metavar="PROFILE",
+        action=RobotAction,
+        help="robot profile: a file of motion success rates, or a bundled profile's "
+        "name such as 'nao' (default: the rates in the FOON, else 1); repeat "
+        "it for a team of robots, each simulated with its own rates",
+    )
     add_team_options(p)
-    p.add_argument("--human", default=None, metavar="PROFILE",
-                   help="the human assistant's profile (same format as --robot): retrieval "
-                        "plans with its rates, and the scripted human succeeds at each step with "
-                        "the rate it gives, drawn from the seeded generator (default: the human "
-                        "always succeeds; not with --human-rate)")
-    p.add_argument("--human-steps", type=human_steps, default=0, metavar="M|auto",
-                   help="how many steps the human does (the M least likely for the robot), or "
-                        "'auto' to choose M where more help stops paying (default: 0)")
-    p.add_argument("--method", choices=("optimal", "greedy", "planner"), default="optimal",
-                   help="retrieval method (default: optimal); planner: a PDDL planner's plan "
-                        "(see --planner)")
-    p.add_argument("--planner", choices=("fast-downward", "pyperplan"), default="fast-downward",
-                   help="--method planner: Fast Downward, optimal on the action costs (the "
-                        "default), or pyperplan (no costs)")
-    p.add_argument("--unlimited", action="append", default=[], metavar="LABEL",
-                   help="kitchen items of this label never run out (faucet water, salt in a "
-                        "shaker); repeat for several; see docs/semantics.md (default: none, "
-                        "besides items marked \"unlimited\": true)")
-    p.add_argument("--level", type=int, choices=(1, 2, 3), default=3,
-                   help="hierarchy level of the retrieval (default: 3)")
+    p.add_argument(
+        "--human",
+        default=None,
+        metavar="PROFILE",
+        help="the human assistant's profile (same format as --robot): retrieval "
+        "plans with its rates, and the scripted human succeeds at each step with "
+        "the rate it gives, drawn from the seeded generator (default: the human "
+        "always succeeds; not with --human-rate)",
+    )
+    p.add_argument(
+        "--human-steps",
+        type=human_steps,
+        default=0,
+        metavar="M|auto",
+        help="how many steps the human does (the M least likely for the robot), or "
+        "'auto' to choose M where more help stops paying (default: 0)",
+    )
+    p.add_argument(
+        "--method",
+        choices=("optimal", "greedy", "planner"),
+        default="optimal",
+        help="retrieval method (default: optimal); planner: a PDDL planner's plan (see --planner)",
+    )
+    p.add_argument(
+        "--planner",
+        choices=("fast-downward", "pyperplan"),
+        default="fast-downward",
+        help="--method planner: Fast Downward, optimal on the action costs (the "
+        "default), or pyperplan (no costs)",
+    )
+    p.add_argument(
+        "--unlimited",
+        action="append",
+        default=[],
+        metavar="LABEL",
+        help="kitchen items of this label never run out (faucet water, salt in a "
+        "shaker); repeat for several; see docs/semantics.md (default: none, "
+        'besides items marked "unlimited": true)',
+    )
+    p.add_argument(
+        "--level",
+        type=int,
+        choices=(1, 2, 3),
+        default=3,
+        help="hierarchy level of the retrieval (default: 3)",
+    )
     _add_run_options(p, main_job=False)
     p.set_defaults(func=cmd_execute)
 
     p = sub.add_parser(
-        "run", help="the main job: plan and execute an embedded example, recorded under logs/",
+        "run",
+        help="the main job: plan and execute an embedded example, recorded under logs/",
         description="The whole pipeline on the embedded example knowledge base, with no "
-                    "arguments: load the bundled examples, retrieve a task tree for the bundled example "
-                    "goal, choose M (the human's steps) automatically for the bundled example "
-                    "robot profile, execute it with the simulated robot and a scripted human, "
-                    "write a recording under logs/, and print the plan, the step table and the "
-                    "path of the recording.",
-        epilog=_EXIT_STATUS)
+        "arguments: load the bundled examples, retrieve a task tree for the bundled example "
+        "goal, choose M (the human's steps) automatically for the bundled example "
+        "robot profile, execute it with the simulated robot and a scripted human, "
+        "write a recording under logs/, and print the plan, the step table and the "
+        "path of the recording.",
+        epilog=_EXIT_STATUS,
+    )
     _add_run_options(p, main_job=True)
     p.set_defaults(func=cmd_run)
-    p.description += " The knowledge base is the default one of every command: " + DEFAULT_KB_HELP[9:] + "."
+    p.description += (
+        " The knowledge base is the default one of every command: " + DEFAULT_KB_HELP[9:] + "."
+    )
 
     p = sub.add_parser(
-        "replay", help="open a run recording in the rerun viewer",
+        "replay",
+        help="open a run recording in the rerun viewer",
         description="Open FILE.rrd in the rerun viewer. Where there is no display (no DISPLAY "
-                    "or WAYLAND_DISPLAY on Linux), print how to look at it instead. With "
-                    "--serve, open no viewer: serve the recording from this machine (a gRPC "
-                    "server and the web viewer over HTTP) until Ctrl-C, SIGTERM or SIGHUP. A "
-                    "file that is not a rerun recording is refused.")
+        "or WAYLAND_DISPLAY on Linux), print how to look at it instead. With "
+        "--serve, open no viewer: serve the recording from this machine (a gRPC "
+        "server and the web viewer over HTTP) until Ctrl-C, SIGTERM or SIGHUP. A "
+        "file that is not a rerun recording is refused.",
+    )
     p.add_argument("file", metavar="FILE.rrd", help="the recording to open")
     how = p.add_mutually_exclusive_group()
-    how.add_argument("--web", action="store_true",
-                     help="serve the web viewer and open it in a browser instead of the native "
-                          "viewer")
-    how.add_argument("--serve", action="store_true",
-                     help="open no viewer and no browser: serve the recording over gRPC (for "
-                          "`rerun --connect URL` elsewhere) and the web viewer over HTTP, print "
-                          "both addresses, and run until Ctrl-C, SIGTERM or SIGHUP, which stop "
-                          "the server too (works without a display)")
-    p.add_argument("--port", type=_port, default=9876, metavar="N",
-                   help="--serve: the gRPC port (default: 9876; 0: a free one)")
-    p.add_argument("--web-port", type=_port, default=9090, metavar="N",
-                   help="--serve: the web viewer's HTTP port (default: 9090; 0: a free one)")
-    p.add_argument("--bind", type=bind_address, default=DEFAULT_BIND, metavar="ADDRESS",
-                   help="--serve: the address to listen on (default: 127.0.0.1, this machine "
-                        "only; 0.0.0.0 for every interface)")
-    p.add_argument("--print-command", action="store_true",
-                   help="only print the command that opens the viewer (or, with --serve, serves)")
+    how.add_argument(
+        "--web",
+        action="store_true",
+        help="serve the web viewer and open it in a browser instead of the native viewer",
+    )
+    how.add_argument(
+        "--serve",
+        action="store_true",
+        help="open no viewer and no browser: serve the recording over gRPC (for "
+        "`rerun --connect URL` elsewhere) and the web viewer over HTTP, print "
+        "both addresses, and run until Ctrl-C, SIGTERM or SIGHUP, which stop "
+        "the server too (works without a display)",
+    )
+    p.add_argument(
+        "--port",
+        type=_port,
+        default=9876,
+        metavar="N",
+        help="--serve: the gRPC port (default: 9876; 0: a free one)",
+    )
+    p.add_argument(
+        "--web-port",
+        type=_port,
+        default=9090,
+        metavar="N",
+        help="--serve: the web viewer's HTTP port (default: 9090; 0: a free one)",
+    )
+    p.add_argument(
+        "--bind",
+        type=bind_address,
+        default=DEFAULT_BIND,
+        metavar="ADDRESS",
+        help="--serve: the address to listen on (default: 127.0.0.1, this machine "
+        "only; 0.0.0.0 for every interface)",
+    )
+    p.add_argument(
+        "--print-command",
+        action="store_true",
+        help="only print the command that opens the viewer (or, with --serve, serves)",
+    )
     p.set_defaults(func=cmd_replay)
 
-    p = sub.add_parser("log", help="read run recordings back",
-                       description="Read run recordings (.rrd) back with the rerun SDK.")
+    p = sub.add_parser(
+        "log",
+        help="read run recordings back",
+        description="Read run recordings (.rrd) back with the rerun SDK.",
+    )
     logs = p.add_subparsers(dest="log_command", metavar="SUBCOMMAND")
     logs.required = True
     q = logs.add_parser(
-        "summary", help="print a recording's step table and final result",
+        "summary",
+        help="print a recording's step table and final result",
         description="Read FILE.rrd back with the rerun SDK (no side file) and print the run's "
-                    "settings, its step table (step, motion, performer, attempts, outcome), "
-                    "the policy decisions and the final result.")
+        "settings, its step table (step, motion, performer, attempts, outcome), "
+        "the policy decisions and the final result.",
+    )
     q.add_argument("file", metavar="FILE.rrd", help="the recording to read")
-    q.add_argument("--json", action="store_true",
-                   help="print the result as JSON, in the shape of `foonlogic execute --json`")
+    q.add_argument(
+        "--json",
+        action="store_true",
+        help="print the result as JSON, in the shape of `foonlogic execute --json`",
+    )
     q.set_defaults(func=cmd_log_summary)
 
 
 # -- printing ----------------------------------------------------------------------
 
+
 def print_steps(report: ExecutionReport, out=None) -> None:
     """Print the step table, the decisions, the outcome, what was made and what is left."""
     out = out or sys.stdout
-    rows = [(str(s.step), s.motion,
-             s.performer + (f" (for {s.planned_performer})" if s.handed_over else ""),
-             str(s.attempts), s.outcome) for s in report.steps]
+    rows = [
+        (
+            str(s.step),
+            s.motion,
+            s.performer + (f" (for {s.planned_performer})" if s.handed_over else ""),
+            str(s.attempts),
+            s.outcome,
+        )
+        for s in report.steps
+    ]
     head = ("step", "motion", "performer", "attempts", "outcome")
     widths = [max(len(r[k]) for r in [head, *rows]) for k in range(5)]
     fmt = "  ".join(f"{{:{align}{w}}}" for align, w in zip("><<><", widths, strict=True))
@@ -246,8 +414,11 @@ def print_steps(report: ExecutionReport, out=None) -> None:
         print(fmt.format(*r).rstrip(), file=out)
     for d in report.decisions:
         to = f" to the {d.to}" if d.to else ""
-        print(f"  step {d.step}: {d.performer} attempt {d.attempt} failed -> "
-              f"{d.action}{to} ({d.reason})", file=out)
+        print(
+            f"  step {d.step}: {d.performer} attempt {d.attempt} failed -> "
+            f"{d.action}{to} ({d.reason})",
+            file=out,
+        )
     line = f"{report.status}"
     if report.reason:
         line += f": {report.reason}"
@@ -262,6 +433,7 @@ def print_steps(report: ExecutionReport, out=None) -> None:
 
 
 # -- the recording -------------------------------------------------------------------
+
 
 def _recording_path(args, goal) -> tuple[Path, bool]:
     """Where the recording goes, claimed (created exclusively); and whether it was created."""
@@ -286,8 +458,9 @@ def _open_recording(args, path: Path, name: str, out=None):
     blueprint = default_blueprint()
     if not (args.connect or args.serve):
         setup = argparse.Namespace(**{**vars(args), "save": str(path), "stdout": False})
-        rec = rr.script_setup(setup, APPLICATION_ID, recording_id=uuid.uuid4(),
-                              default_blueprint=blueprint)
+        rec = rr.script_setup(
+            setup, APPLICATION_ID, recording_id=uuid.uuid4(), default_blueprint=blueprint
+        )
     else:
         rec = rr.RecordingStream(APPLICATION_ID, recording_id=uuid.uuid4())
         sinks: list[Any] = [rr.FileSink(path)]
@@ -300,14 +473,19 @@ def _open_recording(args, path: Path, name: str, out=None):
                 sinks.append(server)
                 rec.set_sinks(*sinks, default_blueprint=blueprint)
             except (RuntimeError, OSError) as exc:
-                raise ServeError(f"cannot listen on {args.bind} port {args.port} ({exc}); give "
-                                 "another --port, or 0 for a free one") from None
+                raise ServeError(
+                    f"cannot listen on {args.bind} port {args.port} ({exc}); give "
+                    "another --port, or 0 for a free one"
+                ) from None
             grpc = grpc_url(args.bind, args.port)
             args.web_viewer = start_web_viewer(grpc, args.bind, args.web_port)
-            print(f"serving the run live (Ctrl-C or SIGTERM stops)\n"
-                  f"  web viewer: {web_viewer_url(args.bind, args.web_port, grpc)}\n"
-                  f"  gRPC:       {grpc}   (rerun --connect {grpc})", file=out or sys.stdout,
-                  flush=True)
+            print(
+                f"serving the run live (Ctrl-C or SIGTERM stops)\n"
+                f"  web viewer: {web_viewer_url(args.bind, args.web_port, grpc)}\n"
+                f"  gRPC:       {grpc}   (rerun --connect {grpc})",
+                file=out or sys.stdout,
+                flush=True,
+            )
         else:
             rec.set_sinks(*sinks, default_blueprint=blueprint)
     rec.send_recording_name(name)
@@ -324,8 +502,11 @@ def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict, team=None
     profile = getattr(args, "human", None)
     rate = None if profile else (1.0 if args.human_rate is None else args.human_rate)
     out = sys.stderr if args.json or args.stdout else sys.stdout
-    human = (InteractiveHuman(sys.stdin, out, rate=rate)
-             if args.interactive else ScriptedHuman(rate, human_rng))
+    human = (
+        InteractiveHuman(sys.stdin, out, rate=rate)
+        if args.interactive
+        else ScriptedHuman(rate, human_rng)
+    )
     handover = "human"
     extra: dict[str, Executor] | None = None
     if team is not None:
@@ -336,25 +517,38 @@ def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict, team=None
             if p.kind == "robot":
                 extra[p.name] = SimulatedRobot(rng, performer=p.name)
             else:
-                h_rate = None if (p.profile and args.human_rate is None) else (
-                    1.0 if args.human_rate is None else args.human_rate)
-                extra[p.name] = (InteractiveHuman(sys.stdin, out, rate=h_rate, performer=p.name)
-                                 if args.interactive else
-                                 ScriptedHuman(h_rate, rng, performer=p.name))
+                h_rate = (
+                    None
+                    if (p.profile and args.human_rate is None)
+                    else (1.0 if args.human_rate is None else args.human_rate)
+                )
+                extra[p.name] = (
+                    InteractiveHuman(sys.stdin, out, rate=h_rate, performer=p.name)
+                    if args.interactive
+                    else ScriptedHuman(h_rate, rng, performer=p.name)
+                )
         humans = [p.name for p in team.performers if p.kind == "human"]
         handover = humans[0] if humans else handover
         rate = None
     if team is not None and args.on_failure == "human" and not humans:
         policy = make_policy("retry", args.retries)
-        print("foonlogic: warning: the team has no human to hand failed steps to: "
-              "--on-failure retry", file=sys.stderr)
+        print(
+            "foonlogic: warning: the team has no human to hand failed steps to: --on-failure retry",
+            file=sys.stderr,
+        )
     else:
         policy = make_policy(args.on_failure, args.retries, to=handover)
     path, claimed = _recording_path(args, tree.goal)
-    properties = {**properties, "seed": seed, "interactive": bool(args.interactive),
-                  "human": str(profile) if profile else "none", "human_rate": rate}
+    properties = {
+        **properties,
+        "seed": seed,
+        "interactive": bool(args.interactive),
+        "human": str(profile) if profile else "none",
+        "human_rate": rate,
+    }
     if not args.json:
         from ..retrieval import plan_text
+
         if team is not None:
             print(team.describe(), file=out)
         print(plan_text(tree), file=out)
@@ -367,14 +561,22 @@ def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict, team=None
     except BaseException:
         _stop_web_viewer(args)
         if claimed and path.is_file() and path.stat().st_size == 0:
-            path.unlink()               # the name claimed for this run, never a device
+            path.unlink()  # the name claimed for this run, never a device
         raise
     try:
-        report = execute(tree, kitchen, robot=robot, human=human, policy=policy, recording=rec,
-                         properties=properties, executors=extra,
-                         progress=(lambda _r: bar.update(1)) if bar is not None else None)
+        report = execute(
+            tree,
+            kitchen,
+            robot=robot,
+            human=human,
+            policy=policy,
+            recording=rec,
+            properties=properties,
+            executors=extra,
+            progress=(lambda _r: bar.update(1)) if bar is not None else None,
+        )
     except InteractionClosed as exc:
-        _close(rec, args)           # the person stopped answering: one line says it all
+        _close(rec, args)  # the person stopped answering: one line says it all
         raise CommandError(f"{exc}; the run so far is recorded in {path}") from None
     except BaseException:
         _close(rec, args)
@@ -399,9 +601,10 @@ def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict, team=None
         print_steps(report, out)
         print(f"recording: {path}", file=out)
     status = 0 if report.status == "done" else EXIT_ABORTED
-    if args.serve:                      # the finished recording, on the same addresses
-        serve_recording(path, bind=args.bind, port=args.port, web_port=args.web_port, out=out,
-                        wait_for_ports=10)
+    if args.serve:  # the finished recording, on the same addresses
+        serve_recording(
+            path, bind=args.bind, port=args.port, web_port=args.web_port, out=out, wait_for_ports=10
+        )
     return status
 
 
@@ -426,20 +629,28 @@ def _close(rec, args) -> None:
 
 def _with_path(report: ExecutionReport, path: Path) -> ExecutionReport:
     from dataclasses import replace
+
     return replace(report, recording=str(path))
 
 
 # -- commands -------------------------------------------------------------------------
 
+
 def _check_run_options(args) -> None:
     """Refuse options that do not go together, before any output; probe a --connect viewer."""
-    if args.log and args.save and args.log != args.save and (
-            "-" in (args.log, args.save)
-            or Path(args.log).absolute() != Path(args.save).absolute()):
-        raise CommandError(f"--log {args.log} and --save {args.save} both name the recording; "
-                           "give one of them")
+    if (
+        args.log
+        and args.save
+        and args.log != args.save
+        and (
+            "-" in (args.log, args.save) or Path(args.log).absolute() != Path(args.save).absolute()
+        )
+    ):
+        raise CommandError(
+            f"--log {args.log} and --save {args.save} both name the recording; give one of them"
+        )
     args.save = args.log or args.save
-    if args.save == "-":                # --log -: the recording goes to standard output
+    if args.save == "-":  # --log -: the recording goes to standard output
         args.save, args.stdout = None, True
         if args.json:
             raise CommandError("--log - and --json both write to standard output; give one")
@@ -449,18 +660,22 @@ def _check_run_options(args) -> None:
         if args.json:
             raise CommandError("--stdout and --json both write to standard output; give one")
         if sys.stdout.isatty():
-            raise CommandError("--stdout writes the binary recording to standard output: pipe "
-                               "it (| rerun -) or redirect it to a file")
+            raise CommandError(
+                "--stdout writes the binary recording to standard output: pipe "
+                "it (| rerun -) or redirect it to a file"
+            )
     if args.save:
         from ..output import OutputError, output_target
+
         try:
             kind = output_target(args.save).kind
         except OutputError as exc:
             raise CommandError(f"--log: {exc}") from None
         if kind == "replace":
-            raise CommandError(f"{args.save} exists; a recording never overwrites a file "
-                               "(give another --log path)")
-    if args.serve:                      # busy ports: one line now, before any recording
+            raise CommandError(
+                f"{args.save} exists; a recording never overwrites a file (give another --log path)"
+            )
+    if args.serve:  # busy ports: one line now, before any recording
         args.port = listen_port(args.bind, args.port, "--port")
         args.web_port = listen_port(args.bind, args.web_port, "--web-port")
         if args.port == args.web_port:
@@ -473,15 +688,18 @@ def _check_run_options(args) -> None:
         except ServeError as exc:
             raise CommandError(f"--url: {exc}") from None
         if not args.viewer_listens:
-            print(f"foonlogic: warning: no viewer is listening at {url} (start one with "
-                  "`rerun`); the run is recorded to the file only", file=sys.stderr)
+            print(
+                f"foonlogic: warning: no viewer is listening at {url} (start one with "
+                "`rerun`); the run is recorded to the file only",
+                file=sys.stderr,
+            )
 
 
 def cmd_execute(args) -> int:
     from ..inputs import read_goal_arg, read_kitchen_arg
 
     _check_run_options(args)
-    goal_file = read_goal_arg(args.goal)        # bad input fails before the FOON loads
+    goal_file = read_goal_arg(args.goal)  # bad input fails before the FOON loads
     kitchen_file = read_kitchen_arg(args.kitchen)
     kb = open_kb(args.foon, args.cache_dir, args.strict)
     goal = _one_goal(kb, goal_file, args.level)
@@ -489,11 +707,21 @@ def cmd_execute(args) -> int:
     kitchen = list(kitchen_file.items)
     team = team_from_args(args)
     if team is not None:
-        return _plan_and_execute_team(args, kb, goal, kitchen, team,
-                                      sources=[str(p) for p in foon_paths(args.foon)])
-    return _plan_and_execute(args, kb, goal, kitchen, robot=args.robot, human_steps=args.human_steps,
-                             method=args.method, level=args.level,
-                             sources=[str(p) for p in foon_paths(args.foon)], human=args.human)
+        return _plan_and_execute_team(
+            args, kb, goal, kitchen, team, sources=[str(p) for p in foon_paths(args.foon)]
+        )
+    return _plan_and_execute(
+        args,
+        kb,
+        goal,
+        kitchen,
+        robot=args.robot,
+        human_steps=args.human_steps,
+        method=args.method,
+        level=args.level,
+        sources=[str(p) for p in foon_paths(args.foon)],
+        human=args.human,
+    )
 
 
 def cmd_run(args) -> int:
@@ -509,49 +737,83 @@ def cmd_run(args) -> int:
     if args.seed is None:
         args.seed = 0
     if not args.json:
-        print(f"main job: {sum(len(kb.files(p)) for p in paths)} "
-              f"example FOON files, goal {goal}, robot profile {MAIN_JOB['robot']}, "
-              "human steps chosen automatically\n", file=sys.stderr if args.stdout else sys.stdout)
-    return _plan_and_execute(args, kb, goal, kitchen, robot=MAIN_JOB["robot"], human_steps="auto",
-                             method="optimal", level=3, sources=[str(p) for p in paths])
+        print(
+            f"main job: {sum(len(kb.files(p)) for p in paths)} "
+            f"example FOON files, goal {goal}, robot profile {MAIN_JOB['robot']}, "
+            "human steps chosen automatically\n",
+            file=sys.stderr if args.stdout else sys.stdout,
+        )
+    return _plan_and_execute(
+        args,
+        kb,
+        goal,
+        kitchen,
+        robot=MAIN_JOB["robot"],
+        human_steps="auto",
+        method="optimal",
+        level=3,
+        sources=[str(p) for p in paths],
+    )
 
 
-def _plan_and_execute(args, kb, goal, kitchen, *, robot, human_steps, method, level, sources,
-                      human=None) -> int:
+def _plan_and_execute(
+    args, kb, goal, kitchen, *, robot, human_steps, method, level, sources, human=None
+) -> int:
     from ..execution.kitchen import plan_kitchen
     from ..retrieval import describe_missing, retrieve
 
     profile = _profile(kb, robot)
     human_profile = _profile(kb, human, name="human")
     unlimited = getattr(args, "unlimited", None) or ()
-    tree = retrieve(kb, goal, kitchen, method=method, level=level, robot=profile,
-                    human_steps=human_steps, human=human_profile, unlimited=unlimited,
-                    planner=getattr(args, "planner", None) or "fast-downward")
+    tree = retrieve(
+        kb,
+        goal,
+        kitchen,
+        method=method,
+        level=level,
+        robot=profile,
+        human_steps=human_steps,
+        human=human_profile,
+        unlimited=unlimited,
+        planner=getattr(args, "planner", None) or "fast-downward",
+    )
     if not tree.found:
-        print(f"foonlogic: error: no task tree for {tree.goal}: {describe_missing(tree)}",
-              file=sys.stderr)
+        print(
+            f"foonlogic: error: no task tree for {tree.goal}: {describe_missing(tree)}",
+            file=sys.stderr,
+        )
         return EXIT_NO_TREE
-    properties = {"sources": sources, "robot": str(robot) if robot else "none",
-                  "human_steps_asked": str(human_steps)}
-    return _execute_recorded(args, tree, plan_kitchen(tree, kitchen, unlimited=unlimited),
-                             properties)
+    properties = {
+        "sources": sources,
+        "robot": str(robot) if robot else "none",
+        "human_steps_asked": str(human_steps),
+    }
+    return _execute_recorded(
+        args, tree, plan_kitchen(tree, kitchen, unlimited=unlimited), properties
+    )
 
 
 def _plan_and_execute_team(args, kb, goal, kitchen, team, *, sources) -> int:
     from ..execution.kitchen import plan_kitchen
 
     if args.human is not None and args.human_rate is not None:
-        raise CommandError("--human-rate is the rate of a human without a profile: not with "
-                           "--human")
+        raise CommandError(
+            "--human-rate is the rate of a human without a profile: not with --human"
+        )
     plan, _ = team_plan(kb, goal, kitchen, team, args)
     if not plan.found:
         print(f"foonlogic: error: {plan_team_text(plan).splitlines()[-1]}", file=sys.stderr)
         return EXIT_NO_TREE
-    properties = {"sources": sources, "robot": "team",
-                  "team": json.dumps(team.to_json()["performers"]),
-                  "team_method": plan.method or "", "human_steps_asked": str(args.human_steps)}
-    return _execute_recorded(args, plan.tree, plan_kitchen(plan.tree, kitchen), properties,
-                             team=team)
+    properties = {
+        "sources": sources,
+        "robot": "team",
+        "team": json.dumps(team.to_json()["performers"]),
+        "team_method": plan.method or "",
+        "human_steps_asked": str(args.human_steps),
+    }
+    return _execute_recorded(
+        args, plan.tree, plan_kitchen(plan.tree, kitchen), properties, team=team
+    )
 
 
 def _port(text: str) -> int:
@@ -559,7 +821,6 @@ def _port(text: str) -> int:
     if port > 65535:
         raise argparse.ArgumentTypeError(f"a port is a number from 0 to 65535, not {text!r}")
     return port
-
 
 
 def _has_display() -> bool:
@@ -589,8 +850,9 @@ def check_recording_file(path: Path) -> None:
     if head == RRD_MAGIC:
         return
     if head in (b"RRF0", b"RRF1"):
-        raise CommandError(f"{path}: a recording of an older rerun format, which this rerun "
-                           "cannot open")
+        raise CommandError(
+            f"{path}: a recording of an older rerun format, which this rerun cannot open"
+        )
     what = "an empty file" if not head else "not a rerun recording (.rrd)"
     raise CommandError(f"{path}: {what}")
 
@@ -600,8 +862,11 @@ def cmd_replay(args) -> int:
     check_recording_file(path)
     if args.serve:
         if args.print_command:
-            print(" ".join(_quote(c) for c in serve_command(path, args.port, args.web_port,
-                                                            args.bind)))
+            print(
+                " ".join(
+                    _quote(c) for c in serve_command(path, args.port, args.web_port, args.bind)
+                )
+            )
             return 0
         return serve_recording(path, bind=args.bind, port=args.port, web_port=args.web_port)
     command = viewer_command(path, args.web)
@@ -610,12 +875,14 @@ def cmd_replay(args) -> int:
         print(shown)
         return 0
     if not args.web and not _has_display():
-        print(f"no display here (DISPLAY and WAYLAND_DISPLAY are unset), so no viewer can open.\n"
-              f"To look at {path}:\n"
-              f"  - on a machine with a display:  rerun {_quote(str(path))}\n"
-              f"  - in a browser, served from here:  "
-              f"{' '.join(_quote(c) for c in viewer_command(path, True))}\n"
-              f"  - as text:  foonlogic log summary {_quote(str(path))}")
+        print(
+            f"no display here (DISPLAY and WAYLAND_DISPLAY are unset), so no viewer can open.\n"
+            f"To look at {path}:\n"
+            f"  - on a machine with a display:  rerun {_quote(str(path))}\n"
+            f"  - in a browser, served from here:  "
+            f"{' '.join(_quote(c) for c in viewer_command(path, True))}\n"
+            f"  - as text:  foonlogic log summary {_quote(str(path))}"
+        )
         return 0
     try:
         return subprocess.call(command)
@@ -648,6 +915,7 @@ def cmd_log_summary(args) -> int:
 
 def _quote(text: str) -> str:
     import shlex
+
     return shlex.quote(text)
 
 
@@ -664,4 +932,5 @@ def _profile(kb, name_or_path, name=None):
     if name_or_path is None:
         return None
     from ..weights import load_profile
+
     return load_profile(kb, name_or_path, name=name)

@@ -26,35 +26,60 @@ def _port(text: str) -> int:
 
 def register(sub) -> None:
     p = sub.add_parser(
-        "explore", help="browse the FOON, ask for task trees and watch runs in a web browser",
+        "explore",
+        help="browse the FOON, ask for task trees and watch runs in a web browser",
         description="Load the FOON once and serve the explorer, a web page over it: search "
-                    "objects by label, see an object's neighbourhood (the units that make it "
-                    "and use it) as a graph at hierarchy level 1, 2 or 3 with each unit's "
-                    "provenance, retrieve a task tree from a bundled or uploaded kitchen "
-                    "(graph coloured by performer, steps, success table over the number of "
-                    "human steps, or what the kitchen lacks), open the run recordings of "
-                    "logs/, and export graphs as SVG/PNG and trees as DOT/JSON. The JSON API "
-                    "under the page is documented in docs/explore.md. The URL is printed at "
-                    "once; Ctrl-C or SIGTERM stops the server.",
+        "objects by label, see an object's neighbourhood (the units that make it "
+        "and use it) as a graph at hierarchy level 1, 2 or 3 with each unit's "
+        "provenance, retrieve a task tree from a bundled or uploaded kitchen "
+        "(graph coloured by performer, steps, success table over the number of "
+        "human steps, or what the kitchen lacks), open the run recordings of "
+        "logs/, and export graphs as SVG/PNG and trees as DOT/JSON. The JSON API "
+        "under the page is documented in docs/explore.md. The URL is printed at "
+        "once; Ctrl-C or SIGTERM stops the server.",
         epilog="Nothing is fetched from the internet: the page and its graph library "
-               "(Cytoscape.js) are served from the package.")
+        "(Cytoscape.js) are served from the package.",
+    )
     add_foon_option(p)
-    p.add_argument("--host", default="127.0.0.1", metavar="ADDRESS",
-                   help="the address to listen on (default: 127.0.0.1, this machine only; "
-                        "0.0.0.0 lets every machine that reaches this one in)")
-    p.add_argument("--port", type=_port, default=DEFAULT_PORT, metavar="N",
-                   help=f"the port (default: {DEFAULT_PORT}; 0: a free one, printed)")
-    p.add_argument("--kitchen", action="append", default=[], metavar="FILE",
-                   help="also offer this kitchen file on the page (repeat for several; the "
-                        "bundled kitchens of kb/examples are always offered)")
-    p.add_argument("--robot", action="append", default=[], metavar="PROFILE",
-                   help="also offer this robot profile (a file of motion success rates; "
-                        "repeat for several; the bundled profiles such as nao are always "
-                        "offered)")
-    p.add_argument("--logs", type=Path, default=Path("logs"), metavar="DIR",
-                   help="the folder of run recordings (.rrd) the page can open (default: logs)")
-    p.add_argument("--quiet", action="store_true",
-                   help="print only the URL (no request log)")
+    p.add_argument(
+        "--host",
+        default="127.0.0.1",
+        metavar="ADDRESS",
+        help="the address to listen on (default: 127.0.0.1, this machine only; "
+        "0.0.0.0 lets every machine that reaches this one in)",
+    )
+    p.add_argument(
+        "--port",
+        type=_port,
+        default=DEFAULT_PORT,
+        metavar="N",
+        help=f"the port (default: {DEFAULT_PORT}; 0: a free one, printed)",
+    )
+    p.add_argument(
+        "--kitchen",
+        action="append",
+        default=[],
+        metavar="FILE",
+        help="also offer this kitchen file on the page (repeat for several; the "
+        "bundled kitchens of kb/examples are always offered)",
+    )
+    p.add_argument(
+        "--robot",
+        action="append",
+        default=[],
+        metavar="PROFILE",
+        help="also offer this robot profile (a file of motion success rates; "
+        "repeat for several; the bundled profiles such as nao are always "
+        "offered)",
+    )
+    p.add_argument(
+        "--logs",
+        type=Path,
+        default=Path("logs"),
+        metavar="DIR",
+        help="the folder of run recordings (.rrd) the page can open (default: logs)",
+    )
+    p.add_argument("--quiet", action="store_true", help="print only the URL (no request log)")
     p.set_defaults(func=cmd_explore)
 
 
@@ -69,21 +94,24 @@ def cmd_explore(args) -> int:
         path = Path(k)
         if not path.is_file():
             raise CommandError(f"no such kitchen file: {k}")
-        read_objects(path)                       # a damaged file fails now, naming its line
+        read_objects(path)  # a damaged file fails now, naming its line
         kitchens[path.stem] = path
     robots = bundled_robots()
     for r in args.robot:
         path = profile_path(r)
         robots[path.stem] = path
     try:
-        sock = bind(args.host, args.port)        # before loading: a busy port fails at once
+        sock = bind(args.host, args.port)  # before loading: a busy port fails at once
     except ServeError as exc:
         raise CommandError(str(exc)) from None
     announce(sock)
     try:
         if not is_loopback(args.host):
-            print(f"foonlogic: warning: listening on {args.host}: anyone who can reach this "
-                  f"machine can use the explorer", file=sys.stderr)
+            print(
+                f"foonlogic: warning: listening on {args.host}: anyone who can reach this "
+                f"machine can use the explorer",
+                file=sys.stderr,
+            )
         kb = open_kb(args.foon, args.cache_dir, args.strict)
         explorer = Explorer(kb, kitchens=kitchens, robots=robots, logs=args.logs)
         app = create_app(explorer, local_only=is_loopback(args.host))

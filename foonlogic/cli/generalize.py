@@ -13,18 +13,29 @@ from ..output import open_output
 from ..similarity import SOURCES, get_source, most_similar
 from ..similarity.overrides import load_overrides
 from .argtypes import fraction, output_file, plot_file, unit_interval
-from .common import (CommandError, add_deprecated_alias, add_foon_option, add_foon_paths,
-                     given_paths, open_kb, print_json)
+from .common import (
+    CommandError,
+    add_deprecated_alias,
+    add_foon_option,
+    add_foon_paths,
+    given_paths,
+    open_kb,
+    print_json,
+)
 from .progress import busy, progress_bar
 
 __all__ = ["register"]
 
 
-CACHE_HELP = ("keep computed similarity scores in DIR between runs (default: "
-              "$FOONLOGIC_SIMILARITY_CACHE, else $XDG_CACHE_HOME/foonlogic/similarity, else "
-              "~/.cache/foonlogic/similarity)")
-NO_CACHE_HELP = ("neither read nor write the similarity score cache on disk (score every pair "
-                 "anew; FOONLOGIC_SIMILARITY_CACHE=off does the same)")
+CACHE_HELP = (
+    "keep computed similarity scores in DIR between runs (default: "
+    "$FOONLOGIC_SIMILARITY_CACHE, else $XDG_CACHE_HOME/foonlogic/similarity, else "
+    "~/.cache/foonlogic/similarity)"
+)
+NO_CACHE_HELP = (
+    "neither read nor write the similarity score cache on disk (score every pair "
+    "anew; FOONLOGIC_SIMILARITY_CACHE=off does the same)"
+)
 
 
 def _add_cache_options(p, prefix: str = "") -> None:
@@ -34,12 +45,20 @@ def _add_cache_options(p, prefix: str = "") -> None:
 
 
 def _add_source_options(p) -> None:
-    p.add_argument("--source", choices=SOURCES, default="wordnet",
-                   help="where similarity scores come from: WordNet Wu-Palmer, GloVe word "
-                        "vectors, or only the overrides file (default: wordnet)")
-    p.add_argument("--overrides", metavar="FILE", default=None,
-                   help="a similarity overrides file (label<TAB>label<TAB>score lines) that wins "
-                        "over the source (default: kb/data/similarity_overrides.tsv)")
+    p.add_argument(
+        "--source",
+        choices=SOURCES,
+        default="wordnet",
+        help="where similarity scores come from: WordNet Wu-Palmer, GloVe word "
+        "vectors, or only the overrides file (default: wordnet)",
+    )
+    p.add_argument(
+        "--overrides",
+        metavar="FILE",
+        default=None,
+        help="a similarity overrides file (label<TAB>label<TAB>score lines) that wins "
+        "over the source (default: kb/data/similarity_overrides.tsv)",
+    )
     _add_cache_options(p)
 
 
@@ -58,113 +77,221 @@ def source_from_args(args):
 
 def register(sub) -> None:
     p = sub.add_parser(
-        "similar", help="list the labels most similar to a label",
+        "similar",
+        help="list the labels most similar to a label",
         description="Score LABEL against every label of the FOON files and of the category file "
-                    "and print the most similar ones, best first (section 6.1). A label is 1 with "
-                    "itself, the overrides file wins, a label the source does not know scores 0.")
+        "and print the most similar ones, best first (section 6.1). A label is 1 with "
+        "itself, the overrides file wins, a label the source does not know scores 0.",
+    )
     p.add_argument("label", metavar="LABEL", help="an object label, e.g. kale or 'cutting board'")
     _add_source_options(p)
-    p.add_argument("--top", type=int, default=10, metavar="N",
-                   help="how many labels to print (default 10; 0 for all)")
-    p.add_argument("--json", action="store_true",
-                   help='print {"label", "source", "similar": [{"label", "score"}]} as JSON '
-                        "(default: a table)")
+    p.add_argument(
+        "--top",
+        type=int,
+        default=10,
+        metavar="N",
+        help="how many labels to print (default 10; 0 for all)",
+    )
+    p.add_argument(
+        "--json",
+        action="store_true",
+        help='print {"label", "source", "similar": [{"label", "score"}]} as JSON '
+        "(default: a table)",
+    )
     add_foon_option(p)
     p.set_defaults(func=cmd_similar)
 
     p = sub.add_parser(
-        "expand", help="expand a FOON with similar objects (FOON-EXP)",
+        "expand",
+        help="expand a FOON with similar objects (FOON-EXP)",
         description="Make FOON-EXP (section 6.2): every unit is copied with one of its labels "
-                    "replaced by each label at least THRESHOLD similar to it, as long as the "
-                    "substitute's states are ones observed for it in the FOON (honey is never "
-                    "granulated). Writes the expanded FOON and prints its size per level. With "
-                    "--table, prints node counts per level for several thresholds instead "
-                    "(like Tables 6.1 and 6.2).")
+        "replaced by each label at least THRESHOLD similar to it, as long as the "
+        "substitute's states are ones observed for it in the FOON (honey is never "
+        "granulated). Writes the expanded FOON and prints its size per level. With "
+        "--table, prints node counts per level for several thresholds instead "
+        "(like Tables 6.1 and 6.2).",
+    )
     add_foon_paths(p)
-    p.add_argument("-o", "--output", metavar="OUT.txt", default=None, type=output_file,
-                   help="write the expanded FOON here (id dialect); required without --table "
-                        "(default: none)")
-    p.add_argument("--threshold", type=unit_interval, default=0.9, metavar="T",
-                   help="least similarity of a substitute, 0..1 (default 0.9)")
+    p.add_argument(
+        "-o",
+        "--output",
+        metavar="OUT.txt",
+        default=None,
+        type=output_file,
+        help="write the expanded FOON here (id dialect); required without --table (default: none)",
+    )
+    p.add_argument(
+        "--threshold",
+        type=unit_interval,
+        default=0.9,
+        metavar="T",
+        help="least similarity of a substitute, 0..1 (default 0.9)",
+    )
     _add_source_options(p)
-    p.add_argument("--vocabulary", action="append", metavar="LABEL", default=[],
-                   help="one more label that may substitute (e.g. a kitchen's object; give the "
-                        "option once per label); the FOON's labels and the category file's "
-                        "always may (default: none more)")
-    p.add_argument("--unseen", choices=("allow", "reject"), default="allow",
-                   help="may a substitute never seen in the FOON (no observed states) be used? "
-                        "(default allow)")
-    p.add_argument("--combine", action="store_true",
-                   help="substitute every combination of a unit's labels at once (the "
-                        "dissertation's full expansion; grows very fast)")
-    p.add_argument("--table", nargs="+", type=unit_interval, metavar="T", default=None,
-                   help="print node counts per level for each of these thresholds (default: "
-                        "none; expand at --threshold and write -o)")
-    p.add_argument("--csv", metavar="OUT.csv", default=None, type=output_file,
-                   help="also save the --table rows as CSV (default: no CSV)")
-    p.add_argument("--plot", metavar="OUT.png", default=None, type=plot_file,
-                   help="with --table: also draw total nodes per level against the threshold, "
-                        "the unexpanded FOON dotted (the format is the extension: .png, .svg, "
-                        ".pdf, .jpg, ...; default: no plot)")
+    p.add_argument(
+        "--vocabulary",
+        action="append",
+        metavar="LABEL",
+        default=[],
+        help="one more label that may substitute (e.g. a kitchen's object; give the "
+        "option once per label); the FOON's labels and the category file's "
+        "always may (default: none more)",
+    )
+    p.add_argument(
+        "--unseen",
+        choices=("allow", "reject"),
+        default="allow",
+        help="may a substitute never seen in the FOON (no observed states) be used? "
+        "(default allow)",
+    )
+    p.add_argument(
+        "--combine",
+        action="store_true",
+        help="substitute every combination of a unit's labels at once (the "
+        "dissertation's full expansion; grows very fast)",
+    )
+    p.add_argument(
+        "--table",
+        nargs="+",
+        type=unit_interval,
+        metavar="T",
+        default=None,
+        help="print node counts per level for each of these thresholds (default: "
+        "none; expand at --threshold and write -o)",
+    )
+    p.add_argument(
+        "--csv",
+        metavar="OUT.csv",
+        default=None,
+        type=output_file,
+        help="also save the --table rows as CSV (default: no CSV)",
+    )
+    p.add_argument(
+        "--plot",
+        metavar="OUT.png",
+        default=None,
+        type=plot_file,
+        help="with --table: also draw total nodes per level against the threshold, "
+        "the unexpanded FOON dotted (the format is the extension: .png, .svg, "
+        ".pdf, .jpg, ...; default: no plot)",
+    )
     p.add_argument("--json", action="store_true", help="print the figures as JSON (default: text)")
     p.set_defaults(func=cmd_expand)
 
     p = sub.add_parser(
-        "generalize", help="compress a FOON into object categories (FOON-GEN)",
+        "generalize",
+        help="compress a FOON into object categories (FOON-GEN)",
         description="Make FOON-GEN (section 6.3): every object label, ingredient and related "
-                    "object is replaced by its category from kb/data/categories.pl (e.g. kale and "
-                    "lettuce both become 'leafy vegetables'), duplicate units merged. Writes the "
-                    "generalized FOON and prints its size per level against the regular FOON and "
-                    "the labels left uncategorised.")
+        "object is replaced by its category from kb/data/categories.pl (e.g. kale and "
+        "lettuce both become 'leafy vegetables'), duplicate units merged. Writes the "
+        "generalized FOON and prints its size per level against the regular FOON and "
+        "the labels left uncategorised.",
+    )
     add_foon_paths(p)
-    p.add_argument("-o", "--output", metavar="OUT.txt", required=True, type=output_file,
-                   help="write the generalized FOON here (id dialect)")
-    p.add_argument("--categories", action="append", metavar="FILE", default=None,
-                   help="one more category file (object_category/2, category_parent/2 facts), "
-                        "read after kb/data/categories.pl; repeat the option for several files "
-                        "(default: kb/data/categories.pl only)")
+    p.add_argument(
+        "-o",
+        "--output",
+        metavar="OUT.txt",
+        required=True,
+        type=output_file,
+        help="write the generalized FOON here (id dialect)",
+    )
+    p.add_argument(
+        "--categories",
+        action="append",
+        metavar="FILE",
+        default=None,
+        help="one more category file (object_category/2, category_parent/2 facts), "
+        "read after kb/data/categories.pl; repeat the option for several files "
+        "(default: kb/data/categories.pl only)",
+    )
     p.add_argument("--json", action="store_true", help="print the figures as JSON (default: text)")
     p.set_defaults(func=cmd_generalize)
 
     p = sub.add_parser(
-        "experiment", help="run the experiments of the dissertation (random-search)",
-        description="Experiments of chapter 6 of the dissertation.")
-    esub = p.add_subparsers(dest="experiment", metavar="EXPERIMENT",
-                            help="the experiment to run (random-search)")
+        "experiment",
+        help="run the experiments of the dissertation (random-search)",
+        description="Experiments of chapter 6 of the dissertation.",
+    )
+    esub = p.add_subparsers(
+        dest="experiment", metavar="EXPERIMENT", help="the experiment to run (random-search)"
+    )
     esub.required = True
     e = esub.add_parser(
-        "random-search", help="REG vs EXP vs GEN (and query-time substitution) on random goals",
+        "random-search",
+        help="REG vs EXP vs GEN (and query-time substitution) on random goals",
         description="The random-search experiment of section 6.4: in each trial a kitchen is a "
-                    "random subset of the starting objects (objects no unit makes) and GOALS "
-                    "random objects that some unit makes are the goals; each method searches a "
-                    "task tree for each goal: REG the regular FOON, EXP the expanded FOON, GEN "
-                    "the generalized FOON (a success needs every category filled by a kitchen "
-                    "object), SUB the regular FOON with substitution at query time. Prints the "
-                    "average time per method (Table 6.4) and the successes per trial (Table 6.5).")
+        "random subset of the starting objects (objects no unit makes) and GOALS "
+        "random objects that some unit makes are the goals; each method searches a "
+        "task tree for each goal: REG the regular FOON, EXP the expanded FOON, GEN "
+        "the generalized FOON (a success needs every category filled by a kitchen "
+        "object), SUB the regular FOON with substitution at query time. Prints the "
+        "average time per method (Table 6.4) and the successes per trial (Table 6.5).",
+    )
     add_foon_paths(e)
-    e.add_argument("--trials", type=int, default=10, metavar="N", help="number of trials (default 10)")
-    e.add_argument("--goals", type=int, default=50, metavar="K", help="goals per trial (default 50)")
-    e.add_argument("--kitchen-fraction", type=fraction, default=0.5, metavar="F",
-                   help="share of the starting objects each kitchen holds, 0 < F <= 1 (default 0.5)")
+    e.add_argument(
+        "--trials", type=int, default=10, metavar="N", help="number of trials (default 10)"
+    )
+    e.add_argument(
+        "--goals", type=int, default=50, metavar="K", help="goals per trial (default 50)"
+    )
+    e.add_argument(
+        "--kitchen-fraction",
+        type=fraction,
+        default=0.5,
+        metavar="F",
+        help="share of the starting objects each kitchen holds, 0 < F <= 1 (default 0.5)",
+    )
     e.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
-    e.add_argument("--compare", nargs="+", choices=METHODS, default=list(METHODS),
-                   dest="methods", metavar="KB",
-                   help="the knowledge bases to compare: REG, EXP, GEN, SUB (default: all four)")
+    e.add_argument(
+        "--compare",
+        nargs="+",
+        choices=METHODS,
+        default=list(METHODS),
+        dest="methods",
+        metavar="KB",
+        help="the knowledge bases to compare: REG, EXP, GEN, SUB (default: all four)",
+    )
     add_deprecated_alias(e, "--methods", "methods", "--compare", nargs="+", choices=METHODS)
-    e.add_argument("--threshold", type=unit_interval, default=0.9, metavar="T",
-                   help="similarity threshold of EXP and SUB (default 0.9)")
+    e.add_argument(
+        "--threshold",
+        type=unit_interval,
+        default=0.9,
+        metavar="T",
+        help="similarity threshold of EXP and SUB (default 0.9)",
+    )
     _add_source_options(e)
-    e.add_argument("--method", choices=("greedy", "optimal"), default="greedy", dest="retrieval",
-                   help="retrieval method, as in `retrieve`: greedy (Algorithm 2, as in the "
-                        "dissertation's experiment) or optimal (default: greedy)")
+    e.add_argument(
+        "--method",
+        choices=("greedy", "optimal"),
+        default="greedy",
+        dest="retrieval",
+        help="retrieval method, as in `retrieve`: greedy (Algorithm 2, as in the "
+        "dissertation's experiment) or optimal (default: greedy)",
+    )
     add_deprecated_alias(e, "--retrieval", "retrieval", "--method", choices=("greedy", "optimal"))
-    e.add_argument("--timeout", type=float, default=10.0, metavar="SECONDS",
-                   help="time per retrieval; a search past it counts as no tree (default 10)")
-    e.add_argument("--csv", metavar="OUT.csv", default=None, type=output_file,
-                   help="save every retrieval as a CSV row (default: no CSV)")
-    e.add_argument("--plot", metavar="OUT.png", default=None, type=plot_file,
-                   help="save a bar chart of the successes per trial (the format is the "
-                        "extension: .png, .svg, .pdf, .jpg, ...; default: no plot)")
+    e.add_argument(
+        "--timeout",
+        type=float,
+        default=10.0,
+        metavar="SECONDS",
+        help="time per retrieval; a search past it counts as no tree (default 10)",
+    )
+    e.add_argument(
+        "--csv",
+        metavar="OUT.csv",
+        default=None,
+        type=output_file,
+        help="save every retrieval as a CSV row (default: no CSV)",
+    )
+    e.add_argument(
+        "--plot",
+        metavar="OUT.png",
+        default=None,
+        type=plot_file,
+        help="save a bar chart of the successes per trial (the format is the "
+        "extension: .png, .svg, .pdf, .jpg, ...; default: no plot)",
+    )
     e.add_argument("--json", action="store_true", help="print the results as JSON (default: text)")
     e.set_defaults(func=cmd_random_search)
 
@@ -180,24 +307,47 @@ def _extend_retrieve(sub) -> None:
         "improvising (chapter 6)",
         "When the regular FOON has no tree, let similar kitchen objects stand in for the needed "
         "ones (--substitute), or search the generalized FOON and fill its categories with "
-        "kitchen objects (--generalize). The answer says what stood in for what.")
-    g.add_argument("--substitute", action="store_true",
-                   help="let a kitchen object at least --threshold similar to a needed object "
-                        "the kitchen lacks stand in for it (\"used lettuce for kale (0.86)\"); "
-                        "the knowledge base does not grow")
-    g.add_argument("--threshold", type=unit_interval, default=0.9, metavar="T",
-                   help="--substitute: the least similarity of a stand-in (default 0.9)")
-    g.add_argument("--same-category", action="store_true",
-                   help="--substitute: an object of the same category may stand in too")
-    g.add_argument("--source", choices=SOURCES, default="wordnet",
-                   help="--substitute: the similarity source (default wordnet)")
-    g.add_argument("--overrides", metavar="FILE", default=None,
-                   help="--substitute: a similarity overrides file that wins over the source "
-                        "(default: kb/data/similarity_overrides.tsv)")
+        "kitchen objects (--generalize). The answer says what stood in for what.",
+    )
+    g.add_argument(
+        "--substitute",
+        action="store_true",
+        help="let a kitchen object at least --threshold similar to a needed object "
+        'the kitchen lacks stand in for it ("used lettuce for kale (0.86)"); '
+        "the knowledge base does not grow",
+    )
+    g.add_argument(
+        "--threshold",
+        type=unit_interval,
+        default=0.9,
+        metavar="T",
+        help="--substitute: the least similarity of a stand-in (default 0.9)",
+    )
+    g.add_argument(
+        "--same-category",
+        action="store_true",
+        help="--substitute: an object of the same category may stand in too",
+    )
+    g.add_argument(
+        "--source",
+        choices=SOURCES,
+        default="wordnet",
+        help="--substitute: the similarity source (default wordnet)",
+    )
+    g.add_argument(
+        "--overrides",
+        metavar="FILE",
+        default=None,
+        help="--substitute: a similarity overrides file that wins over the source "
+        "(default: kb/data/similarity_overrides.tsv)",
+    )
     _add_cache_options(g, "--substitute: ")
-    g.add_argument("--generalize", action="store_true",
-                   help="search the generalized FOON (object categories) and fill every category "
-                        "with a kitchen object; a tree the kitchen cannot fill is rejected")
+    g.add_argument(
+        "--generalize",
+        action="store_true",
+        help="search the generalized FOON (object categories) and fill every category "
+        "with a kitchen object; a tree the kitchen cannot fill is rejected",
+    )
     plain = p.get_defaults("func") if hasattr(p, "get_defaults") else p.get_default("func")
     p.set_defaults(func=lambda args: cmd_retrieve_improvised(args, plain))
 
@@ -209,22 +359,31 @@ def cmd_retrieve_improvised(args, plain) -> int:
     if args.substitute and args.generalize:
         raise CommandError("choose one of --substitute and --generalize")
     if args.method == "all":
-        raise CommandError("--substitute and --generalize give one tree: use --method optimal or greedy")
+        raise CommandError(
+            "--substitute and --generalize give one tree: use --method optimal or greedy"
+        )
     if args.human_steps not in (0, "0"):
         raise CommandError("--substitute and --generalize do not take --human-steps")
     from ..inputs import read_goal_arg, read_kitchen_arg, resolve_goals
     from ..model import Node
-    from ..substitution import (GeneralizedTree, SubstitutedTree, retrieve_generalized,
-                                retrieve_substituted)
+    from ..substitution import (
+        GeneralizedTree,
+        SubstitutedTree,
+        retrieve_generalized,
+        retrieve_substituted,
+    )
     from ..weights import load_profile
     from .common import check_kitchen
     from .retrieve import EXIT_NO_TREE
+
     goal_file = read_goal_arg(args.goal)
     kitchen_file = read_kitchen_arg(args.kitchen)
     kitchen = list(kitchen_file.items)
     if not all(isinstance(x, Node) for x in list(goal_file.items) + kitchen):
-        raise CommandError("--substitute and --generalize need goals and kitchens in the canonical "
-                           "form (label, states, ingredients), not the course form")
+        raise CommandError(
+            "--substitute and --generalize need goals and kitchens in the canonical "
+            "form (label, states, ingredients), not the course form"
+        )
     src = source_from_args(args) if args.substitute else None
     kb = open_kb(args.foon, args.cache_dir, args.strict)
     gen = None
@@ -234,24 +393,45 @@ def cmd_retrieve_improvised(args, plain) -> int:
         robot = load_profile(kb, args.robot) if args.robot else None
         if args.generalize:
             from ..generalize import generalize as make_gen
+
             gen = make_gen(kb)
         answers: list[SubstitutedTree | GeneralizedTree] = []
         for goal in goals:
-            if src is not None:                 # --substitute
-                answers.append(retrieve_substituted(
-                    kb, goal, kitchen, threshold=args.threshold, source=src,
-                    category=args.same_category, method=args.method, level=args.level,
-                    robot=robot, timeout=args.timeout))
+            if src is not None:  # --substitute
+                answers.append(
+                    retrieve_substituted(
+                        kb,
+                        goal,
+                        kitchen,
+                        threshold=args.threshold,
+                        source=src,
+                        category=args.same_category,
+                        method=args.method,
+                        level=args.level,
+                        robot=robot,
+                        timeout=args.timeout,
+                    )
+                )
             else:
-                answers.append(retrieve_generalized(kb, goal, kitchen, gen=gen, method=args.method,
-                                                    level=args.level, robot=robot,
-                                                    timeout=args.timeout))
+                answers.append(
+                    retrieve_generalized(
+                        kb,
+                        goal,
+                        kitchen,
+                        gen=gen,
+                        method=args.method,
+                        level=args.level,
+                        robot=robot,
+                        timeout=args.timeout,
+                    )
+                )
     finally:
         if gen is not None:
             gen.close()
         kb.close()
     if args.json:
         from .retrieve import goals_json
+
         print_json(goals_json([a.to_json() for a in answers], goal_file.is_list, unmatched))
     else:
         for i, a in enumerate(answers):
@@ -263,13 +443,17 @@ def cmd_retrieve_improvised(args, plain) -> int:
 
 def _print_improvised(answer) -> None:
     from ..retrieval import plan_text
+
     t = answer.tree
     if not t.found:
-        how = "even with substitution" if hasattr(answer, "substitutions") else \
-            "in the generalized FOON that the kitchen can fill"
+        how = (
+            "even with substitution"
+            if hasattr(answer, "substitutions")
+            else "in the generalized FOON that the kitchen can fill"
+        )
         print(f"no task tree for {t.goal} {how}")
         return
-    print(plan_text(t))                     # the steps as plain retrieval prints them
+    print(plan_text(t))  # the steps as plain retrieval prints them
     for sub in getattr(answer, "substitutions", ()):
         print(f"  {sub}")
     if getattr(answer, "fills", ()):
@@ -292,15 +476,23 @@ def cmd_similar(args) -> int:
     finally:
         kb.close()
     with progress_bar(None, f"scoring ({src.name})", "pair") as bar:
-        best = most_similar(args.label, candidates, src, args.top or len(candidates),
-                            progress=bar.update)
+        best = most_similar(
+            args.label, candidates, src, args.top or len(candidates), progress=bar.update
+        )
     if args.json:
-        print_json({"label": args.label, "source": src.name,
-                    "similar": [{"label": label, "score": score} for label, score in best]})
+        print_json(
+            {
+                "label": args.label,
+                "source": src.name,
+                "similar": [{"label": label, "score": score} for label, score in best],
+            }
+        )
         return 0
     if not any(s > 0 for _, s in best) and not src.knows(args.label):
-        print(f"{args.label!r} is unknown to {src.name} and has no overrides: every score is 0",
-              file=sys.stderr)
+        print(
+            f"{args.label!r} is unknown to {src.name} and has no overrides: every score is 0",
+            file=sys.stderr,
+        )
     width = max([len(label) for label, _ in best] + [5])
     print(f"{'label':<{width}}  score   ({src.name})")
     for label, score in best:
@@ -336,26 +528,35 @@ def cmd_expand(args) -> int:
                         w.writerow(r.to_json())
             if args.plot:
                 from ..viz.level_plots import plot_expansion_table
+
                 try:
-                    plot_expansion_table(rows, args.plot,
-                                         regular={s.level: s for s in _stats_rows(kb)},
-                                         title=f"FOON-EXP ({src.name}) of {len(kb)} units: "
-                                               "total nodes per level")
+                    plot_expansion_table(
+                        rows,
+                        args.plot,
+                        regular={s.level: s for s in _stats_rows(kb)},
+                        title=f"FOON-EXP ({src.name}) of {len(kb)} units: total nodes per level",
+                    )
                 except (OSError, ValueError) as exc:
-                    raise CommandError(f"cannot write {args.plot}: "
-                                       f"{getattr(exc, 'strerror', None) or exc}") from None
+                    raise CommandError(
+                        f"cannot write {args.plot}: {getattr(exc, 'strerror', None) or exc}"
+                    ) from None
                 print(f"wrote {args.plot}", file=sys.stderr)
             if args.json:
-                print_json({"source": src.name, "units": len(kb),
-                            "rows": [r.to_json() for r in rows]})
+                print_json(
+                    {"source": src.name, "units": len(kb), "rows": [r.to_json() for r in rows]}
+                )
                 return 0
             print(f"FOON-EXP ({src.name}) of {len(kb)} units")
-            print(f"{'threshold':<11}{'level':<9}{'object nodes':>13}{'motion nodes':>14}"
-                  f"{'total nodes':>13}{'seconds':>9}")
+            print(
+                f"{'threshold':<11}{'level':<9}{'object nodes':>13}{'motion nodes':>14}"
+                f"{'total nodes':>13}{'seconds':>9}"
+            )
             for r in rows:
                 t = f"{r.threshold:g}" if r.level == 1 else ""
-                print(f"{t:<11}{'Level ' + str(r.level):<9}{r.object_nodes:>13}{r.motion_nodes:>14}"
-                      f"{r.total_nodes:>13}{r.seconds:>9.1f}")
+                print(
+                    f"{t:<11}{'Level ' + str(r.level):<9}{r.object_nodes:>13}{r.motion_nodes:>14}"
+                    f"{r.total_nodes:>13}{r.seconds:>9.1f}"
+                )
             if args.output:
                 print("note: -o is ignored with --table", file=sys.stderr)
             return 0
@@ -368,13 +569,23 @@ def cmd_expand(args) -> int:
             result.kb.write(args.output)
             reg, exp = _stats_rows(kb), _stats_rows(result.kb)
             if args.json:
-                print_json({"threshold": result.threshold, "source": result.source,
-                            "new_units": result.new_units, "seconds": result.seconds,
-                            "levels": {str(r.level): {"regular": r.to_json(), "expanded": e.to_json()}
-                                       for r, e in zip(reg, exp, strict=True)}})
+                print_json(
+                    {
+                        "threshold": result.threshold,
+                        "source": result.source,
+                        "new_units": result.new_units,
+                        "seconds": result.seconds,
+                        "levels": {
+                            str(r.level): {"regular": r.to_json(), "expanded": e.to_json()}
+                            for r, e in zip(reg, exp, strict=True)
+                        },
+                    }
+                )
                 return 0
-            print(f"wrote {args.output}: {len(result.kb)} units ({result.new_units} new) "
-                  f"at threshold {result.threshold:g} ({result.source}), {result.seconds:.1f} s")
+            print(
+                f"wrote {args.output}: {len(result.kb)} units ({result.new_units} new) "
+                f"at threshold {result.threshold:g} ({result.source}), {result.seconds:.1f} s"
+            )
             _print_compare("expanded", reg, exp)
         finally:
             result.kb.close()
@@ -391,16 +602,23 @@ def _score_pairs(kb, src, vocabulary) -> None:
     from ..similarity import cache_pairs
 
     with progress_bar(None, f"scoring ({src.name})", "pair") as bar:
-        cache_pairs(kb, src, kb.call("store_labels"), vocabulary_of(kb, sorted(set(vocabulary))),
-                    progress=bar.update)
+        cache_pairs(
+            kb,
+            src,
+            kb.call("store_labels"),
+            vocabulary_of(kb, sorted(set(vocabulary))),
+            progress=bar.update,
+        )
 
 
 def _print_compare(name: str, reg, other) -> None:
     print(f"{'level':<9}{'object nodes':>22}{'motion nodes':>22}{'total nodes':>22}")
     print(f"{'':<9}{'regular':>11}{name:>11}{'regular':>11}{name:>11}{'regular':>11}{name:>11}")
     for r, o in zip(reg, other, strict=True):
-        print(f"{'Level ' + str(r.level):<9}{r.object_nodes:>11}{o.object_nodes:>11}"
-              f"{r.motion_nodes:>11}{o.motion_nodes:>11}{r.total_nodes:>11}{o.total_nodes:>11}")
+        print(
+            f"{'Level ' + str(r.level):<9}{r.object_nodes:>11}{o.object_nodes:>11}"
+            f"{r.motion_nodes:>11}{o.motion_nodes:>11}{r.total_nodes:>11}{o.total_nodes:>11}"
+        )
 
 
 def cmd_generalize(args) -> int:
@@ -416,13 +634,17 @@ def cmd_generalize(args) -> int:
             if args.json:
                 print_json(stats.to_json())
                 return 0
-            print(f"wrote {args.output}: {len(gen)} units from {len(kb)} "
-                  f"({stats.general_labels} labels from {stats.regular_labels}, "
-                  f"{stats.categories_used} of them categories)")
+            print(
+                f"wrote {args.output}: {len(gen)} units from {len(kb)} "
+                f"({stats.general_labels} labels from {stats.regular_labels}, "
+                f"{stats.categories_used} of them categories)"
+            )
             _print_compare("general", stats.regular, stats.general)
             if stats.uncategorised:
-                print(f"{len(stats.uncategorised)} label(s) without a category: "
-                      + ", ".join(stats.uncategorised))
+                print(
+                    f"{len(stats.uncategorised)} label(s) without a category: "
+                    + ", ".join(stats.uncategorised)
+                )
             else:
                 print("every label has a category")
         finally:
@@ -443,11 +665,19 @@ def cmd_random_search(args) -> int:
         total = args.trials * args.goals * len(args.methods)
         bar = progress_bar(total, "searching", "goal")
         try:
-            result = random_search(kb, trials=args.trials, goals=args.goals,
-                                   kitchen_fraction=args.kitchen_fraction, seed=args.seed,
-                                   methods=args.methods, threshold=args.threshold, source=src,
-                                   retrieval=args.retrieval, timeout=args.timeout,
-                                   progress=bar.update)
+            result = random_search(
+                kb,
+                trials=args.trials,
+                goals=args.goals,
+                kitchen_fraction=args.kitchen_fraction,
+                seed=args.seed,
+                methods=args.methods,
+                threshold=args.threshold,
+                source=src,
+                retrieval=args.retrieval,
+                timeout=args.timeout,
+                progress=bar.update,
+            )
         finally:
             bar.close()
     finally:
@@ -460,9 +690,11 @@ def cmd_random_search(args) -> int:
         print_json(result.to_json())
         return 0
     c = result.config
-    print(f"random search: {c['trials']} trial(s) x {c['goals']} goal(s), kitchens of "
-          f"{c['kitchen_size']} of {result.sizes['pool']} starting objects, seed {c['seed']}, "
-          f"{c['retrieval']} retrieval, similarity {c['source']} >= {c['threshold']:g}")
+    print(
+        f"random search: {c['trials']} trial(s) x {c['goals']} goal(s), kitchens of "
+        f"{c['kitchen_size']} of {result.sizes['pool']} starting objects, seed {c['seed']}, "
+        f"{c['retrieval']} retrieval, similarity {c['source']} >= {c['threshold']:g}"
+    )
     sizes = ", ".join(f"{m} {result.sizes[m]}" for m in ("REG", "EXP", "GEN") if m in result.sizes)
     print(f"units: {sizes}")
     print()

@@ -24,14 +24,21 @@ import contextlib
 import os
 import sys
 import threading
-from pathlib import Path
 from collections.abc import Callable, Iterator, Sequence
+from pathlib import Path
 
-__all__ = ["set_quiet", "is_quiet", "progress_enabled", "progress_bar", "busy", "LoadProgress",
-           "file_progress"]
+__all__ = [
+    "set_quiet",
+    "is_quiet",
+    "progress_enabled",
+    "progress_bar",
+    "busy",
+    "LoadProgress",
+    "file_progress",
+]
 
 _QUIET = False
-_TICK = 0.5         # seconds between refreshes of a bar that is waiting
+_TICK = 0.5  # seconds between refreshes of a bar that is waiting
 
 
 def set_quiet(quiet: bool) -> None:
@@ -49,7 +56,7 @@ def progress_enabled() -> bool:
     """Whether bars are shown: stderr is a terminal and not ``--quiet``."""
     try:
         return not _QUIET and sys.stderr.isatty()
-    except (AttributeError, ValueError):      # no stderr, or a closed one
+    except (AttributeError, ValueError):  # no stderr, or a closed one
         return False
 
 
@@ -90,12 +97,19 @@ class _Bar:
         from tqdm import tqdm
 
         enabled = progress_enabled()
-        if enabled and _columns() == 0:          # a terminal that gives no size: tqdm would
-            options.setdefault("ncols", 80)       # draw nothing at 0 columns
+        if enabled and _columns() == 0:  # a terminal that gives no size: tqdm would
+            options.setdefault("ncols", 80)  # draw nothing at 0 columns
         else:
             options.setdefault("dynamic_ncols", True)
-        self.bar = tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, disable=not enabled,
-                        leave=False, **options)
+        self.bar = tqdm(
+            total=total,
+            desc=desc,
+            unit=unit,
+            file=sys.stderr,
+            disable=not enabled,
+            leave=False,
+            **options,
+        )
         self._ticker = _Ticker(self.bar, poll) if enabled else None
         self.closed = False
 
@@ -171,11 +185,18 @@ class LoadProgress:
     def __init__(self, files: Sequence[str | os.PathLike], desc: str = "loading"):
         self.files = [os.path.realpath(f) for f in files]
         self.sizes = [_size(f) for f in self.files]
-        self.done = 0               # files finished
-        self.base = 0               # their bytes
-        self.bar = _Bar(sum(self.sizes), desc, "B", poll=self._poll, unit_scale=True,
-                        unit_divisor=1024, bar_format="{desc}: {percentage:3.0f}%|{bar}| "
-                        "{n_fmt}/{total_fmt} [{elapsed}<{remaining}]{postfix}")
+        self.done = 0  # files finished
+        self.base = 0  # their bytes
+        self.bar = _Bar(
+            sum(self.sizes),
+            desc,
+            "B",
+            poll=self._poll,
+            unit_scale=True,
+            unit_divisor=1024,
+            bar_format="{desc}: {percentage:3.0f}%|{bar}| "
+            "{n_fmt}/{total_fmt} [{elapsed}<{remaining}]{postfix}",
+        )
         self._lock = threading.Lock()
         self._show_file()
 
@@ -231,4 +252,5 @@ def file_progress(total: int) -> Callable[[str], None] | None:
         bar.update(1)
         if bar.n >= total:
             bar.close()
+
     return step

@@ -18,123 +18,233 @@ from typing import Any
 from ..inputs import read_goal_arg, read_kitchen_arg, resolve_goals
 from ..model import TaskTree
 from ..output import open_output
-from ..retrieval import (choose_human_steps, describe_missing, plan_text, retrieve,
-                         success_table, task_trees)
+from ..retrieval import (
+    choose_human_steps,
+    describe_missing,
+    plan_text,
+    retrieve,
+    success_table,
+    task_trees,
+)
 from ..weights import load_profile
 from .argtypes import human_steps, output_file, plot_file, positive_number, unit_interval
-from .common import (GOAL_HELP, CommandError, add_foon_option, check_kitchen, open_kb,
-                     print_json)
-from .teams import RobotAction, add_team_options, plan_team_text, team_from_args, team_plan, team_table
+from .common import GOAL_HELP, CommandError, add_foon_option, check_kitchen, open_kb, print_json
 from .progress import progress_bar
+from .teams import (
+    RobotAction,
+    add_team_options,
+    plan_team_text,
+    team_from_args,
+    team_plan,
+    team_table,
+)
 
 __all__ = ["register", "EXIT_NO_TREE", "plot_success_table"]
 
 EXIT_NO_TREE = 2
 """Exit status when some goal has no task tree (1 is for errors)."""
 
-_FORMS = ("Goals and kitchens are files (or inline text) in the canonical JSON form "
-          '{"label": ..., "states": [...], "ingredients": [...]} (a state is a string or '
-          '{"label": "in", "relative": "bowl"}), in the course form of FOON course tools '
-          '(a "container" key: kitchen.json and goal_nodes.json are read as they are), or as '
-          "FOON-text object blocks (O and S lines). A goal file holding a list answers "
-          "each goal in turn, loading the FOON once. A goal may also be a bare label. Kitchen "
-          "items that match no FOON object are warned about (with the nearest labels; "
-          "listed as unmatched_kitchen in --json output); --strict makes them errors.")
+_FORMS = (
+    "Goals and kitchens are files (or inline text) in the canonical JSON form "
+    '{"label": ..., "states": [...], "ingredients": [...]} (a state is a string or '
+    '{"label": "in", "relative": "bowl"}), in the course form of FOON course tools '
+    '(a "container" key: kitchen.json and goal_nodes.json are read as they are), or as '
+    "FOON-text object blocks (O and S lines). A goal file holding a list answers "
+    "each goal in turn, loading the FOON once. A goal may also be a bare label. Kitchen "
+    "items that match no FOON object are warned about (with the nearest labels; "
+    "listed as unmatched_kitchen in --json output); --strict makes them errors."
+)
 
 
 def _common_options(p: argparse.ArgumentParser) -> None:
     add_foon_option(p)
-    p.add_argument("--goal", required=True, metavar="GOAL",
-                   help=GOAL_HELP + "; a list of goals is answered goal by goal")
-    p.add_argument("--kitchen", required=True, metavar="KITCHEN",
-                   help="the objects the kitchen holds (same forms as --goal)")
-    p.add_argument("--robot", metavar="PROFILE", default=None, action=RobotAction,
-                   help="robot profile: a file of motion success rates (label<TAB>rate lines) "
-                        "or a bundled profile's name (nao); default: the FOON's weighted motion "
-                        "lines, else every motion succeeds. Repeat it for a team of robots "
-                        "(each step to the best one; with --human and --human-steps M the "
-                        "human takes at most M steps)")
+    p.add_argument(
+        "--goal",
+        required=True,
+        metavar="GOAL",
+        help=GOAL_HELP + "; a list of goals is answered goal by goal",
+    )
+    p.add_argument(
+        "--kitchen",
+        required=True,
+        metavar="KITCHEN",
+        help="the objects the kitchen holds (same forms as --goal)",
+    )
+    p.add_argument(
+        "--robot",
+        metavar="PROFILE",
+        default=None,
+        action=RobotAction,
+        help="robot profile: a file of motion success rates (label<TAB>rate lines) "
+        "or a bundled profile's name (nao); default: the FOON's weighted motion "
+        "lines, else every motion succeeds. Repeat it for a team of robots "
+        "(each step to the best one; with --human and --human-steps M the "
+        "human takes at most M steps)",
+    )
     add_team_options(p)
-    p.add_argument("--human", metavar="PROFILE", default=None,
-                   help="the human assistant's profile (default: the human always succeeds)")
-    p.add_argument("--level", type=int, choices=(1, 2, 3), default=3,
-                   help="hierarchy level at which objects are compared: 3 label, states and "
-                        "ingredients (default), 2 ignores ingredients, 1 labels only")
-    p.add_argument("--timeout", type=positive_number, default=10.0, metavar="SECONDS",
-                   help="give up a search after this long, with an error (default: 10)")
-    p.add_argument("--epsilon", type=unit_interval, default=0.2, metavar="E",
-                   help="--human-steps auto: stop delegating once further human steps would "
-                        "add less than E each, on average, to the success probability "
-                        "(default: 0.2)")
-    p.add_argument("--target", type=unit_interval, default=0.5, metavar="P",
-                   help="--human-steps auto: the success probability to reach first "
-                        "(default: 0.5; if no M reaches it, the M of the best one)")
-    p.add_argument("--max-human-steps", type=int, default=None, metavar="K",
-                   help="--human-steps auto: the most steps the human will take")
-    p.add_argument("--unlimited", action="append", default=[], metavar="LABEL",
-                   help="kitchen items of this label never run out (faucet water, salt in a "
-                        "shaker); repeat for several (default: none, besides items marked "
-                        "\"unlimited\": true; see docs/semantics.md)")
+    p.add_argument(
+        "--human",
+        metavar="PROFILE",
+        default=None,
+        help="the human assistant's profile (default: the human always succeeds)",
+    )
+    p.add_argument(
+        "--level",
+        type=int,
+        choices=(1, 2, 3),
+        default=3,
+        help="hierarchy level at which objects are compared: 3 label, states and "
+        "ingredients (default), 2 ignores ingredients, 1 labels only",
+    )
+    p.add_argument(
+        "--timeout",
+        type=positive_number,
+        default=10.0,
+        metavar="SECONDS",
+        help="give up a search after this long, with an error (default: 10)",
+    )
+    p.add_argument(
+        "--epsilon",
+        type=unit_interval,
+        default=0.2,
+        metavar="E",
+        help="--human-steps auto: stop delegating once further human steps would "
+        "add less than E each, on average, to the success probability "
+        "(default: 0.2)",
+    )
+    p.add_argument(
+        "--target",
+        type=unit_interval,
+        default=0.5,
+        metavar="P",
+        help="--human-steps auto: the success probability to reach first "
+        "(default: 0.5; if no M reaches it, the M of the best one)",
+    )
+    p.add_argument(
+        "--max-human-steps",
+        type=int,
+        default=None,
+        metavar="K",
+        help="--human-steps auto: the most steps the human will take",
+    )
+    p.add_argument(
+        "--unlimited",
+        action="append",
+        default=[],
+        metavar="LABEL",
+        help="kitchen items of this label never run out (faucet water, salt in a "
+        "shaker); repeat for several (default: none, besides items marked "
+        '"unlimited": true; see docs/semantics.md)',
+    )
     p.add_argument("--json", action="store_true", help="print the results as JSON")
     draw = p.add_argument_group(
         "drawing the task tree (one goal; object nodes green, motion nodes coloured by "
-        "performer: robot blue, human orange)")
-    for fmt, what in (("dot", "graphviz DOT text (needs nothing installed)"),
-                      ("svg", "SVG, drawn by graphviz"), ("png", "PNG, drawn by graphviz")):
-        draw.add_argument(f"--{fmt}", metavar=f"OUT.{fmt}", default=None, type=_drawing_file,
-                          help=f"also write the task tree as {what}; '-' for stdout "
-                               "(default: not drawn)")
+        "performer: robot blue, human orange)"
+    )
+    for fmt, what in (
+        ("dot", "graphviz DOT text (needs nothing installed)"),
+        ("svg", "SVG, drawn by graphviz"),
+        ("png", "PNG, drawn by graphviz"),
+    ):
+        draw.add_argument(
+            f"--{fmt}",
+            metavar=f"OUT.{fmt}",
+            default=None,
+            type=_drawing_file,
+            help=f"also write the task tree as {what}; '-' for stdout (default: not drawn)",
+        )
 
 
 def register(sub) -> None:
     p = sub.add_parser(
-        "retrieve", help="find the task tree that makes a goal from a kitchen",
+        "retrieve",
+        help="find the task tree that makes a goal from a kitchen",
         description="Load FOON files (merged into one universal FOON) and retrieve the task "
-                    "tree that makes the goal from what the kitchen holds: the units in an "
-                    "executable order, each with its performer and success rate, and the "
-                    "tree's success probability. " + _FORMS,
+        "tree that makes the goal from what the kitchen holds: the units in an "
+        "executable order, each with its performer and success rate, and the "
+        "tree's success probability. " + _FORMS,
         epilog="Exit status: 0 when every goal has a task tree, 2 when some goal has none "
-               "(the output says what the kitchen lacks), 1 for errors such as a goal that is "
-               "not in the FOON.")
+        "(the output says what the kitchen lacks), 1 for errors such as a goal that is "
+        "not in the FOON.",
+    )
     _common_options(p)
-    p.add_argument("--method", choices=("optimal", "greedy", "all", "planner"), default="optimal",
-                   help="optimal: the highest success probability (exact); greedy: Algorithm 2, "
-                        "the first unit whose inputs are all at hand; all: every task tree; "
-                        "planner: a PDDL planner's plan on the FOON's PDDL form (see --planner, "
-                        "docs/semantics.md)")
-    p.add_argument("--planner", choices=("fast-downward", "pyperplan"), default="fast-downward",
-                   help="--method planner: Fast Downward, optimal on the action costs (the "
-                        "most probable plan; the default), or pyperplan (no costs: a short plan)")
-    p.add_argument("--search-order", action="store_true",
-                   help="give the tree in the search's order, without the post-pass that "
-                        "orders it to execute as the kitchen changes, repairs it or reports "
-                        "the conflict (docs/semantics.md; not with --method all or planner)")
-    p.add_argument("--no-repair", action="store_true",
-                   help="the post-pass only reorders: a tree that no order makes executable "
-                        "is reported as a conflict, no restoring unit is added")
-    p.add_argument("--human-steps", type=human_steps, default=0, metavar="M|auto",
-                   help="give the M steps the robot is worst at to a human (0 <= M <= N-1 for "
-                        "a tree of N steps); auto chooses M (see --epsilon, --target)")
-    p.add_argument("--limit", type=int, default=100, metavar="N",
-                   help="--method all: print at most N trees per goal (default: 100)")
+    p.add_argument(
+        "--method",
+        choices=("optimal", "greedy", "all", "planner"),
+        default="optimal",
+        help="optimal: the highest success probability (exact); greedy: Algorithm 2, "
+        "the first unit whose inputs are all at hand; all: every task tree; "
+        "planner: a PDDL planner's plan on the FOON's PDDL form (see --planner, "
+        "docs/semantics.md)",
+    )
+    p.add_argument(
+        "--planner",
+        choices=("fast-downward", "pyperplan"),
+        default="fast-downward",
+        help="--method planner: Fast Downward, optimal on the action costs (the "
+        "most probable plan; the default), or pyperplan (no costs: a short plan)",
+    )
+    p.add_argument(
+        "--search-order",
+        action="store_true",
+        help="give the tree in the search's order, without the post-pass that "
+        "orders it to execute as the kitchen changes, repairs it or reports "
+        "the conflict (docs/semantics.md; not with --method all or planner)",
+    )
+    p.add_argument(
+        "--no-repair",
+        action="store_true",
+        help="the post-pass only reorders: a tree that no order makes executable "
+        "is reported as a conflict, no restoring unit is added",
+    )
+    p.add_argument(
+        "--human-steps",
+        type=human_steps,
+        default=0,
+        metavar="M|auto",
+        help="give the M steps the robot is worst at to a human (0 <= M <= N-1 for "
+        "a tree of N steps); auto chooses M (see --epsilon, --target)",
+    )
+    p.add_argument(
+        "--limit",
+        type=int,
+        default=100,
+        metavar="N",
+        help="--method all: print at most N trees per goal (default: 100)",
+    )
     p.set_defaults(func=cmd_retrieve)
 
     p = sub.add_parser(
-        "plan", help="print the success table for every number of human steps and the chosen plan",
+        "plan",
+        help="print the success table for every number of human steps and the chosen plan",
         description="For every number M of human steps, the best task tree and its success "
-                    "probability (Fig. 7.5 of the dissertation); then the M chosen "
-                    "automatically and its plan. " + _FORMS)
+        "probability (Fig. 7.5 of the dissertation); then the M chosen "
+        "automatically and its plan. " + _FORMS,
+    )
     _common_options(p)
-    p.add_argument("--human-steps", type=human_steps, default="auto", metavar="M|auto",
-                   help="the plan to print: auto (default) chooses M from the table "
-                        "(see --epsilon, --target); a number M takes that row")
-    p.add_argument("--all-rows", action="store_true",
-                   help="a row for every M for which some tree has more than M steps (by "
-                        "default the rows stop at the length of the best tree without help, "
-                        "minus one; the last rows of a full table can take long)")
-    p.add_argument("--plot", metavar="OUT.png", default=None, type=plot_file,
-                   help="also draw the table as a bar chart, the chosen M in red (the format is "
-                        "the extension: .png, .svg, .pdf, .jpg, ...)")
+    p.add_argument(
+        "--human-steps",
+        type=human_steps,
+        default="auto",
+        metavar="M|auto",
+        help="the plan to print: auto (default) chooses M from the table "
+        "(see --epsilon, --target); a number M takes that row",
+    )
+    p.add_argument(
+        "--all-rows",
+        action="store_true",
+        help="a row for every M for which some tree has more than M steps (by "
+        "default the rows stop at the length of the best tree without help, "
+        "minus one; the last rows of a full table can take long)",
+    )
+    p.add_argument(
+        "--plot",
+        metavar="OUT.png",
+        default=None,
+        type=plot_file,
+        help="also draw the table as a bar chart, the chosen M in red (the format is "
+        "the extension: .png, .svg, .pdf, .jpg, ...)",
+    )
     p.set_defaults(func=cmd_plan)
 
 
@@ -144,8 +254,11 @@ def _drawing_file(text: str):
 
 def _drawings(args) -> list[tuple[str, Any]]:
     """The (format, path) pairs asked for with --dot/--svg/--png, checked before any work."""
-    out = [(fmt, getattr(args, fmt)) for fmt in ("dot", "svg", "png")
-           if getattr(args, fmt, None) is not None]
+    out = [
+        (fmt, getattr(args, fmt))
+        for fmt in ("dot", "svg", "png")
+        if getattr(args, fmt, None) is not None
+    ]
     if sum(1 for _, p in out if p == "-") > 1:
         raise CommandError("only one of --dot/--svg/--png can write to stdout ('-')")
     if any(p == "-" for _, p in out) and args.json:
@@ -154,9 +267,12 @@ def _drawings(args) -> list[tuple[str, Any]]:
         raise CommandError("--dot/--svg/--png draw one task tree: not with --method all")
     if any(fmt != "dot" for fmt, _ in out):
         from ..viz.tree_graph import graphviz_available
+
         if not graphviz_available():
-            raise CommandError("--svg and --png need graphviz's dot program (Debian package "
-                               "graphviz, installed by scripts/setup.sh); --dot needs nothing")
+            raise CommandError(
+                "--svg and --png need graphviz's dot program (Debian package "
+                "graphviz, installed by scripts/setup.sh); --dot needs nothing"
+            )
     return out
 
 
@@ -176,14 +292,15 @@ def _draw(drawings, trees: list) -> None:
         try:
             written = render_tree(tree, path, fmt)
         except (OSError, ValueError) as exc:
-            raise CommandError(f"cannot write {path}: {getattr(exc, 'strerror', None) or exc}") \
-                from None
+            raise CommandError(
+                f"cannot write {path}: {getattr(exc, 'strerror', None) or exc}"
+            ) from None
         if written is not None:
             print(f"wrote {written}", file=sys.stderr)
 
 
 def _load(args):
-    goal_file = read_goal_arg(args.goal)        # bad input fails before the FOON loads
+    goal_file = read_goal_arg(args.goal)  # bad input fails before the FOON loads
     kitchen_file = read_kitchen_arg(args.kitchen)
     team = team_from_args(args)
     kb = open_kb(args.foon, args.cache_dir, args.strict)
@@ -197,8 +314,13 @@ def _load(args):
     goals = resolve_goals(kb, goal_file, level=args.level)  # unknown goals fail before output
     args.unmatched_kitchen = check_kitchen(args, kb, kitchen_file)
     # matched, passed over and made into a graph once for every goal
-    kitchen = kb.kitchen(list(kitchen_file.items), level=args.level, robot=robot, human=human,
-                         timeout=getattr(args, "timeout", None) or 10)
+    kitchen = kb.kitchen(
+        list(kitchen_file.items),
+        level=args.level,
+        robot=robot,
+        human=human,
+        timeout=getattr(args, "timeout", None) or 10,
+    )
     return kb, goals, goal_file.is_list, kitchen, robot, human
 
 
@@ -221,25 +343,57 @@ def cmd_retrieve(args) -> int:
         for goal in goals:
             if args.method == "all":
                 if args.human_steps == "auto":
-                    raise CommandError("--human-steps auto chooses one tree; it does not go "
-                                       "with --method all")
-                trees = list(task_trees(kb, goal, kitchen, level=args.level, robot=robot,
-                                        human=human, human_steps=args.human_steps,
-                                        limit=args.limit, timeout=args.timeout))
+                    raise CommandError(
+                        "--human-steps auto chooses one tree; it does not go with --method all"
+                    )
+                trees = list(
+                    task_trees(
+                        kb,
+                        goal,
+                        kitchen,
+                        level=args.level,
+                        robot=robot,
+                        human=human,
+                        human_steps=args.human_steps,
+                        limit=args.limit,
+                        timeout=args.timeout,
+                    )
+                )
                 if not trees:
-                    trees = [retrieve(kb, goal, kitchen, level=args.level, robot=robot,
-                                      human=human, human_steps=args.human_steps,
-                                      timeout=args.timeout)]
+                    trees = [
+                        retrieve(
+                            kb,
+                            goal,
+                            kitchen,
+                            level=args.level,
+                            robot=robot,
+                            human=human,
+                            human_steps=args.human_steps,
+                            timeout=args.timeout,
+                        )
+                    ]
                 results.append(trees)
             else:
-                results.append(retrieve(kb, goal, kitchen, method=args.method, level=args.level,
-                                        robot=robot, human=human, human_steps=args.human_steps,
-                                        timeout=args.timeout, epsilon=args.epsilon,
-                                        target=args.target,
-                                        max_human_steps=args.max_human_steps,
-                                        executable=not args.search_order,
-                                        repair=not args.no_repair, unlimited=args.unlimited,
-                                        planner=args.planner))
+                results.append(
+                    retrieve(
+                        kb,
+                        goal,
+                        kitchen,
+                        method=args.method,
+                        level=args.level,
+                        robot=robot,
+                        human=human,
+                        human_steps=args.human_steps,
+                        timeout=args.timeout,
+                        epsilon=args.epsilon,
+                        target=args.target,
+                        max_human_steps=args.max_human_steps,
+                        executable=not args.search_order,
+                        repair=not args.no_repair,
+                        unlimited=args.unlimited,
+                        planner=args.planner,
+                    )
+                )
             if bar is not None:
                 bar.update(1)
     finally:
@@ -249,8 +403,10 @@ def cmd_retrieve(args) -> int:
     if drawings and len(goals) != 1:
         raise CommandError("--dot/--svg/--png draw one task tree: give one goal")
     if args.json:
-        out = [_all_json(goal, r, args.limit) if isinstance(r, list) else r.to_json()
-               for goal, r in zip(goals, results, strict=True)]
+        out = [
+            _all_json(goal, r, args.limit) if isinstance(r, list) else r.to_json()
+            for goal, r in zip(goals, results, strict=True)
+        ]
         print_json(goals_json(out, is_list, args.unmatched_kitchen))
     else:
         _text_out(drawings, _print_results, results, args)
@@ -273,8 +429,10 @@ def _print_results(results, args) -> None:
             print()
         if isinstance(r, list):
             if r and r[0].found:
-                print(f"{len(r)} task tree(s) for {r[0].goal}"
-                      + (f" (the first {args.limit})" if len(r) >= args.limit else ""))
+                print(
+                    f"{len(r)} task tree(s) for {r[0].goal}"
+                    + (f" (the first {args.limit})" if len(r) >= args.limit else "")
+                )
             for j, t in enumerate(r, start=1):
                 print((f"#{j} " if t.found else "") + plan_text(t))
         else:
@@ -283,8 +441,9 @@ def _print_results(results, args) -> None:
 
 def _retrieve_team(args, kb, goals, is_list, kitchen) -> int:
     if args.method != "optimal":
-        raise CommandError("a team plan is the optimum of tree and assignment: use --method "
-                           "optimal (the default)")
+        raise CommandError(
+            "a team plan is the optimum of tree and assignment: use --method optimal (the default)"
+        )
     plans = [team_plan(kb, goal, kitchen, args.team_obj, args)[0] for goal in goals]
     if args.json:
         out = [p.to_json() for p in plans]
@@ -296,6 +455,7 @@ def _retrieve_team(args, kb, goals, is_list, kitchen) -> int:
 
 def _plan_team(args, kb, goals, is_list, kitchen) -> int:
     from ..team import Team
+
     team: Team = args.team_obj
     outputs: list[tuple[Any, list | None, int | None]] = []
     for goal in goals:
@@ -307,34 +467,47 @@ def _plan_team(args, kb, goals, is_list, kitchen) -> int:
         cap = args.max_human_steps
         if args.team and humans[0].max_steps is not None:
             cap = humans[0].max_steps if cap is None else min(cap, humans[0].max_steps)
-        rows = team_table(kb, goal, kitchen, team, level=args.level, timeout=args.timeout,
-                          max_m=cap)
+        rows = team_table(
+            kb, goal, kitchen, team, level=args.level, timeout=args.timeout, max_m=cap
+        )
         found = [t for t in rows if t.found]
         if not found:
             outputs.append((rows[0], None, None))
             continue
         if args.human_steps == "auto":
-            k = choose_human_steps([t.tree for t in found], epsilon=args.epsilon,
-                                   target=args.target, max_steps=cap)
+            k = choose_human_steps(
+                [t.tree for t in found], epsilon=args.epsilon, target=args.target, max_steps=cap
+            )
         elif args.human_steps < len(found):
             k = args.human_steps
         else:
-            raise CommandError(f"--human-steps {args.human_steps}: the table for "
-                               f"{found[0].tree.goal} has {len(found)} rows (budgets 0 to "
-                               f"{len(found) - 1})")
+            raise CommandError(
+                f"--human-steps {args.human_steps}: the table for "
+                f"{found[0].tree.goal} has {len(found)} rows (budgets 0 to "
+                f"{len(found) - 1})"
+            )
         outputs.append((found[k], found, k))
     if args.plot:
         plan, table, m = outputs[0]
         if table is None:
-            raise CommandError("--plot draws the table over the human's budget: the team needs "
-                               "exactly one human, and a task tree")
+            raise CommandError(
+                "--plot draws the table over the human's budget: the team needs "
+                "exactly one human, and a task tree"
+            )
         plot_success_table([t.tree for t in table], m, args.plot, title=str(plan.tree.goal))
     if args.json:
-        out = [{"goal": plan.tree.goal.to_json(),
+        out = [
+            {
+                "goal": plan.tree.goal.to_json(),
                 "found": plan.found,
-                "table": None if table is None else [
-                    {**t.to_json(), "human_steps": i} for i, t in enumerate(table)],
-                "chosen": m, "plan": plan.to_json()} for plan, table, m in outputs]
+                "table": None
+                if table is None
+                else [{**t.to_json(), "human_steps": i} for i, t in enumerate(table)],
+                "chosen": m,
+                "plan": plan.to_json(),
+            }
+            for plan, table, m in outputs
+        ]
         print_json(goals_json(out, is_list, getattr(args, "unmatched_kitchen", None)))
     else:
         for i, (plan, table, m) in enumerate(outputs):
@@ -345,16 +518,19 @@ def _plan_team(args, kb, goals, is_list, kitchen) -> int:
                 print(f"  {'M':>3}  {'success':>10}  {'steps':>5}  units")
                 for k, t in enumerate(table):
                     mark = "  <- chosen" if k == m else ""
-                    print(f"  {k:>3}  {_pct(t.tree.success_probability):>10}  "
-                          f"{len(t.tree.steps):>5}  {' '.join(map(str, t.tree.units))}{mark}")
+                    print(
+                        f"  {k:>3}  {_pct(t.tree.success_probability):>10}  "
+                        f"{len(t.tree.steps):>5}  {' '.join(map(str, t.tree.units))}{mark}"
+                    )
             print(plan_team_text(plan))
         if args.plot:
             print(f"wrote {args.plot}", file=sys.stderr)
     return 0 if all(p.found for p, _, _ in outputs) else EXIT_NO_TREE
 
 
-def goals_json(answers: list[dict], is_list: bool,
-               unmatched_kitchen: list[dict] | None = None) -> dict:
+def goals_json(
+    answers: list[dict], is_list: bool, unmatched_kitchen: list[dict] | None = None
+) -> dict:
     """The top level of ``retrieve``/``plan --json``: one goal's object, or ``{"goals": [...]}``.
 
     Always an object (docs/cli.md): a goal file holding a list gives one
@@ -372,10 +548,14 @@ def goals_json(answers: list[dict], is_list: bool,
 def _all_json(goal, trees: list, limit: int) -> dict:
     """``retrieve --method all --json`` for one goal: every tree under ``"trees"``."""
     found = bool(trees) and trees[0].found
-    return {"goal": trees[0].goal.to_json() if trees else goal.to_json(), "found": found,
-            "trees": [t.to_json() for t in trees] if found else [],
-            "missing": [] if found else [n.to_json() for n in trees[0].missing],
-            "limit": limit, "truncated": found and len(trees) >= limit}
+    return {
+        "goal": trees[0].goal.to_json() if trees else goal.to_json(),
+        "found": found,
+        "trees": [t.to_json() for t in trees] if found else [],
+        "missing": [] if found else [n.to_json() for n in trees[0].missing],
+        "limit": limit,
+        "truncated": found and len(trees) >= limit,
+    }
 
 
 def _found(r) -> bool:
@@ -396,42 +576,68 @@ def cmd_plan(args) -> int:
     bar = _progress(len(goals), "planning (a search per number of human steps)")
     with bar:
         for goal in goals:
-            table = success_table(kb, goal, kitchen, level=args.level, robot=robot, human=human,
-                                  timeout=args.timeout,
-                                  max_human_steps=("best" if args.all_rows is False
-                                                   and args.max_human_steps is None
-                                                   else args.max_human_steps),
-                                  unlimited=args.unlimited)
+            table = success_table(
+                kb,
+                goal,
+                kitchen,
+                level=args.level,
+                robot=robot,
+                human=human,
+                timeout=args.timeout,
+                max_human_steps=(
+                    "best"
+                    if args.all_rows is False and args.max_human_steps is None
+                    else args.max_human_steps
+                ),
+                unlimited=args.unlimited,
+            )
             if not table:
-                tree = retrieve(kb, goal, kitchen, level=args.level, robot=robot, human=human,
-                                timeout=args.timeout)
+                tree = retrieve(
+                    kb,
+                    goal,
+                    kitchen,
+                    level=args.level,
+                    robot=robot,
+                    human=human,
+                    timeout=args.timeout,
+                )
                 outputs.append((goal, table, None, tree))
                 found = False
                 bar.update(1)
                 continue
             if args.human_steps == "auto":
-                m = choose_human_steps(table, epsilon=args.epsilon, target=args.target,
-                                       max_steps=args.max_human_steps)
+                m = choose_human_steps(
+                    table, epsilon=args.epsilon, target=args.target, max_steps=args.max_human_steps
+                )
             elif args.human_steps < len(table):
                 m = args.human_steps
             else:
-                raise CommandError(f"--human-steps {args.human_steps}: every task tree for "
-                                   f"{table[0].goal} has at most {len(table)} steps, and the human "
-                                   f"can take at most N-1 of N")
+                raise CommandError(
+                    f"--human-steps {args.human_steps}: every task tree for "
+                    f"{table[0].goal} has at most {len(table)} steps, and the human "
+                    f"can take at most N-1 of N"
+                )
             outputs.append((goal, table, m, table[m]))
             bar.update(1)
     if args.plot:
         goal, table, chosen, tree = outputs[0]
         if not table:
-            raise CommandError(f"no task tree for {tree.goal}, nothing to plot: "
-                               f"{describe_missing(tree)}")
-        assert chosen is not None               # a table has its chosen number of human steps
+            raise CommandError(
+                f"no task tree for {tree.goal}, nothing to plot: {describe_missing(tree)}"
+            )
+        assert chosen is not None  # a table has its chosen number of human steps
         plot_success_table(table, chosen, args.plot, title=f"{tree.goal}")
     if args.json:
-        out = [{"goal": tree.goal.to_json(), "found": tree.found,
+        out = [
+            {
+                "goal": tree.goal.to_json(),
+                "found": tree.found,
                 "table": [t.to_json() for t in table],
-                "chosen": m, "plan": tree.to_json()}
-               for goal, table, m, tree in outputs]
+                "chosen": m,
+                "plan": tree.to_json(),
+            }
+            for goal, table, m, tree in outputs
+        ]
         print_json(goals_json(out, is_list, args.unmatched_kitchen))
     else:
         _text_out(drawings, _print_plans, outputs, args)
@@ -450,12 +656,20 @@ def _print_plans(outputs, args) -> None:
         print(f"  {'M':>3}  {'success':>10}  {'steps':>5}  units")
         for t in table:
             mark = "  <- chosen" if t.human_steps == m else ""
-            print(f"  {t.human_steps:>3}  {_pct(t.success_probability):>10}  "
-                  f"{len(t.steps):>5}  {' '.join(map(str, t.units))}{mark}")
+            print(
+                f"  {t.human_steps:>3}  {_pct(t.success_probability):>10}  "
+                f"{len(t.steps):>5}  {' '.join(map(str, t.units))}{mark}"
+            )
         if args.human_steps == "auto":
-            print(f"chosen M = {m} (epsilon {args.epsilon}, target {args.target}"
-                  + (f", at most {args.max_human_steps} human steps"
-                     if args.max_human_steps is not None else "") + ")")
+            print(
+                f"chosen M = {m} (epsilon {args.epsilon}, target {args.target}"
+                + (
+                    f", at most {args.max_human_steps} human steps"
+                    if args.max_human_steps is not None
+                    else ""
+                )
+                + ")"
+            )
         else:
             print(f"M = {m} (as asked)")
         print(plan_text(tree))
@@ -480,6 +694,7 @@ def plot_success_table(table, chosen: int | None, path: str | Path, title: str =
         If the file cannot be written.
     """
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
@@ -489,15 +704,20 @@ def plot_success_table(table, chosen: int | None, path: str | Path, title: str =
     fig, ax = plt.subplots(figsize=(max(4.0, 0.7 * len(ms) + 2), 3.6), dpi=120)
     bars = ax.bar(ms, ps, color=colours)
     for bar, p in zip(bars, ps, strict=True):
-        ax.annotate(f"{p:.4g}%", (bar.get_x() + bar.get_width() / 2, bar.get_height()),
-                    ha="center", va="bottom", fontsize=8, xytext=(0, 2),
-                    textcoords="offset points")
+        ax.annotate(
+            f"{p:.4g}%",
+            (bar.get_x() + bar.get_width() / 2, bar.get_height()),
+            ha="center",
+            va="bottom",
+            fontsize=8,
+            xytext=(0, 2),
+            textcoords="offset points",
+        )
     ax.set_xlabel("human steps M")
     ax.set_ylabel("success probability (%)")
     ax.set_xticks(ms)
     ax.set_ylim(0, 110)
-    ax.set_title(f"best task tree per M: {title}" if title else "best task tree per M",
-                 fontsize=9)
+    ax.set_title(f"best task tree per M: {title}" if title else "best task tree per M", fontsize=9)
     fig.tight_layout()
     out = Path(path)
     try:

@@ -27,34 +27,59 @@ EXIT_NO_TREE = 2
 
 def register(sub) -> None:
     p = sub.add_parser(
-        "schedule", help="schedule a task tree's steps in parallel on its performers",
+        "schedule",
+        help="schedule a task tree's steps in parallel on its performers",
         description="Retrieve the task tree that makes the goal (as 'retrieve' does), then "
-                    "schedule its steps: a step starts when the steps it depends on (those "
-                    "whose outputs it takes) have ended and its performer is free, so steps "
-                    "of the robot and of the human without a dependency run at the same time. "
-                    "Durations come from each performer's profile (a 'duration' column), else "
-                    "the FOON's times of the unit, else --default-duration. Prints start, end "
-                    "and performer of every step, the makespan and the critical-path lower "
-                    "bound. Up to --exact-max steps the schedule is optimal (exhaustive "
-                    "search); above, list scheduling (a heuristic; it says how far it may be "
-                    "from the bound). " + _FORMS,
+        "schedule its steps: a step starts when the steps it depends on (those "
+        "whose outputs it takes) have ended and its performer is free, so steps "
+        "of the robot and of the human without a dependency run at the same time. "
+        "Durations come from each performer's profile (a 'duration' column), else "
+        "the FOON's times of the unit, else --default-duration. Prints start, end "
+        "and performer of every step, the makespan and the critical-path lower "
+        "bound. Up to --exact-max steps the schedule is optimal (exhaustive "
+        "search); above, list scheduling (a heuristic; it says how far it may be "
+        "from the bound). " + _FORMS,
         epilog="Exit status: 0 when the goal has a task tree (and it was scheduled), 2 when it "
-               "has none (the output says what the kitchen lacks), 1 on errors.")
+        "has none (the output says what the kitchen lacks), 1 on errors.",
+    )
     _common_options(p)
-    p.add_argument("--method", choices=("optimal", "greedy"), default="optimal",
-                   help="how the task tree is retrieved (default: optimal)")
-    p.add_argument("--human-steps", type=human_steps, default=0, metavar="M|auto",
-                   help="give the M steps the robot is worst at to the human (default: 0); "
-                        "auto chooses M as 'plan' does")
-    p.add_argument("--default-duration", type=positive_number, default=DEFAULT_DURATION,
-                   metavar="SECONDS",
-                   help="seconds of a step that neither a profile nor the FOON times "
-                        f"(default: {DEFAULT_DURATION:g})")
-    p.add_argument("--exact-max", type=whole_number, default=EXACT_MAX, metavar="N",
-                   help=f"search exhaustively (optimal) up to N steps (default: {EXACT_MAX})")
-    p.add_argument("--plot", metavar="OUT.png", default=None, type=plot_file,
-                   help="also draw the schedule as a Gantt chart (the format is the extension: "
-                        ".png, .svg, .pdf, .jpg, ...; '-': a PNG on standard output)")
+    p.add_argument(
+        "--method",
+        choices=("optimal", "greedy"),
+        default="optimal",
+        help="how the task tree is retrieved (default: optimal)",
+    )
+    p.add_argument(
+        "--human-steps",
+        type=human_steps,
+        default=0,
+        metavar="M|auto",
+        help="give the M steps the robot is worst at to the human (default: 0); "
+        "auto chooses M as 'plan' does",
+    )
+    p.add_argument(
+        "--default-duration",
+        type=positive_number,
+        default=DEFAULT_DURATION,
+        metavar="SECONDS",
+        help="seconds of a step that neither a profile nor the FOON times "
+        f"(default: {DEFAULT_DURATION:g})",
+    )
+    p.add_argument(
+        "--exact-max",
+        type=whole_number,
+        default=EXACT_MAX,
+        metavar="N",
+        help=f"search exhaustively (optimal) up to N steps (default: {EXACT_MAX})",
+    )
+    p.add_argument(
+        "--plot",
+        metavar="OUT.png",
+        default=None,
+        type=plot_file,
+        help="also draw the schedule as a Gantt chart (the format is the extension: "
+        ".png, .svg, .pdf, .jpg, ...; '-': a PNG on standard output)",
+    )
     p.set_defaults(func=cmd_schedule)
 
 
@@ -70,33 +95,50 @@ def cmd_schedule(args) -> int:
         text = plan_team_text(plan)
         plan_json = plan.to_json()
     else:
-        tree = retrieve(kb, goals[0], kitchen, method=args.method, level=args.level, robot=robot,
-                        human=human, human_steps=args.human_steps, timeout=args.timeout,
-                        epsilon=args.epsilon, target=args.target,
-                        max_human_steps=args.max_human_steps)
+        tree = retrieve(
+            kb,
+            goals[0],
+            kitchen,
+            method=args.method,
+            level=args.level,
+            robot=robot,
+            human=human,
+            human_steps=args.human_steps,
+            timeout=args.timeout,
+            epsilon=args.epsilon,
+            target=args.target,
+            max_human_steps=args.max_human_steps,
+        )
         profiles = {"robot": robot, "human": human}
         text = plan_text(tree)
         plan_json = tree.to_json()
     if not tree.found:
         if args.json:
-            print_json({"plan": plan_json, "schedule": None,
-                        "unmatched_kitchen": args.unmatched_kitchen})
+            print_json(
+                {"plan": plan_json, "schedule": None, "unmatched_kitchen": args.unmatched_kitchen}
+            )
         else:
             print(text)
         return EXIT_NO_TREE
     durations = plan_durations(kb, tree, profiles, default=args.default_duration)
     from ..execution import plan_kitchen
 
-    result = schedule(tree, kitchen=plan_kitchen(tree, kitchen), durations=durations,
-                      exact_max=args.exact_max)
+    result = schedule(
+        tree, kitchen=plan_kitchen(tree, kitchen), durations=durations, exact_max=args.exact_max
+    )
     if args.plot:
         try:
             plot_schedule(result, args.plot, title=str(tree.goal))
         except OSError as exc:
             raise CommandError(f"cannot write {args.plot}: {exc.strerror or exc}") from None
     if args.json:
-        print_json({"plan": plan_json, "schedule": result.to_json(),
-                    "unmatched_kitchen": args.unmatched_kitchen})
+        print_json(
+            {
+                "plan": plan_json,
+                "schedule": result.to_json(),
+                "unmatched_kitchen": args.unmatched_kitchen,
+            }
+        )
     else:
         print(text)
         print(result.text())

@@ -17,8 +17,14 @@ from ..retrieval import choose_human_steps
 from ..team import Performer, Team, TeamPlan, read_team, register_team, simple_team, team_retrieve
 from .common import CommandError
 
-__all__ = ["RobotAction", "add_team_options", "team_from_args", "team_plan", "team_table",
-           "plan_team_text"]
+__all__ = [
+    "RobotAction",
+    "add_team_options",
+    "team_from_args",
+    "team_plan",
+    "team_table",
+    "plan_team_text",
+]
 
 
 class RobotAction(argparse.Action):
@@ -33,12 +39,16 @@ class RobotAction(argparse.Action):
 
 def add_team_options(p: argparse.ArgumentParser) -> None:
     """Add ``--team FILE`` (``--robot`` must use :class:`RobotAction`)."""
-    p.add_argument("--team", metavar="FILE", default=None,
-                   help="plan for a team: a TOML or JSON file naming performers (robots and "
-                        "humans), their profiles and limits (max_steps); each step goes to a "
-                        "performer, the tree and the assignment maximising the success "
-                        "probability under the limits (docs/teams.md). Repeating --robot makes "
-                        "a team too")
+    p.add_argument(
+        "--team",
+        metavar="FILE",
+        default=None,
+        help="plan for a team: a TOML or JSON file naming performers (robots and "
+        "humans), their profiles and limits (max_steps); each step goes to a "
+        "performer, the tree and the assignment maximising the success "
+        "probability under the limits (docs/teams.md). Repeating --robot makes "
+        "a team too",
+    )
 
 
 def team_from_args(args) -> Team | None:
@@ -52,8 +62,9 @@ def team_from_args(args) -> Team | None:
     robots = list(getattr(args, "robots", None) or [])
     if args.team:
         if robots or getattr(args, "human", None):
-            raise CommandError("--team names every performer and profile: not with --robot "
-                               "or --human")
+            raise CommandError(
+                "--team names every performer and profile: not with --robot or --human"
+            )
         return read_team(args.team)
     if len(robots) > 1:
         m = args.human_steps
@@ -67,8 +78,9 @@ def _human(team: Team) -> Performer | None:
     return humans[0] if len(humans) == 1 else None
 
 
-def team_table(kb, goal, kitchen, team: Team, *, level: int, timeout, max_m: int | None = None) \
-        -> list[TeamPlan]:
+def team_table(
+    kb, goal, kitchen, team: Team, *, level: int, timeout, max_m: int | None = None
+) -> list[TeamPlan]:
     """Row ``M``: the team's best plan when its one human takes at most ``M`` steps.
 
     Rows go up to ``max_m`` (by default the length of row 0's tree minus 1).
@@ -79,11 +91,21 @@ def team_table(kb, goal, kitchen, team: Team, *, level: int, timeout, max_m: int
     rows: list[tuple[Any, list[dict]]] = []
     m = 0
     while True:
-        t = Team(tuple(Performer(p.name, p.kind, p.profile, m) if p is human else p
-                       for p in team.performers), team.source)
-        members = register_team(kb, t) if not rows else [
-            {**d, "max_steps": m if d["name"] == human.name else d["max_steps"]}
-            for d in rows[0][1]]
+        t = Team(
+            tuple(
+                Performer(p.name, p.kind, p.profile, m) if p is human else p
+                for p in team.performers
+            ),
+            team.source,
+        )
+        members = (
+            register_team(kb, t)
+            if not rows
+            else [
+                {**d, "max_steps": m if d["name"] == human.name else d["max_steps"]}
+                for d in rows[0][1]
+            ]
+        )
         plan = team_retrieve(kb, goal, kitchen, t, level=level, timeout=timeout, members=members)
         rows.append((plan, members))
         if not plan.found:
@@ -98,24 +120,37 @@ def team_table(kb, goal, kitchen, team: Team, *, level: int, timeout, max_m: int
 def team_plan(kb, goal, kitchen, team: Team, args) -> tuple[TeamPlan, list[TeamPlan] | None]:
     """The team plan of ``retrieve``/``execute``/``schedule`` (and, for ``auto``, the table)."""
     if getattr(args, "method", "optimal") not in ("optimal",):
-        raise CommandError("a team plan is the optimum of tree and assignment: use --method optimal")
+        raise CommandError(
+            "a team plan is the optimum of tree and assignment: use --method optimal"
+        )
     if args.human_steps == "auto" and not args.team and _human(team) is not None:
-        table = team_table(kb, goal, kitchen, team, level=args.level,
-                           timeout=getattr(args, "timeout", 10.0),
-                           max_m=getattr(args, "max_human_steps", None))
+        table = team_table(
+            kb,
+            goal,
+            kitchen,
+            team,
+            level=args.level,
+            timeout=getattr(args, "timeout", 10.0),
+            max_m=getattr(args, "max_human_steps", None),
+        )
         found = [t for t in table if t.found]
         if not found:
             return table[0], table
         trees = [t.tree for t in found]
-        m = choose_human_steps(trees, epsilon=getattr(args, "epsilon", 0.2),
-                               target=getattr(args, "target", 0.5),
-                               max_steps=getattr(args, "max_human_steps", None))
+        m = choose_human_steps(
+            trees,
+            epsilon=getattr(args, "epsilon", 0.2),
+            target=getattr(args, "target", 0.5),
+            max_steps=getattr(args, "max_human_steps", None),
+        )
         return found[m], table
     if args.team and args.human_steps not in (0, "auto"):
-        raise CommandError("--team: the humans' budgets are the team file's max_steps, not "
-                           "--human-steps")
-    return team_retrieve(kb, goal, kitchen, team, level=args.level,
-                         timeout=getattr(args, "timeout", 10.0)), None
+        raise CommandError(
+            "--team: the humans' budgets are the team file's max_steps, not --human-steps"
+        )
+    return team_retrieve(
+        kb, goal, kitchen, team, level=args.level, timeout=getattr(args, "timeout", 10.0)
+    ), None
 
 
 def plan_team_text(plan: TeamPlan) -> str:
@@ -124,8 +159,11 @@ def plan_team_text(plan: TeamPlan) -> str:
 
     lines = [plan.team.describe()]
     if not plan.found:
-        why = ("no assignment of a tree's steps meets the team's limits" if plan.reason == "limits"
-               else describe_missing(plan.tree, "the team"))
+        why = (
+            "no assignment of a tree's steps meets the team's limits"
+            if plan.reason == "limits"
+            else describe_missing(plan.tree, "the team")
+        )
         lines.append(f"no task tree for {plan.tree.goal}: {why}")
         return "\n".join(lines)
     lines.append(plan_text(plan.tree) + (f"  [{plan.method}]" if plan.method else ""))
@@ -134,7 +172,9 @@ def plan_team_text(plan: TeamPlan) -> str:
         lines.append("  rates per step (* the performer chosen):")
         lines.append("  " + f"{'step':>6}  " + "  ".join(f"{n[:12]:>12}" for n in names))
         for i, (step, rates) in enumerate(zip(plan.tree.steps, plan.rates, strict=True), start=1):
-            cells = [f"{100 * rates.get(n, 0):>10.4g}%" + ("*" if n == step.performer else " ")
-                     for n in names]
+            cells = [
+                f"{100 * rates.get(n, 0):>10.4g}%" + ("*" if n == step.performer else " ")
+                for n in names
+            ]
             lines.append("  " + f"{i:>6}  " + " ".join(cells))
     return "\n".join(lines)

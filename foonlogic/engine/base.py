@@ -3,15 +3,21 @@
 from __future__ import annotations
 
 import json
-import re
 import logging
 import os
+import re
 import shutil
 from pathlib import Path
 from typing import Any
 
-from ..errors import (EngineError, FoonPathError, FoonSyntaxError, PrologError,
-                      QueryLimitError, UnknownLabelError)
+from ..errors import (
+    EngineError,
+    FoonPathError,
+    FoonSyntaxError,
+    PrologError,
+    QueryLimitError,
+    UnknownLabelError,
+)
 
 __all__ = ["Engine", "get_engine", "kb_dir", "decode_reply", "NoSolution"]
 
@@ -65,8 +71,12 @@ def error_from_dict(err: dict) -> Exception:
     kind = err.get("type")
     message = err.get("message") or "Prolog error"
     if kind == "foon_syntax":
-        return FoonSyntaxError(err.get("path", "?"), int(err.get("line", 0)),
-                               err.get("text", ""), err.get("reason", message))
+        return FoonSyntaxError(
+            err.get("path", "?"),
+            int(err.get("line", 0)),
+            err.get("text", ""),
+            err.get("reason", message),
+        )
     if kind == "foon_path":
         path = err.get("path", "?")
         return FoonPathError(path, f"cannot read {path}: {err.get('reason') or message}")
@@ -125,8 +135,9 @@ class Engine:
         text = json.dumps(args or {}, ensure_ascii=True)
         return decode_reply(self._solve(store, name, text))
 
-    def call_all(self, store: str, name: str, args: dict | None = None,
-                 offset: int = 0, limit: int = -1) -> list:
+    def call_all(
+        self, store: str, name: str, args: dict | None = None, offset: int = 0, limit: int = -1
+    ) -> list:
         """The values of the solutions ``offset+1 .. offset+limit`` (all: -1)."""
         text = json.dumps(args or {}, ensure_ascii=True)
         return decode_reply(self._solve_all(store, name, text, int(offset), int(limit)))
@@ -134,17 +145,20 @@ class Engine:
     def _solve(self, store: str, name: str, args_json: str) -> str:  # pragma: no cover
         raise NotImplementedError
 
-    def _solve_all(self, store: str, name: str, args_json: str,
-                   offset: int, limit: int) -> str:  # pragma: no cover
+    def _solve_all(
+        self, store: str, name: str, args_json: str, offset: int, limit: int
+    ) -> str:  # pragma: no cover
         raise NotImplementedError
 
 
 def _load_engine(which: str) -> Engine:
     if which == "janus":
         from .janus_engine import JanusEngine
+
         return JanusEngine()
     if which == "pyswip":
         from .pyswip_engine import PyswipEngine
+
         return PyswipEngine()
     raise EngineError(f"FOONLOGIC_ENGINE must be 'janus' or 'pyswip', not {which!r}")
 

@@ -31,8 +31,8 @@ class JanusEngine(Engine):
         reply = self._janus.query_once(_SOLVE, {"S": store, "N": name, "A": args_json})
         return reply["R"]
 
-    def _solve_all(self, store: str, name: str, args_json: str,
-                   offset: int, limit: int) -> str:
+    def _solve_all(self, store: str, name: str, args_json: str, offset: int, limit: int) -> str:
         reply = self._janus.query_once(
-            _SOLVE_ALL, {"S": store, "N": name, "A": args_json, "O": offset, "L": limit})
+            _SOLVE_ALL, {"S": store, "N": name, "A": args_json, "O": offset, "L": limit}
+        )
         return reply["R"]

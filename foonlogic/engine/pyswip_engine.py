@@ -57,8 +57,9 @@ class PyswipEngine(Engine):
 
     def _run(self, functor, args) -> str:
         result = self._Variable()
-        text = self._once(functor(*args, result), module=self._module,
-                          read=lambda: _text(result.value))
+        text = self._once(
+            functor(*args, result), module=self._module, read=lambda: _text(result.value)
+        )
         if text is None:
             raise EngineError("py_api failed, which it never should")
         return text
@@ -66,6 +67,5 @@ class PyswipEngine(Engine):
     def _solve(self, store: str, name: str, args_json: str) -> str:
         return self._run(self._solve_f, [store, name, args_json])
 
-    def _solve_all(self, store: str, name: str, args_json: str,
-                   offset: int, limit: int) -> str:
+    def _solve_all(self, store: str, name: str, args_json: str, offset: int, limit: int) -> str:
         return self._run(self._solve_all_f, [store, name, args_json, offset, limit])

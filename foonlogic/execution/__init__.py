@@ -7,20 +7,65 @@ present while the plan runs.  Recordings are written by
 :mod:`foonlogic.viz.rerun` and read back by :mod:`foonlogic.recordings`.
 """
 
-from .executors import (OUTCOMES, Executor, InteractionClosed, InteractiveHuman, Instruction,
-                        ScriptedHuman, SimulatedRobot, human_rate, robot_rate)
+from .executors import (
+    OUTCOMES,
+    Executor,
+    Instruction,
+    InteractionClosed,
+    InteractiveHuman,
+    ScriptedHuman,
+    SimulatedRobot,
+    human_rate,
+    robot_rate,
+)
 from .kitchen import Kitchen, as_node, leaf_inputs, plan_kitchen
-from .policy import (POLICIES, AbortPolicy, Decision, FailurePolicy, HandOverPolicy, RetryPolicy,
-                     make_policy)
-from .runner import (STATUSES, AttemptRecord, ExecutionError, ExecutionReport, LeftStep,
-                     StepRecord, execute, made_by)
+from .policy import (
+    POLICIES,
+    AbortPolicy,
+    Decision,
+    FailurePolicy,
+    HandOverPolicy,
+    RetryPolicy,
+    make_policy,
+)
+from .runner import (
+    STATUSES,
+    AttemptRecord,
+    ExecutionError,
+    ExecutionReport,
+    LeftStep,
+    StepRecord,
+    execute,
+    made_by,
+)
 
 __all__ = [
-    "OUTCOMES", "Executor", "Instruction", "SimulatedRobot", "ScriptedHuman", "InteractiveHuman",
-    "InteractionClosed", "robot_rate", "human_rate", "Kitchen", "plan_kitchen", "leaf_inputs",
+    "OUTCOMES",
+    "Executor",
+    "Instruction",
+    "SimulatedRobot",
+    "ScriptedHuman",
+    "InteractiveHuman",
+    "InteractionClosed",
+    "robot_rate",
+    "human_rate",
+    "Kitchen",
+    "plan_kitchen",
+    "leaf_inputs",
     "as_node",
-    "POLICIES", "Decision", "FailurePolicy", "RetryPolicy", "HandOverPolicy", "AbortPolicy",
+    "POLICIES",
+    "Decision",
+    "FailurePolicy",
+    "RetryPolicy",
+    "HandOverPolicy",
+    "AbortPolicy",
     "make_policy",
-    "STATUSES", "AttemptRecord", "StepRecord", "LeftStep", "ExecutionReport", "ExecutionError",
-    "execute", "made_by",
+    "STATUSES",
+    "AttemptRecord",
+    "StepRecord",
+    "LeftStep",
+    "ExecutionReport",
+    "ExecutionError",
+    "execute",
+    "made_by",
 ]

@@ -210,8 +210,13 @@ class SimulatedRobot:
     (0.9, 'failed')
     """
 
-    def __init__(self, rng: int | np.random.Generator | None = None, *, performer: str = "robot",
-                 rates: Mapping[int, float] | Callable[[Step], float] | None = None):
+    def __init__(
+        self,
+        rng: int | np.random.Generator | None = None,
+        *,
+        performer: str = "robot",
+        rates: Mapping[int, float] | Callable[[Step], float] | None = None,
+    ):
         self.rng = _rng(rng)
         self.performer = performer
         self.rates = rates
@@ -232,8 +237,9 @@ class SimulatedRobot:
         draw = float(self.rng.random())
         rate = self.true_rate(instruction.step)
         outcome = "done" if draw < rate else "failed"
-        log.debug("robot %s: draw %.4f against %.4f: %s", instruction.step.motion, draw, rate,
-                  outcome)
+        log.debug(
+            "robot %s: draw %.4f against %.4f: %s", instruction.step.motion, draw, rate, outcome
+        )
         return outcome
 
 
@@ -264,8 +270,14 @@ class ScriptedHuman:
         If ``rate`` is outside [0, 1] or an outcome is unknown.
     """
 
-    def __init__(self, rate: float | None = 1.0, rng: int | np.random.Generator | None = None, *,
-                 outcomes: Iterable[str] = (), performer: str = "human"):
+    def __init__(
+        self,
+        rate: float | None = 1.0,
+        rng: int | np.random.Generator | None = None,
+        *,
+        outcomes: Iterable[str] = (),
+        performer: str = "human",
+    ):
         if rate is not None and not 0.0 <= rate <= 1.0:
             raise ValueError(f"a success rate is between 0 and 1, not {rate!r}")
         self.rate = None if rate is None else float(rate)
@@ -285,9 +297,20 @@ class ScriptedHuman:
         return _draw(self.rng, self.probability(instruction.step))
 
 
-_ANSWERS = {"done": "done", "d": "done", "yes": "done", "y": "done",
-            "failed": "failed", "fail": "failed", "f": "failed", "no": "failed", "n": "failed",
-            "skip": "skipped", "skipped": "skipped", "s": "skipped"}
+_ANSWERS = {
+    "done": "done",
+    "d": "done",
+    "yes": "done",
+    "y": "done",
+    "failed": "failed",
+    "fail": "failed",
+    "f": "failed",
+    "no": "failed",
+    "n": "failed",
+    "skip": "skipped",
+    "skipped": "skipped",
+    "s": "skipped",
+}
 
 
 class InteractiveHuman:
@@ -328,8 +351,15 @@ class InteractiveHuman:
     TERMINAL_TRIES = 10
     MAX_ANSWER = 1000
 
-    def __init__(self, input: IO[str] | None = None, output: IO[str] | None = None, *,
-                 rate: float | None = 1.0, performer: str = "human", tries: int | None = None):
+    def __init__(
+        self,
+        input: IO[str] | None = None,
+        output: IO[str] | None = None,
+        *,
+        rate: float | None = 1.0,
+        performer: str = "human",
+        tries: int | None = None,
+    ):
         self.input = input
         self.output = output
         self.rate = None if rate is None else float(rate)
@@ -369,5 +399,6 @@ class InteractiveHuman:
             shown = shorten(answer.strip(), 60)
             print(f"please answer done, failed or skip (not {shown!r})", file=out)
         where = "" if terminal else " (the input is not a terminal)"
-        raise InteractionClosed(f"no answer for {step} after {tries} tries{where}: the "
-                                "answers are done, failed or skip")
+        raise InteractionClosed(
+            f"no answer for {step} after {tries} tries{where}: the answers are done, failed or skip"
+        )

@@ -58,11 +58,16 @@ class Kitchen:
         Where to ask the semantics (by default an empty KB of this process).
     """
 
-    def __init__(self, nodes: Iterable[Node | Unlimited] = (), level: int = 3, *,
-                 kb: "KnowledgeBase | None" = None):
+    def __init__(
+        self,
+        nodes: Iterable[Node | Unlimited] = (),
+        level: int = 3,
+        *,
+        kb: KnowledgeBase | None = None,
+    ):
         self.level = level
         self._kb = kb
-        self._present: dict = {}                # key -> (node, count; None: unlimited)
+        self._present: dict = {}  # key -> (node, count; None: unlimited)
         for item in nodes:
             node = as_node(item)
             key = node.key(level)
@@ -126,25 +131,39 @@ class Kitchen:
             If an input of ``step`` is not present.
         """
         from ..semantics import semantics_kb
+
         keys = {n.key(self.level) for n in (*step.inputs, *step.outputs)}
-        part = [{"object": node.to_json(), "count": count, "unlimited": count is None}
-                for key, (node, count) in self._present.items() if key in keys]
+        part = [
+            {"object": node.to_json(), "count": count, "unlimited": count is None}
+            for key, (node, count) in self._present.items()
+            if key in keys
+        ]
         reply = (self._kb or semantics_kb()).call(
-            "state_step", level=self.level, state=part,
-            step={"inputs": [n.to_json() for n in step.inputs],
-                  "outputs": [n.to_json() for n in step.outputs]})
+            "state_step",
+            level=self.level,
+            state=part,
+            step={
+                "inputs": [n.to_json() for n in step.inputs],
+                "outputs": [n.to_json() for n in step.outputs],
+            },
+        )
         if reply["missing"]:
-            raise ValueError(f"step {step.motion} (unit {step.unit}) cannot start: not in the "
-                             "kitchen: " + ", ".join(str(Node.from_json(n))
-                                                     for n in reply["missing"]))
+            raise ValueError(
+                f"step {step.motion} (unit {step.unit}) cannot start: not in the "
+                "kitchen: " + ", ".join(str(Node.from_json(n)) for n in reply["missing"])
+            )
         for key in keys:
             self._present.pop(key, None)
         for entry in reply["state"]:
             node = Node.from_json(entry["object"])
-            self._present[node.key(self.level)] = (node, None if entry["unlimited"]
-                                                   else int(entry["count"]))
-        return (tuple(map(Node.from_json, reply["added"])),
-                tuple(map(Node.from_json, reply["removed"])))
+            self._present[node.key(self.level)] = (
+                node,
+                None if entry["unlimited"] else int(entry["count"]),
+            )
+        return (
+            tuple(map(Node.from_json, reply["added"])),
+            tuple(map(Node.from_json, reply["removed"])),
+        )
 
 
 def as_node(item: Any) -> Node:
@@ -172,8 +191,13 @@ def leaf_inputs(tree: TaskTree) -> tuple[Node, ...]:
     return tuple(dict.fromkeys(leaves))
 
 
-def plan_kitchen(tree: TaskTree, items: Iterable[Any], *, unlimited: Iterable[str] = (),
-                 kb: "KnowledgeBase | None" = None) -> tuple[Node | Unlimited, ...]:
+def plan_kitchen(
+    tree: TaskTree,
+    items: Iterable[Any],
+    *,
+    unlimited: Iterable[str] = (),
+    kb: KnowledgeBase | None = None,
+) -> tuple[Node | Unlimited, ...]:
     """The kitchen to execute ``tree`` in, from the items retrieval was given.
 
     Each item enters as the first input of the tree's steps it stands for
@@ -183,15 +207,20 @@ def plan_kitchen(tree: TaskTree, items: Iterable[Any], *, unlimited: Iterable[st
     :class:`~foonlogic.objects_io.Unlimited`, or whose label is in
     ``unlimited``, come back as :class:`~foonlogic.objects_io.Unlimited`.
     """
-    from ..semantics import semantics_kb
     from ..retrieval import _item_json
+    from ..semantics import semantics_kb
+
     try:
         payload = [_item_json(i) for i in items]
     except TypeError as exc:
-        raise TypeError(f"a kitchen item is a Node, a course-form object or a label: {exc}") \
-            from None
+        raise TypeError(
+            f"a kitchen item is a Node, a course-form object or a label: {exc}"
+        ) from None
     needs = [n.to_json() for s in tree.steps for n in s.inputs]
-    reply = (kb or semantics_kb()).call("kitchen_nodes", level=tree.level, kitchen=payload,
-                                        needs=needs, unlimited=list(unlimited))
-    return tuple(Unlimited(Node.from_json(d["object"])) if d["unlimited"]
-                 else Node.from_json(d["object"]) for d in reply)
+    reply = (kb or semantics_kb()).call(
+        "kitchen_nodes", level=tree.level, kitchen=payload, needs=needs, unlimited=list(unlimited)
+    )
+    return tuple(
+        Unlimited(Node.from_json(d["object"])) if d["unlimited"] else Node.from_json(d["object"])
+        for d in reply
+    )

@@ -77,13 +77,25 @@ class Decision:
     attempt: int = 0
 
     def to_json(self) -> dict:
-        return {"step": self.step, "performer": self.performer, "attempt": self.attempt,
-                "action": self.action, "to": self.to, "reason": self.reason}
+        return {
+            "step": self.step,
+            "performer": self.performer,
+            "attempt": self.attempt,
+            "action": self.action,
+            "to": self.to,
+            "reason": self.reason,
+        }
 
     @classmethod
     def from_json(cls, d: dict) -> Decision:
-        return cls(d["action"], d.get("reason", ""), d.get("to"), int(d.get("step", 0)),
-                   d.get("performer", ""), int(d.get("attempt", 0)))
+        return cls(
+            d["action"],
+            d.get("reason", ""),
+            d.get("to"),
+            int(d.get("step", 0)),
+            d.get("performer", ""),
+            int(d.get("attempt", 0)),
+        )
 
 
 @runtime_checkable
@@ -112,8 +124,12 @@ def _tries(attempt: int) -> str:
 
 
 def _abort(step: Step, performer: str, attempt: int) -> Decision:
-    return Decision("abort", f"{performer} failed {step.motion} after {_tries(attempt)}",
-                    performer=performer, attempt=attempt)
+    return Decision(
+        "abort",
+        f"{performer} failed {step.motion} after {_tries(attempt)}",
+        performer=performer,
+        attempt=attempt,
+    )
 
 
 class _Retrying:
@@ -127,8 +143,9 @@ class _Retrying:
     def _retry(self, performer: str, attempt: int) -> Decision | None:
         """A retry while retries are left, else None."""
         if attempt <= self.retries:
-            return Decision("retry", f"retry {attempt} of {self.retries}",
-                            performer=performer, attempt=attempt)
+            return Decision(
+                "retry", f"retry {attempt} of {self.retries}", performer=performer, attempt=attempt
+            )
         return None
 
 
@@ -156,9 +173,14 @@ class HandOverPolicy(_Retrying):
         if retry is not None:
             return retry
         if performer != self.to:
-            return Decision("handover", f"{performer} failed {step.motion} after {_tries(attempt)}; "
-                            f"handing it to the {self.to}", to=self.to,
-                            performer=performer, attempt=attempt)
+            return Decision(
+                "handover",
+                f"{performer} failed {step.motion} after {_tries(attempt)}; "
+                f"handing it to the {self.to}",
+                to=self.to,
+                performer=performer,
+                attempt=attempt,
+            )
         return _abort(step, performer, attempt)
 
 
@@ -170,8 +192,12 @@ class AbortPolicy:
     name: str = "abort"
 
     def decide(self, step: Step, performer: str, attempt: int) -> Decision:
-        return Decision("abort", f"{performer} failed {step.motion}; the policy is to abort",
-                        performer=performer, attempt=attempt)
+        return Decision(
+            "abort",
+            f"{performer} failed {step.motion}; the policy is to abort",
+            performer=performer,
+            attempt=attempt,
+        )
 
 
 def make_policy(name: str, retries: int = 1, *, to: str = "human") -> FailurePolicy:

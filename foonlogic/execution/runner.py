@@ -29,9 +29,9 @@ from __future__ import annotations
 import logging
 import math
 import time
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
-from collections.abc import Callable, Iterable, Mapping
 
 from ..errors import FoonError
 from ..model import Node, Step, TaskTree
@@ -74,8 +74,12 @@ class AttemptRecord:
     outcome: str
 
     def to_json(self) -> dict:
-        return {"step": self.step, "performer": self.performer, "attempt": self.attempt,
-                "outcome": self.outcome}
+        return {
+            "step": self.step,
+            "performer": self.performer,
+            "attempt": self.attempt,
+            "outcome": self.outcome,
+        }
 
 
 @dataclass(frozen=True)
@@ -103,9 +107,15 @@ class StepRecord:
         return self.performer != self.planned_performer
 
     def to_json(self) -> dict:
-        return {"step": self.step, "unit": self.unit, "motion": self.motion,
-                "performer": self.performer, "planned_performer": self.planned_performer,
-                "attempts": self.attempts, "outcome": self.outcome}
+        return {
+            "step": self.step,
+            "unit": self.unit,
+            "motion": self.motion,
+            "performer": self.performer,
+            "planned_performer": self.planned_performer,
+            "attempts": self.attempts,
+            "outcome": self.outcome,
+        }
 
 
 @dataclass(frozen=True)
@@ -123,8 +133,13 @@ class LeftStep:
     why: str
 
     def to_json(self) -> dict:
-        return {"step": self.step, "unit": self.unit, "motion": self.motion,
-                "performer": self.performer, "why": self.why}
+        return {
+            "step": self.step,
+            "unit": self.unit,
+            "motion": self.motion,
+            "performer": self.performer,
+            "why": self.why,
+        }
 
 
 @dataclass(frozen=True)
@@ -170,8 +185,9 @@ class ExecutionReport:
         }
 
 
-def made_by(plan: Iterable[Step], records: Iterable[StepRecord], kitchen: Iterable[Node],
-            level: int = 3) -> tuple[Node, ...]:
+def made_by(
+    plan: Iterable[Step], records: Iterable[StepRecord], kitchen: Iterable[Node], level: int = 3
+) -> tuple[Node, ...]:
     """What the done steps of ``plan`` brought into ``kitchen``, first made first.
 
     The done steps of ``records`` are replayed, in the order of
@@ -191,8 +207,14 @@ def made_by(plan: Iterable[Step], records: Iterable[StepRecord], kitchen: Iterab
 class _Run:
     """The mutable state of one execution (private to :func:`execute`)."""
 
-    def __init__(self, tree: TaskTree, kitchen: Kitchen, executors: Mapping[str, Executor],
-                 policy: FailurePolicy, recorder):
+    def __init__(
+        self,
+        tree: TaskTree,
+        kitchen: Kitchen,
+        executors: Mapping[str, Executor],
+        policy: FailurePolicy,
+        recorder,
+    ):
         self.tree = tree
         self.steps = tree.steps
         self.kitchen = kitchen
@@ -214,22 +236,34 @@ class _Run:
 
     def record(self, index: int, performer: str, tries: list[AttemptRecord], outcome: str) -> None:
         step = self.steps[index - 1]
-        self.records[index] = StepRecord(index, step.unit, step.motion, step.performer, performer,
-                                         len(tries), outcome, tuple(tries))
+        self.records[index] = StepRecord(
+            index,
+            step.unit,
+            step.motion,
+            step.performer,
+            performer,
+            len(tries),
+            outcome,
+            tuple(tries),
+        )
         self.order.append(index)
 
     def run(self, progress: Callable[[StepRecord], None] | None) -> tuple[str, str]:
         pending = list(range(1, len(self.steps) + 1))
         while pending:
-            ready = next((i for i in pending if not self.kitchen.missing(self.steps[i - 1].inputs)),
-                         None)
+            ready = next(
+                (i for i in pending if not self.kitchen.missing(self.steps[i - 1].inputs)), None
+            )
             if ready is None:
                 first = pending[0]
                 need = ", ".join(str(n) for n in self.kitchen.missing(self.steps[first - 1].inputs))
                 for i in pending:
                     self.why[i] = "blocked"
-                return "aborted", f"step {first} ({self.steps[first - 1].motion}) cannot start: " \
-                                  f"not in the kitchen: {need}"
+                return (
+                    "aborted",
+                    f"step {first} ({self.steps[first - 1].motion}) cannot start: "
+                    f"not in the kitchen: {need}",
+                )
             pending.remove(ready)
             outcome, reason = self.run_step(ready)
             if progress is not None:
@@ -251,12 +285,20 @@ class _Run:
             instruction = Instruction(step, index, len(self.steps), performer, per_performer)
             if self.recorder is not None:
                 self.recorder.step_started(instruction, self.kitchen, self.remaining())
-            log.info("step %d/%d: %s does %s (attempt %d)", index, len(self.steps), performer,
-                     step.motion, per_performer)
+            log.info(
+                "step %d/%d: %s does %s (attempt %d)",
+                index,
+                len(self.steps),
+                performer,
+                step.motion,
+                per_performer,
+            )
             outcome = self.executors[performer].perform(instruction)
             if outcome not in OUTCOMES:
-                raise ExecutionError(f"the {performer} executor answered {outcome!r}, "
-                                     f"not one of {', '.join(OUTCOMES)}")
+                raise ExecutionError(
+                    f"the {performer} executor answered {outcome!r}, "
+                    f"not one of {', '.join(OUTCOMES)}"
+                )
             tries.append(AttemptRecord(index, performer, per_performer, outcome))
             self.current = None
             if outcome == "done":
@@ -275,19 +317,28 @@ class _Run:
             if self.recorder is not None:
                 self.recorder.attempt(instruction, outcome, self.remaining(), len(tries))
             decision = self.policy.decide(step, performer, per_performer)
-            decision = Decision(decision.action, decision.reason, decision.to, index, performer,
-                                per_performer)
+            decision = Decision(
+                decision.action, decision.reason, decision.to, index, performer, per_performer
+            )
             self.decisions.append(decision)
-            log.info("step %d (%s): %s failed attempt %d: %s (%s)", index, step.motion,
-                        performer, per_performer, decision.action, decision.reason)
+            log.info(
+                "step %d (%s): %s failed attempt %d: %s (%s)",
+                index,
+                step.motion,
+                performer,
+                per_performer,
+                decision.action,
+                decision.reason,
+            )
             if self.recorder is not None:
                 self.recorder.decision(decision, step)
             if decision.action == "retry":
                 continue
             if decision.action == "handover":
                 if decision.to is None or decision.to not in self.executors:
-                    raise ExecutionError(f"the policy hands step {index} to {decision.to!r}, "
-                                         "who has no executor")
+                    raise ExecutionError(
+                        f"the policy hands step {index} to {decision.to!r}, who has no executor"
+                    )
                 performer = decision.to
                 self.performer[index - 1] = performer
                 self.prob[index - 1] = self.executors[performer].probability(step)
@@ -318,8 +369,11 @@ class _Run:
             rec = self.records.get(i)
             if rec is not None and rec.outcome == "done":
                 continue
-            left.append(LeftStep(i, step.unit, step.motion, self.performer[i - 1],
-                                 self.why.get(i, "not reached")))
+            left.append(
+                LeftStep(
+                    i, step.unit, step.motion, self.performer[i - 1], self.why.get(i, "not reached")
+                )
+            )
         return ExecutionReport(
             goal=self.tree.goal,
             status=status,
@@ -336,7 +390,7 @@ class _Run:
 def interruption_text(exc: BaseException) -> str:
     """Why a run stopped early, in words for its report and recording (no Python class names
     for the ways a user stops a run)."""
-    if getattr(exc, "signum", None) is not None:     # SIGTERM/SIGHUP (serving.Stopped)
+    if getattr(exc, "signum", None) is not None:  # SIGTERM/SIGHUP (serving.Stopped)
         return str(exc)
     if isinstance(exc, KeyboardInterrupt):
         return "interrupted by the user (Ctrl-C)"
@@ -347,13 +401,19 @@ def interruption_text(exc: BaseException) -> str:
     return f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
 
 
-def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None = None,
-            human: Executor | None = None, policy: FailurePolicy | None = None,
-            recording: rr.RecordingStream | None = None,
-            properties: Mapping[str, Any] | None = None,
-            progress: Callable[[StepRecord], None] | None = None,
-            clock: Callable[[], float] = time.time,
-            executors: Mapping[str, Executor] | None = None) -> ExecutionReport:
+def execute(
+    tree: TaskTree,
+    kitchen: Iterable[Node],
+    *,
+    robot: Executor | None = None,
+    human: Executor | None = None,
+    policy: FailurePolicy | None = None,
+    recording: rr.RecordingStream | None = None,
+    properties: Mapping[str, Any] | None = None,
+    progress: Callable[[StepRecord], None] | None = None,
+    clock: Callable[[], float] = time.time,
+    executors: Mapping[str, Executor] | None = None,
+) -> ExecutionReport:
     """Execute ``tree`` from what ``kitchen`` holds, step by step.
 
     Parameters
@@ -400,7 +460,9 @@ def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None =
     """
     if not tree.found:
         missing = ", ".join(str(n) for n in tree.missing) or "nothing known"
-        raise ExecutionError(f"there is no task tree for {tree.goal} to execute (missing: {missing})")
+        raise ExecutionError(
+            f"there is no task tree for {tree.goal} to execute (missing: {missing})"
+        )
     everyone: dict[str, Executor] = {
         "robot": robot if robot is not None else SimulatedRobot(),
         "human": human if human is not None else ScriptedHuman(),
@@ -408,18 +470,26 @@ def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None =
     everyone.update(executors or {})
     for s in tree.steps:
         if s.performer not in everyone:
-            raise ExecutionError(f"step {s.motion} (unit {s.unit}) is for {s.performer!r}, "
-                                 "who has no executor")
+            raise ExecutionError(
+                f"step {s.motion} (unit {s.unit}) is for {s.performer!r}, who has no executor"
+            )
     policy = policy if policy is not None else HandOverPolicy(1)
     recorder = None
     if recording is not None:
         from ..viz.rerun import RunRecorder
+
         recorder = RunRecorder(recording, tree, clock=clock)
     state = Kitchen(kitchen, tree.level)
     run = _Run(tree, state, everyone, policy, recorder)
-    props = {"goal": str(tree.goal), "human_steps": tree.human_steps, "level": tree.level,
-             "method": tree.method, "policy": policy.name, "retries": policy.retries,
-             "planned_success": run.remaining()}
+    props = {
+        "goal": str(tree.goal),
+        "human_steps": tree.human_steps,
+        "level": tree.level,
+        "method": tree.method,
+        "policy": policy.name,
+        "retries": policy.retries,
+        "planned_success": run.remaining(),
+    }
     props.update(properties or {})
     try:
         if recorder is not None:

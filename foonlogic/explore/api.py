@@ -35,8 +35,8 @@ from starlette.routing import Mount, Route
 from starlette.staticfiles import StaticFiles
 
 from ..errors import FoonError, QueryLimitError, UnknownLabelError
-from ..kb import EXAMPLES, KnowledgeBase
 from ..inputs import unmatched_kitchen
+from ..kb import EXAMPLES, KnowledgeBase
 from ..model import Node
 from ..objects_io import object_from_json, parse_objects
 from ..retrieval import describe_missing, plan_text, retrieve, success_table
@@ -92,8 +92,9 @@ class Explorer:
         from ..weights import load_profile
 
         self.index = FoonIndex(self.kb)
-        self.robots = {load_profile(self.kb, path, name=name): Path(path)
-                       for name, path in self.robots.items()}
+        self.robots = {
+            load_profile(self.kb, path, name=name): Path(path) for name, path in self.robots.items()
+        }
 
 
 def bundled_kitchens() -> dict[str, Path]:
@@ -107,6 +108,7 @@ def bundled_robots() -> dict[str, Path]:
 
 
 # -- request parsing -----------------------------------------------------------------
+
 
 async def _body(request: Request) -> dict:
     """The request's JSON object body (at most :data:`MAX_BODY` bytes)."""
@@ -127,16 +129,26 @@ async def _body(request: Request) -> dict:
     except UnicodeDecodeError:
         raise ApiError(400, "the request body is not UTF-8 text") from None
     except json.JSONDecodeError as exc:
-        raise ApiError(400, f"the request body is not valid JSON: {exc.msg} at line "
-                            f"{exc.lineno}, column {exc.colno}") from None
+        raise ApiError(
+            400,
+            f"the request body is not valid JSON: {exc.msg} at line "
+            f"{exc.lineno}, column {exc.colno}",
+        ) from None
     if not isinstance(value, dict):
         raise ApiError(400, f"the request body must be a JSON object, not {_kind(value)}")
     return value
 
 
 def _kind(value: Any) -> str:
-    return {dict: "an object", list: "a list", str: "a string", bool: "true or false",
-            type(None): "null", int: "a number", float: "a number"}.get(type(value), "a value")
+    return {
+        dict: "an object",
+        list: "a list",
+        str: "a string",
+        bool: "true or false",
+        type(None): "null",
+        int: "a number",
+        float: "a number",
+    }.get(type(value), "a value")
 
 
 def _level(value: Any) -> int:
@@ -146,8 +158,11 @@ def _level(value: Any) -> int:
         level = int(value)
     except (TypeError, ValueError):
         raise ApiError(400, f"'level' must be 1, 2 or 3, not {value!r}") from None
-    if level not in LEVELS or (isinstance(value, float) and value != level) \
-            or isinstance(value, bool):
+    if (
+        level not in LEVELS
+        or (isinstance(value, float) and value != level)
+        or isinstance(value, bool)
+    ):
         raise ApiError(400, f"'level' must be 1, 2 or 3, not {value!r}")
     return level
 
@@ -180,38 +195,49 @@ def _node(value: Any, what: str = "object") -> Node:
 def _known(explorer: Explorer, node: Node, level: int) -> Node:
     if not explorer.index.knows(node, level):
         near = [o["text"] for o in explorer.index.search(node.label, level, limit=5)]
-        raise ApiError(404, f"no object {node.at_level(level)} at level {level} in this FOON"
-                       + (f"; did you mean: {'; '.join(near)}" if near else ""), nearest=near)
+        raise ApiError(
+            404,
+            f"no object {node.at_level(level)} at level {level} in this FOON"
+            + (f"; did you mean: {'; '.join(near)}" if near else ""),
+            nearest=near,
+        )
     return node.at_level(level)
 
 
 # -- handlers --------------------------------------------------------------------------
+
 
 def _explorer(request: Request) -> Explorer:
     return request.app.state.explorer
 
 
 async def page(request: Request) -> Response:
-    return FileResponse(STATIC / "index.html", media_type="text/html; charset=utf-8",
-                        headers=_NO_STORE)
+    return FileResponse(
+        STATIC / "index.html", media_type="text/html; charset=utf-8", headers=_NO_STORE
+    )
 
 
 async def api_index(request: Request) -> Response:
-    return JSONResponse({"endpoints": [
-        {"method": m, "path": p, "does": d} for m, p, d in ENDPOINTS]})
+    return JSONResponse(
+        {"endpoints": [{"method": m, "path": p, "does": d} for m, p, d in ENDPOINTS]}
+    )
 
 
 async def summary(request: Request) -> Response:
     ex = _explorer(request)
     idx = ex.index
-    return JSONResponse({
-        "stats": {str(level): {**idx.stats[level], "distinct_objects": idx.object_count(level)}
-                  for level in LEVELS},
-        "sources": idx.sources,
-        "kitchens": sorted(ex.kitchens),
-        "robots": sorted(ex.robots),
-        "recordings": str(ex.logs),
-    })
+    return JSONResponse(
+        {
+            "stats": {
+                str(level): {**idx.stats[level], "distinct_objects": idx.object_count(level)}
+                for level in LEVELS
+            },
+            "sources": idx.sources,
+            "kitchens": sorted(ex.kitchens),
+            "robots": sorted(ex.robots),
+            "recordings": str(ex.logs),
+        }
+    )
 
 
 async def objects(request: Request) -> Response:
@@ -222,9 +248,14 @@ async def objects(request: Request) -> Response:
     text = q.get("q", "")
     if len(text) > 500:
         raise ApiError(400, "'q' is longer than 500 characters")
-    return JSONResponse({"query": text, "level": level,
-                         "total": ex.index.count_matches(text, level),
-                         "objects": ex.index.search(text, level, limit)})
+    return JSONResponse(
+        {
+            "query": text,
+            "level": level,
+            "total": ex.index.count_matches(text, level),
+            "objects": ex.index.search(text, level, limit),
+        }
+    )
 
 
 async def neighbourhood(request: Request) -> Response:
@@ -236,7 +267,7 @@ async def neighbourhood(request: Request) -> Response:
         q = request.query_params
         obj, level, limit = q.get("object"), q.get("level"), q.get("limit")
     if obj is None:
-        raise ApiError(400, "give the 'object': {\"label\", \"states\", \"ingredients\"}")
+        raise ApiError(400, 'give the \'object\': {"label", "states", "ingredients"}')
     level = _level(level)
     limit = None if limit is None else _int(limit, "limit", 0, 1, 100_000)
     node = _known(ex, _node(obj), level)
@@ -261,8 +292,7 @@ async def kitchens(request: Request) -> Response:
         return JSONResponse({"kitchens": sorted(ex.kitchens)})
     if name not in ex.kitchens:
         raise ApiError(404, f"no kitchen {name!r}; known: {', '.join(sorted(ex.kitchens))}")
-    return JSONResponse({"name": name, "objects": [_item_json(i)
-                                                   for i in _read_kitchen(ex, name)]})
+    return JSONResponse({"name": name, "objects": [_item_json(i) for i in _read_kitchen(ex, name)]})
 
 
 def _item_json(item) -> dict:
@@ -285,7 +315,7 @@ def _kitchen(ex: Explorer, body: dict) -> list:
     kitchen = body.get("kitchen")
     if kitchen is None:
         raise ApiError(400, "give a 'kitchen' (a list of objects) or a 'kitchen_name'")
-    if isinstance(kitchen, str):            # the text of an uploaded file: JSON or FOON text
+    if isinstance(kitchen, str):  # the text of an uploaded file: JSON or FOON text
         if len(kitchen) > MAX_BODY:
             raise ApiError(413, "the kitchen is too large")
         try:
@@ -294,7 +324,7 @@ def _kitchen(ex: Explorer, body: dict) -> list:
             raise ApiError(400, f"the kitchen: {_error_text(exc)}") from None
     elif isinstance(kitchen, list):
         items = []
-        for i, v in enumerate(kitchen[:MAX_KITCHEN + 1]):
+        for i, v in enumerate(kitchen[: MAX_KITCHEN + 1]):
             try:
                 items.append(object_from_json(v))
             except (ValueError, TypeError) as exc:
@@ -308,13 +338,23 @@ def _kitchen(ex: Explorer, body: dict) -> list:
 
 def _error_text(exc: FoonError) -> str:
     from ..errors import FoonSyntaxError
+
     if isinstance(exc, FoonSyntaxError):
         return f"line {exc.line}: {exc.reason}"
     return str(exc)
 
 
-_OPTIONS = {"goal", "kitchen", "kitchen_name", "method", "robot", "human_steps", "level",
-            "timeout", "table"}
+_OPTIONS = {
+    "goal",
+    "kitchen",
+    "kitchen_name",
+    "method",
+    "robot",
+    "human_steps",
+    "level",
+    "timeout",
+    "table",
+}
 
 
 async def retrieve_tree(request: Request) -> Response:
@@ -325,10 +365,13 @@ async def retrieve_tree(request: Request) -> Response:
     body = await _body(request)
     unknown = sorted(set(body) - _OPTIONS)
     if unknown:
-        raise ApiError(400, f"unknown field(s) {', '.join(map(repr, unknown))}; the fields are "
-                            f"{', '.join(sorted(_OPTIONS))}")
+        raise ApiError(
+            400,
+            f"unknown field(s) {', '.join(map(repr, unknown))}; the fields are "
+            f"{', '.join(sorted(_OPTIONS))}",
+        )
     if body.get("goal") is None:
-        raise ApiError(400, "give the 'goal': {\"label\", \"states\", \"ingredients\"}")
+        raise ApiError(400, 'give the \'goal\': {"label", "states", "ingredients"}')
     goal = _node(body["goal"], "goal")
     level = _level(body.get("level"))
     kitchen = _kitchen(ex, body)
@@ -337,18 +380,27 @@ async def retrieve_tree(request: Request) -> Response:
         raise ApiError(400, f"'method' must be optimal or greedy, not {method!r}")
     robot = body.get("robot")
     if robot is not None and robot not in ex.robots:
-        raise ApiError(404, f"no robot profile {robot!r}; known: "
-                            f"{', '.join(sorted(ex.robots)) or 'none'}")
+        raise ApiError(
+            404, f"no robot profile {robot!r}; known: {', '.join(sorted(ex.robots)) or 'none'}"
+        )
     m = body.get("human_steps", 0)
     if m != "auto":
         m = _int(m, "human_steps", 0, 0, 10_000)
     timeout = body.get("timeout", 10)
-    if isinstance(timeout, bool) or not isinstance(timeout, (int, float)) \
-            or not 0 < timeout <= 60:
+    if isinstance(timeout, bool) or not isinstance(timeout, (int, float)) or not 0 < timeout <= 60:
         raise ApiError(400, f"'timeout' must be a number of seconds from 0 to 60, not {timeout!r}")
     try:
-        tree, table = _tree_and_table(ex, goal, kitchen, method, level, robot, m,
-                                      float(timeout), bool(body.get("table", True)))
+        tree, table = _tree_and_table(
+            ex,
+            goal,
+            kitchen,
+            method,
+            level,
+            robot,
+            m,
+            float(timeout),
+            bool(body.get("table", True)),
+        )
     except UnknownLabelError as exc:
         raise ApiError(404, str(exc), nearest=list(getattr(exc, "nearest", ()) or ())) from None
     except QueryLimitError as exc:
@@ -376,16 +428,25 @@ def _tree_and_table(ex: Explorer, goal, kitchen, method, level, robot, m, timeou
     from ..retrieval import choose_human_steps
 
     if method == "optimal" and (want_table or m == "auto"):
-        table = success_table(ex.kb, goal, kitchen, level=level, robot=robot, timeout=timeout,
-                              max_human_steps="best")
+        table = success_table(
+            ex.kb, goal, kitchen, level=level, robot=robot, timeout=timeout, max_human_steps="best"
+        )
         if table and m == "auto":
             return table[choose_human_steps(table)], (table if want_table else [])
         if table and m < len(table):
             return table[m], table
     else:
         table = []
-    tree = retrieve(ex.kb, goal, kitchen, method=method, level=level, robot=robot,
-                    human_steps=m, timeout=timeout)
+    tree = retrieve(
+        ex.kb,
+        goal,
+        kitchen,
+        method=method,
+        level=level,
+        robot=robot,
+        human_steps=m,
+        timeout=timeout,
+    )
     return tree, (table if want_table and tree.found else [])
 
 
@@ -404,12 +465,16 @@ def tree_json(tree, table) -> dict:
     out = tree.to_json()
     for d, s in zip(out["steps"], tree.steps, strict=True):
         d.update(robot_rate=s.robot_rate, human_rate=s.human_rate)
-    out.update(method=tree.method, level=tree.level, reason=tree.reason,
-               missing_alternatives=[[n.to_json() for n in alt]
-                                     for alt in tree.missing_alternatives],
-               explanation=describe_missing(tree), text=plan_text(tree),
-               graph=tree_graph(tree) if tree.found else {"nodes": [], "edges": []},
-               table=[t.to_json() for t in table])
+    out.update(
+        method=tree.method,
+        level=tree.level,
+        reason=tree.reason,
+        missing_alternatives=[[n.to_json() for n in alt] for alt in tree.missing_alternatives],
+        explanation=describe_missing(tree),
+        text=plan_text(tree),
+        graph=tree_graph(tree) if tree.found else {"nodes": [], "edges": []},
+        table=[t.to_json() for t in table],
+    )
     return out
 
 
@@ -422,10 +487,14 @@ def _drawing(tree, fmt: str) -> Response:
         data = render(tree_dot(tree), fmt)
     except GraphvizMissing as exc:
         raise ApiError(501, str(exc)) from None
-    media = {"dot": "text/vnd.graphviz; charset=utf-8", "svg": "image/svg+xml",
-             "png": "image/png"}[fmt]
-    return Response(data, media_type=media,
-                    headers={"Content-Disposition": f'attachment; filename="task-tree.{fmt}"'})
+    media = {"dot": "text/vnd.graphviz; charset=utf-8", "svg": "image/svg+xml", "png": "image/png"}[
+        fmt
+    ]
+    return Response(
+        data,
+        media_type=media,
+        headers={"Content-Disposition": f'attachment; filename="task-tree.{fmt}"'},
+    )
 
 
 async def recordings(request: Request) -> Response:
@@ -435,8 +504,9 @@ async def recordings(request: Request) -> Response:
     if folder.is_dir():
         for p in sorted(folder.glob("*.rrd"), key=lambda p: p.stat().st_mtime, reverse=True)[:500]:
             if p.is_file():
-                files.append({"name": p.name, "bytes": p.stat().st_size,
-                              "modified": p.stat().st_mtime})
+                files.append(
+                    {"name": p.name, "bytes": p.stat().st_size, "modified": p.stat().st_mtime}
+                )
     return JSONResponse({"folder": str(folder), "recordings": files})
 
 
@@ -446,8 +516,13 @@ async def recording(request: Request) -> Response:
     ex = _explorer(request)
     name = request.path_params["name"]
     path = ex.logs / name
-    if "/" in name or "\\" in name or name.startswith(".") or not name.endswith(".rrd") \
-            or not path.is_file():
+    if (
+        "/" in name
+        or "\\" in name
+        or name.startswith(".")
+        or not name.endswith(".rrd")
+        or not path.is_file()
+    ):
         raise ApiError(404, f"no recording {name!r} in {ex.logs}")
     try:
         rec = read_recording(path)
@@ -471,13 +546,19 @@ def _plain(value):
 ENDPOINTS = [
     ("GET", "/api/summary", "sizes per level, sources with their URLs, kitchens, robot profiles"),
     ("GET", "/api/objects?q=TEXT&level=1|2|3&limit=N", "objects whose text contains TEXT"),
-    ("GET", "/api/neighbourhood?object=JSON&level=1|2|3[&limit=N]",
-     "the units that make the object and those that use it, with their graph (POST: the "
-     "same as a JSON body)"),
+    (
+        "GET",
+        "/api/neighbourhood?object=JSON&level=1|2|3[&limit=N]",
+        "the units that make the object and those that use it, with their graph (POST: the "
+        "same as a JSON body)",
+    ),
     ("GET", "/api/units/ID", "one unit in the JSON export's schema, with source URLs"),
     ("GET", "/api/kitchens[/NAME]", "the bundled kitchens, or one kitchen's objects"),
-    ("POST", "/api/retrieve[?format=json|dot|svg|png]",
-     "the task tree for {goal, kitchen | kitchen_name, method, robot, human_steps, level}"),
+    (
+        "POST",
+        "/api/retrieve[?format=json|dot|svg|png]",
+        "the task tree for {goal, kitchen | kitchen_name, method, robot, human_steps, level}",
+    ),
     ("GET", "/api/recordings[/NAME]", "the run recordings in the logs folder, or one read back"),
 ]
 
@@ -486,17 +567,24 @@ _NO_STORE = {"Cache-Control": "no-store"}
 
 # -- errors ------------------------------------------------------------------------------
 
+
 async def _api_error(request: Request, exc: ApiError) -> Response:
-    return JSONResponse({"error": exc.message, "status": exc.status, **exc.extra},
-                        status_code=exc.status)
+    return JSONResponse(
+        {"error": exc.message, "status": exc.status, **exc.extra}, status_code=exc.status
+    )
 
 
 async def _http_error(request: Request, exc: HTTPException) -> Response:
-    messages = {404: f"no such page: {request.url.path}",
-                405: f"{request.method} is not allowed on {request.url.path}"}
+    messages = {
+        404: f"no such page: {request.url.path}",
+        405: f"{request.method} is not allowed on {request.url.path}",
+    }
     message = messages.get(exc.status_code, str(exc.detail))
-    return JSONResponse({"error": message, "status": exc.status_code},
-                        status_code=exc.status_code, headers=getattr(exc, "headers", None))
+    return JSONResponse(
+        {"error": message, "status": exc.status_code},
+        status_code=exc.status_code,
+        headers=getattr(exc, "headers", None),
+    )
 
 
 async def _foon_error(request: Request, exc: FoonError) -> Response:
@@ -504,10 +592,10 @@ async def _foon_error(request: Request, exc: FoonError) -> Response:
 
 
 async def _unexpected(request: Request, exc: Exception) -> Response:
-    log.error("explore: %s %s failed: %s", request.method, request.url.path, exc,
-              exc_info=exc)
-    return JSONResponse({"error": f"internal error: {type(exc).__name__}: {exc}",
-                         "status": 500}, status_code=500)
+    log.error("explore: %s %s failed: %s", request.method, request.url.path, exc, exc_info=exc)
+    return JSONResponse(
+        {"error": f"internal error: {type(exc).__name__}: {exc}", "status": 500}, status_code=500
+    )
 
 
 class _HostCheck:
@@ -524,8 +612,10 @@ class _HostCheck:
             host = dict(scope["headers"]).get(b"host", b"").decode("latin-1")
             name = host.rsplit(":", 1)[0] if not host.startswith("[") else host.split("]")[0] + "]"
             if name not in self.LOCAL:
-                response = JSONResponse({"error": f"refused: Host {host!r} is not this machine",
-                                         "status": 403}, status_code=403)
+                response = JSONResponse(
+                    {"error": f"refused: Host {host!r} is not this machine", "status": 403},
+                    status_code=403,
+                )
                 await response(scope, receive, send)
                 return
         await self.app(scope, receive, send)
@@ -556,8 +646,11 @@ def create_app(explorer: Explorer, *, local_only: bool = True):
     # Each handler takes the class it is registered for (Starlette types them all as
     # taking Exception).
     handlers: dict[Any, Callable[[Request, Any], Awaitable[Response]]] = {
-        ApiError: _api_error, HTTPException: _http_error, FoonError: _foon_error,
-        Exception: _unexpected}
+        ApiError: _api_error,
+        HTTPException: _http_error,
+        FoonError: _foon_error,
+        Exception: _unexpected,
+    }
     app = Starlette(routes=routes, exception_handlers=handlers)
     app.state.explorer = explorer
     return _HostCheck(app, local_only)

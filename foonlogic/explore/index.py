@@ -43,8 +43,10 @@ def foon_lines(node: Node) -> list[str]:
     lines = [f"O\t{node.label}"]
     carrier = None
     if node.ingredients:
-        carrier = next((s for s in node.states if s.label == "contains" and s.relative is None),
-                       node.states[0] if node.states else None)
+        carrier = next(
+            (s for s in node.states if s.label == "contains" and s.relative is None),
+            node.states[0] if node.states else None,
+        )
         if carrier is None:
             lines.append("S\tcontains\t{" + ",".join(node.ingredients) + "}")
     for s in node.states:
@@ -59,8 +61,13 @@ def foon_lines(node: Node) -> list[str]:
 
 def object_json(node: Node, made_by: int = 0, used_by: int = 0) -> dict:
     """An object for the API: the canonical JSON, its text, its FOON lines and its degrees."""
-    return {**node.to_json(), "text": str(node), "foon": foon_lines(node),
-            "made_by": made_by, "used_by": used_by}
+    return {
+        **node.to_json(),
+        "text": str(node),
+        "foon": foon_lines(node),
+        "made_by": made_by,
+        "used_by": used_by,
+    }
 
 
 @dataclass
@@ -146,7 +153,7 @@ class FoonIndex:
             else:
                 continue
             hits.append((rank, node))
-        hits.sort(key=lambda h: h[0])               # stable: label order within a rank
+        hits.sort(key=lambda h: h[0])  # stable: label order within a rank
         return [self.describe(node, level) for _, node in hits[:limit]]
 
     def count_matches(self, text: str, level: int = 3) -> int:
@@ -182,34 +189,51 @@ class FoonIndex:
         made = [self._with_urls(lv.units[u]) for u in made_ids[:limit]]
         used = [self._with_urls(lv.units[u]) for u in used_ids[:limit]]
         units = {u["id"]: u for u in [*made, *used]}
-        return {"object": self.describe(key, level), "level": level,
-                "made_by": made, "used_by": used,
-                "made_by_total": len(made_ids), "used_by_total": len(used_ids),
-                "graph": self._graph(list(units.values()), key, level)}
+        return {
+            "object": self.describe(key, level),
+            "level": level,
+            "made_by": made,
+            "used_by": used,
+            "made_by_total": len(made_ids),
+            "used_by_total": len(used_ids),
+            "graph": self._graph(list(units.values()), key, level),
+        }
 
     def _graph(self, units: list[dict], focus: Node, level: int) -> dict:
         lv = self.levels[level]
         ids: dict[Node, str] = {focus: "o1"}
-        nodes = [{"id": "o1", "kind": "object", "focus": True,
-                  **self.describe(focus, level)}]
+        nodes = [{"id": "o1", "kind": "object", "focus": True, **self.describe(focus, level)}]
         edges = []
 
         def obj(d: dict) -> str:
             key = Node.from_json(d).at_level(level)
             if key not in ids:
                 ids[key] = f"o{len(ids) + 1}"
-                nodes.append({"id": ids[key], "kind": "object", "focus": False,
-                              **object_json(key, len(lv.made_by.get(key, ())),
-                                            len(lv.used_by.get(key, ())))})
+                nodes.append(
+                    {
+                        "id": ids[key],
+                        "kind": "object",
+                        "focus": False,
+                        **object_json(
+                            key, len(lv.made_by.get(key, ())), len(lv.used_by.get(key, ()))
+                        ),
+                    }
+                )
             return ids[key]
 
         for u in units:
             mid = f"u{u['id']}"
-            nodes.append({"id": mid, "kind": "motion", "unit": u["id"], "motion": u["motion"],
-                          "text": f"{u['motion']} #{u['id']}"})
+            nodes.append(
+                {
+                    "id": mid,
+                    "kind": "motion",
+                    "unit": u["id"],
+                    "motion": u["motion"],
+                    "text": f"{u['motion']} #{u['id']}",
+                }
+            )
             for d in u["inputs"]:
                 edges.append({"source": obj(d), "target": mid})
             for d in u["outputs"]:
                 edges.append({"source": mid, "target": obj(d)})
         return {"nodes": nodes, "edges": edges}
-

@@ -45,8 +45,9 @@ def bind(host: str, port: int) -> socket.socket:
         name does not resolve.
     """
     try:
-        infos = socket.getaddrinfo(host.strip("[]"), port, type=socket.SOCK_STREAM,
-                                   flags=socket.AI_PASSIVE)
+        infos = socket.getaddrinfo(
+            host.strip("[]"), port, type=socket.SOCK_STREAM, flags=socket.AI_PASSIVE
+        )
     except socket.gaierror as exc:
         raise ServeError(f"cannot listen on {host}: {exc.strerror}") from None
     family, _, _, _, address = infos[0]
@@ -58,13 +59,16 @@ def bind(host: str, port: int) -> socket.socket:
     except OSError as exc:
         sock.close()
         if exc.errno == errno.EADDRINUSE:
-            raise ServeError(f"port {port} on {host} is in use by another program; choose "
-                             f"another with --port N, or --port 0 for a free one") from None
+            raise ServeError(
+                f"port {port} on {host} is in use by another program; choose "
+                f"another with --port N, or --port 0 for a free one"
+            ) from None
         if exc.errno == errno.EADDRNOTAVAIL:
             raise ServeError(f"cannot listen on {host}: not an address of this machine") from None
         if exc.errno == errno.EACCES:
-            raise ServeError(f"cannot listen on port {port}: permission denied (ports below "
-                             f"1024 need root)") from None
+            raise ServeError(
+                f"cannot listen on port {port}: permission denied (ports below 1024 need root)"
+            ) from None
         raise ServeError(f"cannot listen on {host}:{port}: {exc.strerror}") from None
     sock.set_inheritable(True)
     return sock
@@ -80,8 +84,9 @@ def url_of(sock: socket.socket) -> str:
 
 def announce(sock: socket.socket, out: TextIO | None = None) -> None:
     """Print the URL of ``sock`` (and flush): requests made from now on wait, then get answered."""
-    print(f"foonlogic explore: {url_of(sock)}  (Ctrl-C to stop)", file=out or sys.stdout,
-          flush=True)
+    print(
+        f"foonlogic explore: {url_of(sock)}  (Ctrl-C to stop)", file=out or sys.stdout, flush=True
+    )
 
 
 def serve(app, sock: socket.socket, *, out: TextIO | None = None, quiet: bool = False) -> None:
@@ -93,16 +98,23 @@ def serve(app, sock: socket.socket, *, out: TextIO | None = None, quiet: bool = 
     import uvicorn
 
     out = out or sys.stdout
-    config = uvicorn.Config(app, log_level="warning" if quiet else "info", access_log=not quiet,
-                            lifespan="off", timeout_graceful_shutdown=3,
-                            limit_concurrency=64, h11_max_incomplete_event_size=64 * 1024)
+    config = uvicorn.Config(
+        app,
+        log_level="warning" if quiet else "info",
+        access_log=not quiet,
+        lifespan="off",
+        timeout_graceful_shutdown=3,
+        limit_concurrency=64,
+        h11_max_incomplete_event_size=64 * 1024,
+    )
     server = _Server(config)
     try:
         server.run(sockets=[sock])
     finally:
         sock.close()
-    print(f"foonlogic explore: stopped ({server.stopped_by or 'server exit'})", file=out,
-          flush=True)
+    print(
+        f"foonlogic explore: stopped ({server.stopped_by or 'server exit'})", file=out, flush=True
+    )
 
 
 def _server_class():
@@ -133,7 +145,7 @@ def _server_class():
         def _stop(self, sig, frame) -> None:
             self.stopped_by = signal.Signals(sig).name
             if self.should_exit and sig == signal.SIGINT:
-                self.force_exit = True           # a second Ctrl-C: stop waiting for connections
+                self.force_exit = True  # a second Ctrl-C: stop waiting for connections
             self.should_exit = True
 
     return Server

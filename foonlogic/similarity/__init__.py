@@ -118,9 +118,12 @@ class SimilaritySource:
         """The name of the source's disk cache file (without ``.json``)."""
         return self.name
 
-    def scores(self, pairs: Iterable[tuple[str, str]],
-               progress: Callable[[int], None] | None = None,
-               step: int = 2000) -> dict[tuple[str, str], float | None]:
+    def scores(
+        self,
+        pairs: Iterable[tuple[str, str]],
+        progress: Callable[[int], None] | None = None,
+        step: int = 2000,
+    ) -> dict[tuple[str, str], float | None]:
         """The source's own scores of ``pairs`` (no overrides), by pair.
 
         Pairs in :attr:`disk_cache` are read from it; the others are
@@ -149,7 +152,7 @@ class SimilaritySource:
 
 
 class _OverridesOnly(SimilaritySource):
-    name = "overrides"          # nothing to keep on disk: fingerprint() is None
+    name = "overrides"  # nothing to keep on disk: fingerprint() is None
 
     def score(self, a: str, b: str) -> float | None:
         return 1.0 if a == b else None
@@ -165,10 +168,14 @@ _DISK_CACHES: dict[tuple, object] = {}
 def _disk_cache_for(source: SimilaritySource, cache):
     """The ScoreCache ``cache`` asks for ``source`` (one object per file), or None."""
     from .cache import ScoreCache, default_cache_dir
+
     if cache is False:
         return None
-    folder = default_cache_dir() if cache is None or cache is True else \
-        os.path.expanduser(os.fspath(cache))
+    folder = (
+        default_cache_dir()
+        if cache is None or cache is True
+        else os.path.expanduser(os.fspath(cache))
+    )
     if folder is None:
         return None
     fp = source.fingerprint()
@@ -203,14 +210,17 @@ def get_source(name: str, overrides=None, cache=None) -> SimilaritySource:
         If the source's data is not installed.
     """
     from .overrides import default_overrides
+
     if name not in SOURCES:
         raise ValueError(f"similarity source must be one of {', '.join(SOURCES)}, not {name!r}")
     if name not in _SOURCE_CACHE:
         if name == "wordnet":
             from .wordnet import WordNetSource
+
             _SOURCE_CACHE[name] = WordNetSource()
         elif name == "glove":
             from .glove import GloveSource
+
             _SOURCE_CACHE[name] = GloveSource()
         else:
             _SOURCE_CACHE[name] = _OverridesOnly()
@@ -245,9 +255,13 @@ def similarity(a: str, b: str, source: SimilaritySource) -> float:
     return 0.0 if s is None else float(s)
 
 
-def most_similar(label: str, candidates: Iterable[str], source: SimilaritySource,
-                 top: int = 10,
-                 progress: Callable[[int], None] | None = None) -> list[tuple[str, float]]:
+def most_similar(
+    label: str,
+    candidates: Iterable[str],
+    source: SimilaritySource,
+    top: int = 10,
+    progress: Callable[[int], None] | None = None,
+) -> list[tuple[str, float]]:
     """The ``top`` candidates most similar to ``label``, best first.
 
     Ties are broken by label so the answer is stable; ``label`` itself is
@@ -266,7 +280,7 @@ def most_similar(label: str, candidates: Iterable[str], source: SimilaritySource
             s = raw.get((label, c))
         scored.append((c, 0.0 if s is None else float(s)))
     scored.sort(key=lambda p: (-p[1], p[0]))
-    return scored[:max(0, int(top))]
+    return scored[: max(0, int(top))]
 
 
 _WORD = re.compile(r"[a-z0-9]+")
@@ -313,10 +327,14 @@ def push_overrides(kb, overrides) -> int:
     return len(triples)
 
 
-def cache_pairs(kb, source: SimilaritySource, labels: Iterable[str],
-                others: Iterable[str] | None = None,
-                progress: Callable[[int], None] | None = None,
-                batch: int = 2000) -> int:
+def cache_pairs(
+    kb,
+    source: SimilaritySource,
+    labels: Iterable[str],
+    others: Iterable[str] | None = None,
+    progress: Callable[[int], None] | None = None,
+    batch: int = 2000,
+) -> int:
     """Score label pairs with ``source`` and cache them as Prolog facts.
 
     Scores every pair of ``labels`` (or every ``labels`` × ``others``
@@ -340,12 +358,14 @@ def cache_pairs(kb, source: SimilaritySource, labels: Iterable[str],
         others = sorted(set(others))
         pairs = ((a, b) for a in labels for b in others if a != b)
     done = _PUSHED.setdefault((id(kb.engine), source.name), set())
-    todo = list(dict.fromkeys(key for a, b in pairs
-                              if (key := (a, b) if a <= b else (b, a)) not in done))
+    todo = list(
+        dict.fromkeys(key for a, b in pairs if (key := (a, b) if a <= b else (b, a)) not in done)
+    )
     scores = source.scores(todo, progress=progress)
-    triples = [[a, b, round(float(s), 6)] for (a, b), s in scores.items()
-               if s is not None and s > 0]
+    triples = [
+        [a, b, round(float(s), 6)] for (a, b), s in scores.items() if s is not None and s > 0
+    ]
     for lo in range(0, len(triples), max(1, batch)):
-        kb.call("similarity_add", source=source.name, triples=triples[lo:lo + max(1, batch)])
+        kb.call("similarity_add", source=source.name, triples=triples[lo : lo + max(1, batch)])
     done.update(todo)
     return len(todo)

@@ -51,9 +51,9 @@ from __future__ import annotations
 import json
 import logging
 import os
+from collections.abc import Iterable, Mapping
 from contextlib import contextmanager
 from pathlib import Path
-from collections.abc import Iterable, Mapping
 
 from ..errors import FoonPathError
 from ..output import open_output
@@ -119,7 +119,7 @@ class ScoreCache:
         self.misses = 0
         self._scores: dict[tuple[str, str], float | None] | None = None
         self._new: dict[tuple[str, str], float | None] = {}
-        self._known: set[str] | None = None      # labels in a pair with a score
+        self._known: set[str] | None = None  # labels in a pair with a score
         self._stamp = None
 
     # -- reading ------------------------------------------------------------
@@ -141,12 +141,16 @@ class ScoreCache:
             log.warning("similarity cache %s unreadable (%s); scoring anew", self.path, exc)
             return {}
         try:
-            data = json.loads(raw.decode("utf-8"))     # UnicodeDecodeError is a ValueError
+            data = json.loads(raw.decode("utf-8"))  # UnicodeDecodeError is a ValueError
             if not isinstance(data, dict) or data.get("format") != FORMAT:
                 raise ValueError(f"not a {FORMAT} file")
             if data.get("fingerprint") != self.fingerprint:
-                log.warning("similarity cache %s is stale (made for other %s data or settings); "
-                            "scoring anew and replacing it", self.path, self.name)
+                log.warning(
+                    "similarity cache %s is stale (made for other %s data or settings); "
+                    "scoring anew and replacing it",
+                    self.path,
+                    self.name,
+                )
                 return {}
             labels = data["labels"]
             if not all(isinstance(x, str) for x in labels):
@@ -157,8 +161,11 @@ class ScoreCache:
                     raise ValueError(f"bad score {s!r}")
                 scores[_key(labels[i], labels[j])] = None if s is None else float(s)
         except (ValueError, KeyError, TypeError, IndexError) as exc:
-            log.warning("similarity cache %s is corrupt (%s); ignoring it, it will be rebuilt",
-                        self.path, exc)
+            log.warning(
+                "similarity cache %s is corrupt (%s); ignoring it, it will be rebuilt",
+                self.path,
+                exc,
+            )
             return {}
         return scores
 
@@ -170,8 +177,9 @@ class ScoreCache:
                 log.info("similarity cache %s: %d pairs", self.path, len(self._scores))
         return self._scores
 
-    def lookup(self, pairs: Iterable[tuple[str, str]]
-               ) -> tuple[dict[tuple[str, str], float | None], list[tuple[str, str]]]:
+    def lookup(
+        self, pairs: Iterable[tuple[str, str]]
+    ) -> tuple[dict[tuple[str, str], float | None], list[tuple[str, str]]]:
         """The cached scores of ``pairs`` and the pairs not cached.
 
         A cached score may be None (the source does not know a label).
@@ -246,15 +254,20 @@ class ScoreCache:
                     for k, v in self._read().items():
                         known.setdefault(k, v)
                     self._known = None
-                with open_output(self.path) as f:      # whole or not at all (foonlogic.output)
+                with open_output(self.path) as f:  # whole or not at all (foonlogic.output)
                     self._write(known, f)
                 self._stamp = self._file_stamp()
         except (OSError, FoonPathError) as exc:
-            log.warning("cannot write the similarity cache %s (%s); going on without it",
-                        self.path, exc)
+            log.warning(
+                "cannot write the similarity cache %s (%s); going on without it", self.path, exc
+            )
             return False
-        log.info("similarity cache %s: saved %d new pairs (%d in all)",
-                 self.path, len(self._new), len(known))
+        log.info(
+            "similarity cache %s: saved %d new pairs (%d in all)",
+            self.path,
+            len(self._new),
+            len(known),
+        )
         self._new = {}
         return True
 
@@ -262,9 +275,13 @@ class ScoreCache:
         """Write ``known`` as JSON to the text stream ``f``."""
         labels = sorted({x for k in known for x in k})
         index = {x: i for i, x in enumerate(labels)}
-        data = {"format": FORMAT, "source": self.name, "fingerprint": self.fingerprint,
-                "labels": labels,
-                "pairs": [[index[a], index[b], s] for (a, b), s in sorted(known.items())]}
+        data = {
+            "format": FORMAT,
+            "source": self.name,
+            "fingerprint": self.fingerprint,
+            "labels": labels,
+            "pairs": [[index[a], index[b], s] for (a, b), s in sorted(known.items())],
+        }
         json.dump(data, f, separators=(",", ":"))
 
 
@@ -286,4 +303,4 @@ def _locked(path: Path):
         fcntl.flock(fd, fcntl.LOCK_EX)
         yield
     finally:
-        os.close(fd)                # closing releases the lock
+        os.close(fd)  # closing releases the lock

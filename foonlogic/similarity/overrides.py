@@ -20,8 +20,8 @@ Examples
 from __future__ import annotations
 
 import os
-from pathlib import Path
 from collections.abc import Iterator, Mapping
+from pathlib import Path
 
 from ..errors import FoonError
 
@@ -49,7 +49,9 @@ class Overrides:
         for (a, b), s in dict(scores or {}).items():
             s = float(s)
             if not 0.0 <= s <= 1.0:
-                raise ValueError(f"a similarity score is between 0 and 1, not {s!r} for {a!r}/{b!r}")
+                raise ValueError(
+                    f"a similarity score is between 0 and 1, not {s!r} for {a!r}/{b!r}"
+                )
             if a != b:
                 self._scores[_key(a, b)] = s
 
@@ -72,7 +74,9 @@ class Overrides:
                 a, b, s = parts
                 score = float(s)
             except ValueError:
-                raise OverridesError(f"{path}:{n}: expected 'label<TAB>label<TAB>score', got {line!r}") from None
+                raise OverridesError(
+                    f"{path}:{n}: expected 'label<TAB>label<TAB>score', got {line!r}"
+                ) from None
             if not 0.0 <= score <= 1.0:
                 raise OverridesError(f"{path}:{n}: a score is between 0 and 1, not {score}")
             scores[(a, b)] = score
@@ -108,6 +112,7 @@ def load_overrides(path: os.PathLike | str) -> Overrides:
         If a line is malformed.
     """
     from ..errors import FoonPathError
+
     p = Path(path)
     if not p.is_file():
         raise FoonPathError(str(path))

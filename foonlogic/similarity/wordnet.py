@@ -39,8 +39,7 @@ from pathlib import Path
 
 from . import SimilarityDataError, SimilaritySource, label_forms
 
-__all__ = ["WordNetSource", "wordnet_data_dir", "wordnet_fingerprint", "LEXNAMES",
-           "SCORER_VERSION"]
+__all__ = ["WordNetSource", "wordnet_data_dir", "wordnet_fingerprint", "LEXNAMES", "SCORER_VERSION"]
 
 log = logging.getLogger(__name__)
 
@@ -91,7 +90,8 @@ def wordnet_data_dir() -> Path:
     raise SimilarityDataError(
         "WordNet data not found (looked in "
         + ", ".join(str(c) for c in candidates)
-        + "); run scripts/setup_wordnet.sh")
+        + "); run scripts/setup_wordnet.sh"
+    )
 
 
 def wordnet_fingerprint(root: Path | None = None) -> dict:
@@ -225,8 +225,9 @@ class WordNetSource(SimilaritySource):
 
     def _synsets_uncached(self, label: str) -> tuple:
         for form in label_forms(label):
-            found = tuple(s for s in self._wn.synsets(form, pos="n")
-                          if s.lexname() in self.lexnames)
+            found = tuple(
+                s for s in self._wn.synsets(form, pos="n") if s.lexname() in self.lexnames
+            )
             if found:
                 return found
         return ()
@@ -272,7 +273,7 @@ class WordNetSource(SimilaritySource):
         except KeyError:
             pass
         if self._need_root or x._pos != "n" or y._pos != "n":
-            s = x.wup_similarity(y)          # a fake root is involved: NLTK's own code
+            s = x.wup_similarity(y)  # a fake root is involved: NLTK's own code
         else:
             s = self._wup_nouns(x, y)
         self._sense_memo[key] = s
@@ -339,7 +340,7 @@ class WordNetSource(SimilaritySource):
         depths = {t: self._min_depth(t) for t in common}
         deepest = max(depths.values())
         lch = [t for t, d in depths.items() if d == deepest]
-        sub = x._name if x._name in lch else min(lch)      # sorted(lch)[0]
+        sub = x._name if x._name in lch else min(lch)  # sorted(lch)[0]
         self._ancestors(self._synset_of[sub])
         depth = self._max_depth(sub) + 1
         len1 = self._distance(x._name, dx, sub) + depth

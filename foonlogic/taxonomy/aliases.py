@@ -25,8 +25,14 @@ from ..engine.base import Engine
 from ..errors import PrologError, UnknownLabelError
 from .codes import _STORE, _version_number
 
-__all__ = ["TaxonCode", "alias_classes", "alias_motions", "all_alias_classes", "motion_codes",
-           "motion_code"]
+__all__ = [
+    "TaxonCode",
+    "alias_classes",
+    "alias_motions",
+    "all_alias_classes",
+    "motion_codes",
+    "motion_code",
+]
 
 
 @dataclass(frozen=True)
@@ -40,8 +46,12 @@ class TaxonCode:
 
     def to_json(self) -> dict:
         """``{"motion", "taxon", "code", "version"}``."""
-        return {"motion": self.motion, "taxon": self.taxon, "code": self.code,
-                "version": self.version}
+        return {
+            "motion": self.motion,
+            "taxon": self.taxon,
+            "code": self.code,
+            "version": self.version,
+        }
 
 
 def _call(name: str, engine: Engine | None, **args):
@@ -71,6 +81,7 @@ def alias_motions(alias: str, *, engine: Engine | None = None) -> list[str]:
         if "motion_alias" in str(exc.data.get("formal", "")) or "motion_alias" in str(exc):
             classes = [d["alias"] for d in all_alias_classes(engine=engine)]
             import difflib
+
             near = tuple(difflib.get_close_matches(alias, classes, n=3, cutoff=0.5))
             raise UnknownLabelError(alias, near, kind="alias class") from exc
         raise

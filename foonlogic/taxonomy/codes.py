@@ -40,9 +40,9 @@ True
 from __future__ import annotations
 
 import functools
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
-from collections.abc import Mapping
 
 from ..engine import get_engine
 from ..engine.base import Engine
@@ -177,8 +177,13 @@ class Correction:
 
     def to_json(self) -> dict:
         """``{"version", "labels", "printed", "corrected", "reason"}``."""
-        return {"version": self.version, "labels": list(self.labels), "printed": self.printed,
-                "corrected": self.corrected, "reason": self.reason}
+        return {
+            "version": self.version,
+            "labels": list(self.labels),
+            "printed": self.printed,
+            "corrected": self.corrected,
+            "reason": self.reason,
+        }
 
 
 @dataclass(frozen=True)
@@ -245,9 +250,15 @@ def _version_number(version: int | str) -> int:
 def _layout(version: int, engine: Engine) -> Layout:
     d = engine.call(_STORE, "motion_layout", {"version": version})
     fields = tuple(
-        Field(f["name"], int(f["start"]), int(f["width"]), bool(f["contact_only"]),
-              tuple((v["bits"], v["value"]) for v in f["values"]))
-        for f in d["fields"])
+        Field(
+            f["name"],
+            int(f["start"]),
+            int(f["width"]),
+            bool(f["contact_only"]),
+            tuple((v["bits"], v["value"]) for v in f["values"]),
+        )
+        for f in d["fields"]
+    )
     weights = {k: tuple(int(w) for w in ws) for k, ws in d["weights"].items()}
     return Layout(version, int(d["length"]), fields, weights)
 
@@ -255,14 +266,22 @@ def _layout(version: int, engine: Engine) -> Layout:
 @functools.cache
 def _taxonomy(version: int, engine: Engine) -> Taxonomy:
     layout = _layout(version, engine)
-    entries = tuple(MotionEntry(label, row["code"], version)
-                    for row in engine.call(_STORE, "motion_codes", {"version": version})
-                    for label in row["labels"])
+    entries = tuple(
+        MotionEntry(label, row["code"], version)
+        for row in engine.call(_STORE, "motion_codes", {"version": version})
+        for label in row["labels"]
+    )
     corrections = tuple(
-        Correction(int(c["version"].lstrip("v")), tuple(c["labels"]), c["printed"],
-                   c["corrected"], c["reason"])
+        Correction(
+            int(c["version"].lstrip("v")),
+            tuple(c["labels"]),
+            c["printed"],
+            c["corrected"],
+            c["reason"],
+        )
         for c in engine.call(_STORE, "motion_code_corrections", {})
-        if int(c["version"].lstrip("v")) == version)
+        if int(c["version"].lstrip("v")) == version
+    )
     return Taxonomy(layout, entries, corrections)
 
 
@@ -341,8 +360,13 @@ def decode(code: str, *, engine: Engine | None = None) -> dict[str, Any]:
     return {name: value for name, value in call_taxonomy("motion_decode", {"code": code}, engine)}
 
 
-def encode(attributes: Mapping[str, Any], version: int | str | None = None, *,
-           partial: bool = False, engine: Engine | None = None) -> str:
+def encode(
+    attributes: Mapping[str, Any],
+    version: int | str | None = None,
+    *,
+    partial: bool = False,
+    engine: Engine | None = None,
+) -> str:
     """The code of ``attributes``: the inverse of :func:`decode`.
 
     Parameters
@@ -367,5 +391,10 @@ def encode(attributes: Mapping[str, Any], version: int | str | None = None, *,
     attrs = dict(attributes)
     if attrs.get("version") is not None:
         attrs["version"] = f"v{_version_number(attrs['version'])}"
-    return str(call_taxonomy("motion_encode", {"version": version, "attributes": attrs,
-                                               "partial": bool(partial)}, engine))
+    return str(
+        call_taxonomy(
+            "motion_encode",
+            {"version": version, "attributes": attrs, "partial": bool(partial)},
+            engine,
+        )
+    )

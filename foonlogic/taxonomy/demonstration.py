@@ -46,8 +46,8 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from collections.abc import Mapping
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -188,33 +188,46 @@ class TrajectoryEstimate:
         """The five trajectory bits (recurrence, prismatic, revolute; ``?`` if unknown)."""
         c = self.code()
         start = 7 if self.role == "active" else 12
-        return c[start:start + 5]
+        return c[start : start + 5]
 
-    def nearest(self, metric: str = "hamming", top: int | None = 5,
-                known: Mapping | None = None) -> list[Neighbour]:
+    def nearest(
+        self, metric: str = "hamming", top: int | None = 5, known: Mapping | None = None
+    ) -> list[Neighbour]:
         """The known motions nearest this estimate, by the bits that are known."""
         return nearest(self.code(known), metric, version=2, top=top, engine=self.engine)
 
     def to_json(self) -> dict:
         """A JSON-ready summary: attributes, bits, partial code and the estimates."""
-        out = {"role": self.role, "bits": self.bits(), "code": self.code(),
-               "attributes": self.attributes(),
-               "recurrence": {"cyclical": self.recurrence.cyclical,
-                              "period": self.recurrence.period,
-                              "strength": round(self.recurrence.strength, 4)}}
+        out = {
+            "role": self.role,
+            "bits": self.bits(),
+            "code": self.code(),
+            "attributes": self.attributes(),
+            "recurrence": {
+                "cyclical": self.recurrence.cyclical,
+                "period": self.recurrence.period,
+                "strength": round(self.recurrence.strength, 4),
+            },
+        }
         if self.prismatic is not None:
             p = self.prismatic
-            out["prismatic"] = {"dof": p.dof, "explained_variance": _r(p.explained_variance),
-                                "extent": round(p.extent, 6),
-                                "velocity_cosine": _r(p.velocity_cosine),
-                                "velocity_consistent": p.velocity_consistent}
+            out["prismatic"] = {
+                "dof": p.dof,
+                "explained_variance": _r(p.explained_variance),
+                "extent": round(p.extent, 6),
+                "velocity_cosine": _r(p.velocity_cosine),
+                "velocity_consistent": p.velocity_consistent,
+            }
         if self.revolute is not None:
             q = self.revolute
-            out["revolute"] = {"dof": q.dof, "axes": list(q.axes),
-                               "rotation_share": _r(q.rotation_share),
-                               "rotation_degrees": _r(q.rotation_degrees),
-                               "max_rotation": round(q.max_rotation, 3),
-                               "axis_cosine": _r(q.axis_cosine)}
+            out["revolute"] = {
+                "dof": q.dof,
+                "axes": list(q.axes),
+                "rotation_share": _r(q.rotation_share),
+                "rotation_degrees": _r(q.rotation_degrees),
+                "max_rotation": round(q.max_rotation, 3),
+                "axis_cosine": _r(q.axis_cosine),
+            }
         return out
 
 
@@ -261,8 +274,9 @@ def velocity_axis_angles(positions, axes, step: int = 1) -> np.ndarray:
     return np.degrees(np.arccos(np.clip(v @ a.T, -1.0, 1.0)))
 
 
-def estimate_prismatic(positions, *, variance: float = 0.9, min_extent: float = 0.01,
-                       step: int = 1) -> PrismaticEstimate:
+def estimate_prismatic(
+    positions, *, variance: float = 0.9, min_extent: float = 0.01, step: int = 1
+) -> PrismaticEstimate:
     """Prismatic DOF of a position trajectory by PCA.
 
     Parameters
@@ -286,9 +300,9 @@ def estimate_prismatic(positions, *, variance: float = 0.9, min_extent: float = 
         raise ValueError(f"variance must be in (0, 1], not {variance}")
     p = _positions(positions)
     c = p - p.mean(axis=0)
-    extent = float(np.sqrt((c ** 2).sum(axis=1).mean()))
+    extent = float(np.sqrt((c**2).sum(axis=1).mean()))
     _, s, vt = np.linalg.svd(c, full_matrices=False)
-    var = s ** 2
+    var = s**2
     ratio = var / var.sum() if var.sum() > 0 else np.zeros_like(var)
     if extent < min_extent or var.sum() == 0:
         dof = 0
@@ -299,9 +313,14 @@ def estimate_prismatic(positions, *, variance: float = 0.9, min_extent: float = 
     mean_cos = cos.mean(axis=0) if len(cos) else np.zeros(3)
     accepted, rejected = mean_cos[:dof], mean_cos[dof:]
     consistent = bool(len(accepted) == 0 or len(rejected) == 0 or accepted.min() > rejected.max())
-    return PrismaticEstimate(dof, tuple(float(r) for r in ratio),
-                             tuple(tuple(float(x) for x in row) for row in vt),
-                             extent, tuple(float(m) for m in mean_cos), consistent)
+    return PrismaticEstimate(
+        dof,
+        tuple(float(r) for r in ratio),
+        tuple(tuple(float(x) for x in row) for row in vt),
+        extent,
+        tuple(float(m) for m in mean_cos),
+        consistent,
+    )
 
 
 # ---------------------------------------------------------------------------
@@ -324,8 +343,9 @@ def rotation_matrices(orientations, quaternion_order: str = "wxyz") -> np.ndarra
             raise ValueError("orientations hold NaN or infinite values")
         return o
     if o.ndim != 2 or o.shape[1] != 4:
-        raise ValueError(f"orientations must be N x 4 quaternions or N x 3 x 3 matrices, "
-                         f"not shape {o.shape}")
+        raise ValueError(
+            f"orientations must be N x 4 quaternions or N x 3 x 3 matrices, not shape {o.shape}"
+        )
     if quaternion_order == "xyzw":
         o = o[:, [3, 0, 1, 2]]
     elif quaternion_order != "wxyz":
@@ -334,11 +354,14 @@ def rotation_matrices(orientations, quaternion_order: str = "wxyz") -> np.ndarra
     if not np.isfinite(n).all() or (n == 0).any():
         raise ValueError("quaternions must be finite and non-zero")
     w, x, y, z = (o / n[:, None]).T
-    return np.stack([
-        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1),
-        np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1),
-        np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1),
-    ], axis=1)
+    return np.stack(
+        [
+            np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1),
+            np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1),
+            np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1),
+        ],
+        axis=1,
+    )
 
 
 def rotation_vectors(matrices) -> np.ndarray:
@@ -353,7 +376,7 @@ def rotation_vectors(matrices) -> np.ndarray:
     out[general] = w[general] * (theta[general] / (2 * s[general]))[:, None]
     small = ~general & (theta < np.pi / 2)
     out[small] = w[small] / 2
-    for i in np.flatnonzero(~general & (theta >= np.pi / 2)):   # a half turn
+    for i in np.flatnonzero(~general & (theta >= np.pi / 2)):  # a half turn
         m = r[i]
         k = np.sqrt(np.clip((np.diag(m) + 1) / 2, 0, None))
         j = int(np.argmax(k))
@@ -364,8 +387,14 @@ def rotation_vectors(matrices) -> np.ndarray:
     return out
 
 
-def estimate_revolute(orientations, *, variance: float = 0.9, min_rotation: float = 15.0,
-                      tool_axes=None, quaternion_order: str = "wxyz") -> RevoluteEstimate:
+def estimate_revolute(
+    orientations,
+    *,
+    variance: float = 0.9,
+    min_rotation: float = 15.0,
+    tool_axes=None,
+    quaternion_order: str = "wxyz",
+) -> RevoluteEstimate:
     """Revolute DOF of an orientation trajectory by axis–angle analysis.
 
     Parameters
@@ -399,7 +428,7 @@ def estimate_revolute(orientations, *, variance: float = 0.9, min_rotation: floa
     excursion = rotation_vectors(np.einsum("ji,njk->nik", r[0], r)) @ t
     # frame-to-frame rotation, about the current tool axes (Fig. 4.5)
     step = rotation_vectors(np.einsum("nji,njk->nik", r[:-1], r[1:])) @ t
-    energy = (excursion ** 2).sum(axis=0)
+    energy = (excursion**2).sum(axis=0)
     share = energy / energy.sum() if energy.sum() > 0 else np.zeros(3)
     max_rotation = float(np.degrees(np.linalg.norm(excursion, axis=1).max()))
     angles = np.linalg.norm(step, axis=1)
@@ -416,16 +445,23 @@ def estimate_revolute(orientations, *, variance: float = 0.9, min_rotation: floa
         dof = int(np.searchsorted(np.cumsum(share[order]), variance - 1e-12) + 1)
         dof = min(dof, 3)
         axes = tuple(AXIS_NAMES[i] for i in sorted(order[:dof]))
-    return RevoluteEstimate(dof, axes, tuple(float(x) for x in share),
-                            tuple(float(x) for x in np.degrees(np.abs(step).sum(axis=0))),
-                            max_rotation, tuple(float(x) for x in axis_cos))
+    return RevoluteEstimate(
+        dof,
+        axes,
+        tuple(float(x) for x in share),
+        tuple(float(x) for x in np.degrees(np.abs(step).sum(axis=0))),
+        max_rotation,
+        tuple(float(x) for x in axis_cos),
+    )
 
 
 # ---------------------------------------------------------------------------
 # recurrence
 
 
-def estimate_recurrence(signal, *, threshold: float = 0.5, min_cycles: int = 2) -> RecurrenceEstimate:
+def estimate_recurrence(
+    signal, *, threshold: float = 0.5, min_cycles: int = 2
+) -> RecurrenceEstimate:
     """Whether a (multichannel) signal is cyclical, by its autocorrelation.
 
     Parameters
@@ -478,12 +514,20 @@ def estimate_recurrence(signal, *, threshold: float = 0.5, min_cycles: int = 2) 
 # everything together
 
 
-def estimate_trajectory(positions=None, orientations=None, *, role: str = "active",
-                        variance: float = 0.9, rotation_variance: float | None = None,
-                        min_extent: float = 0.01, min_rotation: float = 15.0,
-                        recurrence_threshold: float = 0.5, tool_axes=None,
-                        quaternion_order: str = "wxyz",
-                        engine: Engine | None = None) -> TrajectoryEstimate:
+def estimate_trajectory(
+    positions=None,
+    orientations=None,
+    *,
+    role: str = "active",
+    variance: float = 0.9,
+    rotation_variance: float | None = None,
+    min_extent: float = 0.01,
+    min_rotation: float = 15.0,
+    recurrence_threshold: float = 0.5,
+    tool_axes=None,
+    quaternion_order: str = "wxyz",
+    engine: Engine | None = None,
+) -> TrajectoryEstimate:
     """The trajectory bits of a version 2 code from a demonstration.
 
     Parameters
@@ -521,12 +565,16 @@ def estimate_trajectory(positions=None, orientations=None, *, role: str = "activ
         p = _positions(positions)
         pris = estimate_prismatic(p, variance=variance, min_extent=min_extent)
         if pris.dof:
-            axes = np.asarray(pris.axes[:pris.dof])
+            axes = np.asarray(pris.axes[: pris.dof])
             signals.append((p - p.mean(axis=0)) @ axes.T)
     if orientations is not None:
         r = rotation_matrices(orientations, quaternion_order)
-        rev = estimate_revolute(r, variance=rotation_variance or variance,
-                                min_rotation=min_rotation, tool_axes=tool_axes)
+        rev = estimate_revolute(
+            r,
+            variance=rotation_variance or variance,
+            min_rotation=min_rotation,
+            tool_axes=tool_axes,
+        )
         if rev.dof:
             signals.append(np.einsum("ji,njk->nik", r[0], r).reshape(len(r), 9))
     recs = [estimate_recurrence(s, threshold=recurrence_threshold) for s in signals]
@@ -535,4 +583,3 @@ def estimate_trajectory(positions=None, orientations=None, *, role: str = "activ
     else:
         rec = RecurrenceEstimate(False, None, 0.0)
     return TrajectoryEstimate(pris, rev, rec, role, engine)
-

@@ -38,8 +38,8 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -65,7 +65,9 @@ class Neighbour:
         return {"label": self.label, "code": self.code, "distance": self.distance}
 
 
-def weights(version: int = 2, metric: str = "hamming", *, engine: Engine | None = None) -> np.ndarray:
+def weights(
+    version: int = 2, metric: str = "hamming", *, engine: Engine | None = None
+) -> np.ndarray:
     """The weight of a differing bit at each position under ``metric``.
 
     Raises
@@ -82,8 +84,9 @@ def _check_metric(metric: str) -> None:
         raise ValueError(f"unknown metric {metric!r}; use one of {', '.join(METRICS)}")
 
 
-def distance(code1: str, code2: str, metric: str = "hamming", *,
-             engine: Engine | None = None) -> int:
+def distance(
+    code1: str, code2: str, metric: str = "hamming", *, engine: Engine | None = None
+) -> int:
     """The ``metric`` distance between two codes of one version (``motion_distance/4``).
 
     Raises
@@ -91,12 +94,14 @@ def distance(code1: str, code2: str, metric: str = "hamming", *,
     ValueError
         If a code is malformed, the versions differ, or the metric is unknown.
     """
-    return int(call_taxonomy("motion_distance", {"metric": metric, "code1": code1,
-                                                 "code2": code2}, engine))
+    return int(
+        call_taxonomy("motion_distance", {"metric": metric, "code1": code1, "code2": code2}, engine)
+    )
 
 
-def distance_matrix(codes: Sequence[str], metric: str = "hamming", *,
-                    engine: Engine | None = None) -> np.ndarray:
+def distance_matrix(
+    codes: Sequence[str], metric: str = "hamming", *, engine: Engine | None = None
+) -> np.ndarray:
     """The matrix of pairwise ``metric`` distances between ``codes`` (one version).
 
     Computed by ``motion_distance_matrix/3`` in Prolog.
@@ -108,14 +113,20 @@ def distance_matrix(codes: Sequence[str], metric: str = "hamming", *,
     """
     if not codes:
         return np.zeros((0, 0), dtype=np.int64)
-    rows = call_taxonomy("motion_distance_matrix", {"metric": metric, "codes": list(codes)},
-                         engine)
+    rows = call_taxonomy("motion_distance_matrix", {"metric": metric, "codes": list(codes)}, engine)
     return np.asarray(rows, dtype=np.int64).reshape(len(codes), len(codes))
 
 
-def nearest(query: str, metric: str = "hamming", *, version: int | None = None,
-            top: int | None = None, include_self: bool = False,
-            labels: Iterable[str] | None = None, engine: Engine | None = None) -> list[Neighbour]:
+def nearest(
+    query: str,
+    metric: str = "hamming",
+    *,
+    version: int | None = None,
+    top: int | None = None,
+    include_self: bool = False,
+    labels: Iterable[str] | None = None,
+    engine: Engine | None = None,
+) -> list[Neighbour]:
     """The motions of a table nearest ``query``, nearest first (ties in table order).
 
     The ranking is Prolog's ``nearest_motions/5``.
@@ -141,6 +152,7 @@ def nearest(query: str, metric: str = "hamming", *, version: int | None = None,
         If ``query`` is neither a code nor a label of the table.
     """
     from ..errors import UnknownLabelError
+
     if is_code(query, engine=engine):
         version = version or code_version(query, engine=engine)
         if code_version(query, engine=engine) != version:
@@ -151,15 +163,21 @@ def nearest(query: str, metric: str = "hamming", *, version: int | None = None,
         if query not in tax:
             near = _spelled_like(query, tax.labels())
             raise UnknownLabelError(query, near, kind=f"version {version} taxonomy motion")
-    ranked = call_taxonomy("motion_nearest", {"version": version, "query": query,
-                                              "metric": metric, "include_self": include_self},
-                           engine)
+    ranked = call_taxonomy(
+        "motion_nearest",
+        {"version": version, "query": query, "metric": metric, "include_self": include_self},
+        engine,
+    )
     wanted = None if labels is None else set(labels)
-    out = [Neighbour(r["label"], r["code"], int(r["distance"])) for r in ranked
-           if wanted is None or r["label"] in wanted]
+    out = [
+        Neighbour(r["label"], r["code"], int(r["distance"]))
+        for r in ranked
+        if wanted is None or r["label"] in wanted
+    ]
     return out[:top] if top is not None else out
 
 
 def _spelled_like(word: str, labels: list[str], n: int = 3) -> tuple[str, ...]:
     import difflib
+
     return tuple(difflib.get_close_matches(word, labels, n=n, cutoff=0.6))

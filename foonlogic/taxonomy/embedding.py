@@ -23,8 +23,8 @@ True
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 import textwrap
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -49,8 +49,12 @@ class EmbeddedCode:
 
     def to_json(self) -> dict:
         """``{"code", "labels", "x", "y"}``."""
-        return {"code": self.code, "labels": list(self.labels),
-                "x": round(self.x, 6), "y": round(self.y, 6)}
+        return {
+            "code": self.code,
+            "labels": list(self.labels),
+            "x": round(self.x, 6),
+            "y": round(self.y, 6),
+        }
 
 
 @dataclass(frozen=True)
@@ -93,7 +97,7 @@ def classical_mds(distances: np.ndarray, dims: int = 2) -> np.ndarray:
     d = np.asarray(distances, dtype=float)
     n = len(d)
     j = np.eye(n) - np.ones((n, n)) / n
-    b = -0.5 * j @ (d ** 2) @ j
+    b = -0.5 * j @ (d**2) @ j
     vals, vecs = np.linalg.eigh(b)
     order = np.argsort(vals)[::-1][:dims]
     vals, vecs = vals[order], vecs[:, order]
@@ -106,9 +110,15 @@ def classical_mds(distances: np.ndarray, dims: int = 2) -> np.ndarray:
     return out
 
 
-def embed_motions(version: int = 2, metric: str = "combined", method: str = "tsne", *,
-                  perplexity: float = 15.0, seed: int = 0,
-                  engine: Engine | None = None) -> Embedding:
+def embed_motions(
+    version: int = 2,
+    metric: str = "combined",
+    method: str = "tsne",
+    *,
+    perplexity: float = 15.0,
+    seed: int = 0,
+    engine: Engine | None = None,
+) -> Embedding:
     """Place the codes of a taxonomy version in the plane.
 
     Parameters
@@ -137,19 +147,29 @@ def embed_motions(version: int = 2, metric: str = "combined", method: str = "tsn
         xy = classical_mds(d)
     elif method == "tsne":
         if not 0 < perplexity < len(codes):
-            raise ValueError(f"perplexity must be between 0 and {len(codes)} (the number of "
-                             f"codes), not {perplexity}")
+            raise ValueError(
+                f"perplexity must be between 0 and {len(codes)} (the number of "
+                f"codes), not {perplexity}"
+            )
         try:
             from sklearn.manifold import TSNE
         except ImportError as exc:
-            raise FoonError("t-SNE needs scikit-learn: pip install 'foonlogic[ml]' "
-                            "(or use the MDS method)") from exc
-        xy = TSNE(n_components=2, metric="precomputed", init="random", perplexity=perplexity,
-                  random_state=seed).fit_transform(d)
+            raise FoonError(
+                "t-SNE needs scikit-learn: pip install 'foonlogic[ml]' (or use the MDS method)"
+            ) from exc
+        xy = TSNE(
+            n_components=2,
+            metric="precomputed",
+            init="random",
+            perplexity=perplexity,
+            random_state=seed,
+        ).fit_transform(d)
     else:
         raise ValueError(f"method must be 'tsne' or 'mds', not {method!r}")
-    points = tuple(EmbeddedCode(c, tuple(tax.labels_of(c)), float(x), float(y))
-                   for c, (x, y) in zip(codes, xy, strict=True))
+    points = tuple(
+        EmbeddedCode(c, tuple(tax.labels_of(c)), float(x), float(y))
+        for c, (x, y) in zip(codes, xy, strict=True)
+    )
     return Embedding(tax.version, metric, method, points)
 
 
@@ -166,7 +186,7 @@ def _place_labels(fig, ax, notes, xy) -> None:
     from matplotlib.transforms import Bbox
 
     renderer = FigureCanvasAgg(fig).get_renderer()
-    fig.draw_without_rendering()            # settle the axes' limits first
+    fig.draw_without_rendering()  # settle the axes' limits first
     pts = ax.transData.transform(xy)
     taken = [Bbox.from_extents(x - 4, y - 4, x + 4, y + 4) for x, y in pts]
     frame = ax.get_window_extent(renderer)
@@ -188,7 +208,7 @@ def _place_labels(fig, ax, notes, xy) -> None:
                 continue
             break
         else:
-            assert first is not None            # set by the first candidate tried
+            assert first is not None  # set by the first candidate tried
             dx, dy, ha, box = first
             note.set_horizontalalignment(ha)
             note.xyann = (dx, dy)
@@ -214,16 +234,32 @@ def plot_embedding(embedding: Embedding, path: str | Path, *, title: str | None 
         kind = decode(p.code)["interaction"]
         ax.scatter([x], [y], s=40, color=colours[kind], zorder=3)
         text = textwrap.fill(", ".join(p.labels), width=34)
-        notes.append(ax.annotate(text, (x, y), xytext=(5, 3), textcoords="offset points",
-                                 fontsize=7.5, color="#222222",
-                                 arrowprops={"arrowstyle": "-", "color": "#aaaaaa", "lw": 0.5,
-                                             "shrinkA": 0, "shrinkB": 3}))
+        notes.append(
+            ax.annotate(
+                text,
+                (x, y),
+                xytext=(5, 3),
+                textcoords="offset points",
+                fontsize=7.5,
+                color="#222222",
+                arrowprops={
+                    "arrowstyle": "-",
+                    "color": "#aaaaaa",
+                    "lw": 0.5,
+                    "shrinkA": 0,
+                    "shrinkB": 3,
+                },
+            )
+        )
     for kind, colour in colours.items():
         ax.scatter([], [], color=colour, label=kind.replace("_", "-"))
     ax.legend(loc="best", fontsize=9)
     method = {"tsne": "t-SNE", "mds": "MDS"}.get(embedding.method, embedding.method)
-    ax.set_title(title or f"Motion codes (version {embedding.version}): {method} on the "
-                          f"{embedding.metric} distance")
+    ax.set_title(
+        title
+        or f"Motion codes (version {embedding.version}): {method} on the "
+        f"{embedding.metric} distance"
+    )
     ax.set_xticks([])
     ax.set_yticks([])
     ax.margins(0.15)
@@ -231,5 +267,7 @@ def plot_embedding(embedding: Embedding, path: str | Path, *, title: str | None 
     _place_labels(fig, ax, notes, xy)
     path = Path(path)
     with open_output(path, "wb") as f:
-        fig.savefig(f, format=path.suffix.lower().lstrip(".") or "png")  # the format is the extension
+        fig.savefig(
+            f, format=path.suffix.lower().lstrip(".") or "png"
+        )  # the format is the extension
     return path

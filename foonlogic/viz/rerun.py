@@ -27,9 +27,9 @@ import json
 import math
 import os
 import uuid
+from collections.abc import Callable, Iterator, Mapping
 from contextlib import contextmanager
 from typing import TYPE_CHECKING, Any
-from collections.abc import Callable, Iterator, Mapping
 
 import rerun as rr
 import rerun.blueprint as rrb
@@ -65,18 +65,18 @@ PROPERTY = "foonlogic"
 """The name of the recording property that holds the run's settings."""
 
 COLORS: dict[str, tuple[int, int, int]] = {
-    "robot": (76, 114, 176),       # planned, for the robot
-    "human": (221, 132, 82),       # planned, for the human
+    "robot": (76, 114, 176),  # planned, for the robot
+    "human": (221, 132, 82),  # planned, for the human
     "running": (236, 196, 40),
     "done": (85, 168, 104),
     "failed": (196, 78, 82),
     "skipped": (150, 150, 150),
     "interrupted": (129, 114, 179),
-    "absent": (205, 205, 205),     # an object not (yet) in the kitchen
-    "present": (140, 190, 230),    # an object in the kitchen
-    "active": (214, 39, 40),       # moves in the current step
-    "passive": (31, 119, 180),     # is acted on in the current step
-    "made": (44, 160, 44),         # just made by the current step
+    "absent": (205, 205, 205),  # an object not (yet) in the kitchen
+    "present": (140, 190, 230),  # an object in the kitchen
+    "active": (214, 39, 40),  # moves in the current step
+    "passive": (31, 119, 180),  # is acted on in the current step
+    "made": (44, 160, 44),  # just made by the current step
 }
 """Colours of graph nodes and kitchen objects by performer and status."""
 
@@ -118,8 +118,9 @@ def default_blueprint() -> rrb.Blueprint:
 
 
 @contextmanager
-def file_recording(path: os.PathLike | str, *, name: str | None = None,
-                   blueprint: rrb.Blueprint | None = None) -> Iterator[rr.RecordingStream]:
+def file_recording(
+    path: os.PathLike | str, *, name: str | None = None, blueprint: rrb.Blueprint | None = None
+) -> Iterator[rr.RecordingStream]:
     """A new recording stream (not global) written to ``path``, closed on exit.
 
     The file is flushed and finished (footer included) however the block
@@ -171,8 +172,10 @@ def kitchen_layout(labels) -> dict[str, tuple[float, float]]:
     """Deterministic 2D positions for object labels: a grid in sorted order."""
     names = sorted(set(labels))
     cols = max(1, math.ceil(math.sqrt(len(names))))
-    return {label: (float(i % cols) * 2.0 + 1.0, float(i // cols) * 2.0 + 1.0)
-            for i, label in enumerate(names)}
+    return {
+        label: (float(i % cols) * 2.0 + 1.0, float(i // cols) * 2.0 + 1.0)
+        for i, label in enumerate(names)
+    }
 
 
 def step_json(step: Step) -> dict:
@@ -219,8 +222,7 @@ class RunRecorder:
         Wall-clock seconds for the ``time`` timeline.
     """
 
-    def __init__(self, recording: rr.RecordingStream, tree: TaskTree,
-                 clock: Callable[[], float]):
+    def __init__(self, recording: rr.RecordingStream, tree: TaskTree, clock: Callable[[], float]):
         self.rec = recording
         self.tree = tree
         self.clock = clock
@@ -252,7 +254,7 @@ class RunRecorder:
         """Hand what was logged to the file now: a killed run keeps every step before it."""
         try:
             self.rec.flush()
-        except RuntimeError:          # a live viewer that went away; close_recording reports it
+        except RuntimeError:  # a live viewer that went away; close_recording reports it
             pass
 
     def _log_text(self, text: str, level: str = "INFO") -> None:
@@ -263,8 +265,11 @@ class RunRecorder:
         for i, step in enumerate(self.tree.steps, start=1):
             status = "running" if i == running else self.status.get(i, "planned")
             who = self.performer[i]
-            colors.append(COLORS[who] if status == "planned" and who in COLORS
-                          else COLORS.get(status, COLORS["robot"]))
+            colors.append(
+                COLORS[who]
+                if status == "planned" and who in COLORS
+                else COLORS.get(status, COLORS["robot"])
+            )
             labels.append(f"{i}. {step.motion}\n{who}: {status}")
         involved: set[str] = set()
         if running is not None:
@@ -300,15 +305,25 @@ class RunRecorder:
                 color, radius = COLORS["passive"], 0.45
             else:
                 color, radius = COLORS["present"], 0.3
-            self.rec.log(path, rr.Points2D([[x, y]], labels=[texts.get(label, label)],
-                                           colors=[color], radii=[radius], show_labels=True))
+            self.rec.log(
+                path,
+                rr.Points2D(
+                    [[x, y]],
+                    labels=[texts.get(label, label)],
+                    colors=[color],
+                    radii=[radius],
+                    show_labels=True,
+                ),
+            )
         movers = [self.layout[a] for a in sorted(active & inputs) if a in self.layout]
         targets = [self.layout[p] for p in sorted(inputs - active) if p in self.layout]
         if step is not None and movers and targets:
             origins = [m for m in movers for _ in targets]
             vectors = [(t[0] - m[0], t[1] - m[1]) for m in movers for t in targets]
-            self.rec.log("kitchen/space/motion", rr.Arrows2D(origins=origins, vectors=vectors,
-                                                             colors=[COLORS["active"]]))
+            self.rec.log(
+                "kitchen/space/motion",
+                rr.Arrows2D(origins=origins, vectors=vectors, colors=[COLORS["active"]]),
+            )
         else:
             self.rec.log("kitchen/space/motion", rr.Clear(recursive=False))
 
@@ -319,13 +334,20 @@ class RunRecorder:
         rec, tree = self.rec, self.tree
         props = {k: v for k, v in properties.items() if v is not None}
         rec.send_property(PROPERTY, rr.AnyValues(**props))
-        rec.log("plan", rr.AnyValues(
-            goal=_json(tree.goal.to_json()),
-            steps=[_json(step_json(s)) for s in tree.steps],
-            kitchen=[_json(n.to_json()) for n in kitchen.nodes],
-            level=tree.level, human_steps=tree.human_steps, method=tree.method,
-            success_probability=float(tree.success_probability),
-            probabilities=[float(p) for p in probabilities]), static=True)
+        rec.log(
+            "plan",
+            rr.AnyValues(
+                goal=_json(tree.goal.to_json()),
+                steps=[_json(step_json(s)) for s in tree.steps],
+                kitchen=[_json(n.to_json()) for n in kitchen.nodes],
+                level=tree.level,
+                human_steps=tree.human_steps,
+                method=tree.method,
+                success_probability=float(tree.success_probability),
+                probabilities=[float(p) for p in probabilities],
+            ),
+            static=True,
+        )
         # The tree as a graph: object and motion nodes, edges input -> motion -> output.
         objects: dict[str, Node] = {}
         edges: list[tuple[str, str]] = []
@@ -342,35 +364,64 @@ class RunRecorder:
         goal_id = object_node_id(tree.goal, self.level)
         ids = [*self._motion_ids, *self._object_ids]
         radii = [14.0] * len(self._motion_ids) + [
-            16.0 if oid == goal_id else 8.0 for oid in self._object_ids]
-        rec.log("tree", rr.GraphNodes(ids, radii=radii), rr.GraphEdges(edges, graph_type="directed"),
-                static=True)
+            16.0 if oid == goal_id else 8.0 for oid in self._object_ids
+        ]
+        rec.log(
+            "tree",
+            rr.GraphNodes(ids, radii=radii),
+            rr.GraphEdges(edges, graph_type="directed"),
+            static=True,
+        )
         # Series styles and the kitchen counter are static too.
-        rec.log("metrics/probability/planned", rr.SeriesLines(colors=[COLORS["robot"]],
-                                                               names="planned success"), static=True)
-        rec.log("metrics/probability/remaining", rr.SeriesLines(colors=[COLORS["done"]],
-                                                                 names="remaining plan"), static=True)
-        rec.log("metrics/attempts", rr.SeriesPoints(colors=[COLORS["human"]], names="attempts",
-                                                    markers="circle", marker_sizes=4.0), static=True)
+        rec.log(
+            "metrics/probability/planned",
+            rr.SeriesLines(colors=[COLORS["robot"]], names="planned success"),
+            static=True,
+        )
+        rec.log(
+            "metrics/probability/remaining",
+            rr.SeriesLines(colors=[COLORS["done"]], names="remaining plan"),
+            static=True,
+        )
+        rec.log(
+            "metrics/attempts",
+            rr.SeriesPoints(
+                colors=[COLORS["human"]], names="attempts", markers="circle", marker_sizes=4.0
+            ),
+            static=True,
+        )
         self.layout = kitchen_layout(self._labels | kitchen.labels())
         xs = [p[0] for p in self.layout.values()] or [1.0]
         ys = [p[1] for p in self.layout.values()] or [1.0]
-        rec.log("kitchen/space/counter", rr.Boxes2D(mins=[0.0, 0.0],
-                                                     sizes=[max(xs) + 1.0, max(ys) + 1.0],
-                                                     colors=[(90, 90, 90)], labels=["counter"]),
-                static=True)
+        rec.log(
+            "kitchen/space/counter",
+            rr.Boxes2D(
+                mins=[0.0, 0.0],
+                sizes=[max(xs) + 1.0, max(ys) + 1.0],
+                colors=[(90, 90, 90)],
+                labels=["counter"],
+            ),
+            static=True,
+        )
         self._at(0)
         planned = self.planned = math.prod(probabilities)
         rec.log("metrics/probability/planned", rr.Scalars(planned))
         rec.log("metrics/probability/remaining", rr.Scalars(planned))
         self._graph(kitchen)
         self._space(kitchen)
-        rec.log("kitchen/inventory", rr.TextDocument(_inventory_markdown("Kitchen at the start", kitchen),
-                                                     media_type="text/markdown"))
-        who = ", ".join(f"{w}: {sum(1 for p in self.performer.values() if p == w)}"
-                        for w in sorted(set(self.performer.values())))
-        self._log_text(f"plan for {tree.goal}: {len(tree.steps)} steps ({who}); "
-                       f"planned success {planned:.4g}")
+        rec.log(
+            "kitchen/inventory",
+            rr.TextDocument(
+                _inventory_markdown("Kitchen at the start", kitchen), media_type="text/markdown"
+            ),
+        )
+        who = ", ".join(
+            f"{w}: {sum(1 for p in self.performer.values() if p == w)}"
+            for w in sorted(set(self.performer.values()))
+        )
+        self._log_text(
+            f"plan for {tree.goal}: {len(tree.steps)} steps ({who}); planned success {planned:.4g}"
+        )
         self._flush()
 
     def step_started(self, instruction: Instruction, kitchen: Kitchen, remaining: float) -> None:
@@ -379,56 +430,87 @@ class RunRecorder:
         self.performer[instruction.index] = instruction.performer
         self._graph(kitchen, running=instruction.index)
         self._space(kitchen, instruction.step)
-        self._log_text(f"step {instruction.index}/{instruction.total}: {instruction.performer} "
-                       f"starts attempt {instruction.attempt}: {instruction.line()}")
+        self._log_text(
+            f"step {instruction.index}/{instruction.total}: {instruction.performer} "
+            f"starts attempt {instruction.attempt}: {instruction.line()}"
+        )
 
-    def attempt(self, instruction: Instruction, outcome: str, remaining: float,
-                attempts: int) -> None:
+    def attempt(
+        self, instruction: Instruction, outcome: str, remaining: float, attempts: int
+    ) -> None:
         """Log the outcome of an attempt (one row of ``execution/attempts``)."""
         i, step = instruction.index, instruction.step
         self._at(i)
         self.status[i] = outcome
-        self.rec.log("execution/attempts", rr.AnyValues(
-            seq=self._next_seq(), step=i, unit=step.unit, motion=step.motion,
-            performer=instruction.performer, attempt=instruction.attempt, outcome=outcome))
+        self.rec.log(
+            "execution/attempts",
+            rr.AnyValues(
+                seq=self._next_seq(),
+                step=i,
+                unit=step.unit,
+                motion=step.motion,
+                performer=instruction.performer,
+                attempt=instruction.attempt,
+                outcome=outcome,
+            ),
+        )
         self.rec.log("metrics/probability/planned", rr.Scalars(self.planned))
         self.rec.log("metrics/probability/remaining", rr.Scalars(remaining))
         self.rec.log("metrics/attempts", rr.Scalars(float(attempts)))
         level = {"done": "INFO", "skipped": "WARN"}.get(outcome, "ERROR")
-        self._log_text(f"step {i}/{instruction.total}: {instruction.performer} attempt "
-                       f"{instruction.attempt}: {step.motion} {outcome}", level)
+        self._log_text(
+            f"step {i}/{instruction.total}: {instruction.performer} attempt "
+            f"{instruction.attempt}: {step.motion} {outcome}",
+            level,
+        )
         self._flush()
 
     def decision(self, decision: Decision, step: Step) -> None:
         """Log a failure policy's decision (one row of ``execution/decisions``)."""
         self._at(decision.step)
-        fields: dict[str, Any] = dict(seq=self._next_seq(), step=decision.step,
-                                      performer=decision.performer, attempt=decision.attempt,
-                                      action=decision.action, reason=decision.reason)
+        fields: dict[str, Any] = dict(
+            seq=self._next_seq(),
+            step=decision.step,
+            performer=decision.performer,
+            attempt=decision.attempt,
+            action=decision.action,
+            reason=decision.reason,
+        )
         if decision.to:
             fields["to"] = decision.to
             self.performer[decision.step] = decision.to
         self.rec.log("execution/decisions", rr.AnyValues(**fields))
-        self._log_text(f"policy: step {decision.step} ({step.motion}): {decision.action}"
-                       f"{' to the ' + decision.to if decision.to else ''}: {decision.reason}",
-                       "WARN" if decision.action != "abort" else "ERROR")
+        self._log_text(
+            f"policy: step {decision.step} ({step.motion}): {decision.action}"
+            f"{' to the ' + decision.to if decision.to else ''}: {decision.reason}",
+            "WARN" if decision.action != "abort" else "ERROR",
+        )
 
     def kitchen_changed(self, index: int, step: Step, kitchen: Kitchen, added, removed) -> None:
         """Log the kitchen after step ``index`` was done."""
         self._at(index)
         self._graph(kitchen)
         self._space(kitchen, step, made=added)
-        self.rec.log("kitchen/inventory", rr.TextDocument(
-            _inventory_markdown(f"Kitchen after step {index} ({step.motion})", kitchen, added, removed),
-            media_type="text/markdown"))
+        self.rec.log(
+            "kitchen/inventory",
+            rr.TextDocument(
+                _inventory_markdown(
+                    f"Kitchen after step {index} ({step.motion})", kitchen, added, removed
+                ),
+                media_type="text/markdown",
+            ),
+        )
         self._flush()
 
     def finish(self, report: ExecutionReport) -> None:
         """Log the end of the run: its result row, a summary table and a last log line."""
         rec = self.rec
         self._at(max(self.index, 0))
-        fields: dict[str, Any] = dict(status=report.status, goal_made=report.goal_made,
-                                      left=[_json(s.to_json()) for s in report.left])
+        fields: dict[str, Any] = dict(
+            status=report.status,
+            goal_made=report.goal_made,
+            left=[_json(s.to_json()) for s in report.left],
+        )
         if report.reason:
             fields["reason"] = report.reason
         rec.log("execution/result", rr.AnyValues(**fields))
@@ -440,8 +522,12 @@ class RunRecorder:
             who = s.performer + (f" (planned: {s.planned_performer})" if s.handed_over else "")
             lines.append(f"| {s.step} | {s.motion} | {who} | {s.attempts} | {s.outcome} |")
         if report.left:
-            lines += ["", "Left: " + "; ".join(f"{s.step}. {s.motion} ({s.why})" for s in report.left)]
+            lines += [
+                "",
+                "Left: " + "; ".join(f"{s.step}. {s.motion} ({s.why})" for s in report.left),
+            ]
         rec.log("summary", rr.TextDocument("\n".join(lines) + "\n", media_type="text/markdown"))
-        self._log_text(f"run {report.status}" + (f": {report.reason}" if report.reason else ""),
-                       "INFO" if report.status == "done" else "ERROR")
-
+        self._log_text(
+            f"run {report.status}" + (f": {report.reason}" if report.reason else ""),
+            "INFO" if report.status == "done" else "ERROR",
+        )

@@ -37,8 +37,18 @@ from pathlib import Path
 
 from ..model import Node, TaskTree
 
-__all__ = ["tree_graph", "tree_dot", "render", "render_tree", "write_atomically", "FORMATS",
-           "PERFORMER_COLOURS", "OBJECT_COLOUR", "GraphvizMissing", "graphviz_available"]
+__all__ = [
+    "tree_graph",
+    "tree_dot",
+    "render",
+    "render_tree",
+    "write_atomically",
+    "FORMATS",
+    "PERFORMER_COLOURS",
+    "OBJECT_COLOUR",
+    "GraphvizMissing",
+    "graphviz_available",
+]
 
 FORMATS = ("dot", "svg", "png")
 """The file formats :func:`render_tree` writes."""
@@ -82,11 +92,18 @@ def tree_graph(tree: TaskTree) -> dict:
 
     for i, step in enumerate(tree.steps, start=1):
         mid = f"m{i}"
-        motions.append({"id": mid, "kind": "motion", "step": i, "unit": step.unit,
-                        "motion": step.motion, "performer": step.performer,
-                        "success_rate": step.success_rate,
-                        "text": f"{i}. {step.motion} ({step.performer} "
-                                f"{_percent(step.success_rate)})"})
+        motions.append(
+            {
+                "id": mid,
+                "kind": "motion",
+                "step": i,
+                "unit": step.unit,
+                "motion": step.motion,
+                "performer": step.performer,
+                "success_rate": step.success_rate,
+                "text": f"{i}. {step.motion} ({step.performer} {_percent(step.success_rate)})",
+            }
+        )
         for n in step.inputs:
             edges.append({"source": obj(n), "target": mid})
         for n in step.outputs:
@@ -97,8 +114,16 @@ def tree_graph(tree: TaskTree) -> dict:
     goal = tree.goal.at_level(level)
     nodes = list(motions)
     for node, oid in objects.items():
-        nodes.append({"id": oid, "kind": "object", "object": node.to_json(), "text": str(node),
-                      "goal": node == goal, "leaf": node not in made})
+        nodes.append(
+            {
+                "id": oid,
+                "kind": "object",
+                "object": node.to_json(),
+                "text": str(node),
+                "goal": node == goal,
+                "leaf": node not in made,
+            }
+        )
     return {"nodes": nodes, "edges": edges}
 
 
@@ -111,23 +136,30 @@ def _dot_string(text: str) -> str:
 def tree_dot(tree: TaskTree) -> str:
     """The task tree in graphviz's DOT language, laid out top to bottom."""
     g = tree_graph(tree)
-    title = (f"{tree.goal}: {len(tree.steps)} step(s), success probability "
-             f"{_percent(tree.success_probability)}"
-             + (f", {tree.human_steps} by the human" if tree.human_steps else ""))
-    lines = ['digraph "task tree" {',
-             f"  graph [rankdir=TB, labelloc=t, fontname=\"DejaVu Sans\", "
-             f"label={_dot_string(title)}];",
-             '  node [fontname="DejaVu Sans", fontsize=10];',
-             "  edge [arrowsize=0.7];"]
+    title = (
+        f"{tree.goal}: {len(tree.steps)} step(s), success probability "
+        f"{_percent(tree.success_probability)}"
+        + (f", {tree.human_steps} by the human" if tree.human_steps else "")
+    )
+    lines = [
+        'digraph "task tree" {',
+        f'  graph [rankdir=TB, labelloc=t, fontname="DejaVu Sans", label={_dot_string(title)}];',
+        '  node [fontname="DejaVu Sans", fontsize=10];',
+        "  edge [arrowsize=0.7];",
+    ]
     for n in g["nodes"]:
         if n["kind"] == "motion":
             colour = PERFORMER_COLOURS.get(n["performer"], "#999999")
-            lines.append(f"  {n['id']} [shape=box, style=\"filled,rounded\", fillcolor=\"{colour}\", "
-                         f"fontcolor=white, label={_dot_string(n['text'])}];")
+            lines.append(
+                f'  {n["id"]} [shape=box, style="filled,rounded", fillcolor="{colour}", '
+                f"fontcolor=white, label={_dot_string(n['text'])}];"
+            )
         else:
-            extra = ", penwidth=3, color=\"#d62728\"" if n["goal"] else ""
-            lines.append(f"  {n['id']} [shape=ellipse, style=filled, fillcolor=\"{OBJECT_COLOUR}\""
-                         f"{extra}, label={_dot_string(_wrap(n['text']))}];")
+            extra = ', penwidth=3, color="#d62728"' if n["goal"] else ""
+            lines.append(
+                f'  {n["id"]} [shape=ellipse, style=filled, fillcolor="{OBJECT_COLOUR}"'
+                f"{extra}, label={_dot_string(_wrap(n['text']))}];"
+            )
     for e in g["edges"]:
         lines.append(f"  {e['source']} -> {e['target']};")
     lines.append("}")
@@ -150,6 +182,7 @@ def _wrap(text: str, width: int = 28) -> str:
 def graphviz_available() -> bool:
     """Whether graphviz's ``dot`` program can be run (needed for SVG and PNG)."""
     import shutil
+
     return shutil.which("dot") is not None
 
 
@@ -168,9 +201,12 @@ def render(dot_text: str, fmt: str) -> bytes:
     if fmt not in FORMATS:
         raise ValueError(f"format must be one of {', '.join(FORMATS)}, not {fmt!r}")
     if not graphviz_available():
-        raise GraphvizMissing("drawing SVG or PNG needs graphviz's dot program (Debian package "
-                              "graphviz; scripts/setup.sh installs it); --dot needs nothing")
+        raise GraphvizMissing(
+            "drawing SVG or PNG needs graphviz's dot program (Debian package "
+            "graphviz; scripts/setup.sh installs it); --dot needs nothing"
+        )
     import graphviz
+
     return graphviz.Source(dot_text).pipe(format=fmt)
 
 
