@@ -151,11 +151,11 @@ def section_planners(kb, kitchen, goals) -> None:
             f"{statistics.mean(probs) if probs else 0:.4f} |"
         )
     opt, fd = per_goal["optimal (post-pass)"], per_goal["Fast Downward (optimal)"]
-    both = [(a, b) for a, b in zip(opt, fd) if a is not None and b is not None]
+    both = [(a, b) for a, b in zip(opt, fd, strict=True) if a is not None and b is not None]
     same = sum(abs(a - b) <= 1e-9 * max(1.0, b) for a, b in both)
     better = sum(b > a + 1e-9 for a, b in both)
-    only_fd = sum(a is None and b is not None for a, b in zip(opt, fd))
-    only_opt = sum(a is not None and b is None for a, b in zip(opt, fd))
+    only_fd = sum(a is None and b is not None for a, b in zip(opt, fd, strict=True))
+    only_opt = sum(a is not None and b is None for a, b in zip(opt, fd, strict=True))
     print(
         f"\nGoals both solve: {len(both)}; the same probability: {same}; Fast Downward's plan "
         f"more probable: {better}. Solved by Fast Downward only: {only_fd}; by optimal "

@@ -187,7 +187,7 @@ def _many(row: dict, name: str) -> list:
 
 
 def _properties(rows: dict) -> dict:
-    """The run's properties (``/__properties/foonlogic``): one value, or a list where one is kept."""
+    """The run's properties (``/__properties/foonlogic``): a value, or a list where one is kept."""
     properties = {}
     for key, value in _merged(rows.get("/__properties/foonlogic", [])).items():
         if key.startswith("@"):

@@ -204,6 +204,7 @@ def retrieve(
         )
     if not isinstance(kitchen, Kitchen):
         kitchen = list(kitchen)
+    unlimited = tuple(unlimited)  # an iterator too: read below more than once
     post = {
         "executable": bool(executable),
         "repair": bool(repair),
@@ -241,24 +242,28 @@ def retrieve(
             return table[
                 choose_human_steps(table, epsilon=epsilon, target=target, max_steps=max_human_steps)
             ]
-        again = dict(
-            method=method,
-            level=level,
-            robot=robot,
-            human=human,
-            timeout=timeout,
-            executable=executable,
-            repair=repair,
-            unlimited=unlimited,
-            planner=planner,
-        )
-        tree = retrieve(kb, goal, kitchen, **again)
+
+        def with_help(m: int) -> TaskTree:
+            return retrieve(
+                kb,
+                goal,
+                kitchen,
+                method=method,
+                level=level,
+                robot=robot,
+                human=human,
+                human_steps=m,
+                timeout=timeout,
+                executable=executable,
+                repair=repair,
+                unlimited=unlimited,
+                planner=planner,
+            )
+
+        tree = with_help(0)
         if not tree.found:
             return tree
-        table = [
-            retrieve(kb, goal, kitchen, human_steps=m, **again)
-            for m in range(max(len(tree.steps), 1))
-        ]
+        table = [tree, *(with_help(m) for m in range(1, len(tree.steps)))]
         return table[
             choose_human_steps(table, epsilon=epsilon, target=target, max_steps=max_human_steps)
         ]

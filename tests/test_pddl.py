@@ -176,12 +176,12 @@ def test_cli_errors(tmp_path, capsys):
 @pytest.mark.parametrize("planner", PLANNERS)
 def test_planner_plans_execute(fix_kb, planner):
     cases = [
-        ("knife", SANDWICH, KNIFE_KITCHEN, {}),
-        ("restore", SALAD, SALAD_KITCHEN, {}),
-        ("unlimited", NOODLES, [Unlimited(WATER), *NOODLE_KITCHEN], {}),
-        ("bowls", BATTER, [BOWL, BOWL, *BATTER_KITCHEN], {}),
+        ("knife", SANDWICH, KNIFE_KITCHEN),
+        ("restore", SALAD, SALAD_KITCHEN),
+        ("unlimited", NOODLES, [Unlimited(WATER), *NOODLE_KITCHEN]),
+        ("bowls", BATTER, [BOWL, BOWL, *BATTER_KITCHEN]),
     ]
-    for name, goal, kitchen, extra in cases:
+    for name, goal, kitchen in cases:
         tree = retrieve(fix_kb(name), goal, kitchen, method="planner", planner=planner)
         assert tree.found and tree.method == "planner" and tree.planner == planner, name
         assert tree.to_json()["planner"] == planner
