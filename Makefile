@@ -1,8 +1,8 @@
 # foonlogic: the single entry point.   `make help` lists the targets.
 #
 #   make run     set up, then run the main job on the embedded example FOONs
-#   make test    set up, then every test: plunit, then pytest on both bridges
-#   make lint    ruff check, ruff format --check and mypy (not yet part of make test)
+#   make test    set up, then every test: plunit, pytest on both bridges, the linters
+#   make lint    only the linters: ruff check, ruff format --check and mypy
 #
 # Every target that needs the environment runs `make setup` first, which is
 # fast when nothing is missing (scripts/setup.sh, docs/setup.md).
@@ -46,10 +46,9 @@ run: setup ## set up, then run the main job on the embedded examples (ARGS=... p
 	    echo "==> foonlogic stats $(ARGS)" >&2; $(VENV)/bin/foonlogic stats $(ARGS); \
 	fi
 
-# The linters (make lint) are not yet part of make test: the code merged last
-# (execution semantics, planners, prepared kitchens) has findings still to fix.
-test: setup ## set up, then plunit and pytest with FOONLOGIC_ENGINE=janus and =pyswip
-	@$(MAKE) -k _plunit _pytest-janus _pytest-pyswip \
+# -k: every step runs, whatever the others find; the target fails if any did.
+test: setup ## set up, then plunit, pytest with FOONLOGIC_ENGINE=janus and =pyswip, and the linters
+	@$(MAKE) -k _plunit _pytest-janus _pytest-pyswip _lint \
 	    || { echo "make test: FAILED (see the messages above)" >&2; exit 1; }
 
 test-prolog: setup ## only the plunit tests (tests/*.plt)

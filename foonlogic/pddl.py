@@ -114,6 +114,14 @@ class _Names:
         return self._fresh(_slug(base))
 
 
+def _unit(e: Effects) -> int:
+    """The unit of ``e``: every effect of :func:`~foonlogic.semantics.unit_effects` has one
+    (only :func:`~foonlogic.semantics.step_effects`, of steps given by hand, has none)."""
+    if e.unit is None:
+        raise ValueError(f"the effects of a step that is no FOON unit: {e}")
+    return e.unit
+
+
 def _relevant(effects: list[Effects], goals: list[Node], level: int) -> list[Effects]:
     """The units that can contribute to a goal: backward closure over what they make."""
     wanted = {g.key(level) for g in goals}
@@ -125,7 +133,7 @@ def _relevant(effects: list[Effects], goals: list[Node], level: int) -> list[Eff
             if e.unit in chosen:
                 continue
             if any(n.key(level) in wanted for n in e.adds):
-                chosen[e.unit] = e
+                chosen[_unit(e)] = e
                 wanted.update(n.key(level) for n in e.needs)
                 changed = True
     return [e for e in effects if e.unit in chosen]
@@ -259,7 +267,7 @@ def pddl_task(
         problem,
         actions,
         frozenset(goal_actions),
-        tuple(e.unit for e in effects),
+        tuple(_unit(e) for e in effects),
         {name: str(node) for name, node in names.forms.values()},
     )
 

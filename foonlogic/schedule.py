@@ -84,6 +84,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from .model import Node, Step, TaskTree
+from .objects_io import Unlimited
 
 if TYPE_CHECKING:
     from .kb import KnowledgeBase
@@ -151,7 +152,7 @@ DEPENDENCY_RULES: list[DependencyRule] = [passes_object]
 
 def dependencies(
     steps: Sequence[Step],
-    kitchen: Iterable[Node] = (),
+    kitchen: Iterable[Node | Unlimited] = (),
     level: int = 3,
     *,
     rules: Sequence[DependencyRule] | None = None,
@@ -165,10 +166,10 @@ def dependencies(
         against the plan's order (the plan is executable in that order,
         so every dependency must point forward).
     """
-    kitchen = list(kitchen)
+    nodes = [n.as_node() if isinstance(n, Unlimited) else n for n in kitchen]
     out: set[tuple[int, int]] = set()
     for rule in DEPENDENCY_RULES if rules is None else rules:
-        for i, j in rule(steps, kitchen, level):
+        for i, j in rule(steps, nodes, level):
             if not (0 <= i < j < len(steps)):
                 raise ValueError(
                     f"dependency rule {getattr(rule, '__name__', rule)!r} gave "
@@ -476,7 +477,7 @@ def _exact_schedule(n, preds, succ, eligible, dur, mindur, tail, best, node_limi
 def schedule(
     tree: TaskTree | Sequence[Step],
     *,
-    kitchen: Iterable[Node] = (),
+    kitchen: Iterable[Node | Unlimited] = (),
     durations=None,
     performers: Mapping[int, Sequence[str]] | Sequence[str] | None = None,
     rules: Sequence[DependencyRule] | None = None,
@@ -490,8 +491,9 @@ def schedule(
     ----------
     tree : TaskTree or sequence of Step
         The plan, in an executable order.
-    kitchen : iterable of Node
-        What the kitchen holds at the start (its objects pass to no step).
+    kitchen : iterable of Node or Unlimited
+        What the kitchen holds at the start (its objects pass to no step;
+        :func:`~foonlogic.execution.plan_kitchen` gives it for a tree).
     durations : mapping, callable, number or None
         Seconds per step: a mapping from motion to seconds, a function
         ``duration(i, step, performer)`` (``i`` from 0; see

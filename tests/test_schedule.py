@@ -19,7 +19,7 @@ from foonlogic import KnowledgeBase
 from foonlogic.cli import main
 from foonlogic.kb import EXAMPLES
 from foonlogic.model import Node, State, Step, TaskTree
-from foonlogic.objects_io import read_goals, read_objects
+from foonlogic.objects_io import Unlimited, read_goals, read_objects
 from foonlogic.retrieval import retrieve
 from foonlogic.schedule import (
     DEFAULT_DURATION,
@@ -175,6 +175,9 @@ def test_dependencies_are_objects_passing_and_the_hook_adds_rules():
     assert dependencies(steps, [a]) == {(0, 2), (1, 2)}
     # an object the kitchen holds already passes from no step
     assert dependencies(steps, [a, b]) == {(1, 2)}
+    # an item that never runs out (plan_kitchen gives them so) is held like any other
+    assert dependencies(steps, [a, Unlimited(b)]) == {(1, 2)}
+    assert schedule(TaskTree(d, tuple(steps)), kitchen=[Unlimited(a)], durations=5).makespan == 10.0
     tree = TaskTree(d, tuple(steps))
     free = schedule(tree, kitchen=[a], durations=5)
     assert (free.slots[0].start, free.slots[1].start) == (0.0, 0.0)

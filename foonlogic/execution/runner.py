@@ -35,6 +35,7 @@ from typing import TYPE_CHECKING, Any
 
 from ..errors import FoonError
 from ..model import Node, Step, TaskTree
+from ..objects_io import Unlimited
 from .executors import OUTCOMES, Executor, Instruction, ScriptedHuman, SimulatedRobot
 from .kitchen import Kitchen
 from .policy import Decision, FailurePolicy, HandOverPolicy
@@ -186,7 +187,10 @@ class ExecutionReport:
 
 
 def made_by(
-    plan: Iterable[Step], records: Iterable[StepRecord], kitchen: Iterable[Node], level: int = 3
+    plan: Iterable[Step],
+    records: Iterable[StepRecord],
+    kitchen: Iterable[Node | Unlimited],
+    level: int = 3,
 ) -> tuple[Node, ...]:
     """What the done steps of ``plan`` brought into ``kitchen``, first made first.
 
@@ -403,7 +407,7 @@ def interruption_text(exc: BaseException) -> str:
 
 def execute(
     tree: TaskTree,
-    kitchen: Iterable[Node],
+    kitchen: Iterable[Node | Unlimited],
     *,
     robot: Executor | None = None,
     human: Executor | None = None,
@@ -422,8 +426,10 @@ def execute(
         The plan; each step's ``performer`` says who is to do it, its
         ``active`` which objects move (told to the performer, highlighted
         in the recording).
-    kitchen : iterable of Node
-        The objects present at the start.
+    kitchen : iterable of Node or Unlimited
+        The objects present at the start (:func:`~.kitchen.plan_kitchen`
+        gives them for a tree; an :class:`~foonlogic.objects_io.Unlimited`
+        one never runs out).
     robot, human : Executor, optional
         Who performs the robot's and the human's steps; by default a
         :class:`~.executors.SimulatedRobot` with an unseeded generator and a
