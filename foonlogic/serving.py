@@ -1,14 +1,20 @@
-"""Serving over the network: bind addresses, ports, URLs and the rerun server.
+"""Serving over the network: bind addresses, ports, URLs, the rerun server and web apps.
 
 Every foonlogic server follows one rule: it listens on ``127.0.0.1``
 (this machine only) unless told otherwise (``--bind ADDRESS``), checks
 its ports before any work starts (a busy port is one clear error, never
-a traceback), and prints its URL as soon as it listens.  The helpers
-here are what commands use to keep that rule:
+a traceback), prints its URL as soon as it listens, and stops cleanly on
+Ctrl-C, SIGTERM or SIGHUP.  The helpers here are what commands use to
+keep that rule:
 
-- :func:`bind_address` checks an address given by a user;
+- :func:`bind_address` checks an address given by a user, and
+  :func:`is_loopback` says whether it is this machine only;
 - :func:`listen_port` checks that a port is free there (or picks one);
+  :func:`listen_socket` binds it and keeps it, for a server in this
+  process;
 - :func:`url_host` and :func:`http_url` make the address people open;
+- :func:`serve_app` serves a web app (ASGI, with uvicorn) on such a
+  socket until Ctrl-C, SIGTERM or SIGHUP (``explore``);
 - :func:`serve_recording` serves a recording file with the rerun
   executable until Ctrl-C, SIGTERM or SIGHUP (``replay --serve`` and the
   end of ``run --serve``); :func:`start_web_viewer` starts only the web
@@ -33,6 +39,7 @@ foonlogic.serving.ServeError: not an IP address to listen on: 'example.org'
 
 from __future__ import annotations
 
+import contextlib
 import ipaddress
 import os
 import shlex
@@ -45,6 +52,7 @@ import threading
 import time
 from collections.abc import Callable
 from pathlib import Path
+from typing import TextIO
 from urllib.parse import quote
 
 from .errors import FoonError
@@ -53,7 +61,10 @@ __all__ = [
     "DEFAULT_BIND",
     "ServeError",
     "bind_address",
+    "is_loopback",
     "listen_port",
+    "listen_socket",
+    "serve_app",
     "url_host",
     "http_url",
     "grpc_url",
@@ -118,25 +129,40 @@ def bind_address(text: str) -> str:
         ) from None
 
 
-def listen_port(bind: str, port: int, what: str = "port") -> int:
-    """``port`` if it is free on ``bind``; for 0, a free port chosen now.
+def is_loopback(bind: str) -> bool:
+    """Whether a server bound to ``bind`` is reached from this machine only.
 
-    The port is bound for a moment and released, so another process may
-    take it before the server does; the server's own error is then
-    reported as a :class:`ServeError` too.
+    >>> is_loopback("127.0.0.1"), is_loopback("::1"), is_loopback("0.0.0.0")
+    (True, True, False)
+    """
+    try:
+        return ipaddress.ip_address(bind_address(bind)).is_loopback
+    except (ServeError, ValueError):
+        return False
+
+
+def listen_socket(bind: str, port: int, what: str = "--port") -> socket.socket:
+    """A TCP socket listening on ``bind``:``port`` (0: a free port), for a server here.
+
+    Bound before the server starts, so that the URL printed at once is the
+    one served (``--port 0`` names the port really taken), and a browser
+    opened on it waits in the socket's backlog until the server answers.
+    ``bind`` is an IP address (:func:`bind_address`).
 
     Raises
     ------
     ServeError
-        If the port is taken (or the address is not one of this machine).
+        If the port is taken, or the address is not one of this machine;
+        ``what`` names the option that gives the port.
     """
     family = socket.AF_INET6 if ":" in bind else socket.AF_INET
+    sock = socket.socket(family, socket.SOCK_STREAM)
     try:
-        with socket.socket(family, socket.SOCK_STREAM) as sock:
-            sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
-            sock.bind((bind, port))
-            return sock.getsockname()[1]
+        sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        sock.bind((bind, port))
+        sock.listen(128)
     except OSError as exc:
+        sock.close()
         reason = exc.strerror or str(exc)
         if port == 0:
             raise ServeError(f"cannot listen on {bind} ({reason})") from None
@@ -144,6 +170,24 @@ def listen_port(bind: str, port: int, what: str = "port") -> int:
             f"cannot listen on {bind} port {port} ({reason}); give another "
             f"{what}, or 0 for a free one"
         ) from None
+    return sock
+
+
+def listen_port(bind: str, port: int, what: str = "port") -> int:
+    """``port`` if it is free on ``bind``; for 0, a free port chosen now.
+
+    The port is bound for a moment and released (for a server in another
+    process, such as rerun's), so another process may take it before the
+    server does; the server's own error is then reported as a
+    :class:`ServeError` too.
+
+    Raises
+    ------
+    ServeError
+        If the port is taken (or the address is not one of this machine).
+    """
+    with listen_socket(bind, port, what) as sock:
+        return sock.getsockname()[1]
 
 
 def url_host(bind: str) -> str:
@@ -428,3 +472,73 @@ def serve_recording(
     if status != 0:
         raise ServeError(f"the rerun server stopped with exit status {status}")
     return 0
+
+
+def serve_app(
+    app, sock: socket.socket, *, name: str, out: TextIO | None = None, quiet: bool = False
+) -> None:
+    """Serve the ASGI ``app`` on the listening ``sock`` until Ctrl-C, SIGTERM or SIGHUP.
+
+    Print the URL (``NAME: http://...``) before calling this, as soon as
+    the socket is bound (:func:`listen_socket`, :func:`http_url`).  On a
+    signal, open connections are closed, the socket is released and
+    ``NAME: stopped (SIGTERM)`` is printed on ``out`` (stdout); the
+    caller then exits with status 0, as ``replay --serve`` does.  With
+    ``quiet`` there is no request log.
+    """
+    import uvicorn
+
+    out = out or sys.stdout
+    config = uvicorn.Config(
+        app,
+        log_level="warning" if quiet else "info",
+        access_log=not quiet,
+        lifespan="off",
+        timeout_graceful_shutdown=3,
+        limit_concurrency=64,
+        h11_max_incomplete_event_size=64 * 1024,
+    )
+    server = _app_server_class()(config)
+    try:
+        server.run(sockets=[sock])
+    finally:
+        sock.close()
+    print(f"{name}: stopped ({server.stopped_by or 'server exit'})", file=out, flush=True)
+
+
+_STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+
+
+def _app_server_class():
+    import uvicorn
+
+    class Server(uvicorn.Server):
+        """uvicorn's server, stopping on SIGINT/SIGTERM/SIGHUP without re-raising the signal.
+
+        uvicorn re-delivers the signal after its shutdown, which would end
+        the process with it (status 143, or a KeyboardInterrupt); the
+        server says it stopped and returns instead.  A second Ctrl-C stops
+        waiting for open connections.
+        """
+
+        stopped_by: str | None = None
+
+        @contextlib.contextmanager
+        def capture_signals(self):
+            if threading.current_thread() is not threading.main_thread():
+                yield
+                return
+            previous = {sig: signal.signal(sig, self._stop) for sig in _STOP_SIGNALS}
+            try:
+                yield
+            finally:
+                for sig, handler in previous.items():
+                    signal.signal(sig, handler)
+
+        def _stop(self, sig, frame) -> None:
+            self.stopped_by = signal.Signals(sig).name
+            if self.should_exit and sig == signal.SIGINT:
+                self.force_exit = True
+            self.should_exit = True
+
+    return Server

@@ -391,10 +391,9 @@ def test_busy_port_is_one_clear_error(server):
         stdin=subprocess.DEVNULL,
     )
     assert proc.returncode == 1
-    assert proc.stderr.strip() == (
-        f"foonlogic: error: port {port} on 127.0.0.1 is in use by "
-        "another program; choose another with --port N, or --port 0 "
-        "for a free one"
+    assert proc.stderr.strip() == (  # the words of every foonlogic server (serving.py)
+        f"foonlogic: error: cannot listen on 127.0.0.1 port {port} (Address already in use); "
+        "give another --port, or 0 for a free one"
     )
 
 
@@ -634,4 +633,4 @@ def test_bad_port_is_a_usage_error(capsys):
 
     with pytest.raises(SystemExit) as exc:
         main(["explore", "--port", "70000"])
-    assert exc.value.code == 2 and "a port is from 0 to 65535" in capsys.readouterr().err
+    assert exc.value.code == 2 and "a port is a number from 0 to 65535" in capsys.readouterr().err

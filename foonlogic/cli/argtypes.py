@@ -26,6 +26,7 @@ __all__ = [
     "human_steps",
     "output_file",
     "bind_address",
+    "port_number",
     "plot_file",
     "PLOT_FORMATS",
 ]
@@ -117,6 +118,14 @@ def bind_address(text: str) -> str:
         return check(text)
     except ServeError as exc:
         raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def port_number(text: str) -> int:
+    """A TCP port to listen on, from 0 (a free one, chosen when the server starts) to 65535."""
+    port = _number(text, int)
+    if not 0 <= port <= 65535:
+        raise argparse.ArgumentTypeError(f"a port is a number from 0 to 65535, not {text!r}")
+    return port
 
 
 def plot_file(text: str) -> Path:

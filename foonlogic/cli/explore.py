@@ -2,26 +2,17 @@
 
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 
+from ..serving import DEFAULT_BIND
+from .argtypes import bind_address, port_number
 from .common import CommandError, add_foon_option, open_kb
 
 __all__ = ["register", "DEFAULT_PORT"]
 
 DEFAULT_PORT = 8765
 """The port ``explore`` listens on by default."""
-
-
-def _port(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a port number: {text!r}") from None
-    if not 0 <= value <= 65535:
-        raise argparse.ArgumentTypeError(f"a port is from 0 to 65535, not {value}")
-    return value
 
 
 def register(sub) -> None:
@@ -42,15 +33,18 @@ def register(sub) -> None:
     )
     add_foon_option(p)
     p.add_argument(
+        "--bind",
         "--host",
-        default="127.0.0.1",
+        dest="bind",
+        type=bind_address,
+        default=DEFAULT_BIND,
         metavar="ADDRESS",
-        help="the address to listen on (default: 127.0.0.1, this machine only; "
-        "0.0.0.0 lets every machine that reaches this one in)",
+        help="the IP address to listen on (default: 127.0.0.1, this machine only; "
+        "0.0.0.0 lets every machine that reaches this one in; --host is the same option)",
     )
     p.add_argument(
         "--port",
-        type=_port,
+        type=port_number,
         default=DEFAULT_PORT,
         metavar="N",
         help=f"the port (default: {DEFAULT_PORT}; 0: a free one, printed)",
@@ -85,8 +79,8 @@ def register(sub) -> None:
 
 def cmd_explore(args) -> int:
     from ..explore.api import Explorer, bundled_kitchens, bundled_robots, create_app
-    from ..explore.server import ServeError, announce, bind, is_loopback, serve
     from ..objects_io import read_objects
+    from ..serving import ServeError, http_url, is_loopback, listen_socket, serve_app
     from ..weights import profile_path
 
     kitchens = bundled_kitchens()
@@ -101,22 +95,24 @@ def cmd_explore(args) -> int:
         path = profile_path(r)
         robots[path.stem] = path
     try:
-        sock = bind(args.host, args.port)  # before loading: a busy port fails at once
+        sock = listen_socket(args.bind, args.port)  # before loading: a busy port fails at once
     except ServeError as exc:
         raise CommandError(str(exc)) from None
-    announce(sock)
+    url = http_url(args.bind, sock.getsockname()[1])
+    print(f"foonlogic explore: {url}  (Ctrl-C to stop)", flush=True)
+    local = is_loopback(args.bind)
     try:
-        if not is_loopback(args.host):
+        if not local:
             print(
-                f"foonlogic: warning: listening on {args.host}: anyone who can reach this "
+                f"foonlogic: warning: listening on {args.bind}: anyone who can reach this "
                 f"machine can use the explorer",
                 file=sys.stderr,
             )
         kb = open_kb(args.foon, args.cache_dir, args.strict)
         explorer = Explorer(kb, kitchens=kitchens, robots=robots, logs=args.logs)
-        app = create_app(explorer, local_only=is_loopback(args.host))
+        app = create_app(explorer, local_only=local)
     except BaseException:
         sock.close()
         raise
-    serve(app, sock, quiet=args.quiet)
+    serve_app(app, sock, name="foonlogic explore", quiet=args.quiet)
     return 0
