@@ -104,7 +104,7 @@ class Kitchen:
         human: str | None = None,
         timeout: float | None = 10.0,
     ) -> None:
-        from .retrieval import _item_json
+        from .objects_io import object_to_json
 
         if level not in (1, 2, 3):
             raise ValueError(f"hierarchy level must be 1, 2 or 3, not {level!r}")
@@ -113,7 +113,7 @@ class Kitchen:
         _drop_pending(kb)
         reply = kb.call(
             "kitchen_prepare",
-            kitchen=[_item_json(i) for i in self.items],
+            kitchen=[object_to_json(i) for i in self.items],
             level=level,
             robot=robot,
             human=human,

@@ -179,7 +179,8 @@ def pddl_task(
     ValueError
         If only one of ``goal`` and ``kitchen`` is given.
     """
-    from .retrieval import _item_json, goal_nodes
+    from .objects_io import object_to_json
+    from .retrieval import goal_nodes
 
     if (goal is None) != (kitchen is None):
         raise ValueError(
@@ -194,7 +195,7 @@ def pddl_task(
     things: list[tuple[str, str, str]] = []  # (name, type, form)
     unlimited_keys: set = set()
     if kitchen is not None:
-        payload = [_item_json(i) for i in kitchen]
+        payload = [object_to_json(i) for i in kitchen]
         needs = [n.to_json() for e in effects for n in e.needs]
         labels = {n.label for e in effects for n in (*e.needs, *e.adds)} | {g.label for g in goals}
         entered = kb.call(

@@ -215,14 +215,14 @@ def plan(
     """
     from dataclasses import replace
 
-    from .retrieval import _call, _query_args, _tree
+    from .tree_query import query, query_args, tree_from_json
 
     kitchen = list(kitchen)
     task = pddl_task(kb, goal, kitchen, level=level, robot=robot, unlimited=unlimited)
     units, status = solve_task(task, planner, timeout)
-    args = _query_args(goal, kitchen, level, robot, human, human_steps, timeout, "planner")
+    args = query_args(goal, kitchen, level, robot, human, human_steps, timeout, "planner")
     if units is None:
-        base = _tree(_call(kb, "units_tree", {**args, "units": [], "human_steps": 0}))
+        base = tree_from_json(query(kb, "units_tree", {**args, "units": [], "human_steps": 0}))
         return TaskTree(
             base.goal,
             found=False,
@@ -234,5 +234,5 @@ def plan(
             human_steps=human_steps,
         )
     args["units"] = units
-    tree = _tree(_call(kb, "units_tree", args))
+    tree = tree_from_json(query(kb, "units_tree", args))
     return replace(tree, planner=planner, method="planner")

@@ -34,19 +34,15 @@ Examples
 
 from __future__ import annotations
 
-import hashlib
-import json
 import logging
-import weakref
 from collections.abc import Iterable, Iterator, Sequence
-from typing import Any
 
-from .engine.base import NoSolution
-from .errors import FoonError, PrologError, UnknownLabelError
+from .errors import UnknownLabelError
 from .kb import KnowledgeBase
 from .kitchen import Kitchen
-from .model import Node, Step, TaskTree
-from .objects_io import CourseObject, KitchenItem, Unlimited, object_to_json
+from .model import Node, TaskTree
+from .objects_io import KitchenItem, object_to_json
+from .tree_query import query, query_all, query_args, tree_from_json
 
 __all__ = [
     "task_trees",
@@ -115,13 +111,13 @@ def task_trees(
     QueryLimitError
         If finding a tree takes longer than ``timeout``.
     """
-    args = _query_args(goal, kitchen, level, robot, human, human_steps, timeout, "all")
+    args = query_args(goal, kitchen, level, robot, human, human_steps, timeout, "all")
     offset, page = 0, 16
     while limit is None or offset < limit:
         size = page if limit is None else min(page, limit - offset)
-        replies = _call_all(kb, "task_trees", args, offset, size)
+        replies = query_all(kb, "task_trees", args, offset, size)
         for reply in replies:
-            yield _tree(reply)
+            yield tree_from_json(reply)
         if len(replies) < size:
             return
         offset += len(replies)
@@ -284,7 +280,7 @@ def retrieve(
             unlimited=unlimited,
             timeout=timeout,
         )
-    args = _query_args(goal, kitchen, level, robot, human, human_steps, timeout, method)
+    args = query_args(goal, kitchen, level, robot, human, human_steps, timeout, method)
     args["explain"] = bool(explain)
     if explain_timeout is None:
         args["explain_timeout"] = "inf"
@@ -300,7 +296,7 @@ def retrieve(
             )
         args["explain_timeout"] = float(explain_timeout)
     args.update(post)
-    return _tree(_call(kb, "retrieve", args))
+    return tree_from_json(query(kb, "retrieve", args))
 
 
 def success_table(
@@ -328,7 +324,7 @@ def success_table(
     long on large FOONs, as showing that no tree has more than ``M``
     units means seeing every tree.
     """
-    args = _query_args(goal, kitchen, level, robot, human, 0, timeout, "optimal")
+    args = query_args(goal, kitchen, level, robot, human, 0, timeout, "optimal")
     if max_human_steps is not None:
         if max_human_steps != "best" and (
             not isinstance(max_human_steps, int) or max_human_steps < 0
@@ -342,7 +338,7 @@ def success_table(
         repair=bool(repair),
         unlimited=sorted({str(u).lower() for u in unlimited}),
     )
-    return [_tree(d) for d in _call(kb, "success_table", args)]
+    return [tree_from_json(d) for d in query(kb, "success_table", args)]
 
 
 def choose_human_steps(
@@ -412,8 +408,8 @@ def missing_items(
     sets are those of the candidate trees that miss the fewest objects
     (leaf objects, which no unit makes), then with the best probability.
     """
-    args = _query_args(goal, kitchen, level, None, None, 0, timeout, "optimal")
-    return [tuple(Node.from_json(n) for n in alt) for alt in _call(kb, "missing_items", args)]
+    args = query_args(goal, kitchen, level, None, None, 0, timeout, "optimal")
+    return [tuple(Node.from_json(n) for n in alt) for alt in query(kb, "missing_items", args)]
 
 
 def goal_nodes(kb: KnowledgeBase, goal: KitchenItem | str, *, level: int = 3) -> list[Node]:
@@ -424,7 +420,7 @@ def goal_nodes(kb: KnowledgeBase, goal: KitchenItem | str, *, level: int = 3) ->
     UnknownLabelError
         If there is none, naming the goal and the nearest known objects.
     """
-    args = {"goal": _item_json(goal), "level": int(level)}
+    args = {"goal": object_to_json(goal), "level": int(level)}
     nodes = [Node.from_json(d) for d in kb.call("goal_nodes", **args)]
     if not nodes:
         near = kb.call("goal_nearest", **args)
@@ -508,205 +504,3 @@ def _percent(p: float) -> str:
 
 def _article(node: Node) -> str:
     return ("an " if node.label[:1].lower() in "aeiou" else "a ") + str(node)
-
-
-def _query_args(goal, kitchen, level, robot, human, human_steps, timeout, method) -> dict:
-    if level not in (1, 2, 3):
-        raise ValueError(f"hierarchy level must be 1, 2 or 3, not {level!r}")
-    if timeout is not None and not timeout > 0:
-        raise ValueError(f"timeout must be a positive number of seconds or None, not {timeout!r}")
-    return {
-        "goal": _item_json(goal),
-        "kitchen": _Kitchen(kitchen),
-        "level": int(level),
-        "robot": robot,
-        "human": human,
-        "human_steps": int(human_steps),
-        "timeout": timeout,
-        "method": method,
-    }
-
-
-class _Kitchen:
-    """A kitchen on its way to Prolog: JSON made once, and only if needed;
-    a prepared :class:`~foonlogic.kitchen.Kitchen` goes by its id."""
-
-    def __init__(self, items) -> None:
-        self.prepared = items if isinstance(items, Kitchen) else None
-        self.items = list(items)
-        self._json: list | None = None
-        if self.prepared is not None:
-            self.key = None
-            return
-        try:
-            self.key = tuple(self.items)
-            hash(self.key)
-        except TypeError:  # dicts: no identity shortcut
-            self.key = None
-
-    def json(self) -> list:
-        if self._json is None:
-            self._json = [_item_json(k) for k in self.items]
-        return self._json
-
-
-def _item_json(item: Any) -> dict:
-    if isinstance(item, (Node, CourseObject, Unlimited, str)):
-        return object_to_json(item)
-    if isinstance(item, dict):
-        from .objects_io import object_from_json
-
-        return object_from_json(item).to_json()
-    raise TypeError(
-        f"a goal or kitchen item is a Node, a CourseObject, a dict or a label, not {item!r}"
-    )
-
-
-# Kitchens go to Prolog once per knowledge base: kitchen_put keeps them
-# under a digest of their JSON, and queries then send only the digest.
-_KITCHENS: weakref.WeakKeyDictionary[KnowledgeBase, set[str]] = weakref.WeakKeyDictionary()
-
-
-_DIGESTS: weakref.WeakKeyDictionary[KnowledgeBase, dict] = weakref.WeakKeyDictionary()
-
-
-def _with_kitchen_id(kb: KnowledgeBase, args: dict) -> dict:
-    kitchen: _Kitchen = args["kitchen"]
-    out = dict(args)
-    if kitchen.prepared is not None and kitchen.prepared.belongs_to(kb):
-        del out["kitchen"]
-        out["kitchen_id"] = kitchen.prepared.id
-        return out
-    if len(kitchen.items) < 8:  # small kitchens travel as they are
-        out["kitchen"] = kitchen.json()
-        return out
-    digests = _DIGESTS.setdefault(kb, {})
-    digest = digests.get(kitchen.key) if kitchen.key is not None else None
-    if digest is None:
-        text = json.dumps(kitchen.json(), sort_keys=True, ensure_ascii=True)
-        digest = hashlib.sha1(text.encode("ascii")).hexdigest()
-        if kitchen.key is not None:
-            if len(digests) > 64:
-                digests.clear()
-            digests[kitchen.key] = digest
-    known = _KITCHENS.setdefault(kb, set())
-    if digest not in known:
-        kb.call("kitchen_put", id=digest, kitchen=kitchen.json())
-        known.add(digest)
-    del out["kitchen"]
-    out["kitchen_id"] = digest
-    return out
-
-
-def _forget_kitchens(kb: KnowledgeBase) -> None:
-    _KITCHENS.pop(kb, None)
-
-
-def _retrying(kb: KnowledgeBase, args: dict, run):
-    try:
-        try:
-            return run(_with_kitchen_id(kb, args))
-        except PrologError as exc:
-            if exc.type == "existence" and exc.data.get("kind") == "kitchen_id":
-                _forget_kitchens(kb)  # the store lost it: send it again
-                args["kitchen"].prepared = None
-                return run(_with_kitchen_id(kb, args))
-            raise
-    except (UnknownLabelError, PrologError) as exc:
-        raise _better_error(kb, args, exc) from exc
-
-
-def _call(kb: KnowledgeBase, name: str, args: dict):
-    return _retrying(kb, args, lambda a: kb.call(name, **a))
-
-
-def _call_all(kb: KnowledgeBase, name: str, args: dict, offset: int, limit: int) -> list:
-    return _retrying(kb, args, lambda a: kb.call_all(name, offset=offset, limit=limit, **a))
-
-
-def _better_error(kb: KnowledgeBase, args: dict, exc: FoonError) -> FoonError:
-    """An unknown goal gets the nearest known objects; an unknown profile its name."""
-    if isinstance(exc, UnknownLabelError):
-        try:
-            near = kb.call("goal_nearest", goal=args["goal"], level=args["level"])
-            return UnknownLabelError(near["text"], tuple(near["nearest"]), kind="goal")
-        except (FoonError, NoSolution):
-            return exc
-    if (
-        isinstance(exc, PrologError)
-        and exc.type == "existence"
-        and exc.data.get("kind") == "robot_profile"
-    ):
-        from .weights import profiles
-
-        name = str(exc.data.get("what", ""))
-        return UnknownLabelError(name, tuple(p.name for p in profiles(kb)), kind="robot profile")
-    return exc
-
-
-_NODES: dict = {}
-
-
-def _node(d: dict) -> Node:
-    """``Node.from_json``, remembered: a warm query's tree holds the same nodes again."""
-    try:
-        key = (
-            d["label"],
-            tuple(
-                s if isinstance(s, str) else (s["label"], s.get("relative")) for s in d["states"]
-            ),
-            tuple(d["ingredients"]),
-        )
-        node = _NODES.get(key)
-    except (KeyError, TypeError):
-        return Node.from_json(d)
-    if node is None:
-        if len(_NODES) > 100_000:
-            _NODES.clear()
-        node = _NODES[key] = Node.from_json(d)
-    return node
-
-
-def _tree(d: dict) -> TaskTree:
-    steps = tuple(
-        Step(
-            s["unit"],
-            s["motion"],
-            tuple(_node(n) for n in s["inputs"]),
-            tuple(_node(n) for n in s["outputs"]),
-            float(s["success_rate"]),
-            s["performer"],
-            float(s["robot_rate"]),
-            tuple(_node(n) for n in s.get("active") or ()),
-            None if s.get("human_rate") is None else float(s["human_rate"]),
-        )
-        for s in d["units"]
-    )
-    subs = tuple(
-        (
-            _node(u["needed"]),
-            _node(u["have"]) if isinstance(u["have"], dict) else Node(str(u["have"])),
-            u["note"],
-        )
-        for u in d.get("substitutions") or ()
-    )
-    return TaskTree(
-        goal=_node(d["goal"]),
-        steps=steps,
-        success_probability=float(d["success_probability"]),
-        human_steps=int(d["human_steps"]),
-        found=bool(d["found"]),
-        missing=tuple(_node(n) for n in d.get("missing") or ()),
-        level=int(d.get("level", 3)),
-        method=str(d.get("method", "optimal")),
-        missing_alternatives=tuple(
-            tuple(_node(n) for n in alt) for alt in d.get("missing_alternatives") or ()
-        ),
-        reason=str(d.get("reason") or ""),
-        substitutions=subs,
-        note=str(d.get("note") or ""),
-        order=str(d.get("order") or ""),
-        restoring_units=tuple(int(u) for u in d.get("restoring_units") or ()),
-        conflict=str((d.get("conflict") or {}).get("text") or ""),
-        planner=d.get("planner"),
-    )

@@ -374,14 +374,14 @@ def team_retrieve(
     QueryLimitError
         If the search takes longer than ``timeout``.
     """
-    from . import retrieval as rt
+    from .tree_query import query, query_args, tree_from_json
 
     if members is None:
         members = register_team(kb, team)
-    args = rt._query_args(goal, list(kitchen), level, None, None, 0, timeout, "optimal")
+    args = query_args(goal, list(kitchen), level, None, None, 0, timeout, "optimal")
     args["team"] = members
-    reply = rt._call(kb, "team_tree", args)
-    tree = rt._tree(reply)
+    reply = query(kb, "team_tree", args)
+    tree = tree_from_json(reply)
     rates = tuple(
         {str(k): float(v) for k, v in (s.get("rates") or {}).items()} for s in reply["units"]
     )

@@ -207,11 +207,11 @@ def plan_kitchen(
     :class:`~foonlogic.objects_io.Unlimited`, or whose label is in
     ``unlimited``, come back as :class:`~foonlogic.objects_io.Unlimited`.
     """
-    from ..retrieval import _item_json
+    from ..objects_io import object_to_json
     from ..semantics import semantics_kb
 
     try:
-        payload = [_item_json(i) for i in items]
+        payload = [object_to_json(i) for i in items]
     except TypeError as exc:
         raise TypeError(
             f"a kitchen item is a Node, a course-form object or a label: {exc}"
