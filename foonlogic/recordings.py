@@ -1,4 +1,4 @@
-"""Read a run recording (``.rrd``) back with the rerun SDK, and name new ones.
+"""Read a run recording (``.rrd``) back with the rerun SDK.
 
 :func:`read_recording` opens a file written through
 :class:`foonlogic.viz.rerun.RunRecorder` and rebuilds, from the logged
@@ -10,7 +10,9 @@ the shape ``foonlogic execute --json`` prints.  A recording cut short
 status ``incomplete``, every step up to the last one recorded (the
 recorder flushes after each step), and a note in
 :attr:`Recording.notes`; rerun's own warnings about the missing end of
-the file become that note.
+the file become that note.  New recordings are named and claimed by
+:mod:`foonlogic.log_files` (:func:`new_log_path`,
+:func:`claim_log_path`, re-exported here).
 
 Examples
 --------
@@ -34,16 +36,20 @@ from __future__ import annotations
 
 import json
 import os
-import re
 import warnings
 from dataclasses import dataclass, field, fields
-from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
 
-from .errors import FoonError, FoonPathError
+from .errors import FoonPathError
 from .execution.policy import Decision
 from .execution.runner import AttemptRecord, ExecutionReport, LeftStep, StepRecord, made_by
+from .log_files import (
+    RecordingError,
+    RecordingExistsError,
+    claim_log_path,
+    new_log_path,
+)
 from .model import Node, Step, TaskTree
 
 __all__ = [
@@ -62,14 +68,6 @@ __all__ = [
 
 LIST_PROPERTIES = frozenset({"sources"})
 """Recording properties that are lists even when they hold one value."""
-
-
-class RecordingError(FoonError):
-    """A file is not a readable foonlogic run recording."""
-
-
-class RecordingExistsError(RecordingError):
-    """A recording would overwrite a file (recordings never do)."""
 
 
 @dataclass(frozen=True)
@@ -525,84 +523,3 @@ def _step_records(
             )
         )
     return tuple(out)
-
-
-_UNSAFE = re.compile(r"[^A-Za-z0-9._-]+")
-
-
-def claim_log_path(path: os.PathLike | str) -> tuple[Path, bool]:
-    """Claim ``path`` for a new recording; return it and whether it was created.
-
-    A new file is created empty and exclusively (``O_EXCL``): of two runs
-    given the same path, one gets it and the other a
-    :class:`RecordingExistsError`, never both.  An existing file (or a
-    link to one) is refused, as recordings never overwrite.  A device or
-    FIFO (``/dev/null``, a pipe to ``rerun -``) is written directly and
-    not created (the second value is False).
-
-    Raises
-    ------
-    RecordingExistsError
-        If a file is there already.
-    FoonPathError
-        If ``path`` is a folder, a dangling symbolic link, a socket, or
-        its folder does not exist (an :class:`~foonlogic.output.OutputError`).
-    """
-    from .output import output_target
-
-    target = output_target(path)
-    if target.kind == "stdout":
-        raise FoonPathError(
-            str(path),
-            "a recording to standard output is written by the run "
-            "itself (foonlogic execute --stdout)",
-        )
-    if target.kind == "direct":
-        return Path(path), False
-    exists = RecordingExistsError(
-        f"{path} exists; a recording never overwrites a file (give another --log path)"
-    )
-    if target.kind == "replace":
-        raise exists
-    try:
-        os.close(os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666))
-    except FileExistsError:
-        raise exists from None
-    except OSError as exc:
-        raise FoonPathError(str(path), f"cannot write {path}: {exc.strerror or exc}") from None
-    return Path(path), True
-
-
-def new_log_path(
-    goal: Node | str, folder: os.PathLike | str = "logs", *, now: datetime | None = None
-) -> Path:
-    """A fresh path ``<folder>/<goal>-<UTC timestamp>.rrd``, reserved on disk.
-
-    The file is created empty (exclusively, so two runs never share one);
-    when the name is taken a counter is appended.  The folder is created
-    if needed.
-
-    Parameters
-    ----------
-    goal : Node or str
-        The goal; its label names the file (unsafe characters become ``_``).
-    folder : path-like
-        Where recordings go (``logs`` by default).
-    now : datetime, optional
-        The time to stamp (the current UTC time by default).
-    """
-    label = goal.label if isinstance(goal, Node) else str(goal)
-    slug = _UNSAFE.sub("_", label).strip("_") or "goal"
-    stamp = (now or datetime.now(timezone.utc)).astimezone(timezone.utc).strftime("%Y%m%dT%H%M%SZ")
-    folder = Path(folder)
-    folder.mkdir(parents=True, exist_ok=True)
-    n = 1
-    while True:
-        name = f"{slug}-{stamp}.rrd" if n == 1 else f"{slug}-{stamp}-{n}.rrd"
-        candidate = folder / name
-        try:
-            with open(candidate, "x"):
-                pass
-            return candidate
-        except FileExistsError:
-            n += 1

@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 
 from foonlogic.cli import build_parser, main
-from foonlogic.cli.execute import EXIT_ABORTED, EXIT_NO_TREE, viewer_listens
+from foonlogic.cli.execute import EXIT_ABORTED, EXIT_NO_TREE
 from foonlogic.execution import (
     AbortPolicy,
     HandOverPolicy,
@@ -25,6 +25,7 @@ from foonlogic.execution import (
 )
 from foonlogic.kb import EXAMPLES
 from foonlogic.recordings import read_recording
+from foonlogic.serving import viewer_listens
 from foonlogic.viz.rerun import file_recording
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))

@@ -42,6 +42,9 @@ from ..objects_io import ObjectsFile
 from .progress import LoadProgress
 
 __all__ = [
+    "EXIT_NO_TREE",
+    "goals_json",
+    "percent",
     "CommandError",
     "report_error",
     "add_foon_option",
@@ -65,6 +68,32 @@ __all__ = [
     "MAX_WARNINGS",
     "DEFAULT_KB_HELP",
 ]
+
+EXIT_NO_TREE = 2
+"""Exit status of a command when some goal has no task tree (1 is for errors)."""
+
+
+def percent(p: float) -> str:
+    """A probability as the commands print it: ``80.75%``."""
+    return f"{100 * p:.4g}%"
+
+
+def goals_json(
+    answers: list[dict], is_list: bool, unmatched_kitchen: list[dict] | None = None
+) -> dict:
+    """The top level of ``retrieve``/``plan --json``: one goal's object, or ``{"goals": [...]}``.
+
+    Always an object (docs/cli.md): a goal file holding a list gives one
+    entry per goal under ``"goals"``, in order.  ``unmatched_kitchen`` (the
+    kitchen items that match no FOON object, :func:`.common.check_kitchen`)
+    is said once, at the top level, as it is about the one kitchen of all
+    the goals.
+    """
+    out = {"goals": answers} if is_list else dict(answers[0])
+    if unmatched_kitchen is not None:
+        out["unmatched_kitchen"] = unmatched_kitchen
+    return out
+
 
 DEFAULT_KB_HELP = (
     "default: the bundled examples, every FOON file of kb/examples/ and "

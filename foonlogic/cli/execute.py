@@ -1,85 +1,35 @@
-"""Commands that run plans and look at their recordings: execute, run, replay, log.
+"""Commands that plan and run: execute, and run (the main job).
 
 ``execute`` retrieves a task tree and runs it with a simulated robot and a
 scripted (or interactive) human, writing a rerun recording; ``run`` is the
-main job on the embedded examples with no arguments; ``replay`` opens a
-recording in the rerun viewer (or, with ``--serve``, serves it over gRPC
-and the web viewer, opening nothing); ``log summary`` reads one back.
+main job on the embedded examples with no arguments.  What the two share
+(the run options, the executors, the recording, the step table) is in
+:mod:`foonlogic.cli.recorded_runs`; ``replay`` and ``log summary`` are in
+:mod:`foonlogic.cli.replay`.
 """
 
 from __future__ import annotations
 
-import argparse
 import json
-import os
-import secrets
-import shutil
-import subprocess
 import sys
-import uuid
-from pathlib import Path
 from typing import Any
 
-from ..execution import (
-    POLICIES,
-    ExecutionReport,
-    Executor,
-    InteractionClosed,
-    InteractiveHuman,
-    ScriptedHuman,
-    SimulatedRobot,
-    execute,
-    make_policy,
-)
 from ..kb import EXAMPLES, default_kb_paths
-from ..model import TaskTree
-from ..serving import (
-    DEFAULT_BIND,
-    DEFAULT_VIEWER_URL,
-    ServeError,
-    grpc_url,
-    listen_port,
-    serve_command,
-    serve_recording,
-    start_web_viewer,
-    stop_process,
-    viewer_command,
-    viewer_listens,
-    web_viewer_url,
-)
-from .argtypes import bind_address, human_steps, unit_interval, whole_number
+from .argtypes import human_steps
 from .common import (
     DEFAULT_KB_HELP,
+    EXIT_NO_TREE,
     GOAL_HELP,
     CommandError,
     add_foon_option,
     check_kitchen,
     foon_paths,
     open_kb,
-    print_json,
 )
-from .progress import progress_bar
+from .recorded_runs import EXIT_ABORTED, add_run_options, check_run_options, execute_recorded
 from .teams import RobotAction, add_team_options, plan_team_text, team_from_args, team_plan
 
-__all__ = [
-    "register",
-    "EXIT_ABORTED",
-    "EXIT_NO_TREE",
-    "RRD_MAGIC",
-    "MAIN_JOB",
-    "print_steps",
-    "viewer_command",
-    "serve_command",
-]
-
-EXIT_ABORTED = 3
-"""Exit status of ``execute`` and ``run`` when the run was aborted (0 when done)."""
-
-EXIT_NO_TREE = 2
-"""Exit status of ``execute`` and ``run`` when the goal has no task tree (nothing is run)."""
-
-RRD_MAGIC = b"RRF2"
-"""The first bytes of a recording file of the rerun format this SDK reads."""
+__all__ = ["register", "EXIT_ABORTED", "EXIT_NO_TREE", "MAIN_JOB"]
 
 _EXIT_STATUS = (
     f"Exit status: 0 when every step was done; {EXIT_ABORTED} when the run was "
@@ -88,9 +38,6 @@ _EXIT_STATUS = (
     "lacks; nothing is run or recorded); 1 on any other error (a one-line message "
     "on stderr); 130 on Ctrl-C. The recording is complete whenever a run started."
 )
-
-LOG_FOLDER = Path("logs")
-"""Where recordings go by default (relative to the current directory)."""
 
 MAIN_JOB: dict[str, Any] = {
     "foon": default_kb_paths(),
@@ -103,117 +50,6 @@ the sweetened tea of Figs. 7.1/7.2 from its example kitchen, for the bundled NAO
 
 
 # -- parsers ---------------------------------------------------------------------
-
-
-def _add_run_options(p: argparse.ArgumentParser, *, main_job: bool) -> None:
-    import rerun as rr
-
-    p.add_argument(
-        "--seed",
-        type=whole_number,
-        default=None,
-        metavar="S",
-        help="seed of the simulated robot's (and scripted human's) random draws; "
-        "the same seed gives the same run (default: a fresh seed, printed and "
-        "recorded)" + ("; the main job uses 0" if main_job else ""),
-    )
-    p.add_argument(
-        "--retries",
-        type=whole_number,
-        default=1,
-        metavar="N",
-        help="how many more times a performer tries a failed step (default: 1)",
-    )
-    p.add_argument(
-        "--on-failure",
-        choices=POLICIES,
-        default="human",
-        help="after the retries: 'retry' aborts, 'human' hands the step to the "
-        "human, 'abort' aborts at the first failure without retrying "
-        "(default: human)",
-    )
-    p.add_argument(
-        "--human-rate",
-        type=unit_interval,
-        default=None,
-        metavar="R",
-        help="success rate of the scripted human at every step, from 0 to 1 "
-        "(default: 1, as in the dissertation"
-        + ("" if main_job else "; with --human, the profile's rate of each step")
-        + ")",
-    )
-    p.add_argument(
-        "--interactive",
-        action="store_true",
-        help="ask a person at this terminal to do the human's steps "
-        "(answers: done / failed / skip; another answer is asked again, up to "
-        f"{InteractiveHuman.TERMINAL_TRIES} times at a terminal and "
-        f"{InteractiveHuman.PIPE_TRIES} when the input is not one, then the run "
-        "stops with an error, as when the input ends)",
-    )
-    p.add_argument(
-        "--log",
-        dest="log",
-        default=None,
-        metavar="PATH",
-        help="where to write the recording (rerun's --save is the same option; "
-        "giving both with different paths is an error); created exclusively: "
-        "an existing file is never overwritten, and of two runs given the same "
-        "path the second is refused; a device or FIFO is written directly; "
-        "'-' is --stdout (default: logs/<goal>-<UTC timestamp>.rrd)",
-    )
-    p.add_argument(
-        "--json",
-        action="store_true",
-        help='print the outcome as JSON: {"status", "steps": [{"motion", "performer", '
-        '"attempts", "outcome", ...}], "recording", "left", ...}',
-    )
-    group = p.add_argument_group("rerun options (the recording file is always written too)")
-    # --headless, --connect, --serve, --url, --save, --stdout (typed for a parser; a group
-    # has the add_argument it calls)
-    rr.script_add_args(group)  # type: ignore[arg-type]
-    helps = {
-        "--stdout": "also write the recording to standard output when the run ends, to pipe "
-        "into a viewer (`| rerun -`) or a file; the plan, the step table and "
-        "prompts then go to stderr (not with --json, and stdout must not be a "
-        "terminal)",
-        "--connect": "also stream the run live to a rerun viewer at --url (started with "
-        "`rerun`); warns and records to the file only when nothing listens there",
-        "--url": "--connect: the viewer's address (default: rerun+http://127.0.0.1:9876/proxy)",
-        "--headless": "open no viewer (the default here: only the file is written)",
-        "--save": "the same as --log PATH",
-    }
-    helps["--serve"] = (
-        "serve the run live while it goes on: a gRPC server (--port) and the "
-        "web viewer (--web-port) on --bind, their addresses printed before the "
-        "first step; when the run ends, the finished recording is served on the "
-        "same addresses until Ctrl-C, SIGTERM or SIGHUP (no browser is opened)"
-    )
-    for action in group._group_actions:
-        if action.option_strings and action.option_strings[0] in helps:
-            action.help = helps[action.option_strings[0]]
-    group.add_argument(
-        "--bind",
-        type=bind_address,
-        default=DEFAULT_BIND,
-        metavar="ADDRESS",
-        help="--serve: the address to listen on (default: 127.0.0.1, this "
-        "machine only; 0.0.0.0 for every interface)",
-    )
-    group.add_argument(
-        "--port",
-        type=_port,
-        default=9876,
-        metavar="N",
-        help="--serve: the gRPC port (default: 9876; 0: a free one)",
-    )
-    group.add_argument(
-        "--web-port",
-        type=_port,
-        default=9090,
-        metavar="N",
-        help="--serve: the web viewer's HTTP port (default: 9090; 0: a free one)",
-    )
 
 
 def register(sub) -> None:
@@ -294,7 +130,7 @@ def register(sub) -> None:
         default=3,
         help="hierarchy level of the retrieval (default: 3)",
     )
-    _add_run_options(p, main_job=False)
+    add_run_options(p, main_job=False)
     p.set_defaults(func=cmd_execute)
 
     p = sub.add_parser(
@@ -308,397 +144,20 @@ def register(sub) -> None:
         "path of the recording.",
         epilog=_EXIT_STATUS,
     )
-    _add_run_options(p, main_job=True)
+    add_run_options(p, main_job=True)
     p.set_defaults(func=cmd_run)
     p.description += (
         " The knowledge base is the default one of every command: " + DEFAULT_KB_HELP[9:] + "."
     )
 
-    p = sub.add_parser(
-        "replay",
-        help="open a run recording in the rerun viewer",
-        description="Open FILE.rrd in the rerun viewer. Where there is no display (no DISPLAY "
-        "or WAYLAND_DISPLAY on Linux), print how to look at it instead. With "
-        "--serve, open no viewer: serve the recording from this machine (a gRPC "
-        "server and the web viewer over HTTP) until Ctrl-C, SIGTERM or SIGHUP. A "
-        "file that is not a rerun recording is refused.",
-    )
-    p.add_argument("file", metavar="FILE.rrd", help="the recording to open")
-    how = p.add_mutually_exclusive_group()
-    how.add_argument(
-        "--web",
-        action="store_true",
-        help="serve the web viewer and open it in a browser instead of the native viewer",
-    )
-    how.add_argument(
-        "--serve",
-        action="store_true",
-        help="open no viewer and no browser: serve the recording over gRPC (for "
-        "`rerun --connect URL` elsewhere) and the web viewer over HTTP, print "
-        "both addresses, and run until Ctrl-C, SIGTERM or SIGHUP, which stop "
-        "the server too (works without a display)",
-    )
-    p.add_argument(
-        "--port",
-        type=_port,
-        default=9876,
-        metavar="N",
-        help="--serve: the gRPC port (default: 9876; 0: a free one)",
-    )
-    p.add_argument(
-        "--web-port",
-        type=_port,
-        default=9090,
-        metavar="N",
-        help="--serve: the web viewer's HTTP port (default: 9090; 0: a free one)",
-    )
-    p.add_argument(
-        "--bind",
-        type=bind_address,
-        default=DEFAULT_BIND,
-        metavar="ADDRESS",
-        help="--serve: the address to listen on (default: 127.0.0.1, this machine "
-        "only; 0.0.0.0 for every interface)",
-    )
-    p.add_argument(
-        "--print-command",
-        action="store_true",
-        help="only print the command that opens the viewer (or, with --serve, serves)",
-    )
-    p.set_defaults(func=cmd_replay)
-
-    p = sub.add_parser(
-        "log",
-        help="read run recordings back",
-        description="Read run recordings (.rrd) back with the rerun SDK.",
-    )
-    logs = p.add_subparsers(dest="log_command", metavar="SUBCOMMAND")
-    logs.required = True
-    q = logs.add_parser(
-        "summary",
-        help="print a recording's step table and final result",
-        description="Read FILE.rrd back with the rerun SDK (no side file) and print the run's "
-        "settings, its step table (step, motion, performer, attempts, outcome), "
-        "the policy decisions and the final result.",
-    )
-    q.add_argument("file", metavar="FILE.rrd", help="the recording to read")
-    q.add_argument(
-        "--json",
-        action="store_true",
-        help="print the result as JSON, in the shape of `foonlogic execute --json`",
-    )
-    q.set_defaults(func=cmd_log_summary)
-
-
-# -- printing ----------------------------------------------------------------------
-
-
-def print_steps(report: ExecutionReport, out=None) -> None:
-    """Print the step table, the decisions, the outcome, what was made and what is left."""
-    out = out or sys.stdout
-    rows = [
-        (
-            str(s.step),
-            s.motion,
-            s.performer + (f" (for {s.planned_performer})" if s.handed_over else ""),
-            str(s.attempts),
-            s.outcome,
-        )
-        for s in report.steps
-    ]
-    head = ("step", "motion", "performer", "attempts", "outcome")
-    widths = [max(len(r[k]) for r in [head, *rows]) for k in range(5)]
-    fmt = "  ".join(f"{{:{align}{w}}}" for align, w in zip("><<><", widths, strict=True))
-    print(fmt.format(*head).rstrip(), file=out)
-    for r in rows:
-        print(fmt.format(*r).rstrip(), file=out)
-    for d in report.decisions:
-        to = f" to the {d.to}" if d.to else ""
-        print(
-            f"  step {d.step}: {d.performer} attempt {d.attempt} failed -> "
-            f"{d.action}{to} ({d.reason})",
-            file=out,
-        )
-    line = f"{report.status}"
-    if report.reason:
-        line += f": {report.reason}"
-    if report.status == "done":
-        line += f"; {report.goal} " + ("made" if report.goal_made else "NOT in the kitchen")
-    print(line, file=out)
-    if report.status != "done":
-        made = "; ".join(str(n) for n in report.made) or "nothing"
-        print(f"made: {made}", file=out)
-        left = "; ".join(f"{s.step}. {s.motion} ({s.performer}, {s.why})" for s in report.left)
-        print(f"left: {left or 'nothing'}", file=out)
-
-
-# -- the recording -------------------------------------------------------------------
-
-
-def _recording_path(args, goal) -> tuple[Path, bool]:
-    """Where the recording goes, claimed (created exclusively); and whether it was created."""
-    from ..recordings import claim_log_path, new_log_path
-
-    if args.save:
-        return claim_log_path(args.save)
-    return new_log_path(goal, LOG_FOLDER), True
-
-
-def _open_recording(args, path: Path, name: str, out=None):
-    """The run's recording stream: the file at ``path``, plus a live viewer if asked.
-
-    With ``--serve`` the gRPC server listens on ``--bind``/``--port`` and the
-    web viewer is started (``args.web_viewer``); both addresses are printed
-    on ``out`` at once.
-    """
-    import rerun as rr
-
-    from ..viz.rerun import APPLICATION_ID, default_blueprint
-
-    blueprint = default_blueprint()
-    if not (args.connect or args.serve):
-        setup = argparse.Namespace(**{**vars(args), "save": str(path), "stdout": False})
-        rec = rr.script_setup(
-            setup, APPLICATION_ID, recording_id=uuid.uuid4(), default_blueprint=blueprint
-        )
-    else:
-        rec = rr.RecordingStream(APPLICATION_ID, recording_id=uuid.uuid4())
-        sinks: list[Any] = [rr.FileSink(path)]
-        server = None
-        if args.connect and args.viewer_listens:
-            sinks.append(rr.GrpcSink(args.url) if args.url else rr.GrpcSink())
-        if args.serve:
-            try:
-                server = rr.GrpcServerSink(bind_ip=args.bind, port=args.port)
-                sinks.append(server)
-                rec.set_sinks(*sinks, default_blueprint=blueprint)
-            except (RuntimeError, OSError) as exc:
-                raise ServeError(
-                    f"cannot listen on {args.bind} port {args.port} ({exc}); give "
-                    "another --port, or 0 for a free one"
-                ) from None
-            grpc = grpc_url(args.bind, args.port)
-            args.web_viewer = start_web_viewer(grpc, args.bind, args.web_port)
-            print(
-                f"serving the run live (Ctrl-C or SIGTERM stops)\n"
-                f"  web viewer: {web_viewer_url(args.bind, args.web_port, grpc)}\n"
-                f"  gRPC:       {grpc}   (rerun --connect {grpc})",
-                file=out or sys.stdout,
-                flush=True,
-            )
-        else:
-            rec.set_sinks(*sinks, default_blueprint=blueprint)
-    rec.send_recording_name(name)
-    return rec
-
-
-def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict, team=None) -> int:
-    import numpy as np
-
-    seed = args.seed if args.seed is not None else secrets.randbits(32)
-    robot_rng, human_rng = np.random.default_rng(seed).spawn(2)
-    robot = SimulatedRobot(robot_rng)
-    # With a human profile the plan's steps carry the human's rates (rate None: follow them).
-    profile = getattr(args, "human", None)
-    rate = None if profile else (1.0 if args.human_rate is None else args.human_rate)
-    out = sys.stderr if args.json or args.stdout else sys.stdout
-    human = (
-        InteractiveHuman(sys.stdin, out, rate=rate)
-        if args.interactive
-        else ScriptedHuman(rate, human_rng)
-    )
-    handover = "human"
-    extra: dict[str, Executor] | None = None
-    if team is not None:
-        # one executor per performer, each with its own generator spawned from the seed
-        extra = {}
-        rngs = np.random.default_rng(seed).spawn(len(team.performers) + 2)[2:]
-        for p, rng in zip(team.performers, rngs, strict=True):
-            if p.kind == "robot":
-                extra[p.name] = SimulatedRobot(rng, performer=p.name)
-            else:
-                h_rate = (
-                    None
-                    if (p.profile and args.human_rate is None)
-                    else (1.0 if args.human_rate is None else args.human_rate)
-                )
-                extra[p.name] = (
-                    InteractiveHuman(sys.stdin, out, rate=h_rate, performer=p.name)
-                    if args.interactive
-                    else ScriptedHuman(h_rate, rng, performer=p.name)
-                )
-        humans = [p.name for p in team.performers if p.kind == "human"]
-        handover = humans[0] if humans else handover
-        rate = None
-    if team is not None and args.on_failure == "human" and not humans:
-        policy = make_policy("retry", args.retries)
-        print(
-            "foonlogic: warning: the team has no human to hand failed steps to: --on-failure retry",
-            file=sys.stderr,
-        )
-    else:
-        policy = make_policy(args.on_failure, args.retries, to=handover)
-    path, claimed = _recording_path(args, tree.goal)
-    properties = {
-        **properties,
-        "seed": seed,
-        "interactive": bool(args.interactive),
-        "human": str(profile) if profile else "none",
-        "human_rate": rate,
-    }
-    if not args.json:
-        from ..retrieval import plan_text
-
-        if team is not None:
-            print(team.describe(), file=out)
-        print(plan_text(tree), file=out)
-        print(f"seed {seed}; on failure: {policy.name} (retries {policy.retries})\n", file=out)
-    bar = None
-    if not args.interactive:
-        bar = progress_bar(len(tree.steps), "executing", "step")
-    try:
-        rec = _open_recording(args, path, f"{tree.goal} ({path.stem})", out)
-    except BaseException:
-        _stop_web_viewer(args)
-        if claimed and path.is_file() and path.stat().st_size == 0:
-            path.unlink()  # the name claimed for this run, never a device
-        raise
-    try:
-        report = execute(
-            tree,
-            kitchen,
-            robot=robot,
-            human=human,
-            policy=policy,
-            recording=rec,
-            properties=properties,
-            executors=extra,
-            progress=(lambda _r: bar.update(1)) if bar is not None else None,
-        )
-    except InteractionClosed as exc:
-        _close(rec, args)  # the person stopped answering: one line says it all
-        raise CommandError(f"{exc}; the run so far is recorded in {path}") from None
-    except BaseException:
-        _close(rec, args)
-        _stop_web_viewer(args)
-        print(f"foonlogic: the recording of this run is at {path}", file=sys.stderr)
-        raise
-    finally:
-        if bar is not None:
-            bar.close()
-    _close(rec, args)
-    _stop_web_viewer(args)
-    if args.stdout:
-        with open(path, "rb") as recording:
-            shutil.copyfileobj(recording, sys.stdout.buffer)
-        sys.stdout.buffer.flush()
-    report = _with_path(report, path)
-    if args.interactive and not args.json:
-        print(file=out)
-    if args.json:
-        print_json(report.to_json())
-    else:
-        print_steps(report, out)
-        print(f"recording: {path}", file=out)
-    status = 0 if report.status == "done" else EXIT_ABORTED
-    if args.serve:  # the finished recording, on the same addresses
-        serve_recording(
-            path, bind=args.bind, port=args.port, web_port=args.web_port, out=out, wait_for_ports=10
-        )
-    return status
-
-
-def _stop_web_viewer(args) -> None:
-    proc = getattr(args, "web_viewer", None)
-    if proc is not None:
-        args.web_viewer = None
-        stop_process(proc, timeout=5)
-
-
-def _close(rec, args) -> None:
-    """Close the recording; a live viewer that could not be reached is only warned about."""
-    from ..viz.rerun import RecordingFlushError, close_recording
-
-    try:
-        close_recording(rec)
-    except RecordingFlushError as exc:
-        if not (args.connect or args.serve):
-            raise
-        print(f"foonlogic: warning: {exc}; the recording file is complete", file=sys.stderr)
-
-
-def _with_path(report: ExecutionReport, path: Path) -> ExecutionReport:
-    from dataclasses import replace
-
-    return replace(report, recording=str(path))
-
 
 # -- commands -------------------------------------------------------------------------
-
-
-def _check_run_options(args) -> None:
-    """Refuse options that do not go together, before any output; probe a --connect viewer."""
-    if (
-        args.log
-        and args.save
-        and args.log != args.save
-        and (
-            "-" in (args.log, args.save) or Path(args.log).absolute() != Path(args.save).absolute()
-        )
-    ):
-        raise CommandError(
-            f"--log {args.log} and --save {args.save} both name the recording; give one of them"
-        )
-    args.save = args.log or args.save
-    if args.save == "-":  # --log -: the recording goes to standard output
-        args.save, args.stdout = None, True
-        if args.json:
-            raise CommandError("--log - and --json both write to standard output; give one")
-    if getattr(args, "human", None) and args.human_rate is not None:
-        raise CommandError("give --human PROFILE or --human-rate R, not both")
-    if args.stdout:
-        if args.json:
-            raise CommandError("--stdout and --json both write to standard output; give one")
-        if sys.stdout.isatty():
-            raise CommandError(
-                "--stdout writes the binary recording to standard output: pipe "
-                "it (| rerun -) or redirect it to a file"
-            )
-    if args.save:
-        from ..output import OutputError, output_target
-
-        try:
-            kind = output_target(args.save).kind
-        except OutputError as exc:
-            raise CommandError(f"--log: {exc}") from None
-        if kind == "replace":
-            raise CommandError(
-                f"{args.save} exists; a recording never overwrites a file (give another --log path)"
-            )
-    if args.serve:  # busy ports: one line now, before any recording
-        args.port = listen_port(args.bind, args.port, "--port")
-        args.web_port = listen_port(args.bind, args.web_port, "--web-port")
-        if args.port == args.web_port:
-            args.web_port = listen_port(args.bind, 0, "--web-port")
-    args.viewer_listens = False
-    if args.connect:
-        url = args.url or DEFAULT_VIEWER_URL
-        try:
-            args.viewer_listens = viewer_listens(url)
-        except ServeError as exc:
-            raise CommandError(f"--url: {exc}") from None
-        if not args.viewer_listens:
-            print(
-                f"foonlogic: warning: no viewer is listening at {url} (start one with "
-                "`rerun`); the run is recorded to the file only",
-                file=sys.stderr,
-            )
 
 
 def cmd_execute(args) -> int:
     from ..inputs import read_goal_arg, read_kitchen_arg
 
-    _check_run_options(args)
+    check_run_options(args)
     goal_file = read_goal_arg(args.goal)  # bad input fails before the FOON loads
     kitchen_file = read_kitchen_arg(args.kitchen)
     kb = open_kb(args.foon, args.cache_dir, args.strict)
@@ -725,7 +184,7 @@ def cmd_execute(args) -> int:
 
 
 def cmd_run(args) -> int:
-    _check_run_options(args)
+    check_run_options(args)
     paths = MAIN_JOB["foon"]
     kb = open_kb(paths)
     from ..inputs import read_goal_arg, read_kitchen_arg
@@ -788,7 +247,7 @@ def _plan_and_execute(
         "robot": str(robot) if robot else "none",
         "human_steps_asked": str(human_steps),
     }
-    return _execute_recorded(
+    return execute_recorded(
         args, tree, plan_kitchen(tree, kitchen, unlimited=unlimited), properties
     )
 
@@ -811,112 +270,9 @@ def _plan_and_execute_team(args, kb, goal, kitchen, team, *, sources) -> int:
         "team_method": plan.method or "",
         "human_steps_asked": str(args.human_steps),
     }
-    return _execute_recorded(
+    return execute_recorded(
         args, plan.tree, plan_kitchen(plan.tree, kitchen), properties, team=team
     )
-
-
-def _port(text: str) -> int:
-    port = whole_number(text)
-    if port > 65535:
-        raise argparse.ArgumentTypeError(f"a port is a number from 0 to 65535, not {text!r}")
-    return port
-
-
-def _has_display() -> bool:
-    if sys.platform.startswith(("win", "darwin")):
-        return True
-    return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
-
-
-def check_recording_file(path: Path) -> None:
-    """Refuse, in one line, a file that is not a recording this rerun can read.
-
-    Only the first bytes are read (a recording of the current format starts
-    with :data:`RRD_MAGIC`); :func:`foonlogic.recordings.read_recording` reads it all.
-
-    Raises
-    ------
-    CommandError
-        If there is no such file or it is not such a recording.
-    """
-    if not path.is_file():
-        raise CommandError(f"no such recording: {path}")
-    try:
-        with open(path, "rb") as f:
-            head = f.read(len(RRD_MAGIC))
-    except OSError as exc:
-        raise CommandError(f"cannot read {path} ({exc.strerror or exc})") from None
-    if head == RRD_MAGIC:
-        return
-    if head in (b"RRF0", b"RRF1"):
-        raise CommandError(
-            f"{path}: a recording of an older rerun format, which this rerun cannot open"
-        )
-    what = "an empty file" if not head else "not a rerun recording (.rrd)"
-    raise CommandError(f"{path}: {what}")
-
-
-def cmd_replay(args) -> int:
-    path = Path(args.file)
-    check_recording_file(path)
-    if args.serve:
-        if args.print_command:
-            print(
-                " ".join(
-                    _quote(c) for c in serve_command(path, args.port, args.web_port, args.bind)
-                )
-            )
-            return 0
-        return serve_recording(path, bind=args.bind, port=args.port, web_port=args.web_port)
-    command = viewer_command(path, args.web)
-    shown = " ".join(_quote(c) for c in command)
-    if args.print_command:
-        print(shown)
-        return 0
-    if not args.web and not _has_display():
-        print(
-            f"no display here (DISPLAY and WAYLAND_DISPLAY are unset), so no viewer can open.\n"
-            f"To look at {path}:\n"
-            f"  - on a machine with a display:  rerun {_quote(str(path))}\n"
-            f"  - in a browser, served from here:  "
-            f"{' '.join(_quote(c) for c in viewer_command(path, True))}\n"
-            f"  - as text:  foonlogic log summary {_quote(str(path))}"
-        )
-        return 0
-    try:
-        return subprocess.call(command)
-    except OSError as exc:
-        raise CommandError(f"cannot start the rerun viewer ({exc}); try: {shown}") from exc
-
-
-def cmd_log_summary(args) -> int:
-    from ..recordings import read_recording
-
-    rec = read_recording(args.file)
-    if args.json:
-        print_json(rec.to_json())
-        return 0
-    props = rec.properties
-    print(f"recording {rec.path}")
-    print(f"goal: {props.get('goal', rec.tree.goal)}")
-    for key in ("sources", "robot", "human_steps", "seed", "policy", "retries", "level", "method"):
-        if key in props:
-            value = props[key]
-            if isinstance(value, list):
-                value = ", ".join(str(v) for v in value)
-            print(f"{key}: {value}")
-    for note in rec.notes:
-        print(f"note: {note}")
-    print()
-    print_steps(rec.report)
-    return 0
-
-
-def _quote(text: str) -> str:
-    import shlex
-
-    return shlex.quote(text)
 
 
 def _one_goal(kb, goals, level: int):

@@ -1,4 +1,7 @@
-"""Commands on generalizing knowledge: similar, expand, generalize, experiment (chapter 6)."""
+"""Commands on generalizing knowledge: similar, expand, generalize (chapter 6).
+
+``experiment`` (the random search of section 6.4) is in :mod:`foonlogic.cli.experiment`.
+"""
 
 from __future__ import annotations
 
@@ -7,15 +10,13 @@ import os
 import sys
 
 from ..expand import expand, expansion_table, vocabulary_of
-from ..experiment import METHODS, plot_successes, random_search
 from ..generalize import compression_stats, generalize, load_categories
 from ..output import open_output
 from ..similarity import SOURCES, get_source, most_similar
 from ..similarity.overrides import load_overrides
-from .argtypes import fraction, output_file, plot_file, unit_interval
+from .argtypes import output_file, plot_file, unit_interval
 from .common import (
     CommandError,
-    add_deprecated_alias,
     add_foon_option,
     add_foon_paths,
     given_paths,
@@ -24,7 +25,7 @@ from .common import (
 )
 from .progress import busy, progress_bar
 
-__all__ = ["register"]
+__all__ = ["register", "add_source_options", "source_from_args"]
 
 
 CACHE_HELP = (
@@ -44,7 +45,7 @@ def _add_cache_options(p, prefix: str = "") -> None:
     g.add_argument("--no-similarity-cache", action="store_true", help=prefix + NO_CACHE_HELP)
 
 
-def _add_source_options(p) -> None:
+def add_source_options(p) -> None:
     p.add_argument(
         "--source",
         choices=SOURCES,
@@ -84,7 +85,7 @@ def register(sub) -> None:
         "itself, the overrides file wins, a label the source does not know scores 0.",
     )
     p.add_argument("label", metavar="LABEL", help="an object label, e.g. kale or 'cutting board'")
-    _add_source_options(p)
+    add_source_options(p)
     p.add_argument(
         "--top",
         type=int,
@@ -127,7 +128,7 @@ def register(sub) -> None:
         metavar="T",
         help="least similarity of a substitute, 0..1 (default 0.9)",
     )
-    _add_source_options(p)
+    add_source_options(p)
     p.add_argument(
         "--vocabulary",
         action="append",
@@ -208,93 +209,6 @@ def register(sub) -> None:
     p.add_argument("--json", action="store_true", help="print the figures as JSON (default: text)")
     p.set_defaults(func=cmd_generalize)
 
-    p = sub.add_parser(
-        "experiment",
-        help="run the experiments of the dissertation (random-search)",
-        description="Experiments of chapter 6 of the dissertation.",
-    )
-    esub = p.add_subparsers(
-        dest="experiment", metavar="EXPERIMENT", help="the experiment to run (random-search)"
-    )
-    esub.required = True
-    e = esub.add_parser(
-        "random-search",
-        help="REG vs EXP vs GEN (and query-time substitution) on random goals",
-        description="The random-search experiment of section 6.4: in each trial a kitchen is a "
-        "random subset of the starting objects (objects no unit makes) and GOALS "
-        "random objects that some unit makes are the goals; each method searches a "
-        "task tree for each goal: REG the regular FOON, EXP the expanded FOON, GEN "
-        "the generalized FOON (a success needs every category filled by a kitchen "
-        "object), SUB the regular FOON with substitution at query time. Prints the "
-        "average time per method (Table 6.4) and the successes per trial (Table 6.5).",
-    )
-    add_foon_paths(e)
-    e.add_argument(
-        "--trials", type=int, default=10, metavar="N", help="number of trials (default 10)"
-    )
-    e.add_argument(
-        "--goals", type=int, default=50, metavar="K", help="goals per trial (default 50)"
-    )
-    e.add_argument(
-        "--kitchen-fraction",
-        type=fraction,
-        default=0.5,
-        metavar="F",
-        help="share of the starting objects each kitchen holds, 0 < F <= 1 (default 0.5)",
-    )
-    e.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
-    e.add_argument(
-        "--compare",
-        nargs="+",
-        choices=METHODS,
-        default=list(METHODS),
-        dest="methods",
-        metavar="KB",
-        help="the knowledge bases to compare: REG, EXP, GEN, SUB (default: all four)",
-    )
-    add_deprecated_alias(e, "--methods", "methods", "--compare", nargs="+", choices=METHODS)
-    e.add_argument(
-        "--threshold",
-        type=unit_interval,
-        default=0.9,
-        metavar="T",
-        help="similarity threshold of EXP and SUB (default 0.9)",
-    )
-    _add_source_options(e)
-    e.add_argument(
-        "--method",
-        choices=("greedy", "optimal"),
-        default="greedy",
-        dest="retrieval",
-        help="retrieval method, as in `retrieve`: greedy (Algorithm 2, as in the "
-        "dissertation's experiment) or optimal (default: greedy)",
-    )
-    add_deprecated_alias(e, "--retrieval", "retrieval", "--method", choices=("greedy", "optimal"))
-    e.add_argument(
-        "--timeout",
-        type=float,
-        default=10.0,
-        metavar="SECONDS",
-        help="time per retrieval; a search past it counts as no tree (default 10)",
-    )
-    e.add_argument(
-        "--csv",
-        metavar="OUT.csv",
-        default=None,
-        type=output_file,
-        help="save every retrieval as a CSV row (default: no CSV)",
-    )
-    e.add_argument(
-        "--plot",
-        metavar="OUT.png",
-        default=None,
-        type=plot_file,
-        help="save a bar chart of the successes per trial (the format is the "
-        "extension: .png, .svg, .pdf, .jpg, ...; default: no plot)",
-    )
-    e.add_argument("--json", action="store_true", help="print the results as JSON (default: text)")
-    e.set_defaults(func=cmd_random_search)
-
     _extend_retrieve(sub)
 
 
@@ -373,8 +287,7 @@ def cmd_retrieve_improvised(args, plain) -> int:
         retrieve_substituted,
     )
     from ..weights import load_profile
-    from .common import check_kitchen
-    from .retrieve import EXIT_NO_TREE
+    from .common import EXIT_NO_TREE, check_kitchen
 
     goal_file = read_goal_arg(args.goal)
     kitchen_file = read_kitchen_arg(args.kitchen)
@@ -430,7 +343,7 @@ def cmd_retrieve_improvised(args, plain) -> int:
             gen.close()
         kb.close()
     if args.json:
-        from .retrieve import goals_json
+        from .common import goals_json
 
         print_json(goals_json([a.to_json() for a in answers], goal_file.is_list, unmatched))
     else:
@@ -651,54 +564,4 @@ def cmd_generalize(args) -> int:
             gen.close()
     finally:
         kb.close()
-    return 0
-
-
-def cmd_random_search(args) -> int:
-    if args.trials < 1 or args.goals < 1:
-        raise CommandError("--trials and --goals must be at least 1")
-    if args.timeout <= 0:
-        raise CommandError("--timeout must be more than 0")
-    src = source_from_args(args)
-    kb = open_kb(given_paths(args), args.cache_dir, args.strict)
-    try:
-        total = args.trials * args.goals * len(args.methods)
-        bar = progress_bar(total, "searching", "goal")
-        try:
-            result = random_search(
-                kb,
-                trials=args.trials,
-                goals=args.goals,
-                kitchen_fraction=args.kitchen_fraction,
-                seed=args.seed,
-                methods=args.methods,
-                threshold=args.threshold,
-                source=src,
-                retrieval=args.retrieval,
-                timeout=args.timeout,
-                progress=bar.update,
-            )
-        finally:
-            bar.close()
-    finally:
-        kb.close()
-    if args.csv:
-        result.write_csv(args.csv)
-    if args.plot:
-        plot_successes(result, args.plot)
-    if args.json:
-        print_json(result.to_json())
-        return 0
-    c = result.config
-    print(
-        f"random search: {c['trials']} trial(s) x {c['goals']} goal(s), kitchens of "
-        f"{c['kitchen_size']} of {result.sizes['pool']} starting objects, seed {c['seed']}, "
-        f"{c['retrieval']} retrieval, similarity {c['source']} >= {c['threshold']:g}"
-    )
-    sizes = ", ".join(f"{m} {result.sizes[m]}" for m in ("REG", "EXP", "GEN") if m in result.sizes)
-    print(f"units: {sizes}")
-    print()
-    print(result.time_table())
-    print()
-    print(result.success_table())
     return 0

@@ -8,31 +8,17 @@ is in :mod:`foonlogic.learn` and ``docs/learning.md``.
 
 from __future__ import annotations
 
-import argparse
 import sys
-from pathlib import Path
 
 from ..kb import KnowledgeBase
 from ..learn import BY, DEFAULT_PRIOR_WEIGHT, LearnError, learn_profile, recording_files
+from ..output import is_stdout
 from ..weights import load_profile, profiles
-from .argtypes import positive_number
+from .argtypes import output_file, positive_number
 from .common import CommandError, print_json
 from .progress import progress_bar
 
 __all__ = ["register"]
-
-
-def _output(text: str) -> str:
-    if text == "-":
-        return text
-    path = Path(text)
-    if path.is_dir():
-        raise argparse.ArgumentTypeError(f"{text} is a folder, not a file to write")
-    if path.exists() and not path.is_file():
-        raise argparse.ArgumentTypeError(f"{text} is not a regular file")
-    if not path.parent.is_dir():
-        raise argparse.ArgumentTypeError(f"no such folder for {text}: {path.parent}")
-    return text
 
 
 def register(sub) -> None:
@@ -60,7 +46,7 @@ def register(sub) -> None:
         "-o",
         "--output",
         required=True,
-        type=_output,
+        type=output_file,
         metavar="PROFILE.tsv",
         help="the profile to write (atomically; '-' for stdout)",
     )
@@ -108,7 +94,7 @@ def register(sub) -> None:
 
 
 def cmd_learn(args) -> int:
-    if args.json and args.output == "-":
+    if args.json and is_stdout(args.output):
         raise CommandError("--json prints to stdout: write the profile to a file (-o FILE)")
     files = recording_files(args.recordings)
     if not files:
@@ -142,7 +128,7 @@ def cmd_learn(args) -> int:
             f"foonlogic: warning: the recordings hold no attempt by {args.performer!r}",
             file=sys.stderr,
         )
-    if args.output == "-":
+    if is_stdout(args.output):
         sys.stdout.write(learned.to_tsv())
     else:
         try:
@@ -151,7 +137,7 @@ def cmd_learn(args) -> int:
             raise CommandError(f"cannot write {args.output}: {exc.strerror or exc}") from None
     if args.json:
         print_json(learned.to_json())
-    elif args.output != "-":
+    elif not is_stdout(args.output):
         n = sum(1 for e in learned.estimates if e.object is None)
         print(
             f"learned {n} motion rate(s) from {len(learned.recordings)} recording(s) "

@@ -12,12 +12,10 @@ from __future__ import annotations
 import argparse
 import contextlib
 import sys
-from pathlib import Path
 from typing import Any
 
 from ..inputs import read_goal_arg, read_kitchen_arg, resolve_goals
 from ..model import TaskTree
-from ..output import open_output
 from ..retrieval import (
     choose_human_steps,
     describe_missing,
@@ -26,23 +24,24 @@ from ..retrieval import (
     success_table,
     task_trees,
 )
+from ..viz.success_table import plot_success_table
 from ..weights import load_profile
 from .argtypes import human_steps, output_file, plot_file, positive_number, unit_interval
-from .common import GOAL_HELP, CommandError, add_foon_option, check_kitchen, open_kb, print_json
-from .progress import progress_bar
-from .teams import (
-    RobotAction,
-    add_team_options,
-    plan_team_text,
-    team_from_args,
-    team_plan,
-    team_table,
+from .common import (
+    EXIT_NO_TREE,
+    GOAL_HELP,
+    CommandError,
+    add_foon_option,
+    check_kitchen,
+    goals_json,
+    open_kb,
+    percent,
+    print_json,
 )
+from .progress import progress_bar
+from .teams import RobotAction, add_team_options, plan_team, retrieve_team, team_from_args
 
-__all__ = ["register", "EXIT_NO_TREE", "plot_success_table"]
-
-EXIT_NO_TREE = 2
-"""Exit status when some goal has no task tree (1 is for errors)."""
+__all__ = ["register", "EXIT_NO_TREE"]
 
 _FORMS = (
     "Goals and kitchens are files (or inline text) in the canonical JSON form "
@@ -336,7 +335,7 @@ def cmd_retrieve(args) -> int:
         raise CommandError(f"--search-order does not go with --method {args.method}")
     kb, goals, is_list, kitchen, robot, human = _load(args)
     if args.team_obj is not None:
-        return _retrieve_team(args, kb, goals, is_list, kitchen)
+        return retrieve_team(args, kb, goals, is_list, kitchen)
     results: list[Any] = []
     bar = _progress(len(goals), "retrieving")
     try:
@@ -439,112 +438,6 @@ def _print_results(results, args) -> None:
             print(plan_text(r))
 
 
-def _retrieve_team(args, kb, goals, is_list, kitchen) -> int:
-    if args.method != "optimal":
-        raise CommandError(
-            "a team plan is the optimum of tree and assignment: use --method optimal (the default)"
-        )
-    plans = [team_plan(kb, goal, kitchen, args.team_obj, args)[0] for goal in goals]
-    if args.json:
-        out = [p.to_json() for p in plans]
-        print_json(goals_json(out, is_list, getattr(args, "unmatched_kitchen", None)))
-    else:
-        print("\n\n".join(plan_team_text(p) for p in plans))
-    return 0 if all(p.found for p in plans) else EXIT_NO_TREE
-
-
-def _plan_team(args, kb, goals, is_list, kitchen) -> int:
-    from ..team import Team
-
-    team: Team = args.team_obj
-    outputs: list[tuple[Any, list | None, int | None]] = []
-    for goal in goals:
-        humans = [p for p in team.performers if p.kind == "human"]
-        if len(humans) != 1:
-            plan, _ = team_plan(kb, goal, kitchen, team, args)
-            outputs.append((plan, None, None))
-            continue
-        cap = args.max_human_steps
-        if args.team and humans[0].max_steps is not None:
-            cap = humans[0].max_steps if cap is None else min(cap, humans[0].max_steps)
-        rows = team_table(
-            kb, goal, kitchen, team, level=args.level, timeout=args.timeout, max_m=cap
-        )
-        found = [t for t in rows if t.found]
-        if not found:
-            outputs.append((rows[0], None, None))
-            continue
-        if args.human_steps == "auto":
-            k = choose_human_steps(
-                [t.tree for t in found], epsilon=args.epsilon, target=args.target, max_steps=cap
-            )
-        elif args.human_steps < len(found):
-            k = args.human_steps
-        else:
-            raise CommandError(
-                f"--human-steps {args.human_steps}: the table for "
-                f"{found[0].tree.goal} has {len(found)} rows (budgets 0 to "
-                f"{len(found) - 1})"
-            )
-        outputs.append((found[k], found, k))
-    if args.plot:
-        plan, table, m = outputs[0]
-        if table is None:
-            raise CommandError(
-                "--plot draws the table over the human's budget: the team needs "
-                "exactly one human, and a task tree"
-            )
-        plot_success_table([t.tree for t in table], m, args.plot, title=str(plan.tree.goal))
-    if args.json:
-        out = [
-            {
-                "goal": plan.tree.goal.to_json(),
-                "found": plan.found,
-                "table": None
-                if table is None
-                else [{**t.to_json(), "human_steps": i} for i, t in enumerate(table)],
-                "chosen": m,
-                "plan": plan.to_json(),
-            }
-            for plan, table, m in outputs
-        ]
-        print_json(goals_json(out, is_list, getattr(args, "unmatched_kitchen", None)))
-    else:
-        for i, (plan, table, m) in enumerate(outputs):
-            if i:
-                print()
-            if table is not None:
-                print(f"success table for {plan.tree.goal} (M = most steps the human takes):")
-                print(f"  {'M':>3}  {'success':>10}  {'steps':>5}  units")
-                for k, t in enumerate(table):
-                    mark = "  <- chosen" if k == m else ""
-                    print(
-                        f"  {k:>3}  {_pct(t.tree.success_probability):>10}  "
-                        f"{len(t.tree.steps):>5}  {' '.join(map(str, t.tree.units))}{mark}"
-                    )
-            print(plan_team_text(plan))
-        if args.plot:
-            print(f"wrote {args.plot}", file=sys.stderr)
-    return 0 if all(p.found for p, _, _ in outputs) else EXIT_NO_TREE
-
-
-def goals_json(
-    answers: list[dict], is_list: bool, unmatched_kitchen: list[dict] | None = None
-) -> dict:
-    """The top level of ``retrieve``/``plan --json``: one goal's object, or ``{"goals": [...]}``.
-
-    Always an object (docs/cli.md): a goal file holding a list gives one
-    entry per goal under ``"goals"``, in order.  ``unmatched_kitchen`` (the
-    kitchen items that match no FOON object, :func:`.common.check_kitchen`)
-    is said once, at the top level, as it is about the one kitchen of all
-    the goals.
-    """
-    out = {"goals": answers} if is_list else dict(answers[0])
-    if unmatched_kitchen is not None:
-        out["unmatched_kitchen"] = unmatched_kitchen
-    return out
-
-
 def _all_json(goal, trees: list, limit: int) -> dict:
     """``retrieve --method all --json`` for one goal: every tree under ``"trees"``."""
     found = bool(trees) and trees[0].found
@@ -570,7 +463,7 @@ def cmd_plan(args) -> int:
     if drawings and len(goals) != 1:
         raise CommandError("--dot/--svg/--png draw one task tree: give one goal")
     if args.team_obj is not None:
-        return _plan_team(args, kb, goals, is_list, kitchen)
+        return plan_team(args, kb, goals, is_list, kitchen)
     outputs: list[tuple[Any, list[TaskTree], int | None, TaskTree]] = []
     found = True
     bar = _progress(len(goals), "planning (a search per number of human steps)")
@@ -657,7 +550,7 @@ def _print_plans(outputs, args) -> None:
         for t in table:
             mark = "  <- chosen" if t.human_steps == m else ""
             print(
-                f"  {t.human_steps:>3}  {_pct(t.success_probability):>10}  "
+                f"  {t.human_steps:>3}  {percent(t.success_probability):>10}  "
                 f"{len(t.steps):>5}  {' '.join(map(str, t.units))}{mark}"
             )
         if args.human_steps == "auto":
@@ -675,56 +568,3 @@ def _print_plans(outputs, args) -> None:
         print(plan_text(tree))
     if args.plot:
         print(f"wrote {args.plot}", file=sys.stderr)
-
-
-def _pct(p: float) -> str:
-    return f"{100 * p:.4g}%"
-
-
-def plot_success_table(table, chosen: int | None, path: str | Path, title: str = "") -> Path:
-    """Draw a success table as a bar chart (Fig. 7.5) and save it (the format is the extension).
-
-    One bar per number of human steps ``M``, its height the best success
-    probability in percent, labelled with its value; the chosen ``M`` is
-    red.
-
-    Raises
-    ------
-    CommandError
-        If the file cannot be written.
-    """
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    ms = [t.human_steps for t in table]
-    ps = [100 * t.success_probability for t in table]
-    colours = ["tab:red" if m == chosen else "tab:blue" for m in ms]
-    fig, ax = plt.subplots(figsize=(max(4.0, 0.7 * len(ms) + 2), 3.6), dpi=120)
-    bars = ax.bar(ms, ps, color=colours)
-    for bar, p in zip(bars, ps, strict=True):
-        ax.annotate(
-            f"{p:.4g}%",
-            (bar.get_x() + bar.get_width() / 2, bar.get_height()),
-            ha="center",
-            va="bottom",
-            fontsize=8,
-            xytext=(0, 2),
-            textcoords="offset points",
-        )
-    ax.set_xlabel("human steps M")
-    ax.set_ylabel("success probability (%)")
-    ax.set_xticks(ms)
-    ax.set_ylim(0, 110)
-    ax.set_title(f"best task tree per M: {title}" if title else "best task tree per M", fontsize=9)
-    fig.tight_layout()
-    out = Path(path)
-    try:
-        with open_output(out, "wb") as f:
-            fig.savefig(f, format=out.suffix.lower().lstrip(".") or "png")  # the extension
-    except OSError as exc:
-        raise CommandError(f"cannot write {out}: {exc.strerror or exc}") from None
-    finally:
-        plt.close(fig)
-    return out

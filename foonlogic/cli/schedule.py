@@ -15,14 +15,11 @@ import sys
 from ..retrieval import plan_text, retrieve
 from ..schedule import DEFAULT_DURATION, EXACT_MAX, plan_durations, plot_schedule, schedule
 from .argtypes import human_steps, plot_file, positive_number, whole_number
-from .common import CommandError, print_json
+from .common import EXIT_NO_TREE, CommandError, print_json
 from .retrieve import _FORMS, _common_options, _load
 from .teams import plan_team_text, team_plan
 
 __all__ = ["register", "EXIT_NO_TREE"]
-
-EXIT_NO_TREE = 2
-"""Exit status when the goal has no task tree."""
 
 
 def register(sub) -> None:

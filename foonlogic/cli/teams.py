@@ -11,13 +11,17 @@ single-robot code reads), ``args.robots`` all of them.
 from __future__ import annotations
 
 import argparse
+import sys
 from typing import Any
 
 from ..retrieval import choose_human_steps
 from ..team import Performer, Team, TeamPlan, read_team, register_team, simple_team, team_retrieve
-from .common import CommandError
+from ..viz.success_table import plot_success_table
+from .common import EXIT_NO_TREE, CommandError, goals_json, percent, print_json
 
 __all__ = [
+    "retrieve_team",
+    "plan_team",
     "RobotAction",
     "add_team_options",
     "team_from_args",
@@ -178,3 +182,95 @@ def plan_team_text(plan: TeamPlan) -> str:
             ]
             lines.append("  " + f"{i:>6}  " + " ".join(cells))
     return "\n".join(lines)
+
+
+# -- the team forms of retrieve and plan ----------------------------------------------
+
+
+def retrieve_team(args, kb, goals, is_list, kitchen) -> int:
+    """``retrieve`` with a team: the best plan of tree and assignment for each goal."""
+    if args.method != "optimal":
+        raise CommandError(
+            "a team plan is the optimum of tree and assignment: use --method optimal (the default)"
+        )
+    plans = [team_plan(kb, goal, kitchen, args.team_obj, args)[0] for goal in goals]
+    if args.json:
+        out = [p.to_json() for p in plans]
+        print_json(goals_json(out, is_list, getattr(args, "unmatched_kitchen", None)))
+    else:
+        print("\n\n".join(plan_team_text(p) for p in plans))
+    return 0 if all(p.found for p in plans) else EXIT_NO_TREE
+
+
+def plan_team(args, kb, goals, is_list, kitchen) -> int:
+    """``plan`` with a team: the table over the human's budget (one human), and the plan."""
+    team: Team = args.team_obj
+    outputs: list[tuple[Any, list | None, int | None]] = []
+    for goal in goals:
+        humans = [p for p in team.performers if p.kind == "human"]
+        if len(humans) != 1:
+            plan, _ = team_plan(kb, goal, kitchen, team, args)
+            outputs.append((plan, None, None))
+            continue
+        cap = args.max_human_steps
+        if args.team and humans[0].max_steps is not None:
+            cap = humans[0].max_steps if cap is None else min(cap, humans[0].max_steps)
+        rows = team_table(
+            kb, goal, kitchen, team, level=args.level, timeout=args.timeout, max_m=cap
+        )
+        found = [t for t in rows if t.found]
+        if not found:
+            outputs.append((rows[0], None, None))
+            continue
+        if args.human_steps == "auto":
+            k = choose_human_steps(
+                [t.tree for t in found], epsilon=args.epsilon, target=args.target, max_steps=cap
+            )
+        elif args.human_steps < len(found):
+            k = args.human_steps
+        else:
+            raise CommandError(
+                f"--human-steps {args.human_steps}: the table for "
+                f"{found[0].tree.goal} has {len(found)} rows (budgets 0 to "
+                f"{len(found) - 1})"
+            )
+        outputs.append((found[k], found, k))
+    if args.plot:
+        plan, table, m = outputs[0]
+        if table is None:
+            raise CommandError(
+                "--plot draws the table over the human's budget: the team needs "
+                "exactly one human, and a task tree"
+            )
+        plot_success_table([t.tree for t in table], m, args.plot, title=str(plan.tree.goal))
+    if args.json:
+        out = [
+            {
+                "goal": plan.tree.goal.to_json(),
+                "found": plan.found,
+                "table": None
+                if table is None
+                else [{**t.to_json(), "human_steps": i} for i, t in enumerate(table)],
+                "chosen": m,
+                "plan": plan.to_json(),
+            }
+            for plan, table, m in outputs
+        ]
+        print_json(goals_json(out, is_list, getattr(args, "unmatched_kitchen", None)))
+    else:
+        for i, (plan, table, m) in enumerate(outputs):
+            if i:
+                print()
+            if table is not None:
+                print(f"success table for {plan.tree.goal} (M = most steps the human takes):")
+                print(f"  {'M':>3}  {'success':>10}  {'steps':>5}  units")
+                for k, t in enumerate(table):
+                    mark = "  <- chosen" if k == m else ""
+                    print(
+                        f"  {k:>3}  {percent(t.tree.success_probability):>10}  "
+                        f"{len(t.tree.steps):>5}  {' '.join(map(str, t.tree.units))}{mark}"
+                    )
+            print(plan_team_text(plan))
+        if args.plot:
+            print(f"wrote {args.plot}", file=sys.stderr)
+    return 0 if all(p.found for p, _, _ in outputs) else EXIT_NO_TREE

@@ -20,7 +20,6 @@ want that), one request at a time.
 
 from __future__ import annotations
 
-import json
 import logging
 from collections.abc import Awaitable, Callable
 from dataclasses import dataclass, field
@@ -38,9 +37,19 @@ from ..errors import FoonError, QueryLimitError, UnknownLabelError
 from ..inputs import unmatched_kitchen
 from ..kb import EXAMPLES, KnowledgeBase
 from ..model import Node
-from ..objects_io import object_from_json, parse_objects
+from ..objects_io import object_from_json, parse_objects, read_objects
 from ..retrieval import describe_missing, plan_text, retrieve, success_table
 from .index import LEVELS, FoonIndex
+from .requests import (
+    MAX_BODY,
+    MAX_KITCHEN,
+    ApiError,
+    int_arg,
+    json_body,
+    kind,
+    level_arg,
+    node_arg,
+)
 
 __all__ = ["create_app", "Explorer", "ApiError", "MAX_BODY", "STATIC"]
 
@@ -48,22 +57,6 @@ log = logging.getLogger(__name__)
 
 STATIC = Path(__file__).resolve().parent / "static"
 """The page, its script and style, and the vendored Cytoscape.js."""
-
-MAX_BODY = 2 * 1024 * 1024
-"""The largest request body read (bytes); a larger one is answered 413."""
-
-MAX_KITCHEN = 5000
-"""The most objects a kitchen in a request may hold."""
-
-
-class ApiError(Exception):
-    """A request the API refuses: ``status`` (4xx) and a message for the user."""
-
-    def __init__(self, status: int, message: str, **extra: Any):
-        super().__init__(message)
-        self.status = status
-        self.message = message
-        self.extra = extra
 
 
 @dataclass
@@ -107,89 +100,7 @@ def bundled_robots() -> dict[str, Path]:
     return {p.stem: p for p in sorted((EXAMPLES / "robots").glob("*.tsv"))}
 
 
-# -- request parsing -----------------------------------------------------------------
-
-
-async def _body(request: Request) -> dict:
-    """The request's JSON object body (at most :data:`MAX_BODY` bytes)."""
-    size = request.headers.get("content-length")
-    if size is not None and (not size.isdigit() or int(size) > MAX_BODY):
-        raise ApiError(413, f"the request body is larger than {MAX_BODY} bytes")
-    chunks, total = [], 0
-    async for chunk in request.stream():
-        total += len(chunk)
-        if total > MAX_BODY:
-            raise ApiError(413, f"the request body is larger than {MAX_BODY} bytes")
-        chunks.append(chunk)
-    raw = b"".join(chunks)
-    if not raw.strip():
-        raise ApiError(400, "the request needs a JSON object body")
-    try:
-        value = json.loads(raw.decode("utf-8-sig"))
-    except UnicodeDecodeError:
-        raise ApiError(400, "the request body is not UTF-8 text") from None
-    except json.JSONDecodeError as exc:
-        raise ApiError(
-            400,
-            f"the request body is not valid JSON: {exc.msg} at line "
-            f"{exc.lineno}, column {exc.colno}",
-        ) from None
-    if not isinstance(value, dict):
-        raise ApiError(400, f"the request body must be a JSON object, not {_kind(value)}")
-    return value
-
-
-def _kind(value: Any) -> str:
-    return {
-        dict: "an object",
-        list: "a list",
-        str: "a string",
-        bool: "true or false",
-        type(None): "null",
-        int: "a number",
-        float: "a number",
-    }.get(type(value), "a value")
-
-
-def _level(value: Any) -> int:
-    if value is None:
-        return 3
-    try:
-        level = int(value)
-    except (TypeError, ValueError):
-        raise ApiError(400, f"'level' must be 1, 2 or 3, not {value!r}") from None
-    if (
-        level not in LEVELS
-        or (isinstance(value, float) and value != level)
-        or isinstance(value, bool)
-    ):
-        raise ApiError(400, f"'level' must be 1, 2 or 3, not {value!r}")
-    return level
-
-
-def _int(value: Any, name: str, default: int, lo: int, hi: int) -> int:
-    if value is None:
-        return default
-    try:
-        n = int(value)
-    except (TypeError, ValueError):
-        raise ApiError(400, f"'{name}' must be a whole number, not {value!r}") from None
-    if isinstance(value, bool) or not lo <= n <= hi:
-        raise ApiError(400, f"'{name}' must be a whole number from {lo} to {hi}, not {value!r}")
-    return n
-
-
-def _node(value: Any, what: str = "object") -> Node:
-    if isinstance(value, str):
-        try:
-            value = json.loads(value)
-        except json.JSONDecodeError as exc:
-            raise ApiError(400, f"'{what}' is not valid JSON: {exc.msg}") from None
-    try:
-        item = object_from_json(value)
-    except (ValueError, TypeError) as exc:
-        raise ApiError(400, f"'{what}': {exc}") from None
-    return item.as_node() if not isinstance(item, Node) else item
+# -- request parsing (the rest is in requests.py) ------------------------------------
 
 
 def _known(explorer: Explorer, node: Node, level: int) -> Node:
@@ -243,8 +154,8 @@ async def summary(request: Request) -> Response:
 async def objects(request: Request) -> Response:
     ex = _explorer(request)
     q = request.query_params
-    level = _level(q.get("level"))
-    limit = _int(q.get("limit"), "limit", 50, 1, 1000)
+    level = level_arg(q.get("level"))
+    limit = int_arg(q.get("limit"), "limit", 50, 1, 1000)
     text = q.get("q", "")
     if len(text) > 500:
         raise ApiError(400, "'q' is longer than 500 characters")
@@ -261,16 +172,16 @@ async def objects(request: Request) -> Response:
 async def neighbourhood(request: Request) -> Response:
     ex = _explorer(request)
     if request.method == "POST":
-        body = await _body(request)
+        body = await json_body(request)
         obj, level, limit = body.get("object"), body.get("level"), body.get("limit")
     else:
         q = request.query_params
         obj, level, limit = q.get("object"), q.get("level"), q.get("limit")
     if obj is None:
         raise ApiError(400, 'give the \'object\': {"label", "states", "ingredients"}')
-    level = _level(level)
-    limit = None if limit is None else _int(limit, "limit", 0, 1, 100_000)
-    node = _known(ex, _node(obj), level)
+    level = level_arg(level)
+    limit = None if limit is None else int_arg(limit, "limit", 0, 1, 100_000)
+    node = _known(ex, node_arg(obj), level)
     return JSONResponse(ex.index.neighbourhood(node, level, limit))
 
 
@@ -302,8 +213,7 @@ def _item_json(item) -> dict:
 
 
 def _read_kitchen(ex: Explorer, name: str) -> list:
-    path = ex.kitchens[name]
-    return parse_objects(path.read_text(encoding="utf-8-sig"), str(path))
+    return read_objects(ex.kitchens[name])
 
 
 def _kitchen(ex: Explorer, body: dict) -> list:
@@ -330,7 +240,7 @@ def _kitchen(ex: Explorer, body: dict) -> list:
             except (ValueError, TypeError) as exc:
                 raise ApiError(400, f"kitchen object {i + 1}: {exc}") from None
     else:
-        raise ApiError(400, f"'kitchen' must be a list of objects, not {_kind(kitchen)}")
+        raise ApiError(400, f"'kitchen' must be a list of objects, not {kind(kitchen)}")
     if len(items) > MAX_KITCHEN:
         raise ApiError(413, f"a kitchen holds at most {MAX_KITCHEN} objects")
     return items
@@ -362,7 +272,7 @@ async def retrieve_tree(request: Request) -> Response:
     fmt = request.query_params.get("format", "json")
     if fmt not in ("json", "dot", "svg", "png"):
         raise ApiError(400, f"'format' must be json, dot, svg or png, not {fmt!r}")
-    body = await _body(request)
+    body = await json_body(request)
     unknown = sorted(set(body) - _OPTIONS)
     if unknown:
         raise ApiError(
@@ -372,8 +282,8 @@ async def retrieve_tree(request: Request) -> Response:
         )
     if body.get("goal") is None:
         raise ApiError(400, 'give the \'goal\': {"label", "states", "ingredients"}')
-    goal = _node(body["goal"], "goal")
-    level = _level(body.get("level"))
+    goal = node_arg(body["goal"], "goal")
+    level = level_arg(body.get("level"))
     kitchen = _kitchen(ex, body)
     method = body.get("method", "optimal")
     if method not in ("optimal", "greedy"):
@@ -385,7 +295,7 @@ async def retrieve_tree(request: Request) -> Response:
         )
     m = body.get("human_steps", 0)
     if m != "auto":
-        m = _int(m, "human_steps", 0, 0, 10_000)
+        m = int_arg(m, "human_steps", 0, 0, 10_000)
     timeout = body.get("timeout", 10)
     if isinstance(timeout, bool) or not isinstance(timeout, (int, float)) or not 0 < timeout <= 60:
         raise ApiError(400, f"'timeout' must be a number of seconds from 0 to 60, not {timeout!r}")
