@@ -34,13 +34,12 @@ foonlogic.inputs.AmbiguousGoalError: goal 'potato' names 5 FOON objects (potato 
 potato [mashed], potato [peeled], potato [washed, whole], potato [whole]); give its states, \
 e.g. --goal '{"label": "potato", "states": ["boiled"]}'
 >>> [u.to_json() for u in unmatched_kitchen(kb, [Node("fork"), Node("mashr")])]
-[{'item': 2, 'label': 'mashr', 'nearest': ['masher']}]
+[{'item': 2, 'label': 'mashr', 'nearest': ['masher', 'faucet', 'fork', 'peeler', 'pot']}]
 >>> kb.close()
 """
 
 from __future__ import annotations
 
-import difflib
 import json
 import os
 from collections.abc import Iterable, Sequence
@@ -74,8 +73,9 @@ __all__ = [
 
 NEAREST_FOR = 20
 """For how many unmatched kitchen items :func:`unmatched_kitchen` looks up the nearest
-labels (each look-up compares the label with every label of the FOON; a kitchen from another
-domain could hold thousands)."""
+labels (each look-up compares the label with every label of the FOON, about 16 ms for the 221
+labels of the examples and the FOON-111 sample; a kitchen from another domain could hold
+thousands of unmatched items)."""
 
 
 class AmbiguousGoalError(FoonError):
@@ -233,30 +233,25 @@ def unmatched_kitchen(
 
     A node's label must be a FOON label exactly; a course-form object's
     in lower case, as retrieval matches them (``kitchen_item_matches/3``).
-    The nearest labels, for the first ``nearest_for`` such items, are the
-    FOON labels equal to it but for letter case, else up to five whose
-    spelling is most like it (:func:`difflib.get_close_matches`, ratio at
-    least 0.5): one pass over the FOON's labels for the whole kitchen, where
-    an unknown goal's "did you mean" (``nearest_objects/4``) walks the FOON
-    per label, which takes seconds on a large one.
+    The nearest labels, for the first ``nearest_for`` such items, are those
+    an unknown goal's "did you mean" names at level 1 (``nearest_objects/4``
+    in ``kb/retrieval/matching.pl``, through the ``goal_nearest``
+    endpoint): the FOON labels equal to it but for letter case, else the
+    five that share the most words with it (``juice`` finds ``orange
+    juice``), nearest in edit distance among those.
     """
-    labels = sorted({n.label for n in kb.objects(1)})
-    exact = set(labels)
-    by_lower: dict[str, list[str]] = {}
-    for label in labels:
-        by_lower.setdefault(label.lower(), []).append(label)
+    labels = {n.label for n in kb.objects(1)}
+    lower = {label.lower() for label in labels}
     out: list[UnmatchedItem] = []
     for i, item in enumerate(kitchen, start=1):
         label = item if isinstance(item, str) else item.label
         inner = item.item if isinstance(item, Unlimited) else item
-        known = label.lower() in by_lower if isinstance(inner, CourseObject) else label in exact
+        known = label.lower() in lower if isinstance(inner, CourseObject) else label in labels
         if known:
             continue
         near: tuple[str, ...] = ()
         if len(out) < nearest_for:
-            near = tuple(
-                by_lower.get(label.lower())
-                or difflib.get_close_matches(label, labels, n=5, cutoff=0.5)
-            )
+            reply = kb.call("goal_nearest", goal=Node(label).to_json(), level=1)
+            near = tuple(reply["nearest"])
         out.append(UnmatchedItem(i, label, near))
     return out
