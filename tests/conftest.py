@@ -189,3 +189,14 @@ def fix_kb():
     yield get
     for kb in kbs.values():
         kb.close()
+
+
+@pytest.fixture(scope="module")
+def random_kb(tmp_path_factory):
+    """An empty knowledge base and a folder for the random FOONs of one test module
+    (``tests/random_foons.py``); each example clears the base and loads its own."""
+    from foonlogic import KnowledgeBase
+
+    base = KnowledgeBase()
+    yield base, tmp_path_factory.mktemp("random_foons")
+    base.close()

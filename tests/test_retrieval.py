@@ -9,10 +9,10 @@ applied to each.  Every tree the library returns is replayed too.
 
 from __future__ import annotations
 
-import itertools
 import json
 import math
 import os
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -35,6 +35,9 @@ from foonlogic.retrieval import (
     task_trees,
 )
 from foonlogic.weights import load_profile, profiles, unit_rate
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from random_foons import all_trees, node, write_foon  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 WEIGHTED = EXAMPLES / "weighted"
@@ -104,38 +107,17 @@ def replay(tree: TaskTree, kitchen, level: int = 3) -> bool:
 
 
 class Exhaustive:
-    """Every task tree of a FOON by brute force over subsets of its units."""
+    """Every task tree of a FOON by brute force over subsets of its units, and the best per M."""
 
     def __init__(self, units, kitchen, goal, rates, human=None):
         self.units = {u.id: u for u in units}
-        self.kitchen = {n.key(3) for n in kitchen}
-        self.goal = goal.key(3)
+        self.kitchen = list(kitchen)
+        self.goal = goal
         self.rates = rates
         self.human = human or {}
 
-    def valid(self, ids) -> bool:
-        have, left = set(self.kitchen), set(ids)
-        changed = True
-        while changed:
-            changed = False
-            for u in sorted(left):
-                if all(n.key(3) in have for n in self.units[u].inputs):
-                    have.update(n.key(3) for n in self.units[u].outputs)
-                    left.discard(u)
-                    changed = True
-        return not left and self.goal in have
-
     def trees(self) -> set[frozenset]:
-        if self.goal in self.kitchen:
-            return {frozenset()}
-        ids = sorted(self.units)
-        out = set()
-        for r in range(1, len(ids) + 1):
-            for combo in itertools.combinations(ids, r):
-                s = frozenset(combo)
-                if self.valid(s) and not any(self.valid(s - {u}) for u in s):
-                    out.add(s)
-        return out
+        return all_trees(self.units, self.kitchen, self.goal)
 
     def prob(self, tree: frozenset, m: int) -> float | None:
         if not tree:
@@ -421,29 +403,6 @@ def random_problem(draw, max_units=8, max_nodes=7):
     return units, kitchen, goal
 
 
-def _write(units, path: Path) -> None:
-    lines = []
-    for motion, ins, outs, rate, _ in units:
-        for label, state in ins:
-            lines += [f"O\t{label}", f"S\t{state}"]
-        lines.append(f"M\t{motion}\tAssumed\tAssumed\trobot\t{rate}")
-        for label, state in outs:
-            lines += [f"O\t{label}", f"S\t{state}"]
-        lines.append("//")
-    path.write_text("\n".join(lines) + "\n")
-
-
-def _node(pair) -> Node:
-    return Node(pair[0], (State(pair[1]),))
-
-
-@pytest.fixture(scope="module")
-def random_kb(tmp_path_factory):
-    kb = KnowledgeBase()
-    yield kb, tmp_path_factory.mktemp("random_foons")
-    kb.close()
-
-
 EXAMPLES_N = int(os.environ.get("FOONLOGIC_HYPOTHESIS_EXAMPLES", "80"))
 
 
@@ -468,7 +427,7 @@ def check_exact(random_kb, problem, with_human):
     units_spec, kitchen_pairs, goal_pair = problem
     kb.clear()
     path = folder / "foon.txt"
-    _write(units_spec, path)
+    write_foon(units_spec, path)
     kb.load(path)
     human_rates = {}
     human = None
@@ -480,8 +439,8 @@ def check_exact(random_kb, problem, with_human):
     if with_human:
         by_motion = {m: h for m, _, _, _, h in units_spec}
         human_rates = {u.id: by_motion[u.motion] for u in units}
-    kitchen = [_node(p) for p in kitchen_pairs]
-    goal = _node(goal_pair)
+    kitchen = [node(p) for p in kitchen_pairs]
+    goal = node(goal_pair)
     ex = Exhaustive(units, kitchen, goal, rates, human_rates)
     expected = ex.trees()
 

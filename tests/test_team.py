@@ -11,6 +11,7 @@ from __future__ import annotations
 import itertools
 import json
 import math
+import sys
 from pathlib import Path
 
 import pytest
@@ -27,6 +28,9 @@ from foonlogic.recordings import read_recording
 from foonlogic.retrieval import retrieve, task_trees
 from foonlogic.team import Performer, Team, TeamError, read_team, simple_team, team_retrieve
 from foonlogic.weights import load_profile, unit_rate
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from random_foons import all_trees, node, write_foon  # noqa: E402
 
 WEIGHTED = EXAMPLES / "weighted"
 
@@ -217,51 +221,6 @@ def random_team_problem(draw):
     return units, kitchen, goal, perf
 
 
-def _write(units, path: Path) -> None:
-    lines = []
-    for motion, ins, outs in units:
-        for label, state in ins:
-            lines += [f"O\t{label}", f"S\t{state}"]
-        lines.append(f"M\t{motion}\tAssumed\tAssumed")
-        for label, state in outs:
-            lines += [f"O\t{label}", f"S\t{state}"]
-        lines.append("//")
-    path.write_text("\n".join(lines) + "\n")
-
-
-def _all_trees(units, kitchen, goal) -> set[frozenset]:
-    """Every task tree (minimal valid set of units) by brute force."""
-    have0 = {n.key(3) for n in kitchen}
-
-    def valid(ids):
-        have, left, changed = set(have0), set(ids), True
-        while changed:
-            changed = False
-            for u in sorted(left):
-                if all(n.key(3) in have for n in units[u].inputs):
-                    have.update(n.key(3) for n in units[u].outputs)
-                    left.discard(u)
-                    changed = True
-        return not left and goal.key(3) in have
-
-    if goal.key(3) in have0:
-        return {frozenset()}
-    out = set()
-    for r in range(1, len(units) + 1):
-        for combo in itertools.combinations(sorted(units), r):
-            s = frozenset(combo)
-            if valid(s) and not any(valid(s - {u}) for u in s):
-                out.add(s)
-    return out
-
-
-@pytest.fixture(scope="module")
-def random_kb(tmp_path_factory):
-    kb = KnowledgeBase()
-    yield kb, tmp_path_factory.mktemp("team_foons")
-    kb.close()
-
-
 @settings(
     max_examples=60,
     deadline=None,
@@ -272,14 +231,13 @@ def test_team_optimum_equals_enumeration_on_random_foons(random_kb, problem):
     kb, folder = random_kb
     units_spec, kitchen_pairs, goal_pair, perf = problem
     kb.clear()
-    _write(units_spec, folder / "foon.txt")
+    write_foon(units_spec, folder / "foon.txt")
     kb.load(folder / "foon.txt")
     performers = []
     for name, kind, rates, limit in perf:
         profile = _profile(folder, name, rates) if rates is not None else None
         performers.append(Performer(name, kind, profile, limit))
     team = Team(tuple(performers))
-    node = lambda p: Node(p[0], (State(p[1]),))  # noqa: E731
     kitchen = [node(p) for p in kitchen_pairs]
     goal = node(goal_pair)
     units = {u.id: u for u in kb.units(3)}
@@ -288,7 +246,7 @@ def test_team_optimum_equals_enumeration_on_random_foons(random_kb, problem):
         u: {p.name: (by_name[p.name] or {}).get(units[u].motion, 1.0) for p in performers}
         for u in units
     }
-    trees = _all_trees(units, kitchen, goal)
+    trees = all_trees(units, kitchen, goal)
     values = [best_assignment(sorted(t), rates, team) for t in trees]
     feasible = [v for v in values if v >= 0]
     plan = team_retrieve(kb, goal, kitchen, team, timeout=None)
