@@ -71,12 +71,13 @@ PY_LAYERS = {
     "front": ("Python: command line and explorer", ["cli", "explore", "__main__"]),
     "execution": (
         "Python: execution, recordings, serving",
-        ["execution", "recordings", "viz", "serving"],
+        ["execution", "recordings", "log_files", "viz", "serving"],
     ),
     "wrappers": (
         "Python: wrappers of the KB's features",
         [
             "retrieval",
+            "tree_query",
             "weights",
             "generalize",
             "substitution",
@@ -89,7 +90,7 @@ PY_LAYERS = {
     ),
     "kb": (
         "Python: knowledge base, data model, files",
-        ["__init__", "kb", "model", "errors", "objects_io", "inputs", "output"],
+        ["__init__", "kb", "model", "errors", "objects_io", "objects_text", "inputs", "output"],
     ),
     "engine": ("Python: the bridge (janus or pyswip)", ["engine"]),
 }
