@@ -249,6 +249,12 @@ def test_cli_unlimited_label(tmp_path, capsys):
     capsys.readouterr()
     assert main([*args, "--unlimited", "water"]) == 0
     assert "3 step(s)" in capsys.readouterr().out
+    # schedule takes the option too (it used to accept it and plan without it)
+    schedule = ["schedule", *args[1:], "--json"]
+    assert main(schedule) == 2
+    capsys.readouterr()
+    assert main([*schedule, "--unlimited", "water"]) == 0
+    assert len(json.loads(capsys.readouterr().out)["schedule"]["steps"]) == 3
 
 
 def test_cli_execute_a_repaired_plan(tmp_path, capsys):

@@ -45,6 +45,7 @@ __all__ = [
     "EXIT_NO_TREE",
     "goals_json",
     "percent",
+    "add_unlimited_option",
     "CommandError",
     "report_error",
     "add_foon_option",
@@ -71,6 +72,19 @@ __all__ = [
 
 EXIT_NO_TREE = 2
 """Exit status of a command when some goal has no task tree (1 is for errors)."""
+
+
+def add_unlimited_option(p) -> None:
+    """``--unlimited LABEL`` (repeatable): kitchen items of that label never run out."""
+    p.add_argument(
+        "--unlimited",
+        action="append",
+        default=[],
+        metavar="LABEL",
+        help="kitchen items of this label never run out (faucet water, salt in a "
+        "shaker); repeat for several (default: none, besides items marked "
+        '"unlimited": true; see docs/semantics.md)',
+    )
 
 
 def percent(p: float) -> str:

@@ -22,6 +22,7 @@ from .common import (
     GOAL_HELP,
     CommandError,
     add_foon_option,
+    add_unlimited_option,
     check_kitchen,
     foon_paths,
     open_kb,
@@ -114,15 +115,7 @@ def register(sub) -> None:
         help="--method planner: Fast Downward, optimal on the action costs (the "
         "default), or pyperplan (no costs)",
     )
-    p.add_argument(
-        "--unlimited",
-        action="append",
-        default=[],
-        metavar="LABEL",
-        help="kitchen items of this label never run out (faucet water, salt in a "
-        "shaker); repeat for several; see docs/semantics.md (default: none, "
-        'besides items marked "unlimited": true)',
-    )
+    add_unlimited_option(p)
     p.add_argument(
         "--level",
         type=int,

@@ -32,6 +32,7 @@ from .common import (
     GOAL_HELP,
     CommandError,
     add_foon_option,
+    add_unlimited_option,
     check_kitchen,
     goals_json,
     open_kb,
@@ -41,9 +42,15 @@ from .common import (
 from .progress import progress_bar
 from .teams import RobotAction, add_team_options, plan_team, retrieve_team, team_from_args
 
-__all__ = ["register", "EXIT_NO_TREE"]
+__all__ = [
+    "register",
+    "EXIT_NO_TREE",
+    "FORMS_HELP",
+    "add_planning_options",
+    "load_planning_inputs",
+]
 
-_FORMS = (
+FORMS_HELP = (
     "Goals and kitchens are files (or inline text) in the canonical JSON form "
     '{"label": ..., "states": [...], "ingredients": [...]} (a state is a string or '
     '{"label": "in", "relative": "bowl"}), in the course form of FOON course tools '
@@ -55,7 +62,8 @@ _FORMS = (
 )
 
 
-def _common_options(p: argparse.ArgumentParser) -> None:
+def add_planning_options(p: argparse.ArgumentParser) -> None:
+    """The options of ``retrieve``, ``plan`` and ``schedule``: goal, kitchen, profiles, search."""
     add_foon_option(p)
     p.add_argument(
         "--goal",
@@ -126,15 +134,7 @@ def _common_options(p: argparse.ArgumentParser) -> None:
         metavar="K",
         help="--human-steps auto: the most steps the human will take",
     )
-    p.add_argument(
-        "--unlimited",
-        action="append",
-        default=[],
-        metavar="LABEL",
-        help="kitchen items of this label never run out (faucet water, salt in a "
-        "shaker); repeat for several (default: none, besides items marked "
-        '"unlimited": true; see docs/semantics.md)',
-    )
+    add_unlimited_option(p)
     p.add_argument("--json", action="store_true", help="print the results as JSON")
     draw = p.add_argument_group(
         "drawing the task tree (one goal; object nodes green, motion nodes coloured by "
@@ -161,12 +161,12 @@ def register(sub) -> None:
         description="Load FOON files (merged into one universal FOON) and retrieve the task "
         "tree that makes the goal from what the kitchen holds: the units in an "
         "executable order, each with its performer and success rate, and the "
-        "tree's success probability. " + _FORMS,
+        "tree's success probability. " + FORMS_HELP,
         epilog="Exit status: 0 when every goal has a task tree, 2 when some goal has none "
         "(the output says what the kitchen lacks), 1 for errors such as a goal that is "
         "not in the FOON.",
     )
-    _common_options(p)
+    add_planning_options(p)
     p.add_argument(
         "--method",
         choices=("optimal", "greedy", "all", "planner"),
@@ -218,9 +218,9 @@ def register(sub) -> None:
         help="print the success table for every number of human steps and the chosen plan",
         description="For every number M of human steps, the best task tree and its success "
         "probability (Fig. 7.5 of the dissertation); then the M chosen "
-        "automatically and its plan. " + _FORMS,
+        "automatically and its plan. " + FORMS_HELP,
     )
-    _common_options(p)
+    add_planning_options(p)
     p.add_argument(
         "--human-steps",
         type=human_steps,
@@ -298,7 +298,12 @@ def _draw(drawings, trees: list) -> None:
             print(f"wrote {written}", file=sys.stderr)
 
 
-def _load(args):
+def load_planning_inputs(args):
+    """``(kb, goals, is_list, kitchen, robot, human)`` read from the planning options.
+
+    Bad goal and kitchen files fail before the FOON loads; the kitchen is
+    prepared once for every goal (:meth:`~foonlogic.kb.KnowledgeBase.kitchen`).
+    """
     goal_file = read_goal_arg(args.goal)  # bad input fails before the FOON loads
     kitchen_file = read_kitchen_arg(args.kitchen)
     team = team_from_args(args)
@@ -333,7 +338,7 @@ def cmd_retrieve(args) -> int:
     drawings = _drawings(args)
     if args.search_order and args.method in ("all", "planner"):
         raise CommandError(f"--search-order does not go with --method {args.method}")
-    kb, goals, is_list, kitchen, robot, human = _load(args)
+    kb, goals, is_list, kitchen, robot, human = load_planning_inputs(args)
     if args.team_obj is not None:
         return retrieve_team(args, kb, goals, is_list, kitchen)
     results: list[Any] = []
@@ -457,7 +462,7 @@ def _found(r) -> bool:
 
 def cmd_plan(args) -> int:
     drawings = _drawings(args)
-    kb, goals, is_list, kitchen, robot, human = _load(args)
+    kb, goals, is_list, kitchen, robot, human = load_planning_inputs(args)
     if args.plot and is_list and len(goals) > 1:
         raise CommandError("--plot draws one table: give one goal")
     if drawings and len(goals) != 1:

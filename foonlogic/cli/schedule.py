@@ -16,7 +16,7 @@ from ..retrieval import plan_text, retrieve
 from ..schedule import DEFAULT_DURATION, EXACT_MAX, plan_durations, plot_schedule, schedule
 from .argtypes import human_steps, plot_file, positive_number, whole_number
 from .common import EXIT_NO_TREE, CommandError, print_json
-from .retrieve import _FORMS, _common_options, _load
+from .retrieve import FORMS_HELP, add_planning_options, load_planning_inputs
 from .teams import plan_team_text, team_plan
 
 __all__ = ["register", "EXIT_NO_TREE"]
@@ -35,11 +35,11 @@ def register(sub) -> None:
         "and performer of every step, the makespan and the critical-path lower "
         "bound. Up to --exact-max steps the schedule is optimal (exhaustive "
         "search); above, list scheduling (a heuristic; it says how far it may be "
-        "from the bound). " + _FORMS,
+        "from the bound). " + FORMS_HELP,
         epilog="Exit status: 0 when the goal has a task tree (and it was scheduled), 2 when it "
         "has none (the output says what the kitchen lacks), 1 on errors.",
     )
-    _common_options(p)
+    add_planning_options(p)
     p.add_argument(
         "--method",
         choices=("optimal", "greedy"),
@@ -81,7 +81,7 @@ def register(sub) -> None:
 
 
 def cmd_schedule(args) -> int:
-    kb, goals, is_list, kitchen, robot, human = _load(args)
+    kb, goals, is_list, kitchen, robot, human = load_planning_inputs(args)
     if len(goals) != 1:
         raise CommandError(f"schedule takes one goal; {args.goal} holds {len(goals)}")
     team = args.team_obj
@@ -105,6 +105,7 @@ def cmd_schedule(args) -> int:
             epsilon=args.epsilon,
             target=args.target,
             max_human_steps=args.max_human_steps,
+            unlimited=args.unlimited,
         )
         profiles = {"robot": robot, "human": human}
         text = plan_text(tree)
@@ -121,7 +122,10 @@ def cmd_schedule(args) -> int:
     from ..execution import plan_kitchen
 
     result = schedule(
-        tree, kitchen=plan_kitchen(tree, kitchen), durations=durations, exact_max=args.exact_max
+        tree,
+        kitchen=plan_kitchen(tree, kitchen, unlimited=args.unlimited),
+        durations=durations,
+        exact_max=args.exact_max,
     )
     if args.plot:
         try:
