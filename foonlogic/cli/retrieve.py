@@ -48,6 +48,7 @@ __all__ = [
     "FORMS_HELP",
     "add_planning_options",
     "load_planning_inputs",
+    "retrieve_with",
 ]
 
 FORMS_HELP = (
@@ -328,6 +329,32 @@ def load_planning_inputs(args):
     return kb, goals, goal_file.is_list, kitchen, robot, human
 
 
+def retrieve_with(args, kb, goal, kitchen, robot, human) -> TaskTree:
+    """The task tree of ``goal`` as the planning options in ``args`` ask (retrieve, schedule).
+
+    Options a command does not have (``schedule`` has no ``--search-order``,
+    ``--no-repair`` or ``--planner``) keep :func:`~foonlogic.retrieval.retrieve`'s defaults.
+    """
+    return retrieve(
+        kb,
+        goal,
+        kitchen,
+        method=args.method,
+        level=args.level,
+        robot=robot,
+        human=human,
+        human_steps=args.human_steps,
+        timeout=args.timeout,
+        epsilon=args.epsilon,
+        target=args.target,
+        max_human_steps=args.max_human_steps,
+        executable=not getattr(args, "search_order", False),
+        repair=not getattr(args, "no_repair", False),
+        unlimited=args.unlimited,
+        planner=getattr(args, "planner", None) or "fast-downward",
+    )
+
+
 def _progress(n: int, desc: str):
     return progress_bar(n, desc, "goal")
 
@@ -378,26 +405,7 @@ def cmd_retrieve(args) -> int:
                     ]
                 results.append(trees)
             else:
-                results.append(
-                    retrieve(
-                        kb,
-                        goal,
-                        kitchen,
-                        method=args.method,
-                        level=args.level,
-                        robot=robot,
-                        human=human,
-                        human_steps=args.human_steps,
-                        timeout=args.timeout,
-                        epsilon=args.epsilon,
-                        target=args.target,
-                        max_human_steps=args.max_human_steps,
-                        executable=not args.search_order,
-                        repair=not args.no_repair,
-                        unlimited=args.unlimited,
-                        planner=args.planner,
-                    )
-                )
+                results.append(retrieve_with(args, kb, goal, kitchen, robot, human))
             if bar is not None:
                 bar.update(1)
     finally:

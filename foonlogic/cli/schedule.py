@@ -12,11 +12,11 @@ from __future__ import annotations
 
 import sys
 
-from ..retrieval import plan_text, retrieve
+from ..retrieval import plan_text
 from ..schedule import DEFAULT_DURATION, EXACT_MAX, plan_durations, plot_schedule, schedule
 from .argtypes import human_steps, plot_file, positive_number, whole_number
 from .common import EXIT_NO_TREE, CommandError, print_json
-from .retrieve import FORMS_HELP, add_planning_options, load_planning_inputs
+from .retrieve import FORMS_HELP, add_planning_options, load_planning_inputs, retrieve_with
 from .teams import plan_team_text, team_plan
 
 __all__ = ["register", "EXIT_NO_TREE"]
@@ -92,21 +92,7 @@ def cmd_schedule(args) -> int:
         text = plan_team_text(plan)
         plan_json = plan.to_json()
     else:
-        tree = retrieve(
-            kb,
-            goals[0],
-            kitchen,
-            method=args.method,
-            level=args.level,
-            robot=robot,
-            human=human,
-            human_steps=args.human_steps,
-            timeout=args.timeout,
-            epsilon=args.epsilon,
-            target=args.target,
-            max_human_steps=args.max_human_steps,
-            unlimited=args.unlimited,
-        )
+        tree = retrieve_with(args, kb, goals[0], kitchen, robot, human)
         profiles = {"robot": robot, "human": human}
         text = plan_text(tree)
         plan_json = tree.to_json()
