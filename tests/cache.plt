@@ -1,4 +1,4 @@
-/*  Tests of kb/cache.pl: the compiled cache gives the same store as
+/*  Tests of kb/core/cache.pl: the compiled cache gives the same store as
     reading the files, and is not used when it is stale.
     Run: swipl -g run_tests -t halt tests/cache.plt
 */
@@ -122,6 +122,14 @@ test(single_path_not_in_list, How == cache) :-
     work_(['orange_juice.txt'], Dir, Cache),
     load_how_([Dir], Cache, sources),
     load_how_(Dir, Cache, How).
+
+test(unknown_option, error(domain_error(load_foon_cached_option, strikt(true)))) :-
+    work_(['orange_juice.txt'], Dir, Cache),
+    in_store([], load_foon_cached([Dir], Cache, _, [strikt(true)])).
+
+test(strict_option, How == sources) :-
+    work_(['orange_juice.txt'], Dir, Cache),
+    in_store([], load_foon_cached([Dir], Cache, How, [strict(true)])).
 
 :- end_tests(load_foon_cached).
 

@@ -4,7 +4,7 @@ A random FOON is a list of units ``(motion, inputs, outputs, ...)`` whose
 objects are ``(label, state)`` pairs; :func:`write_foon` writes it as FOON
 text.  :func:`all_trees` finds every task tree by brute force over the
 subsets of the units (each subset replayed against the kitchen, the
-minimal valid ones kept), independently of ``kb/retrieval.pl``.
+minimal valid ones kept), independently of ``kb/retrieval/``.
 """
 
 from __future__ import annotations

@@ -35,10 +35,15 @@ def test_committed_picture_is_what_the_code_gives():
 def test_the_real_boundary_is_drawn():
     """Python reaches Prolog through the engine's py_api:solve goals and the endpoints."""
     dot = layers.layers_dot(ROOT)
-    assert 'Python_engine -> Prolog_py_api [color="#c0392b", penwidth=2, label="solve' in dot
-    assert "Python_kb -> Prolog_py_api" in dot  # KnowledgeBase.call("stats", ...)
+    assert 'Python_engine -> Prolog_api__py_api [color="#c0392b", penwidth=2, label="solve' in dot
+    assert "Python_kb -> Prolog_api__py_api" in dot  # KnowledgeBase.call("stats", ...)
     assert "Python_cli -> Python_kb;" in dot
     assert layers.unknown_calls(ROOT) == []
+
+
+def test_no_module_uses_a_layer_above_its_own():
+    """kb/'s layers are stacked: api over execution over generalize over retrieval ... over core."""
+    assert layers.upward_edges(ROOT) == []
 
 
 def _write(root: Path, rel: str, text: str) -> None:
@@ -82,7 +87,7 @@ def tree(tmp_path: Path) -> Path:
     )
     _write(
         tmp_path,
-        "kb/retrieval.pl",
+        "kb/retrieval/api.pl",
         """\
         :- module(foon_retrieval, []).
         :- use_module(core/schema,
@@ -130,7 +135,7 @@ def test_prolog_modules_layers_and_imports(tree):
         "core/store": "core",
         "core/schema": "core",
         "api/py_api": "api",
-        "retrieval": "retrieval",
+        "retrieval/api": "retrieval",
     }  # kb/data/ left out
     assert edges == {
         ("foon", "core/store", "reexport"),
@@ -138,9 +143,9 @@ def test_prolog_modules_layers_and_imports(tree):
         ("foon", "api/py_api", "use_module"),
         ("core/schema", "core/store", "use_module"),
         ("api/py_api", "core/schema", "use_module"),
-        ("retrieval", "core/schema", "use_module"),
+        ("retrieval/api", "core/schema", "use_module"),
     }
-    assert endpoints == {"api/py_api": {"stats"}, "retrieval": {"task_tree"}}
+    assert endpoints == {"api/py_api": {"stats"}, "retrieval/api": {"task_tree"}}
 
 
 def test_python_boxes_imports_and_calls(tree):
@@ -158,7 +163,8 @@ def test_check_and_write(tree, capsys):
     err = capsys.readouterr().err
     assert "cli calls 'no_such_endpoint', which no endpoint answers" in err
     dot = (tree / "docs" / "layers.dot").read_text(encoding="utf-8")
-    assert "Python_cli -> Prolog_retrieval" in dot
+    assert "Python_cli -> Prolog_retrieval__api" in dot
+    assert layers._id("Prolog", "retrieval/api") != layers._id("Prolog", "retrieval_api")
     assert 'Prolog_foon [label="foon.pl\\n(re-exports 2 modules)"' in dot
     if shutil.which("dot"):
         assert rc == 0

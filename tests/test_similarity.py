@@ -1,4 +1,7 @@
-"""Similarity sources, overrides and the Prolog cache (foonlogic.similarity, kb/similarity.pl)."""
+"""Similarity sources, overrides and the Prolog cache.
+
+``foonlogic.similarity`` and ``kb/generalize/similarity.pl``.
+"""
 
 from __future__ import annotations
 

@@ -16,8 +16,8 @@
 :- use_module(library(assoc), [get_assoc/3, gen_assoc/3, list_to_assoc/2]).
 :- use_module(library(pairs), [pairs_values/2, group_pairs_by_key/2]).
 :- use_module(library(error), [must_be/2, type_error/2]).
-:- use_module('../store').
-:- use_module('../schema', [unit_object/6, node_key/3, state_label/2, state_relative/2]).
+:- use_module('../core/store').
+:- use_module('../core/schema', [unit_object/6, node_key/3, state_label/2, state_relative/2]).
 
 /** <module> Retrieval: goals and kitchen items matched against the FOON
 
@@ -31,8 +31,8 @@ course item can have to the keys of the objects it stands for, so that an
 item is matched by one look-up (a 1,177-item course kitchen against a
 2,400-unit FOON scanned every object once per item before:
 benchmarks/RESULTS.md).  Unknown goals are errors that name the nearest
-known objects (nearest_objects/4).  Part of kb/retrieval.pl's search;
-loaded through kb/foon.pl.
+known objects (nearest_objects/4).  Its public predicates are re-exported
+by kb/retrieval/api.pl, through which it is loaded.
 */
 
 % -------------------------------------------------------------------
