@@ -76,11 +76,9 @@ from __future__ import annotations
 
 import heapq
 import math
-import os
 from bisect import bisect_right
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
-from pathlib import Path
 from typing import TYPE_CHECKING
 
 from .model import Node, Step, TaskTree
@@ -101,6 +99,7 @@ __all__ = [
     "plan_durations",
     "critical_path",
     "plot_schedule",
+    "seconds",
     "EXACT_MAX",
 ]
 
@@ -275,18 +274,18 @@ class Schedule:
         )
         lines = [
             f"schedule: {len(self.slots)} step(s) on {len(self.performers)} performer(s), "
-            f"makespan {_num(self.makespan)} s (critical path {_num(self.critical_path)} s, "
-            f"one after another {_num(self.sequential)} s; {how})",
+            f"makespan {seconds(self.makespan)} s (critical path {seconds(self.critical_path)} s, "
+            f"one after another {seconds(self.sequential)} s; {how})",
             f"  {'step':>4}  {'performer':<12} {'start':>8} {'end':>8}  motion",
         ]
         for s in sorted(self.slots, key=lambda s: (s.start, s.step)):
-            lines.append(
-                f"  {s.step:>4}  {s.performer:<12} {_num(s.start):>8} {_num(s.end):>8}  {s.motion}"
-            )
+            start, end = seconds(s.start), seconds(s.end)
+            lines.append(f"  {s.step:>4}  {s.performer:<12} {start:>8} {end:>8}  {s.motion}")
         return "\n".join(lines)
 
 
-def _num(x: float) -> str:
+def seconds(x: float) -> str:
+    """Seconds as a schedule prints them: ``12`` or ``2.5``."""
     return f"{x:.4g}" if x != int(x) else str(int(x))
 
 
@@ -593,79 +592,5 @@ def schedule(
     )
 
 
-# -- the Gantt chart ----------------------------------------------------------------
-
-
-def plot_schedule(s: Schedule, path: os.PathLike | str, *, title: str = "") -> None:
-    """Draw ``s`` as a Gantt chart (the format of ``path``'s extension, as every ``--plot``;
-    ``-``: a PNG on standard output): one lane per performer, a bar per step.
-
-    Each bar is labelled with the step's number and motion; the dashed
-    line is the critical-path lower bound.  Written atomically.
-
-    Raises
-    ------
-    OSError
-        If the file cannot be written.
-    """
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    lanes = list(s.performers)
-    colours = plt.get_cmap("tab10")
-    height = max(2.2, 0.7 * len(lanes) + 1.4)
-    fig, ax = plt.subplots(figsize=(max(6.0, min(16.0, 0.35 * len(s.slots) + 5)), height), dpi=120)
-    for row, p in enumerate(lanes):
-        for slot in s.lane(p):
-            width = max(slot.end - slot.start, 1e-9)
-            ax.broken_barh(
-                [(slot.start, width)],
-                (row - 0.38, 0.76),
-                facecolors=colours(row % 10),
-                edgecolors="white",
-                linewidth=1,
-            )
-            if len(s.slots) <= 60:
-                ax.text(
-                    slot.start + width / 2,
-                    row,
-                    f"{slot.step} {slot.motion}",
-                    ha="center",
-                    va="center",
-                    fontsize=7,
-                    color="white",
-                    clip_on=True,
-                )
-    if s.critical_path > 0:
-        ax.axvline(
-            s.critical_path,
-            color="black",
-            ls="--",
-            lw=1,
-            label=f"critical path {_num(s.critical_path)} s",
-        )
-        ax.legend(loc="upper right", fontsize=7)
-    ax.set_yticks(range(len(lanes)))
-    ax.set_yticklabels(lanes)
-    ax.set_ylim(-0.6, len(lanes) - 0.4)
-    ax.invert_yaxis()
-    ax.set_xlim(0, max(s.makespan, 1e-9) * 1.02)
-    ax.set_xlabel("time (s)")
-    ax.set_title(
-        (title + ": " if title else "")
-        + f"makespan {_num(s.makespan)} s ({s.method}"
-        + (", optimal" if s.optimal else "")
-        + ")",
-        fontsize=9,
-    )
-    fig.tight_layout()
-    try:
-        from .output import open_output
-
-        fmt = Path(str(path)).suffix.lower().lstrip(".") or "png"
-        with open_output(path, "wb") as f:
-            fig.savefig(f, format=fmt)
-    finally:
-        plt.close(fig)
+# The Gantt chart is drawn in foonlogic/viz/schedule_plot.py (matplotlib, imported when used).
+from .viz.schedule_plot import plot_schedule  # noqa: E402
