@@ -337,7 +337,8 @@ def run_cli(src: str, foon, kitchen, goals_file: Path, n: int = 111) -> tuple:
     cpu = (c1.children_user - c0.children_user) + (c1.children_system - c0.children_system)
     answered = 0
     try:
-        answered = len(json.loads(run.stdout))
+        out = json.loads(run.stdout)                # {"goals": [...]} (a list before issue 12)
+        answered = len(out["goals"] if isinstance(out, dict) else out)
     except ValueError:
         pass
     err = run.stderr.strip().splitlines()[-1] if run.returncode == 1 and run.stderr.strip() else ""
