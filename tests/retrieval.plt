@@ -371,25 +371,25 @@ python_options([level(3), human_steps(0), robot(none), human(none), timeout(inf)
 :- begin_tests(options).
 
 test(unknown_option,
-     throws(error(domain_error(retrieval_option, timout(5)),
-                  context(foon_retrieval:task_tree/4, _)))) :-
+     throws(error(domain_error(task_tree_option, timout(5)),
+                  context(task_tree/4, _)))) :-
     examples, oj_kitchen(K), halved(G),
     task_tree(G, K, _, [timout(5)]).
 test(unknown_option_table,
-     throws(error(domain_error(retrieval_option, max_human_step(1)),
-                  context(foon_retrieval:success_table/4, _)))) :-
+     throws(error(domain_error(success_table_option, max_human_step(1)),
+                  context(success_table/4, _)))) :-
     examples, oj_kitchen(K), halved(G),
     success_table(G, K, _, [max_human_step(1)]).
-test(table_option_elsewhere, error(domain_error(retrieval_option, max_human_steps(1)))) :-
+test(table_option_elsewhere, error(domain_error(task_tree_option, max_human_steps(1)))) :-
     examples, oj_kitchen(K), halved(G),
     task_tree(G, K, _, [method(optimal), max_human_steps(1)]).
-test(not_name_value, error(domain_error(retrieval_option, verbose))) :-
+test(not_name_value, error(domain_error(missing_items_option, verbose))) :-
     examples, oj_kitchen(K), halved(G),
     missing_items(G, K, _, [verbose]).
-test(unknown_option_retrieve, error(domain_error(retrieval_option, bogus(1)))) :-
+test(unknown_option_retrieve, error(domain_error(retrieve_tree_option, bogus(1)))) :-
     examples, oj_kitchen(K), halved(G),
     retrieve_tree(G, K, [method(optimal), explain(false), bogus(1)], _).
-test(unknown_option_prepare, error(domain_error(retrieval_option, method(optimal)))) :-
+test(unknown_option_prepare, error(domain_error(kitchen_prepare_option, method(optimal)))) :-
     examples, oj_kitchen(K),
     kitchen_prepare(K, _, [level(3), method(optimal)]).
 test(unbound_option, error(instantiation_error)) :-

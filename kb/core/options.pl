@@ -1,5 +1,6 @@
 :- module(foon_options,
-          [ check_options/3             % :PI, +Arg, +Options
+          [ check_options/3,            % :PI, +Arg, +Options
+            check_option_names/3        % :PI, +Arg, +Options
           ]).
 :- use_module(library(apply), [maplist/3]).
 :- use_module(library(error), [must_be/2, instantiation_error/1]).
@@ -24,7 +25,9 @@ existence_error(option, Opt), while ISO and SWI-Prolog's own predicates
 raises the latter form, the domain named after the predicate.
 */
 
-:- meta_predicate check_options(:, +, +).
+:- meta_predicate check_options(:, +, +), check_option_names(:, +, +).
+
+:- dynamic name_known_/4.               % Module, PI, Arg, Name/Arity
 
 %!  check_options(:PI, +Arg:integer, @Options:list) is det.
 %
@@ -58,6 +61,43 @@ check_option_(QPI, Arg, Option0) :-
     ->  copy_term(Option, Copy),        % the type check may put attributes
         once(check_predicate_option(QPI, Arg, Copy))    % on unbound values
     ;   unknown_option_(QPI, Arg, Option0)
+    ).
+
+%!  check_option_names(:PI, +Arg:integer, +Options:list) is det.
+%
+%   As check_options/3, but checks the option *names* only, for the
+%   predicates that check their values themselves with errors of their
+%   own (the retrieval queries: domain_error(foon_level, 4),
+%   domain_error(retrieval_method, best), ...), which a check against the
+%   declared types would replace.  A query checks its ten options on every
+%   call, so every name found declared is remembered (name_known_/4) and a
+%   check is a few look-ups.
+
+check_option_names(M:PI, Arg, Options) :-
+    must_be(list, Options),
+    check_names_(Options, M:PI, Arg).
+
+check_names_([], _, _).
+check_names_([O|Os], QPI, Arg) :-
+    check_name_(QPI, Arg, O),
+    check_names_(Os, QPI, Arg).
+
+check_name_(M:PI, Arg, Option0) :-
+    (   var(Option0)
+    ->  instantiation_error(Option0)
+    ;   true
+    ),
+    option_term_(Option0, Option),
+    (   compound(Option),
+        compound_name_arity(Option, Name, Arity),
+        (   name_known_(M, PI, Arg, Name/Arity)
+        ->  true
+        ;   compound_name_arity(Generic, Name, Arity),
+            current_predicate_option(M:PI, Arg, Generic)
+        ->  assertz(name_known_(M, PI, Arg, Name/Arity))
+        )
+    ->  true
+    ;   unknown_option_(M:PI, Arg, Option0)
     ).
 
 option_term_(Name = Value, Option) :-

@@ -36,7 +36,7 @@
 :- use_module(greedy, [greedy_/2]).
 :- use_module(missing, [missing_/3, default_top/1]).
 :- use_module(explain, [explain_/5]).
-:- use_module(options, [check_options_/3]).
+:- use_module('../core/options', [check_option_names/3]).
 
 /** <module> Task tree retrieval: greedy, optimal and exhaustive (chapters 5 and 7)
 
@@ -137,8 +137,8 @@ the object available through a kitchen item, e.g. a similar one.
 %   hook gives a kitchen item Have of Kitchen; Note says why (e.g.
 %   similarity(0.86)).  task_tree_steps/3 reports it.
 
-% The options of the queries (library(predicate_options); options.pl
-% makes any other option an error).  One list serves every query: the
+% The options of the queries (library(predicate_options); check_option_names/3
+% of core/options.pl makes any other option an error).  One list serves every query: the
 % explanation options, which only retrieve_tree/4 uses, are accepted by
 % the others too (Python sends one list to each).
 :- predicate_options(task_tree/4, 4,
@@ -214,7 +214,7 @@ task_tree(Goal, Kitchen, Tree) :-
     task_tree(Goal, Kitchen, Tree, []).
 
 task_tree(Goal, Kitchen, Tree, Options) :-
-    check_options_(task_tree/4, 4, Options),
+    check_option_names(task_tree/4, 4, Options),
     option(method(Method), Options, all),
     must_be(atom, Method),
     (   memberchk(Method, [all, optimal, greedy])
@@ -252,7 +252,7 @@ method_tree_(greedy, P, Tree) :- greedy_(P, Tree), !.
 %   @error as task_tree/4.
 
 success_table(Goal, Kitchen, Table, Options) :-
-    check_options_(success_table/4, 4, Options),
+    check_option_names(success_table/4, 4, Options),
     time_limited_(Options, success_table_(Goal, Kitchen, Table, Options)).
 
 success_table_(Goal, Kitchen, Table, Options) :-
@@ -325,7 +325,7 @@ choose_human_steps(Table, Options, M) :-
 %   @error as task_tree/4.
 
 missing_items(Goal, Kitchen, Alternatives, Options) :-
-    check_options_(missing_items/4, 4, Options),
+    check_option_names(missing_items/4, 4, Options),
     time_limited_(Options, missing_items_(Goal, Kitchen, Alternatives, Options)).
 
 missing_items_(Goal, Kitchen, Alternatives, Options) :-
@@ -356,7 +356,7 @@ missing_items_(Goal, Kitchen, Alternatives, Options) :-
 %   @error as task_tree/4.
 
 retrieve_tree(Goal, Kitchen, Options, Result) :-
-    check_options_(retrieve_tree/4, 3, Options),
+    check_option_names(retrieve_tree/4, 3, Options),
     time_limited_(Options, retrieve_tree_(Goal, Kitchen, Options, Result)).
 
 retrieve_tree_(Goal, Kitchen, Options, Result) :-
@@ -492,7 +492,7 @@ input_use_(Level, Matcher, Items, A, GKs, Made, K, Uses0, Uses) :-
 
 kitchen_prepare(Items0, Kitchen, Options) :-
     must_be(list, Items0),
-    check_options_(kitchen_prepare/3, 3, Options),
+    check_option_names(kitchen_prepare/3, 3, Options),
     maplist(item_, Items0, Items),
     option(level(Level), Options, 3),
     must_be(between(1, 3), Level),
