@@ -76,7 +76,17 @@ PY_LAYERS = {
     ),
     "kb": (
         "Python: knowledge base, data model, files",
-        ["__init__", "kb", "model", "errors", "objects_io", "objects_text", "inputs", "output"],
+        [
+            "__init__",
+            "kb",
+            "load_report",
+            "model",
+            "errors",
+            "objects_io",
+            "objects_text",
+            "inputs",
+            "output",
+        ],
     ),
     "engine": ("Python: the bridge (janus or pyswip)", ["engine"]),
 }
