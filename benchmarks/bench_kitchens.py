@@ -337,7 +337,7 @@ def run_cli(src: str, foon, kitchen, goals_file: Path, n: int = 111) -> tuple:
     cpu = (c1.children_user - c0.children_user) + (c1.children_system - c0.children_system)
     answered = 0
     try:
-        out = json.loads(run.stdout)                # {"goals": [...]} (a list before issue 12)
+        out = json.loads(run.stdout)  # {"goals": [...]} (a list before issue 12)
         answered = len(out["goals"] if isinstance(out, dict) else out)
     except ValueError:
         pass
