@@ -39,7 +39,8 @@ from foonlogic.execution import SimulatedRobot, execute, plan_kitchen  # noqa: E
 from foonlogic.experiment import goal_pool, starting_pool  # noqa: E402
 from foonlogic.kb import KnowledgeBase  # noqa: E402
 from foonlogic.planning import PlannerError  # noqa: E402
-from foonlogic.retrieval import _call, _query_args, _tree, retrieve  # noqa: E402
+from foonlogic.retrieval import retrieve  # noqa: E402
+from foonlogic.tree_query import query, query_args, tree_from_json  # noqa: E402
 from foonlogic.weights import load_profile  # noqa: E402
 
 
@@ -57,9 +58,9 @@ def stalls(tree, kitchen) -> bool:
 def old_post_pass(kb, goal, kitchen, tree):
     """What the post-pass made of the search's best tree before the search counted only trees
     that execute: the tree through the post-pass (the ``units_tree`` endpoint)."""
-    args = _query_args(goal, kitchen, 3, None, None, 0, 10.0, "optimal")
+    args = query_args(goal, kitchen, 3, None, None, 0, 10.0, "optimal")
     args.update(units=list(tree.units), post_pass=True)
-    return _tree(_call(kb, "units_tree", args))
+    return tree_from_json(query(kb, "units_tree", args))
 
 
 def section_stalls(kb, kitchen, goals) -> None:

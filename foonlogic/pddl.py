@@ -114,9 +114,25 @@ class _Names:
         return self._fresh(_slug(base))
 
 
-def pddl_task(kb: KnowledgeBase, goal: Any = None, kitchen: Iterable[Any] | None = None, *,
-              level: int = 3, robot: str | None = None, unlimited: Iterable[str] = (),
-              relevant_only: bool = True, scale: int = COST_SCALE) -> PddlTask:
+def _unit(e: Effects) -> int:
+    """The unit of ``e``: every effect of :func:`~foonlogic.semantics.unit_effects` has one
+    (only :func:`~foonlogic.semantics.step_effects`, of steps given by hand, has none)."""
+    if e.unit is None:
+        raise ValueError(f"the effects of a step that is no FOON unit: {e}")
+    return e.unit
+
+
+def pddl_task(
+    kb: KnowledgeBase,
+    goal: Any = None,
+    kitchen: Iterable[Any] | None = None,
+    *,
+    level: int = 3,
+    robot: str | None = None,
+    unlimited: Iterable[str] = (),
+    relevant_only: bool = True,
+    scale: int = COST_SCALE,
+) -> PddlTask:
     """The PDDL domain (and, with a goal and a kitchen, the problem) of ``kb``'s FOON.
 
     Parameters
@@ -146,40 +162,53 @@ def pddl_task(kb: KnowledgeBase, goal: Any = None, kitchen: Iterable[Any] | None
     ValueError
         If only one of ``goal`` and ``kitchen`` is given.
     """
-    from .retrieval import _item_json, goal_nodes
+    from .objects_io import object_to_json
+    from .retrieval import goal_nodes
+
     if (goal is None) != (kitchen is None):
-        raise ValueError("a PDDL problem needs both a goal and a kitchen (or neither, for the "
-                         "domain alone)")
+        raise ValueError(
+            "a PDDL problem needs both a goal and a kitchen (or neither, for the domain alone)"
+        )
     goals = goal_nodes(kb, goal, level=level) if goal is not None else []
     unlimited_labels = sorted({u.lower() for u in unlimited})
     entered = None
     if goal is not None and relevant_only:
-        payload = [_item_json(i) for i in kitchen or ()]
+        payload = [object_to_json(i) for i in kitchen or ()]
         # in Prolog: backward from the goal through what units bring in, of those the units
         # that can start from the kitchen (forward, nothing used up), of these the ones that
         # still lead to the goal; only their effects cross to Python
-        chosen = kb.call("pddl_units", level=level, goals=[g.to_json() for g in goals],
-                         kitchen=payload, unlimited=unlimited_labels, robot=robot)
+        chosen = kb.call(
+            "pddl_units",
+            level=level,
+            goals=[g.to_json() for g in goals],
+            kitchen=payload,
+            unlimited=unlimited_labels,
+            robot=robot,
+        )
         effects = unit_effects(kb, chosen["units"], level=level, robot=robot)
         entered = chosen["kitchen"]
     else:
         effects = unit_effects(kb, None, level=level, robot=robot)
     effects = [e for e in effects if e.rate is None or e.rate > 0]
     names = _Names(level)
-    things: list[tuple[str, str, str]] = []           # (name, type, form)
+    things: list[tuple[str, str, str]] = []  # (name, type, form)
     unlimited_keys: set = set()
     if kitchen is not None:
-        labels = {n.label for e in effects for n in (*e.needs, *e.adds)} | \
-                 {g.label for g in goals}
+        labels = {n.label for e in effects for n in (*e.needs, *e.adds)} | {g.label for g in goals}
         if entered is None:
-            payload = [_item_json(i) for i in kitchen]
+            payload = [object_to_json(i) for i in kitchen]
             needs = [n.to_json() for e in effects for n in e.needs]
-            entered = kb.call("kitchen_nodes", level=level, kitchen=payload, needs=needs,
-                              unlimited=unlimited_labels)
+            entered = kb.call(
+                "kitchen_nodes",
+                level=level,
+                kitchen=payload,
+                needs=needs,
+                unlimited=unlimited_labels,
+            )
         for d in entered:
             node = Node.from_json(d["object"])
             if node.label not in labels:
-                continue                       # plays no part in any action
+                continue  # plays no part in any action
             if d["unlimited"]:
                 unlimited_keys.add(node.key(level))
             things.append((names.thing(node.label), names.type(node.label), names.form(node)))
@@ -192,43 +221,61 @@ def pddl_task(kb: KnowledgeBase, goal: Any = None, kitchen: Iterable[Any] | None
     for i, g in enumerate(goals, start=1):
         name = f"reach-goal-{i}"
         goal_actions.append(name)
-        goal_blocks.append(f"  (:action {name}\n    :parameters (?x - {names.type(g.label)})\n"
-                           f"    :precondition (in-form ?x {names.form(g)})\n"
-                           f"    :effect (goal-reached))")
+        goal_blocks.append(
+            f"  (:action {name}\n    :parameters (?x - {names.type(g.label)})\n"
+            f"    :precondition (in-form ?x {names.form(g)})\n"
+            f"    :effect (goal-reached))"
+        )
     form_lines = [f"  ;; {name}: {node}" for name, node in names.forms.values()]
     type_decl = " ".join(sorted(set(names.types.values())))
     const_decl = " ".join(f"{n} - {t}" for n, t in constants)
     form_decl = " ".join(name for name, _ in names.forms.values())
-    domain = "\n".join([
-        "(define (domain foon)",
-        "  (:requirements :strips :typing :action-costs)",
-        f"  (:types {type_decl} - thing thing form)" if type_decl else "  (:types thing form)",
-        "  (:constants" + (f" {const_decl}" if const_decl else "") +
-        (f" {form_decl} - form" if form_decl else "") + ")",
-        *form_lines,
-        "  (:predicates (in-form ?x - thing ?f - form) (goal-reached))",
-        "  (:functions (total-cost) - number)",
-        *blocks,
-        *goal_blocks,
-        ")", ""])
+    domain = "\n".join(
+        [
+            "(define (domain foon)",
+            "  (:requirements :strips :typing :action-costs)",
+            f"  (:types {type_decl} - thing thing form)" if type_decl else "  (:types thing form)",
+            "  (:constants"
+            + (f" {const_decl}" if const_decl else "")
+            + (f" {form_decl} - form" if form_decl else "")
+            + ")",
+            *form_lines,
+            "  (:predicates (in-form ?x - thing ?f - form) (goal-reached))",
+            "  (:functions (total-cost) - number)",
+            *blocks,
+            *goal_blocks,
+            ")",
+            "",
+        ]
+    )
     problem = None
     if goal is not None:
         objs = " ".join(f"{n} - {t}" for n, t, _ in things)
         init = " ".join(f"(in-form {n} {f})" for n, _, f in things)
-        problem = "\n".join([
-            "(define (problem foon-goal)",
-            "  (:domain foon)",
-            f"  (:objects {objs})" if objs else "  (:objects)",
-            f"  (:init {init} (= (total-cost) 0))",
-            "  (:goal (goal-reached))",
-            "  (:metric minimize (total-cost)))", ""])
-    return PddlTask(domain, problem, actions, frozenset(goal_actions),
-                    tuple(e.unit for e in effects),
-                    {name: str(node) for name, node in names.forms.values()})
+        problem = "\n".join(
+            [
+                "(define (problem foon-goal)",
+                "  (:domain foon)",
+                f"  (:objects {objs})" if objs else "  (:objects)",
+                f"  (:init {init} (= (total-cost) 0))",
+                "  (:goal (goal-reached))",
+                "  (:metric minimize (total-cost)))",
+                "",
+            ]
+        )
+    return PddlTask(
+        domain,
+        problem,
+        actions,
+        frozenset(goal_actions),
+        tuple(_unit(e) for e in effects),
+        {name: str(node) for name, node in names.forms.values()},
+    )
 
 
-def _action(e: Effects, names: _Names, unlimited_keys: set, actions: dict,
-            constants: list, scale: int) -> str:
+def _action(
+    e: Effects, names: _Names, unlimited_keys: set, actions: dict, constants: list, scale: int
+) -> str:
     level = names.level
     name = f"u{e.unit}-{_slug(e.motion or 'unit')}"
     actions[name] = e.unit
@@ -242,7 +289,7 @@ def _action(e: Effects, names: _Names, unlimited_keys: set, actions: dict,
     targets = set()
     for src, dst in e.changes:
         if src.key(level) in unlimited_keys:
-            continue                           # it stays; dst is a new thing below
+            continue  # it stays; dst is a new thing below
         v = var[src.key(level)]
         targets.add(dst.key(level))
         eff.append(f"(not (in-form {v} {names.form(src)}))")
@@ -256,11 +303,13 @@ def _action(e: Effects, names: _Names, unlimited_keys: set, actions: dict,
     rate = 1.0 if e.rate is None else e.rate
     cost = max(0, round(-math.log(rate) * scale)) if rate < 1 else 0
     eff.append(f"(increase (total-cost) {cost})")
-    lines = [f"  ;; unit {e.unit} ({e.motion}), success rate {rate:g}",
-             f"  (:action {name}",
-             f"    :parameters ({' '.join(params)})",
-             f"    :precondition (and {' '.join(pre)})" if pre else "    :precondition (and)",
-             f"    :effect (and {' '.join(eff)}))"]
+    lines = [
+        f"  ;; unit {e.unit} ({e.motion}), success rate {rate:g}",
+        f"  (:action {name}",
+        f"    :parameters ({' '.join(params)})",
+        f"    :precondition (and {' '.join(pre)})" if pre else "    :precondition (and)",
+        f"    :effect (and {' '.join(eff)}))",
+    ]
     return "\n".join(lines)
 
 
