@@ -35,7 +35,9 @@ from foonlogic.retrieval import retrieve, task_trees
 from foonlogic.weights import load_profile
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from test_retrieval import EXAMPLES_N, Exhaustive, _node, _write, random_problem  # noqa: E402
+from random_foons import node as _node  # noqa: E402
+from random_foons import write_foon as _write  # noqa: E402
+from test_retrieval import EXAMPLES_N, Exhaustive, random_problem  # noqa: E402
 
 INF = math.inf
 
