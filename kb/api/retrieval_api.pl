@@ -14,6 +14,7 @@
 :- use_module('../core/writer', [node_dict/2]).
 :- use_module('../core/weights').
 :- use_module('../retrieval/api').
+:- use_module('../retrieval/optimal', [semantics_cut_off/1, semantics_cut_off_reset/0]).
 :- use_module('../retrieval/index', [level_index_/3]).
 :- use_module('../retrieval/matching', [goal_keys_/4]).
 :- use_module('../execution/executable', [exec_context/4, context_units/3, steps_probability/5]).
@@ -88,10 +89,12 @@ py_api:endpoint(retrieve, Args, Reply) :-
     option(method(Method), Options0, optimal),
     get_time(T0),
     semantics_options_(Args, Goal, Options0, Ctx, Options),
+    semantics_cut_off_reset,
     retrieve_tree(Goal, Kitchen, Options, Result),
     (   Result = tree(Tree)
     ->  within_timeout_(Options, T0,
-                        executable_json_(Ctx, Goal, Kitchen, Tree, Options, Method, Reply))
+                        executable_json_(Ctx, Goal, Kitchen, Tree, Options, Method, Reply0)),
+        cut_off_note_(Reply0, Reply)
     ;   failure_json_(Goal, Options, Method, Result, Reply)
     ).
 py_api:endpoint(units_tree, Args, Reply) :-
@@ -147,12 +150,14 @@ py_api:endpoint(success_table, Args, Reply) :-
     ),
     get_time(T0),
     semantics_options_(Args, Goal, Options1, Ctx, Options),
+    semantics_cut_off_reset,
     success_table(Goal, Kitchen, Table, Options),
     within_timeout_(Options, T0,
                     findall(D, ( member(M-Tree, Table),
                                  executable_json_(Ctx, Goal, Kitchen, Tree,
                                                   [human_steps(M)|Options], optimal, D) ),
-                            Reply)).
+                            Reply0)),
+    maplist(cut_off_note_, Reply0, Reply).
 py_api:endpoint(missing_items, Args, Reply) :-
     query_args_(Args, Goal, Kitchen, Options),
     missing_items(Goal, Kitchen, Alts, Options),
@@ -286,6 +291,19 @@ within_timeout_(Options, T0, Goal) :-
         catch(call_with_time_limit(Left, Goal), time_limit_exceeded,
               throw(error(query_limit(time, T), context(task_tree/4, _))))
     ;   once(Goal)
+    ).
+
+% cut_off_note_(+Reply0, -Reply): with a note when the optimal search
+% under the semantics was cut off (optimal.pl: the tree is the best of the
+% search without it, through the post-pass)
+cut_off_note_(Reply0, Reply) :-
+    (   semantics_cut_off(S)
+    ->  format(string(Note), "the search for the best tree that executes was cut off after ~w s \c
+                              (flag foonlogic_semantics_search_limit): this is the best tree of \c
+                              the search that lets the kitchen only grow, ordered or repaired \c
+                              where it could be, not proven the best that executes", [S]),
+        Reply = Reply0.put(note, Note)
+    ;   Reply = Reply0
     ).
 
 % semantics_options_(+Args, +Goal, +Options0, -Ctx, -Options): the

@@ -3,9 +3,14 @@
             optimal_/3,                 % +P, +Seed, -Tree
             optimal_/4,                 % +P, +Seed, +Check, -Tree
             table_/4,                   % +P0, +M, +MaxUnits, -Table
-            table_/5                    % +P0, +Check, +M, +MaxUnits, -Table
+            table_/5,                   % +P0, +Check, +M, +MaxUnits, -Table
+            semantics_cut_off/1,        % -Seconds
+            semantics_cut_off_reset/0
           ]).
 :- use_module(library(apply), [foldl/4]).
+:- use_module(library(time), [call_with_time_limit/3]).
+
+:- create_prolog_flag(foonlogic_semantics_search_limit, 0.25, [type(float), keep(true)]).
 :- use_module(library(lists), [member/2]).
 :- use_module(library(assoc), [empty_assoc/1, put_assoc/4, get_assoc/3, list_to_assoc/2,
                                assoc_to_keys/2, assoc_to_values/2]).
@@ -125,12 +130,42 @@ optimal_(P, Seed, Tree) :-
 % tree holding the chosen units executes (executable.pl,
 % search_check/2).  The best tree that executes is returned (Lemma 4),
 % or, when none does, the best tree, whose conflict the caller reports.
+%
+% Under a Check the search runs in its own time limit, the flag
+% foonlogic_semantics_search_limit (seconds, default 0.25): when no tree
+% executes, no bound cuts (nothing has a value to beat), and on a large
+% FOON proving that can take longer than any query may (on the
+% 2,400-unit label-only FOON a quarter of the goals ran into the 10 s
+% timeout).  Cut off, the search gives the best tree of the search
+% without the check, which the caller orders, repairs or reports as a
+% conflict (as before the check existed), and semantics_cut_off/1 says
+% so until the next query resets it: the answer is then not proven the
+% best that executes.
 optimal_(P, Seed, Check, Tree) :-
-    (   optimal_run_(P, Seed, Check, Tree0)
-    ->  Tree = Tree0
-    ;   Check \== none
+    (   Check == none
     ->  optimal_run_(P, Seed, none, Tree)
+    ;   current_prolog_flag(foonlogic_semantics_search_limit, S),
+        catch(call_with_time_limit(S, ( optimal_run_(P, Seed, Check, T0) -> R = T0 ; R = none ),
+                                   foon_semantics_search),
+              time_limit_exceeded(foon_semantics_search),
+              ( nb_setval(foonlogic_semantics_cut_off, S), R = cut_off )),
+        (   R = tree(_, _, _)
+        ->  Tree = R
+        ;   optimal_run_(P, Seed, none, Tree)
+        )
     ).
+
+%!  semantics_cut_off(-Seconds) is semidet.
+%
+%   True if an optimal search under the semantics was cut off after
+%   Seconds since semantics_cut_off_reset/0.
+
+semantics_cut_off(S) :-
+    nb_current(foonlogic_semantics_cut_off, S),
+    S \== none.
+
+semantics_cut_off_reset :-
+    nb_setval(foonlogic_semantics_cut_off, none).
 
 optimal_run_(P, Seed0, Check, Tree) :-
     (   goal_available_(P)
