@@ -15,7 +15,7 @@
 :- use_module(library(error), [must_be/2]).
 :- use_module('../core/schema', [node_key/3, unit_inputs/2, unit_object/6]).
 :- use_module('../core/weights', [unit_rate/3, unit_human_rate/3]).
-:- use_module(semantics, [unit_effects/3, kitchen_state/4, state_add_items/5,
+:- use_module(semantics, [unit_effects/3, kitchen_state/4, state_add_needed_items/5,
                           executable_order/6, order_budget/1, order_conflict/5]).
 
 /** <module> Task trees that execute: retrieval's post-pass and the search's check
@@ -181,7 +181,7 @@ units_result_(xc(Level, GoalKeys, Base, Courses, Options, _), Units, Result) :-
     ->  S0 = Base
     ;   steps_needs_(Steps, Needs0),
         restoring_needs_(Level, Needs0, Needs),
-        state_add_items(Level, Courses, Needs, Base, S0)
+        state_add_needed_items(Level, Courses, Needs, Base, S0)
     ),
     order_budget(Budget),
     (   executable_order(Budget, Level, Steps, S0, GoalKeys, Order)

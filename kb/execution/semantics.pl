@@ -3,6 +3,7 @@
             unit_effects/3,             % +Level, +Unit, -Effects
             kitchen_state/4,            % +Level, +Items, +Needs, -State
             state_add_items/5,          % +Level, +Items, +Needs, +State0, -State
+            state_add_needed_items/5,   % +Level, +Items, +Needs, +State0, -State
             kitchen_item_node/4,        % +Level, +Item, +Needs, -Node
             state_items/2,              % +State, -Items
             state_has/3,                % +Level, +State, +Node
@@ -15,14 +16,14 @@
             conflict_text/2             % +Conflict, -Text
           ]).
 :- use_module(library(apply), [maplist/3, foldl/4, include/3, exclude/3]).
-:- use_module(library(lists), [member/2, append/3, reverse/2]).
+:- use_module(library(lists), [member/2, append/3, reverse/2, nth1/3, subtract/3]).
 :- use_module(library(ordsets), [ord_memberchk/2]).
 :- use_module(library(assoc), [empty_assoc/1, put_assoc/4, get_assoc/3, del_assoc/4,
                                assoc_to_values/2, list_to_assoc/2, assoc_to_list/2]).
 :- use_module(library(pairs), [group_pairs_by_key/2]).
 :- use_module(library(error), [must_be/2]).
-:- use_module('../core/schema', [node_key/3, unit_inputs/2, unit_outputs/2]).
-:- use_module('../retrieval/matching', [kitchen_item_matches/3, node_text/2]).
+:- use_module('../core/schema', [node_key/3, unit_inputs/2, unit_outputs/2, state_relative/2]).
+:- use_module('../retrieval/matching', [kitchen_item_matches/3, node_text/2, item_/2]).
 
 :- create_prolog_flag(foonlogic_order_max_nodes, 5000, [type(integer), keep(true)]).
 
@@ -123,31 +124,91 @@ kitchen_state(Level, Items, Needs, State) :-
 
 state_add_items(Level, Items, Needs, S0, State) :-
     must_be(list, Items),
-    needs_by_label_(Needs, ByLabel),
-    foldl(add_item_(Level, ByLabel), Items, S0, State).
+    needs_index_(Level, Needs, Index),
+    foldl(add_item_(Level, Index), Items, S0, State).
 
-% Needs grouped by their label in lower case, each group in the order of
-% Needs: an item can only stand for a need of its own label (a course
-% item's label is compared in lower case), so each item is matched
-% against its group, not against every need (a 1,200-item kitchen and a
-% few hundred needs were 300,000 matches a query).
-needs_by_label_(Needs, ByLabel) :-
-    findall(L-N, ( member(N, Needs), N = node(L0, _, _), downcase_atom(L0, L) ), Pairs0),
-    sort(1, @=<, Pairs0, Pairs),                % stable: the order of Needs within a label
-    group_pairs_by_key(Pairs, Groups),
-    list_to_assoc(Groups, ByLabel).
+%!  state_add_needed_items(+Level, +Items:list, +Needs:list, +State0, -State) is det.
+%
+%   As state_add_items/5, but only the items that stand for one of Needs
+%   enter: for the post-pass, whose steps need nothing else (Needs holds
+%   every need of the steps and of their restoring units), so that the
+%   other items of a large kitchen cost a look-up each, not an insertion.
 
-item_label_(node(L, _, _), L).
-item_label_(node(L, _), L).
-item_label_(course(L, _, _, _), L).
+state_add_needed_items(Level, Items, Needs, S0, State) :-
+    must_be(list, Items),
+    needs_index_(Level, Needs, Index),
+    foldl(add_needed_item_(Level, Index), Items, S0, State).
 
-add_item_(Level, ByLabel, item(Item, Count), S0, S) :-
-    (   item_label_(Item, L0), atom(L0)
-    ->  downcase_atom(L0, L),
-        (   get_assoc(L, ByLabel, Needs) -> true ; Needs = [] )
-    ;   Needs = []                              % kitchen_item_node/4 raises the type error
+add_needed_item_(Level, Index, item(Item, Count), S0, S) :-
+    item_(Item, Canon),
+    (   item_signature_(Level, Canon, Sig),
+        get_assoc(Sig, Index, Node)
+    ->  node_key(Level, Node, K),
+        (   get_assoc(K, S0, c(N0, C0))
+        ->  count_add_(C0, Count, C), put_assoc(K, S0, c(N0, C), S)
+        ;   put_assoc(K, S0, c(Node, Count), S)
+        )
+    ;   S = S0
+    ).
+
+% needs_index_(+Level, +Needs, -Index): an assoc from the *signature* of
+% a kitchen item to the first need (in the order of Needs) that such an
+% item stands for (kitchen_item_matches/3), so that each item is one
+% look-up, not a match against every need of its label (a 1,200-item
+% course kitchen against a tree's needs and the inputs of their restoring
+% units was 80% of a warm query).  A node item stands for the needs of
+% its key: signature k(Key).  A course item course(CL, CSs, CIs, CC)
+% stands for node(L, Ss, Is) when L in lower case is CL and, at levels 2
+% and 3, CC is one of the need's related objects (none if it has none),
+% its plain states are CSs (or, for a need with ingredients, CSs and one
+% more), and at level 3 Is is CIs: signature c(CL, CSs, CC, CIs) (CIs
+% `any` at level 2), or c1(CL) at level 1 -- item_key_match_/3 of
+% retrieval/matching.pl, read the other way round.
+needs_index_(Level, Needs, Index) :-
+    findall(Sig-(I-N), ( nth1(I, Needs, N), need_signature_(Level, N, Sig) ), Pairs0),
+    msort(Pairs0, Pairs),
+    first_per_key_(Pairs, Firsts),
+    list_to_assoc(Firsts, Index).
+
+first_per_key_([], []).
+first_per_key_([K-(_-N)|Ps], [K-N|Fs]) :-
+    skip_key_(Ps, K, Rest),
+    first_per_key_(Rest, Fs).
+
+skip_key_([K0-_|Ps], K, Rest) :- K0 == K, !, skip_key_(Ps, K, Rest).
+skip_key_(Ps, _, Ps).
+
+need_signature_(Level, N, k(K)) :-
+    node_key(Level, N, K).
+need_signature_(Level, node(L, Ss, Is), Sig) :-
+    downcase_atom(L, CL),
+    (   Level =:= 1
+    ->  Sig = c1(CL)
+    ;   include(atom, Ss, Plain),
+        findall(R, ( member(S, Ss), state_relative(S, R) ), Rels),
+        (   Rels == [] -> C = none ; member(C, Rels) ),
+        (   CSs = Plain
+        ;   Is \== [],
+            member(X, Plain),
+            subtract(Plain, [X], CSs)
+        ),
+        ( Level =:= 3 -> IsK = Is ; IsK = any ),
+        Sig = c(CL, CSs, C, IsK)
+    ).
+
+item_signature_(Level, node(L, Ss, Is), k(K)) :- !,
+    node_key(Level, node(L, Ss, Is), K).
+item_signature_(1, course(CL, _, _, _), c1(CL)) :- !.
+item_signature_(Level, course(CL, CSs, CIs, CC), c(CL, CSs, CC, IsK)) :-
+    ( Level =:= 3 -> IsK = CIs ; IsK = any ).
+
+add_item_(Level, Index, item(Item, Count), S0, S) :-
+    item_(Item, Canon),                         % the type error for a bad item
+    (   item_signature_(Level, Canon, Sig),
+        get_assoc(Sig, Index, N)
+    ->  Node = N
+    ;   kitchen_item_node(Level, Item, [], Node)
     ),
-    kitchen_item_node(Level, Item, Needs, Node),
     node_key(Level, Node, K),
     (   get_assoc(K, S0, c(N0, C0))
     ->  count_add_(C0, Count, C), put_assoc(K, S0, c(N0, C), S)
