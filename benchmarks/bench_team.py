@@ -7,13 +7,17 @@ seeded random profiles over the corpus's motions) and 1 human, timed
 through Python (``foonlogic.team.team_retrieve``, profiles registered
 once) for two kinds of limit: none (every step to its best performer)
 and a human budget of 2 steps (the M-human rule over the robots).  A
-limit on a robot takes the enumeration method, which lists every task
-tree: on this corpus (trees of up to 50 units) that is not a 10 ms
-query, and it is not benchmarked here (docs/teams.md).  Wall-clock
+limit on a robot (here: the arm takes at most 3 steps) takes the
+``bound`` method when the limit does not bind on the unlimited optimum
+(one retrieval and an assignment) and the enumeration of every task tree
+when it does; that row runs on a seeded sample of ``--limited-goals``
+goals with ``--limited-timeout`` seconds each (enumeration of the
+corpus's 50-unit trees does not end in any useful time).  Wall-clock
 and CPU time per goal; the first query of each kind builds retrieval's
 indexes, so each kind is run once over all goals before it is timed.
 
     .venv/bin/python benchmarks/bench_team.py [--corpus ../shared/foon-sample] [--repeat 1]
+        [--limited-goals 80] [--limited-timeout 2]
 """
 
 from __future__ import annotations
@@ -42,6 +46,10 @@ def main() -> int:
     ap.add_argument("--corpus", default=str(ROOT.parent / "shared" / "foon-sample"))
     ap.add_argument("--repeat", type=int, default=1)
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--limited-goals", type=int, default=80,
+                    help="goals (a seeded sample) for the robot-limit row; 0: no such row")
+    ap.add_argument("--limited-timeout", type=float, default=2.0,
+                    help="seconds per goal for the robot-limit row")
     args = ap.parse_args()
     kb = KnowledgeBase([args.corpus])
     units = kb.units(3)
@@ -64,6 +72,12 @@ def main() -> int:
         "no limits": Team(robots + (Performer("human", "human"),)),
         "human budget 2": Team(robots + (Performer("human", "human", max_steps=2),)),
     }
+    limited = (Performer("nao", profile="nao"), Performer("arm", profile=profiles[0], max_steps=3),
+               Performer("mobile", profile=profiles[1]), Performer("human", "human"))
+    if args.limited_goals:
+        teams["robot limit (arm <= 3)"] = Team(limited)
+    sample = sorted(random.Random(args.seed).sample(goals, min(args.limited_goals, len(goals))),
+                    key=str)
     print(f"{time.strftime('%Y-%m-%d')}, {platform.machine()} {cpu_model()}, {os.cpu_count()} "
           f"cores, Python {platform.python_version()}, load average "
           f"{' '.join(f'{x:.1f}' for x in load_average())}; {len(units)} units, "
@@ -73,17 +87,20 @@ def main() -> int:
     print("|---|---|---|---|---|---|---|---|")
     for label, team in teams.items():
         members = register_team(kb, team)
-        for g in goals:                                   # warm: indexes, kitchen, graphs
-            try:
-                team_retrieve(kb, g, kitchen, team, members=members)
-            except QueryLimitError:
-                pass
-        wall, cpu, found, methods, timeouts = [], [], 0, set(), 0
+        is_limited = label.startswith("robot limit")
+        these, limit = (sample, args.limited_timeout) if is_limited else (goals, 10.0)
+        if not is_limited:
+            for g in these:                               # warm: indexes, kitchen, graphs
+                try:
+                    team_retrieve(kb, g, kitchen, team, members=members)
+                except QueryLimitError:
+                    pass
+        wall, cpu, found, methods, timeouts = [], [], 0, {}, 0
         for _ in range(args.repeat):
-            for g in goals:
+            for g in these:
                 t0, c0 = time.perf_counter(), time.process_time()
                 try:
-                    plan = team_retrieve(kb, g, kitchen, team, members=members)
+                    plan = team_retrieve(kb, g, kitchen, team, members=members, timeout=limit)
                 except QueryLimitError:
                     timeouts += 1
                     plan = None
@@ -92,12 +109,13 @@ def main() -> int:
                 if plan is not None:
                     found += plan.found
                     if plan.method:
-                        methods.add(plan.method)
+                        methods[plan.method] = methods.get(plan.method, 0) + 1
         xs = sorted(wall)
         p95 = xs[max(0, int(round(0.95 * len(xs))) - 1)]
         med = statistics.median(wall)
-        print(f"| {label} | {', '.join(sorted(methods))} | {found}/{len(wall)}"
-              + (f" ({timeouts} over the 10 s limit)" if timeouts else "")
+        how = ", ".join(f"{m} {n}" if is_limited else m for m, n in sorted(methods.items()))
+        print(f"| {label} | {how} | {found}/{len(wall)}"
+              + (f" ({timeouts} over the {limit:g} s limit)" if timeouts else "")
               + f" | {med:.2f} ms | {statistics.median(cpu):.2f} ms | {p95:.1f} ms | "
               f"{xs[-1]:.0f} ms | {'met' if med < 10 else 'MISSED'} |")
     kb.close()

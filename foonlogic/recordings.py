@@ -44,11 +44,13 @@ from typing import Any
 from .errors import FoonError, FoonPathError
 from .execution.policy import Decision
 from .execution.runner import AttemptRecord, ExecutionReport, LeftStep, StepRecord, made_by
+from .execution.timing import Replan, Timing
 from .model import Node, Step, TaskTree
+from .schedule import Schedule, Slot
 
 __all__ = ["Recording", "RecordingError", "RecordingExistsError", "read_recording", "read_report",
            "new_log_path", "claim_log_path", "LIST_PROPERTIES", "NO_END", "AttemptLog",
-           "read_attempts"]
+           "read_attempts", "Lane", "LaneEntry"]
 
 LIST_PROPERTIES = frozenset({"sources"})
 """Recording properties that are lists even when they hold one value."""
@@ -117,10 +119,82 @@ class Recording:
     views: tuple[tuple[str, str, str], ...] = ()
     timeline: str | None = None
     notes: tuple[str, ...] = field(default=(), compare=False)
+    lanes: tuple[Lane, ...] = ()
 
     def to_json(self) -> dict:
         """The report as ``foonlogic execute --json`` prints it."""
         return self.report.to_json()
+
+
+@dataclass(frozen=True)
+class LaneEntry:
+    """One attempt on a performer's lane of a concurrent run: when it ran, and when the plan
+    in force as it started said it would."""
+
+    step: int
+    unit: int
+    motion: str
+    attempt: int
+    outcome: str
+    start: float
+    end: float
+    planned_start: float
+    planned_end: float
+
+
+@dataclass(frozen=True)
+class Lane:
+    """A performer's lane of a concurrent run as recorded (``/lanes/<performer>/...``).
+
+    ``entries`` are its attempts by start; ``planned`` its slots in the
+    first schedule.
+    """
+
+    performer: str
+    entries: tuple[LaneEntry, ...]
+    planned: tuple[Slot, ...]
+
+
+def _attempt(r: dict) -> AttemptRecord:
+    start, end = _one(r, "start"), _one(r, "end")
+    return AttemptRecord(int(_one(r, "step")), _one(r, "performer"), int(_one(r, "attempt")),
+                         _one(r, "outcome"), None if start is None else float(start),
+                         None if end is None else float(end))
+
+
+def _timing(rows: dict, attempts: tuple[AttemptRecord, ...]) -> Timing | None:
+    """A concurrent run's :class:`~foonlogic.execution.Timing` (None for a run step by step)."""
+    plan = _merged(rows.get("/schedule/plan", []))
+    if "schedule" not in plan:
+        return None
+    first = Schedule.from_json(json.loads(_one(plan, "schedule")))
+    replans = tuple(Replan(float(_one(r, "time")), tuple(int(x) for x in _many(r, "steps")),
+                           _one(r, "reason", ""),
+                           Schedule.from_json(json.loads(_one(r, "schedule"))))
+                    for r in sorted(_ordered(rows.get("/schedule/replans", [])),
+                                    key=lambda r: _one(r, "seq", 0)))
+    result = _ordered(rows.get("/schedule/result", []))
+    lanes = _many(result[-1], "lanes") if result else _many(plan, "lanes")
+    lanes = list(dict.fromkeys([*lanes, *(a.performer for a in attempts)]))
+    ends = [a.end for a in attempts if a.end is not None]
+    return Timing(first, replans, max(ends, default=0.0), tuple(lanes))
+
+
+def _lanes(rows: dict, timing: Timing | None) -> tuple[Lane, ...]:
+    if timing is None:
+        return ()
+    entries: dict[str, list[LaneEntry]] = {p: [] for p in timing.performers}
+    for entity, entity_rows in rows.items():
+        if not (entity.startswith("/lanes/") and entity.endswith("/attempts")):
+            continue
+        for r in _ordered(entity_rows):
+            entries.setdefault(_one(r, "performer"), []).append(LaneEntry(
+                int(_one(r, "step")), int(_one(r, "unit")), _one(r, "motion"),
+                int(_one(r, "attempt")), _one(r, "outcome"), float(_one(r, "start")),
+                float(_one(r, "end")), float(_one(r, "planned_start")),
+                float(_one(r, "planned_end"))))
+    return tuple(Lane(p, tuple(sorted(v, key=lambda e: (e.start, e.step))),
+                      timing.planned.lane(p)) for p, v in entries.items())
 
 
 def _rows(reader, store=None, content=None) -> dict[str, list[dict]]:
@@ -248,8 +322,7 @@ def read_recording(path: os.PathLike | str) -> Recording:
     graph_edges = tuple((e["first"], e["second"]) for e in _many(graph, "GraphEdges:edges"))
 
     attempt_rows = sorted(_ordered(rows.get("/execution/attempts", [])), key=lambda r: _one(r, "seq", 0))
-    attempts = tuple(AttemptRecord(int(_one(r, "step")), _one(r, "performer"), int(_one(r, "attempt")),
-                                   _one(r, "outcome")) for r in attempt_rows)
+    attempts = tuple(_attempt(r) for r in attempt_rows)
     decision_rows = sorted(_ordered(rows.get("/execution/decisions", [])), key=lambda r: _one(r, "seq", 0))
     decisions = tuple(Decision(_one(r, "action"), _one(r, "reason", ""), _one(r, "to"),
                                int(_one(r, "step")), _one(r, "performer", ""), int(_one(r, "attempt", 0)))
@@ -271,10 +344,11 @@ def read_recording(path: os.PathLike | str) -> Recording:
         done = {r.step for r in records if r.outcome == "done"}
         left = tuple(LeftStep(i, s.unit, s.motion, s.performer, "not reached")
                      for i, s in enumerate(steps, start=1) if i not in done)
+    timing = _timing(rows, attempts)
     report = ExecutionReport(goal=goal, status=status, reason=reason, steps=records,
                              decisions=decisions, made=made_by(steps, records, kitchen, level),
                              left=left, human_steps=tree.human_steps, goal_made=goal_made,
-                             recording=str(path))
+                             recording=str(path), timing=timing)
     inventories = tuple(_one(r, "TextDocument:text", "") for r in _ordered(rows.get("/kitchen/inventory", [])))
     log = tuple(_one(r, "TextLog:text", "") for r in _ordered(rows.get("/log", [])))
     views = tuple(sorted(
@@ -287,7 +361,7 @@ def read_recording(path: os.PathLike | str) -> Recording:
     store = stores[0]
     return Recording(str(path), store.application_id, store.recording_id, properties, tree, kitchen,
                      graph_nodes, graph_edges, attempts, report, bool(blueprint), inventories, log,
-                     views, timeline, notes)
+                     views, timeline, notes, _lanes(rows, timing))
 
 
 NO_END = ("the file has no end: the process writing it was killed (SIGKILL, a crash, a power "
@@ -369,9 +443,7 @@ def read_attempts(path: os.PathLike | str) -> AttemptLog:
         steps = tuple(_step(json.loads(s)) for s in _many(plan, "steps"))
         attempt_rows = sorted(_ordered(rows.get("/execution/attempts", [])),
                               key=lambda r: _one(r, "seq", 0))
-        attempts = tuple(AttemptRecord(int(_one(r, "step")), _one(r, "performer"),
-                                       int(_one(r, "attempt")), _one(r, "outcome"))
-                         for r in attempt_rows)
+        attempts = tuple(_attempt(r) for r in attempt_rows)
     except (KeyError, TypeError, ValueError) as exc:
         raise RecordingError(f"{path}: a damaged plan or attempt row ({exc})") from exc
     for a in attempts:
@@ -406,6 +478,8 @@ def _step_records(steps: tuple[Step, ...], attempts: tuple[AttemptRecord, ...]) 
             order.append(a.step)
             tries[a.step] = []
         tries[a.step].append(a)
+    if attempts and all(a.start is not None for a in attempts):     # a concurrent run
+        order.sort(key=lambda i: (tries[i][-1].start, i))
     out = []
     for i in order:
         step = steps[i - 1]

@@ -12,16 +12,24 @@ start and an end; its *makespan* is when the last step ends.
 Dependencies
 ------------
 Step ``j`` depends on an earlier step ``i`` when an object passes between
-them: an input of ``j`` is an output of ``i`` (compared at the tree's
-hierarchy level) and the kitchen did not hold it at the start
-(:func:`passes_object`).  This is the default rule; the rule for objects
-whose state a step changes (the knife that step 8 makes dirty while step
-9 needs it clean) belongs to the execution semantics of the state-change
-work and plugs in as another :data:`DependencyRule`: pass ``rules=`` to
-:func:`schedule`, or append it to :data:`DEPENDENCY_RULES`, the rules used
-by default.  Every rule gets the steps, the kitchen and the level and
-returns pairs ``(i, j)`` of 0-based step indices meaning "``j`` starts
-after ``i`` ends"; the pairs of all rules are joined.
+them (an input of ``j`` is an output of ``i`` that the kitchen did not
+hold at the start) or when the execution semantics says so: ``j`` uses
+the very object ``i`` made (the knife a washing step made clean again),
+or ``j`` changes an object ``i`` needs as it was (the knife that step 8
+makes dirty while step 7 needs it clean).  The rules live in
+:mod:`foonlogic.dependencies` (re-exported here); pass ``rules=`` to
+:func:`schedule`, or append a rule to :data:`DEPENDENCY_RULES`, the rules
+used by default.  Every rule gets the steps, the kitchen and the level
+and returns pairs ``(i, j)`` of 0-based step indices meaning "``j``
+starts after ``i`` ends"; the pairs of all rules are joined.
+
+Re-planning
+-----------
+``fixed`` holds steps already done or running (performer, start, end)
+and ``now`` the clock: the other steps are scheduled around the fixed
+ones, none starting before ``now``.  The concurrent runner
+(:func:`foonlogic.execution.execute_parallel`) re-plans so when a step
+fails and is retried or handed over.
 
 Durations
 ---------
@@ -77,87 +85,33 @@ from __future__ import annotations
 import heapq
 import math
 import os
-from pathlib import Path
 from bisect import bisect_right
-from dataclasses import dataclass
-from typing import TYPE_CHECKING
 from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
 
+from .dependencies import (
+    DEPENDENCY_RULES,
+    DependencyRule,
+    dependencies,
+    passes_object,
+    state_changes,
+)
 from .model import Node, Step, TaskTree
 
 if TYPE_CHECKING:
     from .kb import KnowledgeBase
 
 __all__ = ["Slot", "Schedule", "DependencyRule", "DEPENDENCY_RULES", "DEFAULT_DURATION",
-           "passes_object", "dependencies", "schedule", "plan_durations", "critical_path",
-           "plot_schedule", "EXACT_MAX"]
+           "passes_object", "state_changes", "dependencies", "schedule", "plan_durations",
+           "duration_function", "critical_path", "plot_schedule", "EXACT_MAX"]
 
 DEFAULT_DURATION = 10.0
 """Seconds a step takes when neither a profile nor the FOON says."""
 
 EXACT_MAX = 8
 """Up to this many steps :func:`schedule` searches exhaustively (optimal)."""
-
-DependencyRule = Callable[[Sequence[Step], Sequence[Node], int], Iterable[tuple[int, int]]]
-"""A rule of dependencies: ``rule(steps, kitchen, level)`` gives pairs ``(i, j)`` of
-0-based step indices, ``j`` to start after ``i`` ends."""
-
-
-def passes_object(steps: Sequence[Step], kitchen: Sequence[Node], level: int = 3) \
-        -> set[tuple[int, int]]:
-    """The default rule: ``(i, j)`` when an object passes from step ``i`` to step ``j``.
-
-    An input of ``j`` that the kitchen did not hold at the start is
-    made by the earlier steps that output it; ``j`` depends on every one
-    of them (a step that outputs an object unchanged hands it on too).
-
-    Examples
-    --------
-    >>> a, b, c = Node("a"), Node("b"), Node("c")
-    >>> steps = [Step(1, "x", (a,), (b,), 1.0), Step(2, "y", (a,), (c,), 1.0),
-    ...          Step(3, "z", (b, c), (a,), 1.0)]
-    >>> sorted(passes_object(steps, [a]))
-    [(0, 2), (1, 2)]
-    """
-    have = {n.key(level) for n in kitchen}
-    makers: dict = {}
-    pairs: set[tuple[int, int]] = set()
-    for j, step in enumerate(steps):
-        for node in step.inputs:
-            key = node.key(level)
-            if key not in have:
-                pairs.update((i, j) for i in makers.get(key, ()))
-        for node in step.outputs:
-            makers.setdefault(node.key(level), []).append(j)
-    return pairs
-
-
-DEPENDENCY_RULES: list[DependencyRule] = [passes_object]
-"""The rules :func:`dependencies` joins by default: the hook for further rules
-(the state-change rule of the execution semantics plugs in here)."""
-
-
-def dependencies(steps: Sequence[Step], kitchen: Iterable[Node] = (), level: int = 3, *,
-                 rules: Sequence[DependencyRule] | None = None) -> set[tuple[int, int]]:
-    """The pairs ``(i, j)`` (0-based, ``i`` before ``j`` in the plan) of all ``rules``.
-
-    Raises
-    ------
-    ValueError
-        If a rule gives a pair that is not of two steps, or that goes
-        against the plan's order (the plan is executable in that order,
-        so every dependency must point forward).
-    """
-    kitchen = list(kitchen)
-    out: set[tuple[int, int]] = set()
-    for rule in (DEPENDENCY_RULES if rules is None else rules):
-        for i, j in rule(steps, kitchen, level):
-            if not (0 <= i < j < len(steps)):
-                raise ValueError(f"dependency rule {getattr(rule, '__name__', rule)!r} gave "
-                                 f"({i}, {j}): a dependency is (i, j) with i < j, two steps "
-                                 f"of the plan's {len(steps)}")
-            out.add((int(i), int(j)))
-    return out
 
 
 @dataclass(frozen=True)
@@ -227,6 +181,16 @@ class Schedule:
                 "dependencies": [list(p) for p in self.dependencies],
                 "steps": [s.to_json() for s in self.slots]}
 
+    @classmethod
+    def from_json(cls, d: dict) -> Schedule:
+        """The schedule of :meth:`to_json` (as a recording keeps it)."""
+        slots = tuple(Slot(int(x["step"]), int(x["unit"]), x["motion"], x["performer"],
+                           float(x["start"]), float(x["end"])) for x in d["steps"])
+        return cls(slots, float(d["makespan"]), float(d["critical_path"]),
+                   float(d["lower_bound"]), tuple((int(i), int(j)) for i, j in d["dependencies"]),
+                   tuple(d["performers"]), d["method"], bool(d["optimal"]),
+                   float(d.get("sequential", 0.0)))
+
     def text(self) -> str:
         """The schedule as a table, as ``foonlogic schedule`` prints it."""
         how = ("exhaustive search: optimal" if self.method == "exact" and self.optimal else
@@ -254,7 +218,10 @@ def _pct_over(s: Schedule) -> str:
 
 # -- durations ----------------------------------------------------------------
 
-def _duration_fn(durations, steps: Sequence[Step]) -> Callable[[int, str], float]:
+def duration_function(durations, steps: Sequence[Step]) -> Callable[[int, str], float]:
+    """``durations`` as :func:`schedule` takes them, as a function ``(i, performer) -> seconds``
+    (``i`` from 0): a mapping from motion to seconds, ``duration(i, step, performer)``, one
+    number, or None for :data:`DEFAULT_DURATION`."""
     if durations is None:
         return lambda i, p: DEFAULT_DURATION
     if isinstance(durations, (int, float)):
@@ -338,20 +305,29 @@ class _Lanes:
         self.starts[p].insert(k, start)
         self.ends[p].insert(k, end)
 
+    def block(self, p: str, start: float, end: float) -> None:
+        """Mark ``[start, end)`` busy on ``p`` (a fixed step), in order."""
+        k = bisect_right(self.starts[p], start)
+        self.put(p, k, start, end)
+
     def take(self, p: str, k: int) -> None:
         del self.starts[p][k]
         del self.ends[p][k]
 
 
-def _list_schedule(n, preds, succ, eligible, dur, tail):
+def _list_schedule(n, preds, succ, eligible, dur, tail, fixed, now):
     lanes = _Lanes({p for ps in eligible for p in ps})
     start, end, who = [0.0] * n, [0.0] * n, [""] * n
-    left = [len(preds[i]) for i in range(n)]
-    ready = [(-tail[i], i) for i in range(n) if not left[i]]
+    for i, (p, s, f) in fixed.items():
+        start[i], end[i], who[i] = s, f, p
+        lanes.block(p, s, f)
+    left = [sum(1 for q in preds[i] if q not in fixed) for i in range(n)]
+    ready = [(-tail[i], i) for i in range(n) if i not in fixed and not left[i]]
     heapq.heapify(ready)
     while ready:
         _, i = heapq.heappop(ready)
-        est = max((end[p] for p in preds[i]), default=0.0)
+        est = max((end[p] for p in preds[i]), default=now)
+        est = max(est, now)
         best: tuple | None = None
         for rank, p in enumerate(eligible[i]):
             d = dur[i][p]
@@ -364,18 +340,23 @@ def _list_schedule(n, preds, succ, eligible, dur, tail):
         lanes.put(p, k, s, f)
         start[i], end[i], who[i] = s, f, p
         for j in succ[i]:
+            if j in fixed:
+                continue
             left[j] -= 1
             if not left[j]:
                 heapq.heappush(ready, (-tail[j], j))
     return start, end, who
 
 
-def _exact_schedule(n, preds, succ, eligible, dur, mindur, tail, best, node_limit):
+def _exact_schedule(n, preds, succ, eligible, dur, mindur, tail, best, node_limit, fixed, now):
     """Branch and bound over step orders and performers; ``best`` (makespan, plan) to beat."""
     lanes = _Lanes({p for ps in eligible for p in ps})
     start, end, who = [0.0] * n, [0.0] * n, [""] * n
     done = [False] * n
-    left = [len(preds[i]) for i in range(n)]
+    for i, (p, s, f) in fixed.items():
+        start[i], end[i], who[i], done[i] = s, f, p, True
+        lanes.block(p, s, f)
+    left = [sum(1 for q in preds[i] if not done[q]) for i in range(n)]
     state = {"best": best, "nodes": 0, "complete": True}
 
     def bound(span: float) -> float:
@@ -384,8 +365,8 @@ def _exact_schedule(n, preds, succ, eligible, dur, mindur, tail, best, node_limi
         for i in range(n):                          # plan order is a topological order
             if done[i]:
                 continue
-            head[i] = max((end[p] if done[p] else head[p] + mindur[p] for p in preds[i]),
-                          default=0.0)
+            head[i] = max(now, max((end[p] if done[p] else head[p] + mindur[p] for p in preds[i]),
+                                   default=now))
             lb = max(lb, head[i] + tail[i])
         return lb
 
@@ -403,7 +384,7 @@ def _exact_schedule(n, preds, succ, eligible, dur, mindur, tail, best, node_limi
         ready = sorted((i for i in range(n) if not done[i] and not left[i]),
                        key=lambda i: -tail[i])
         for i in ready:
-            est = max((end[p] for p in preds[i]), default=0.0)
+            est = max(now, max((end[p] for p in preds[i]), default=now))
             for p in eligible[i]:
                 d = dur[i][p]
                 s, k = lanes.fit(p, est, d)
@@ -419,14 +400,29 @@ def _exact_schedule(n, preds, succ, eligible, dur, mindur, tail, best, node_limi
                 if not state["complete"]:
                     return
 
-    dfs(0, 0.0)
+    dfs(len(fixed), max((f for _, _, f in fixed.values()), default=0.0))
     return state["best"], state["complete"]
+
+
+def _fixed_slots(fixed, steps: Sequence[Step], now: float) -> dict[int, tuple[str, float, float]]:
+    out: dict[int, tuple[str, float, float]] = {}
+    for number, (p, s, f) in (fixed or {}).items():
+        if not 1 <= int(number) <= len(steps):
+            raise ValueError(f"fixed step {number}: the plan has {len(steps)} step(s)")
+        if not (math.isfinite(s) and math.isfinite(f) and s <= f):
+            raise ValueError(f"fixed step {number}: start {s!r} and end {f!r} are not an interval")
+        out[int(number) - 1] = (str(p), float(s), float(f))
+    if not math.isfinite(now):
+        raise ValueError(f"now is a finite time, not {now!r}")
+    return out
 
 
 def schedule(tree: TaskTree | Sequence[Step], *, kitchen: Iterable[Node] = (),
              durations=None, performers: Mapping[int, Sequence[str]] | Sequence[str] | None = None,
              rules: Sequence[DependencyRule] | None = None, level: int | None = None,
-             exact_max: int = EXACT_MAX, node_limit: int = 200_000) -> Schedule:
+             exact_max: int = EXACT_MAX, node_limit: int = 200_000,
+             fixed: Mapping[int, tuple[str, float, float]] | None = None, now: float = 0.0,
+             deps: Iterable[tuple[int, int]] | None = None) -> Schedule:
     """Schedule the steps of ``tree`` on performers, steps without dependencies in parallel.
 
     Parameters
@@ -449,26 +445,40 @@ def schedule(tree: TaskTree | Sequence[Step], *, kitchen: Iterable[Node] = (),
     level : int, optional
         The level at which objects are compared (default: the tree's, else 3).
     exact_max : int
-        Search exhaustively (optimal) up to this many steps; list
-        scheduling above.
+        Search exhaustively (optimal) up to this many steps to place
+        (those not ``fixed``); list scheduling above.
     node_limit : int
         Most search nodes of the exhaustive search (it then keeps the best
         found and says it is not proven optimal).
+    fixed : mapping, optional
+        Steps already done or running: plan number (from 1) to
+        ``(performer, start, end)``.  They keep their slots; the others
+        are placed around them.
+    now : float
+        No step that is not ``fixed`` starts before this time (the clock of
+        a re-plan).
+    deps : iterable of (int, int), optional
+        The dependencies as 0-based pairs, when known already (``rules``
+        are then not asked).
 
     Returns
     -------
     Schedule
+        Optimal (``method`` ``exact``) among the schedules that keep
+        ``fixed`` and start nothing else before ``now``, when it had at most
+        ``exact_max`` steps to place.
 
     Raises
     ------
     ValueError
         For a step with no performer, a negative or non-finite duration,
-        or a rule's bad pair.
+        a rule's bad pair, or a fixed step that is not one of the plan's.
     """
     steps = tuple(tree.steps if isinstance(tree, TaskTree) else tree)
     if level is None:
         level = tree.level if isinstance(tree, TaskTree) else 3
     n = len(steps)
+    pinned = _fixed_slots(fixed, steps, now)
     if isinstance(performers, Mapping):
         eligible = [tuple(performers.get(i + 1) or (steps[i].performer,)) for i in range(n)]
     elif performers is not None:
@@ -479,9 +489,14 @@ def schedule(tree: TaskTree | Sequence[Step], *, kitchen: Iterable[Node] = (),
     else:
         eligible = [(s.performer,) for s in steps]
     eligible = [tuple(dict.fromkeys(ps)) for ps in eligible]
-    fn = _duration_fn(durations, steps)
+    fn = duration_function(durations, steps)
     dur: list[dict[str, float]] = []
     for i in range(n):
+        if i in pinned:
+            p, s, f = pinned[i]
+            eligible[i] = (p,)
+            dur.append({p: f - s})
+            continue
         row = {}
         for p in eligible[i]:
             d = fn(i, p)
@@ -490,34 +505,55 @@ def schedule(tree: TaskTree | Sequence[Step], *, kitchen: Iterable[Node] = (),
                                  f"finite number of seconds, 0 or more, not {d!r}")
             row[p] = float(d)
         dur.append(row)
-    deps = dependencies(steps, kitchen, level, rules=rules)
+    if deps is None:
+        pairs = dependencies(steps, kitchen, level, rules=rules)
+    else:
+        pairs = {(int(i), int(j)) for i, j in deps}
+        bad = next(((i, j) for i, j in pairs if not 0 <= i < j < n), None)
+        if bad is not None:
+            raise ValueError(f"dependency {bad}: a dependency is (i, j) with i < j, two steps "
+                             f"of the plan's {n}")
     preds: list[list[int]] = [[] for _ in range(n)]
     succ: list[list[int]] = [[] for _ in range(n)]
-    for i, j in sorted(deps):
+    for i, j in sorted(pairs):
         preds[j].append(i)
         succ[i].append(j)
     mindur = [min(dur[i].values()) for i in range(n)]
     tail = [0.0] * n
     for i in range(n - 1, -1, -1):
-        tail[i] = mindur[i] + max((tail[j] for j in succ[i]), default=0.0)
-    cp = max(tail, default=0.0)
+        tail[i] = mindur[i] + max((tail[j] for j in succ[i] if j not in pinned), default=0.0)
+    head = [0.0] * n
+    fixed_end = max((f for _, _, f in pinned.values()), default=0.0)
+    cp = fixed_end
+    for i in range(n):
+        if i in pinned:
+            continue
+        head[i] = max(now, max((pinned[p][2] if p in pinned else head[p] + mindur[p]
+                                for p in preds[i]), default=now))
+        cp = max(cp, head[i] + tail[i])
+    names = tuple(dict.fromkeys(p for ps in eligible for p in ps))
+    avail = {p: now for p in names}
+    for p, _, f in pinned.values():
+        avail[p] = max(avail[p], f)
     only: dict[str, float] = {}
     for i in range(n):
-        if len(eligible[i]) == 1:
-            only[eligible[i][0]] = only.get(eligible[i][0], 0.0) + mindur[i]
-    work = sum(mindur) / max(1, len({p for ps in eligible for p in ps}))
+        if i not in pinned and len(eligible[i]) == 1:
+            p = eligible[i][0]
+            only[p] = only.get(p, avail[p]) + mindur[i]
+    free = [i for i in range(n) if i not in pinned]
+    work = ((sum(avail.values()) + sum(mindur[i] for i in free)) / len(names)) if free else 0.0
     lower = max(cp, max(only.values(), default=0.0), work)
-    start, end, who = _list_schedule(n, preds, succ, eligible, dur, tail)
+    start, end, who = _list_schedule(n, preds, succ, eligible, dur, tail, pinned, now)
     span = max(end, default=0.0)
     method, optimal = "list", span <= lower + 1e-9
-    if n <= exact_max and not optimal:
+    if len(free) <= exact_max and not optimal:
         (span, (start, end, who)), complete = _exact_schedule(
-            n, preds, succ, eligible, dur, mindur, tail, (span, (start, end, who)), node_limit)
+            n, preds, succ, eligible, dur, mindur, tail, (span, (start, end, who)), node_limit,
+            pinned, now)
         method, optimal = "exact", complete or span <= lower + 1e-9
-    names = tuple(dict.fromkeys(p for ps in eligible for p in ps))
     slots = tuple(Slot(i + 1, steps[i].unit, steps[i].motion, who[i], start[i], end[i])
                   for i in range(n))
-    return Schedule(slots, span, cp, lower, tuple((i + 1, j + 1) for i, j in sorted(deps)),
+    return Schedule(slots, span, cp, lower, tuple((i + 1, j + 1) for i, j in sorted(pairs)),
                     names, method, optimal, sum(dur[i][who[i]] for i in range(n)))
 
 

@@ -151,7 +151,7 @@ class TeamPlan:
 
     ``tree.steps[i].performer`` is a performer's name; ``rates[i]`` maps
     every name to its rate for that step; ``method`` is how the optimum
-    was found (``best``, ``budget`` or ``enumeration``, see ``kb/team.pl``).
+    was found (``best``, ``budget``, ``bound`` or ``enumeration``, see ``kb/team.pl``).
     """
 
     tree: TaskTree

@@ -59,12 +59,21 @@ without a limit have no such rule.
     m = 0..M (rows need trees of more than m units: the N - 1 rule).
     This is "the existing M-human rule over several robots".
   - *Anything else* (several limits, a limited robot, a human whose rate
-    varies): every task tree (task_tree/4, method(all)) with its best
-    assignment by dynamic programming over the units and the numbers of
-    units each limited performer has taken (team_assignment/4); trees
-    whose unlimited bound prod_u max_p r_p(u) cannot beat the best so
-    far are skipped.  Exact, and exponential in the FOON in the worst
-    case as enumeration is; bounded by the timeout.
+    varies): first the tree T* of the unlimited optimum (retrieval under
+    the best-of profile of the whole team) with its best assignment
+    within the limits (team_assignment/4).  When that reaches the
+    unlimited bound prod_u max_p r_p(u) of T* — the limits do not bind —
+    it is optimal, since every tree's value is at most its own bound and
+    T*'s bound is the largest (method `bound`).  Otherwise every task
+    tree (task_tree/4, method(all)) with its best assignment by dynamic
+    programming over the units and the numbers of units each limited
+    performer has taken; trees whose unlimited bound cannot beat the best
+    so far (T*'s assignment to start with) are skipped (method
+    `enumeration`).  Exact, and exponential in the FOON in the worst case
+    as enumeration is; bounded by the timeout.  Avoiding the enumeration
+    when the limits bind needs a search over trees that carries the
+    counts of the limited performers (or trees in order of their bound),
+    which is retrieval's search, not this module's.
 
 Ties keep the first tree found and, per unit, the first performer of
 the team among the best.  tests/test_team.py checks every method
@@ -219,7 +228,8 @@ cons_(X, L, [X|L]).
 %   tree for Goal from Kitchen (Units in an executable order) and the
 %   name of the performer of each unit, together the most probable under
 %   the limits of Team (module documentation), found by Method `best`
-%   (no limits), `budget` (one human budget) or `enumeration`; or
+%   (no limits), `budget` (one human budget), `bound` (limits that do not
+%   bind on the unlimited optimum) or `enumeration`; or
 %   missing(Alternatives) when no tree exists (retrieve_tree/4's), or
 %   `no_assignment` when trees exist but none can be assigned within the
 %   limits.  Options: level(L), timeout(S) as for task_tree/4.
@@ -286,8 +296,29 @@ must_agree_(P, P1) :-
     ;   throw(error(team_consistency(P, P1), _))
     ).
 
+% With limits: first the tree of the unlimited optimum (every unit at its
+% best performer, the best-of profile of the whole team).  If its best
+% assignment within the limits reaches that unlimited bound, no tree can
+% do better (each tree's value is at most its bound, and this bound is
+% the largest): method `bound`, no enumeration.  Otherwise it is the
+% incumbent the enumeration has to beat.
 enumerate_(Goal, Kitchen, Team, Options, Result) :-
-    State = best(none, -1.0),
+    team_best_profile(Team, Best),
+    retrieve_tree(Goal, Kitchen, [method(optimal), robot(Best), human(none),
+                                  human_steps(0)|Options], R0),
+    (   R0 = tree(tree(Units, UB, _)),
+        team_assignment(Team, Units, As, P)
+    ->  (   P >= UB * (1 - 1e-12)
+        ->  Result = team_tree(Units, P, As, bound)
+        ;   enumerate_(Goal, Kitchen, Team, Options, best(team_tree(Units, P, As), P),
+                       R0, Result)
+        )
+    ;   R0 = missing(_)
+    ->  Result = R0
+    ;   enumerate_(Goal, Kitchen, Team, Options, best(none, -1.0), R0, Result)
+    ).
+
+enumerate_(Goal, Kitchen, Team, Options, State, R0, Result) :-
     option(timeout(T), Options, 10),
     Search = forall(task_tree(Goal, Kitchen, tree(Units, _, _),
                               [method(all), robot(none)|Options]),
@@ -299,8 +330,9 @@ enumerate_(Goal, Kitchen, Team, Options, Result) :-
     ),
     (   State = best(team_tree(Us, P, As), _)
     ->  Result = team_tree(Us, P, As, enumeration)
-    ;   retrieve_tree(Goal, Kitchen, [method(optimal), robot(none)|Options], R0),
-        (   R0 = tree(_) -> Result = no_assignment ; failure_(R0, Result) )
+    ;   R0 = tree(_)
+    ->  Result = no_assignment
+    ;   failure_(R0, Result)
     ).
 
 consider_(Team, Units, State) :-

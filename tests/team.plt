@@ -43,6 +43,12 @@ test(robot_limits_enumerate, [Ms, Names] == [[wash, boil, mash], [ra, ra, rb]]) 
     team_tree(G, K, [performer(ra, robot, a, 2), performer(rb, robot, b, 1)],
               team_tree(Us, _, Names, enumeration), []),
     motions(Us, Ms).
+test(limits_that_do_not_bind, [Ms, Names, How] == [[wash, peel, mash], [ra, rb, rb], bound]) :-
+    goal(G), kitchen(K),
+    team_tree(G, K, [performer(ra, robot, a, inf), performer(rb, robot, b, 2)],
+              team_tree(Us, P, Names, How), []),
+    motions(Us, Ms),
+    abs(P - 0.9 * 0.9 * 0.95) < 1e-9.
 test(infeasible_limits, R == no_assignment) :-
     goal(G), kitchen(K),
     team_tree(G, K, [performer(ra, robot, a, 1), performer(rb, robot, b, 1)], R, []).

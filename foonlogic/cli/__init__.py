@@ -29,6 +29,7 @@ COMMAND_MODULES = [
     "retrieve",
     "pddl",
     "execute",
+    "replay",
     "learn",
     "schedule",
     "generalize",

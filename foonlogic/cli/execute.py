@@ -1,20 +1,17 @@
-"""Commands that run plans and look at their recordings: execute, run, replay, log.
+"""Commands that run plans: execute and run (replay and log: :mod:`.replay`).
 
 ``execute`` retrieves a task tree and runs it with a simulated robot and a
 scripted (or interactive) human, writing a rerun recording; ``run`` is the
-main job on the embedded examples with no arguments; ``replay`` opens a
-recording in the rerun viewer (or, with ``--serve``, serves it over gRPC
-and the web viewer, opening nothing); ``log summary`` reads one back.
+main job on the embedded examples with no arguments.  ``--parallel``
+runs the plan's schedule concurrently (:mod:`.parallel`).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
-import os
 import secrets
 import shutil
-import subprocess
 import sys
 import uuid
 from pathlib import Path
@@ -22,7 +19,8 @@ from typing import Any
 
 from ..kb import EXAMPLES, default_kb_paths
 from ..execution import (POLICIES, ExecutionReport, Executor, InteractionClosed,
-                         InteractiveHuman, ScriptedHuman, SimulatedRobot, execute, make_policy)
+                         InteractiveHuman, ScriptedHuman, SimulatedRobot, execute,
+                         execute_parallel, make_policy)
 from ..model import TaskTree
 from ..serving import (DEFAULT_BIND, DEFAULT_VIEWER_URL, ServeError, grpc_url, listen_port,
                        serve_command, serve_recording, start_web_viewer, stop_process,
@@ -30,10 +28,13 @@ from ..serving import (DEFAULT_BIND, DEFAULT_VIEWER_URL, ServeError, grpc_url, l
 from .argtypes import bind_address, human_steps, unit_interval, whole_number
 from .common import (DEFAULT_KB_HELP, GOAL_HELP, CommandError, add_foon_option, check_kitchen,
                      foon_paths, open_kb, print_json)
+from .parallel import add_parallel_options, parallel_durations, print_timing
 from .progress import progress_bar
+from .replay import RRD_MAGIC, _port, check_recording_file, print_steps
 from .teams import RobotAction, add_team_options, plan_team_text, team_from_args, team_plan
 
-__all__ = ["register", "EXIT_ABORTED", "EXIT_NO_TREE", "RRD_MAGIC", "MAIN_JOB", "print_steps", "viewer_command",
+__all__ = ["register", "EXIT_ABORTED", "EXIT_NO_TREE", "RRD_MAGIC", "MAIN_JOB", "print_steps",
+           "check_recording_file", "viewer_command",
            "serve_command"]
 
 EXIT_ABORTED = 3
@@ -41,9 +42,6 @@ EXIT_ABORTED = 3
 
 EXIT_NO_TREE = 2
 """Exit status of ``execute`` and ``run`` when the goal has no task tree (nothing is run)."""
-
-RRD_MAGIC = b"RRF2"
-"""The first bytes of a recording file of the rerun format this SDK reads."""
 
 _EXIT_STATUS = (f"Exit status: 0 when every step was done; {EXIT_ABORTED} when the run was "
                 f"aborted (the output says what was made and what is left); {EXIT_NO_TREE} when "
@@ -98,7 +96,9 @@ def _add_run_options(p: argparse.ArgumentParser, *, main_job: bool) -> None:
                         "'-' is --stdout (default: logs/<goal>-<UTC timestamp>.rrd)")
     p.add_argument("--json", action="store_true",
                    help='print the outcome as JSON: {"status", "steps": [{"motion", "performer", '
-                        '"attempts", "outcome", ...}], "recording", "left", ...}')
+                        '"attempts", "outcome", ...}], "recording", "left", ...}; with '
+                        '--parallel also "timing" (the schedule, re-plans, lanes)')
+    add_parallel_options(p)
     group = p.add_argument_group("rerun options (the recording file is always written too)")
     # --headless, --connect, --serve, --url, --save, --stdout (typed for a parser; a group
     # has the add_argument it calls)
@@ -137,7 +137,10 @@ def register(sub) -> None:
                     "step by step: the robot's steps by a simulated robot (each succeeds with "
                     "its success rate, drawn from a seeded generator), the human's steps by a "
                     "scripted human or, with --interactive, by you. A failed step is retried, "
-                    "handed to the human or ends the run, as --on-failure says. Every run is "
+                    "handed to the human or ends the run, as --on-failure says. With "
+                    "--parallel the plan's schedule runs instead, steps without a dependency "
+                    "at the same time on different performers (--team, --robot A --robot B, "
+                    "or the robot and the human), on a simulated clock. Every run is "
                     "written to a rerun recording (see `foonlogic replay` and "
                     "`foonlogic log summary`).",
         epilog=_EXIT_STATUS)
@@ -187,79 +190,7 @@ def register(sub) -> None:
     p.set_defaults(func=cmd_run)
     p.description += " The knowledge base is the default one of every command: " + DEFAULT_KB_HELP[9:] + "."
 
-    p = sub.add_parser(
-        "replay", help="open a run recording in the rerun viewer",
-        description="Open FILE.rrd in the rerun viewer. Where there is no display (no DISPLAY "
-                    "or WAYLAND_DISPLAY on Linux), print how to look at it instead. With "
-                    "--serve, open no viewer: serve the recording from this machine (a gRPC "
-                    "server and the web viewer over HTTP) until Ctrl-C, SIGTERM or SIGHUP. A "
-                    "file that is not a rerun recording is refused.")
-    p.add_argument("file", metavar="FILE.rrd", help="the recording to open")
-    how = p.add_mutually_exclusive_group()
-    how.add_argument("--web", action="store_true",
-                     help="serve the web viewer and open it in a browser instead of the native "
-                          "viewer")
-    how.add_argument("--serve", action="store_true",
-                     help="open no viewer and no browser: serve the recording over gRPC (for "
-                          "`rerun --connect URL` elsewhere) and the web viewer over HTTP, print "
-                          "both addresses, and run until Ctrl-C, SIGTERM or SIGHUP, which stop "
-                          "the server too (works without a display)")
-    p.add_argument("--port", type=_port, default=9876, metavar="N",
-                   help="--serve: the gRPC port (default: 9876; 0: a free one)")
-    p.add_argument("--web-port", type=_port, default=9090, metavar="N",
-                   help="--serve: the web viewer's HTTP port (default: 9090; 0: a free one)")
-    p.add_argument("--bind", type=bind_address, default=DEFAULT_BIND, metavar="ADDRESS",
-                   help="--serve: the address to listen on (default: 127.0.0.1, this machine "
-                        "only; 0.0.0.0 for every interface)")
-    p.add_argument("--print-command", action="store_true",
-                   help="only print the command that opens the viewer (or, with --serve, serves)")
-    p.set_defaults(func=cmd_replay)
-
-    p = sub.add_parser("log", help="read run recordings back",
-                       description="Read run recordings (.rrd) back with the rerun SDK.")
-    logs = p.add_subparsers(dest="log_command", metavar="SUBCOMMAND")
-    logs.required = True
-    q = logs.add_parser(
-        "summary", help="print a recording's step table and final result",
-        description="Read FILE.rrd back with the rerun SDK (no side file) and print the run's "
-                    "settings, its step table (step, motion, performer, attempts, outcome), "
-                    "the policy decisions and the final result.")
-    q.add_argument("file", metavar="FILE.rrd", help="the recording to read")
-    q.add_argument("--json", action="store_true",
-                   help="print the result as JSON, in the shape of `foonlogic execute --json`")
-    q.set_defaults(func=cmd_log_summary)
-
-
 # -- printing ----------------------------------------------------------------------
-
-def print_steps(report: ExecutionReport, out=None) -> None:
-    """Print the step table, the decisions, the outcome, what was made and what is left."""
-    out = out or sys.stdout
-    rows = [(str(s.step), s.motion,
-             s.performer + (f" (for {s.planned_performer})" if s.handed_over else ""),
-             str(s.attempts), s.outcome) for s in report.steps]
-    head = ("step", "motion", "performer", "attempts", "outcome")
-    widths = [max(len(r[k]) for r in [head, *rows]) for k in range(5)]
-    fmt = "  ".join(f"{{:{align}{w}}}" for align, w in zip("><<><", widths, strict=True))
-    print(fmt.format(*head).rstrip(), file=out)
-    for r in rows:
-        print(fmt.format(*r).rstrip(), file=out)
-    for d in report.decisions:
-        to = f" to the {d.to}" if d.to else ""
-        print(f"  step {d.step}: {d.performer} attempt {d.attempt} failed -> "
-              f"{d.action}{to} ({d.reason})", file=out)
-    line = f"{report.status}"
-    if report.reason:
-        line += f": {report.reason}"
-    if report.status == "done":
-        line += f"; {report.goal} " + ("made" if report.goal_made else "NOT in the kitchen")
-    print(line, file=out)
-    if report.status != "done":
-        made = "; ".join(str(n) for n in report.made) or "nothing"
-        print(f"made: {made}", file=out)
-        left = "; ".join(f"{s.step}. {s.motion} ({s.performer}, {s.why})" for s in report.left)
-        print(f"left: {left or 'nothing'}", file=out)
-
 
 # -- the recording -------------------------------------------------------------------
 
@@ -272,7 +203,7 @@ def _recording_path(args, goal) -> tuple[Path, bool]:
     return new_log_path(goal, LOG_FOLDER), True
 
 
-def _open_recording(args, path: Path, name: str, out=None):
+def _open_recording(args, path: Path, name: str, out=None, lanes=None):
     """The run's recording stream: the file at ``path``, plus a live viewer if asked.
 
     With ``--serve`` the gRPC server listens on ``--bind``/``--port`` and the
@@ -283,7 +214,7 @@ def _open_recording(args, path: Path, name: str, out=None):
 
     from ..viz.rerun import APPLICATION_ID, default_blueprint
 
-    blueprint = default_blueprint()
+    blueprint = default_blueprint(lanes)
     if not (args.connect or args.serve):
         setup = argparse.Namespace(**{**vars(args), "save": str(path), "stdout": False})
         rec = rr.script_setup(setup, APPLICATION_ID, recording_id=uuid.uuid4(),
@@ -314,7 +245,8 @@ def _open_recording(args, path: Path, name: str, out=None):
     return rec
 
 
-def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict, team=None) -> int:
+def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict, team=None,
+                      durations=None) -> int:
     import numpy as np
 
     seed = args.seed if args.seed is not None else secrets.randbits(32)
@@ -362,17 +294,30 @@ def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict, team=None
     bar = None
     if not args.interactive:
         bar = progress_bar(len(tree.steps), "executing", "step")
+    lanes = None
+    if args.parallel:
+        lanes = [*(team.names if team is not None else ()), *(s.performer for s in tree.steps)]
+        if policy.name == "human":
+            lanes.append(handover)
+        lanes = list(dict.fromkeys(lanes))
     try:
-        rec = _open_recording(args, path, f"{tree.goal} ({path.stem})", out)
+        rec = _open_recording(args, path, f"{tree.goal} ({path.stem})", out, lanes)
     except BaseException:
         _stop_web_viewer(args)
         if claimed and path.is_file() and path.stat().st_size == 0:
             path.unlink()               # the name claimed for this run, never a device
         raise
     try:
-        report = execute(tree, kitchen, robot=robot, human=human, policy=policy, recording=rec,
-                         properties=properties, executors=extra,
-                         progress=(lambda _r: bar.update(1)) if bar is not None else None)
+        tick = (lambda _r: bar.update(1)) if bar is not None else None
+        if args.parallel:
+            report = execute_parallel(tree, kitchen, robot=robot, human=human, policy=policy,
+                                      recording=rec, properties=properties, executors=extra,
+                                      durations=durations, performers=lanes,
+                                      exact_max=args.exact_max, progress=tick)
+        else:
+            report = execute(tree, kitchen, robot=robot, human=human, policy=policy,
+                             recording=rec, properties=properties, executors=extra,
+                             progress=tick)
     except InteractionClosed as exc:
         _close(rec, args)           # the person stopped answering: one line says it all
         raise CommandError(f"{exc}; the run so far is recorded in {path}") from None
@@ -397,6 +342,7 @@ def _execute_recorded(args, tree: TaskTree, kitchen, properties: dict, team=None
         print_json(report.to_json())
     else:
         print_steps(report, out)
+        print_timing(report, out)
         print(f"recording: {path}", file=out)
     status = 0 if report.status == "done" else EXIT_ABORTED
     if args.serve:                      # the finished recording, on the same addresses
@@ -533,8 +479,9 @@ def _plan_and_execute(args, kb, goal, kitchen, *, robot, human_steps, method, le
         return EXIT_NO_TREE
     properties = {"sources": sources, "robot": str(robot) if robot else "none",
                   "human_steps_asked": str(human_steps)}
+    durations = parallel_durations(kb, tree, args, robot=profile, human=human_profile)
     return _execute_recorded(args, tree, plan_kitchen(tree, kitchen, unlimited=unlimited),
-                             properties)
+                             properties, durations=durations)
 
 
 def _plan_and_execute_team(args, kb, goal, kitchen, team, *, sources) -> int:
@@ -550,105 +497,9 @@ def _plan_and_execute_team(args, kb, goal, kitchen, team, *, sources) -> int:
     properties = {"sources": sources, "robot": "team",
                   "team": json.dumps(team.to_json()["performers"]),
                   "team_method": plan.method or "", "human_steps_asked": str(args.human_steps)}
+    durations = parallel_durations(kb, plan.tree, args, team)
     return _execute_recorded(args, plan.tree, plan_kitchen(plan.tree, kitchen), properties,
-                             team=team)
-
-
-def _port(text: str) -> int:
-    port = whole_number(text)
-    if port > 65535:
-        raise argparse.ArgumentTypeError(f"a port is a number from 0 to 65535, not {text!r}")
-    return port
-
-
-
-def _has_display() -> bool:
-    if sys.platform.startswith(("win", "darwin")):
-        return True
-    return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
-
-
-def check_recording_file(path: Path) -> None:
-    """Refuse, in one line, a file that is not a recording this rerun can read.
-
-    Only the first bytes are read (a recording of the current format starts
-    with :data:`RRD_MAGIC`); :func:`foonlogic.recordings.read_recording` reads it all.
-
-    Raises
-    ------
-    CommandError
-        If there is no such file or it is not such a recording.
-    """
-    if not path.is_file():
-        raise CommandError(f"no such recording: {path}")
-    try:
-        with open(path, "rb") as f:
-            head = f.read(len(RRD_MAGIC))
-    except OSError as exc:
-        raise CommandError(f"cannot read {path} ({exc.strerror or exc})") from None
-    if head == RRD_MAGIC:
-        return
-    if head in (b"RRF0", b"RRF1"):
-        raise CommandError(f"{path}: a recording of an older rerun format, which this rerun "
-                           "cannot open")
-    what = "an empty file" if not head else "not a rerun recording (.rrd)"
-    raise CommandError(f"{path}: {what}")
-
-
-def cmd_replay(args) -> int:
-    path = Path(args.file)
-    check_recording_file(path)
-    if args.serve:
-        if args.print_command:
-            print(" ".join(_quote(c) for c in serve_command(path, args.port, args.web_port,
-                                                            args.bind)))
-            return 0
-        return serve_recording(path, bind=args.bind, port=args.port, web_port=args.web_port)
-    command = viewer_command(path, args.web)
-    shown = " ".join(_quote(c) for c in command)
-    if args.print_command:
-        print(shown)
-        return 0
-    if not args.web and not _has_display():
-        print(f"no display here (DISPLAY and WAYLAND_DISPLAY are unset), so no viewer can open.\n"
-              f"To look at {path}:\n"
-              f"  - on a machine with a display:  rerun {_quote(str(path))}\n"
-              f"  - in a browser, served from here:  "
-              f"{' '.join(_quote(c) for c in viewer_command(path, True))}\n"
-              f"  - as text:  foonlogic log summary {_quote(str(path))}")
-        return 0
-    try:
-        return subprocess.call(command)
-    except OSError as exc:
-        raise CommandError(f"cannot start the rerun viewer ({exc}); try: {shown}") from exc
-
-
-def cmd_log_summary(args) -> int:
-    from ..recordings import read_recording
-
-    rec = read_recording(args.file)
-    if args.json:
-        print_json(rec.to_json())
-        return 0
-    props = rec.properties
-    print(f"recording {rec.path}")
-    print(f"goal: {props.get('goal', rec.tree.goal)}")
-    for key in ("sources", "robot", "human_steps", "seed", "policy", "retries", "level", "method"):
-        if key in props:
-            value = props[key]
-            if isinstance(value, list):
-                value = ", ".join(str(v) for v in value)
-            print(f"{key}: {value}")
-    for note in rec.notes:
-        print(f"note: {note}")
-    print()
-    print_steps(rec.report)
-    return 0
-
-
-def _quote(text: str) -> str:
-    import shlex
-    return shlex.quote(text)
+                             team=team, durations=durations)
 
 
 def _one_goal(kb, goals, level: int):

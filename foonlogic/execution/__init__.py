@@ -3,7 +3,9 @@
 :func:`execute` runs a :class:`~foonlogic.model.TaskTree` step by step
 (:mod:`.runner`); :mod:`.executors` holds who performs a step,
 :mod:`.policy` what happens when one fails, :mod:`.kitchen` the objects
-present while the plan runs.  Recordings are written by
+present while the plan runs.  :func:`execute_parallel` (:mod:`.concurrent`)
+runs the plan's schedule instead, steps at the same time on a simulated
+clock, one lane per performer (:mod:`.timing`).  Recordings are written by
 :mod:`foonlogic.viz.rerun` and read back by :mod:`foonlogic.recordings`.
 """
 
@@ -14,6 +16,8 @@ from .policy import (POLICIES, AbortPolicy, Decision, FailurePolicy, HandOverPol
                      make_policy)
 from .runner import (STATUSES, AttemptRecord, ExecutionError, ExecutionReport, LeftStep,
                      StepRecord, execute, made_by)
+from .concurrent import execute_parallel
+from .timing import Replan, Timing
 
 __all__ = [
     "OUTCOMES", "Executor", "Instruction", "SimulatedRobot", "ScriptedHuman", "InteractiveHuman",
@@ -22,5 +26,5 @@ __all__ = [
     "POLICIES", "Decision", "FailurePolicy", "RetryPolicy", "HandOverPolicy", "AbortPolicy",
     "make_policy",
     "STATUSES", "AttemptRecord", "StepRecord", "LeftStep", "ExecutionReport", "ExecutionError",
-    "execute", "made_by",
+    "execute", "made_by", "execute_parallel", "Replan", "Timing",
 ]

@@ -32,6 +32,7 @@ Examples
 from __future__ import annotations
 
 from collections.abc import Iterable
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from ..model import Node, Step, TaskTree
@@ -40,7 +41,7 @@ from ..objects_io import Unlimited
 if TYPE_CHECKING:
     from ..kb import KnowledgeBase
 
-__all__ = ["Kitchen", "plan_kitchen", "leaf_inputs", "as_node"]
+__all__ = ["Kitchen", "Taken", "plan_kitchen", "leaf_inputs", "as_node"]
 
 
 class Kitchen:
@@ -111,6 +112,23 @@ class Kitchen:
         self._present[key] = (first, None if count is None else count + 1)
         return count == 0
 
+    def _effect(self, step: Step) -> dict:
+        """The reply of the endpoint ``state_step`` for ``step`` on the objects of its kinds."""
+        from ..semantics import semantics_kb
+        keys = {n.key(self.level) for n in (*step.inputs, *step.outputs)}
+        part = [{"object": node.to_json(), "count": count, "unlimited": count is None}
+                for key, (node, count) in self._present.items() if key in keys]
+        reply = (self._kb or semantics_kb()).call(
+            "state_step", level=self.level, state=part,
+            step={"inputs": [n.to_json() for n in step.inputs],
+                  "outputs": [n.to_json() for n in step.outputs]})
+        if reply["missing"]:
+            raise ValueError(f"step {step.motion} (unit {step.unit}) cannot start: not in the "
+                             "kitchen: " + ", ".join(str(Node.from_json(n))
+                                                     for n in reply["missing"]))
+        reply["keys"] = keys
+        return reply
+
     def apply(self, step: Step) -> tuple[tuple[Node, ...], tuple[Node, ...]]:
         """Update the kitchen for ``step`` done; return ``(added, removed)``.
 
@@ -125,19 +143,8 @@ class Kitchen:
         ValueError
             If an input of ``step`` is not present.
         """
-        from ..semantics import semantics_kb
-        keys = {n.key(self.level) for n in (*step.inputs, *step.outputs)}
-        part = [{"object": node.to_json(), "count": count, "unlimited": count is None}
-                for key, (node, count) in self._present.items() if key in keys]
-        reply = (self._kb or semantics_kb()).call(
-            "state_step", level=self.level, state=part,
-            step={"inputs": [n.to_json() for n in step.inputs],
-                  "outputs": [n.to_json() for n in step.outputs]})
-        if reply["missing"]:
-            raise ValueError(f"step {step.motion} (unit {step.unit}) cannot start: not in the "
-                             "kitchen: " + ", ".join(str(Node.from_json(n))
-                                                     for n in reply["missing"]))
-        for key in keys:
+        reply = self._effect(step)
+        for key in reply["keys"]:
             self._present.pop(key, None)
         for entry in reply["state"]:
             node = Node.from_json(entry["object"])
@@ -145,6 +152,75 @@ class Kitchen:
                                                    else int(entry["count"]))
         return (tuple(map(Node.from_json, reply["added"])),
                 tuple(map(Node.from_json, reply["removed"])))
+
+    def take(self, step: Step) -> Taken:
+        """Start ``step``: the objects it changes leave the kitchen now (its performer holds
+        them); :meth:`put` brings its outputs in when it ends, :meth:`give_back` returns the
+        objects when it fails.  The effects are those of :meth:`apply`, split in time.
+
+        Raises
+        ------
+        ValueError
+            If an input of ``step`` is not present.
+        """
+        reply = self._effect(step)
+        after: dict = {}
+        for entry in reply["state"]:
+            node = Node.from_json(entry["object"])
+            after[node.key(self.level)] = (node, None if entry["unlimited"]
+                                           else int(entry["count"]))
+        out: list[tuple[Node, int | None]] = []
+        held: list[tuple[Node, int]] = []
+        for key in reply["keys"]:
+            node0, before = self._present.get(key, (None, 0))
+            node1, now = after.get(key, (node0, 0))
+            if before is None:
+                continue                    # unlimited: stays what and where it was
+            if now is None:
+                out.append((node1, None))
+            elif now < before:
+                held.append((node0, before - now))
+            elif now > before:
+                out.append((node1, now - before))
+        gone = []
+        for node, n in held:
+            key = node.key(self.level)
+            first, count = self._present[key]
+            if count - n > 0:
+                self._present[key] = (first, count - n)
+            else:
+                del self._present[key]
+                gone.append(node)
+        return Taken(step, tuple(held), tuple(out), tuple(gone))
+
+    def put(self, taken: Taken) -> tuple[tuple[Node, ...], tuple[Node, ...]]:
+        """End ``taken``'s step done: its outputs come in; ``(added, removed)`` as :meth:`apply`
+        (``removed``: the kinds that left when it started)."""
+        added = [node for node, n in taken.outputs if self._add(node, n)]
+        return tuple(added), taken.gone
+
+    def give_back(self, taken: Taken) -> None:
+        """End ``taken``'s step failed or skipped: the objects it held are back, as they were."""
+        for node, n in taken.held:
+            self._add(node, n)
+
+    def _add(self, node: Node, n: int | None) -> bool:
+        key = node.key(self.level)
+        first, count = self._present.get(key, (node, 0))
+        self._present[key] = (first, None if count is None or n is None else count + n)
+        return count == 0
+
+
+@dataclass(frozen=True)
+class Taken:
+    """What a started step holds (:meth:`Kitchen.take`): ``held`` objects and counts taken
+    from the kitchen, ``outputs`` to bring in when it ends (count None: unlimited), ``gone``
+    the kinds of which nothing was left."""
+
+    step: Step
+    held: tuple[tuple[Node, int], ...]
+    outputs: tuple[tuple[Node, int | None], ...]
+    gone: tuple[Node, ...]
 
 
 def as_node(item: Any) -> Node:

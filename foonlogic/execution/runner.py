@@ -42,6 +42,8 @@ from .policy import Decision, FailurePolicy, HandOverPolicy
 if TYPE_CHECKING:
     import rerun as rr
 
+    from .timing import Timing
+
 __all__ = [
     "STATUSES",
     "AttemptRecord",
@@ -66,16 +68,22 @@ class ExecutionError(FoonError):
 
 @dataclass(frozen=True)
 class AttemptRecord:
-    """One attempt at one step."""
+    """One attempt at one step; ``start`` and ``end`` on the simulated clock of a concurrent
+    run (:func:`~.concurrent.execute_parallel`), None in a run one step at a time."""
 
     step: int
     performer: str
     attempt: int
     outcome: str
+    start: float | None = None
+    end: float | None = None
 
     def to_json(self) -> dict:
-        return {"step": self.step, "performer": self.performer, "attempt": self.attempt,
-                "outcome": self.outcome}
+        out: dict = {"step": self.step, "performer": self.performer, "attempt": self.attempt,
+                     "outcome": self.outcome}
+        if self.start is not None:
+            out.update(start=self.start, end=self.end)
+        return out
 
 
 @dataclass(frozen=True)
@@ -145,6 +153,9 @@ class ExecutionReport:
     human_steps: int = 0
     goal_made: bool = False
     recording: str | None = field(default=None, compare=False)
+    timing: Timing | None = None
+    """A concurrent run's clock: the schedule planned, the re-plans, the makespan
+    (:class:`~.timing.Timing`); None for a run one step at a time."""
 
     @property
     def performed_by(self) -> dict[str, int]:
@@ -167,6 +178,7 @@ class ExecutionReport:
             "made": [n.to_json() for n in self.made],
             "left": [s.to_json() for s in self.left],
             "recording": self.recording,
+            **({"timing": self.timing.to_json(self.steps)} if self.timing is not None else {}),
         }
 
 
@@ -347,6 +359,30 @@ def interruption_text(exc: BaseException) -> str:
     return f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
 
 
+def executors_for(tree: TaskTree, robot: Executor | None, human: Executor | None,
+                  executors: Mapping[str, Executor] | None) -> dict[str, Executor]:
+    """Every performer's executor for running ``tree`` (defaults as :func:`execute` says).
+
+    Raises
+    ------
+    ExecutionError
+        If the tree was not found or a step's performer has no executor.
+    """
+    if not tree.found:
+        missing = ", ".join(str(n) for n in tree.missing) or "nothing known"
+        raise ExecutionError(f"there is no task tree for {tree.goal} to execute (missing: {missing})")
+    everyone: dict[str, Executor] = {
+        "robot": robot if robot is not None else SimulatedRobot(),
+        "human": human if human is not None else ScriptedHuman(),
+    }
+    everyone.update(executors or {})
+    for s in tree.steps:
+        if s.performer not in everyone:
+            raise ExecutionError(f"step {s.motion} (unit {s.unit}) is for {s.performer!r}, "
+                                 "who has no executor")
+    return everyone
+
+
 def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None = None,
             human: Executor | None = None, policy: FailurePolicy | None = None,
             recording: rr.RecordingStream | None = None,
@@ -398,18 +434,7 @@ def execute(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None =
         through after the run is logged as ``interrupted`` and the
         recording flushed.
     """
-    if not tree.found:
-        missing = ", ".join(str(n) for n in tree.missing) or "nothing known"
-        raise ExecutionError(f"there is no task tree for {tree.goal} to execute (missing: {missing})")
-    everyone: dict[str, Executor] = {
-        "robot": robot if robot is not None else SimulatedRobot(),
-        "human": human if human is not None else ScriptedHuman(),
-    }
-    everyone.update(executors or {})
-    for s in tree.steps:
-        if s.performer not in everyone:
-            raise ExecutionError(f"step {s.motion} (unit {s.unit}) is for {s.performer!r}, "
-                                 "who has no executor")
+    everyone = executors_for(tree, robot, human, executors)
     policy = policy if policy is not None else HandOverPolicy(1)
     recorder = None
     if recording is not None:

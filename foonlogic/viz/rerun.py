@@ -29,7 +29,7 @@ import os
 import uuid
 from contextlib import contextmanager
 from typing import TYPE_CHECKING, Any
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping, Sequence
 
 import rerun as rr
 import rerun.blueprint as rrb
@@ -49,6 +49,7 @@ __all__ = [
     "COLORS",
     "RunRecorder",
     "default_blueprint",
+    "lane_path",
     "file_recording",
     "motion_node_id",
     "object_node_id",
@@ -91,30 +92,49 @@ def object_node_id(node: Node, level: int = 3) -> str:
     return f"object: {node.at_level(level)}"
 
 
-def default_blueprint() -> rrb.Blueprint:
-    """The viewer layout of a run: tree and kitchen left, log, figures and tables right."""
-    return rrb.Blueprint(
-        rrb.Horizontal(
-            rrb.Vertical(
-                rrb.GraphView(origin="tree", name="Task tree"),
-                rrb.Spatial2DView(origin="kitchen/space", name="Kitchen"),
-                row_shares=[3, 2],
-            ),
-            rrb.Vertical(
-                rrb.TextLogView(origin="log", name="Steps and decisions"),
-                rrb.TimeSeriesView(origin="metrics/probability", name="Success probability"),
-                rrb.TimeSeriesView(origin="metrics/attempts", name="Attempts"),
-                rrb.Tabs(
-                    rrb.TextDocumentView(origin="kitchen/inventory", name="Inventory"),
-                    rrb.TextDocumentView(origin="summary", name="Result"),
-                    rrb.DataframeView(origin="execution", name="Attempts table"),
-                ),
-                row_shares=[3, 2, 1, 3],
-            ),
-            column_shares=[3, 2],
+def default_blueprint(lanes: Sequence[str] | None = None) -> rrb.Blueprint:
+    """The viewer layout of a run: tree and kitchen left, log, figures and tables right.
+
+    With ``lanes`` (the performers of a concurrent run) a third column
+    shows one time series per performer (``lanes/<performer>``: the step
+    it works on, planned and actual) and the plan beside what happened,
+    and the time panel shows the simulated ``clock``.
+    """
+    columns: list[Any] = [
+        rrb.Vertical(
+            rrb.GraphView(origin="tree", name="Task tree"),
+            rrb.Spatial2DView(origin="kitchen/space", name="Kitchen"),
+            row_shares=[3, 2],
         ),
-        rrb.TimePanel(timeline="step"),
+        rrb.Vertical(
+            rrb.TextLogView(origin="log", name="Steps and decisions"),
+            rrb.TimeSeriesView(origin="metrics/probability", name="Success probability"),
+            rrb.TimeSeriesView(origin="metrics/attempts", name="Attempts"),
+            rrb.Tabs(
+                rrb.TextDocumentView(origin="kitchen/inventory", name="Inventory"),
+                rrb.TextDocumentView(origin="summary", name="Result"),
+                rrb.DataframeView(origin="execution", name="Attempts table"),
+            ),
+            row_shares=[3, 2, 1, 3],
+        ),
+    ]
+    if lanes:
+        columns.append(rrb.Vertical(
+            *(rrb.TimeSeriesView(origin=lane_path(p), name=f"lane: {p}") for p in lanes),
+            rrb.Tabs(
+                rrb.TextDocumentView(origin="schedule/summary", name="Plan vs what happened"),
+                rrb.DataframeView(origin="lanes", name="Lanes table"),
+            ),
+        ))
+    return rrb.Blueprint(
+        rrb.Horizontal(*columns, column_shares=[3, 2, 2] if lanes else [3, 2]),
+        rrb.TimePanel(timeline="clock" if lanes else "step"),
     )
+
+
+def lane_path(performer: str, *parts: str) -> str:
+    """The entity path of ``performer``'s lane (names may hold spaces)."""
+    return rr.new_entity_path(["lanes", performer, *parts])
 
 
 @contextmanager
@@ -229,6 +249,7 @@ class RunRecorder:
         self.planned = 1.0
         self.index = 0
         self.status: dict[int, str] = {}
+        self.running: set[int] = set()          # steps under way besides ``running`` (parallel)
         self.performer = {i: s.performer for i, s in enumerate(tree.steps, start=1)}
         labels = {n.label for s in tree.steps for n in (*s.inputs, *s.outputs)}
         self._labels = labels
@@ -260,16 +281,15 @@ class RunRecorder:
 
     def _graph(self, kitchen: Kitchen, running: int | None = None) -> None:
         labels, colors = [], []
+        under_way = self.running | ({running} if running is not None else set())
         for i, step in enumerate(self.tree.steps, start=1):
-            status = "running" if i == running else self.status.get(i, "planned")
+            status = "running" if i in under_way else self.status.get(i, "planned")
             who = self.performer[i]
             colors.append(COLORS[who] if status == "planned" and who in COLORS
                           else COLORS.get(status, COLORS["robot"]))
             labels.append(f"{i}. {step.motion}\n{who}: {status}")
-        involved: set[str] = set()
-        if running is not None:
-            s = self.tree.steps[running - 1]
-            involved = {object_node_id(n, self.level) for n in s.inputs}
+        involved = {object_node_id(n, self.level) for k in under_way
+                    for n in self.tree.steps[k - 1].inputs}
         for oid in self._object_ids:
             node = self._object_nodes[oid]
             if oid in involved:
@@ -383,14 +403,16 @@ class RunRecorder:
                        f"starts attempt {instruction.attempt}: {instruction.line()}")
 
     def attempt(self, instruction: Instruction, outcome: str, remaining: float,
-                attempts: int) -> None:
-        """Log the outcome of an attempt (one row of ``execution/attempts``)."""
+                attempts: int, **columns: Any) -> None:
+        """Log the outcome of an attempt (one row of ``execution/attempts``; ``columns``
+        are more of its fields, as ``start`` and ``end`` of a concurrent run)."""
         i, step = instruction.index, instruction.step
         self._at(i)
         self.status[i] = outcome
         self.rec.log("execution/attempts", rr.AnyValues(
             seq=self._next_seq(), step=i, unit=step.unit, motion=step.motion,
-            performer=instruction.performer, attempt=instruction.attempt, outcome=outcome))
+            performer=instruction.performer, attempt=instruction.attempt, outcome=outcome,
+            **columns))
         self.rec.log("metrics/probability/planned", rr.Scalars(self.planned))
         self.rec.log("metrics/probability/remaining", rr.Scalars(remaining))
         self.rec.log("metrics/attempts", rr.Scalars(float(attempts)))
