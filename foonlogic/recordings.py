@@ -168,7 +168,7 @@ def _timing(rows: dict, attempts: tuple[AttemptRecord, ...]) -> Timing | None:
     if "schedule" not in plan:
         return None
     first = Schedule.from_json(json.loads(_one(plan, "schedule")))
-    replans = tuple(Replan(float(_one(r, "time")), tuple(int(x) for x in _many(r, "steps")),
+    replans = tuple(Replan(float(_one(r, "time")), tuple(int(x) for x in _many(r, "moved")),
                            _one(r, "reason", ""),
                            Schedule.from_json(json.loads(_one(r, "schedule"))))
                     for r in sorted(_ordered(rows.get("/schedule/replans", [])),

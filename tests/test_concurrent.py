@@ -80,8 +80,8 @@ def check_events(tree: TaskTree, kitchen, report, duration) -> None:
                         count[k] = None if count.get(k, 0) is None else (count.get(k) or 0) + 1
             else:                     # the objects it held are back
                 for key in gone:
-                    if count[key] is not None:
-                        count[key] += 1
+                    if key not in count or count[key] is not None:
+                        count[key] = (count.get(key) or 0) + 1
             for key in [k for k, v in count.items() if v == 0]:
                 del count[key]
 
@@ -339,11 +339,12 @@ def test_cli_execute_parallel_with_a_team(tmp_path, capsys):
     b = tmp_path / "cart.tsv"
     b.write_text("motion\trate\tduration\n*\t0.8\t4\npour\t0.95\t4\n")
     log = tmp_path / "run.rrd"
-    code = main(["execute", *_tea("--robot", str(a), "--robot", str(b), "--human-steps", "1",
+    code = main(["execute", *_tea("--robot", str(a), "--robot", str(b), "--human-steps", "2",
                                   "--parallel", "--seed", "3", "--log", str(log),
                                   "--retries", "3", "--on-failure", "retry", "--json")])
-    assert code in (0, 3)
+    assert code == 0
     data = json.loads(capsys.readouterr().out)
+    assert data["status"] == "done"
     t = data["timing"]
     assert t["makespan"] >= t["planned_makespan"] - 1e-9
     assert set(t["performers"]) >= {"arm", "cart", "human"}

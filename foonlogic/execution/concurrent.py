@@ -249,7 +249,7 @@ class _ParallelRun(_Run):
     def run(self, progress) -> tuple[str, str]:
         self.first = self.plan()
         if self.recorder is not None:
-            self.recorder.planned(self.first, self.lanes)
+            self.recorder.plan_made(self.first, self.lanes)
         n = len(self.steps)
         while True:
             moved = self.end_due(progress)

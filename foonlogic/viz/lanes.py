@@ -77,7 +77,7 @@ class LaneRecorder(RunRecorder):
         self.rec.log(lane_path(performer, "log"),
                      rr.TextLog(f"{_num(self.sim)} s: {text}", level=level))
 
-    def planned(self, plan: Schedule, lanes: Sequence[str]) -> None:
+    def plan_made(self, plan: Schedule, lanes: Sequence[str]) -> None:
         """Log the first schedule (static) and, per lane, its planned steps on the clock."""
         for p in lanes:
             self._lane(p)
@@ -143,7 +143,7 @@ class LaneRecorder(RunRecorder):
         self.replans += 1
         self._at(self.index)
         self.rec.log("schedule/replans", rr.AnyValues(
-            seq=self.replans, time=replan.time, steps=list(replan.steps), reason=replan.reason,
+            seq=self.replans, time=replan.time, moved=list(replan.steps), reason=replan.reason,
             makespan=replan.schedule.makespan,
             schedule=json.dumps(replan.schedule.to_json(), sort_keys=True)))
         self._log_text(f"re-planned at {_num(replan.time)} s ({replan.reason}): makespan now "
