@@ -181,6 +181,8 @@ def _json_commands(tmp: Path) -> dict[str, tuple[str, list]]:
         "plan-list": ("plan", ["plan", "--goal", goals, "--kitchen", both, "--json"]),
         "execute": ("execute", ["execute", *potato, "--seed", "1", "--log", tmp / "x.rrd", "--json"]),
         "run": ("execute", ["run", "--log", tmp / "run.rrd", "--json"]),
+        "execute-parallel": ("execute", ["execute", *tea, "--human-steps", "3", "--parallel",
+                                         "--seed", "2", "--log", tmp / "p.rrd", "--json"]),
         "learn": ("learn", ["learn", tmp / "x.rrd", "-o", tmp / "learned.tsv", "--json"]),
         "schedule": ("schedule", ["schedule", *tea, "--json"]),
         "schedule-team": ("schedule", ["schedule", *tea[:4], "--team", team, "--json"]),
@@ -233,8 +235,9 @@ def json_outputs(tmp_path_factory):
     runs["retrieve"] = foonlogic(*commands["retrieve"][1], cwd=tmp)     # and one as users run it
     # log summary reads back the recording execute wrote
     runs["log-summary"] = _in_process(["log", "summary", tmp / "x.rrd", "--json"], tmp)
+    runs["log-summary-parallel"] = _in_process(["log", "summary", tmp / "p.rrd", "--json"], tmp)
     schemas = {name: schema for name, (schema, _) in commands.items()}
-    schemas["log-summary"] = "log_summary"
+    schemas["log-summary"] = schemas["log-summary-parallel"] = "log_summary"
     return runs, schemas
 
 
@@ -255,6 +258,8 @@ def test_item6_every_json_output_matches_its_schema(json_outputs):
     assert json.loads(runs["retrieve"].stdout)["steps"][0]["unit"] >= 0
     assert isinstance(json.loads(runs["plan"].stdout)["table"][0]["steps"], list)
     assert json.loads(runs["execute"].stdout)["steps"][0]["outcome"] == "done"
+    parallel = json.loads(runs["execute-parallel"].stdout)
+    assert parallel["timing"] == json.loads(runs["log-summary-parallel"].stdout)["timing"]
     assert json.loads(runs["retrieve-list"].stdout)["goals"][1]["goal"]["label"] == "potato"
     # a team's plan: the same steps, each with its performer's kind and rates
     assert json.loads(runs["retrieve-team"].stdout)["steps"][0]["rates"]
