@@ -136,11 +136,8 @@ def state_changes(steps: Sequence[Step], kitchen: Sequence[Any], level: int = 3,
     kb : KnowledgeBase, optional
         Where to ask the semantics (default: the process's empty KB).
     """
-    from .semantics import step_effects
-
     if not steps:
         return set()
-    effects = step_effects([(s.inputs, s.outputs) for s in steps], level=level, kb=kb)
     present: dict[Any, list[_Object]] = {}
     endless: set = set()
     for item in kitchen:
@@ -150,10 +147,8 @@ def state_changes(steps: Sequence[Step], kitchen: Sequence[Any], level: int = 3,
         else:
             present.setdefault(key, []).append(_Object(-1))
     pairs: set[tuple[int, int]] = set()
-    for j, eff in enumerate(effects):
-        changed = {a.key(level) for a, _ in eff.changes}
-        for node in eff.needs:
-            key = node.key(level)
+    for j, (needs, changed, adds) in enumerate(_effect_keys(steps, level, kb)):
+        for key in needs:
             if key in endless or not present.get(key):
                 continue
             objects = present[key]
@@ -165,11 +160,41 @@ def state_changes(steps: Sequence[Step], kitchen: Sequence[Any], level: int = 3,
                 pairs.update((u, j) for u in obj.users if u != j)
             else:
                 obj.users.append(j)
-        for node in eff.adds:
-            key = node.key(level)
+        for key in adds:
             if key not in endless:
                 present.setdefault(key, []).append(_Object(j))
     return pairs
+
+
+def _effect_keys(steps: Sequence[Step], level: int, kb: KnowledgeBase | None) \
+        -> list[tuple[list, set, list]]:
+    """Per step, from ``step_effects/4`` of ``kb/semantics.pl`` (the endpoint
+    ``step_effect_positions`` of ``kb/team_api.pl``): the keys of the objects it needs, of
+    those it changes, and of its outputs that come in.
+
+    Each distinct object is sent once and named by its index, and the answer is indices:
+    a 500-step plan costs one query of a few tens of milliseconds.
+    """
+    from .semantics import semantics_kb
+
+    index: dict[Any, int] = {}
+    objects: list[dict] = []
+    keys: list[Any] = []
+
+    def at(node: Node) -> int:
+        k = node.key(3)
+        if k not in index:
+            index[k] = len(objects)
+            objects.append(node.to_json())
+            keys.append(node.key(level))
+        return index[k]
+
+    payload = [{"inputs": [at(n) for n in s.inputs], "outputs": [at(n) for n in s.outputs]}
+               for s in steps]
+    reply = (kb or semantics_kb()).call("step_effect_positions", level=int(level),
+                                        objects=objects, steps=payload)
+    return [([keys[i] for i in e["needs"]], {keys[i] for i in e["changes"]},
+             [keys[i] for i in e["adds"]]) for e in reply]
 
 
 DEPENDENCY_RULES: list[DependencyRule] = [passes_object, state_changes]

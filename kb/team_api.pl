@@ -1,11 +1,13 @@
 :- module(foon_team_api, []).
 :- use_module(library(apply), [maplist/3, maplist/4]).
 :- use_module(library(lists), [member/2]).
+:- use_module(library(error), [must_be/2]).
 :- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module(weights, [unit_duration/3]).
 :- use_module(retrieval, [task_tree_goal/5]).
 :- use_module(writer, [node_dict/2]).
-:- use_module(schema, [unit/2]).
+:- use_module(schema, [unit/2, node_key/3]).
+:- use_module(semantics, [step_effects/4]).
 :- use_module(team).
 
 /** <module> py_api endpoints for performers: step durations and teams
@@ -27,6 +29,13 @@ tree reads like any tree.
     "team", `team_method` best | budget | enumeration, `human_steps` the
     steps of human performers; a failure has `found` false and `reason`
     `missing` or `limits` (trees exist, but no assignment meets the limits).
+  - `step_effect_positions` {level, objects: [Node], steps: [{inputs: [I],
+    outputs: [I]}]} -> [{needs: [I], changes: [I], adds: [I]}]: what each
+    step does (semantics.pl's step_effects/4), its objects given once in
+    `objects` and named by their index there (from 0) so that a long plan
+    is sent and answered cheaply (foonlogic.dependencies.state_changes):
+    `needs` the inputs it needs, `changes` those it changes, `adds` the
+    outputs that come in, each as an index into `objects`.
 */
 
 :- multifile py_api:endpoint/3.
@@ -37,6 +46,44 @@ py_api:endpoint(unit_durations, Args, Durations) :-
 
 duration_or_null_(P, U, D) :-
     (   unit_duration(P, U, D0) -> D = D0 ; D = null ).
+
+py_api:endpoint(step_effect_positions, Args, Reply) :-
+    (   get_dict(level, Args, L), L \== null -> Level = L ; Level = 3 ),
+    must_be(oneof([1, 2, 3]), Level),
+    maplist(json_node_, Args.objects, Nodes),
+    Objects =.. [o|Nodes],
+    maplist(step_positions_(Level, Objects), Args.steps, Reply).
+
+step_positions_(Level, Objects, Step, _{needs: Needs, changes: Changes, adds: Adds}) :-
+    maplist(object_at_(Objects), Step.inputs, Ins),
+    maplist(object_at_(Objects), Step.outputs, Outs),
+    step_effects(Level, Ins, Outs, effects(NeedNodes, _, ChangePairs, AddNodes)),
+    maplist(change_from_, ChangePairs, ChangeNodes),
+    pairs_keys_positions_(Level, Ins, Step.inputs, KIn),
+    pairs_keys_positions_(Level, Outs, Step.outputs, KOut),
+    maplist(position_of_(Level, KIn), NeedNodes, Needs),
+    maplist(position_of_(Level, KIn), ChangeNodes, Changes),
+    maplist(position_of_(Level, KOut), AddNodes, Adds).
+
+object_at_(Objects, I, N) :-
+    must_be(nonneg, I),
+    I1 is I + 1,
+    arg(I1, Objects, N).
+
+change_from_(change(In, _), In).
+
+pairs_keys_positions_(Level, Nodes, Positions, Pairs) :-
+    maplist(key_position_(Level), Nodes, Positions, Pairs).
+
+key_position_(Level, N, I, K-I) :-
+    node_key(Level, N, K).
+
+json_node_(D, N) :-
+    node_dict(N, D).
+
+position_of_(Level, Pairs, N, I) :-
+    node_key(Level, N, K),
+    memberchk(K-I, Pairs).
 
 py_api:endpoint(team_tree, Args, Reply) :-
     foon_retrieval_api:query_args_(Args, Goal, Kitchen, Options),

@@ -265,6 +265,19 @@ def test_the_scheduler_uses_the_state_rule_by_default():
     assert loose.slots[2].start == 0.0
 
 
+@pytest.mark.parametrize("level", [1, 2, 3])
+def test_the_state_rule_reads_the_semantics_as_step_effects_does(kb, level):
+    from foonlogic.dependencies import _effect_keys
+    from foonlogic.semantics import step_effects
+    steps = [Step(u.id, u.motion, u.inputs, u.outputs, 1.0) for u in kb.units(3)]
+    assert len(steps) > 10
+    slow = step_effects([(s.inputs, s.outputs) for s in steps], level=level)
+    assert _effect_keys(steps, level, None) == [
+        ([n.key(level) for n in e.needs], {a.key(level) for a, _ in e.changes},
+         [n.key(level) for n in e.adds]) for e in slow]
+    assert any(e.changes for e in slow) == (level > 1)     # level 1: labels only, none change
+
+
 def test_replanning_keeps_fixed_steps_and_starts_nothing_before_now():
     tree, kitchen = two_dishes()
     fixed = {1: ("a", 0.0, 4.0), 2: ("b", 0.0, 3.0), 3: ("a", 4.0, 14.0)}
