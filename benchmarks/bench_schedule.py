@@ -4,8 +4,12 @@ Random executable plans (step i makes one object from 1-3 earlier
 objects or kitchen items; durations 1-30 s) of 500 steps are scheduled
 by list scheduling on 2, 4 and 8 performers, each step free to go to any
 of them or fixed to one; the CPU time of ``foonlogic.schedule.schedule``
-(CPU, not wall-clock: the shared machine is often loaded) and
-the makespan against the lower bound are reported.  Then, on small
+(CPU, not wall-clock: the shared machine is often loaded; with its
+default dependency rules, the state rule's query to Prolog included, and
+of that the time of ``dependencies()`` alone) and the makespan against
+the lower bound are reported.  One plan is scheduled before the timing,
+so the first query's start of the process's semantics knowledge base is
+not counted.  Then, on small
 random cases, how often list scheduling alone is optimal (against the
 exhaustive search).
 
@@ -27,7 +31,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from benchmarks._common import cpu_model, load_average  # noqa: E402
 from foonlogic.model import Node, State, Step, TaskTree  # noqa: E402
-from foonlogic.schedule import schedule  # noqa: E402
+from foonlogic.schedule import dependencies, schedule  # noqa: E402
 
 
 def random_plan(rng: random.Random, n: int, performers, width: int = 8):
@@ -52,13 +56,15 @@ def main() -> int:
     print(f"{time.strftime('%Y-%m-%d')}, {platform.machine()} {cpu_model()}, {os.cpu_count()} "
           f"cores, Python {platform.python_version()}, load average "
           f"{' '.join(f'{x:.1f}' for x in load_average())}")
+    warm, kitchen0 = random_plan(random.Random(-1), args.steps, ["p0"])
+    schedule(warm, kitchen=kitchen0, durations=1.0)
     print("| performers | assignment | steps | median CPU time | max CPU time "
-          "| makespan / lower bound (median, max) | target |")
-    print("|---|---|---|---|---|---|---|")
+          "| of which dependencies (median) | makespan / lower bound (median, max) | target |")
+    print("|---|---|---|---|---|---|---|---|")
     for k in (2, 4, 8):
         names = [f"p{j}" for j in range(k)]
         for mode in ("fixed", "free"):
-            times, ratios = [], []
+            times, ratios, deps = [], [], []
             for seed in range(args.plans):
                 rng = random.Random(seed)
                 tree, kitchen = random_plan(rng, args.steps, names)
@@ -71,8 +77,12 @@ def main() -> int:
                              performers=names if mode == "free" else None)
                 times.append(time.process_time() - t0)
                 ratios.append(s.makespan / s.lower_bound)
+                t0 = time.process_time()
+                dependencies(tree.steps, kitchen)
+                deps.append(time.process_time() - t0)
             med = statistics.median(times) * 1000
             print(f"| {k} | {mode} | {args.steps} | {med:.1f} ms | {max(times) * 1000:.1f} ms | "
+                  f"{statistics.median(deps) * 1000:.1f} ms | "
                   f"{statistics.median(ratios):.3f}, {max(ratios):.3f} | < 100 ms "
                   f"{'met' if med < 100 else 'MISSED'} |")
     same = 0

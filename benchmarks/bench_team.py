@@ -8,11 +8,13 @@ through Python (``foonlogic.team.team_retrieve``, profiles registered
 once) for two kinds of limit: none (every step to its best performer)
 and a human budget of 2 steps (the M-human rule over the robots).  A
 limit on a robot (here: the arm takes at most 3 steps) takes the
-``bound`` method when the limit does not bind on the unlimited optimum
-(one retrieval and an assignment) and the enumeration of every task tree
-when it does; that row runs on a seeded sample of ``--limited-goals``
-goals with ``--limited-timeout`` seconds each (enumeration of the
-corpus's 50-unit trees does not end in any useful time).  Wall-clock
+``bound`` method when the limits do not bind on the unlimited optimum
+(one retrieval and an assignment: with the unlimited human of rate 1.0
+they never do) and the enumeration of every task tree when they do (the
+same limit with a human budget of 2); those rows run on a seeded sample
+of ``--limited-goals`` goals with ``--limited-timeout`` seconds each
+(enumeration of the corpus's 50-unit trees does not end in any useful
+time).  Wall-clock
 and CPU time per goal; the first query of each kind builds retrieval's
 indexes, so each kind is run once over all goals before it is timed.
 
@@ -73,9 +75,13 @@ def main() -> int:
         "human budget 2": Team(robots + (Performer("human", "human", max_steps=2),)),
     }
     limited = (Performer("nao", profile="nao"), Performer("arm", profile=profiles[0], max_steps=3),
-               Performer("mobile", profile=profiles[1]), Performer("human", "human"))
+               Performer("mobile", profile=profiles[1]))
     if args.limited_goals:
-        teams["robot limit (arm <= 3)"] = Team(limited)
+        # the human (rate 1.0) unlimited: the arm's limit never binds (method bound)
+        teams["robot limit (arm <= 3)"] = Team(limited + (Performer("human", "human"),))
+        # with a human budget too: the limits bind (the human is best at every step)
+        teams["robot limit (arm <= 3), human budget 2"] = Team(
+            limited + (Performer("human", "human", max_steps=2),))
     sample = sorted(random.Random(args.seed).sample(goals, min(args.limited_goals, len(goals))),
                     key=str)
     print(f"{time.strftime('%Y-%m-%d')}, {platform.machine()} {cpu_model()}, {os.cpu_count()} "

@@ -70,9 +70,9 @@ def print_timing(report: ExecutionReport, out=None) -> None:
           f"(planned {_num(first.makespan)} s, critical path {_num(first.critical_path)} s, "
           f"one after another {_num(first.sequential)} s); {len(timing.replans)} re-plan(s)",
           file=out)
-    for r in timing.replans:
-        print(f"  re-planned at {_num(r.time)} s ({r.reason}): makespan "
-              f"{_num(r.schedule.makespan)} s", file=out)
+    for replan in timing.replans:
+        print(f"  re-planned at {_num(replan.time)} s ({replan.reason}): makespan "
+              f"{_num(replan.schedule.makespan)} s", file=out)
     rows = [(str(row["step"]), row["motion"],
              f"{row['planned_performer']} {_num(row['planned_start'])}-{_num(row['planned_end'])}",
              "-" if row["start"] is None else
