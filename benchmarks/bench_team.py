@@ -19,7 +19,7 @@ and CPU time per goal; the first query of each kind builds retrieval's
 indexes, so each kind is run once over all goals before it is timed.
 
     .venv/bin/python benchmarks/bench_team.py [--corpus ../shared/foon-sample] [--repeat 1]
-        [--limited-goals 80] [--limited-timeout 2]
+        [--limited-goals 80] [--limited-timeout 2] [--only-limited]
 """
 
 from __future__ import annotations
@@ -52,6 +52,8 @@ def main() -> int:
                     help="goals (a seeded sample) for the robot-limit row; 0: no such row")
     ap.add_argument("--limited-timeout", type=float, default=2.0,
                     help="seconds per goal for the robot-limit row")
+    ap.add_argument("--only-limited", action="store_true",
+                    help="only the robot-limit rows")
     args = ap.parse_args()
     kb = KnowledgeBase([args.corpus])
     units = kb.units(3)
@@ -76,6 +78,8 @@ def main() -> int:
     }
     limited = (Performer("nao", profile="nao"), Performer("arm", profile=profiles[0], max_steps=3),
                Performer("mobile", profile=profiles[1]))
+    if args.only_limited:
+        teams.clear()
     if args.limited_goals:
         # the human (rate 1.0) unlimited: the arm's limit never binds (method bound)
         teams["robot limit (arm <= 3)"] = Team(limited + (Performer("human", "human"),))
