@@ -1,9 +1,11 @@
 :- use_module('../kb/foon').
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
+:- use_module(library(predicate_options), [current_predicate_option/3]).
 
-/*  Tests of kb/retrieval.pl.  Fixture FOONs are in tests/fixtures/retrieval/
-    and kb/examples/ (the dissertation's own examples); run with
+/*  Tests of retrieval (kb/retrieval/api.pl and its modules).  Fixture
+    FOONs are in tests/fixtures/retrieval/ and kb/examples/ (the
+    dissertation's own examples); run with
     swipl -g run_tests -t halt tests/retrieval.plt
 */
 
@@ -361,6 +363,66 @@ test(bad_timeout, error(domain_error(positive_timeout, 0), _)) :-
 
 :- end_tests(limits).
 
+% the options the endpoints of kb/retrieval_api.pl send to every query
+% (query_args_/4), and success_table's own
+python_options([level(3), human_steps(0), robot(none), human(none), timeout(inf),
+                max_depth(inf), method(optimal), explain(true), explain_timeout(inf)]).
+
+:- begin_tests(options).
+
+test(unknown_option,
+     throws(error(domain_error(retrieval_option, timout(5)),
+                  context(foon_retrieval:task_tree/4, _)))) :-
+    examples, oj_kitchen(K), halved(G),
+    task_tree(G, K, _, [timout(5)]).
+test(unknown_option_table,
+     throws(error(domain_error(retrieval_option, max_human_step(1)),
+                  context(foon_retrieval:success_table/4, _)))) :-
+    examples, oj_kitchen(K), halved(G),
+    success_table(G, K, _, [max_human_step(1)]).
+test(table_option_elsewhere, error(domain_error(retrieval_option, max_human_steps(1)))) :-
+    examples, oj_kitchen(K), halved(G),
+    task_tree(G, K, _, [method(optimal), max_human_steps(1)]).
+test(not_name_value, error(domain_error(retrieval_option, verbose))) :-
+    examples, oj_kitchen(K), halved(G),
+    missing_items(G, K, _, [verbose]).
+test(unknown_option_retrieve, error(domain_error(retrieval_option, bogus(1)))) :-
+    examples, oj_kitchen(K), halved(G),
+    retrieve_tree(G, K, [method(optimal), explain(false), bogus(1)], _).
+test(unknown_option_prepare, error(domain_error(retrieval_option, method(optimal)))) :-
+    examples, oj_kitchen(K),
+    kitchen_prepare(K, _, [level(3), method(optimal)]).
+test(unbound_option, error(instantiation_error)) :-
+    examples, oj_kitchen(K), halved(G),
+    task_tree(G, K, _, [_]).
+test(bad_options, error(type_error(list, fast))) :-
+    examples, oj_kitchen(K), halved(G),
+    task_tree(G, K, _, fast).
+test(name_equals_value, T1 == T2) :-
+    examples, oj_kitchen(K), halved(G),
+    task_tree(G, K, T1, [method = optimal, level = 3]),
+    task_tree(G, K, T2, [method(optimal), level(3)]).
+test(python_options) :-
+    examples, oj_kitchen(K), halved(G), python_options(Opts),
+    once(task_tree(G, K, _, [method(all)|Opts])),
+    retrieve_tree(G, K, Opts, tree(_)),
+    success_table(G, K, [_|_], [max_human_steps(best)|Opts]),
+    missing_items(G, K, [], Opts),
+    kitchen_prepare(K, Kitchen, [level(3), robot(none), human(none), timeout(inf)]),
+    kitchen_drop(Kitchen).
+% the declarations are library(predicate_options)'s, pass_to/2 included
+test(declared, Names == [explain, explain_timeout, human, human_steps, level, matcher,
+                         max_depth, method, robot, timeout]) :-
+    findall(N, ( current_predicate_option(foon_retrieval:task_tree/4, 4, O),
+                 functor(O, N, 1) ), Ns),
+    sort(Ns, Names),
+    once(current_predicate_option(foon_retrieval:success_table/4, 4, level(_))),
+    once(current_predicate_option(foon_retrieval:success_table/4, 4, max_human_steps(_))),
+    once(current_predicate_option(foon_retrieval:retrieve_tree/4, 3, explain(_))),
+    \+ current_predicate_option(foon_retrieval:task_tree/4, 4, max_human_steps(_)).
+
+:- end_tests(options).
+
 :- begin_tests(substitution_hook).
 
 :- multifile foon_retrieval:kitchen_has/6.
@@ -422,28 +484,28 @@ test(new_load_seen, Ms == [toast, spread]) :-
 % that numbers compare as the keys do
 test(keys_numbered_in_order, Keys == Sorted) :-
     examples,
-    foon_retrieval:level_index_(3, _, Index),
+    foon_retrieval_index:level_index_(3, _, Index),
     arg(4, Index, KeysTerm),
     compound_name_arguments(KeysTerm, _, Keys),
     findall(N, unit_node(_, _, _, N), Ns),
     sort(Ns, Sorted).
 test(level_two_keys, Keys == Sorted) :-
     examples,
-    foon_retrieval:level_index_(2, _, Index),
+    foon_retrieval_index:level_index_(2, _, Index),
     arg(4, Index, KeysTerm),
     compound_name_arguments(KeysTerm, _, Keys),
     findall(L-Ss, unit_node(_, _, _, node(L, Ss, _)), Ks),
     sort(Ks, Sorted).
 test(ids_round_trip, Back == [node(pan, [hot], []) | Keys]) :-
     examples,
-    foon_retrieval:level_index_(3, _, Index),
+    foon_retrieval_index:level_index_(3, _, Index),
     findall(N, unit_node(_, _, _, N), Ns),
     sort(Ns, Keys),
-    maplist(foon_retrieval:ix_id_(Index), [node(pan, [hot], [])|Keys], Ids),
+    maplist(foon_retrieval_index:ix_id_(Index), [node(pan, [hot], [])|Keys], Ids),
     Ids = [Unknown|Numbers],
     assertion(Unknown == node(pan, [hot], [])),    % no unit mentions it
     assertion(forall(member(I, Numbers), integer(I))),
-    maplist(foon_retrieval:ix_key_(Index), Ids, Back).
+    maplist(foon_retrieval_index:ix_key_(Index), Ids, Back).
 % the forward pass makes exactly the keys that Knuth's pass settles
 test(forward_pass_agrees_with_knuth) :-
     examples,
@@ -451,12 +513,12 @@ test(forward_pass_agrees_with_knuth) :-
            ( kitchen_named(Kitchen0, K),
              kitchen_lv(K, Ix, LV),
              arg(2, LV, Avail),
-             foon_retrieval:lv_derivable_(LV, Ix, Usable, Made),
+             foon_retrieval_kitchen:lv_derivable_(LV, Ix, Usable, Made),
              arg(1, Ix, Units),
              findall(U-u(In, Out, 1.0, 1.0), gen_assoc(U, Units, u(In, Out)), Ps),
              list_to_assoc(Ps, Info),
              empty_assoc(E),
-             foon_retrieval:knuth_(prob, Avail, E, Info, Final, _),
+             foon_retrieval_knuth:knuth_(prob, Avail, E, Info, Final, _),
              assoc_to_keys(Final, Settled),
              assertion(Made == Settled),
              findall(U, ( member(U-u(In, _, _, _), Ps),
@@ -531,14 +593,14 @@ test(new_load_seen, [Before, After, Ms] == [[], [node(bread, [buttered], []), no
 % the keys the forward pass finds derivable from kitchen K (as terms)
 made_keys(K, Keys) :-
     kitchen_lv(K, Ix, LV),
-    foon_retrieval:lv_derivable_(LV, Ix, _, Made),
-    maplist(foon_retrieval:ix_key_(Ix), Made, Keys).
+    foon_retrieval_kitchen:lv_derivable_(LV, Ix, _, Made),
+    maplist(foon_retrieval_index:ix_key_(Ix), Made, Keys).
 
 % the level-3 index and the state of kitchen K at level 3
 kitchen_lv(K, Ix, LV) :-
-    foon_retrieval:level_index_(3, Gen, Ix),
-    foon_retrieval:kitchen_state_(K, State),
-    foon_retrieval:kitchen_level_(State, 3, Gen, Ix, LV).
+    foon_retrieval_index:level_index_(3, Gen, Ix),
+    foon_retrieval_kitchen:kitchen_state_(K, State),
+    foon_retrieval_kitchen:kitchen_level_(State, 3, Gen, Ix, LV).
 
 :- begin_tests(prepared_kitchen).
 
@@ -590,9 +652,9 @@ test(course_signatures_agree) :-
     findall(N, unit_node(_, _, _, N), Ns0), sort(Ns0, Ns),
     findall(C, ( member(node(L, Ss, Is), Ns), course_variant(node(L, Ss, Is), C) ), Cs0),
     sort(Cs0, Cs),
-    foon_retrieval:object_table_(T),
+    foon_retrieval_matching:object_table_(T),
     forall(( member(Level, [1, 2, 3]), member(C, Cs) ),
-           ( foon_retrieval:item_keys_(Level, T, C, Fast0, []), sort(Fast0, Fast),
+           ( foon_retrieval_matching:item_keys_(Level, T, C, Fast0, []), sort(Fast0, Fast),
              findall(K, ( member(N, Ns), kitchen_item_matches(Level, C, N),
                           node_key(Level, N, K) ), Slow0), sort(Slow0, Slow),
              assertion(Fast == Slow) )).
