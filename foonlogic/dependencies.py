@@ -9,7 +9,7 @@ default those of :data:`DEPENDENCY_RULES`:
 - :func:`passes_object`: an object passes from ``i`` to ``j`` (an input
   of ``j`` that the kitchen did not hold at the start, and ``i`` outputs
   it);
-- :func:`state_changes`: the execution semantics of ``kb/semantics.pl``
+- :func:`state_changes`: the execution semantics of ``kb/execution/semantics.pl``
   (``docs/semantics.md``), object by object: ``j`` waits for the step
   that made the very object it uses (the knife a washing step made clean
   again, although the kitchen held a clean knife at the start), and a
@@ -111,7 +111,7 @@ def state_changes(steps: Sequence[Step], kitchen: Sequence[Any], level: int = 3,
     item listed twice is two objects; an
     :class:`~foonlogic.objects_io.Unlimited` one never runs out and ties
     no steps together).  Each step's effects come from
-    ``kb/semantics.pl`` (:func:`foonlogic.semantics.step_effects`): for
+    ``kb/execution/semantics.pl`` (:func:`foonlogic.semantics.step_effects`): for
     every object it needs, the step takes the oldest one of its kind
     present, and
 
@@ -168,8 +168,8 @@ def state_changes(steps: Sequence[Step], kitchen: Sequence[Any], level: int = 3,
 
 def _effect_keys(steps: Sequence[Step], level: int, kb: KnowledgeBase | None) \
         -> list[tuple[list, set, list]]:
-    """Per step, from ``step_effects/4`` of ``kb/semantics.pl`` (the endpoint
-    ``step_effect_positions`` of ``kb/team_api.pl``): the keys of the objects it needs, of
+    """Per step, from ``step_effects/4`` of ``kb/execution/semantics.pl`` (the endpoint
+    ``step_effect_positions`` of ``kb/api/team_api.pl``): the keys of the objects it needs, of
     those it changes, and of its outputs that come in.
 
     Each distinct object is sent once and named by its index, and the answer is indices:

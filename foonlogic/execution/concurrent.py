@@ -11,7 +11,7 @@ starts as soon as
   passes between them, or one changes an object the other needs) has
   ended, and
 - its inputs are in the kitchen (:class:`~.kitchen.Kitchen`, the
-  execution semantics of ``kb/semantics.pl``: the objects it changes
+  execution semantics of ``kb/execution/semantics.pl``: the objects it changes
   leave the kitchen when it starts, its outputs come in when it ends, a
   failed attempt gives the objects back).
 
