@@ -19,10 +19,15 @@ import pytest
 
 from foonlogic.cli import main
 from foonlogic.dependencies import dependencies, passes_object, state_changes
-from foonlogic.execution import (HandOverPolicy, RetryPolicy, ScriptedHuman, SimulatedRobot,
-                                 execute, execute_parallel)
+from foonlogic.execution import (
+    HandOverPolicy,
+    RetryPolicy,
+    SimulatedRobot,
+    execute,
+    execute_parallel,
+)
 from foonlogic.kb import EXAMPLES
-from foonlogic.model import Node, State, Step, TaskTree
+from foonlogic.model import Step, TaskTree
 from foonlogic.objects_io import Unlimited
 from foonlogic.recordings import read_recording
 from foonlogic.schedule import schedule
@@ -198,7 +203,8 @@ def test_an_abort_lets_running_steps_end_and_starts_nothing_more():
     check_events(tree, kitchen, report, duration)
     done = {s.motion for s in report.steps if s.outcome == "done"}
     assert done == {"wash"}                    # wash (0-4) ended; beat failed at 3
-    assert {(s.motion, s.why) for s in report.left} >= {("beat", "failed"), ("serve", "not reached")}
+    left = {(s.motion, s.why) for s in report.left}
+    assert left >= {("beat", "failed"), ("serve", "not reached")}
 
 
 # -- the state semantics ------------------------------------------------------------
