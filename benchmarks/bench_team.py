@@ -48,12 +48,19 @@ def main() -> int:
     ap.add_argument("--corpus", default=str(ROOT.parent / "shared" / "foon-sample"))
     ap.add_argument("--repeat", type=int, default=1)
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--limited-goals", type=int, default=80,
-                    help="goals (a seeded sample) for the robot-limit row; 0: no such row")
-    ap.add_argument("--limited-timeout", type=float, default=2.0,
-                    help="seconds per goal for the robot-limit row")
-    ap.add_argument("--only-limited", action="store_true",
-                    help="only the robot-limit rows")
+    ap.add_argument(
+        "--limited-goals",
+        type=int,
+        default=80,
+        help="goals (a seeded sample) for the robot-limit row; 0: no such row",
+    )
+    ap.add_argument(
+        "--limited-timeout",
+        type=float,
+        default=2.0,
+        help="seconds per goal for the robot-limit row",
+    )
+    ap.add_argument("--only-limited", action="store_true", help="only the robot-limit rows")
     args = ap.parse_args()
     kb = KnowledgeBase([args.corpus])
     units = kb.units(3)
@@ -67,17 +74,24 @@ def main() -> int:
     profiles = []
     for k in (1, 2):
         path = tmp / f"robot{k}.tsv"
-        path.write_text("".join(f"{m}\t{rng.choice([0.01, 0.5, 0.7, 0.8, 0.9, 0.95])}\n"
-                                for m in motions))
+        path.write_text(
+            "".join(f"{m}\t{rng.choice([0.01, 0.5, 0.7, 0.8, 0.9, 0.95])}\n" for m in motions)
+        )
         profiles.append(str(path))
-    robots = (Performer("nao", profile="nao"), Performer("arm", profile=profiles[0]),
-              Performer("mobile", profile=profiles[1]))
+    robots = (
+        Performer("nao", profile="nao"),
+        Performer("arm", profile=profiles[0]),
+        Performer("mobile", profile=profiles[1]),
+    )
     teams = {
         "no limits": Team(robots + (Performer("human", "human"),)),
         "human budget 2": Team(robots + (Performer("human", "human", max_steps=2),)),
     }
-    limited = (Performer("nao", profile="nao"), Performer("arm", profile=profiles[0], max_steps=3),
-               Performer("mobile", profile=profiles[1]))
+    limited = (
+        Performer("nao", profile="nao"),
+        Performer("arm", profile=profiles[0], max_steps=3),
+        Performer("mobile", profile=profiles[1]),
+    )
     if args.only_limited:
         teams.clear()
     if args.limited_goals:
@@ -85,22 +99,28 @@ def main() -> int:
         teams["robot limit (arm <= 3)"] = Team(limited + (Performer("human", "human"),))
         # with a human budget too: the limits bind (the human is best at every step)
         teams["robot limit (arm <= 3), human budget 2"] = Team(
-            limited + (Performer("human", "human", max_steps=2),))
-    sample = sorted(random.Random(args.seed).sample(goals, min(args.limited_goals, len(goals))),
-                    key=str)
-    print(f"{time.strftime('%Y-%m-%d')}, {platform.machine()} {cpu_model()}, {os.cpu_count()} "
-          f"cores, Python {platform.python_version()}, load average "
-          f"{' '.join(f'{x:.1f}' for x in load_average())}; {len(units)} units, "
-          f"{len(kitchen)} kitchen objects, {len(goals)} goals")
-    print("| limits | method(s) | found | median wall | median CPU | p95 wall | max wall | "
-          "target (median < 10 ms) |")
+            limited + (Performer("human", "human", max_steps=2),)
+        )
+    sample = sorted(
+        random.Random(args.seed).sample(goals, min(args.limited_goals, len(goals))), key=str
+    )
+    print(
+        f"{time.strftime('%Y-%m-%d')}, {platform.machine()} {cpu_model()}, {os.cpu_count()} "
+        f"cores, Python {platform.python_version()}, load average "
+        f"{' '.join(f'{x:.1f}' for x in load_average())}; {len(units)} units, "
+        f"{len(kitchen)} kitchen objects, {len(goals)} goals"
+    )
+    print(
+        "| limits | method(s) | found | median wall | median CPU | p95 wall | max wall | "
+        "target (median < 10 ms) |"
+    )
     print("|---|---|---|---|---|---|---|---|")
     for label, team in teams.items():
         members = register_team(kb, team)
         is_limited = label.startswith("robot limit")
         these, limit = (sample, args.limited_timeout) if is_limited else (goals, 10.0)
         if not is_limited:
-            for g in these:                               # warm: indexes, kitchen, graphs
+            for g in these:  # warm: indexes, kitchen, graphs
                 try:
                     team_retrieve(kb, g, kitchen, team, members=members)
                 except QueryLimitError:
@@ -124,10 +144,12 @@ def main() -> int:
         p95 = xs[max(0, int(round(0.95 * len(xs))) - 1)]
         med = statistics.median(wall)
         how = ", ".join(f"{m} {n}" if is_limited else m for m, n in sorted(methods.items()))
-        print(f"| {label} | {how} | {found}/{len(wall)}"
-              + (f" ({timeouts} over the {limit:g} s limit)" if timeouts else "")
-              + f" | {med:.2f} ms | {statistics.median(cpu):.2f} ms | {p95:.1f} ms | "
-              f"{xs[-1]:.0f} ms | {'met' if med < 10 else 'MISSED'} |")
+        print(
+            f"| {label} | {how} | {found}/{len(wall)}"
+            + (f" ({timeouts} over the {limit:g} s limit)" if timeouts else "")
+            + f" | {med:.2f} ms | {statistics.median(cpu):.2f} ms | {p95:.1f} ms | "
+            f"{xs[-1]:.0f} ms | {'met' if med < 10 else 'MISSED'} |"
+        )
     kb.close()
     return 0
 

@@ -46,8 +46,7 @@ from .model import Node, Step
 if TYPE_CHECKING:
     from .kb import KnowledgeBase
 
-__all__ = ["DependencyRule", "DEPENDENCY_RULES", "passes_object", "state_changes",
-           "dependencies"]
+__all__ = ["DependencyRule", "DEPENDENCY_RULES", "passes_object", "state_changes", "dependencies"]
 
 DependencyRule = Callable[[Sequence[Step], Sequence[Any], int], Iterable[tuple[int, int]]]
 """A rule of dependencies: ``rule(steps, kitchen, level)`` gives pairs ``(i, j)`` of
@@ -56,16 +55,19 @@ DependencyRule = Callable[[Sequence[Step], Sequence[Any], int], Iterable[tuple[i
 
 def _node(item: Any) -> Node:
     from .execution.kitchen import as_node
+
     return as_node(item)
 
 
 def _unlimited(item: Any) -> bool:
     from .objects_io import Unlimited
+
     return isinstance(item, Unlimited)
 
 
-def passes_object(steps: Sequence[Step], kitchen: Sequence[Any], level: int = 3) \
-        -> set[tuple[int, int]]:
+def passes_object(
+    steps: Sequence[Step], kitchen: Sequence[Any], level: int = 3
+) -> set[tuple[int, int]]:
     """``(i, j)`` when an object passes from step ``i`` to step ``j``.
 
     An input of ``j`` that the kitchen did not hold at the start is
@@ -99,12 +101,17 @@ class _Object:
     __slots__ = ("maker", "users")
 
     def __init__(self, maker: int):
-        self.maker = maker                  # the step that made it; -1: the kitchen held it
-        self.users: list[int] = []          # steps that needed it and kept it
+        self.maker = maker  # the step that made it; -1: the kitchen held it
+        self.users: list[int] = []  # steps that needed it and kept it
 
 
-def state_changes(steps: Sequence[Step], kitchen: Sequence[Any], level: int = 3, *,
-                  kb: KnowledgeBase | None = None) -> set[tuple[int, int]]:
+def state_changes(
+    steps: Sequence[Step],
+    kitchen: Sequence[Any],
+    level: int = 3,
+    *,
+    kb: KnowledgeBase | None = None,
+) -> set[tuple[int, int]]:
     """The pairs the execution semantics asks for, object by object.
 
     The plan is followed in its order on a kitchen of single objects (an
@@ -166,8 +173,9 @@ def state_changes(steps: Sequence[Step], kitchen: Sequence[Any], level: int = 3,
     return pairs
 
 
-def _effect_keys(steps: Sequence[Step], level: int, kb: KnowledgeBase | None) \
-        -> list[tuple[list, set, list]]:
+def _effect_keys(
+    steps: Sequence[Step], level: int, kb: KnowledgeBase | None
+) -> list[tuple[list, set, list]]:
     """Per step, from ``step_effects/4`` of ``kb/execution/semantics.pl`` (the endpoint
     ``step_effect_positions`` of ``kb/api/team_api.pl``): the keys of the objects it needs, of
     those it changes, and of its outputs that come in.
@@ -189,20 +197,33 @@ def _effect_keys(steps: Sequence[Step], level: int, kb: KnowledgeBase | None) \
             keys.append(node.key(level))
         return index[k]
 
-    payload = [{"inputs": [at(n) for n in s.inputs], "outputs": [at(n) for n in s.outputs]}
-               for s in steps]
-    reply = (kb or semantics_kb()).call("step_effect_positions", level=int(level),
-                                        objects=objects, steps=payload)
-    return [([keys[i] for i in e["needs"]], {keys[i] for i in e["changes"]},
-             [keys[i] for i in e["adds"]]) for e in reply]
+    payload = [
+        {"inputs": [at(n) for n in s.inputs], "outputs": [at(n) for n in s.outputs]} for s in steps
+    ]
+    reply = (kb or semantics_kb()).call(
+        "step_effect_positions", level=int(level), objects=objects, steps=payload
+    )
+    return [
+        (
+            [keys[i] for i in e["needs"]],
+            {keys[i] for i in e["changes"]},
+            [keys[i] for i in e["adds"]],
+        )
+        for e in reply
+    ]
 
 
 DEPENDENCY_RULES: list[DependencyRule] = [passes_object, state_changes]
 """The rules :func:`dependencies` joins by default (append a rule to use it in every call)."""
 
 
-def dependencies(steps: Sequence[Step], kitchen: Iterable[Any] = (), level: int = 3, *,
-                 rules: Sequence[DependencyRule] | None = None) -> set[tuple[int, int]]:
+def dependencies(
+    steps: Sequence[Step],
+    kitchen: Iterable[Any] = (),
+    level: int = 3,
+    *,
+    rules: Sequence[DependencyRule] | None = None,
+) -> set[tuple[int, int]]:
     """The pairs ``(i, j)`` (0-based, ``i`` before ``j`` in the plan) of all ``rules``.
 
     Raises
@@ -214,11 +235,13 @@ def dependencies(steps: Sequence[Step], kitchen: Iterable[Any] = (), level: int 
     """
     kitchen = list(kitchen)
     out: set[tuple[int, int]] = set()
-    for rule in (DEPENDENCY_RULES if rules is None else rules):
+    for rule in DEPENDENCY_RULES if rules is None else rules:
         for i, j in rule(steps, kitchen, level):
             if not (0 <= i < j < len(steps)):
-                raise ValueError(f"dependency rule {getattr(rule, '__name__', rule)!r} gave "
-                                 f"({i}, {j}): a dependency is (i, j) with i < j, two steps "
-                                 f"of the plan's {len(steps)}")
+                raise ValueError(
+                    f"dependency rule {getattr(rule, '__name__', rule)!r} gave "
+                    f"({i}, {j}): a dependency is (i, j) with i < j, two steps "
+                    f"of the plan's {len(steps)}"
+                )
             out.add((int(i), int(j)))
     return out

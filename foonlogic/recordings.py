@@ -1,4 +1,4 @@
-"""Read a run recording (``.rrd``) back with the rerun SDK, and name new ones.
+"""Read a run recording (``.rrd``) back with the rerun SDK.
 
 :func:`read_recording` opens a file written through
 :class:`foonlogic.viz.rerun.RunRecorder` and rebuilds, from the logged
@@ -10,7 +10,9 @@ the shape ``foonlogic execute --json`` prints.  A recording cut short
 status ``incomplete``, every step up to the last one recorded (the
 recorder flushes after each step), and a note in
 :attr:`Recording.notes`; rerun's own warnings about the missing end of
-the file become that note.
+the file become that note.  New recordings are named and claimed by
+:mod:`foonlogic.log_files` (:func:`new_log_path`,
+:func:`claim_log_path`, re-exported here).
 
 Examples
 --------
@@ -34,34 +36,46 @@ from __future__ import annotations
 
 import json
 import os
-import re
 import warnings
 from dataclasses import dataclass, field, fields
-from datetime import datetime, timezone
 from pathlib import Path
-from typing import Any
 
-from .errors import FoonError, FoonPathError
+from .errors import FoonPathError
 from .execution.policy import Decision
 from .execution.runner import AttemptRecord, ExecutionReport, LeftStep, StepRecord, made_by
 from .execution.timing import Replan, Timing
+from .log_files import (
+    RecordingError,
+    RecordingExistsError,
+    claim_log_path,
+    new_log_path,
+)
 from .model import Node, Step, TaskTree
+from .recording_rows import many as _many
+from .recording_rows import merged as _merged
+from .recording_rows import one as _one
+from .recording_rows import ordered as _ordered
+from .recording_rows import read_rows as _rows
 from .schedule import Schedule, Slot
 
-__all__ = ["Recording", "RecordingError", "RecordingExistsError", "read_recording", "read_report",
-           "new_log_path", "claim_log_path", "LIST_PROPERTIES", "NO_END", "AttemptLog",
-           "read_attempts", "Lane", "LaneEntry"]
+__all__ = [
+    "Recording",
+    "RecordingError",
+    "RecordingExistsError",
+    "read_recording",
+    "read_report",
+    "new_log_path",
+    "claim_log_path",
+    "LIST_PROPERTIES",
+    "NO_END",
+    "AttemptLog",
+    "read_attempts",
+    "Lane",
+    "LaneEntry",
+]
 
 LIST_PROPERTIES = frozenset({"sources"})
 """Recording properties that are lists even when they hold one value."""
-
-
-class RecordingError(FoonError):
-    """A file is not a readable foonlogic run recording."""
-
-
-class RecordingExistsError(RecordingError):
-    """A recording would overwrite a file (recordings never do)."""
 
 
 @dataclass(frozen=True)
@@ -157,9 +171,14 @@ class Lane:
 
 def _attempt(r: dict) -> AttemptRecord:
     start, end = _one(r, "start"), _one(r, "end")
-    return AttemptRecord(int(_one(r, "step")), _one(r, "performer"), int(_one(r, "attempt")),
-                         _one(r, "outcome"), None if start is None else float(start),
-                         None if end is None else float(end))
+    return AttemptRecord(
+        int(_one(r, "step")),
+        _one(r, "performer"),
+        int(_one(r, "attempt")),
+        _one(r, "outcome"),
+        None if start is None else float(start),
+        None if end is None else float(end),
+    )
 
 
 def _timing(rows: dict, attempts: tuple[AttemptRecord, ...]) -> Timing | None:
@@ -168,11 +187,17 @@ def _timing(rows: dict, attempts: tuple[AttemptRecord, ...]) -> Timing | None:
     if "schedule" not in plan:
         return None
     first = Schedule.from_json(json.loads(_one(plan, "schedule")))
-    replans = tuple(Replan(float(_one(r, "time")), tuple(int(x) for x in _many(r, "moved")),
-                           _one(r, "reason", ""),
-                           Schedule.from_json(json.loads(_one(r, "schedule"))))
-                    for r in sorted(_ordered(rows.get("/schedule/replans", [])),
-                                    key=lambda r: _one(r, "seq", 0)))
+    replans = tuple(
+        Replan(
+            float(_one(r, "time")),
+            tuple(int(x) for x in _many(r, "moved")),
+            _one(r, "reason", ""),
+            Schedule.from_json(json.loads(_one(r, "schedule"))),
+        )
+        for r in sorted(
+            _ordered(rows.get("/schedule/replans", [])), key=lambda r: _one(r, "seq", 0)
+        )
+    )
     result = _ordered(rows.get("/schedule/result", []))
     lanes = _many(result[-1], "lanes") if result else _many(plan, "lanes")
     lanes = list(dict.fromkeys([*lanes, *(a.performer for a in attempts)]))
@@ -188,66 +213,27 @@ def _lanes(rows: dict, timing: Timing | None) -> tuple[Lane, ...]:
         if not (entity.startswith("/lanes/") and entity.endswith("/attempts")):
             continue
         for r in _ordered(entity_rows):
-            entries.setdefault(_one(r, "performer"), []).append(LaneEntry(
-                int(_one(r, "step")), int(_one(r, "unit")), _one(r, "motion"),
-                int(_one(r, "attempt")), _one(r, "outcome"), float(_one(r, "start")),
-                float(_one(r, "end")), float(_one(r, "planned_start")),
-                float(_one(r, "planned_end"))))
-    return tuple(Lane(p, tuple(sorted(v, key=lambda e: (e.start, e.step))),
-                      timing.planned.lane(p)) for p, v in entries.items())
-
-
-def _rows(reader, store=None, content=None) -> dict[str, list[dict]]:
-    """Every row of every chunk of ``store``, per entity path: data columns by component name.
-
-    ``content`` (entity path filters) keeps only the chunks of those entities."""
-    import pyarrow as pa
-
-    rows: dict[str, list[dict]] = {}
-    stream = reader.stream(store=store)
-    if content is not None:
-        stream = stream.filter(content=content)
-    for chunk in stream:
-        batch = chunk.to_record_batch()
-        columns = []
-        for i, fld in enumerate(batch.schema):
-            meta = fld.metadata or {}
-            kind = meta.get(b"rerun:kind", b"").decode()
-            col = batch.column(i)
-            if kind == "index":
-                if pa.types.is_timestamp(col.type) or pa.types.is_duration(col.type):
-                    col = col.cast(pa.int64())
-                columns.append(("@" + meta.get(b"rerun:index_name", fld.name.encode()).decode(),
-                                col.to_pylist()))
-            elif kind == "data":
-                name = meta.get(b"rerun:component", fld.name.encode()).decode()
-                columns.append((name, col.to_pylist()))
-        out = rows.setdefault(chunk.entity_path, [])
-        for r in range(chunk.num_rows):
-            row = {"@static": chunk.is_static}
-            for name, values in columns:
-                if values[r] is not None:
-                    row[name] = values[r]
-            out.append(row)
-    return rows
-
-
-def _one(row: dict, name: str, default: Any = None) -> Any:
-    value = row.get(name)
-    if value is None or (isinstance(value, list) and not value):
-        return default
-    return value[0] if isinstance(value, list) else value
-
-
-def _many(row: dict, name: str) -> list:
-    value = row.get(name)
-    if value is None:
-        return []
-    return list(value) if isinstance(value, list) else [value]
+            entries.setdefault(_one(r, "performer"), []).append(
+                LaneEntry(
+                    int(_one(r, "step")),
+                    int(_one(r, "unit")),
+                    _one(r, "motion"),
+                    int(_one(r, "attempt")),
+                    _one(r, "outcome"),
+                    float(_one(r, "start")),
+                    float(_one(r, "end")),
+                    float(_one(r, "planned_start")),
+                    float(_one(r, "planned_end")),
+                )
+            )
+    return tuple(
+        Lane(p, tuple(sorted(v, key=lambda e: (e.start, e.step))), timing.planned.lane(p))
+        for p, v in entries.items()
+    )
 
 
 def _properties(rows: dict) -> dict:
-    """The run's properties (``/__properties/foonlogic``): one value, or a list where one is kept."""
+    """The run's properties (``/__properties/foonlogic``): a value, or a list where one is kept."""
     properties = {}
     for key, value in _merged(rows.get("/__properties/foonlogic", [])).items():
         if key.startswith("@"):
@@ -255,20 +241,6 @@ def _properties(rows: dict) -> dict:
         values = value if isinstance(value, list) else [value]
         properties[key] = values if key in LIST_PROPERTIES or len(values) != 1 else values[0]
     return properties
-
-
-def _merged(rows: list[dict]) -> dict:
-    """The static rows of an entity merged into one (components may come in several chunks)."""
-    merged: dict = {}
-    for row in rows:
-        if row.get("@static"):
-            merged.update(row)
-    return merged
-
-
-def _ordered(rows: list[dict]) -> list[dict]:
-    temporal = [r for r in rows if not r.get("@static")]
-    return sorted(temporal, key=lambda r: (r.get("@step", 0), r.get("@log_time", 0)))
 
 
 def read_recording(path: os.PathLike | str) -> Recording:
@@ -311,8 +283,16 @@ def read_recording(path: os.PathLike | str) -> Recording:
     steps = tuple(_step(json.loads(s)) for s in _many(plan, "steps"))
     goal = Node.from_json(json.loads(_one(plan, "goal")))
     level = int(_one(plan, "level", 3))
-    tree = TaskTree(goal, steps, float(_one(plan, "success_probability", 0.0)),
-                    int(_one(plan, "human_steps", 0)), True, (), level, _one(plan, "method", "optimal"))
+    tree = TaskTree(
+        goal,
+        steps,
+        float(_one(plan, "success_probability", 0.0)),
+        int(_one(plan, "human_steps", 0)),
+        True,
+        (),
+        level,
+        _one(plan, "method", "optimal"),
+    )
     kitchen = nodes(_many(plan, "kitchen"))
 
     properties = _properties(rows)
@@ -321,12 +301,24 @@ def read_recording(path: os.PathLike | str) -> Recording:
     graph_nodes = tuple(_many(graph, "GraphNodes:node_ids"))
     graph_edges = tuple((e["first"], e["second"]) for e in _many(graph, "GraphEdges:edges"))
 
-    attempt_rows = sorted(_ordered(rows.get("/execution/attempts", [])), key=lambda r: _one(r, "seq", 0))
+    attempt_rows = sorted(
+        _ordered(rows.get("/execution/attempts", [])), key=lambda r: _one(r, "seq", 0)
+    )
     attempts = tuple(_attempt(r) for r in attempt_rows)
-    decision_rows = sorted(_ordered(rows.get("/execution/decisions", [])), key=lambda r: _one(r, "seq", 0))
-    decisions = tuple(Decision(_one(r, "action"), _one(r, "reason", ""), _one(r, "to"),
-                               int(_one(r, "step")), _one(r, "performer", ""), int(_one(r, "attempt", 0)))
-                      for r in decision_rows)
+    decision_rows = sorted(
+        _ordered(rows.get("/execution/decisions", [])), key=lambda r: _one(r, "seq", 0)
+    )
+    decisions = tuple(
+        Decision(
+            _one(r, "action"),
+            _one(r, "reason", ""),
+            _one(r, "to"),
+            int(_one(r, "step")),
+            _one(r, "performer", ""),
+            int(_one(r, "attempt", 0)),
+        )
+        for r in decision_rows
+    )
 
     records = _step_records(steps, attempts)
     result_rows = _ordered(rows.get("/execution/result", []))
@@ -342,30 +334,76 @@ def read_recording(path: os.PathLike | str) -> Recording:
         if notes and notes[0] == NO_END:
             reason += " (the process was killed)"
         done = {r.step for r in records if r.outcome == "done"}
-        left = tuple(LeftStep(i, s.unit, s.motion, s.performer, "not reached")
-                     for i, s in enumerate(steps, start=1) if i not in done)
+        left = tuple(
+            LeftStep(i, s.unit, s.motion, s.performer, "not reached")
+            for i, s in enumerate(steps, start=1)
+            if i not in done
+        )
     timing = _timing(rows, attempts)
-    report = ExecutionReport(goal=goal, status=status, reason=reason, steps=records,
-                             decisions=decisions, made=made_by(steps, records, kitchen, level),
-                             left=left, human_steps=tree.human_steps, goal_made=goal_made,
-                             recording=str(path), timing=timing)
-    inventories = tuple(_one(r, "TextDocument:text", "") for r in _ordered(rows.get("/kitchen/inventory", [])))
+    report = ExecutionReport(
+        goal=goal,
+        status=status,
+        reason=reason,
+        steps=records,
+        decisions=decisions,
+        made=made_by(steps, records, kitchen, level),
+        left=left,
+        human_steps=tree.human_steps,
+        goal_made=goal_made,
+        recording=str(path),
+        timing=timing,
+    )
+    inventories = tuple(
+        _one(r, "TextDocument:text", "") for r in _ordered(rows.get("/kitchen/inventory", []))
+    )
     log = tuple(_one(r, "TextLog:text", "") for r in _ordered(rows.get("/log", [])))
-    views = tuple(sorted(
-        (_one(r, "ViewBlueprint:class_identifier"), _one(r, "ViewBlueprint:display_name", ""),
-         _one(r, "ViewBlueprint:space_origin", ""))
-        for entity, entity_rows in blueprint.items() if entity.startswith("/view/")
-        for r in entity_rows if "ViewBlueprint:class_identifier" in r))
-    timeline = next((_one(r, "TimePanelBlueprint:timeline") for r in blueprint.get("/time_panel", [])
-                     if "TimePanelBlueprint:timeline" in r), None)
+    views = tuple(
+        sorted(
+            (
+                _one(r, "ViewBlueprint:class_identifier"),
+                _one(r, "ViewBlueprint:display_name", ""),
+                _one(r, "ViewBlueprint:space_origin", ""),
+            )
+            for entity, entity_rows in blueprint.items()
+            if entity.startswith("/view/")
+            for r in entity_rows
+            if "ViewBlueprint:class_identifier" in r
+        )
+    )
+    timeline = next(
+        (
+            _one(r, "TimePanelBlueprint:timeline")
+            for r in blueprint.get("/time_panel", [])
+            if "TimePanelBlueprint:timeline" in r
+        ),
+        None,
+    )
     store = stores[0]
-    return Recording(str(path), store.application_id, store.recording_id, properties, tree, kitchen,
-                     graph_nodes, graph_edges, attempts, report, bool(blueprint), inventories, log,
-                     views, timeline, notes, _lanes(rows, timing))
+    return Recording(
+        str(path),
+        store.application_id,
+        store.recording_id,
+        properties,
+        tree,
+        kitchen,
+        graph_nodes,
+        graph_edges,
+        attempts,
+        report,
+        bool(blueprint),
+        inventories,
+        log,
+        views,
+        timeline,
+        notes,
+        _lanes(rows, timing),
+    )
 
 
-NO_END = ("the file has no end: the process writing it was killed (SIGKILL, a crash, a power "
-          "cut); it holds every step recorded up to then")
+NO_END = (
+    "the file has no end: the process writing it was killed (SIGKILL, a crash, a power "
+    "cut); it holds every step recorded up to then"
+)
 """The note of a recording without rerun's footer."""
 
 
@@ -441,15 +479,17 @@ def read_attempts(path: os.PathLike | str) -> AttemptLog:
         raise RecordingError(f"{path}: not a foonlogic run recording (it has no plan)")
     try:
         steps = tuple(_step(json.loads(s)) for s in _many(plan, "steps"))
-        attempt_rows = sorted(_ordered(rows.get("/execution/attempts", [])),
-                              key=lambda r: _one(r, "seq", 0))
+        attempt_rows = sorted(
+            _ordered(rows.get("/execution/attempts", [])), key=lambda r: _one(r, "seq", 0)
+        )
         attempts = tuple(_attempt(r) for r in attempt_rows)
     except (KeyError, TypeError, ValueError) as exc:
         raise RecordingError(f"{path}: a damaged plan or attempt row ({exc})") from exc
     for a in attempts:
         if not 1 <= a.step <= len(steps):
-            raise RecordingError(f"{path}: an attempt at step {a.step}, but the plan has "
-                                 f"{len(steps)} step(s)")
+            raise RecordingError(
+                f"{path}: an attempt at step {a.step}, but the plan has {len(steps)} step(s)"
+            )
     properties = _properties(rows)
     return AttemptLog(str(path), properties, steps, attempts)
 
@@ -461,16 +501,28 @@ def read_report(path: os.PathLike | str) -> ExecutionReport:
 
 def _step(d: dict) -> Step:
     known = {f.name for f in fields(Step)}
-    extra = {k: v for k, v in d.items() if k in known and k not in (
-        "unit", "motion", "inputs", "outputs", "success_rate", "performer")}
+    extra = {
+        k: v
+        for k, v in d.items()
+        if k in known
+        and k not in ("unit", "motion", "inputs", "outputs", "success_rate", "performer")
+    }
     if "active" in extra:
         extra["active"] = tuple(Node.from_json(n) for n in extra["active"])
-    return Step(int(d["unit"]), d["motion"], tuple(Node.from_json(n) for n in d["inputs"]),
-                tuple(Node.from_json(n) for n in d["outputs"]), float(d["success_rate"]),
-                d.get("performer", "robot"), **extra)
+    return Step(
+        int(d["unit"]),
+        d["motion"],
+        tuple(Node.from_json(n) for n in d["inputs"]),
+        tuple(Node.from_json(n) for n in d["outputs"]),
+        float(d["success_rate"]),
+        d.get("performer", "robot"),
+        **extra,
+    )
 
 
-def _step_records(steps: tuple[Step, ...], attempts: tuple[AttemptRecord, ...]) -> tuple[StepRecord, ...]:
+def _step_records(
+    steps: tuple[Step, ...], attempts: tuple[AttemptRecord, ...]
+) -> tuple[StepRecord, ...]:
     order: list[int] = []
     tries: dict[int, list[AttemptRecord]] = {}
     for a in attempts:
@@ -478,88 +530,22 @@ def _step_records(steps: tuple[Step, ...], attempts: tuple[AttemptRecord, ...]) 
             order.append(a.step)
             tries[a.step] = []
         tries[a.step].append(a)
-    if attempts and all(a.start is not None for a in attempts):     # a concurrent run
+    if attempts and all(a.start is not None for a in attempts):  # a concurrent run
         order.sort(key=lambda i: (tries[i][-1].start, i))
     out = []
     for i in order:
         step = steps[i - 1]
         last = tries[i][-1]
-        out.append(StepRecord(i, step.unit, step.motion, step.performer, last.performer,
-                              len(tries[i]), last.outcome, tuple(tries[i])))
+        out.append(
+            StepRecord(
+                i,
+                step.unit,
+                step.motion,
+                step.performer,
+                last.performer,
+                len(tries[i]),
+                last.outcome,
+                tuple(tries[i]),
+            )
+        )
     return tuple(out)
-
-
-_UNSAFE = re.compile(r"[^A-Za-z0-9._-]+")
-
-
-def claim_log_path(path: os.PathLike | str) -> tuple[Path, bool]:
-    """Claim ``path`` for a new recording; return it and whether it was created.
-
-    A new file is created empty and exclusively (``O_EXCL``): of two runs
-    given the same path, one gets it and the other a
-    :class:`RecordingExistsError`, never both.  An existing file (or a
-    link to one) is refused, as recordings never overwrite.  A device or
-    FIFO (``/dev/null``, a pipe to ``rerun -``) is written directly and
-    not created (the second value is False).
-
-    Raises
-    ------
-    RecordingExistsError
-        If a file is there already.
-    FoonPathError
-        If ``path`` is a folder, a dangling symbolic link, a socket, or
-        its folder does not exist (an :class:`~foonlogic.output.OutputError`).
-    """
-    from .output import output_target
-
-    target = output_target(path)
-    if target.kind == "stdout":
-        raise FoonPathError(str(path), "a recording to standard output is written by the run "
-                                       "itself (foonlogic execute --stdout)")
-    if target.kind == "direct":
-        return Path(path), False
-    exists = RecordingExistsError(f"{path} exists; a recording never overwrites a file "
-                                  "(give another --log path)")
-    if target.kind == "replace":
-        raise exists
-    try:
-        os.close(os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666))
-    except FileExistsError:
-        raise exists from None
-    except OSError as exc:
-        raise FoonPathError(str(path), f"cannot write {path}: {exc.strerror or exc}") from None
-    return Path(path), True
-
-
-def new_log_path(goal: Node | str, folder: os.PathLike | str = "logs", *,
-                 now: datetime | None = None) -> Path:
-    """A fresh path ``<folder>/<goal>-<UTC timestamp>.rrd``, reserved on disk.
-
-    The file is created empty (exclusively, so two runs never share one);
-    when the name is taken a counter is appended.  The folder is created
-    if needed.
-
-    Parameters
-    ----------
-    goal : Node or str
-        The goal; its label names the file (unsafe characters become ``_``).
-    folder : path-like
-        Where recordings go (``logs`` by default).
-    now : datetime, optional
-        The time to stamp (the current UTC time by default).
-    """
-    label = goal.label if isinstance(goal, Node) else str(goal)
-    slug = _UNSAFE.sub("_", label).strip("_") or "goal"
-    stamp = (now or datetime.now(timezone.utc)).astimezone(timezone.utc).strftime("%Y%m%dT%H%M%SZ")
-    folder = Path(folder)
-    folder.mkdir(parents=True, exist_ok=True)
-    n = 1
-    while True:
-        name = f"{slug}-{stamp}.rrd" if n == 1 else f"{slug}-{stamp}-{n}.rrd"
-        candidate = folder / name
-        try:
-            with open(candidate, "x"):
-                pass
-            return candidate
-        except FileExistsError:
-            n += 1

@@ -59,6 +59,7 @@ in general (it contains multiprocessor scheduling).  :func:`schedule`
   it earliest, into an idle gap if one fits.  A heuristic: the makespan is
   at most the sum of all durations and at least ``lower_bound``; the
   result says whether it met the bound (then it is optimal too).
+The two searches are in :mod:`foonlogic.schedule_search`.
 
 ``critical_path`` is the longest chain of dependent steps (each at its
 fastest eligible performer), a lower bound on any makespan; it is reached
@@ -82,13 +83,9 @@ Examples
 
 from __future__ import annotations
 
-import heapq
 import math
-import os
-from bisect import bisect_right
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
-from pathlib import Path
 from typing import TYPE_CHECKING
 
 from .dependencies import (
@@ -99,13 +96,29 @@ from .dependencies import (
     state_changes,
 )
 from .model import Node, Step, TaskTree
+from .objects_io import Unlimited
+from .schedule_search import exact_schedule, list_schedule
 
 if TYPE_CHECKING:
     from .kb import KnowledgeBase
 
-__all__ = ["Slot", "Schedule", "DependencyRule", "DEPENDENCY_RULES", "DEFAULT_DURATION",
-           "passes_object", "state_changes", "dependencies", "schedule", "plan_durations",
-           "duration_function", "critical_path", "plot_schedule", "EXACT_MAX"]
+__all__ = [
+    "Slot",
+    "Schedule",
+    "DependencyRule",
+    "DEPENDENCY_RULES",
+    "DEFAULT_DURATION",
+    "passes_object",
+    "state_changes",
+    "dependencies",
+    "schedule",
+    "plan_durations",
+    "duration_function",
+    "critical_path",
+    "plot_schedule",
+    "seconds",
+    "EXACT_MAX",
+]
 
 DEFAULT_DURATION = 10.0
 """Seconds a step takes when neither a profile nor the FOON says."""
@@ -126,8 +139,14 @@ class Slot:
     end: float
 
     def to_json(self) -> dict:
-        return {"step": self.step, "unit": self.unit, "motion": self.motion,
-                "performer": self.performer, "start": self.start, "end": self.end}
+        return {
+            "step": self.step,
+            "unit": self.unit,
+            "motion": self.motion,
+            "performer": self.performer,
+            "start": self.start,
+            "end": self.end,
+        }
 
 
 @dataclass(frozen=True)
@@ -170,43 +189,77 @@ class Schedule:
 
     def lane(self, performer: str) -> tuple[Slot, ...]:
         """The slots of ``performer``, by start time."""
-        return tuple(sorted((s for s in self.slots if s.performer == performer),
-                            key=lambda s: (s.start, s.step)))
+        return tuple(
+            sorted(
+                (s for s in self.slots if s.performer == performer), key=lambda s: (s.start, s.step)
+            )
+        )
 
     def to_json(self) -> dict:
-        return {"makespan": self.makespan, "critical_path": self.critical_path,
-                "lower_bound": self.lower_bound, "sequential": self.sequential,
-                "method": self.method, "optimal": self.optimal,
-                "performers": list(self.performers),
-                "dependencies": [list(p) for p in self.dependencies],
-                "steps": [s.to_json() for s in self.slots]}
+        return {
+            "makespan": self.makespan,
+            "critical_path": self.critical_path,
+            "lower_bound": self.lower_bound,
+            "sequential": self.sequential,
+            "method": self.method,
+            "optimal": self.optimal,
+            "performers": list(self.performers),
+            "dependencies": [list(p) for p in self.dependencies],
+            "steps": [s.to_json() for s in self.slots],
+        }
 
     @classmethod
     def from_json(cls, d: dict) -> Schedule:
         """The schedule of :meth:`to_json` (as a recording keeps it)."""
-        slots = tuple(Slot(int(x["step"]), int(x["unit"]), x["motion"], x["performer"],
-                           float(x["start"]), float(x["end"])) for x in d["steps"])
-        return cls(slots, float(d["makespan"]), float(d["critical_path"]),
-                   float(d["lower_bound"]), tuple((int(i), int(j)) for i, j in d["dependencies"]),
-                   tuple(d["performers"]), d["method"], bool(d["optimal"]),
-                   float(d.get("sequential", 0.0)))
+        slots = tuple(
+            Slot(
+                int(x["step"]),
+                int(x["unit"]),
+                x["motion"],
+                x["performer"],
+                float(x["start"]),
+                float(x["end"]),
+            )
+            for x in d["steps"]
+        )
+        return cls(
+            slots,
+            float(d["makespan"]),
+            float(d["critical_path"]),
+            float(d["lower_bound"]),
+            tuple((int(i), int(j)) for i, j in d["dependencies"]),
+            tuple(d["performers"]),
+            d["method"],
+            bool(d["optimal"]),
+            float(d.get("sequential", 0.0)),
+        )
 
     def text(self) -> str:
         """The schedule as a table, as ``foonlogic schedule`` prints it."""
-        how = ("exhaustive search: optimal" if self.method == "exact" and self.optimal else
-               "list scheduling: " + ("optimal (meets the lower bound)" if self.optimal else
-                                      f"heuristic, at most {_pct_over(self)} above the lower bound"))
-        lines = [f"schedule: {len(self.slots)} step(s) on {len(self.performers)} performer(s), "
-                 f"makespan {_num(self.makespan)} s (critical path {_num(self.critical_path)} s, "
-                 f"one after another {_num(self.sequential)} s; {how})",
-                 f"  {'step':>4}  {'performer':<12} {'start':>8} {'end':>8}  motion"]
+        how = (
+            "exhaustive search: optimal"
+            if self.method == "exact" and self.optimal
+            else "list scheduling: "
+            + (
+                "optimal (meets the lower bound)"
+                if self.optimal
+                else f"heuristic, at most {_pct_over(self)} above the lower bound"
+            )
+        )
+        lines = [
+            f"schedule: {len(self.slots)} step(s) on {len(self.performers)} performer(s), "
+            f"makespan {seconds(self.makespan)} s (critical path {seconds(self.critical_path)} s, "
+            f"one after another {seconds(self.sequential)} s; {how})",
+            f"  {'step':>4}  {'performer':<12} {'start':>8} {'end':>8}  motion",
+        ]
         for s in sorted(self.slots, key=lambda s: (s.start, s.step)):
-            lines.append(f"  {s.step:>4}  {s.performer:<12} {_num(s.start):>8} {_num(s.end):>8}"
-                         f"  {s.motion}")
+            start, end = seconds(s.start), seconds(s.end)
+            lines.append(f"  {s.step:>4}  {s.performer:<12} {start:>8} {end:>8}  {s.motion}")
         return "\n".join(lines)
 
 
-def _num(x: float) -> str:
+def seconds(x: float) -> str:
+    """Seconds as a schedule prints them: ``12`` or ``2.5``."""
     return f"{x:.4g}" if x != int(x) else str(int(x))
 
 
@@ -217,6 +270,7 @@ def _pct_over(s: Schedule) -> str:
 
 
 # -- durations ----------------------------------------------------------------
+
 
 def duration_function(durations, steps: Sequence[Step]) -> Callable[[int, str], float]:
     """``durations`` as :func:`schedule` takes them, as a function ``(i, performer) -> seconds``
@@ -232,9 +286,13 @@ def duration_function(durations, steps: Sequence[Step]) -> Callable[[int, str], 
     return lambda i, p: float(durations(i, steps[i], p))
 
 
-def plan_durations(kb: KnowledgeBase, tree: TaskTree,
-                   profiles: Mapping[str, str | None] | None = None, *,
-                   default: float = DEFAULT_DURATION) -> Callable[[int, Step, str], float]:
+def plan_durations(
+    kb: KnowledgeBase,
+    tree: TaskTree,
+    profiles: Mapping[str, str | None] | None = None,
+    *,
+    default: float = DEFAULT_DURATION,
+) -> Callable[[int, Step, str], float]:
     """Durations of ``tree``'s steps per performer, from profiles and the FOON's times.
 
     ``profiles`` maps each performer to its profile's name (None: the
@@ -263,10 +321,12 @@ def plan_durations(kb: KnowledgeBase, tree: TaskTree,
     def duration(i: int, step: Step, performer: str) -> float:
         d = of(profiles.get(performer))[i]
         return default if d is None else d
+
     return duration
 
 
 # -- the scheduler ----------------------------------------------------------------
+
 
 def critical_path(n: int, deps: Iterable[tuple[int, int]], duration: Sequence[float]) -> float:
     """The longest path through the dependency graph, a step weighing its duration."""
@@ -274,134 +334,9 @@ def critical_path(n: int, deps: Iterable[tuple[int, int]], duration: Sequence[fl
     for i, j in deps:
         succ[i].append(j)
     tail = [0.0] * n
-    for i in range(n - 1, -1, -1):                 # dependencies point forward
+    for i in range(n - 1, -1, -1):  # dependencies point forward
         tail[i] = duration[i] + max((tail[j] for j in succ[i]), default=0.0)
     return max(tail, default=0.0)
-
-
-class _Lanes:
-    """Each performer's busy intervals, sorted, for placing a step into the first gap that fits."""
-
-    def __init__(self, performers: Iterable[str]):
-        self.starts: dict[str, list[float]] = {p: [] for p in performers}
-        self.ends: dict[str, list[float]] = {p: [] for p in performers}
-
-    def fit(self, p: str, est: float, d: float) -> tuple[float, int]:
-        starts, ends = self.starts[p], self.ends[p]
-        m = len(ends)
-        if not m or est >= ends[-1]:
-            return est, m
-        k = bisect_right(ends, est)
-        t = est
-        while k < m:
-            if t + d <= starts[k]:
-                return t, k
-            if ends[k] > t:
-                t = ends[k]
-            k += 1
-        return t, k
-
-    def put(self, p: str, k: int, start: float, end: float) -> None:
-        self.starts[p].insert(k, start)
-        self.ends[p].insert(k, end)
-
-    def block(self, p: str, start: float, end: float) -> None:
-        """Mark ``[start, end)`` busy on ``p`` (a fixed step), in order."""
-        k = bisect_right(self.starts[p], start)
-        self.put(p, k, start, end)
-
-    def take(self, p: str, k: int) -> None:
-        del self.starts[p][k]
-        del self.ends[p][k]
-
-
-def _list_schedule(n, preds, succ, eligible, dur, tail, fixed, now):
-    lanes = _Lanes({p for ps in eligible for p in ps})
-    start, end, who = [0.0] * n, [0.0] * n, [""] * n
-    for i, (p, s, f) in fixed.items():
-        start[i], end[i], who[i] = s, f, p
-        lanes.block(p, s, f)
-    left = [sum(1 for q in preds[i] if q not in fixed) for i in range(n)]
-    ready = [(-tail[i], i) for i in range(n) if i not in fixed and not left[i]]
-    heapq.heapify(ready)
-    while ready:
-        _, i = heapq.heappop(ready)
-        est = max((end[p] for p in preds[i]), default=now)
-        est = max(est, now)
-        best: tuple | None = None
-        for rank, p in enumerate(eligible[i]):
-            d = dur[i][p]
-            s, k = lanes.fit(p, est, d)
-            cand = (s + d, s, rank, p, k)
-            if best is None or cand < best:
-                best = cand
-        assert best is not None                 # eligible[i] is never empty (see schedule)
-        f, s, _, p, k = best
-        lanes.put(p, k, s, f)
-        start[i], end[i], who[i] = s, f, p
-        for j in succ[i]:
-            if j in fixed:
-                continue
-            left[j] -= 1
-            if not left[j]:
-                heapq.heappush(ready, (-tail[j], j))
-    return start, end, who
-
-
-def _exact_schedule(n, preds, succ, eligible, dur, mindur, tail, best, node_limit, fixed, now):
-    """Branch and bound over step orders and performers; ``best`` (makespan, plan) to beat."""
-    lanes = _Lanes({p for ps in eligible for p in ps})
-    start, end, who = [0.0] * n, [0.0] * n, [""] * n
-    done = [False] * n
-    for i, (p, s, f) in fixed.items():
-        start[i], end[i], who[i], done[i] = s, f, p, True
-        lanes.block(p, s, f)
-    left = [sum(1 for q in preds[i] if not done[q]) for i in range(n)]
-    state = {"best": best, "nodes": 0, "complete": True}
-
-    def bound(span: float) -> float:
-        head = [0.0] * n
-        lb = span
-        for i in range(n):                          # plan order is a topological order
-            if done[i]:
-                continue
-            head[i] = max(now, max((end[p] if done[p] else head[p] + mindur[p] for p in preds[i]),
-                                   default=now))
-            lb = max(lb, head[i] + tail[i])
-        return lb
-
-    def dfs(count: int, span: float) -> None:
-        if count == n:
-            if span < state["best"][0] - 1e-12:
-                state["best"] = (span, (list(start), list(end), list(who)))
-            return
-        state["nodes"] += 1
-        if state["nodes"] > node_limit:
-            state["complete"] = False
-            return
-        if bound(span) >= state["best"][0] - 1e-12:
-            return
-        ready = sorted((i for i in range(n) if not done[i] and not left[i]),
-                       key=lambda i: -tail[i])
-        for i in ready:
-            est = max(now, max((end[p] for p in preds[i]), default=now))
-            for p in eligible[i]:
-                d = dur[i][p]
-                s, k = lanes.fit(p, est, d)
-                lanes.put(p, k, s, s + d)
-                start[i], end[i], who[i], done[i] = s, s + d, p, True
-                for j in succ[i]:
-                    left[j] -= 1
-                dfs(count + 1, max(span, s + d))
-                for j in succ[i]:
-                    left[j] += 1
-                done[i] = False
-                lanes.take(p, k)
-                if not state["complete"]:
-                    return
-
-    dfs(len(fixed), max((f for _, _, f in fixed.values()), default=0.0))
-    return state["best"], state["complete"]
 
 
 def _fixed_slots(fixed, steps: Sequence[Step], now: float) -> dict[int, tuple[str, float, float]]:
@@ -417,20 +352,29 @@ def _fixed_slots(fixed, steps: Sequence[Step], now: float) -> dict[int, tuple[st
     return out
 
 
-def schedule(tree: TaskTree | Sequence[Step], *, kitchen: Iterable[Node] = (),
-             durations=None, performers: Mapping[int, Sequence[str]] | Sequence[str] | None = None,
-             rules: Sequence[DependencyRule] | None = None, level: int | None = None,
-             exact_max: int = EXACT_MAX, node_limit: int = 200_000,
-             fixed: Mapping[int, tuple[str, float, float]] | None = None, now: float = 0.0,
-             deps: Iterable[tuple[int, int]] | None = None) -> Schedule:
+def schedule(
+    tree: TaskTree | Sequence[Step],
+    *,
+    kitchen: Iterable[Node | Unlimited] = (),
+    durations=None,
+    performers: Mapping[int, Sequence[str]] | Sequence[str] | None = None,
+    rules: Sequence[DependencyRule] | None = None,
+    level: int | None = None,
+    exact_max: int = EXACT_MAX,
+    node_limit: int = 200_000,
+    fixed: Mapping[int, tuple[str, float, float]] | None = None,
+    now: float = 0.0,
+    deps: Iterable[tuple[int, int]] | None = None,
+) -> Schedule:
     """Schedule the steps of ``tree`` on performers, steps without dependencies in parallel.
 
     Parameters
     ----------
     tree : TaskTree or sequence of Step
         The plan, in an executable order.
-    kitchen : iterable of Node
-        What the kitchen holds at the start (its objects pass to no step).
+    kitchen : iterable of Node or Unlimited
+        What the kitchen holds at the start (its objects pass to no step;
+        :func:`~foonlogic.execution.plan_kitchen` gives it for a tree).
     durations : mapping, callable, number or None
         Seconds per step: a mapping from motion to seconds, a function
         ``duration(i, step, performer)`` (``i`` from 0; see
@@ -501,8 +445,10 @@ def schedule(tree: TaskTree | Sequence[Step], *, kitchen: Iterable[Node] = (),
         for p in eligible[i]:
             d = fn(i, p)
             if not (d >= 0 and math.isfinite(d)):
-                raise ValueError(f"step {i + 1} ({steps[i].motion}) by {p}: a duration is a "
-                                 f"finite number of seconds, 0 or more, not {d!r}")
+                raise ValueError(
+                    f"step {i + 1} ({steps[i].motion}) by {p}: a duration is a "
+                    f"finite number of seconds, 0 or more, not {d!r}"
+                )
             row[p] = float(d)
         dur.append(row)
     if deps is None:
@@ -511,8 +457,9 @@ def schedule(tree: TaskTree | Sequence[Step], *, kitchen: Iterable[Node] = (),
         pairs = {(int(i), int(j)) for i, j in deps}
         bad = next(((i, j) for i, j in pairs if not 0 <= i < j < n), None)
         if bad is not None:
-            raise ValueError(f"dependency {bad}: a dependency is (i, j) with i < j, two steps "
-                             f"of the plan's {n}")
+            raise ValueError(
+                f"dependency {bad}: a dependency is (i, j) with i < j, two steps of the plan's {n}"
+            )
     preds: list[list[int]] = [[] for _ in range(n)]
     succ: list[list[int]] = [[] for _ in range(n)]
     for i, j in sorted(pairs):
@@ -528,8 +475,13 @@ def schedule(tree: TaskTree | Sequence[Step], *, kitchen: Iterable[Node] = (),
     for i in range(n):
         if i in pinned:
             continue
-        head[i] = max(now, max((pinned[p][2] if p in pinned else head[p] + mindur[p]
-                                for p in preds[i]), default=now))
+        head[i] = max(
+            now,
+            max(
+                (pinned[p][2] if p in pinned else head[p] + mindur[p] for p in preds[i]),
+                default=now,
+            ),
+        )
         cp = max(cp, head[i] + tail[i])
     names = tuple(dict.fromkeys(p for ps in eligible for p in ps))
     avail = {p: now for p in names}
@@ -543,71 +495,39 @@ def schedule(tree: TaskTree | Sequence[Step], *, kitchen: Iterable[Node] = (),
     free = [i for i in range(n) if i not in pinned]
     work = ((sum(avail.values()) + sum(mindur[i] for i in free)) / len(names)) if free else 0.0
     lower = max(cp, max(only.values(), default=0.0), work)
-    start, end, who = _list_schedule(n, preds, succ, eligible, dur, tail, pinned, now)
+    start, end, who = list_schedule(n, preds, succ, eligible, dur, tail, pinned, now)
     span = max(end, default=0.0)
     method, optimal = "list", span <= lower + 1e-9
     if len(free) <= exact_max and not optimal:
-        (span, (start, end, who)), complete = _exact_schedule(
-            n, preds, succ, eligible, dur, mindur, tail, (span, (start, end, who)), node_limit,
-            pinned, now)
+        (span, (start, end, who)), complete = exact_schedule(
+            n,
+            preds,
+            succ,
+            eligible,
+            dur,
+            mindur,
+            tail,
+            (span, (start, end, who)),
+            node_limit,
+            pinned,
+            now,
+        )
         method, optimal = "exact", complete or span <= lower + 1e-9
-    slots = tuple(Slot(i + 1, steps[i].unit, steps[i].motion, who[i], start[i], end[i])
-                  for i in range(n))
-    return Schedule(slots, span, cp, lower, tuple((i + 1, j + 1) for i, j in sorted(pairs)),
-                    names, method, optimal, sum(dur[i][who[i]] for i in range(n)))
+    slots = tuple(
+        Slot(i + 1, steps[i].unit, steps[i].motion, who[i], start[i], end[i]) for i in range(n)
+    )
+    return Schedule(
+        slots,
+        span,
+        cp,
+        lower,
+        tuple((i + 1, j + 1) for i, j in sorted(pairs)),
+        names,
+        method,
+        optimal,
+        sum(dur[i][who[i]] for i in range(n)),
+    )
 
 
-# -- the Gantt chart ----------------------------------------------------------------
-
-def plot_schedule(s: Schedule, path: os.PathLike | str, *, title: str = "") -> None:
-    """Draw ``s`` as a Gantt chart (the format of ``path``'s extension, as every ``--plot``;
-    ``-``: a PNG on standard output): one lane per performer, a bar per step.
-
-    Each bar is labelled with the step's number and motion; the dashed
-    line is the critical-path lower bound.  Written atomically.
-
-    Raises
-    ------
-    OSError
-        If the file cannot be written.
-    """
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-
-    lanes = list(s.performers)
-    colours = plt.get_cmap("tab10")
-    height = max(2.2, 0.7 * len(lanes) + 1.4)
-    fig, ax = plt.subplots(figsize=(max(6.0, min(16.0, 0.35 * len(s.slots) + 5)), height),
-                           dpi=120)
-    for row, p in enumerate(lanes):
-        for slot in s.lane(p):
-            width = max(slot.end - slot.start, 1e-9)
-            ax.broken_barh([(slot.start, width)], (row - 0.38, 0.76),
-                           facecolors=colours(row % 10), edgecolors="white", linewidth=1)
-            if len(s.slots) <= 60:
-                ax.text(slot.start + width / 2, row, f"{slot.step} {slot.motion}", ha="center",
-                        va="center", fontsize=7, color="white", clip_on=True)
-    if s.critical_path > 0:
-        ax.axvline(s.critical_path, color="black", ls="--", lw=1,
-                   label=f"critical path {_num(s.critical_path)} s")
-        ax.legend(loc="upper right", fontsize=7)
-    ax.set_yticks(range(len(lanes)))
-    ax.set_yticklabels(lanes)
-    ax.set_ylim(-0.6, len(lanes) - 0.4)
-    ax.invert_yaxis()
-    ax.set_xlim(0, max(s.makespan, 1e-9) * 1.02)
-    ax.set_xlabel("time (s)")
-    ax.set_title((title + ": " if title else "") +
-                 f"makespan {_num(s.makespan)} s ({s.method}"
-                 + (", optimal" if s.optimal else "") + ")", fontsize=9)
-    fig.tight_layout()
-    try:
-        from .output import open_output
-
-        fmt = Path(str(path)).suffix.lower().lstrip(".") or "png"
-        with open_output(path, "wb") as f:
-            fig.savefig(f, format=fmt)
-    finally:
-        plt.close(fig)
+# The Gantt chart is drawn in foonlogic/viz/schedule_plot.py (matplotlib, imported when used).
+from .viz.schedule_plot import plot_schedule  # noqa: E402

@@ -1,14 +1,20 @@
-"""Serving over the network: bind addresses, ports, URLs and the rerun server.
+"""Serving over the network: bind addresses, ports, URLs, the rerun server and web apps.
 
 Every foonlogic server follows one rule: it listens on ``127.0.0.1``
 (this machine only) unless told otherwise (``--bind ADDRESS``), checks
 its ports before any work starts (a busy port is one clear error, never
-a traceback), and prints its URL as soon as it listens.  The helpers
-here are what commands use to keep that rule:
+a traceback), prints its URL as soon as it listens, and stops cleanly on
+Ctrl-C, SIGTERM or SIGHUP.  The helpers here are what commands use to
+keep that rule:
 
-- :func:`bind_address` checks an address given by a user;
+- :func:`bind_address` checks an address given by a user, and
+  :func:`is_loopback` says whether it is this machine only;
 - :func:`listen_port` checks that a port is free there (or picks one);
+  :func:`listen_socket` binds it and keeps it, for a server in this
+  process;
 - :func:`url_host` and :func:`http_url` make the address people open;
+- :func:`serve_app` serves a web app (ASGI, with uvicorn) on such a
+  socket until Ctrl-C, SIGTERM or SIGHUP (``explore``);
 - :func:`serve_recording` serves a recording file with the rerun
   executable until Ctrl-C, SIGTERM or SIGHUP (``replay --serve`` and the
   end of ``run --serve``); :func:`start_web_viewer` starts only the web
@@ -33,6 +39,7 @@ foonlogic.serving.ServeError: not an IP address to listen on: 'example.org'
 
 from __future__ import annotations
 
+import contextlib
 import ipaddress
 import os
 import shlex
@@ -43,16 +50,37 @@ import subprocess
 import sys
 import threading
 import time
-from pathlib import Path
 from collections.abc import Callable
+from pathlib import Path
+from typing import TextIO
 from urllib.parse import quote
 
 from .errors import FoonError
 
-__all__ = ["DEFAULT_BIND", "ServeError", "bind_address", "listen_port", "url_host", "http_url",
-           "grpc_url", "web_viewer_url", "viewer_command", "serve_command", "rerun_binary",
-           "die_with_parent", "start_web_viewer", "stop_process", "serve_recording",
-           "signals_as_interrupt", "Stopped", "DEFAULT_VIEWER_URL", "viewer_listens"]
+__all__ = [
+    "DEFAULT_BIND",
+    "ServeError",
+    "bind_address",
+    "is_loopback",
+    "listen_port",
+    "listen_socket",
+    "serve_app",
+    "url_host",
+    "http_url",
+    "grpc_url",
+    "web_viewer_url",
+    "viewer_command",
+    "serve_command",
+    "rerun_binary",
+    "die_with_parent",
+    "start_web_viewer",
+    "stop_process",
+    "serve_recording",
+    "signals_as_interrupt",
+    "Stopped",
+    "DEFAULT_VIEWER_URL",
+    "viewer_listens",
+]
 
 DEFAULT_BIND = "127.0.0.1"
 """The address every foonlogic server listens on unless told otherwise (this machine only)."""
@@ -95,34 +123,71 @@ def bind_address(text: str) -> str:
     try:
         return str(ipaddress.ip_address(text.strip().strip("[]")))
     except ValueError:
-        raise ServeError(f"not an IP address to listen on: {text!r} (give e.g. 127.0.0.1, or "
-                         "0.0.0.0 for every interface)") from None
+        raise ServeError(
+            f"not an IP address to listen on: {text!r} (give e.g. 127.0.0.1, or "
+            "0.0.0.0 for every interface)"
+        ) from None
+
+
+def is_loopback(bind: str) -> bool:
+    """Whether a server bound to ``bind`` is reached from this machine only.
+
+    >>> is_loopback("127.0.0.1"), is_loopback("::1"), is_loopback("0.0.0.0")
+    (True, True, False)
+    """
+    try:
+        return ipaddress.ip_address(bind_address(bind)).is_loopback
+    except (ServeError, ValueError):
+        return False
+
+
+def listen_socket(bind: str, port: int, what: str = "--port") -> socket.socket:
+    """A TCP socket listening on ``bind``:``port`` (0: a free port), for a server here.
+
+    Bound before the server starts, so that the URL printed at once is the
+    one served (``--port 0`` names the port really taken), and a browser
+    opened on it waits in the socket's backlog until the server answers.
+    ``bind`` is an IP address (:func:`bind_address`).
+
+    Raises
+    ------
+    ServeError
+        If the port is taken, or the address is not one of this machine;
+        ``what`` names the option that gives the port.
+    """
+    family = socket.AF_INET6 if ":" in bind else socket.AF_INET
+    sock = socket.socket(family, socket.SOCK_STREAM)
+    try:
+        sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        sock.bind((bind, port))
+        sock.listen(128)
+    except OSError as exc:
+        sock.close()
+        reason = exc.strerror or str(exc)
+        if port == 0:
+            raise ServeError(f"cannot listen on {bind} ({reason})") from None
+        raise ServeError(
+            f"cannot listen on {bind} port {port} ({reason}); give another "
+            f"{what}, or 0 for a free one"
+        ) from None
+    return sock
 
 
 def listen_port(bind: str, port: int, what: str = "port") -> int:
     """``port`` if it is free on ``bind``; for 0, a free port chosen now.
 
-    The port is bound for a moment and released, so another process may
-    take it before the server does; the server's own error is then
-    reported as a :class:`ServeError` too.
+    The port is bound for a moment and released (for a server in another
+    process, such as rerun's), so another process may take it before the
+    server does; the server's own error is then reported as a
+    :class:`ServeError` too.
 
     Raises
     ------
     ServeError
         If the port is taken (or the address is not one of this machine).
     """
-    family = socket.AF_INET6 if ":" in bind else socket.AF_INET
-    try:
-        with socket.socket(family, socket.SOCK_STREAM) as sock:
-            sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
-            sock.bind((bind, port))
-            return sock.getsockname()[1]
-    except OSError as exc:
-        reason = exc.strerror or str(exc)
-        if port == 0:
-            raise ServeError(f"cannot listen on {bind} ({reason})") from None
-        raise ServeError(f"cannot listen on {bind} port {port} ({reason}); give another "
-                         f"{what}, or 0 for a free one") from None
+    with listen_socket(bind, port, what) as sock:
+        return sock.getsockname()[1]
 
 
 def url_host(bind: str) -> str:
@@ -183,8 +248,14 @@ def viewer_command(path: os.PathLike | str, web: bool = False) -> list[str]:
     return [*base, *(["--web-viewer"] if web else []), str(path)]
 
 
-def serve_command(path: os.PathLike | str, port: int, web_port: int,
-                  bind: str = DEFAULT_BIND, *, direct: bool = False) -> list[str]:
+def serve_command(
+    path: os.PathLike | str,
+    port: int,
+    web_port: int,
+    bind: str = DEFAULT_BIND,
+    *,
+    direct: bool = False,
+) -> list[str]:
     """The command that serves ``path`` over gRPC on ``port`` and the web viewer on ``web_port``.
 
     It opens no viewer and no browser (``rerun --serve-web``).  With
@@ -194,8 +265,17 @@ def serve_command(path: os.PathLike | str, port: int, web_port: int,
     """
     binary = rerun_binary() if direct else None
     base = [binary] if binary else viewer_command(path)[:-1]
-    return [*base, "--serve-web", "--bind", bind, "--port", str(port),
-            "--web-viewer-port", str(web_port), str(path)]
+    return [
+        *base,
+        "--serve-web",
+        "--bind",
+        bind,
+        "--port",
+        str(port),
+        "--web-viewer-port",
+        str(web_port),
+        str(path),
+    ]
 
 
 def rerun_binary() -> str | None:
@@ -227,9 +307,10 @@ def die_with_parent() -> Callable[[], None] | None:
     parent = os.getpid()
 
     def preexec() -> None:
-        prctl(1, int(signal.SIGKILL), 0, 0, 0)          # PR_SET_PDEATHSIG
-        if os.getppid() != parent:                      # the parent died before the call
+        prctl(1, int(signal.SIGKILL), 0, 0, 0)  # PR_SET_PDEATHSIG
+        if os.getppid() != parent:  # the parent died before the call
             os._exit(1)
+
     return preexec
 
 
@@ -237,12 +318,17 @@ def _spawn(command: list[str]) -> subprocess.Popen:
     """``command`` in a process group of its own that dies with this process."""
     env = {**os.environ, "RUST_LOG": os.environ.get("RUST_LOG", "warn")}
     try:
-        return subprocess.Popen(command, stdin=subprocess.DEVNULL, env=env,
-                                start_new_session=hasattr(os, "killpg"),
-                                preexec_fn=die_with_parent())
+        return subprocess.Popen(
+            command,
+            stdin=subprocess.DEVNULL,
+            env=env,
+            start_new_session=hasattr(os, "killpg"),
+            preexec_fn=die_with_parent(),
+        )
     except (OSError, subprocess.SubprocessError) as exc:
-        raise ServeError(f"cannot start rerun ({exc}); try: "
-                         f"{' '.join(shlex.quote(c) for c in command)}") from None
+        raise ServeError(
+            f"cannot start rerun ({exc}); try: {' '.join(shlex.quote(c) for c in command)}"
+        ) from None
 
 
 def stop_process(proc: subprocess.Popen, timeout: float = 10.0) -> None:
@@ -261,7 +347,7 @@ def stop_process(proc: subprocess.Popen, timeout: float = 10.0) -> None:
             proc.wait(timeout=timeout)
         except subprocess.TimeoutExpired:
             pass
-    send(signal.SIGKILL if group else signal.SIGTERM)    # what is left of the group
+    send(signal.SIGKILL if group else signal.SIGTERM)  # what is left of the group
     proc.wait()
 
 
@@ -279,8 +365,7 @@ def start_web_viewer(grpc: str, bind: str, web_port: int) -> subprocess.Popen:
     """
     binary = rerun_binary()
     base = [binary] if binary else viewer_command("")[:-1]
-    return _spawn([*base, "--serve-web", "--bind", bind, "--web-viewer-port", str(web_port),
-                   grpc])
+    return _spawn([*base, "--serve-web", "--bind", bind, "--web-viewer-port", str(web_port), grpc])
 
 
 class signals_as_interrupt:
@@ -314,12 +399,19 @@ class signals_as_interrupt:
 
     def __exit__(self, *exc) -> None:
         for sig, handler in self._previous.items():
-            signal.signal(sig, handler)           # type: ignore[arg-type]
+            signal.signal(sig, handler)  # type: ignore[arg-type]
         self._previous.clear()
 
 
-def serve_recording(path: os.PathLike | str, *, bind: str = DEFAULT_BIND, port: int = 9876,
-                    web_port: int = 9090, out=None, wait_for_ports: float = 0.0) -> int:
+def serve_recording(
+    path: os.PathLike | str,
+    *,
+    bind: str = DEFAULT_BIND,
+    port: int = 9876,
+    web_port: int = 9090,
+    out=None,
+    wait_for_ports: float = 0.0,
+) -> int:
     """Serve the recording ``path`` (gRPC and the web viewer) until Ctrl-C, SIGTERM or SIGHUP.
 
     The ports are checked first (0: a free one); the addresses are printed
@@ -362,17 +454,91 @@ def serve_recording(path: os.PathLike | str, *, bind: str = DEFAULT_BIND, port: 
     with signals_as_interrupt():
         proc = _spawn(serve_command(path, port, web_port, bind, direct=True))
         try:
-            print(f"serving {path} (Ctrl-C or SIGTERM stops)\n"
-                  f"  web viewer: {web_viewer_url(bind, web_port, grpc)}\n"
-                  f"  gRPC:       {grpc}   (rerun --connect {grpc})", file=out, flush=True)
+            print(
+                f"serving {path} (Ctrl-C or SIGTERM stops)\n"
+                f"  web viewer: {web_viewer_url(bind, web_port, grpc)}\n"
+                f"  gRPC:       {grpc}   (rerun --connect {grpc})",
+                file=out,
+                flush=True,
+            )
             status = proc.wait()
         except KeyboardInterrupt:
             stop_process(proc)
             print("stopped serving", file=sys.stderr)
             return 0
         finally:
-            if proc.poll() is None:     # any other exception: never leave the server behind
+            if proc.poll() is None:  # any other exception: never leave the server behind
                 stop_process(proc, timeout=0)
     if status != 0:
         raise ServeError(f"the rerun server stopped with exit status {status}")
     return 0
+
+
+def serve_app(
+    app, sock: socket.socket, *, name: str, out: TextIO | None = None, quiet: bool = False
+) -> None:
+    """Serve the ASGI ``app`` on the listening ``sock`` until Ctrl-C, SIGTERM or SIGHUP.
+
+    Print the URL (``NAME: http://...``) before calling this, as soon as
+    the socket is bound (:func:`listen_socket`, :func:`http_url`).  On a
+    signal, open connections are closed, the socket is released and
+    ``NAME: stopped (SIGTERM)`` is printed on ``out`` (stdout); the
+    caller then exits with status 0, as ``replay --serve`` does.  With
+    ``quiet`` there is no request log.
+    """
+    import uvicorn
+
+    out = out or sys.stdout
+    config = uvicorn.Config(
+        app,
+        log_level="warning" if quiet else "info",
+        access_log=not quiet,
+        lifespan="off",
+        timeout_graceful_shutdown=3,
+        limit_concurrency=64,
+        h11_max_incomplete_event_size=64 * 1024,
+    )
+    server = _app_server_class()(config)
+    try:
+        server.run(sockets=[sock])
+    finally:
+        sock.close()
+    print(f"{name}: stopped ({server.stopped_by or 'server exit'})", file=out, flush=True)
+
+
+_STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+
+
+def _app_server_class():
+    import uvicorn
+
+    class Server(uvicorn.Server):
+        """uvicorn's server, stopping on SIGINT/SIGTERM/SIGHUP without re-raising the signal.
+
+        uvicorn re-delivers the signal after its shutdown, which would end
+        the process with it (status 143, or a KeyboardInterrupt); the
+        server says it stopped and returns instead.  A second Ctrl-C stops
+        waiting for open connections.
+        """
+
+        stopped_by: str | None = None
+
+        @contextlib.contextmanager
+        def capture_signals(self):
+            if threading.current_thread() is not threading.main_thread():
+                yield
+                return
+            previous = {sig: signal.signal(sig, self._stop) for sig in _STOP_SIGNALS}
+            try:
+                yield
+            finally:
+                for sig, handler in previous.items():
+                    signal.signal(sig, handler)
+
+        def _stop(self, sig, frame) -> None:
+            self.stopped_by = signal.Signals(sig).name
+            if self.should_exit and sig == signal.SIGINT:
+                self.force_exit = True
+            self.should_exit = True
+
+    return Server

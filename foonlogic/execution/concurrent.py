@@ -80,7 +80,7 @@ log = logging.getLogger(__name__)
 
 @dataclass
 class _Attempt:
-    index: int                      # 0-based
+    index: int  # 0-based
     performer: str
     attempt: int
     start: float
@@ -92,9 +92,19 @@ class _Attempt:
 class _ParallelRun(_Run):
     """The state of one concurrent execution (private to :func:`execute_parallel`)."""
 
-    def __init__(self, tree: TaskTree, kitchen: Kitchen, executors: Mapping[str, Executor],
-                 policy: FailurePolicy, recorder, *, duration: Callable[[int, str], float],
-                 deps: set[tuple[int, int]], exact_max: int, lanes: Sequence[str]):
+    def __init__(
+        self,
+        tree: TaskTree,
+        kitchen: Kitchen,
+        executors: Mapping[str, Executor],
+        policy: FailurePolicy,
+        recorder,
+        *,
+        duration: Callable[[int, str], float],
+        deps: set[tuple[int, int]],
+        exact_max: int,
+        lanes: Sequence[str],
+    ):
         super().__init__(tree, kitchen, executors, policy, recorder)
         n = len(self.steps)
         self.duration = duration
@@ -105,7 +115,7 @@ class _ParallelRun(_Run):
         self.exact_max = exact_max
         self.lanes = list(dict.fromkeys(lanes))
         self.now = 0.0
-        self.count = [0] * n                        # the current performer's attempts
+        self.count = [0] * n  # the current performer's attempts
         self.tries: list[list[AttemptRecord]] = [[] for _ in range(n)]
         self.running: dict[int, _Attempt] = {}
         self.ended: set[int] = set()
@@ -125,10 +135,16 @@ class _ParallelRun(_Run):
             fixed[i + 1] = (last.performer, float(last.start or 0.0), float(last.end or 0.0))
         for i, a in self.running.items():
             fixed[i + 1] = (a.performer, a.start, a.end)
-        plan = schedule(self.steps, durations=lambda i, step, p: self.duration(i, p),
-                        performers={i + 1: (p,) for i, p in enumerate(self.performer)},
-                        deps=self.deps, fixed=fixed, now=self.now, exact_max=self.exact_max,
-                        level=self.tree.level)
+        plan = schedule(
+            self.steps,
+            durations=lambda i, step, p: self.duration(i, p),
+            performers={i + 1: (p,) for i, p in enumerate(self.performer)},
+            deps=self.deps,
+            fixed=fixed,
+            now=self.now,
+            exact_max=self.exact_max,
+            level=self.tree.level,
+        )
         queue: dict[str, list[int]] = {p: [] for p in self.lanes}
         for s in sorted(plan.slots, key=lambda s: (s.start, s.step)):
             i = s.step - 1
@@ -155,12 +171,14 @@ class _ParallelRun(_Run):
         return any(a.performer == performer for a in self.running.values())
 
     def ready(self, i: int) -> bool:
-        return (all(p in self.ended for p in self.preds[i])
-                and not self.kitchen.missing(self.steps[i].inputs))
+        return all(p in self.ended for p in self.preds[i]) and not self.kitchen.missing(
+            self.steps[i].inputs
+        )
 
     def start_ready(self) -> None:
-        heads = sorted((self.slot[q[0]][0], q[0], p) for p, q in self.queue.items()
-                       if q and not self.busy(p))
+        heads = sorted(
+            (self.slot[q[0]][0], q[0], p) for p, q in self.queue.items() if q and not self.busy(p)
+        )
         for _, i, p in heads:
             if self.ready(i):
                 self.begin(i, p)
@@ -169,19 +187,39 @@ class _ParallelRun(_Run):
         step = self.steps[i]
         self.count[i] += 1
         taken = self.kitchen.take(step)
-        a = _Attempt(i, performer, self.count[i], self.now,
-                     self.now + self.duration(i, performer), taken, self.slot[i])
+        a = _Attempt(
+            i,
+            performer,
+            self.count[i],
+            self.now,
+            self.now + self.duration(i, performer),
+            taken,
+            self.slot[i],
+        )
         self.running[i] = a
         self.queue[performer].remove(i)
-        log.info("%.4g s: %s starts step %d (%s), attempt %d, until %.4g s", self.now, performer,
-                 i + 1, step.motion, a.attempt, a.end)
+        log.info(
+            "%.4g s: %s starts step %d (%s), attempt %d, until %.4g s",
+            self.now,
+            performer,
+            i + 1,
+            step.motion,
+            a.attempt,
+            a.end,
+        )
         if self.recorder is not None:
-            self.recorder.step_started(self.instruction(a), self.kitchen, self.remaining(),
-                                       start=a.start, planned=a.planned)
+            self.recorder.step_started(
+                self.instruction(a),
+                self.kitchen,
+                self.remaining(),
+                start=a.start,
+                planned=a.planned,
+            )
 
     def instruction(self, a: _Attempt) -> Instruction:
-        return Instruction(self.steps[a.index], a.index + 1, len(self.steps), a.performer,
-                           a.attempt)
+        return Instruction(
+            self.steps[a.index], a.index + 1, len(self.steps), a.performer, a.attempt
+        )
 
     def end_due(self, progress) -> list[tuple[int, str]]:
         """End the attempts due now, in step order; the steps that moved, and how."""
@@ -191,11 +229,14 @@ class _ParallelRun(_Run):
             step, ins = self.steps[i], self.instruction(a)
             outcome = self.executors[a.performer].perform(ins)
             if outcome not in OUTCOMES:
-                raise ExecutionError(f"the {a.performer} executor answered {outcome!r}, "
-                                     f"not one of {', '.join(OUTCOMES)}")
+                raise ExecutionError(
+                    f"the {a.performer} executor answered {outcome!r}, "
+                    f"not one of {', '.join(OUTCOMES)}"
+                )
             del self.running[i]
-            self.tries[i].append(AttemptRecord(i + 1, a.performer, a.attempt, outcome, a.start,
-                                               a.end))
+            self.tries[i].append(
+                AttemptRecord(i + 1, a.performer, a.attempt, outcome, a.start, a.end)
+            )
             added: tuple[Node, ...] = ()
             removed: tuple[Node, ...] = ()
             if outcome == "done":
@@ -206,8 +247,15 @@ class _ParallelRun(_Run):
                 self.ended.add(i)
                 self.record(i + 1, a.performer, self.tries[i], outcome)
             if self.recorder is not None:
-                self.recorder.attempt(ins, outcome, self.remaining(), len(self.tries[i]),
-                                      start=a.start, end=a.end, planned=a.planned)
+                self.recorder.attempt(
+                    ins,
+                    outcome,
+                    self.remaining(),
+                    len(self.tries[i]),
+                    start=a.start,
+                    end=a.end,
+                    planned=a.planned,
+                )
             if outcome in ("done", "skipped"):
                 if outcome == "skipped":
                     self.why[i + 1] = "skipped"
@@ -216,22 +264,30 @@ class _ParallelRun(_Run):
                 if progress is not None:
                     progress(self.records[i + 1])
                 continue
-            if self.aborting is not None:           # the run ends: no policy is asked
+            if self.aborting is not None:  # the run ends: no policy is asked
                 self.fail(i, a.performer)
                 continue
             d = self.policy.decide(step, a.performer, a.attempt)
             d = Decision(d.action, d.reason, d.to, i + 1, a.performer, a.attempt)
             self.decisions.append(d)
-            log.info("step %d (%s): %s failed attempt %d: %s (%s)", i + 1, step.motion,
-                     a.performer, a.attempt, d.action, d.reason)
+            log.info(
+                "step %d (%s): %s failed attempt %d: %s (%s)",
+                i + 1,
+                step.motion,
+                a.performer,
+                a.attempt,
+                d.action,
+                d.reason,
+            )
             if self.recorder is not None:
                 self.recorder.decision(d, step)
             if d.action == "retry":
                 moved.append((i, f"step {i + 1} retried by {a.performer}"))
             elif d.action == "handover":
                 if d.to is None or d.to not in self.executors:
-                    raise ExecutionError(f"the policy hands step {i + 1} to {d.to!r}, "
-                                         "who has no executor")
+                    raise ExecutionError(
+                        f"the policy hands step {i + 1} to {d.to!r}, who has no executor"
+                    )
                 self.performer[i] = d.to
                 self.prob[i] = self.executors[d.to].probability(step)
                 self.count[i] = 0
@@ -267,11 +323,14 @@ class _ParallelRun(_Run):
                     return "done", ""
                 for i in pending:
                     self.why[i + 1] = "blocked"
-                first = next((i for i in pending if self.kitchen.missing(self.steps[i].inputs)),
-                             pending[0])
+                first = next(
+                    (i for i in pending if self.kitchen.missing(self.steps[i].inputs)), pending[0]
+                )
                 need = ", ".join(str(x) for x in self.kitchen.missing(self.steps[first].inputs))
-                return "aborted", (f"step {first + 1} ({self.steps[first].motion}) cannot start: "
-                                   f"not in the kitchen: {need or 'nothing'}")
+                return "aborted", (
+                    f"step {first + 1} ({self.steps[first].motion}) cannot start: "
+                    f"not in the kitchen: {need or 'nothing'}"
+                )
             self.now = min(a.end for a in self.running.values())
 
     def interrupted(self) -> None:
@@ -279,14 +338,21 @@ class _ParallelRun(_Run):
         for i in sorted(self.running):
             a = self.running.pop(i)
             self.kitchen.give_back(a.taken)
-            self.tries[i].append(AttemptRecord(i + 1, a.performer, a.attempt, "interrupted",
-                                               a.start, self.now))
+            self.tries[i].append(
+                AttemptRecord(i + 1, a.performer, a.attempt, "interrupted", a.start, self.now)
+            )
             self.record(i + 1, a.performer, self.tries[i], "interrupted")
             self.why[i + 1] = "interrupted"
             if self.recorder is not None:
-                self.recorder.attempt(self.instruction(a), "interrupted", self.remaining(),
-                                      len(self.tries[i]), start=a.start, end=self.now,
-                                      planned=a.planned)
+                self.recorder.attempt(
+                    self.instruction(a),
+                    "interrupted",
+                    self.remaining(),
+                    len(self.tries[i]),
+                    start=a.start,
+                    end=self.now,
+                    planned=a.planned,
+                )
 
     def report(self, status: str, reason: str) -> ExecutionReport:
         # Steps in the order their last attempts started: replaying them so executes.
@@ -294,20 +360,32 @@ class _ParallelRun(_Run):
         out = super().report(status, reason)
         ends = [a.end for r in out.steps for a in r.tries if a.end is not None]
         lanes = [*self.lanes, *(r.performer for r in out.steps if r.performer not in self.lanes)]
-        timing = Timing(self.first or self.plan(), tuple(self.replans), max(ends, default=0.0),
-                        tuple(dict.fromkeys(lanes)))
+        timing = Timing(
+            self.first or self.plan(),
+            tuple(self.replans),
+            max(ends, default=0.0),
+            tuple(dict.fromkeys(lanes)),
+        )
         return replace(out, timing=timing)
 
 
-def execute_parallel(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor | None = None,
-                     human: Executor | None = None, policy: FailurePolicy | None = None,
-                     durations=None, performers: Sequence[str] | None = None,
-                     rules: Sequence[DependencyRule] | None = None, exact_max: int = EXACT_MAX,
-                     recording: rr.RecordingStream | None = None,
-                     properties: Mapping[str, Any] | None = None,
-                     progress: Callable[[StepRecord], None] | None = None,
-                     clock: Callable[[], float] = time.time,
-                     executors: Mapping[str, Executor] | None = None) -> ExecutionReport:
+def execute_parallel(
+    tree: TaskTree,
+    kitchen: Iterable[Node],
+    *,
+    robot: Executor | None = None,
+    human: Executor | None = None,
+    policy: FailurePolicy | None = None,
+    durations=None,
+    performers: Sequence[str] | None = None,
+    rules: Sequence[DependencyRule] | None = None,
+    exact_max: int = EXACT_MAX,
+    recording: rr.RecordingStream | None = None,
+    properties: Mapping[str, Any] | None = None,
+    progress: Callable[[StepRecord], None] | None = None,
+    clock: Callable[[], float] = time.time,
+    executors: Mapping[str, Executor] | None = None,
+) -> ExecutionReport:
     """Execute ``tree``'s schedule concurrently on a simulated clock (see the module).
 
     Parameters
@@ -355,13 +433,30 @@ def execute_parallel(tree: TaskTree, kitchen: Iterable[Node], *, robot: Executor
     recorder = None
     if recording is not None:
         from ..viz.lanes import LaneRecorder
+
         recorder = LaneRecorder(recording, tree, clock=clock, performers=lanes)
     state = Kitchen(items, tree.level)
-    run = _ParallelRun(tree, state, everyone, policy, recorder, duration=fn, deps=deps,
-                       exact_max=exact_max, lanes=lanes)
-    props = {"goal": str(tree.goal), "human_steps": tree.human_steps, "level": tree.level,
-             "method": tree.method, "policy": policy.name, "retries": policy.retries,
-             "planned_success": run.remaining(), "parallel": True}
+    run = _ParallelRun(
+        tree,
+        state,
+        everyone,
+        policy,
+        recorder,
+        duration=fn,
+        deps=deps,
+        exact_max=exact_max,
+        lanes=lanes,
+    )
+    props = {
+        "goal": str(tree.goal),
+        "human_steps": tree.human_steps,
+        "level": tree.level,
+        "method": tree.method,
+        "policy": policy.name,
+        "retries": policy.retries,
+        "planned_success": run.remaining(),
+        "parallel": True,
+    }
     props.update(properties or {})
     try:
         if recorder is not None:

@@ -36,13 +36,22 @@ class Replan:
     schedule: Schedule
 
     def to_json(self) -> dict:
-        return {"time": self.time, "steps": list(self.steps), "reason": self.reason,
-                "makespan": self.schedule.makespan, "schedule": self.schedule.to_json()}
+        return {
+            "time": self.time,
+            "steps": list(self.steps),
+            "reason": self.reason,
+            "makespan": self.schedule.makespan,
+            "schedule": self.schedule.to_json(),
+        }
 
     @classmethod
     def from_json(cls, d: dict) -> Replan:
-        return cls(float(d["time"]), tuple(int(s) for s in d["steps"]), d.get("reason", ""),
-                   Schedule.from_json(d["schedule"]))
+        return cls(
+            float(d["time"]),
+            tuple(int(s) for s in d["steps"]),
+            d.get("reason", ""),
+            Schedule.from_json(d["schedule"]),
+        )
 
 
 @dataclass(frozen=True)
@@ -96,24 +105,33 @@ class Timing:
         for slot in self.planned.slots:
             rec = last.get(slot.step)
             tail = rec.tries[-1] if rec is not None and rec.tries else None
-            rows.append({"step": slot.step, "motion": slot.motion,
-                         "planned_performer": slot.performer, "planned_start": slot.start,
-                         "planned_end": slot.end,
-                         "performer": tail.performer if tail else None,
-                         "start": tail.start if tail else None,
-                         "end": tail.end if tail else None,
-                         "attempts": rec.attempts if rec else 0,
-                         "outcome": rec.outcome if rec else "not started"})
+            rows.append(
+                {
+                    "step": slot.step,
+                    "motion": slot.motion,
+                    "planned_performer": slot.performer,
+                    "planned_start": slot.start,
+                    "planned_end": slot.end,
+                    "performer": tail.performer if tail else None,
+                    "start": tail.start if tail else None,
+                    "end": tail.end if tail else None,
+                    "attempts": rec.attempts if rec else 0,
+                    "outcome": rec.outcome if rec else "not started",
+                }
+            )
         return rows
 
     def to_json(self, records: Iterable[StepRecord] = ()) -> dict:
         records = list(records)
         attempts = [a for r in records for a in r.tries]
-        return {"makespan": self.makespan, "planned_makespan": self.planned.makespan,
-                "critical_path": self.planned.critical_path,
-                "one_after_another": self.planned.sequential,
-                "performers": list(self.performers),
-                "planned": self.planned.to_json(),
-                "replans": [r.to_json() for r in self.replans],
-                "lanes": {p: [a.to_json() for a in v] for p, v in self.lanes(attempts).items()},
-                "steps": self.compare(records)}
+        return {
+            "makespan": self.makespan,
+            "planned_makespan": self.planned.makespan,
+            "critical_path": self.planned.critical_path,
+            "one_after_another": self.planned.sequential,
+            "performers": list(self.performers),
+            "planned": self.planned.to_json(),
+            "replans": [r.to_json() for r in self.replans],
+            "lanes": {p: [a.to_json() for a in v] for p, v in self.lanes(attempts).items()},
+            "steps": self.compare(records),
+        }
