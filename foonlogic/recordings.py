@@ -39,11 +39,11 @@ import os
 import warnings
 from dataclasses import dataclass, field, fields
 from pathlib import Path
-from typing import Any
 
 from .errors import FoonPathError
 from .execution.policy import Decision
 from .execution.runner import AttemptRecord, ExecutionReport, LeftStep, StepRecord, made_by
+from .execution.timing import Replan, Timing
 from .log_files import (
     RecordingError,
     RecordingExistsError,
@@ -51,6 +51,12 @@ from .log_files import (
     new_log_path,
 )
 from .model import Node, Step, TaskTree
+from .recording_rows import many as _many
+from .recording_rows import merged as _merged
+from .recording_rows import one as _one
+from .recording_rows import ordered as _ordered
+from .recording_rows import read_rows as _rows
+from .schedule import Schedule, Slot
 
 __all__ = [
     "Recording",
@@ -64,6 +70,8 @@ __all__ = [
     "NO_END",
     "AttemptLog",
     "read_attempts",
+    "Lane",
+    "LaneEntry",
 ]
 
 LIST_PROPERTIES = frozenset({"sources"})
@@ -125,63 +133,103 @@ class Recording:
     views: tuple[tuple[str, str, str], ...] = ()
     timeline: str | None = None
     notes: tuple[str, ...] = field(default=(), compare=False)
+    lanes: tuple[Lane, ...] = ()
 
     def to_json(self) -> dict:
         """The report as ``foonlogic execute --json`` prints it."""
         return self.report.to_json()
 
 
-def _rows(reader, store=None, content=None) -> dict[str, list[dict]]:
-    """Every row of every chunk of ``store``, per entity path: data columns by component name.
+@dataclass(frozen=True)
+class LaneEntry:
+    """One attempt on a performer's lane of a concurrent run: when it ran, and when the plan
+    in force as it started said it would."""
 
-    ``content`` (entity path filters) keeps only the chunks of those entities."""
-    import pyarrow as pa
+    step: int
+    unit: int
+    motion: str
+    attempt: int
+    outcome: str
+    start: float
+    end: float
+    planned_start: float
+    planned_end: float
 
-    rows: dict[str, list[dict]] = {}
-    stream = reader.stream(store=store)
-    if content is not None:
-        stream = stream.filter(content=content)
-    for chunk in stream:
-        batch = chunk.to_record_batch()
-        columns = []
-        for i, fld in enumerate(batch.schema):
-            meta = fld.metadata or {}
-            kind = meta.get(b"rerun:kind", b"").decode()
-            col = batch.column(i)
-            if kind == "index":
-                if pa.types.is_timestamp(col.type) or pa.types.is_duration(col.type):
-                    col = col.cast(pa.int64())
-                columns.append(
-                    (
-                        "@" + meta.get(b"rerun:index_name", fld.name.encode()).decode(),
-                        col.to_pylist(),
-                    )
+
+@dataclass(frozen=True)
+class Lane:
+    """A performer's lane of a concurrent run as recorded (``/lanes/<performer>/...``).
+
+    ``entries`` are its attempts by start; ``planned`` its slots in the
+    first schedule.
+    """
+
+    performer: str
+    entries: tuple[LaneEntry, ...]
+    planned: tuple[Slot, ...]
+
+
+def _attempt(r: dict) -> AttemptRecord:
+    start, end = _one(r, "start"), _one(r, "end")
+    return AttemptRecord(
+        int(_one(r, "step")),
+        _one(r, "performer"),
+        int(_one(r, "attempt")),
+        _one(r, "outcome"),
+        None if start is None else float(start),
+        None if end is None else float(end),
+    )
+
+
+def _timing(rows: dict, attempts: tuple[AttemptRecord, ...]) -> Timing | None:
+    """A concurrent run's :class:`~foonlogic.execution.Timing` (None for a run step by step)."""
+    plan = _merged(rows.get("/schedule/plan", []))
+    if "schedule" not in plan:
+        return None
+    first = Schedule.from_json(json.loads(_one(plan, "schedule")))
+    replans = tuple(
+        Replan(
+            float(_one(r, "time")),
+            tuple(int(x) for x in _many(r, "moved")),
+            _one(r, "reason", ""),
+            Schedule.from_json(json.loads(_one(r, "schedule"))),
+        )
+        for r in sorted(
+            _ordered(rows.get("/schedule/replans", [])), key=lambda r: _one(r, "seq", 0)
+        )
+    )
+    result = _ordered(rows.get("/schedule/result", []))
+    lanes = _many(result[-1], "lanes") if result else _many(plan, "lanes")
+    lanes = list(dict.fromkeys([*lanes, *(a.performer for a in attempts)]))
+    ends = [a.end for a in attempts if a.end is not None]
+    return Timing(first, replans, max(ends, default=0.0), tuple(lanes))
+
+
+def _lanes(rows: dict, timing: Timing | None) -> tuple[Lane, ...]:
+    if timing is None:
+        return ()
+    entries: dict[str, list[LaneEntry]] = {p: [] for p in timing.performers}
+    for entity, entity_rows in rows.items():
+        if not (entity.startswith("/lanes/") and entity.endswith("/attempts")):
+            continue
+        for r in _ordered(entity_rows):
+            entries.setdefault(_one(r, "performer"), []).append(
+                LaneEntry(
+                    int(_one(r, "step")),
+                    int(_one(r, "unit")),
+                    _one(r, "motion"),
+                    int(_one(r, "attempt")),
+                    _one(r, "outcome"),
+                    float(_one(r, "start")),
+                    float(_one(r, "end")),
+                    float(_one(r, "planned_start")),
+                    float(_one(r, "planned_end")),
                 )
-            elif kind == "data":
-                name = meta.get(b"rerun:component", fld.name.encode()).decode()
-                columns.append((name, col.to_pylist()))
-        out = rows.setdefault(chunk.entity_path, [])
-        for r in range(chunk.num_rows):
-            row = {"@static": chunk.is_static}
-            for name, values in columns:
-                if values[r] is not None:
-                    row[name] = values[r]
-            out.append(row)
-    return rows
-
-
-def _one(row: dict, name: str, default: Any = None) -> Any:
-    value = row.get(name)
-    if value is None or (isinstance(value, list) and not value):
-        return default
-    return value[0] if isinstance(value, list) else value
-
-
-def _many(row: dict, name: str) -> list:
-    value = row.get(name)
-    if value is None:
-        return []
-    return list(value) if isinstance(value, list) else [value]
+            )
+    return tuple(
+        Lane(p, tuple(sorted(v, key=lambda e: (e.start, e.step))), timing.planned.lane(p))
+        for p, v in entries.items()
+    )
 
 
 def _properties(rows: dict) -> dict:
@@ -193,20 +241,6 @@ def _properties(rows: dict) -> dict:
         values = value if isinstance(value, list) else [value]
         properties[key] = values if key in LIST_PROPERTIES or len(values) != 1 else values[0]
     return properties
-
-
-def _merged(rows: list[dict]) -> dict:
-    """The static rows of an entity merged into one (components may come in several chunks)."""
-    merged: dict = {}
-    for row in rows:
-        if row.get("@static"):
-            merged.update(row)
-    return merged
-
-
-def _ordered(rows: list[dict]) -> list[dict]:
-    temporal = [r for r in rows if not r.get("@static")]
-    return sorted(temporal, key=lambda r: (r.get("@step", 0), r.get("@log_time", 0)))
 
 
 def read_recording(path: os.PathLike | str) -> Recording:
@@ -270,12 +304,7 @@ def read_recording(path: os.PathLike | str) -> Recording:
     attempt_rows = sorted(
         _ordered(rows.get("/execution/attempts", [])), key=lambda r: _one(r, "seq", 0)
     )
-    attempts = tuple(
-        AttemptRecord(
-            int(_one(r, "step")), _one(r, "performer"), int(_one(r, "attempt")), _one(r, "outcome")
-        )
-        for r in attempt_rows
-    )
+    attempts = tuple(_attempt(r) for r in attempt_rows)
     decision_rows = sorted(
         _ordered(rows.get("/execution/decisions", [])), key=lambda r: _one(r, "seq", 0)
     )
@@ -310,6 +339,7 @@ def read_recording(path: os.PathLike | str) -> Recording:
             for i, s in enumerate(steps, start=1)
             if i not in done
         )
+    timing = _timing(rows, attempts)
     report = ExecutionReport(
         goal=goal,
         status=status,
@@ -321,6 +351,7 @@ def read_recording(path: os.PathLike | str) -> Recording:
         human_steps=tree.human_steps,
         goal_made=goal_made,
         recording=str(path),
+        timing=timing,
     )
     inventories = tuple(
         _one(r, "TextDocument:text", "") for r in _ordered(rows.get("/kitchen/inventory", []))
@@ -365,6 +396,7 @@ def read_recording(path: os.PathLike | str) -> Recording:
         views,
         timeline,
         notes,
+        _lanes(rows, timing),
     )
 
 
@@ -450,15 +482,7 @@ def read_attempts(path: os.PathLike | str) -> AttemptLog:
         attempt_rows = sorted(
             _ordered(rows.get("/execution/attempts", [])), key=lambda r: _one(r, "seq", 0)
         )
-        attempts = tuple(
-            AttemptRecord(
-                int(_one(r, "step")),
-                _one(r, "performer"),
-                int(_one(r, "attempt")),
-                _one(r, "outcome"),
-            )
-            for r in attempt_rows
-        )
+        attempts = tuple(_attempt(r) for r in attempt_rows)
     except (KeyError, TypeError, ValueError) as exc:
         raise RecordingError(f"{path}: a damaged plan or attempt row ({exc})") from exc
     for a in attempts:
@@ -506,6 +530,8 @@ def _step_records(
             order.append(a.step)
             tries[a.step] = []
         tries[a.step].append(a)
+    if attempts and all(a.start is not None for a in attempts):  # a concurrent run
+        order.sort(key=lambda i: (tries[i][-1].start, i))
     out = []
     for i in order:
         step = steps[i - 1]

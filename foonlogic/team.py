@@ -176,7 +176,8 @@ class TeamPlan:
 
     ``tree.steps[i].performer`` is a performer's name; ``rates[i]`` maps
     every name to its rate for that step; ``method`` is how the optimum
-    was found (``best``, ``budget`` or ``enumeration``, see ``kb/execution/team.pl``).
+    was found (``best``, ``budget``, ``bound`` or ``enumeration``, see
+    ``kb/execution/team.pl``).
     """
 
     tree: TaskTree

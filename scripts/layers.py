@@ -57,7 +57,7 @@ PY_LAYERS = {
     "front": ("Python: command line and explorer", ["cli", "explore", "__main__"]),
     "execution": (
         "Python: execution, recordings, serving",
-        ["execution", "recordings", "log_files", "viz", "serving"],
+        ["execution", "recordings", "recording_rows", "log_files", "viz", "serving"],
     ),
     "wrappers": (
         "Python: wrappers of the KB's features",

@@ -2,10 +2,11 @@
 
 ``execute`` retrieves a task tree and runs it with a simulated robot and a
 scripted (or interactive) human, writing a rerun recording; ``run`` is the
-main job on the embedded examples with no arguments.  What the two share
-(the run options, the executors, the recording, the step table) is in
-:mod:`foonlogic.cli.recorded_runs`; ``replay`` and ``log summary`` are in
-:mod:`foonlogic.cli.replay`.
+main job on the embedded examples with no arguments; with ``--parallel``
+either runs the plan's schedule concurrently (the options: :mod:`.parallel`).
+What the two share (the run options, the executors, the recording, the
+step table) is in :mod:`foonlogic.cli.recorded_runs`; ``replay`` and
+``log summary`` are in :mod:`foonlogic.cli.replay`.
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ from .common import (
     foon_paths,
     open_kb,
 )
+from .parallel import parallel_durations
 from .recorded_runs import EXIT_ABORTED, add_run_options, check_run_options, execute_recorded
 from .teams import RobotAction, add_team_options, plan_team_text, team_from_args, team_plan
 
@@ -61,7 +63,10 @@ def register(sub) -> None:
         "step by step: the robot's steps by a simulated robot (each succeeds with "
         "its success rate, drawn from a seeded generator), the human's steps by a "
         "scripted human or, with --interactive, by you. A failed step is retried, "
-        "handed to the human or ends the run, as --on-failure says. Every run is "
+        "handed to the human or ends the run, as --on-failure says. With "
+        "--parallel the plan's schedule runs instead, steps without a dependency "
+        "at the same time on different performers (--team, --robot A --robot B, "
+        "or the robot and the human), on a simulated clock. Every run is "
         "written to a rerun recording (see `foonlogic replay` and "
         "`foonlogic log summary`).",
         epilog=_EXIT_STATUS,
@@ -240,8 +245,13 @@ def _plan_and_execute(
         "robot": str(robot) if robot else "none",
         "human_steps_asked": str(human_steps),
     }
+    durations = parallel_durations(kb, tree, args, robot=profile, human=human_profile)
     return execute_recorded(
-        args, tree, plan_kitchen(tree, kitchen, unlimited=unlimited), properties
+        args,
+        tree,
+        plan_kitchen(tree, kitchen, unlimited=unlimited),
+        properties,
+        durations=durations,
     )
 
 
@@ -263,8 +273,14 @@ def _plan_and_execute_team(args, kb, goal, kitchen, team, *, sources) -> int:
         "team_method": plan.method or "",
         "human_steps_asked": str(args.human_steps),
     }
+    durations = parallel_durations(kb, plan.tree, args, team)
     return execute_recorded(
-        args, plan.tree, plan_kitchen(plan.tree, kitchen), properties, team=team
+        args,
+        plan.tree,
+        plan_kitchen(plan.tree, kitchen),
+        properties,
+        team=team,
+        durations=durations,
     )
 
 

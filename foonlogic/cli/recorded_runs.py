@@ -6,7 +6,9 @@ interactive human, the recording's path and rerun's ``--connect`` and
 options that do not go together, busy ports, a viewer that does not
 listen), the executors made from the seed, the recording
 (:func:`foonlogic.viz.live.open_run_recording`) and, at the end, the step
-table (:func:`print_steps`).
+table (:func:`print_steps`).  With ``--parallel`` the run is
+:func:`foonlogic.execution.execute_parallel` (options and the clock's
+printout: :mod:`.parallel`) and the recording has a lane per performer.
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ from ..execution import (
     ScriptedHuman,
     SimulatedRobot,
     execute,
+    execute_parallel,
     make_policy,
 )
 from ..model import TaskTree
@@ -41,6 +44,7 @@ from ..serving import (
 from ..viz.live import LiveServer, open_run_recording
 from .argtypes import bind_address, port_number, unit_interval, whole_number
 from .common import CommandError, print_json
+from .parallel import add_parallel_options, print_timing
 from .progress import progress_bar
 
 __all__ = [
@@ -121,8 +125,10 @@ def add_run_options(p: argparse.ArgumentParser, *, main_job: bool) -> None:
         "--json",
         action="store_true",
         help='print the outcome as JSON: {"status", "steps": [{"motion", "performer", '
-        '"attempts", "outcome", ...}], "recording", "left", ...}',
+        '"attempts", "outcome", ...}], "recording", "left", ...}; with '
+        '--parallel also "timing" (the schedule, re-plans, lanes)',
     )
+    add_parallel_options(p)
     group = p.add_argument_group("rerun options (the recording file is always written too)")
     # --headless, --connect, --serve, --url, --save, --stdout (typed for a parser; a group
     # has the add_argument it calls)
@@ -230,11 +236,15 @@ def check_run_options(args) -> None:
             )
 
 
-def execute_recorded(args, tree: TaskTree, kitchen, properties: dict, team=None) -> int:
+def execute_recorded(
+    args, tree: TaskTree, kitchen, properties: dict, team=None, durations=None
+) -> int:
     """Execute ``tree`` from ``kitchen`` as ``args`` say, recorded; print and return the status.
 
     The executors are drawn from one seed (each of a ``team``'s performers
     gets its own generator); the recording holds ``properties`` too.  With
+    ``--parallel`` the schedule runs on a simulated clock, its steps taking
+    ``durations`` (:func:`.parallel.parallel_durations`).  With
     ``--serve`` the finished recording is served until a signal.
     """
     import numpy as np
@@ -300,12 +310,18 @@ def execute_recorded(args, tree: TaskTree, kitchen, properties: dict, team=None)
     bar = None
     if not args.interactive:
         bar = progress_bar(len(tree.steps), "executing", "step")
+    lanes = None
+    if args.parallel:
+        lanes = [*(team.names if team is not None else ()), *(s.performer for s in tree.steps)]
+        if policy.name == "human":
+            lanes.append(handover)
+        lanes = list(dict.fromkeys(lanes))
 
     viewer = (args.url or DEFAULT_VIEWER_URL) if args.connect and args.viewer_listens else None
     live = LiveServer(args.bind, args.port, args.web_port) if args.serve else None
     try:
         opened = open_run_recording(
-            path, f"{tree.goal} ({path.stem})", connect=viewer, serve=live, out=out
+            path, f"{tree.goal} ({path.stem})", connect=viewer, serve=live, out=out, lanes=lanes
         )
         rec, args.web_viewer = opened.stream, opened.web_viewer
     except BaseException:
@@ -314,17 +330,34 @@ def execute_recorded(args, tree: TaskTree, kitchen, properties: dict, team=None)
             path.unlink()  # the name claimed for this run, never a device
         raise
     try:
-        report = execute(
-            tree,
-            kitchen,
-            robot=robot,
-            human=human,
-            policy=policy,
-            recording=rec,
-            properties=properties,
-            executors=extra,
-            progress=(lambda _r: bar.update(1)) if bar is not None else None,
-        )
+        tick = (lambda _r: bar.update(1)) if bar is not None else None
+        if args.parallel:
+            report = execute_parallel(
+                tree,
+                kitchen,
+                robot=robot,
+                human=human,
+                policy=policy,
+                recording=rec,
+                properties=properties,
+                executors=extra,
+                durations=durations,
+                performers=lanes,
+                exact_max=args.exact_max,
+                progress=tick,
+            )
+        else:
+            report = execute(
+                tree,
+                kitchen,
+                robot=robot,
+                human=human,
+                policy=policy,
+                recording=rec,
+                properties=properties,
+                executors=extra,
+                progress=tick,
+            )
     except InteractionClosed as exc:
         _close(rec, args)  # the person stopped answering: one line says it all
         raise CommandError(f"{exc}; the run so far is recorded in {path}") from None
@@ -349,6 +382,7 @@ def execute_recorded(args, tree: TaskTree, kitchen, properties: dict, team=None)
         print_json(report.to_json())
     else:
         print_steps(report, out)
+        print_timing(report, out)
         print(f"recording: {path}", file=out)
     status = 0 if report.status == "done" else EXIT_ABORTED
     if args.serve:  # the finished recording, on the same addresses

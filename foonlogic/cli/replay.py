@@ -18,6 +18,7 @@ from ..log_files import check_recording_file
 from ..serving import DEFAULT_BIND, serve_command, serve_recording, viewer_command
 from .argtypes import bind_address, port_number
 from .common import CommandError, print_json
+from .parallel import print_timing
 from .recorded_runs import print_steps
 
 __all__ = ["register"]
@@ -153,6 +154,7 @@ def cmd_log_summary(args) -> int:
         print(f"note: {note}")
     print()
     print_steps(rec.report)
+    print_timing(rec.report)
     return 0
 
 

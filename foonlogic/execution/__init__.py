@@ -3,10 +3,13 @@
 :func:`execute` runs a :class:`~foonlogic.model.TaskTree` step by step
 (:mod:`.runner`); :mod:`.executors` holds who performs a step,
 :mod:`.policy` what happens when one fails, :mod:`.kitchen` the objects
-present while the plan runs.  Recordings are written by
+present while the plan runs.  :func:`execute_parallel` (:mod:`.concurrent`)
+runs the plan's schedule instead, steps at the same time on a simulated
+clock, one lane per performer (:mod:`.timing`).  Recordings are written by
 :mod:`foonlogic.viz.rerun` and read back by :mod:`foonlogic.recordings`.
 """
 
+from .concurrent import execute_parallel
 from .executors import (
     OUTCOMES,
     Executor,
@@ -38,6 +41,7 @@ from .runner import (
     execute,
     made_by,
 )
+from .timing import Replan, Timing
 
 __all__ = [
     "OUTCOMES",
@@ -68,4 +72,7 @@ __all__ = [
     "ExecutionError",
     "execute",
     "made_by",
+    "execute_parallel",
+    "Replan",
+    "Timing",
 ]

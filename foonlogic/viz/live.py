@@ -16,6 +16,7 @@ import os
 import subprocess
 import sys
 import uuid
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any, TextIO
 
@@ -52,6 +53,7 @@ def open_run_recording(
     connect: str | None = None,
     serve: LiveServer | None = None,
     out: TextIO | None = None,
+    lanes: Sequence[str] | None = None,
 ) -> RunRecording:
     """A new recording stream (not global) written to ``path``, named ``name``.
 
@@ -63,13 +65,16 @@ def open_run_recording(
     serve : LiveServer, optional
         Also serve the run live: the gRPC server and the web viewer, both
         addresses printed on ``out`` (stdout) at once.
+    lanes : sequence of str, optional
+        The performers of a concurrent run: the viewer layout gets a lane
+        per performer (:func:`~foonlogic.viz.rerun.default_blueprint`).
 
     Raises
     ------
     ServeError
         If the gRPC server cannot listen, or the web viewer cannot start.
     """
-    blueprint = default_blueprint()
+    blueprint = default_blueprint(lanes)
     stream = rr.RecordingStream(APPLICATION_ID, recording_id=uuid.uuid4())
     if not (connect or serve):
         stream.save(os.fspath(path), default_blueprint=blueprint)
