@@ -45,8 +45,10 @@ from foonlogic.weights import load_profile  # noqa: E402
 
 
 def machine() -> str:
-    return (f"{date.today().isoformat()}, {cpu_model()}, {mem_total()} RAM, Python "
-            f"{platform.python_version()}, {swipl_version()}")
+    return (
+        f"{date.today().isoformat()}, {cpu_model()}, {mem_total()} RAM, Python "
+        f"{platform.python_version()}, {swipl_version()}"
+    )
 
 
 def stalls(tree, kitchen) -> bool:
@@ -66,13 +68,17 @@ def old_post_pass(kb, goal, kitchen, tree):
 def section_stalls(kb, kitchen, goals) -> None:
     print("## Plans that execute (`benchmarks/bench_semantics.py --sections stalls`)\n")
     print(machine() + ".\n")
-    print(f"Merged sample corpus: {len(kb)} units, kitchen of all {len(kitchen)} starting "
-          f"objects, every one of the {len(goals)} objects some unit outputs as goal, optimal "
-          "retrieval, no profile; each tree run in the simulator with every step succeeding.\n")
+    print(
+        f"Merged sample corpus: {len(kb)} units, kitchen of all {len(kitchen)} starting "
+        f"objects, every one of the {len(goals)} objects some unit outputs as goal, optimal "
+        "retrieval, no profile; each tree run in the simulator with every step succeeding.\n"
+    )
     load0 = os.getloadavg()
     search = {"trees": 0, "stall": 0}
-    rows = {name: {"trees": 0, "stall": 0, "as_found": 0, "reordered": 0, "repaired": 0,
-                   "conflict": 0} for name in ("post-pass", "optimal")}
+    rows = {
+        name: {"trees": 0, "stall": 0, "as_found": 0, "reordered": 0, "repaired": 0, "conflict": 0}
+        for name in ("post-pass", "optimal")
+    }
     rescued, worse = 0, 0
     ms, cpu = [], []
     for g in goals:
@@ -100,40 +106,54 @@ def section_stalls(kb, kitchen, goals) -> None:
         if old.found and new.found and new.success_probability < old.success_probability - 1e-12:
             worse += 1
     load1 = os.getloadavg()
-    print("| retrieval | trees returned | stall in the simulator | as found | reordered | "
-          "repaired | reported as conflict |")
+    print(
+        "| retrieval | trees returned | stall in the simulator | as found | reordered | "
+        "repaired | reported as conflict |"
+    )
     print("|---|---|---|---|---|---|---|")
-    print(f"| search only (`executable=False`) | {search['trees']} | {search['stall']} "
-          "| | | | |")
-    for name, label in (("post-pass", "search's best tree, then the post-pass (before)"),
-                        ("optimal", "optimal counting only trees that execute (now)")):
+    print(f"| search only (`executable=False`) | {search['trees']} | {search['stall']} | | | | |")
+    for name, label in (
+        ("post-pass", "search's best tree, then the post-pass (before)"),
+        ("optimal", "optimal counting only trees that execute (now)"),
+    ):
         r = rows[name]
-        print(f"| {label} | {r['trees']} | {r['stall']} | {r['as_found']} | {r['reordered']} | "
-              f"{r['repaired']} | {r['conflict']} |")
-    print(f"\nGoals whose best tree conflicts and that now get a tree that executes: {rescued}; "
-          f"goals whose tree is now less probable than before: {worse} (must be 0).\n")
-    print(f"Optimal retrieval with the semantics through Python "
-          f"({os.environ.get('FOONLOGIC_ENGINE', 'janus')}): median "
-          f"{statistics.median(ms):.1f} ms wall / {statistics.median(cpu):.1f} ms CPU, "
-          f"p95 {sorted(ms)[int(0.95 * (len(ms) - 1))]:.1f} ms, max {max(ms):.1f} ms per goal; "
-          f"load average {load0[0]:.2f} before, {load1[0]:.2f} after.\n")
+        print(
+            f"| {label} | {r['trees']} | {r['stall']} | {r['as_found']} | {r['reordered']} | "
+            f"{r['repaired']} | {r['conflict']} |"
+        )
+    print(
+        f"\nGoals whose best tree conflicts and that now get a tree that executes: {rescued}; "
+        f"goals whose tree is now less probable than before: {worse} (must be 0).\n"
+    )
+    print(
+        f"Optimal retrieval with the semantics through Python "
+        f"({os.environ.get('FOONLOGIC_ENGINE', 'janus')}): median "
+        f"{statistics.median(ms):.1f} ms wall / {statistics.median(cpu):.1f} ms CPU, "
+        f"p95 {sorted(ms)[int(0.95 * (len(ms) - 1))]:.1f} ms, max {max(ms):.1f} ms per goal; "
+        f"load average {load0[0]:.2f} before, {load1[0]:.2f} after.\n"
+    )
 
 
 def section_planners(kb, kitchen, goals) -> None:
-    print("## Optimal retrieval vs PDDL planners (`benchmarks/bench_semantics.py --sections "
-          "planners`)\n")
+    print(
+        "## Optimal retrieval vs PDDL planners (`benchmarks/bench_semantics.py --sections "
+        "planners`)\n"
+    )
     print(machine() + ".\n")
     load_profile(kb, "nao")
-    print(f"Merged sample corpus, kitchen of all {len(kitchen)} starting objects, "
-          f"{len(goals)} goals (objects some unit outputs), NAO profile; the planners through "
-          "unified-planning on the goal's PDDL task (`foonlogic.pddl`), time including "
-          "writing and reading the PDDL; 10 s per goal.\n")
+    print(
+        f"Merged sample corpus, kitchen of all {len(kitchen)} starting objects, "
+        f"{len(goals)} goals (objects some unit outputs), NAO profile; the planners through "
+        "unified-planning on the goal's PDDL task (`foonlogic.pddl`), time including "
+        "writing and reading the PDDL; 10 s per goal.\n"
+    )
     rows = {}
     per_goal: dict[str, list] = {}
-    for name, kwargs in (("optimal (executable trees)", {"method": "optimal"}),
-                         ("Fast Downward (optimal)", {"method": "planner",
-                                                      "planner": "fast-downward"}),
-                         ("pyperplan", {"method": "planner", "planner": "pyperplan"})):
+    for name, kwargs in (
+        ("optimal (executable trees)", {"method": "optimal"}),
+        ("Fast Downward (optimal)", {"method": "planner", "planner": "fast-downward"}),
+        ("pyperplan", {"method": "planner", "planner": "pyperplan"}),
+    ):
         times, lengths, probs, solved, errors = [], [], [], 0, 0
         per_goal[name] = found_p = []
         for g in goals:
@@ -152,26 +172,32 @@ def section_planners(kb, kitchen, goals) -> None:
                 lengths.append(len(tree.steps))
                 probs.append(tree.success_probability)
         rows[name] = (times, lengths, probs, solved, errors)
-    print("| method | solved | median time (ms) | p95 | max | median length | mean length | "
-          "mean probability |")
+    print(
+        "| method | solved | median time (ms) | p95 | max | median length | mean length | "
+        "mean probability |"
+    )
     print("|---|---|---|---|---|---|---|---|")
     for name, (times, lengths, probs, solved, errors) in rows.items():
         st = sorted(times)
-        print(f"| {name} | {solved} of {len(goals)} ({100 * solved / len(goals):.0f}%)"
-              + (f", {errors} errors" if errors else "") +
-              f" | {statistics.median(st):.0f} | {st[int(0.95 * (len(st) - 1))]:.0f} | "
-              f"{st[-1]:.0f} | {statistics.median(lengths) if lengths else 0:g} | "
-              f"{statistics.mean(lengths) if lengths else 0:.1f} | "
-              f"{statistics.mean(probs) if probs else 0:.4f} |")
+        print(
+            f"| {name} | {solved} of {len(goals)} ({100 * solved / len(goals):.0f}%)"
+            + (f", {errors} errors" if errors else "")
+            + f" | {statistics.median(st):.0f} | {st[int(0.95 * (len(st) - 1))]:.0f} | "
+            f"{st[-1]:.0f} | {statistics.median(lengths) if lengths else 0:g} | "
+            f"{statistics.mean(lengths) if lengths else 0:.1f} | "
+            f"{statistics.mean(probs) if probs else 0:.4f} |"
+        )
     opt, fd = per_goal["optimal (executable trees)"], per_goal["Fast Downward (optimal)"]
     both = [(a, b) for a, b in zip(opt, fd, strict=True) if a is not None and b is not None]
     same = sum(abs(a - b) <= 1e-9 * max(1.0, b) for a, b in both)
     better = sum(b > a + 1e-9 for a, b in both)
     only_fd = sum(a is None and b is not None for a, b in zip(opt, fd, strict=True))
     only_opt = sum(a is not None and b is None for a, b in zip(opt, fd, strict=True))
-    print(f"\nGoals both solve: {len(both)}; the same probability: {same}; Fast Downward's plan "
-          f"more probable: {better}. Solved by Fast Downward only: {only_fd}; by optimal "
-          f"retrieval only: {only_opt}.\n")
+    print(
+        f"\nGoals both solve: {len(both)}; the same probability: {same}; Fast Downward's plan "
+        f"more probable: {better}. Solved by Fast Downward only: {only_fd}; by optimal "
+        f"retrieval only: {only_opt}.\n"
+    )
 
 
 def section_planner_profile(kb, kitchen, goals) -> None:
@@ -182,8 +208,11 @@ def section_planner_profile(kb, kitchen, goals) -> None:
 
     from foonlogic import planning
     from foonlogic.pddl import pddl_task
-    print("## Where the planner method's time goes (`benchmarks/bench_semantics.py --sections "
-          "planner-profile`)\n")
+
+    print(
+        "## Where the planner method's time goes (`benchmarks/bench_semantics.py --sections "
+        "planner-profile`)\n"
+    )
     print(machine() + ".\n")
     load_profile(kb, "nao")
     up.get_environment().credits_stream = None
@@ -211,38 +240,51 @@ def section_planner_profile(kb, kitchen, goals) -> None:
         phases["validate"].append(time.perf_counter() - w)
         cpu["validate"].append(time.process_time() - c)
     load1 = os.getloadavg()
-    print(f"{len(goals)} goals, NAO profile; actions per task: median "
-          f"{statistics.median(sizes):g}, max {max(sizes)}; load average {load0[0]:.2f} before, "
-          f"{load1[0]:.2f} after. CPU is this process's (the planner's own processes are not "
-          "in it).\n")
+    print(
+        f"{len(goals)} goals, NAO profile; actions per task: median "
+        f"{statistics.median(sizes):g}, max {max(sizes)}; load average {load0[0]:.2f} before, "
+        f"{load1[0]:.2f} after. CPU is this process's (the planner's own processes are not "
+        "in it).\n"
+    )
     print("| phase | median wall (ms) | median CPU (ms) | max wall (ms) |")
     print("|---|---|---|---|")
     for k in phases:
-        print(f"| {k} | {1000 * statistics.median(phases[k]):.0f} | "
-              f"{1000 * statistics.median(cpu[k]):.0f} | {1000 * max(phases[k]):.0f} |")
+        print(
+            f"| {k} | {1000 * statistics.median(phases[k]):.0f} | "
+            f"{1000 * statistics.median(cpu[k]):.0f} | {1000 * max(phases[k]):.0f} |"
+        )
     print()
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--sections", nargs="+", choices=("stalls", "planners", "planner-profile"),
-                    default=["stalls", "planners"])
+    ap.add_argument(
+        "--sections",
+        nargs="+",
+        choices=("stalls", "planners", "planner-profile"),
+        default=["stalls", "planners"],
+    )
     ap.add_argument("--corpus", type=Path, default=ROOT.parent.parent / "shared" / "foon-sample")
     ap.add_argument("--goals", type=int, default=None, help="only the first N goals")
-    ap.add_argument("--every", type=int, default=1, metavar="N",
-                    help="planners: every Nth goal only (default: 1, every goal)")
+    ap.add_argument(
+        "--every",
+        type=int,
+        default=1,
+        metavar="N",
+        help="planners: every Nth goal only (default: 1, every goal)",
+    )
     args = ap.parse_args()
     corpus = args.corpus if args.corpus.exists() else Path("/work/shared/foon-sample")
     kb = KnowledgeBase([corpus])
     kitchen, goals = starting_pool(kb), goal_pool(kb)
     if args.goals:
-        goals = goals[:args.goals]
+        goals = goals[: args.goals]
     if "stalls" in args.sections:
         section_stalls(kb, kitchen, goals)
     if "planners" in args.sections:
-        section_planners(kb, kitchen, goals[::args.every])
+        section_planners(kb, kitchen, goals[:: args.every])
     if "planner-profile" in args.sections:
-        section_planner_profile(kb, kitchen, goals[::args.every])
+        section_planner_profile(kb, kitchen, goals[:: args.every])
 
 
 if __name__ == "__main__":

@@ -453,8 +453,9 @@ def check_exact(random_kb, problem, with_human):
 
     for m in range(4):
         best = ex.best(m)
-        tree = retrieve(kb, goal, kitchen, human_steps=m, human=human, timeout=None,
-                        executable=False)
+        tree = retrieve(
+            kb, goal, kitchen, human_steps=m, human=human, timeout=None, executable=False
+        )
         if best is None:
             assert not tree.found
             continue
@@ -466,8 +467,9 @@ def check_exact(random_kb, problem, with_human):
         )
         assert sum(s.performer == "human" for s in tree.steps) == m
 
-    greedy = retrieve(kb, goal, kitchen, method="greedy", human=human, timeout=None,
-                      executable=False)
+    greedy = retrieve(
+        kb, goal, kitchen, method="greedy", human=human, timeout=None, executable=False
+    )
     assert greedy.found == bool(expected)
     if expected:
         assert replay(greedy, kitchen) and frozenset(greedy.units) in expected

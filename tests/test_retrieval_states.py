@@ -103,8 +103,9 @@ class Semantics:
 def steps_probability(steps, rates, human, m: int) -> float:
     """The M-human-steps rule on a sequence: the M lowest robot rates (ties: higher human
     rate, then earlier) go to the human."""
-    ranked = sorted(range(len(steps)),
-                    key=lambda i: (rates[steps[i]], -human.get(steps[i], 1.0), i))
+    ranked = sorted(
+        range(len(steps)), key=lambda i: (rates[steps[i]], -human.get(steps[i], 1.0), i)
+    )
     to_human = set(ranked[:m])
     p = 1.0
     for i, u in enumerate(steps):
@@ -117,8 +118,7 @@ def state_problem(draw, max_units=8, max_nodes=7):
     units, kitchen, goal = draw(random_problem(max_units=max_units, max_nodes=max_nodes))
     twice = draw(st.lists(st.sampled_from(kitchen), unique=True)) if kitchen else []
     labels = sorted({label for label, _ in kitchen})
-    unlimited = draw(st.lists(st.sampled_from(labels), unique=True, max_size=1)) if labels \
-        else []
+    unlimited = draw(st.lists(st.sampled_from(labels), unique=True, max_size=1)) if labels else []
     return units, kitchen + twice, goal, unlimited
 
 
@@ -131,21 +131,30 @@ def tool_problem(draw):
     ingredients = draw(st.lists(st.sampled_from("abc"), min_size=1, max_size=3, unique=True))
     units = []
     for x in ingredients:
-        ways = draw(st.lists(st.sampled_from(["dirties", "dirties", "keeps", "none"]),
-                             min_size=1, max_size=3))
+        ways = draw(
+            st.lists(
+                st.sampled_from(["dirties", "dirties", "keeps", "none"]), min_size=1, max_size=3
+            )
+        )
         for way in ways:
             ins = [(x, "s0")] + ([("t", "clean")] if way != "none" else [])
-            outs = [(x, "s1")] + ([("t", "dirty")] if way == "dirties" else
-                                  [("t", "clean")] if way == "keeps" else [])
+            outs = [(x, "s1")] + (
+                [("t", "dirty")] if way == "dirties" else [("t", "clean")] if way == "keeps" else []
+            )
             units.append((f"p{len(units)}", ins, outs, draw(rates), draw(rates)))
     for _ in range(draw(st.integers(1, 2))):
-        need = ingredients if draw(st.booleans()) else \
-            draw(st.lists(st.sampled_from(ingredients), min_size=1, unique=True))
-        units.append((f"g{len(units)}", [(x, "s1") for x in need], [("g", "s1")], draw(rates),
-                      draw(rates)))
+        need = (
+            ingredients
+            if draw(st.booleans())
+            else draw(st.lists(st.sampled_from(ingredients), min_size=1, unique=True))
+        )
+        units.append(
+            (f"g{len(units)}", [(x, "s1") for x in need], [("g", "s1")], draw(rates), draw(rates))
+        )
     if draw(st.booleans()):
-        units.append((f"w{len(units)}", [("t", "dirty")], [("t", "clean")], draw(rates),
-                      draw(rates)))
+        units.append(
+            (f"w{len(units)}", [("t", "dirty")], [("t", "clean")], draw(rates), draw(rates))
+        )
     tools = [("t", "clean")] * draw(st.sampled_from([1, 1, 1, 2]))
     kitchen = [(x, "s0") for x in ingredients] + tools
     unlimited = ["t"] if draw(st.integers(0, 5)) == 0 else []
@@ -171,10 +180,14 @@ def test_optimal_is_exact_when_trees_share_a_tool(state_kb, problem, with_human,
     check_states(state_kb, problem, with_human, repair)
 
 
-@settings(max_examples=max(EXAMPLES_N // 4, 10), deadline=None,
-          suppress_health_check=[HealthCheck.too_slow])
-@given(problem=state_problem(max_units=11, max_nodes=8), with_human=st.booleans(),
-       repair=st.booleans())
+@settings(
+    max_examples=max(EXAMPLES_N // 4, 10),
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow],
+)
+@given(
+    problem=state_problem(max_units=11, max_nodes=8), with_human=st.booleans(), repair=st.booleans()
+)
 def test_optimal_is_exact_under_the_semantics_larger(state_kb, problem, with_human, repair):
     check_states(state_kb, problem, with_human, repair)
 
@@ -189,7 +202,7 @@ def check_states(state_kb, problem, with_human, repair):
     human = None
     human_rates: dict[int, float] = {}
     units = kb.units(3)
-    every = [kb.unit(i) for i in kb.unit_classes(3)]     # a restoring unit may be any of them
+    every = [kb.unit(i) for i in kb.unit_classes(3)]  # a restoring unit may be any of them
     if with_human:
         (folder / "h.tsv").write_text("".join(f"{m}\t{h}\n" for m, _, _, _, h in units_spec))
         human = load_profile(kb, folder / "h.tsv", name="h")
@@ -205,8 +218,18 @@ def check_states(state_kb, problem, with_human, repair):
 
     for m in range(3):
         qualifying = {t for t in trees if ex.prob(t, m) is not None}
-        got = list(task_trees(kb, goal, kitchen, human=human, human_steps=m, timeout=None,
-                              repair=repair, unlimited=unlimited))
+        got = list(
+            task_trees(
+                kb,
+                goal,
+                kitchen,
+                human=human,
+                human_steps=m,
+                timeout=None,
+                repair=repair,
+                unlimited=unlimited,
+            )
+        )
         values = []
         seen = set()
         for t in got:
@@ -228,18 +251,28 @@ def check_states(state_kb, problem, with_human, repair):
             values.append(value)
         # every tree that some order executes is yielded; the others only repaired
         assert executable & qualifying <= seen
-        assert seen - executable == {frozenset(Counter(t.units) - Counter(t.restoring_units))
-                                     for t in got if t.order == "repaired"}
+        assert seen - executable == {
+            frozenset(Counter(t.units) - Counter(t.restoring_units))
+            for t in got
+            if t.order == "repaired"
+        }
 
-        tree = retrieve(kb, goal, kitchen, human_steps=m, human=human, timeout=None,
-                        repair=repair, unlimited=unlimited)
+        tree = retrieve(
+            kb,
+            goal,
+            kitchen,
+            human_steps=m,
+            human=human,
+            timeout=None,
+            repair=repair,
+            unlimited=unlimited,
+        )
         if values:
             assert tree.found, tree
             assert sem.run(tree.units)
             assert tree.success_probability == pytest.approx(max(values), rel=1e-9, abs=1e-15)
-            if not repair:                          # independent of kb/execution/ entirely
-                best = max(p for t in executable & qualifying
-                           if (p := ex.prob(t, m)) is not None)
+            if not repair:  # independent of kb/execution/ entirely
+                best = max(p for t in executable & qualifying if (p := ex.prob(t, m)) is not None)
                 assert tree.success_probability == pytest.approx(best, rel=1e-9, abs=1e-15)
         elif qualifying:
             assert not tree.found and tree.reason == "conflict", tree

@@ -154,10 +154,13 @@ def test_restoring_unit_is_added_and_counted(fix_kb, tmp_path):
     assert helped.success_probability == pytest.approx(0.9 * 0.9)
 
 
-@pytest.mark.parametrize("wash, motions, order", [
-    (0.2, ["cut", "tear", "mix"], ("as_found", "reordered")),   # 0.45 beats 0.81 * 0.2
-    (0.9, ["cut", "wash", "cut", "mix"], ("repaired",)),         # 0.81 * 0.9 beats 0.45
-])
+@pytest.mark.parametrize(
+    "wash, motions, order",
+    [
+        (0.2, ["cut", "tear", "mix"], ("as_found", "reordered")),  # 0.45 beats 0.81 * 0.2
+        (0.9, ["cut", "wash", "cut", "mix"], ("repaired",)),  # 0.81 * 0.9 beats 0.45
+    ],
+)
 def test_optimal_takes_the_best_tree_that_executes(fix_kb, tmp_path, wash, motions, order):
     """The most probable tree (two cuts, one knife) conflicts: optimal weighs its repair
     against the next tree (tearing the onion), which executes as it is."""
@@ -194,8 +197,19 @@ def test_all_reports_the_conflict_when_no_tree_executes(fix_kb, tmp_path, capsys
     kb = fix_kb("impossible")
     assert list(task_trees(kb, SALAD, SALAD_KITCHEN)) == []
     kitchen = _file(tmp_path, "k.json", SALAD_KITCHEN)
-    status = main(["retrieve", "--foon", str(FIX / "impossible.txt"), "--goal",
-                   json.dumps(SALAD.to_json()), "--kitchen", kitchen, "--method", "all"])
+    status = main(
+        [
+            "retrieve",
+            "--foon",
+            str(FIX / "impossible.txt"),
+            "--goal",
+            json.dumps(SALAD.to_json()),
+            "--kitchen",
+            kitchen,
+            "--method",
+            "all",
+        ]
+    )
     out = capsys.readouterr().out
     assert status == 2 and "changes into knife [dirty]" in out
 
