@@ -49,7 +49,30 @@ def read_rows(reader, store=None, content=None) -> dict[str, list[dict]]:
                 if values[r] is not None:
                     row[name] = values[r]
             out.append(row)
-    return rows
+    return {path: _rejoined(entity_rows) for path, entity_rows in rows.items()}
+
+
+def _rejoined(entity_rows: list[dict]) -> list[dict]:
+    """One row per logged row: the parts of a row that chunks split apart, joined again.
+
+    A row's components may come in several chunks (``rerun rrd optimize``
+    puts a large text column in a chunk of its own); the parts of one
+    ``log`` call share every index value (``@log_time`` is per call), so
+    rows with the same index values are one row.  Static rows have no index
+    and stay as they are."""
+    joined: dict[tuple, dict] = {}
+    out: list[dict] = []
+    for row in entity_rows:
+        if row.get("@static"):
+            out.append(row)
+            continue
+        key = tuple(sorted((k, v) for k, v in row.items() if k.startswith("@")))
+        if key in joined:
+            joined[key].update(row)
+        else:
+            joined[key] = dict(row)
+            out.append(joined[key])
+    return out
 
 
 def one(row: dict, name: str, default: Any = None) -> Any:

@@ -42,6 +42,7 @@ from ..serving import (
     viewer_listens,
 )
 from ..viz.live import LiveServer, open_run_recording
+from ..viz.rerun import optimize_recording
 from .argtypes import bind_address, port_number, unit_interval, whole_number
 from .common import CommandError, print_json
 from .parallel import add_parallel_options, print_timing
@@ -371,6 +372,7 @@ def execute_recorded(
             bar.close()
     _close(rec, args)
     _stop_web_viewer(args)
+    optimize_recording(path)  # the run ended: its per-attempt chunks merged
     if args.stdout:
         with open(path, "rb") as recording:
             shutil.copyfileobj(recording, sys.stdout.buffer)

@@ -26,9 +26,11 @@ import dataclasses
 import json
 import math
 import os
+import sys
 import uuid
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from contextlib import contextmanager
+from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import rerun as rr
@@ -56,6 +58,7 @@ __all__ = [
     "kitchen_layout",
     "step_json",
     "close_recording",
+    "optimize_recording",
     "RecordingFlushError",
 ]
 
@@ -165,6 +168,7 @@ def file_recording(
         yield rec
     finally:
         close_recording(rec)
+    optimize_recording(path)  # only after a block that ended normally
 
 
 class RecordingFlushError(FoonError):
@@ -188,6 +192,54 @@ def close_recording(rec: rr.RecordingStream) -> None:
         rr.disconnect(rec)
         raise RecordingFlushError(f"the recording could not be flushed: {exc}") from exc
     rr.disconnect(rec)
+
+
+def optimize_recording(path: os.PathLike | str, *, timeout: float = 60.0) -> bool:
+    """Rewrite the finished recording at ``path`` with its chunks merged; True if it was.
+
+    A run's recorder flushes after every attempt, so that a killed run keeps
+    every step before it; each flush writes the pending rows of every entity
+    as chunks of their own (a tea run: 633 chunks, 1.37 MB), and reading the
+    file back costs per chunk (36 ms a file for :func:`foonlogic.recordings.read_attempts`).
+    When a run has ended, ``rerun rrd optimize`` (the CLI that ships with
+    rerun-sdk) merges them (28 chunks, 110 KiB, read in 5.4 ms). The result
+    replaces the file only if it is a regular file (not a link, a FIFO or a
+    device) and the tool succeeded; otherwise the file is left as it was
+    and False is returned: the recording is complete either way.
+    """
+    import shutil
+    import subprocess
+
+    p = Path(path)
+    if p.is_symlink() or not p.is_file():
+        return False
+    exe = shutil.which("rerun", path=str(Path(sys.executable).parent)) or shutil.which("rerun")
+    if exe is None:
+        return False
+    tmp = p.with_name(f".{p.name}.{os.getpid()}.tmp")
+    env = dict(os.environ, RERUN_ANALYTICS="0")  # nothing leaves the machine
+    try:
+        done = subprocess.run(
+            [exe, "rrd", "optimize", str(p), "-o", str(tmp)],
+            stdin=subprocess.DEVNULL,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+            timeout=timeout,
+            env=env,
+            check=False,
+        )
+        if done.returncode != 0 or not tmp.is_file() or tmp.stat().st_size == 0:
+            return False
+        os.chmod(tmp, p.stat().st_mode & 0o7777)
+        os.replace(tmp, p)
+        return True
+    except (OSError, subprocess.SubprocessError):
+        return False
+    finally:
+        try:
+            tmp.unlink()
+        except FileNotFoundError:
+            pass
 
 
 def kitchen_layout(labels) -> dict[str, tuple[float, float]]:
