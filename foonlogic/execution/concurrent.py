@@ -53,7 +53,6 @@ from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Any
 
 from ..dependencies import DependencyRule, dependencies
-from ..errors import FoonError
 from ..model import Node, TaskTree
 from ..schedule import EXACT_MAX, Schedule, duration_function, schedule
 from .executors import OUTCOMES, Executor, Instruction
@@ -65,8 +64,9 @@ from .runner import (
     ExecutionReport,
     StepRecord,
     _Run,
+    drive_run,
     executors_for,
-    interruption_text,
+    run_properties,
 )
 from .timing import Replan, Timing
 
@@ -448,41 +448,8 @@ def execute_parallel(
         lanes=lanes,
     )
     props = {
-        "goal": str(tree.goal),
-        "human_steps": tree.human_steps,
-        "level": tree.level,
-        "method": tree.method,
-        "policy": policy.name,
-        "retries": policy.retries,
-        "planned_success": run.remaining(),
+        **run_properties(tree, policy, run.remaining()),
         "parallel": True,
+        **(properties or {}),
     }
-    props.update(properties or {})
-    try:
-        if recorder is not None:
-            recorder.begin(state, props, run.prob)
-        try:
-            status, reason = run.run(progress)
-        except BaseException as exc:
-            text = interruption_text(exc)
-            (log.info if isinstance(exc, FoonError) else log.error)("run interrupted: %s", text)
-            try:
-                run.interrupted()
-            except Exception:
-                log.exception("could not log the interrupted steps")
-            if recorder is not None:
-                try:
-                    recorder.finish(run.report("interrupted", text))
-                except Exception:
-                    log.exception("could not log the end of the interrupted run")
-            raise
-        report = run.report(status, reason)
-        if recorder is not None:
-            recorder.finish(report)
-        return report
-    finally:
-        if recording is not None:
-            try:
-                recording.flush()
-            except RuntimeError as exc:
-                log.warning("could not flush the recording: %s", exc)
+    return drive_run(run, state, recorder, recording, props, progress)

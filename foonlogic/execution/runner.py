@@ -198,6 +198,61 @@ class ExecutionReport:
         }
 
 
+def run_properties(tree: TaskTree, policy: FailurePolicy, planned: float) -> dict:
+    """The properties every run's recording starts with (its goal, plan and policy)."""
+    return {
+        "goal": str(tree.goal),
+        "human_steps": tree.human_steps,
+        "level": tree.level,
+        "method": tree.method,
+        "policy": policy.name,
+        "retries": policy.retries,
+        "planned_success": planned,
+    }
+
+
+def drive_run(run, state: Kitchen, recorder, recording, props: dict, progress) -> ExecutionReport:
+    """Run ``run`` (a step-by-step or concurrent run) to its report, recording its life.
+
+    The recorder (if any) begins with ``props`` and finishes with the report, also
+    when the run is interrupted (the exception is raised again, never hidden behind
+    one of logging it); the recording is flushed however it ends.
+    """
+    try:
+        if recorder is not None:
+            recorder.begin(state, props, run.prob)
+        try:
+            status, reason = run.run(progress)
+        except BaseException as exc:
+            text = interruption_text(exc)
+            if isinstance(exc, FoonError):
+                # A user-facing error (input closed, ...): its message says it all, and
+                # the caller reports it; the log has it for library users.
+                log.info("run interrupted: %s", text)
+            else:
+                log.error("run interrupted: %s", text)
+            try:
+                run.interrupted()
+            except Exception:
+                log.exception("could not log the interrupted step")
+            if recorder is not None:
+                try:
+                    recorder.finish(run.report("interrupted", text))
+                except Exception:
+                    log.exception("could not log the end of the interrupted run")
+            raise
+        report = run.report(status, reason)
+        if recorder is not None:
+            recorder.finish(report)
+        return report
+    finally:
+        if recording is not None:
+            try:
+                recording.flush()
+            except RuntimeError as exc:  # a live sink failed; the caller's close reports it
+                log.warning("could not flush the recording: %s", exc)
+
+
 def made_by(
     plan: Iterable[Step],
     records: Iterable[StepRecord],
@@ -516,47 +571,5 @@ def execute(
         recorder = RunRecorder(recording, tree, clock=clock)
     state = Kitchen(kitchen, tree.level)
     run = _Run(tree, state, everyone, policy, recorder)
-    props = {
-        "goal": str(tree.goal),
-        "human_steps": tree.human_steps,
-        "level": tree.level,
-        "method": tree.method,
-        "policy": policy.name,
-        "retries": policy.retries,
-        "planned_success": run.remaining(),
-    }
-    props.update(properties or {})
-    try:
-        if recorder is not None:
-            recorder.begin(state, props, run.prob)
-        try:
-            status, reason = run.run(progress)
-        except BaseException as exc:
-            text = interruption_text(exc)
-            if isinstance(exc, FoonError):
-                # A user-facing error (input closed, ...): its message says it all, and
-                # the caller reports it; the log has it for library users.
-                log.info("run interrupted: %s", text)
-            else:
-                log.error("run interrupted: %s", text)
-            # Never hide the original error behind one of logging it.
-            try:
-                run.interrupted()
-            except Exception:
-                log.exception("could not log the interrupted step")
-            if recorder is not None:
-                try:
-                    recorder.finish(run.report("interrupted", text))
-                except Exception:
-                    log.exception("could not log the end of the interrupted run")
-            raise
-        report = run.report(status, reason)
-        if recorder is not None:
-            recorder.finish(report)
-        return report
-    finally:
-        if recording is not None:
-            try:
-                recording.flush()
-            except RuntimeError as exc:  # a live sink failed; the caller's close reports it
-                log.warning("could not flush the recording: %s", exc)
+    props = {**run_properties(tree, policy, run.remaining()), **(properties or {})}
+    return drive_run(run, state, recorder, recording, props, progress)
