@@ -140,14 +140,8 @@ state_add_needed_items(Level, Items, Needs, S0, State) :-
     foldl(add_needed_item_(Level, Index), Items, S0, State).
 
 add_needed_item_(Level, Index, item(Item, Count), S0, S) :-
-    item_(Item, Canon),
-    (   item_signature_(Level, Canon, Sig),
-        get_assoc(Sig, Index, Node)
-    ->  node_key(Level, Node, K),
-        (   get_assoc(K, S0, c(N0, C0))
-        ->  count_add_(C0, Count, C), put_assoc(K, S0, c(N0, C), S)
-        ;   put_assoc(K, S0, c(Node, Count), S)
-        )
+    (   indexed_need_(Level, Index, Item, Node)
+    ->  add_count_(Level, Node, Count, S0, S)
     ;   S = S0
     ).
 
@@ -203,12 +197,22 @@ item_signature_(Level, course(CL, CSs, CIs, CC), c(CL, CSs, CC, IsK)) :-
     ( Level =:= 3 -> IsK = CIs ; IsK = any ).
 
 add_item_(Level, Index, item(Item, Count), S0, S) :-
-    item_(Item, Canon),                         % the type error for a bad item
-    (   item_signature_(Level, Canon, Sig),
-        get_assoc(Sig, Index, N)
+    (   indexed_need_(Level, Index, Item, N)
     ->  Node = N
     ;   kitchen_item_node(Level, Item, [], Node)
     ),
+    add_count_(Level, Node, Count, S0, S).
+
+% indexed_need_(+Level, +Index, +Item, -Node): the first need Item stands
+% for (needs_index_/3), failing if none; a bad item is a type error
+indexed_need_(Level, Index, Item, Node) :-
+    item_(Item, Canon),
+    item_signature_(Level, Canon, Sig),
+    get_assoc(Sig, Index, Node).
+
+% add_count_(+Level, +Node, +Count, +State0, -State): Count more objects of
+% Node's key (the node first seen stays the key's node)
+add_count_(Level, Node, Count, S0, S) :-
     node_key(Level, Node, K),
     (   get_assoc(K, S0, c(N0, C0))
     ->  count_add_(C0, Count, C), put_assoc(K, S0, c(N0, C), S)
@@ -289,11 +293,7 @@ use_up_(Level, change(In, _), S0-R0, S-R) :-
     ).
 
 bring_(Level, N, S0, S) :-
-    node_key(Level, N, K),
-    (   get_assoc(K, S0, c(N0, C0))
-    ->  count_add_(C0, 1, C), put_assoc(K, S0, c(N0, C), S)
-    ;   put_assoc(K, S0, c(N, 1), S)
-    ).
+    add_count_(Level, N, 1, S0, S).
 
 %!  executable_order(+Level, +Steps:list, +State0, +GoalKeys:list, -Order:list) is semidet.
 %
