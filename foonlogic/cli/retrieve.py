@@ -331,17 +331,18 @@ def load_planning_inputs(args):
     return kb, goals, goal_file.is_list, kitchen, robot, human
 
 
-def retrieve_with(args, kb, goal, kitchen, robot, human) -> TaskTree:
+def retrieve_with(args, kb, goal, kitchen, robot, human, method=None) -> TaskTree:
     """The task tree of ``goal`` as the planning options in ``args`` ask (retrieve, schedule).
 
     Options a command does not have (``schedule`` has no ``--search-order``,
-    ``--no-repair`` or ``--planner``) keep :func:`~foonlogic.retrieval.retrieve`'s defaults.
+    ``--no-repair`` or ``--planner``) keep :func:`~foonlogic.retrieval.retrieve`'s defaults;
+    ``method`` overrides ``--method``.
     """
     return retrieve(
         kb,
         goal,
         kitchen,
-        method=args.method,
+        method=method or args.method,
         level=args.level,
         robot=robot,
         human=human,
@@ -395,22 +396,8 @@ def cmd_retrieve(args) -> int:
                         unlimited=args.unlimited,
                     )
                 )
-                if not trees:
-                    trees = [
-                        retrieve(
-                            kb,
-                            goal,
-                            kitchen,
-                            level=args.level,
-                            robot=robot,
-                            human=human,
-                            human_steps=args.human_steps,
-                            timeout=args.timeout,
-                            executable=not args.search_order,
-                            repair=not args.no_repair,
-                            unlimited=args.unlimited,
-                        )
-                    ]
+                if not trees:  # none executes: the best tree's conflict, as retrieve says it
+                    trees = [retrieve_with(args, kb, goal, kitchen, robot, human, "optimal")]
                 results.append(trees)
             else:
                 results.append(retrieve_with(args, kb, goal, kitchen, robot, human))
