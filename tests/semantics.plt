@@ -83,6 +83,37 @@ test(unlimited_never_runs_out) :-
     state_missing(3, S1, E, Missing),
     assertion(Missing == []).
 
+test(indexed_items_same_state_as_scanned) :-
+    Needs = [node(onion, [whole, in(bowl)], []), node(knife, [clean], []),
+             node(salt, [granulated], []), node(tomato, [chopped], [])],
+    Items = [item(course('Knife', [clean], [], none), 2),
+             item(course(onion, [whole], [], bowl), 1),
+             item(course(onion, [whole], [], pot), 1),       % stands for no need
+             item(node(salt, [granulated], []), inf),
+             item(course(tomato, [chopped], [], none), 1),
+             item(course(onion, [whole], [], bowl), inf)],
+    kitchen_state(3, [], [], S0),
+    forall(member(Level, [1, 2, 3]),
+           (   state_add_needed_items(Level, Items, Needs, S0, Scanned),
+               course_index(Level, Items, Index),
+               state_add_indexed_items(Level, Index, Needs, S0, Indexed),
+               assoc_to_list(Scanned, L1), assoc_to_list(Indexed, L2),
+               assertion(L1 == L2)
+           )).
+
+test(course_supply_counts_every_item_that_stands_for_a_node) :-
+    Items = [item(course(knife, [clean], [], none), 2),
+             item(course(knife, [clean], [], none), 1),
+             item(course(knife, [dirty], [], none), 5),
+             item(course(bowl, [empty], [], none), inf)],
+    course_index(3, Items, Index),
+    course_supply(3, Index, node(knife, [clean], []), Knives),
+    course_supply(3, Index, node(bowl, [empty], []), Bowls),
+    course_supply(3, Index, node(spoon, [clean], []), Spoons),
+    assertion(Knives == 3),
+    assertion(Bowls == inf),
+    assertion(Spoons == 0).
+
 test(course_item_enters_as_the_node_it_stands_for) :-
     N = node(onion, [whole, in(bowl)], []),
     kitchen_state(3, [item(course(onion, [whole], [], bowl), 1)], [N], S),
@@ -117,6 +148,44 @@ test(restoring_unit_added) :-
         salad_kitchen(K), items(K, Items),
         executable_units([C1, C2, Mix], Items, [node(salad, [mixed], [])], [], R) )),
     assertion(R == repaired([C1, Wash, C2, Mix], [Wash])).
+
+% three cuts, one knife: two washes; one repair is not enough, and the
+% counts say so before any order is searched
+test(two_restoring_units_added) :-
+    in_sem('restore3.txt', (
+        unit_by(cut, node(tomato, [sliced], []), C1),
+        unit_by(cut, node(onion, [sliced], []), C2),
+        unit_by(cut, node(cucumber, [sliced], []), C3),
+        unit_by(mix, node(salad, [mixed], []), Mix),
+        unit_by(wash, node(knife, [clean], []), Wash),
+        Items = [item(node(cucumber, [whole], []), 1)|Items0],
+        salad_kitchen(K), items(K, Items0),
+        Goal = [node(salad, [mixed], [])],
+        executable_units([C1, C2, C3, Mix], Items, Goal, [], R2),
+        executable_units([C1, C2, C3, Mix], Items, Goal, [max_repairs(1)], R1) )),
+    assertion(R2 == repaired([C1, Wash, C2, Wash, C3, Mix], [Wash, Wash])),
+    assertion(R1 = conflict(conflict(_, _, node(knife, [clean], []), _, _, _))).
+
+test(order_counts_deficit) :-
+    in_sem('restore3.txt', (
+        unit_by(cut, node(tomato, [sliced], []), C1),
+        unit_by(cut, node(onion, [sliced], []), C2),
+        unit_by(wash, node(knife, [clean], []), Wash),
+        maplist([U, s(U, E)]>>unit_effects(3, U, E), [C1, C2, Wash], [S1, S2, SW]),
+        salad_kitchen(K), items(K, Items),
+        kitchen_state(3, Items, [], S0),
+        order_counts(3, [S1, S2], S0, [], Two),
+        order_deficit(Two, D2),
+        order_counts_add(3, SW, Two, Washed),
+        order_deficit(Washed, DW),
+        order_counts(3, [S1, S2, SW], S0, [], All),
+        order_deficit(All, DA),
+        order_counts(3, [S1], S0, [node(salad, [mixed], [])], NoGoal),
+        order_deficit(NoGoal, DG) )),
+    assertion(D2 == 1),                 % one knife [clean] short
+    assertion(DW == 0),
+    assertion(DA == 0),                 % the same counts as adding one step
+    assertion(DG == 1).                 % no step makes the salad
 
 test(no_repair_asked) :-
     in_sem('restore.txt', (
@@ -204,6 +273,24 @@ test(dead_when_no_unit_brings_it_in) :-
     assertion(BothDead == true),
     assertion(OneDead == false).
 
+% a course kitchen: a course item can stand for the knife of either cut,
+% but one knife is still one knife, and two course knives are two
+test(dead_with_course_items_counts_what_they_can_bring) :-
+    in_sem('impossible.txt', (
+        salad_units_(C1, C2, _),
+        Course = [item(course(tomato, [whole], [], none), 1),
+                  item(course(onion, [whole], [], none), 1),
+                  item(course(bowl, [empty], [], none), 1)],
+        list_to_assoc([C1-x, C2-x], Both),
+        exec_context([item(course(knife, [clean], [], none), 1)|Course],
+                     [node(salad, [mixed], [])], [], One),
+        exec_context([item(course(knife, [clean], [], none), 2)|Course],
+                     [node(salad, [mixed], [])], [], Two),
+        ( search_check(One, dead(Both)) -> OneDead = true ; OneDead = false ),
+        ( search_check(Two, dead(Both)) -> TwoDead = true ; TwoDead = false ) )),
+    assertion(OneDead == true),
+    assertion(TwoDead == false).
+
 test(not_dead_when_a_unit_restores) :-
     in_sem('restore.txt', (
         salad_units_(C1, C2, _),
@@ -240,3 +327,4 @@ test(optimal_counts_only_trees_that_execute) :-
     assertion(length(All, 2)).
 
 :- end_tests(search_check).
+

@@ -234,16 +234,23 @@ prepared_arg_(Args, Handle) :-
 % kitchen_counted_(+Args, -Items): the kitchen as item(Term, Count) terms
 % (semantics.pl; Count inf for an unlimited item)
 kitchen_counted_(Args, Items) :-
+    kitchen_counted_(Args, Items, _).
+
+% kitchen_counted_(+Args, -Items, -Key): Key names a kitchen kept under an
+% id (prepared, or sent once), `none` for one sent with the query; the
+% items of a kept kitchen are read from its global variable, not copied
+kitchen_counted_(Args, Items, Key) :-
     (   get_dict(kitchen_id, Args, Id0), Id0 \== null
     ->  atom_string(Id, Id0),
         current_store(S),
-        (   prepared_counted_(S, Id, Items0)       % a prepared kitchen: as it was sent
-        ->  Items = Items0
+        (   prepared_counted_(S, Id, Var)          % a prepared kitchen: as it was sent
+        ->  nb_getval(Var, Items), Key = Var
         ;   kitchen_slot_(S, Id, Var), nb_current(Var, Items0)
-        ->  Items = Items0
+        ->  Items = Items0, Key = Var
         ;   existence_error(kitchen_id, Id)
         )
-    ;   kitchen_items_json(_{}, Args.kitchen, Items)
+    ;   kitchen_items_json(_{}, Args.kitchen, Items),
+        Key = none
     ).
 
 % Prepared kitchens (KnowledgeBase.kitchen): `kitchen_prepare` matches
@@ -252,7 +259,7 @@ kitchen_counted_(Args, Items) :-
 % `kitchen_id`, and the positions of the items that stand for no FOON
 % object; `kitchen_drop` forgets kitchens by id.
 :- dynamic prepared_kitchen_/3.        % Store, Id, foon_kitchen(N)
-:- dynamic prepared_counted_/3.        % Store, Id, [item(Term, Count)] (semantics.pl)
+:- dynamic prepared_counted_/3.        % Store, Id, GlobalVariable: [item(Term, Count)] (semantics.pl)
 
 py_api:endpoint(kitchen_prepare, Args, _{id: Id, unmatched: Unmatched}) :-
     maplist(arg_item, Args.kitchen, Items),
@@ -266,7 +273,9 @@ py_api:endpoint(kitchen_prepare, Args, _{id: Id, unmatched: Unmatched}) :-
     current_store(S),
     assertz(prepared_kitchen_(S, Id, Handle)),
     kitchen_items_json(_{}, Args.kitchen, Counted),   % counts and "unlimited", for the post-pass
-    assertz(prepared_counted_(S, Id, Counted)),
+    gensym(foon_prepared_items_, Var),
+    nb_setval(Var, Counted),
+    assertz(prepared_counted_(S, Id, Var)),
     kitchen_unmatched_positions(Handle, Level, Unmatched).
 py_api:endpoint(kitchen_unmatched, Args, Unmatched) :-
     kitchen_arg_(Args, Kitchen),
@@ -276,7 +285,8 @@ py_api:endpoint(kitchen_drop, Args, true) :-
     current_store(S),
     forall(( member(Id0, Args.ids), atom_string(Id, Id0),
              retract(prepared_kitchen_(S, Id, Handle)) ),
-           ( retractall(prepared_counted_(S, Id, _)), kitchen_drop(Handle) )).
+           ( forall(retract(prepared_counted_(S, Id, Var)), nb_delete(Var)),
+             kitchen_drop(Handle) )).
 
 % within_timeout_(+Options, +Start, :Goal): Goal (the post-pass) in what is
 % left of the query's timeout(T) since Start, so that the post-pass's
@@ -318,10 +328,17 @@ semantics_options_(Args, Goal, Options0, Ctx,
                    [semantics(foon_executable:search_check(Ctx))|Options0]) :-
     option(level(Level), Options0, 3),
     goal_keys_(Level, Goal, GoalKeys, _),
-    kitchen_counted_(Args, Items0),
+    kitchen_counted_(Args, Items0, Key0),
     kitchen_items_labels(Args, Items0, Items),
     (   get_dict(repair, Args, false) -> Repair = false ; Repair = true ),
-    exec_context(Items, GoalKeys, [repair(Repair)|Options0], Ctx).
+    (   Key0 == none
+    ->  KeyOpt = []
+    ;   get_dict(unlimited, Args, Ls), Ls \== null
+    ->  KeyOpt = [kitchen_key(Key0-Ls)]
+    ;   KeyOpt = [kitchen_key(Key0)]
+    ),
+    append(KeyOpt, [repair(Repair)|Options0], CtxOptions),
+    exec_context(Items, GoalKeys, CtxOptions, Ctx).
 
 % executable_json_(+Ctx, +Goal, +Kitchen, +Tree, +Options, +Method, -Reply):
 % the post-pass on a tree retrieval found: its units in an order that

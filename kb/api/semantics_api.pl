@@ -177,7 +177,10 @@ kitchen_item_json_(D, item(Item, Count)) :-
 
 kitchen_items_labels(Args, Items0, Items) :-
     unlimited_labels_(Args, Labels),
-    maplist(item_by_label_(Labels), Items0, Items).
+    (   Labels == []
+    ->  Items = Items0
+    ;   maplist(item_by_label_(Labels), Items0, Items)
+    ).
 
 item_by_label_(Labels, item(Item, C0), item(Item, C)) :-
     arg(1, Item, Label),

@@ -4,6 +4,9 @@
             kitchen_state/4,            % +Level, +Items, +Needs, -State
             state_add_items/5,          % +Level, +Items, +Needs, +State0, -State
             state_add_needed_items/5,   % +Level, +Items, +Needs, +State0, -State
+            course_index/3,             % +Level, +Items, -CourseIndex
+            state_add_indexed_items/5,  % +Level, +CourseIndex, +Needs, +State0, -State
+            course_supply/4,            % +Level, +CourseIndex, +Node, -Count
             kitchen_item_node/4,        % +Level, +Item, +Needs, -Node
             state_items/2,              % +State, -Items
             state_has/3,                % +Level, +State, +Node
@@ -12,6 +15,10 @@
             executable_order/5,         % +Level, +Steps, +State0, +GoalKeys, -Order
             order_conflict/5,           % +Level, +Steps, +State0, +GoalKeys, -Conflict
             executable_order/6,         % +Budget, +Level, +Steps, +State0, +GoalKeys, -Order
+            order_search/6,             % +Budget, +Level, +Steps, +State0, +GoalKeys, -Order
+            order_counts/5,             % +Level, +Steps, +State0, +GoalKeys, -Counts
+            order_counts_add/4,         % +Level, +Step, +Counts0, -Counts
+            order_deficit/2,            % +Counts, -Deficit
             order_budget/1,             % -Budget
             conflict_text/2             % +Conflict, -Text
           ]).
@@ -138,6 +145,58 @@ state_add_needed_items(Level, Items, Needs, S0, State) :-
     must_be(list, Items),
     needs_index_(Level, Needs, Index),
     foldl(add_needed_item_(Level, Index), Items, S0, State).
+
+%!  course_index(+Level, +Items:list, -CourseIndex) is det.
+%!  state_add_indexed_items(+Level, +CourseIndex, +Needs:list, +State0, -State) is det.
+%
+%   state_add_needed_items/5 in two halves, for the many trees of one
+%   kitchen: course_index/3 files each item of Items (as there) under its
+%   signature, once per kitchen; state_add_indexed_items/5 adds the items
+%   that stand for one of Needs, looking up each signature of the needs
+%   instead of each item of the kitchen (a tree has tens of needs, a course
+%   kitchen a thousand items).  The state is the same: an item enters as
+%   the first need it stands for, the items in kitchen order.
+
+course_index(Level, Items, ix(Index)) :-
+    must_be(list, Items),
+    findall(Sig-(P-Count), ( nth1(P, Items, item(Item, Count)),
+                             item_(Item, Canon),
+                             item_signature_(Level, Canon, Sig) ), Pairs0),
+    keysort(Pairs0, Pairs),
+    group_pairs_by_key(Pairs, Groups),
+    list_to_assoc(Groups, Index).
+
+state_add_indexed_items(Level, ix(CIndex), Needs, S0, S) :-
+    needs_index_(Level, Needs, NIndex),
+    assoc_to_list(NIndex, SigNodes),
+    findall(P-(Node-Count), ( member(Sig-Node, SigNodes),
+                              get_assoc(Sig, CIndex, PCs),
+                              member(P-Count, PCs) ), Hits0),
+    keysort(Hits0, Hits),
+    foldl(add_hit_(Level), Hits, S0, S).
+
+add_hit_(Level, _-(Node-Count), S0, S) :-
+    add_count_(Level, Node, Count, S0, S).
+
+%!  course_supply(+Level, +CourseIndex, +Node, -Count) is det.
+%
+%   The most objects of Node's key the course items of CourseIndex
+%   (course_index/3) can bring into any plan: the sum of the counts of the
+%   items that stand for Node (each item enters as one need, so no plan
+%   has more), `inf` if one is unlimited, 0 if none stands for it.
+
+course_supply(Level, ix(CIndex), Node, Count) :-
+    findall(Sig, need_signature_(Level, Node, Sig), Sigs0),
+    sort(Sigs0, Sigs),
+    foldl(sig_supply_(CIndex), Sigs, 0, Count).
+
+sig_supply_(CIndex, Sig, C0, C) :-
+    (   get_assoc(Sig, CIndex, PCs)
+    ->  foldl(pos_count_add_, PCs, C0, C)
+    ;   C = C0
+    ).
+
+pos_count_add_(_-N, C0, C) :- count_add_(C0, N, C).
 
 add_needed_item_(Level, Index, item(Item, Count), S0, S) :-
     (   indexed_need_(Level, Index, Item, Node)
@@ -325,7 +384,16 @@ order_budget(budget(N)) :-
 
 executable_order(Budget, Level, Steps, S0, GoalKeys, Order) :-
     must_be(list, Steps),
-    counts_allow_(Level, Steps, S0, GoalKeys),
+    order_counts(Level, Steps, S0, GoalKeys, Counts),
+    order_deficit(Counts, 0),
+    order_search(Budget, Level, Steps, S0, GoalKeys, Order).
+
+%!  order_search(!Budget, +Level, +Steps, +State0, +GoalKeys, -Order) is semidet.
+%
+%   executable_order/6 without its first test, for a caller that has
+%   made the order counts (order_counts/5) and found no deficit.
+
+order_search(Budget, Level, Steps, S0, GoalKeys, Order) :-
     trie_new(Trie),
     length(Steps, N),
     numlist_(1, N, Ixs),
@@ -336,52 +404,80 @@ executable_order(Budget, Level, Steps, S0, GoalKeys, Order) :-
     ;   trie_destroy(Trie), fail
     ).
 
-% counts_allow_(+Level, +Steps, +State0, +GoalKeys) is semidet.
+%!  order_counts(+Level, +Steps:list, +State0, +GoalKeys:list, -Counts) is det.
+%!  order_counts_add(+Level, +Step, +Counts0, -Counts) is det.
+%!  order_deficit(+Counts, -Deficit:integer) is det.
 %
-% A necessary condition for an order, checked before any search: every
-% step that changes an object of key K uses one up, and only the kitchen
-% and the steps that add K supply one, so for every K the steps change
-% at most (objects of K in State0) + (steps adding K) of them, every
-% needed key is in State0 or added by some step, and some goal key is
-% still present at the end.  A tree the kitchen only ever grows for
-% (chapter 5) fails it when, say, two steps change the one knife
-% [clean] and none makes a clean one; the search would have to try
-% every order to find that out.
-counts_allow_(Level, Steps, S0, GoalKeys) :-
+%   A necessary condition for an order, checked before any search: every
+%   step that changes an object of key K uses one up, and only the kitchen
+%   and the steps that add K supply one, so for every K the steps change
+%   at most (objects of K in State0) + (steps adding K) of them, every
+%   needed key is in State0 or added by some step, and some goal key is
+%   still present at the end.  A tree the kitchen only ever grows for
+%   (chapter 5) fails it when, say, two steps change the one knife
+%   [clean] and none makes a clean one; the search would have to try
+%   every order to find that out.
+%
+%   Counts holds, per key, the steps that use it up, add it and need it;
+%   Deficit is how far they are from the condition: the sum over keys of
+%   the objects missing (used up or needed beyond what State0 holds and
+%   the steps add), plus 1 if no goal key can be present at the end.  It
+%   is 0 exactly when the condition holds.  A step added to the steps
+%   (order_counts_add/4, the time of one step, not of all) adds 1 to the
+%   count of each key it adds, so it lowers Deficit by at most the number
+%   of keys it adds, plus 1 for the goal: the repair of a tree that
+%   executes in no order (executable.pl) knows from Deficit how few units
+%   can not be enough.
+
+order_counts(Level, Steps, S0, GoalKeys, oc(S0, GoalKeys, T, D)) :-
     empty_assoc(T0),
-    foldl(step_counts_(Level), Steps, T0, T),
-    assoc_to_list(T, KCs),
-    forall(member(K-n(Used, Made, Needed), KCs),
-           (   get_assoc(K, S0, c(_, Have))
-           ->  ( Have == inf -> true ; Used =< Have + Made )
-           ;   Used =< Made,
-               ( Needed > 0 -> Made > 0 ; true )
-           )),
+    foldl(step_counts_(Level, S0), Steps, T0-0, T-D).
+
+order_counts_add(Level, Step, oc(S0, GoalKeys, T0, D0), oc(S0, GoalKeys, T, D)) :-
+    step_counts_(Level, S0, Step, T0-D0, T-D).
+
+order_deficit(oc(S0, GoalKeys, T, D0), D) :-
     (   GoalKeys == []
-    ->  true
-    ;   member(G, GoalKeys),
-        (   get_assoc(G, S0, c(_, Have)) -> true ; Have = 0 ),
-        (   get_assoc(G, T, n(U, M, _)) -> true ; U = 0, M = 0 ),
-        ( Have == inf -> true ; Have + M - U >= 1 )
-    ->  true
-    ).
+    ->  G = 0
+    ;   foldl(goal_deficit_(S0, T), GoalKeys, 1, G)
+    ),
+    D is D0 + G.
 
-step_counts_(Level, s(_, effects(Needs, _, Changes, Adds)), T0, T) :-
-    foldl(count_key_(Level, needed), Needs, T0, T1),
-    foldl(count_change_(Level), Changes, T1, T2),
-    foldl(count_key_(Level, made), Adds, T2, T).
+goal_deficit_(S0, T, K, G0, G) :-
+    (   get_assoc(K, S0, c(_, Have)) -> true ; Have = 0 ),
+    (   get_assoc(K, T, n(U, M, _)) -> true ; U = 0, M = 0 ),
+    (   Have == inf -> G = 0 ; G is min(G0, max(0, 1 - (Have + M - U))) ).
 
-count_change_(Level, change(In, _), T0, T) :-
-    count_key_(Level, used, In, T0, T).
+step_counts_(Level, S0, s(_, effects(Needs, _, Changes, Adds)), TD0, TD) :-
+    foldl(count_key_(Level, S0, needed), Needs, TD0, TD1),
+    foldl(count_change_(Level, S0), Changes, TD1, TD2),
+    foldl(count_key_(Level, S0, made), Adds, TD2, TD).
 
-count_key_(Level, What, Node, T0, T) :-
+count_change_(Level, S0, change(In, _), TD0, TD) :-
+    count_key_(Level, S0, used, In, TD0, TD).
+
+count_key_(Level, S0, What, Node, T0-D0, T-D) :-
     node_key(Level, Node, K),
-    (   get_assoc(K, T0, n(U0, M0, N0)) -> true ; U0 = 0, M0 = 0, N0 = 0 ),
+    (   get_assoc(K, T0, C0) -> true ; C0 = n(0, 0, 0) ),
+    C0 = n(U0, M0, N0),
     (   What == used -> U is U0 + 1, M = M0, N = N0
     ;   What == made -> U = U0, M is M0 + 1, N = N0
     ;   U = U0, M = M0, N is N0 + 1
     ),
-    put_assoc(K, T0, n(U, M, N), T).
+    C = n(U, M, N),
+    put_assoc(K, T0, C, T),
+    key_deficit_(S0, K, C0, X0),
+    key_deficit_(S0, K, C, X),
+    D is D0 + X - X0.
+
+% the objects of key K the steps miss: used up beyond what State0 holds
+% and they add; for a key State0 does not hold, also 1 if one is needed
+% and none added
+key_deficit_(S0, K, n(U, M, N), X) :-
+    (   get_assoc(K, S0, c(_, Have))
+    ->  ( Have == inf -> X = 0 ; X is max(0, U - Have - M) )
+    ;   X is max(0, max(U, min(N, 1)) - M)
+    ).
 
 numlist_(L, H, []) :- L > H, !.
 numlist_(L, H, [L|T]) :- L1 is L + 1, numlist_(L1, H, T).

@@ -5,9 +5,11 @@
             ix_id_/3,                   % +Index, +Key, -Id
             ix_key_/3,                  % +Index, +Id, -Key
             ix_producers_/3,            % +Index, +Id, -Units
-            ix_unit_/4                  % +Index, +Unit, -In, -Out
+            ix_unit_/4,                 % +Index, +Unit, -In, -Out
+            ix_most_new_outputs_/2      % +Index, -N
           ]).
 :- use_module(library(apply), [foldl/4]).
+:- use_module(library(aggregate), [aggregate_all/3]).
 :- use_module(library(lists), [list_to_set/2]).
 :- use_module(library(assoc), [get_assoc/3, gen_assoc/3, max_assoc/3, list_to_assoc/2,
                                assoc_to_list/2]).
@@ -226,3 +228,17 @@ ix_producers_(ix(_, Prod, _, _, _), K, Us) :-
 
 ix_unit_(ix(Units, _, _, _, _), U, In, Out) :-
     get_assoc(U, Units, u(In, Out)).
+
+% ix_most_new_outputs_(+Index, -N): the most output keys of one unit that
+% are none of its input keys (the keys a step of it adds)
+ix_most_new_outputs_(ix(Units, _, _, _, _), N) :-
+    (   aggregate_all(max(C), ( gen_assoc(_, Units, u(In, Out)),
+                                new_outputs_(Out, In, 0, C) ), N0)
+    ->  N = N0
+    ;   N = 0                                   % no unit
+    ).
+
+new_outputs_([], _, C, C).
+new_outputs_([K|Ks], In, C0, C) :-
+    ( memberchk(K, In) -> C1 = C0 ; C1 is C0 + 1 ),
+    new_outputs_(Ks, In, C1, C).
