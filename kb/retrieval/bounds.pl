@@ -13,11 +13,10 @@
             max_rate_/3,                % +Units, +Info, -Rho
             sccs_/3                     % +Vertices, +Succ, -SCCs
           ]).
-:- use_module(library(apply), [foldl/4]).
+:- use_module(library(apply), [foldl/4, foldl/5, maplist/2, maplist/3]).
 :- use_module(library(lists), [member/2, append/2, append/3, reverse/2]).
-:- use_module(library(assoc), [empty_assoc/1, get_assoc/3, put_assoc/4, gen_assoc/3,
-                               list_to_assoc/2, assoc_to_keys/2, assoc_to_values/2,
-                               assoc_to_list/2]).
+:- use_module(library(assoc), [get_assoc/3, list_to_assoc/2, assoc_to_keys/2,
+                               assoc_to_values/2, assoc_to_list/2]).
 :- use_module(library(pairs), [pairs_values/2]).
 :- use_module(library(ordsets), [ord_disjoint/2, ord_union/3]).
 :- use_module(library(record), [(record)/1, op(_, _, record)]).
@@ -76,114 +75,216 @@ object_bounds_(Prod, Info, Avail, Derivable, b(Bits, Closure, H, Cap)) :-
     ->  Bits = none, Closure = none, H = none
     ;   numbered_bits_(Us, 0, BitPairs),
         list_to_assoc(BitPairs, Bits),
-        % one pass over the strongly connected components of the keys'
-        % dependency graph (a key depends on the inputs of its producers),
-        % successors first: a component's closure is the union over its
-        % keys, and H settles within it (the rounds were over the whole
-        % graph, up to 40 and 30 of them)
+        % the derivable keys are numbered 1..NK by their order and the
+        % work is done in arrays (terms changed in place by setarg/3):
+        % a unit's bit, rate and needed inputs (derivable, not in the
+        % kitchen) looked up once, not in the assocs at every use.  One
+        % pass over the strongly connected components of the keys'
+        % dependency graph (a key depends on the needed inputs of its
+        % producers), successors first: a component's closure is the
+        % union over its keys, and H settles within it (the rounds were
+        % over the whole graph, up to 40 and 30 of them)
         assoc_to_keys(Derivable, Ks),
-        foldl(key_successors_(Prod, Info, Avail, Derivable), Ks, SuccPairs, []),
-        list_to_assoc(SuccPairs, Succ),
-        sccs_(Ks, Succ, SCCs),
-        empty_assoc(E),
-        foldl(scc_closure_(Prod, Info, Avail, Bits), SCCs, E, Closure),
-        foldl(scc_h_(Prod, Info, Avail, Bits, Closure), SCCs, E, H)
+        length(Ks, NK),
+        numbered_pairs_(Ks, 1, KPs),
+        list_to_assoc(KPs, Pos),
+        foldl(unit_data_(Info, Avail, Pos), BitPairs, UDPairs, []),
+        list_to_assoc(UDPairs, UD),
+        maplist(key_producers_(Prod, UD), Ks, ProdLists),
+        PArr =.. [p|ProdLists],
+        maplist(producers_successors_, ProdLists, SuccLists),
+        SArr =.. [s|SuccLists],
+        position_sccs_(NK, SArr, SCCs),
+        functor(CArr, c, NK),
+        maplist(scc_closure_(PArr, CArr), SCCs),
+        functor(HArr, h, NK),
+        maplist(scc_h_(PArr, CArr, HArr), SCCs),
+        positions_assoc_(Ks, CArr, Closure),
+        positions_assoc_(Ks, HArr, H)
     ).
 
-key_successors_(Prod, Info, Avail, Derivable, K, [K-Is|T], T) :-
+% unit_data_(+Info, +Avail, +Pos, +Unit-Bit, -Pairs, ?Tail): Unit-ud(Bit,
+% Rate, InPos), InPos the positions of its inputs that are derivable and
+% not in the kitchen, in the order (and number) of its inputs
+unit_data_(Info, Avail, Pos, U-B, [U-ud(B, R, InPos)|T], T) :-
+    get_assoc(U, Info, u(In, _, R, _)),
+    findall(P, ( member(K, In),
+                 \+ get_assoc(K, Avail, _),
+                 get_assoc(K, Pos, P) ), InPos).
+
+key_producers_(Prod, UD, K, Ds) :-
     (   get_assoc(K, Prod, Us) -> true ; Us = [] ),
-    findall(I, ( member(U, Us),
-                 get_assoc(U, Info, u(In, _, _, _)),
-                 member(I, In),
-                 \+ get_assoc(I, Avail, _),
-                 get_assoc(I, Derivable, _) ), Is0),
-    sort(Is0, Is).
+    maplist(unit_datum_(UD), Us, Ds).
 
-scc_closure_(Prod, Info, Avail, Bits, Ms, C0, C) :-
-    foldl(member_closure_(Prod, Info, Avail, Bits, C0), Ms, 0, X),
-    foldl(put_value_(X), Ms, C0, C).
+unit_datum_(UD, U, D) :-
+    get_assoc(U, UD, D).
 
-member_closure_(Prod, Info, Avail, Bits, C, K, X0, X) :-
-    (   get_assoc(K, Prod, Us) -> true ; Us = [] ),
-    foldl(producer_closure_(Info, Avail, Bits, C), Us, X0, X).
+producers_successors_(Ds, Succ) :-
+    findall(P, ( member(ud(_, _, InPos), Ds), member(P, InPos) ), Ps),
+    sort(Ps, Succ).
 
-put_value_(V, K, A0, A) :-
-    put_assoc(K, A0, V, A).
+% a component's closure: the bits of its keys' producers and the
+% closures of their needed inputs in earlier components (an input in
+% the component itself adds nothing its producers do not)
+scc_closure_(PArr, CArr, Ms) :-
+    foldl(member_closure_(PArr, CArr), Ms, 0, X),
+    maplist(set_position_(CArr, X), Ms).
 
-scc_h_(Prod, Info, Avail, Bits, Closure, Ms, H0, H) :-
-    foldl(put_value_(1.0), Ms, H0, H1),
+member_closure_(PArr, CArr, K, X0, X) :-
+    arg(K, PArr, Ds),
+    foldl(producer_closure_(CArr), Ds, X0, X).
+
+producer_closure_(CArr, ud(B, _, InPos), X0, X) :-
+    foldl(input_closure_(CArr), InPos, B, BU),
+    X is X0 \/ BU.
+
+input_closure_(CArr, P, X0, X) :-
+    arg(P, CArr, B),
+    (   var(B) -> X = X0 ; X is X0 \/ B ).
+
+set_position_(Arr, V, P) :-
+    setarg(P, Arr, V).
+
+scc_h_(PArr, CArr, HArr, Ms) :-
+    maplist(set_position_(HArr, 1.0), Ms),
     (   Ms = [_]
     ->  N = 1                           % no cycle through it but a self-loop: 2 rounds
     ;   N = 30
     ),
-    h_fix_(N, Ms, Prod, Info, Avail, Bits, Closure, H1, H).
+    h_fix_(N, Ms, PArr, CArr, HArr).
+
+h_fix_(N, Ks, PArr, CArr, HArr) :-
+    foldl(h_step_(PArr, CArr, HArr), Ks, false, Changed),
+    (   Changed == true, N > 0
+    ->  N1 is N - 1,
+        h_fix_(N1, Ks, PArr, CArr, HArr)
+    ;   true
+    ).
+
+% one key's H from the H of its producers' inputs; the keys of a round
+% see the values the round already lowered
+h_step_(PArr, CArr, HArr, K, Ch0, Ch) :-
+    arg(K, PArr, Ds),
+    foldl(h_producer_(CArr, HArr), Ds, 0.0, New),
+    arg(K, HArr, Old),
+    (   New < Old * (1 - 1.0e-12)
+    ->  setarg(K, HArr, New), Ch = true
+    ;   Ch = Ch0
+    ).
+
+h_producer_(CArr, HArr, ud(UB, R, InPos), V0, V) :-
+    findall(HV-Set, ( member(P, InPos),
+                      arg(P, HArr, HV),
+                      nonvar(HV),
+                      arg(P, CArr, Set0),
+                      Set is Set0 /\ \ UB ), Pairs),
+    keysort(Pairs, Sorted),
+    independent_product_(Sorted, 0, R, VU),
+    V is max(V0, VU).
+
+positions_assoc_(Ks, Arr, Assoc) :-
+    foldl(position_pair_(Arr), Ks, KVs, 1, _),
+    list_to_assoc(KVs, Assoc).
+
+position_pair_(Arr, K, K-V, I, I1) :-
+    arg(I, Arr, V),
+    I1 is I + 1.
 
 % sccs_(+Vertices, +Succ, -SCCs): Tarjan's strongly connected components
 % of the graph Succ (assoc vertex -> successors), each a list, every
-% component after the components it reaches (successors first)
+% component after the components it reaches (successors first).
+% Vertices are distinct and only successors among them count.  The
+% vertices are numbered by their position and the search's state is
+% kept in arrays (terms changed in place by setarg/3), not in assocs:
+% 1,739 keys of the 2,400-unit benchmark FOON took 66 ms with assocs.
 sccs_(Vs, Succ, SCCs) :-
-    T = tarjan(0, [], []),              % counter, stack, components (setarg/3)
-    empty_assoc(E),
-    foldl(scc_visit_(Succ, T), Vs, E-E, _),
+    length(Vs, N),
+    numbered_pairs_(Vs, 1, VPs),
+    list_to_assoc(VPs, Pos),
+    maplist(successor_positions_(Succ, Pos), Vs, SuccLists),
+    SArr =.. [s|SuccLists],
+    position_sccs_(N, SArr, PosSCCs),
+    VArr =.. [v|Vs],
+    maplist(maplist(position_vertex_(VArr)), PosSCCs, SCCs).
+
+% position_sccs_(+N, +SArr, -SCCs): sccs_/3 of the vertices 1..N, whose
+% successors are the lists of positions in the array SArr (s/N)
+position_sccs_(N, SArr, SCCs) :-
+    functor(Ix, ix, N),                 % a vertex's number, unbound: not visited
+    functor(Low, low, N),
+    functor(On, on, N),                 % true while on the stack
+    T = tarjan(0, [], []),              % counter, stack, components
+    A = t(SArr, Ix, Low, On, T),
+    forall_positions_(1, N, A),
     arg(3, T, Rev),
     reverse(Rev, SCCs).
 
-% the state of the vertices: Index-Low, assocs vertex -> number, and the
-% stack membership as Low's entry being on(L)
-scc_visit_(Succ, T, V, S0, S) :-
-    S0 = Index0-_,
-    (   get_assoc(V, Index0, _) -> S = S0 ; scc_strong_(V, Succ, T, S0, S) ).
+numbered_pairs_([], _, []).
+numbered_pairs_([V|Vs], I, [V-I|Ps]) :-
+    I1 is I + 1,
+    numbered_pairs_(Vs, I1, Ps).
 
-scc_strong_(V, Succ, T, Index0-Low0, S) :-
+successor_positions_(Succ, Pos, V, Ps) :-
+    (   get_assoc(V, Succ, Ws) -> true ; Ws = [] ),
+    findall(P, ( member(W, Ws), get_assoc(W, Pos, P) ), Ps).
+
+position_vertex_(VArr, P, V) :-
+    arg(P, VArr, V).
+
+forall_positions_(I, N, _) :- I > N, !.
+forall_positions_(I, N, A) :-
+    A = t(_, Ix, _, _, _),
+    arg(I, Ix, X),
+    ( var(X) -> scc_strong_(I, A) ; true ),
+    I1 is I + 1,
+    forall_positions_(I1, N, A).
+
+scc_strong_(V, A) :-
+    A = t(SArr, Ix, Low, On, T),
     arg(1, T, N0),
     N is N0 + 1,
     setarg(1, T, N),
+    setarg(V, Ix, N),
+    setarg(V, Low, N),
+    setarg(V, On, true),
     arg(2, T, Stack0),
     setarg(2, T, [V|Stack0]),
-    put_assoc(V, Index0, N, Index1),
-    put_assoc(V, Low0, on(N), Low1),
-    (   get_assoc(V, Succ, Ws) -> true ; Ws = [] ),
-    foldl(scc_edge_(V, Succ, T), Ws, Index1-Low1, Index2-Low2),
-    get_assoc(V, Low2, on(LV)),
+    arg(V, SArr, Ws),
+    scc_edges_(Ws, V, A),
+    arg(V, Low, LV),
     (   LV =:= N
     ->  arg(2, T, Stack),
-        scc_pop_(Stack, V, Comp, Rest, Low2, Low3),
+        scc_pop_(Stack, V, On, Comp, Rest),
         setarg(2, T, Rest),
         arg(3, T, Comps),
-        setarg(3, T, [Comp|Comps]),
-        S = Index2-Low3
-    ;   S = Index2-Low2
+        setarg(3, T, [Comp|Comps])
+    ;   true
     ).
 
-scc_edge_(V, Succ, T, W, S0, S) :-
-    S0 = Index0-_,
-    (   get_assoc(W, Index0, _)
-    ->  S0 = _-Low0,
-        get_assoc(W, Low0, LW0),
-        (   LW0 = on(_)
-        ->  get_assoc(W, Index0, IW),
-            lower_(V, IW, Low0, Low),
-            S = Index0-Low
-        ;   S = S0
-        )
-    ;   scc_strong_(W, Succ, T, S0, S1),
-        S1 = Index1-Low1,
-        get_assoc(W, Low1, LW),
-        (   LW = on(L) -> lower_(V, L, Low1, Low) ; Low = Low1 ),
-        S = Index1-Low
-    ).
+scc_edges_([], _, _).
+scc_edges_([W|Ws], V, A) :-
+    A = t(_, Ix, Low, On, _),
+    arg(W, Ix, IW),
+    (   var(IW)
+    ->  scc_strong_(W, A),
+        arg(W, Low, LW),
+        (   arg(W, On, O), O == true -> scc_lower_(V, LW, Low) ; true )
+    ;   arg(W, On, O), O == true
+    ->  scc_lower_(V, IW, Low)
+    ;   true
+    ),
+    scc_edges_(Ws, V, A).
 
-lower_(V, X, Low0, Low) :-
-    get_assoc(V, Low0, on(L0)),
-    (   X < L0 -> put_assoc(V, Low0, on(X), Low) ; Low = Low0 ).
+scc_lower_(V, X, Low) :-
+    arg(V, Low, L0),
+    (   X < L0 -> setarg(V, Low, X) ; true ).
 
 % pop the stack down to V: the component; its vertices leave the stack
-scc_pop_([X|Xs], V, [X|Comp], Rest, Low0, Low) :-
-    get_assoc(X, Low0, on(L)),
-    put_assoc(X, Low0, off(L), Low1),
+scc_pop_([X|Xs], V, On, [X|Comp], Rest) :-
+    setarg(X, On, false),
     (   X == V
-    ->  Comp = [], Rest = Xs, Low = Low1
-    ;   scc_pop_(Xs, V, Comp, Rest, Low1, Low)
+    ->  Comp = [], Rest = Xs
+    ;   scc_pop_(Xs, V, On, Comp, Rest)
     ).
 
 numbered_bits_([], _, []).
@@ -191,47 +292,6 @@ numbered_bits_([U|Us], I, [U-B|Ps]) :-
     B is 1 << I,
     I1 is I + 1,
     numbered_bits_(Us, I1, Ps).
-
-producer_closure_(Info, Avail, Bits, C, U, X0, X) :-
-    get_assoc(U, Bits, B),
-    get_assoc(U, Info, u(In, _, _, _)),
-    foldl(input_closure_(Avail, C), In, B, BU),
-    X is X0 \/ BU.
-
-input_closure_(Avail, C, K, X0, X) :-
-    (   get_assoc(K, Avail, _) -> X = X0
-    ;   get_assoc(K, C, B) -> X is X0 \/ B
-    ;   X = X0
-    ).
-
-h_fix_(N, Ks, Prod, Info, Avail, Bits, Closure, H0, H) :-
-    foldl(h_step_(Prod, Info, Avail, Bits, Closure), Ks, H0-false, H1-Changed),
-    (   Changed == true, N > 0
-    ->  N1 is N - 1,
-        h_fix_(N1, Ks, Prod, Info, Avail, Bits, Closure, H1, H)
-    ;   H = H1
-    ).
-
-h_step_(Prod, Info, Avail, Bits, Closure, K, H0-Ch0, H-Ch) :-
-    (   get_assoc(K, Prod, Us) -> true ; Us = [] ),
-    foldl(h_producer_(Info, Avail, Bits, Closure, H0), Us, 0.0, New),
-    get_assoc(K, H0, Old),
-    (   New < Old * (1 - 1.0e-12)
-    ->  put_assoc(K, H0, New, H), Ch = true
-    ;   H = H0, Ch = Ch0
-    ).
-
-h_producer_(Info, Avail, Bits, Closure, H, U, V0, V) :-
-    get_assoc(U, Info, u(In, _, R, _)),
-    get_assoc(U, Bits, UB),
-    findall(HV-Set, ( member(K, In),
-                      \+ get_assoc(K, Avail, _),
-                      get_assoc(K, H, HV),
-                      get_assoc(K, Closure, Set0),
-                      Set is Set0 /\ \ UB ), Pairs),
-    keysort(Pairs, Sorted),
-    independent_product_(Sorted, 0, R, VU),
-    V is max(V0, VU).
 
 % multiply, smallest first, the factors whose sets are disjoint from those
 % taken so far
