@@ -2,6 +2,8 @@
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
 :- use_module(plunit_support, [in_store/2]).
+:- use_module(library(http/json), [atom_json_dict/3]).
+:- use_module(library(yall)).
 
 /*  Tests of kb/execution/semantics.pl.  Fixture FOONs are in tests/fixtures/semantics/;
     run with  swipl -g run_tests -t halt tests/semantics.plt
@@ -328,3 +330,58 @@ test(optimal_counts_only_trees_that_execute) :-
 
 :- end_tests(search_check).
 
+% Retrieval's answer when the optimal search under the semantics is cut off
+% (optimal.pl: flag foonlogic_semantics_search_limit, 0 cuts it off at once):
+% the grow-only optimum through the post-pass, with a note, never an error.
+:- begin_tests(semantics_cut_off).
+
+node_json_(L-Ss, _{label: L, states: Ss, ingredients: []}).
+
+% retrieve_reply_(+Fixture, +Goal, +Kitchen, +Limit, -Value): the retrieve
+% endpoint's value in a fresh store holding Fixture, the flag set to Limit
+retrieve_reply_(Fixture, Goal, Kitchen, Limit, Value) :-
+    sem(Fixture, Path),
+    gensym(semantics_cut_off_store_, S),
+    atom_json_dict(Load, _{path: Path, strict: false}, []),
+    py_api:solve(S, load_file, Load, _),
+    node_json_(Goal, G),
+    maplist(node_json_, Kitchen, K),
+    atom_json_dict(Args, _{goal: G, kitchen: K, method: "optimal", explain: false,
+                           executable: true, timeout: 10.0}, []),
+    current_prolog_flag(foonlogic_semantics_search_limit, L0),
+    setup_call_cleanup(set_prolog_flag(foonlogic_semantics_search_limit, Limit),
+                       py_api:solve(S, retrieve, Args, Reply),
+                       ( set_prolog_flag(foonlogic_semantics_search_limit, L0),
+                         foon_store:store_drop(S) )),
+    atom_json_dict(Reply, D, [value_string_as(string)]),
+    assertion(D.ok == true),
+    Value = D.value.
+
+knife_items_([tomato-[whole], knife-[clean], butter-[soft], bread-[plain], plate-[empty]]).
+
+test(not_cut_off_no_note) :-
+    knife_items_(K),
+    retrieve_reply_('knife.txt', sandwich-[assembled], K, 10.0, V),
+    assertion(V.found == true),
+    assertion(\+ get_dict(note, V, _)).
+
+test(cut_off_tree_with_note) :-
+    knife_items_(K),
+    retrieve_reply_('knife.txt', sandwich-[assembled], K, 10.0, V0),
+    retrieve_reply_('knife.txt', sandwich-[assembled], K, 0.0, V),
+    assertion(V.found == true),
+    assertion(sub_string(V.note, _, _, _, "cut off after 0.0 s")),
+    maplist([U, Id]>>get_dict(unit, U, Id), V0.units, Ids0),
+    maplist([U, Id]>>get_dict(unit, U, Id), V.units, Ids),
+    msort(Ids0, S0), msort(Ids, S1),
+    assertion(S0 == S1),                % the same tree, the spread before the cut
+    assertion(Ids == [2, 1, 3]).
+
+test(cut_off_conflict_with_note) :-
+    retrieve_reply_('impossible.txt', salad-[mixed],
+                    [tomato-[whole], onion-[whole], knife-[clean], bowl-[empty]], 0.0, V),
+    assertion(V.found == false),
+    assertion(V.reason == "conflict"),
+    assertion(sub_string(V.note, _, _, _, "cut off")).
+
+:- end_tests(semantics_cut_off).

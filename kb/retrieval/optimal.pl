@@ -132,7 +132,8 @@ optimal_(P, Seed, Tree) :-
 % or, when none does, the best tree, whose conflict the caller reports.
 %
 % Under a Check the search runs in its own time limit, the flag
-% foonlogic_semantics_search_limit (seconds, default 0.25): when no tree
+% foonlogic_semantics_search_limit (seconds, default 0.25; 0 cuts it off
+% at once, leaving the search without the check): when no tree
 % executes, no bound cuts (nothing has a value to beat), and on a large
 % FOON proving that can take longer than any query may (on the
 % 2,400-unit label-only FOON a quarter of the goals ran into the 10 s
@@ -145,10 +146,15 @@ optimal_(P, Seed, Check, Tree) :-
     (   Check == none
     ->  optimal_run_(P, Seed, none, Tree)
     ;   current_prolog_flag(foonlogic_semantics_search_limit, S),
-        catch(call_with_time_limit(S, ( optimal_run_(P, Seed, Check, T0) -> R = T0 ; R = none ),
-                                   foon_semantics_search),
-              time_limit_exceeded(foon_semantics_search),
-              ( nb_setval(foonlogic_semantics_cut_off, S), R = cut_off )),
+        (   S =< 0                      % cut off at once (call_with_time_limit/3
+        ->  nb_setval(foonlogic_semantics_cut_off, S),  % throws another error for 0)
+            R = cut_off
+        ;   catch(call_with_time_limit(S, ( optimal_run_(P, Seed, Check, T0) -> R = T0
+                                          ; R = none ),
+                                       foon_semantics_search),
+                  time_limit_exceeded(foon_semantics_search),
+                  ( nb_setval(foonlogic_semantics_cut_off, S), R = cut_off ))
+        ),
         (   R = tree(_, _, _)
         ->  Tree = R
         ;   optimal_run_(P, Seed, none, Tree)
