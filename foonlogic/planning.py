@@ -15,8 +15,10 @@ probable one under the execution semantics.  ``"pyperplan"`` supports
 no action costs, so it is given the problem without them and finds a
 short plan, not necessarily the most probable one; as it has no time
 limit of its own and no memory bound, it runs in a child process
-limited to ``timeout`` seconds and :data:`PYPERPLAN_MEMORY` bytes
-(status ``TIMEOUT`` or ``MEMORY`` when it exceeds them).
+limited to ``timeout`` seconds a task and :data:`PYPERPLAN_MEMORY` bytes
+(status ``TIMEOUT`` or ``MEMORY`` when it exceeds them); the child is
+kept for the next tasks (up to :data:`PYPERPLAN_TASKS`) and replaced
+when it is stopped.
 
 Examples
 --------
@@ -34,6 +36,7 @@ Examples
 from __future__ import annotations
 
 import logging
+import threading
 from collections.abc import Iterable
 from typing import TYPE_CHECKING, Any
 
@@ -152,7 +155,18 @@ PYPERPLAN_MEMORY = 2 * 1024**3
 """The address space pyperplan's child process may use (bytes)."""
 
 
-def _pyperplan_child(domain: str, problem_text: str, memory: int, conn) -> None:
+PYPERPLAN_TASKS = 100
+"""The tasks one pyperplan child process solves before a new one takes over (its memory
+is bounded by :data:`PYPERPLAN_MEMORY`; a fresh process also frees what pyperplan kept)."""
+
+
+def _pyperplan_serve(memory: int, conn, max_tasks: int) -> None:
+    """The pyperplan child: solve up to ``max_tasks`` (domain, problem) texts read from
+    ``conn``, answering each with (status, steps); stop when the parent closes the pipe.
+
+    Importing unified-planning and making its PDDL reader costs about a second, most of
+    a small task's time: one child serves many tasks instead of one process per task.
+    """
     import resource
     import warnings
 
@@ -162,49 +176,97 @@ def _pyperplan_child(domain: str, problem_text: str, memory: int, conn) -> None:
         from unified_planning.io import PDDLReader
 
         up.get_environment().credits_stream = None
-        problem = PDDLReader().parse_problem_string(domain, problem_text)
-        problem.clear_quality_metrics()  # pyperplan supports no action costs
+        reader = PDDLReader()
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            with up.OneshotPlanner(name="pyperplan") as engine:
+            engine = up.OneshotPlanner(name="pyperplan")  # made once, as _engine() does
+    except Exception as exc:  # noqa: BLE001 - MemoryError too: told to the parent
+        setup_error: str | None = f"{type(exc).__name__}: {exc}"
+    else:
+        setup_error = None
+    for _ in range(max_tasks):
+        try:
+            domain, problem_text = conn.recv()
+        except EOFError:
+            return
+        if setup_error is not None:
+            conn.send(("ERROR: " + setup_error, None))
+            continue
+        try:
+            problem = reader.parse_problem_string(domain, problem_text)
+            problem.clear_quality_metrics()  # pyperplan supports no action costs
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
                 result = engine.solve(problem)
-        steps = (
-            None
-            if result.plan is None
-            else [
-                (ai.action.name, [str(p) for p in ai.actual_parameters])
-                for ai in result.plan.actions
-            ]
+            steps = (
+                None
+                if result.plan is None
+                else [
+                    (ai.action.name, [str(p) for p in ai.actual_parameters])
+                    for ai in result.plan.actions
+                ]
+            )
+            conn.send((result.status.name, steps))
+        except MemoryError:
+            conn.send(("MEMORY", None))
+            return  # its state is not to be trusted after that
+        except Exception as exc:  # noqa: BLE001 - reported to the parent
+            conn.send(("ERROR: " + str(exc), None))
+
+
+class _PyperplanWorker:
+    """A pyperplan child process and the parent's end of its pipe."""
+
+    def __init__(self) -> None:
+        import multiprocessing as mp
+
+        # spawned, not forked: the parent runs SWI-Prolog's threads
+        ctx = mp.get_context("spawn")
+        self.conn, theirs = ctx.Pipe(duplex=True)
+        self.process = ctx.Process(
+            target=_pyperplan_serve,
+            args=(PYPERPLAN_MEMORY, theirs, PYPERPLAN_TASKS),
+            daemon=True,
         )
-        conn.send((result.status.name, steps))
-    except MemoryError:
-        conn.send(("MEMORY", None))
-    except Exception as exc:  # noqa: BLE001 - reported to the parent
-        conn.send(("ERROR: " + str(exc), None))
+        self.process.start()
+        theirs.close()
+        self.tasks = 0
+
+    def stop(self) -> None:
+        self.conn.close()
+        if self.process.is_alive():
+            self.process.kill()
+        self.process.join(5)
+
+
+_PYPERPLAN: list[_PyperplanWorker] = []
+_PYPERPLAN_LOCK = threading.Lock()
 
 
 def _bounded_pyperplan(task: PddlTask, timeout: float | None):
-    """Run pyperplan in a child process, bounded in time and memory: (status, steps)."""
-    import multiprocessing as mp
+    """Run pyperplan in its child process, bounded in time and memory: (status, steps).
 
-    ctx = mp.get_context("spawn")
-    ours, theirs = ctx.Pipe(duplex=False)
-    child = ctx.Process(
-        target=_pyperplan_child,
-        args=(task.domain, task.problem, PYPERPLAN_MEMORY, theirs),
-        daemon=True,
-    )
-    child.start()
-    try:
-        if not ours.poll(timeout if timeout is not None else None):
-            return "TIMEOUT", None
-        status, steps = ours.recv()
-    except EOFError:
-        return "MEMORY", None  # killed before it could answer
-    finally:
-        if child.is_alive():
-            child.kill()
-        child.join(5)
+    The child is started on first use and kept for the next tasks; one that runs out of
+    time or memory is stopped, and the next task starts another.
+    """
+    with _PYPERPLAN_LOCK:
+        if _PYPERPLAN and _PYPERPLAN[0].tasks >= PYPERPLAN_TASKS:
+            _PYPERPLAN.pop().stop()
+        if not _PYPERPLAN:
+            _PYPERPLAN.append(_PyperplanWorker())
+        worker = _PYPERPLAN[0]
+        worker.tasks += 1
+        try:
+            worker.conn.send((task.domain, task.problem))
+            if not worker.conn.poll(timeout if timeout is not None else None):
+                _PYPERPLAN.pop().stop()
+                return "TIMEOUT", None
+            status, steps = worker.conn.recv()
+        except (EOFError, OSError):
+            _PYPERPLAN.pop().stop()
+            return "MEMORY", None  # killed before it could answer
+        if status == "MEMORY":
+            _PYPERPLAN.pop().stop()
     if status.startswith("ERROR: "):
         raise PlannerError(f"pyperplan failed: {status[7:]}")
     if steps is None:

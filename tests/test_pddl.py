@@ -294,7 +294,23 @@ def test_cli_retrieve_and_execute_with_a_planner(tmp_path, capsys):
 def test_pyperplan_is_bounded_in_time(fix_kb):
     """pyperplan has no limits of its own: it runs in a child process that is stopped."""
     task = pddl_task(fix_kb("knife"), SANDWICH, KNIFE_KITCHEN)
-    units, status = solve_task(task, "pyperplan", timeout=0.001)
+    units, status = solve_task(task, "pyperplan", timeout=0.0)
     assert units is None and status == "TIMEOUT"
     units, status = solve_task(task, "pyperplan", timeout=60)
     assert units is not None and len(units) == 3
+
+
+def test_pyperplan_child_serves_tasks_until_stopped(fix_kb):
+    """One pyperplan child solves task after task; one that runs out of time is replaced."""
+    from foonlogic import planning
+
+    task = pddl_task(fix_kb("knife"), SANDWICH, KNIFE_KITCHEN)
+    assert solve_task(task, "pyperplan", timeout=60)[0] is not None
+    first = planning._PYPERPLAN[0].process
+    units, status = solve_task(task, "pyperplan", timeout=60)
+    assert units is not None and len(units) == 3
+    assert planning._PYPERPLAN[0].process is first and first.is_alive()
+    assert solve_task(task, "pyperplan", timeout=0.0) == (None, "TIMEOUT")
+    assert not first.is_alive() and not planning._PYPERPLAN
+    units, status = solve_task(task, "pyperplan", timeout=60)
+    assert units is not None and planning._PYPERPLAN[0].process is not first
