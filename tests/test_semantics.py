@@ -375,15 +375,14 @@ def test_cli_execute_a_repaired_plan(tmp_path, capsys):
 def test_sample_corpus_trees_execute(sample_dir):
     """Every tree retrieve returns on the merged corpus runs without a stall.
 
-    The kitchen holds all starting objects; every sixteenth goal of the objects
-    some unit outputs (the benchmark, benchmarks/bench_semantics.py, takes
-    them all), with every step succeeding.
+    The kitchen holds all starting objects; the goals are all the objects some
+    unit outputs (867; about 15 s), with every step succeeding.
     """
     from foonlogic.experiment import goal_pool, starting_pool
 
     kb = KnowledgeBase([sample_dir])
     try:
-        kitchen, goals = starting_pool(kb), goal_pool(kb)[::16]
+        kitchen, goals = starting_pool(kb), goal_pool(kb)
         ran = 0
         for goal in goals:
             tree = retrieve(kb, goal, kitchen, explain=False)
