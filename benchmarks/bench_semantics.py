@@ -16,13 +16,14 @@ unit outputs as goal:
    the NAO profile is used (costs differ).
 
 Run:  .venv/bin/python benchmarks/bench_semantics.py [--sections stalls planners]
-      [--goals N] [--every N] [--corpus DIR]
+      [--goals N] [--every N] [--planners fast-downward pyperplan] [--corpus DIR]
 Markdown tables for benchmarks/RESULTS.md go to stdout.
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import platform
 import statistics
@@ -30,6 +31,7 @@ import sys
 import time
 from datetime import date
 from pathlib import Path
+from typing import Any
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
@@ -134,7 +136,7 @@ def section_stalls(kb, kitchen, goals) -> None:
     )
 
 
-def section_planners(kb, kitchen, goals) -> None:
+def section_planners(kb, kitchen, goals, planners=("fast-downward", "pyperplan")) -> None:
     print(
         "## Optimal retrieval vs PDDL planners (`benchmarks/bench_semantics.py --sections "
         "planners`)\n"
@@ -149,13 +151,20 @@ def section_planners(kb, kitchen, goals) -> None:
     )
     rows = {}
     per_goal: dict[str, list] = {}
-    for name, kwargs in (
-        ("optimal (executable trees)", {"method": "optimal"}),
-        ("Fast Downward (optimal)", {"method": "planner", "planner": "fast-downward"}),
-        ("pyperplan", {"method": "planner", "planner": "pyperplan"}),
-    ):
+    methods: list[tuple[str, dict[str, Any]]] = [
+        ("optimal (executable trees)", {"method": "optimal"})
+    ]
+    if "fast-downward" in planners:
+        methods.append(
+            ("Fast Downward (optimal)", {"method": "planner", "planner": "fast-downward"})
+        )
+    if "pyperplan" in planners:
+        methods.append(("pyperplan", {"method": "planner", "planner": "pyperplan"}))
+    load0 = os.getloadavg()
+    for name, kwargs in methods:
         times, lengths, probs, solved, errors = [], [], [], 0, 0
-        per_goal[name] = found_p = []
+        found_p: list[float | None] = []
+        per_goal[name] = found_p
         for g in goals:
             t0 = time.perf_counter()
             try:
@@ -182,11 +191,15 @@ def section_planners(kb, kitchen, goals) -> None:
         print(
             f"| {name} | {solved} of {len(goals)} ({100 * solved / len(goals):.0f}%)"
             + (f", {errors} errors" if errors else "")
-            + f" | {statistics.median(st):.0f} | {st[int(0.95 * (len(st) - 1))]:.0f} | "
+            + f" | {statistics.median(st):.0f} | {st[max(0, math.ceil(0.95 * len(st)) - 1)]:.0f} | "
             f"{st[-1]:.0f} | {statistics.median(lengths) if lengths else 0:g} | "
             f"{statistics.mean(lengths) if lengths else 0:.1f} | "
             f"{statistics.mean(probs) if probs else 0:.4f} |"
         )
+    print(f"\nLoad average {load0[0]:.2f} before, {os.getloadavg()[0]:.2f} after.")
+    if "Fast Downward (optimal)" not in per_goal:
+        print()
+        return
     opt, fd = per_goal["optimal (executable trees)"], per_goal["Fast Downward (optimal)"]
     both = [(a, b) for a, b in zip(opt, fd, strict=True) if a is not None and b is not None]
     same = sum(abs(a - b) <= 1e-9 * max(1.0, b) for a, b in both)
@@ -273,6 +286,13 @@ def main() -> None:
         metavar="N",
         help="planners: every Nth goal only (default: 1, every goal)",
     )
+    ap.add_argument(
+        "--planners",
+        nargs="+",
+        choices=("fast-downward", "pyperplan"),
+        default=["fast-downward", "pyperplan"],
+        help="planners: the planners compared with optimal retrieval (default: both)",
+    )
     args = ap.parse_args()
     corpus = args.corpus if args.corpus.exists() else Path("/work/shared/foon-sample")
     kb = KnowledgeBase([corpus])
@@ -282,7 +302,7 @@ def main() -> None:
     if "stalls" in args.sections:
         section_stalls(kb, kitchen, goals)
     if "planners" in args.sections:
-        section_planners(kb, kitchen, goals[:: args.every])
+        section_planners(kb, kitchen, goals[:: args.every], args.planners)
     if "planner-profile" in args.sections:
         section_planner_profile(kb, kitchen, goals[:: args.every])
 
