@@ -258,7 +258,7 @@ def _bounded_pyperplan(task: PddlTask, timeout: float | None):
         worker.tasks += 1
         try:
             worker.conn.send((task.domain, task.problem))
-            if not worker.conn.poll(timeout if timeout is not None else None):
+            if not worker.conn.poll(timeout):  # None: wait for the answer
                 _PYPERPLAN.pop().stop()
                 return "TIMEOUT", None
             status, steps = worker.conn.recv()
@@ -269,8 +269,6 @@ def _bounded_pyperplan(task: PddlTask, timeout: float | None):
             _PYPERPLAN.pop().stop()
     if status.startswith("ERROR: "):
         raise PlannerError(f"pyperplan failed: {status[7:]}")
-    if steps is None:
-        return status, None
     return status, steps
 
 

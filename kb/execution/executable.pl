@@ -102,10 +102,11 @@ kitchen_base_(Level, Key, Items, Base, Courses) :-
         )
     ).
 
-% store_memo_(+Level, -Memo): a trie of what depends on the store's units
-% only (a unit's effects, the units that restore a key), kept until the
-% store changes: it lives with the level index's generation (index.pl),
-% which every load and store_clear/1 renew
+% store_memo_(+Level, -Index, -Memo): the level index of the store's units
+% and a trie of what depends on them only (a unit's effects, the units that
+% restore a key, the most keys a unit adds), kept until the store changes:
+% it lives with the level index's generation (index.pl), which every load
+% and store_clear/1 renew
 store_memo_(Level, Index, Memo) :-
     level_index_(Level, Gen, Index),
     (   nb_current(foon_executable_memo, m(Gen0, Level0, Memo0)),

@@ -137,9 +137,11 @@ state_add_items(Level, Items, Needs, S0, State) :-
 %!  state_add_needed_items(+Level, +Items:list, +Needs:list, +State0, -State) is det.
 %
 %   As state_add_items/5, but only the items that stand for one of Needs
-%   enter: for the post-pass, whose steps need nothing else (Needs holds
-%   every need of the steps and of their restoring units), so that the
-%   other items of a large kitchen cost a look-up each, not an insertion.
+%   enter (the post-pass's steps need nothing else: Needs holds every
+%   need of the steps and of their restoring units).  It scans every item;
+%   the post-pass uses its indexed form below (course_index/3 once per
+%   kitchen, state_add_indexed_items/5 per tree), and this scan is the
+%   reference that form is tested against (tests/semantics.plt).
 
 state_add_needed_items(Level, Items, Needs, S0, State) :-
     must_be(list, Items),
